@@ -1,0 +1,1 @@
+"""hoverlta.analysis."""
