@@ -1,0 +1,94 @@
+"""Pydantic field types for vehicle and sweep files: quantities with units.
+
+Each type converts a file value to a float in SI units (through
+:func:`hoverlta.model.units.to_si`) and checks its sign, so that a validation
+error names the field path and the reason.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated
+
+from pydantic import BeforeValidator, ConfigDict
+
+from hoverlta.model.units import to_si
+
+STRICT = ConfigDict(extra="forbid", frozen=True)
+
+
+def _check_sign(x: float, sign: str | None) -> float:
+    if sign == "positive" and not x > 0:
+        raise ValueError(f"must be greater than zero, got {x:g} (SI)")
+    if sign == "nonnegative" and not x >= 0:
+        raise ValueError(f"must not be negative, got {x:g} (SI)")
+    return x
+
+
+def quantity(kind: str, sign: str | None = None):
+    """An annotated float field given with a unit of ``kind``.
+
+    Parameters
+    ----------
+    kind : str
+        A kind of :data:`hoverlta.model.units.KINDS`.
+    sign : {None, "positive", "nonnegative"}
+        Constraint checked on the SI value.
+    """
+
+    def convert(value: object) -> float:
+        return _check_sign(to_si(value, kind), sign)
+
+    return Annotated[float, BeforeValidator(convert)]
+
+
+def number(sign: str | None = None, upper: float | None = None):
+    """An annotated plain number (dimensionless), finite, with a sign constraint."""
+
+    def convert(value: object) -> float:
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise ValueError(f"expected a plain number, got {value!r}")
+        x = float(value)
+        if not math.isfinite(x):
+            raise ValueError(f"value must be finite, got {value!r}")
+        x = _check_sign(x, sign)
+        if upper is not None and x > upper:
+            raise ValueError(f"must not exceed {upper:g}, got {x:g}")
+        return x
+
+    return Annotated[float, BeforeValidator(convert)]
+
+
+def count(minimum: int = 1):
+    """An annotated integer count (no floats, no booleans)."""
+
+    def convert(value: object) -> int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ValueError(f"expected a whole number, got {value!r}")
+        if value < minimum:
+            raise ValueError(f"must be at least {minimum}, got {value}")
+        return value
+
+    return Annotated[int, BeforeValidator(convert)]
+
+
+Length = quantity("length")
+PositiveLength = quantity("length", "positive")
+NonNegativeLength = quantity("length", "nonnegative")
+PositiveVolume = quantity("volume", "positive")
+PositiveMass = quantity("mass", "positive")
+NonNegativeMass = quantity("mass", "nonnegative")
+PositiveForce = quantity("force", "positive")
+NonNegativeForce = quantity("force", "nonnegative")
+PositiveInertia = quantity("inertia", "positive")
+NonNegativeInertia = quantity("inertia", "nonnegative")
+Inertia = quantity("inertia")
+PositiveDensity = quantity("density", "positive")
+Angle = quantity("angle")
+PositiveAngularVelocity = quantity("angular_velocity", "positive")
+PositivePower = quantity("power", "positive")
+PositivePerAngle = quantity("per_angle", "positive")
+PositiveSpecificLift = quantity("specific_lift", "positive")
+Fraction = number("positive", upper=1.0)
+PositiveNumber = number("positive")
+NonNegativeNumber = number("nonnegative")

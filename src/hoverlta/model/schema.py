@@ -1,0 +1,239 @@
+"""The vehicle file schema (TOML), validated with pydantic.
+
+Unknown fields are refused (a typo must not pass silently); every dimensional
+value carries its unit and is converted to SI here. The schema mirrors the
+sections of a vehicle file; :mod:`hoverlta.model.build` turns a validated file
+into a :class:`hoverlta.model.vehicle.Vehicle`. The file format is documented in
+docs/vehicle-file.md.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, BeforeValidator, Field, model_validator
+
+from hoverlta.core.constants import G0
+from hoverlta.model.fields import (
+    STRICT,
+    Angle,
+    Fraction,
+    Inertia,
+    Length,
+    NonNegativeForce,
+    NonNegativeInertia,
+    NonNegativeLength,
+    NonNegativeMass,
+    NonNegativeNumber,
+    PositiveAngularVelocity,
+    PositiveDensity,
+    PositiveForce,
+    PositiveInertia,
+    PositiveLength,
+    PositiveMass,
+    PositiveNumber,
+    PositivePerAngle,
+    PositivePower,
+    PositiveSpecificLift,
+    PositiveVolume,
+    count,
+    quantity,
+)
+from hoverlta.model.units import mass_or_weight_to_kg
+
+
+def _payload(value: object) -> float:
+    kg = mass_or_weight_to_kg(value, G0)
+    if kg < 0:
+        raise ValueError("payload must not be negative")
+    return kg
+
+
+PayloadMass = Annotated[float, BeforeValidator(_payload)]
+SignedLength = Length
+
+
+class VehicleSection(BaseModel):
+    model_config = STRICT
+    name: str = Field(min_length=1)
+    description: str = ""
+    units: Literal["si", "us"] = "si"
+    rotor_model: Literal["annular", "uniform"] = "annular"
+    dc_convention: Literal["consistent", "paper"] = "consistent"
+
+
+class AtmosphereSection(BaseModel):
+    model_config = STRICT
+    density: PositiveDensity | None = None
+    altitude: Length | None = None
+
+    @model_validator(mode="after")
+    def _one_of(self):
+        if (self.density is None) == (self.altitude is None):
+            raise ValueError("give exactly one of 'density' or 'altitude'")
+        return self
+
+
+class HullSection(BaseModel):
+    model_config = STRICT
+    length: PositiveLength
+    max_diameter: PositiveLength
+    volume: PositiveVolume
+    shape: Literal["spheroid", "custom"] = "spheroid"
+
+    @model_validator(mode="after")
+    def _prolate(self):
+        if self.shape == "spheroid" and self.length < self.max_diameter:
+            raise ValueError("a spheroid hull needs length >= max_diameter (prolate)")
+        return self
+
+
+class MassSection(BaseModel):
+    model_config = STRICT
+    empty_weight: PositiveForce | None = None
+    empty_mass: PositiveMass | None = None
+    payload: PayloadMass = 0.0
+    I_xx: PositiveInertia
+    I_yy: PositiveInertia
+    I_zz: PositiveInertia
+    I_xz: Inertia = 0.0
+
+    @model_validator(mode="after")
+    def _one_of(self):
+        if (self.empty_weight is None) == (self.empty_mass is None):
+            raise ValueError("give exactly one of 'empty_weight' or 'empty_mass'")
+        return self
+
+
+class BuoyancySection(BaseModel):
+    model_config = STRICT
+    buoyant_force: NonNegativeForce | None = None
+    gas_volume: PositiveVolume | None = None
+    lift_per_volume: PositiveSpecificLift | None = None
+    Z_B: SignedLength
+    X_B: SignedLength = 0.0
+
+    @model_validator(mode="after")
+    def _one_of(self):
+        by_gas = self.gas_volume is not None or self.lift_per_volume is not None
+        if by_gas and (self.gas_volume is None or self.lift_per_volume is None):
+            raise ValueError("'gas_volume' and 'lift_per_volume' go together")
+        if by_gas == (self.buoyant_force is not None):
+            raise ValueError(
+                "give either 'buoyant_force' or both 'gas_volume' and 'lift_per_volume'"
+            )
+        return self
+
+
+class AddedMassSection(BaseModel):
+    model_config = STRICT
+    M_Ax: NonNegativeMass | None = None
+    M_Ay: NonNegativeMass | None = None
+    M_Az: NonNegativeMass | None = None
+    I_A: NonNegativeInertia | None = None
+
+
+class FinsSection(BaseModel):
+    model_config = STRICT
+    root_chord: PositiveLength
+    tip_chord: NonNegativeLength
+    span: PositiveLength
+    vertical: count(0) = 2
+    horizontal: count(0) = 2
+    factor_3d: PositiveNumber = 0.8
+
+
+Axis = Literal["roll", "pitch", "yaw"]
+
+
+class TailSection(BaseModel):
+    model_config = STRICT
+    arm: Length
+    added_mass: NonNegativeMass | None = None
+    added_inertia: NonNegativeInertia | None = None
+    added_inertia_axes: list[Axis] = Field(default_factory=lambda: ["roll"], min_length=1)
+    fins: FinsSection | None = None
+
+    @model_validator(mode="after")
+    def _source(self):
+        if self.added_mass is None and self.fins is None:
+            raise ValueError("give the tail's 'added_mass' or its [tail.fins] geometry")
+        return self
+
+
+class RotorDefaults(BaseModel):
+    """Rotor fields shared by all rotors (any may be overridden per rotor)."""
+
+    model_config = STRICT
+    spin: Literal["ccw", "cw"] | None = None
+    diameter: PositiveLength | None = None
+    blades: count(1) | None = None
+    solidity: Fraction | None = None
+    lift_slope: PositivePerAngle | None = None
+    rotor_speed: PositiveAngularVelocity | None = None
+    twist_law: Literal["hyperbolic", "linear", "tabulated"] | None = None
+    twist: Angle | None = None
+    twist_table: list[tuple[float, Angle]] | None = None
+    figure_of_merit: Fraction | None = None
+    transmission_efficiency: Fraction | None = None
+    installed_power: PositivePower | None = None
+    profile_drag_coefficient: NonNegativeNumber | None = None
+
+
+class RotorSection(BaseModel):
+    model_config = STRICT
+    name: str = Field(min_length=1)
+    x: Length
+    y: Length
+    z: Length
+    spin: Literal["ccw", "cw"]
+    diameter: PositiveLength
+    blades: count(1)
+    solidity: Fraction
+    lift_slope: PositivePerAngle
+    rotor_speed: PositiveAngularVelocity
+    twist_law: Literal["hyperbolic", "linear", "tabulated"] = "hyperbolic"
+    twist: Angle = 0.0
+    twist_table: list[tuple[float, Angle]] | None = None
+    figure_of_merit: Fraction
+    transmission_efficiency: Fraction
+    installed_power: PositivePower
+    profile_drag_coefficient: NonNegativeNumber = 0.01
+
+    @model_validator(mode="after")
+    def _table(self):
+        if self.twist_law == "tabulated":
+            if not self.twist_table or len(self.twist_table) < 2:
+                raise ValueError("twist_law 'tabulated' needs a twist_table of >= 2 [x, angle]")
+            xs = [p[0] for p in self.twist_table]
+            if any(b <= a for a, b in zip(xs, xs[1:], strict=False)) or xs[0] < 0 or xs[-1] > 1:
+                raise ValueError("twist_table x must increase strictly within [0, 1]")
+        return self
+
+
+ControlMap = dict[str, quantity("angle")]
+
+
+class MixingSection(BaseModel):
+    model_config = STRICT
+    name: str = Field(min_length=1)
+    description: str = ""
+    collective: ControlMap = Field(default_factory=dict)
+    longitudinal_cyclic: ControlMap = Field(default_factory=dict)
+    lateral_cyclic: ControlMap = Field(default_factory=dict)
+
+
+class VehicleFile(BaseModel):
+    """A whole vehicle file."""
+
+    model_config = STRICT
+    vehicle: VehicleSection
+    atmosphere: AtmosphereSection
+    hull: HullSection
+    mass: MassSection
+    buoyancy: BuoyancySection
+    added_mass: AddedMassSection = AddedMassSection()
+    tail: TailSection
+    rotor_defaults: RotorDefaults = RotorDefaults()
+    rotors: list[RotorSection] = Field(min_length=1)
+    mixings: list[MixingSection] = Field(default_factory=list)
