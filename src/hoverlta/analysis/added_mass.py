@@ -1,0 +1,140 @@
+"""Added masses of a vehicle: computed from geometry, given in the file, used.
+
+The hull's added masses come from Lamb's coefficients of the spheroid with the
+displaced air's mass (:mod:`hoverlta.core.hull`); the tail's from strip theory
+of its fins (:mod:`hoverlta.core.tail`) when their geometry is given. A value
+given in the vehicle file overrides the computed one; both are reported.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from hoverlta.core.hull import spheroid_added_mass
+from hoverlta.core.tail import fin_added_mass
+from hoverlta.model.vehicle import Vehicle
+
+
+@dataclass(frozen=True)
+class AddedMassValue:
+    """One added-mass quantity: computed, given, and the value used (SI).
+
+    Attributes
+    ----------
+    computed : float or None
+        From geometry [kg or kg m^2]; ``None`` if no method applies.
+    given : float or None
+        From the vehicle file.
+    """
+
+    computed: float | None
+    given: float | None
+
+    @property
+    def used(self) -> float:
+        """The given value where there is one, else the computed value."""
+        value = self.given if self.given is not None else self.computed
+        if value is None:
+            raise ValueError("no added-mass value available")
+        return value
+
+
+@dataclass(frozen=True)
+class AddedMasses:
+    """All added masses of a vehicle [kg] and inertias [kg m^2]."""
+
+    M_Ax: AddedMassValue
+    M_Ay: AddedMassValue
+    M_Az: AddedMassValue
+    I_A: AddedMassValue
+    M_AT: AddedMassValue
+    I_T: tuple[AddedMassValue, AddedMassValue, AddedMassValue]
+    k1: float | None
+    k2: float | None
+    k_prime: float | None
+
+    @property
+    def hull_translational(self) -> np.ndarray:
+        return np.array([self.M_Ax.used, self.M_Ay.used, self.M_Az.used])
+
+    @property
+    def hull_rotational(self) -> np.ndarray:
+        return np.array([0.0, self.I_A.used, self.I_A.used])
+
+    @property
+    def tail_translational(self) -> np.ndarray:
+        return np.array([0.0, self.M_AT.used, self.M_AT.used])
+
+    @property
+    def tail_rotational(self) -> np.ndarray:
+        return np.array([v.used for v in self.I_T])
+
+    @property
+    def X_B_star(self) -> float:
+        """Centre of the hull+tail lateral added mass aft of the CB [m]."""
+        m_at = self.M_AT.used
+        return m_at * self.tail_arm / (self.M_Ay.used + m_at)
+
+    tail_arm: float = 0.0
+
+
+def _fins(vehicle: Vehicle) -> tuple[float | None, tuple[float | None, ...]]:
+    fins = vehicle.tail.fins
+    if fins is None:
+        return None, (None, None, None)
+    hull = vehicle.hull
+    a, b = hull.length / 2, hull.max_diameter / 2
+    s = min(abs(vehicle.tail.arm) / a, 1.0)
+    root_radius = b * np.sqrt(1.0 - s**2)
+    one = fin_added_mass(fins.root_chord, fins.tip_chord, fins.span, root_radius, vehicle.rho,
+                         fins.factor_3d)
+    # vertical fins move normal to themselves in y, horizontal fins in z; the paper
+    # uses one M_AT for both directions: the mean of the two sets.
+    m_y = fins.vertical * float(one.added_mass)
+    m_z = fins.horizontal * float(one.added_mass)
+    roll = (fins.vertical + fins.horizontal) * float(one.roll_inertia)
+    return 0.5 * (m_y + m_z), (roll, 0.0, 0.0)
+
+
+def added_masses(vehicle: Vehicle) -> AddedMasses:
+    """Computed, given and used added masses of ``vehicle``.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    AddedMasses
+    """
+    hull = vehicle.hull
+    over = vehicle.added_mass
+    k1 = k2 = kp = None
+    comp: dict[str, float | None] = dict.fromkeys(("M_Ax", "M_Ay", "M_Az", "I_A"))
+    if hull.shape == "spheroid":
+        h = spheroid_added_mass(hull.length, hull.max_diameter, hull.volume, vehicle.rho)
+        comp = {"M_Ax": float(h.M_Ax), "M_Ay": float(h.M_Ay), "M_Az": float(h.M_Az),
+                "I_A": float(h.I_A)}
+        k1, k2, kp = (float(h.coefficients.k1), float(h.coefficients.k2),
+                      float(h.coefficients.k_prime))
+    m_at_comp, i_t_comp = _fins(vehicle)
+    tail = vehicle.tail
+    i_t_given = tail.added_inertia if tail.added_inertia is not None else (None, None, None)
+    i_t = tuple(
+        AddedMassValue(c, g) if (c is not None or g is not None) else AddedMassValue(0.0, None)
+        for c, g in zip(i_t_comp, i_t_given, strict=True)
+    )
+    return AddedMasses(
+        M_Ax=AddedMassValue(comp["M_Ax"], over.M_Ax),
+        M_Ay=AddedMassValue(comp["M_Ay"], over.M_Ay),
+        M_Az=AddedMassValue(comp["M_Az"], over.M_Az),
+        I_A=AddedMassValue(comp["I_A"], over.I_A),
+        M_AT=AddedMassValue(m_at_comp, tail.added_mass),
+        I_T=i_t,
+        k1=k1,
+        k2=k2,
+        k_prime=kp,
+        tail_arm=tail.arm,
+    )

@@ -1,0 +1,198 @@
+"""Mass properties of a vehicle as a result object (``hoverlta mass``)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from hoverlta.analysis.added_mass import AddedMasses, added_masses
+from hoverlta.analysis.rows import Row, rows_to_dict
+from hoverlta.core.mass_properties import MassProperties, mass_properties
+from hoverlta.core.mass_matrix import rigid_body_matrix
+from hoverlta.core.dynamic_center import transformed_mass_matrix
+from hoverlta.model.vehicle import Vehicle
+
+
+def vehicle_mass_properties(vehicle: Vehicle, am: AddedMasses | None = None) -> MassProperties:
+    """Core mass properties of ``vehicle`` (added masses as used)."""
+    am = am if am is not None else added_masses(vehicle)
+    return mass_properties(
+        mass=vehicle.mass,
+        empty_mass=vehicle.empty_mass,
+        buoyancy=vehicle.buoyancy,
+        I_xx=vehicle.I_xx,
+        I_yy=vehicle.I_yy,
+        I_zz=vehicle.I_zz,
+        I_xz=vehicle.I_xz,
+        r_B=vehicle.r_B,
+        hull_added_mass=am.hull_translational,
+        hull_added_inertia=am.hull_rotational,
+        r_T=vehicle.r_T,
+        tail_added_mass=am.tail_translational,
+        tail_added_inertia=am.tail_rotational,
+        g=vehicle.g,
+        dc_convention=vehicle.dc_convention,
+    )
+
+
+@dataclass(frozen=True)
+class MassResult:
+    """Mass properties, added masses and dynamic centers of one vehicle.
+
+    Attributes
+    ----------
+    vehicle : Vehicle
+    added : AddedMasses
+    props : MassProperties
+        Core result (arrays of shape ()).
+    """
+
+    vehicle: Vehicle
+    added: AddedMasses
+    props: MassProperties
+
+    @property
+    def max_residual_coupling(self) -> float:
+        """Largest translation-rotation coupling left in DC coordinates [kg m]."""
+        dc_matrix = transformed_mass_matrix(self.props.mass_matrix, self.props.dc.transform)
+        return float(np.max(np.abs(dc_matrix[..., :3, 3:])))
+
+    @property
+    def longitudinal_ic_height(self) -> float:
+        """Longitudinal instant center above the CG [m]."""
+        return float(self.props.dc.Z_DC + self.props.Z_IC)
+
+    @property
+    def lateral_ic_height(self) -> float:
+        """Lateral instant center above the CG [m]."""
+        return float(self.props.dc.Z_DC_lateral + self.props.Z_IC_lateral)
+
+    def sections(self) -> dict[str, list[Row]]:
+        """The result as titled groups of rows (tables and JSON)."""
+        v, a, p = self.vehicle, self.added, self.props
+        dc = p.dc
+        hull_top = v.Z_B + v.hull.max_diameter / 2
+        return {
+            "totals": [
+                Row("mass", "Total mass M (with payload)", v.mass, "mass"),
+                Row("payload_mass", "Payload", v.payload_mass, "mass"),
+                Row("weight", "Weight M g", float(p.weight), "force"),
+                Row("buoyancy", "Buoyant force F_B", v.buoyancy, "force"),
+                Row("beta", "Buoyancy ratio beta = F_B / M g", float(p.beta)),
+                Row("Z_A", "Resultant aerodynamic force Z_A = F_B - M g", float(p.Z_A), "force"),
+                Row("rho", "Air density", v.rho, "density"),
+            ],
+            "added_mass": [
+                Row("fineness_ratio", "Hull fineness ratio L / D", v.hull.fineness_ratio),
+                Row("k1", "Lamb k1 (axial)", a.k1),
+                Row("k2", "Lamb k2 (transverse)", a.k2),
+                Row("k_prime", "Lamb k' (rotation)", a.k_prime),
+                Row("M_Ax", "Hull added mass M_Ax", a.M_Ax.used, "mass", a.M_Ax.given,
+                    _src(a.M_Ax)),
+                Row("M_Ay", "Hull added mass M_Ay", a.M_Ay.used, "mass", a.M_Ay.given,
+                    _src(a.M_Ay)),
+                Row("M_Az", "Hull added mass M_Az", a.M_Az.used, "mass", a.M_Az.given,
+                    _src(a.M_Az)),
+                Row("I_A", "Hull added inertia I_A (pitch, yaw)", a.I_A.used, "inertia",
+                    a.I_A.given, _src(a.I_A)),
+                Row("M_AT", "Tail added mass M_AT (y, z)", a.M_AT.used, "mass", a.M_AT.given,
+                    _src(a.M_AT)),
+                Row("I_T_roll", "Tail added inertia, roll", a.I_T[0].used, "inertia",
+                    a.I_T[0].given, _src(a.I_T[0])),
+                Row("I_T_pitch", "Tail added inertia, pitch", a.I_T[1].used, "inertia",
+                    a.I_T[1].given, _src(a.I_T[1])),
+                Row("I_T_yaw", "Tail added inertia, yaw", a.I_T[2].used, "inertia",
+                    a.I_T[2].given, _src(a.I_T[2])),
+                Row("X_B_star", "X_B*: added-mass centre aft of CB", a.X_B_star, "length"),
+            ],
+            "primed": [
+                Row("M_x_prime", "M'_x = M + M_Ax", float(p.M_x), "mass"),
+                Row("M_y_prime", "M'_y = M + M_Ay + M_AT", float(p.M_y), "mass"),
+                Row("M_z_prime", "M'_z = M + M_Az + M_AT", float(p.M_z), "mass"),
+                Row("I_xx_prime", "I'_xx about CG", float(p.I_xx), "inertia"),
+                Row("I_yy_prime", "I'_yy about CG", float(p.I_yy), "inertia"),
+                Row("I_zz_prime", "I'_zz about CG", float(p.I_zz), "inertia"),
+                Row("I_xz_prime", "I'_xz about CG", float(p.I_xz), "inertia"),
+            ],
+            "dynamic_center": [
+                Row("X_DC", "X_DC: longitudinal DC aft of CG", float(dc.X_DC), "length"),
+                Row("Z_DC", "Z_DC: longitudinal DC above CG", float(dc.Z_DC), "length"),
+                Row("X_DC_lateral", "X*_DC: lateral DC aft of CG", float(dc.X_DC_lateral),
+                    "length"),
+                Row("Z_DC_lateral", "Z*_DC: lateral DC above CG", float(dc.Z_DC_lateral),
+                    "length"),
+                Row("I_xx_DC", "I'_xx about lateral DC", float(p.I_xx_DC), "inertia"),
+                Row("I_yy_DC", "I'_yy about longitudinal DC", float(p.I_yy_DC), "inertia"),
+                Row("I_zz_DC", "I'_zz about lateral DC", float(p.I_zz_DC), "inertia"),
+                Row("I_xz_DC", "I'_xz about lateral DC", float(p.I_xz_DC), "inertia"),
+                Row("residual_coupling", "Coupling left in DC coordinates (6x6 check)",
+                    self.max_residual_coupling, "dimensionless",
+                    note="kg m; zero for the consistent convention"),
+            ],
+            "springs": [
+                Row("pitch_stiffness", "-dM/dtheta at DC = F_B Z_B - Z_A Z_DC",
+                    float(p.pitch_stiffness), "stiffness_angular"),
+                Row("roll_stiffness", "-dL/dphi at DC = F_B (Z_B - Z*_DC) + M g Z*_DC",
+                    float(p.roll_stiffness), "stiffness_angular"),
+                Row("omega_theta", "omega_theta (pitch)", float(p.omega_theta), "frequency"),
+                Row("omega_phi", "omega_phi (roll)", float(p.omega_phi), "frequency"),
+                Row("pitch_period", "Undamped pitch period 2 pi / omega_theta",
+                    float(2 * np.pi / p.omega_theta), "time"),
+                Row("roll_period", "Undamped roll period 2 pi / omega_phi",
+                    float(2 * np.pi / p.omega_phi), "time"),
+            ],
+            "instant_centers": [
+                Row("Z_IC", "Z_IC: longitudinal IC above longitudinal DC", float(p.Z_IC),
+                    "length"),
+                Row("Z_IC_above_envelope", "Longitudinal IC above the hull envelope",
+                    self.longitudinal_ic_height - hull_top, "length"),
+                Row("Z_IC_lateral", "Z*_IC: lateral IC above lateral DC",
+                    float(p.Z_IC_lateral), "length"),
+                Row("Z_IC_lateral_below_axis", "Lateral IC below the hull axis",
+                    v.Z_B - self.lateral_ic_height, "length"),
+            ],
+        }
+
+    def to_dict(self) -> dict:
+        """JSON-ready dict: SI values, keys naming quantities, plus given values."""
+        out: dict = {"vehicle": self.vehicle.name, "units": "SI"}
+        for name, rows in self.sections().items():
+            out[name] = rows_to_dict(rows)
+        out["given"] = {
+            r.key: r.given for rows in self.sections().values() for r in rows if r.given is not None
+        }
+        dc = self.props.dc
+        out["dynamic_center_position"] = {
+            "longitudinal": dc.longitudinal_position.tolist(),
+            "lateral": dc.lateral_position.tolist(),
+            "frame": "body axes from the CG (x forward, y right, z down) [m]",
+        }
+        out["mass_matrix"] = self.props.mass_matrix.tolist()
+        return out
+
+
+def _src(v) -> str:
+    if v.given is not None and v.computed is not None:
+        return f"given; computed {v.computed:.6g} (SI)"
+    if v.given is not None:
+        return "given"
+    return "computed"
+
+
+def analyze_mass(vehicle: Vehicle) -> MassResult:
+    """Mass properties, added masses, dynamic centers and instant centers.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    MassResult
+    """
+    am = added_masses(vehicle)
+    return MassResult(vehicle=vehicle, added=am, props=vehicle_mass_properties(vehicle, am))
+
+
+__all__ = ["MassResult", "analyze_mass", "vehicle_mass_properties", "rigid_body_matrix"]

@@ -1,0 +1,47 @@
+"""Named quantities for tables and JSON: what a result shows, with its kind."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Row:
+    """One named quantity of a result.
+
+    Attributes
+    ----------
+    key : str
+        JSON key (names the quantity, e.g. ``"Z_DC"``).
+    label : str
+        Human label for tables.
+    value : float or None
+        Value in SI units and radians (``None``: not defined here).
+    kind : str
+        Kind of quantity (see :data:`hoverlta.model.display.SI_UNIT`).
+    given : float or None
+        The vehicle file's given value where one exists beside a computed one.
+    note : str
+        Short remark (source, convention).
+    """
+
+    key: str
+    label: str
+    value: float | None
+    kind: str = "dimensionless"
+    given: float | None = None
+    note: str = ""
+
+
+def finite_or_none(x: float | None) -> float | None:
+    """A float for JSON: ``None`` for missing or non-finite values (never NaN)."""
+    if x is None:
+        return None
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
+def rows_to_dict(rows: list[Row]) -> dict[str, float | None]:
+    """``{key: SI value}`` with NaN mapped to ``None``."""
+    return {r.key: finite_or_none(r.value) for r in rows}

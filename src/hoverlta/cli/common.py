@@ -1,0 +1,134 @@
+"""Shared command-line pieces: options, output, and the error boundary."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+from enum import Enum
+from typing import Annotated, Any
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from hoverlta.analysis.rows import Row
+from hoverlta.model.display import to_display
+from hoverlta.model.errors import InputError
+
+EXIT_INPUT = 2
+
+
+class OutputFormat(str, Enum):
+    table = "table"
+    json = "json"
+
+
+class UnitSystem(str, Enum):
+    si = "si"
+    us = "us"
+
+
+VehicleArg = Annotated[
+    str, typer.Argument(help="Bundled vehicle name (birotor, trirotor, quadrotor) or a TOML path.")
+]
+PayloadOpt = Annotated[
+    str | None,
+    typer.Option("--payload", help='Override the payload: a mass ("2000 kg") or a weight '
+                 '("5000 lbf").'),
+]
+FormatOpt = Annotated[
+    OutputFormat, typer.Option("--format", "-f", help="table (terminal) or json (SI, radians).")
+]
+UnitsOpt = Annotated[
+    UnitSystem | None,
+    typer.Option("--units", help="Table units: si or us (default: the vehicle file's)."),
+]
+
+
+def console() -> Console:
+    return Console(highlight=False)
+
+
+def err_console() -> Console:
+    return Console(stderr=True, highlight=False)
+
+
+def _clean(obj: Any) -> Any:
+    """Replace non-finite floats by None so that JSON never holds NaN."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _clean(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_clean(v) for v in obj]
+    return obj
+
+
+def print_json(data: Any) -> None:
+    """Write one JSON document to stdout (no NaN, ever)."""
+    sys.stdout.write(json.dumps(_clean(data), indent=2, allow_nan=False) + "\n")
+
+
+def fmt(x: float | None, digits: int = 5) -> str:
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "-"
+    if x == 0:
+        return "0"
+    return f"{x:.{digits}g}"
+
+
+def rows_table(title: str, rows: list[Row], system: str, show_given: bool = False) -> Table:
+    """A rich table of rows converted to the display units of ``system``."""
+    table = Table(title=title, title_justify="left", show_edge=False, pad_edge=False)
+    table.add_column("quantity")
+    table.add_column("value", justify="right")
+    table.add_column("unit")
+    if show_given:
+        table.add_column("given in file", justify="right")
+        table.add_column("computed", justify="right")
+    for r in rows:
+        if r.value is None:
+            cells = [r.label, "-", ""]
+        else:
+            value, unit = to_display(r.value, r.kind, system)
+            cells = [r.label, fmt(value), unit]
+        if show_given:
+            given = "" if r.given is None else fmt(to_display(r.given, r.kind, system)[0])
+            computed = ""
+            if r.note.startswith("given; computed "):
+                si = float(r.note.split()[2])
+                computed = fmt(to_display(si, r.kind, system)[0])
+            elif r.note == "computed":
+                computed = cells[1]
+            cells += [given, computed]
+        table.add_row(*cells)
+    return table
+
+
+def run_guarded(fn, *args, **kwargs):
+    """Run a command body; bad input exits 2 with a one-line reason, no traceback."""
+    try:
+        return fn(*args, **kwargs)
+    except InputError as exc:
+        err_console().print(f"[bold red]error:[/] {exc.message}", markup=True, soft_wrap=True)
+        raise typer.Exit(EXIT_INPUT) from None
+    except ValueError as exc:
+        err_console().print(f"[bold red]error:[/] {exc}", markup=True, soft_wrap=True)
+        raise typer.Exit(EXIT_INPUT) from None
+    except KeyboardInterrupt:
+        err_console().print("interrupted")
+        raise typer.Exit(130) from None
+    except (typer.Exit, typer.Abort):
+        raise
+    except Exception as exc:  # a bug: say so briefly; HOVERLTA_DEBUG=1 shows the traceback
+        if os.environ.get("HOVERLTA_DEBUG"):
+            raise
+        err_console().print(
+            f"[bold red]internal error:[/] {type(exc).__name__}: {exc} "
+            "(set HOVERLTA_DEBUG=1 for the traceback)",
+            markup=True,
+            soft_wrap=True,
+        )
+        raise typer.Exit(1) from None

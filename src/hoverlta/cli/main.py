@@ -1,0 +1,27 @@
+"""The ``hoverlta`` command line: a thin layer over the documented Python API."""
+
+from __future__ import annotations
+
+import typer
+
+from hoverlta.cli import mass as mass_cmd
+from hoverlta.cli import vehicles as vehicles_cmd
+
+app = typer.Typer(
+    name="hoverlta",
+    help="Flight dynamics of buoyant VTOL airships in hover.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+app.add_typer(vehicles_cmd.app, name="vehicles")
+app.command("mass")(mass_cmd.mass)
+
+
+def main() -> None:
+    """Console-script entry point."""
+    app()
+
+
+if __name__ == "__main__":
+    main()

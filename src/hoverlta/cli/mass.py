@@ -1,0 +1,50 @@
+"""``hoverlta mass``: mass properties, added masses, dynamic and instant centers."""
+
+from __future__ import annotations
+
+from hoverlta.analysis.mass import analyze_mass
+from hoverlta.cli.common import (
+    FormatOpt,
+    OutputFormat,
+    PayloadOpt,
+    UnitsOpt,
+    VehicleArg,
+    console,
+    print_json,
+    rows_table,
+    run_guarded,
+)
+from hoverlta.model.loader import load_vehicle
+
+TITLES = {
+    "totals": "Mass and buoyancy",
+    "added_mass": "Added masses (hull: Lamb's spheroid coefficients; given values override)",
+    "primed": "Masses and inertias with added mass, about the CG",
+    "dynamic_center": "Dynamic centers (Eqs. 4-6) and inertias about them",
+    "springs": "Attitude springs and undamped frequencies",
+    "instant_centers": "Instant centers of the oscillatory modes",
+}
+
+
+def _mass(vehicle: str, payload: str | None, output: OutputFormat, units) -> None:
+    v = load_vehicle(vehicle, payload)
+    result = analyze_mass(v)
+    if output is OutputFormat.json:
+        print_json(result.to_dict())
+        return
+    system = units.value if units is not None else v.display_units
+    out = console()
+    out.print(f"[bold]{v.name}[/]: {v.description}")
+    for key, rows in result.sections().items():
+        out.print()
+        out.print(rows_table(TITLES[key], rows, system, show_given=(key == "added_mass")))
+
+
+def mass(
+    vehicle: VehicleArg,
+    payload: PayloadOpt = None,
+    output: FormatOpt = OutputFormat.table,
+    units: UnitsOpt = None,
+) -> None:
+    """Mass properties, added masses, dynamic centers and instant centers."""
+    run_guarded(_mass, vehicle, payload, output, units)

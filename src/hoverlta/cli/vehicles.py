@@ -1,0 +1,46 @@
+"""``hoverlta vehicles``: list the bundled vehicles, export one as TOML."""
+
+from __future__ import annotations
+
+import sys
+from typing import Annotated
+
+import typer
+from rich.table import Table
+
+from hoverlta.cli.common import FormatOpt, OutputFormat, console, print_json, run_guarded
+from hoverlta.model.loader import bundled_names, bundled_text, load_vehicle
+
+app = typer.Typer(help="List the bundled vehicles or export one as TOML.",
+                  invoke_without_command=True)
+
+
+def _list(output: OutputFormat) -> None:
+    items = []
+    for name in bundled_names():
+        v = load_vehicle(name)
+        items.append({"name": name, "rotors": len(v.rotors), "description": v.description})
+    if output is OutputFormat.json:
+        print_json(items)
+        return
+    table = Table(title="Bundled vehicles", title_justify="left", show_edge=False)
+    table.add_column("name")
+    table.add_column("rotors", justify="right")
+    table.add_column("description")
+    for it in items:
+        table.add_row(it["name"], str(it["rotors"]), it["description"])
+    console().print(table)
+    console().print("Export one with: hoverlta vehicles export NAME > my-vehicle.toml")
+
+
+@app.callback()
+def vehicles(ctx: typer.Context, output: FormatOpt = OutputFormat.table) -> None:
+    """List the bundled vehicles (birotor, trirotor, quadrotor of the paper)."""
+    if ctx.invoked_subcommand is None:
+        run_guarded(_list, output)
+
+
+@app.command("export")
+def export(name: Annotated[str, typer.Argument(help="Bundled vehicle name.")]) -> None:
+    """Print a bundled vehicle as TOML (a starting point for your own file)."""
+    run_guarded(lambda: sys.stdout.write(bundled_text(name)))
