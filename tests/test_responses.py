@@ -329,3 +329,17 @@ def test_bad_inputs_raise() -> None:
         zoh_discretize(A, B, 0.0)
     with pytest.raises(ValueError, match="u must be finite"):
         steady_state(A, B, [1.0])
+
+
+def test_broadcasting_inputs_and_initial_states_over_one_system() -> None:
+    A = hover_longitudinal()
+    t = np.arange(0.0, 50.0 + 0.5, 0.5)
+    rng = np.random.default_rng(2)
+    u = rng.normal(size=(2, 3, t.size, 3))  # (batch..., N, m) on one system
+    x0 = rng.normal(size=(3, 4))  # broadcasts against the last batch axis
+    res = forced_response(A, B_HOVER, t, u, x0=x0, C=np.eye(4)[:2])
+    assert res.states.shape == (2, 3, t.size, 4) and res.outputs.shape == (2, 3, t.size, 2)
+    for i in range(2):
+        for j in range(3):
+            single = forced_response(A, B_HOVER, t, u[i, j], x0=x0[j]).states
+            np.testing.assert_allclose(res.states[i, j], single, rtol=1e-13, atol=1e-13)

@@ -201,23 +201,32 @@ def forced_response(
 
     Ad, Bd = zoh_discretize(A, B, dt)
     batch = np.broadcast_shapes(Ad.shape[:-2], u.shape[:-2], x0.shape[:-1])
-    Bu = np.einsum("...ij,...kj->...ki", Bd, u)  # (..., N, n)
-    x = np.empty((*batch, t.size, n))
-    x[..., 0, :] = x0
-    for k in range(t.size - 1):
-        x[..., k + 1, :] = np.einsum("...ij,...j->...i", Ad, x[..., k, :]) + Bu[..., k, :]
+    N = t.size
+    # Time-major, state-major, batch-last layout: each step is n vector
+    # updates over the whole batch (columns of Ad times states), which beats
+    # a batched (n x n) matvec call for small n.
+    Bu = u @ np.swapaxes(Bd, -1, -2)  # (..., N, n)
+    Ad_c = np.ascontiguousarray(np.moveaxis(np.broadcast_to(Ad, (*batch, n, n)), (-2, -1), (0, 1)))
+    xt = np.empty((N, n, *batch))
+    xt[1:] = np.moveaxis(np.broadcast_to(Bu[..., :-1, :], (*batch, N - 1, n)), (-2, -1), (0, 1))
+    xt[0] = np.moveaxis(np.broadcast_to(x0, (*batch, n)), -1, 0)
+    for k in range(N - 1):
+        step = xt[k + 1]  # holds Bd u[k]; add Ad x[k] column by column
+        for j in range(n):
+            step += Ad_c[:, j] * xt[k, j]
+    x = np.ascontiguousarray(np.moveaxis(xt, (0, 1), (-2, -1)))
 
     y = None
     if C is not None:
         C = _as_matrix("C", C)
         if C.shape[-1] != n:
             raise ValueError(f"C must have {n} columns to match A, got shape {C.shape}")
-        y = np.einsum("...ij,...kj->...ki", C, x)
+        y = x @ np.swapaxes(C, -1, -2)
         if D is not None:
             D = _as_matrix("D", D, rows=C.shape[-2])
             if D.shape[-1] != m:
                 raise ValueError(f"D must have {m} columns to match B, got shape {D.shape}")
-            y = y + np.einsum("...ij,...kj->...ki", D, u)
+            y = y + u @ np.swapaxes(D, -1, -2)
     return TimeResponse(t, x, y)
 
 
