@@ -364,9 +364,9 @@ def steady_state(A: ArrayLike, B: ArrayLike, u: ArrayLike, rtol: float = 1e-10) 
         Constant input [input units], applied from trim.
     rtol : float, optional
         Relative tolerance [-]: singular values below ``rtol * max singular
-        value`` count as zero, and drift coefficients ``e_i . A^j b_N``
-        below ``100 rtol |b| |A|^j`` count as no drift. Raise it to treat near integrators
-        (very slow poles) as integrators.
+        value`` count as zero, and drift coefficients ``e_i . A^j b_N`` below
+        ``100 rtol |b| |A|^j`` count as no drift. Raise it to treat near
+        integrators (very slow poles) as integrators.
 
     Returns
     -------
