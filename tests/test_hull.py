@@ -12,7 +12,9 @@ from published import DATA, FT, SLUG, published
 
 def _table():
     with open(DATA / "lamb-coefficients.csv", newline="") as fh:
-        return [{k: float(v) if k != "note" else v for k, v in r.items()} for r in csv.DictReader(fh)]
+        return [
+            {k: float(v) if k != "note" else v for k, v in r.items()} for r in csv.DictReader(fh)
+        ]
 
 
 @pytest.mark.parametrize("row", _table(), ids=lambda r: f"f={r['fineness_ratio']}")
@@ -82,7 +84,7 @@ def test_appendix_added_masses_from_geometry():
     h = spheroid_added_mass(324 * FT, 73.6 * FT, 0.89e6 * FT**3, rho)
     assert float(h.M_Ax) / SLUG == pytest.approx(published("app_MAx"), rel=0.02)
     assert float(h.M_Ay) / SLUG == pytest.approx(published("app_MAy"), rel=0.02)
-    assert float(h.I_A) / (SLUG * FT**2) == pytest.approx(published("app_IA") , rel=0.02)
+    assert float(h.I_A) / (SLUG * FT**2) == pytest.approx(published("app_IA"), rel=0.02)
     # the computed values themselves, to the precision of this implementation
     assert float(h.M_Ax) / SLUG == pytest.approx(150.42, abs=0.01)
     assert float(h.M_Ay) / SLUG == pytest.approx(1852.05, abs=0.01)

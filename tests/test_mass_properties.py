@@ -55,8 +55,9 @@ def test_primed_inertias_closed_forms(bi):
     assert float(p.I_yy_DC) == pytest.approx(
         Iyy - float(p.M_x) * float(dc.Z_DC) ** 2 - float(p.M_z) * float(dc.X_DC) ** 2, rel=1e-12
     )
-    assert float(p.I_xx_DC) == pytest.approx(Ixx - float(p.M_y) * float(dc.Z_DC_lateral) ** 2,
-                                             rel=1e-12)
+    assert float(p.I_xx_DC) == pytest.approx(
+        Ixx - float(p.M_y) * float(dc.Z_DC_lateral) ** 2, rel=1e-12
+    )
 
 
 def test_dc_transformation_removes_all_acceleration_coupling(bi):
@@ -101,10 +102,21 @@ def test_random_geometries_decouple():
 
 def test_no_added_mass_puts_dc_at_cg():
     z3 = np.zeros(3)
-    p = mass_properties(mass=1e4, empty_mass=1e4, buoyancy=9e4, I_xx=1e6, I_yy=2e6, I_zz=2e6,
-                        I_xz=0.0, r_B=[1.0, 0.0, -5.0], hull_added_mass=z3,
-                        hull_added_inertia=z3, r_T=[-20.0, 0, -5.0], tail_added_mass=z3,
-                        tail_added_inertia=z3)
+    p = mass_properties(
+        mass=1e4,
+        empty_mass=1e4,
+        buoyancy=9e4,
+        I_xx=1e6,
+        I_yy=2e6,
+        I_zz=2e6,
+        I_xz=0.0,
+        r_B=[1.0, 0.0, -5.0],
+        hull_added_mass=z3,
+        hull_added_inertia=z3,
+        r_T=[-20.0, 0, -5.0],
+        tail_added_mass=z3,
+        tail_added_inertia=z3,
+    )
     assert np.all(p.dc.transform == 0.0)
     assert float(p.I_yy_DC) == 2e6
 
@@ -115,23 +127,27 @@ def test_spring_includes_pendulum_term(bi):
     expected = FB * ZB - float(p.Z_A) * float(p.dc.Z_DC)
     assert float(p.pitch_stiffness) == pytest.approx(expected, rel=1e-12)
     zs = float(p.dc.Z_DC_lateral)
-    assert float(p.roll_stiffness) == pytest.approx(FB * (ZB - zs) + float(p.weight) * zs,
-                                                    rel=1e-12)
+    assert float(p.roll_stiffness) == pytest.approx(
+        FB * (ZB - zs) + float(p.weight) * zs, rel=1e-12
+    )
 
 
 def test_pitch_and_roll_periods(bi):
     # "a period of about 24 s" (txt_long_period), "about 6 s" (txt_lat_period): the
     # undamped attitude periods; "about" an integer -> +-0.5 s.
-    assert 2 * np.pi / float(bi.props.omega_theta) == pytest.approx(published("txt_long_period"),
-                                                                     abs=0.5)
-    assert 2 * np.pi / float(bi.props.omega_phi) == pytest.approx(published("txt_lat_period"),
-                                                                   abs=0.5)
+    assert 2 * np.pi / float(bi.props.omega_theta) == pytest.approx(
+        published("txt_long_period"), abs=0.5
+    )
+    assert 2 * np.pi / float(bi.props.omega_phi) == pytest.approx(
+        published("txt_lat_period"), abs=0.5
+    )
 
 
 def test_lateral_instant_center(bi):
     # txt_ZICstar: 1.97 ft above the lateral DC (consistent convention)
     assert float(bi.props.Z_IC_lateral) / FT == pytest.approx(
-        published("txt_ZICstar"), abs=printed_tolerance("txt_ZICstar"))
+        published("txt_ZICstar"), abs=printed_tolerance("txt_ZICstar")
+    )
 
 
 def test_lateral_ic_below_axis_with_paper_dc_positions(bi_paper):
@@ -139,18 +155,24 @@ def test_lateral_ic_below_axis_with_paper_dc_positions(bi_paper):
     # positions (model-notes: the paper's apparent convention)
     below = bi_paper.sections()["instant_centers"][3]
     assert below.key == "Z_IC_lateral_below_axis"
-    assert below.value / FT == pytest.approx(published("txt_ZICstar_axis"),
-                                             abs=printed_tolerance("txt_ZICstar_axis"))
+    assert below.value / FT == pytest.approx(
+        published("txt_ZICstar_axis"), abs=printed_tolerance("txt_ZICstar_axis")
+    )
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "txt_ZIC: the closed form -Z_A/(M'_x omega_theta^2) with the Appendix inputs gives "
-    "62.18 ft (consistent DC) or 62.00 ft (empty-vehicle DC); 62.7 is reached only with "
-    "the tail inertia also in pitch (62.83 / 62.65 ft). Agreement is 0.8 %, not the "
-    "printed 0.05 ft."))
+@pytest.mark.xfail(
+    strict=True,
+    reason=(
+        "txt_ZIC: the closed form -Z_A/(M'_x omega_theta^2) with the Appendix inputs gives "
+        "62.18 ft (consistent DC) or 62.00 ft (empty-vehicle DC); 62.7 is reached only with "
+        "the tail inertia also in pitch (62.83 / 62.65 ft). Agreement is 0.8 %, not the "
+        "printed 0.05 ft."
+    ),
+)
 def test_longitudinal_instant_center_printed_precision(bi):
-    assert float(bi.props.Z_IC) / FT == pytest.approx(published("txt_ZIC"),
-                                                      abs=printed_tolerance("txt_ZIC"))
+    assert float(bi.props.Z_IC) / FT == pytest.approx(
+        published("txt_ZIC"), abs=printed_tolerance("txt_ZIC")
+    )
 
 
 def test_longitudinal_instant_center_within_one_percent(bi, bi_paper):
@@ -158,16 +180,21 @@ def test_longitudinal_instant_center_within_one_percent(bi, bi_paper):
         assert float(r.props.Z_IC) / FT == pytest.approx(published("txt_ZIC"), rel=0.012)
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "txt_ZIC_envelope: 3.75 ft above the envelope needs Z_DC = 1.85 ft (empty-vehicle DC) "
-    "together with Z_IC = 62.7 ft; hoverlta gets 2.98 ft (consistent) and 3.04 ft "
-    "(empty-vehicle DC) because Z_IC is 62.2 / 62.0 ft (see txt_ZIC)."))
+@pytest.mark.xfail(
+    strict=True,
+    reason=(
+        "txt_ZIC_envelope: 3.75 ft above the envelope needs Z_DC = 1.85 ft (empty-vehicle DC) "
+        "together with Z_IC = 62.7 ft; hoverlta gets 2.98 ft (consistent) and 3.04 ft "
+        "(empty-vehicle DC) because Z_IC is 62.2 / 62.0 ft (see txt_ZIC)."
+    ),
+)
 @pytest.mark.parametrize("convention", ["consistent", "paper"])
 def test_longitudinal_ic_above_envelope(convention):
     r = analyze_mass(load_vehicle("birotor").with_options(dc_convention=convention))
     above = {row.key: row.value for row in r.sections()["instant_centers"]}
     assert above["Z_IC_above_envelope"] / FT == pytest.approx(
-        published("txt_ZIC_envelope"), abs=printed_tolerance("txt_ZIC_envelope"))
+        published("txt_ZIC_envelope"), abs=printed_tolerance("txt_ZIC_envelope")
+    )
 
 
 def test_same_mass_properties_for_all_configurations():

@@ -88,8 +88,9 @@ def _fins(vehicle: Vehicle) -> tuple[float | None, tuple[float | None, ...]]:
     a, b = hull.length / 2, hull.max_diameter / 2
     s = min(abs(vehicle.tail.arm) / a, 1.0)
     root_radius = b * np.sqrt(1.0 - s**2)
-    one = fin_added_mass(fins.root_chord, fins.tip_chord, fins.span, root_radius, vehicle.rho,
-                         fins.factor_3d)
+    one = fin_added_mass(
+        fins.root_chord, fins.tip_chord, fins.span, root_radius, vehicle.rho, fins.factor_3d
+    )
     # vertical fins move normal to themselves in y, horizontal fins in z; the paper
     # uses one M_AT for both directions: the mean of the two sets.
     m_y = fins.vertical * float(one.added_mass)
@@ -115,10 +116,17 @@ def added_masses(vehicle: Vehicle) -> AddedMasses:
     comp: dict[str, float | None] = dict.fromkeys(("M_Ax", "M_Ay", "M_Az", "I_A"))
     if hull.shape == "spheroid":
         h = spheroid_added_mass(hull.length, hull.max_diameter, hull.volume, vehicle.rho)
-        comp = {"M_Ax": float(h.M_Ax), "M_Ay": float(h.M_Ay), "M_Az": float(h.M_Az),
-                "I_A": float(h.I_A)}
-        k1, k2, kp = (float(h.coefficients.k1), float(h.coefficients.k2),
-                      float(h.coefficients.k_prime))
+        comp = {
+            "M_Ax": float(h.M_Ax),
+            "M_Ay": float(h.M_Ay),
+            "M_Az": float(h.M_Az),
+            "I_A": float(h.I_A),
+        }
+        k1, k2, kp = (
+            float(h.coefficients.k1),
+            float(h.coefficients.k2),
+            float(h.coefficients.k_prime),
+        )
     m_at_comp, i_t_comp = _fins(vehicle)
     tail = vehicle.tail
     i_t_given = tail.added_inertia if tail.added_inertia is not None else (None, None, None)

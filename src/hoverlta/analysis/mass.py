@@ -8,9 +8,9 @@ import numpy as np
 
 from hoverlta.analysis.added_mass import AddedMasses, added_masses
 from hoverlta.analysis.rows import Row, rows_to_dict
-from hoverlta.core.mass_properties import MassProperties, mass_properties
-from hoverlta.core.mass_matrix import rigid_body_matrix
 from hoverlta.core.dynamic_center import transformed_mass_matrix
+from hoverlta.core.mass_matrix import rigid_body_matrix
+from hoverlta.core.mass_properties import MassProperties, mass_properties
 from hoverlta.model.vehicle import Vehicle
 
 
@@ -88,22 +88,55 @@ class MassResult:
                 Row("k1", "Lamb k1 (axial)", a.k1),
                 Row("k2", "Lamb k2 (transverse)", a.k2),
                 Row("k_prime", "Lamb k' (rotation)", a.k_prime),
-                Row("M_Ax", "Hull added mass M_Ax", a.M_Ax.used, "mass", a.M_Ax.given,
-                    _src(a.M_Ax)),
-                Row("M_Ay", "Hull added mass M_Ay", a.M_Ay.used, "mass", a.M_Ay.given,
-                    _src(a.M_Ay)),
-                Row("M_Az", "Hull added mass M_Az", a.M_Az.used, "mass", a.M_Az.given,
-                    _src(a.M_Az)),
-                Row("I_A", "Hull added inertia I_A (pitch, yaw)", a.I_A.used, "inertia",
-                    a.I_A.given, _src(a.I_A)),
-                Row("M_AT", "Tail added mass M_AT (y, z)", a.M_AT.used, "mass", a.M_AT.given,
-                    _src(a.M_AT)),
-                Row("I_T_roll", "Tail added inertia, roll", a.I_T[0].used, "inertia",
-                    a.I_T[0].given, _src(a.I_T[0])),
-                Row("I_T_pitch", "Tail added inertia, pitch", a.I_T[1].used, "inertia",
-                    a.I_T[1].given, _src(a.I_T[1])),
-                Row("I_T_yaw", "Tail added inertia, yaw", a.I_T[2].used, "inertia",
-                    a.I_T[2].given, _src(a.I_T[2])),
+                Row(
+                    "M_Ax", "Hull added mass M_Ax", a.M_Ax.used, "mass", a.M_Ax.given, _src(a.M_Ax)
+                ),
+                Row(
+                    "M_Ay", "Hull added mass M_Ay", a.M_Ay.used, "mass", a.M_Ay.given, _src(a.M_Ay)
+                ),
+                Row(
+                    "M_Az", "Hull added mass M_Az", a.M_Az.used, "mass", a.M_Az.given, _src(a.M_Az)
+                ),
+                Row(
+                    "I_A",
+                    "Hull added inertia I_A (pitch, yaw)",
+                    a.I_A.used,
+                    "inertia",
+                    a.I_A.given,
+                    _src(a.I_A),
+                ),
+                Row(
+                    "M_AT",
+                    "Tail added mass M_AT (y, z)",
+                    a.M_AT.used,
+                    "mass",
+                    a.M_AT.given,
+                    _src(a.M_AT),
+                ),
+                Row(
+                    "I_T_roll",
+                    "Tail added inertia, roll",
+                    a.I_T[0].used,
+                    "inertia",
+                    a.I_T[0].given,
+                    _src(a.I_T[0]),
+                ),
+                Row(
+                    "I_T_pitch",
+                    "Tail added inertia, pitch",
+                    a.I_T[1].used,
+                    "inertia",
+                    a.I_T[1].given,
+                    _src(a.I_T[1]),
+                ),
+                Row(
+                    "I_T_yaw",
+                    "Tail added inertia, yaw",
+                    a.I_T[2].used,
+                    "inertia",
+                    a.I_T[2].given,
+                    _src(a.I_T[2]),
+                ),
                 Row("X_B_star", "X_B*: added-mass centre aft of CB", a.X_B_star, "length"),
             ],
             "primed": [
@@ -118,39 +151,70 @@ class MassResult:
             "dynamic_center": [
                 Row("X_DC", "X_DC: longitudinal DC aft of CG", float(dc.X_DC), "length"),
                 Row("Z_DC", "Z_DC: longitudinal DC above CG", float(dc.Z_DC), "length"),
-                Row("X_DC_lateral", "X*_DC: lateral DC aft of CG", float(dc.X_DC_lateral),
-                    "length"),
-                Row("Z_DC_lateral", "Z*_DC: lateral DC above CG", float(dc.Z_DC_lateral),
-                    "length"),
+                Row(
+                    "X_DC_lateral", "X*_DC: lateral DC aft of CG", float(dc.X_DC_lateral), "length"
+                ),
+                Row("Z_DC_lateral", "Z*_DC: lateral DC above CG", float(dc.Z_DC_lateral), "length"),
                 Row("I_xx_DC", "I'_xx about lateral DC", float(p.I_xx_DC), "inertia"),
                 Row("I_yy_DC", "I'_yy about longitudinal DC", float(p.I_yy_DC), "inertia"),
                 Row("I_zz_DC", "I'_zz about lateral DC", float(p.I_zz_DC), "inertia"),
                 Row("I_xz_DC", "I'_xz about lateral DC", float(p.I_xz_DC), "inertia"),
-                Row("residual_coupling", "Coupling left in DC coordinates (6x6 check)",
-                    self.max_residual_coupling, "dimensionless",
-                    note="kg m; zero for the consistent convention"),
+                Row(
+                    "residual_coupling",
+                    "Coupling left in DC coordinates (6x6 check)",
+                    self.max_residual_coupling,
+                    "dimensionless",
+                    note="kg m; zero for the consistent convention",
+                ),
             ],
             "springs": [
-                Row("pitch_stiffness", "-dM/dtheta at DC = F_B Z_B - Z_A Z_DC",
-                    float(p.pitch_stiffness), "stiffness_angular"),
-                Row("roll_stiffness", "-dL/dphi at DC = F_B (Z_B - Z*_DC) + M g Z*_DC",
-                    float(p.roll_stiffness), "stiffness_angular"),
+                Row(
+                    "pitch_stiffness",
+                    "-dM/dtheta at DC = F_B Z_B - Z_A Z_DC",
+                    float(p.pitch_stiffness),
+                    "stiffness_angular",
+                ),
+                Row(
+                    "roll_stiffness",
+                    "-dL/dphi at DC = F_B (Z_B - Z*_DC) + M g Z*_DC",
+                    float(p.roll_stiffness),
+                    "stiffness_angular",
+                ),
                 Row("omega_theta", "omega_theta (pitch)", float(p.omega_theta), "frequency"),
                 Row("omega_phi", "omega_phi (roll)", float(p.omega_phi), "frequency"),
-                Row("pitch_period", "Undamped pitch period 2 pi / omega_theta",
-                    float(2 * np.pi / p.omega_theta), "time"),
-                Row("roll_period", "Undamped roll period 2 pi / omega_phi",
-                    float(2 * np.pi / p.omega_phi), "time"),
+                Row(
+                    "pitch_period",
+                    "Undamped pitch period 2 pi / omega_theta",
+                    float(2 * np.pi / p.omega_theta),
+                    "time",
+                ),
+                Row(
+                    "roll_period",
+                    "Undamped roll period 2 pi / omega_phi",
+                    float(2 * np.pi / p.omega_phi),
+                    "time",
+                ),
             ],
             "instant_centers": [
-                Row("Z_IC", "Z_IC: longitudinal IC above longitudinal DC", float(p.Z_IC),
-                    "length"),
-                Row("Z_IC_above_envelope", "Longitudinal IC above the hull envelope",
-                    self.longitudinal_ic_height - hull_top, "length"),
-                Row("Z_IC_lateral", "Z*_IC: lateral IC above lateral DC",
-                    float(p.Z_IC_lateral), "length"),
-                Row("Z_IC_lateral_below_axis", "Lateral IC below the hull axis",
-                    v.Z_B - self.lateral_ic_height, "length"),
+                Row("Z_IC", "Z_IC: longitudinal IC above longitudinal DC", float(p.Z_IC), "length"),
+                Row(
+                    "Z_IC_above_envelope",
+                    "Longitudinal IC above the hull envelope",
+                    self.longitudinal_ic_height - hull_top,
+                    "length",
+                ),
+                Row(
+                    "Z_IC_lateral",
+                    "Z*_IC: lateral IC above lateral DC",
+                    float(p.Z_IC_lateral),
+                    "length",
+                ),
+                Row(
+                    "Z_IC_lateral_below_axis",
+                    "Lateral IC below the hull axis",
+                    v.Z_B - self.lateral_ic_height,
+                    "length",
+                ),
             ],
         }
 

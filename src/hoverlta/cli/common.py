@@ -6,7 +6,7 @@ import json
 import math
 import os
 import sys
-from enum import Enum
+from enum import StrEnum
 from typing import Annotated, Any
 
 import typer
@@ -20,12 +20,12 @@ from hoverlta.model.errors import InputError
 EXIT_INPUT = 2
 
 
-class OutputFormat(str, Enum):
+class OutputFormat(StrEnum):
     table = "table"
     json = "json"
 
 
-class UnitSystem(str, Enum):
+class UnitSystem(StrEnum):
     si = "si"
     us = "us"
 
@@ -35,8 +35,9 @@ VehicleArg = Annotated[
 ]
 PayloadOpt = Annotated[
     str | None,
-    typer.Option("--payload", help='Override the payload: a mass ("2000 kg") or a weight '
-                 '("5000 lbf").'),
+    typer.Option(
+        "--payload", help='Override the payload: a mass ("2000 kg") or a weight ("5000 lbf").'
+    ),
 ]
 FormatOpt = Annotated[
     OutputFormat, typer.Option("--format", "-f", help="table (terminal) or json (SI, radians).")

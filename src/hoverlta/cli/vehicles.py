@@ -11,8 +11,9 @@ from rich.table import Table
 from hoverlta.cli.common import FormatOpt, OutputFormat, console, print_json, run_guarded
 from hoverlta.model.loader import bundled_names, bundled_text, load_vehicle
 
-app = typer.Typer(help="List the bundled vehicles or export one as TOML.",
-                  invoke_without_command=True)
+app = typer.Typer(
+    help="List the bundled vehicles or export one as TOML.", invoke_without_command=True
+)
 
 
 def _list(output: OutputFormat) -> None:

@@ -221,6 +221,4 @@ def mass_properties(
     fb = np.asarray(buoyancy, dtype=float)
     k_cg = restoring_stiffness(fb - m * g, fb, r_B)
     k_dc = moments_about_dc(k_cg, dc.transform)
-    return MassProperties(
-        mass=m, buoyancy=fb, g=g, mass_matrix=m6, dc=dc, stiffness_dc=k_dc
-    )
+    return MassProperties(mass=m, buoyancy=fb, g=g, mass_matrix=m6, dc=dc, stiffness_dc=k_dc)

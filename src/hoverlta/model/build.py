@@ -53,7 +53,7 @@ def _cross_checks(f: VehicleFile, source: str | None) -> None:
     for i, name in enumerate(names):
         if name in names[:i]:
             problems.append(FieldProblem(f"rotors[{i}].name", f"duplicate rotor name {name!r}"))
-    for (i, a), (j, b) in itertools.combinations(enumerate(f.rotors), 2):
+    for (_i, a), (j, b) in itertools.combinations(enumerate(f.rotors), 2):
         gap = math.hypot(a.x - b.x, a.y - b.y)
         if gap < (a.diameter + b.diameter) / 2 and abs(a.z - b.z) < (a.diameter + b.diameter) / 2:
             problems.append(

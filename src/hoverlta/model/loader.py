@@ -12,7 +12,7 @@ from hoverlta.core.constants import G0
 from hoverlta.model.build import build_vehicle
 from hoverlta.model.errors import FieldProblem, VehicleError, problem
 from hoverlta.model.schema import RotorDefaults, VehicleFile
-from hoverlta.model.units import UnitProblem, mass_or_weight_to_kg
+from hoverlta.model.units import UnitError, mass_or_weight_to_kg
 from hoverlta.model.vehicle import Vehicle
 
 BUNDLED = ("birotor", "trirotor", "quadrotor")
@@ -144,7 +144,7 @@ def load_vehicle(name_or_path: str | Path, payload: str | None = None) -> Vehicl
     if payload is not None:
         try:
             kg = mass_or_weight_to_kg(payload, G0)
-        except UnitProblem as exc:
+        except UnitError as exc:
             raise problem("--payload", str(exc), key) from None
         if kg < 0:
             raise problem("--payload", "payload must not be negative", key)

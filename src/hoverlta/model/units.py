@@ -40,27 +40,27 @@ def registry() -> pint.UnitRegistry:
     return pint.UnitRegistry()
 
 
-class UnitProblem(ValueError):
+class UnitError(ValueError):
     """A value's unit is missing, unknown or of the wrong dimension."""
 
 
 def _parse(value: object) -> pint.Quantity:
     ureg = registry()
     if isinstance(value, bool):
-        raise UnitProblem("expected a quantity with a unit, got a boolean")
+        raise UnitError("expected a quantity with a unit, got a boolean")
     if isinstance(value, int | float):
         return ureg.Quantity(float(value))
     if not isinstance(value, str):
-        raise UnitProblem(f"expected a quantity string such as \"324 ft\", got {value!r}")
+        raise UnitError(f'expected a quantity string such as "324 ft", got {value!r}')
     text = value.strip()
     if not text:
-        raise UnitProblem("empty value")
+        raise UnitError("empty value")
     try:
         return ureg.Quantity(text)
     except pint.errors.UndefinedUnitError as exc:
-        raise UnitProblem(f"unknown unit in {value!r} ({exc})") from None
+        raise UnitError(f"unknown unit in {value!r} ({exc})") from None
     except Exception as exc:  # pint raises several parser errors
-        raise UnitProblem(f"cannot read {value!r} as a quantity ({type(exc).__name__})") from None
+        raise UnitError(f"cannot read {value!r} as a quantity ({type(exc).__name__})") from None
 
 
 def to_si(value: object, kind: str) -> float:
@@ -81,23 +81,23 @@ def to_si(value: object, kind: str) -> float:
 
     Raises
     ------
-    UnitProblem
+    UnitError
         Missing, unknown or wrong unit, or a value that is not finite.
     """
     target, example = KINDS[kind]
     q = _parse(value)
     if q.unitless and kind not in BARE_NUMBER_ALLOWED:
-        raise UnitProblem(f"missing unit: write it with its unit, e.g. \"{example}\"")
+        raise UnitError(f'missing unit: write it with its unit, e.g. "{example}"')
     if kind == "angle" and not q.unitless and not q.check("[]"):
-        raise UnitProblem(f"wrong dimension: {value!r} is not an angle (e.g. \"{example}\")")
+        raise UnitError(f'wrong dimension: {value!r} is not an angle (e.g. "{example}")')
     try:
         out = float(q.to(target).magnitude)
     except pint.errors.DimensionalityError:
-        raise UnitProblem(
-            f"wrong dimension: {value!r} is not a {kind.replace('_', ' ')} (e.g. \"{example}\")"
+        raise UnitError(
+            f'wrong dimension: {value!r} is not a {kind.replace("_", " ")} (e.g. "{example}")'
         ) from None
     if not math.isfinite(out):
-        raise UnitProblem(f"value must be finite, got {value!r}")
+        raise UnitError(f"value must be finite, got {value!r}")
     return out
 
 
@@ -105,12 +105,12 @@ def mass_or_weight_to_kg(value: object, g: float) -> float:
     """A payload given as a mass (``"2000 kg"``) or a weight (``"5000 lbf"``) [kg]."""
     q = _parse(value)
     if q.unitless:
-        raise UnitProblem('missing unit: give a mass ("2000 kg") or a weight ("5000 lbf")')
+        raise UnitError('missing unit: give a mass ("2000 kg") or a weight ("5000 lbf")')
     if q.check("[mass]"):
         return to_si(value, "mass")
     if q.check("[force]"):
         return to_si(value, "force") / g
-    raise UnitProblem(f"wrong dimension: {value!r} is neither a mass nor a weight")
+    raise UnitError(f"wrong dimension: {value!r} is neither a mass nor a weight")
 
 
 def from_si(value: float, unit: str) -> float:
