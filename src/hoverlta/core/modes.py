@@ -1,0 +1,449 @@
+"""Modes of the linear hover models: modal properties, names, instant centers.
+
+Conventions (``docs/modes.md``): eigenvalues are ordered as in
+:func:`hoverlta.core.eig4.sort_eigenvalues`; a conjugate pair is one
+oscillatory mode represented by its member with ``Im > 0``; an eigenvalue with
+``|lambda| <= origin_tol`` is *at the origin* (neutral: no damping ratio, no
+time constant). Names come from participation factors, and at the origin from
+the pure integrators of ``A`` (states whose column is zero).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from hoverlta.core.eig4 import eigenvalue_order
+
+__all__ = [
+    "AXIS_STATES",
+    "GROUPS",
+    "InstantCenter",
+    "ModalProperties",
+    "Mode",
+    "classify_modes",
+    "eigen_decomposition",
+    "instant_center_height",
+    "modal_properties",
+    "mode_mask",
+    "mode_names",
+    "participation_factors",
+    "state_groups",
+]
+
+AXIS_STATES: dict[str, tuple[str, ...]] = {
+    "longitudinal": ("u_DC", "w_DC", "q", "theta"),
+    "lateral": ("v_DC", "p", "r", "phi"),
+    "coupled": ("u", "v", "w", "p", "q", "r", "phi", "theta"),
+}
+"""Default state names per axis (paper Eqs. 8-9; the coupled model)."""
+
+GROUPS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+"""Motion groups; a mode is named after the group with the largest participation."""
+
+_STATE_GROUP = {
+    "u": 0, "x": 0, "v": 1, "y": 1, "w": 2, "z": 2, "h": 2,
+    "p": 3, "phi": 3, "q": 4, "theta": 4, "r": 5, "psi": 5,
+}  # fmt: skip
+_OSCILLATION = np.array(
+    [f"{g} oscillation" for g in GROUPS[:3]]
+    + ["roll-sway oscillation", "pitch oscillation", "yaw oscillation"]
+)
+_APERIODIC = np.array(GROUPS)
+
+
+@dataclass(frozen=True)
+class ModalProperties:
+    """Modal properties of eigenvalues, element by element (shape of the input).
+
+    Attributes
+    ----------
+    eigenvalue : numpy.ndarray of complex
+        The eigenvalues [1/s].
+    natural_frequency : numpy.ndarray
+        ``|lambda|`` [rad/s] (about 0 at the origin).
+    damping_ratio : numpy.ndarray
+        ``-Re(lambda) / |lambda|`` [-]: +1 stable real, -1 unstable real;
+        NaN at the origin (never a silent value).
+    period : numpy.ndarray
+        ``2 pi / |Im(lambda)|`` [s]; NaN where not oscillatory.
+    time_constant : numpy.ndarray
+        ``-1 / Re(lambda)`` [s] for real eigenvalues, negative when unstable
+        (then ``|time_constant|`` is the e-folding time of the divergence);
+        NaN where oscillatory or at the origin.
+    is_oscillatory : numpy.ndarray of bool
+        ``|Im(lambda)| > origin_tol`` and not at the origin.
+    at_origin : numpy.ndarray of bool
+        ``|lambda| <= origin_tol``.
+    """
+
+    eigenvalue: NDArray[np.complex128]
+    natural_frequency: NDArray[np.float64]
+    damping_ratio: NDArray[np.float64]
+    period: NDArray[np.float64]
+    time_constant: NDArray[np.float64]
+    is_oscillatory: NDArray[np.bool_]
+    at_origin: NDArray[np.bool_]
+
+
+def modal_properties(eigenvalues: ArrayLike, origin_tol: float = 1e-9) -> ModalProperties:
+    """Natural frequency, damping ratio, period and time constant of eigenvalues.
+
+    Parameters
+    ----------
+    eigenvalues : array_like of complex, any shape
+        Eigenvalues [1/s].
+    origin_tol : float
+        Eigenvalues with ``|lambda| <= origin_tol`` are at the origin, and
+        imaginary parts ``|Im| <= origin_tol`` count as real [1/s].
+
+    Returns
+    -------
+    ModalProperties
+        Arrays of the input's shape.
+    """
+    lam = np.asarray(eigenvalues, dtype=np.complex128)
+    wn = np.abs(lam)
+    origin = wn <= origin_tol
+    osc = (np.abs(lam.imag) > origin_tol) & ~origin
+    aperiodic = ~osc & ~origin
+    with np.errstate(divide="ignore", invalid="ignore"):
+        zeta = np.where(origin, np.nan, -lam.real / np.where(origin, 1.0, wn))
+        period = np.where(osc, 2.0 * np.pi / np.abs(np.where(osc, lam.imag, 1.0)), np.nan)
+        tau = np.where(aperiodic, -1.0 / np.where(aperiodic, lam.real, 1.0), np.nan)
+    return ModalProperties(lam, wn, zeta, period, tau, osc, origin)
+
+
+def mode_mask(eigenvalues: ArrayLike, origin_tol: float = 1e-9) -> NDArray[np.bool_]:
+    """True for the eigenvalues that represent a mode: real ones and ``Im > 0`` of pairs.
+
+    Parameters
+    ----------
+    eigenvalues : array_like of complex, shape (..., n)
+        Eigenvalues of real matrices (complex ones in conjugate pairs) [1/s].
+    origin_tol : float
+        As in :func:`modal_properties` [1/s].
+    """
+    lam = np.asarray(eigenvalues, dtype=np.complex128)
+    return ~((np.abs(lam.imag) > origin_tol) & (np.abs(lam) > origin_tol) & (lam.imag < 0.0))
+
+
+def eigen_decomposition(A: ArrayLike) -> tuple[NDArray[np.complex128], NDArray[np.complex128]]:
+    """Eigenvalues and right eigenvectors of a stack of real matrices, sorted.
+
+    Parameters
+    ----------
+    A : array_like, shape (..., n, n)
+        Real, finite matrices [1/s].
+
+    Returns
+    -------
+    eigenvalues : numpy.ndarray of complex, shape (..., n)
+        In the order of :func:`hoverlta.core.eig4.sort_eigenvalues` [1/s].
+    eigenvectors : numpy.ndarray of complex, shape (..., n, n)
+        Column k belongs to eigenvalue k; unit 2-norm, phase such that the
+        largest component (first of equals) is real and positive, so conjugate
+        eigenvalues have exactly conjugate eigenvectors. Units: those of the
+        states (a direction only).
+    """
+    A = np.asarray(A, dtype=float)
+    if A.ndim < 2 or A.shape[-1] != A.shape[-2] or not np.isfinite(A).all():
+        raise ValueError("expected finite square matrices of shape (..., n, n)")
+    lam, vec = np.linalg.eig(A)
+    lam = lam.astype(np.complex128)
+    vec = vec.astype(np.complex128)
+    order = eigenvalue_order(lam)
+    lam = np.take_along_axis(lam, order, axis=-1)
+    vec = np.take_along_axis(vec, order[..., None, :], axis=-1)
+    big = np.argmax(np.abs(vec), axis=-2)[..., None, :]
+    phase = np.take_along_axis(vec, big, axis=-2)
+    vec = vec * (np.abs(phase) / phase) / np.linalg.norm(vec, axis=-2, keepdims=True)
+    return lam, vec
+
+
+def participation_factors(
+    eigenvectors: ArrayLike, state_scale: ArrayLike | None = None, max_cond: float = 1e10
+) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """Normalised modal participation of each state in each mode.
+
+    ``P[k, i] = |V[k, i] W[i, k]|`` with ``W = V^-1`` (left eigenvectors),
+    normalised so that each mode's column sums to 1. It does not depend on the
+    states' units. Where ``V`` is (nearly) singular, as at a defective
+    repeated eigenvalue, ``|V[k, i]| / state_scale[k]`` normalised is used.
+
+    Parameters
+    ----------
+    eigenvectors : array_like of complex, shape (..., n, n)
+        Right eigenvectors as columns.
+    state_scale : array_like, shape (n,), optional
+        Typical magnitude of each state for the fallback [state units]; 1.
+    max_cond : float
+        Condition number of ``V`` above which the fallback is used [-].
+
+    Returns
+    -------
+    participation : numpy.ndarray, shape (..., n, n)
+        ``[state, mode]`` [-].
+    reliable : numpy.ndarray of bool, shape (...)
+        False where the fallback was used.
+    """
+    V = np.asarray(eigenvectors, dtype=np.complex128)
+    n = V.shape[-1]
+    sv = np.linalg.svd(V, compute_uv=False)
+    reliable = sv[..., -1] * max_cond > sv[..., 0]
+    Vs = np.where(reliable[..., None, None], V, np.eye(n))
+    P = np.abs(Vs * np.swapaxes(np.linalg.inv(Vs), -1, -2))
+    scale = np.ones(n) if state_scale is None else np.asarray(state_scale, dtype=float)
+    P = np.where(reliable[..., None, None], P, np.abs(V) / scale[:, None])
+    tot = P.sum(axis=-2, keepdims=True)
+    return P / np.where(tot == 0.0, 1.0, tot), reliable
+
+
+def state_groups(state_names: tuple[str, ...] | list[str]) -> NDArray[np.intp]:
+    """Index into :data:`GROUPS` of each state (``u_DC`` -> surge, ``theta`` -> pitch, ...)."""
+    out = []
+    for s in state_names:
+        key = s.removesuffix("_DC").removesuffix("_dc").lower()
+        if key not in _STATE_GROUP:
+            raise ValueError(f"unknown state name {s!r}; expected one of {sorted(_STATE_GROUP)}")
+        out.append(_STATE_GROUP[key])
+    return np.array(out, dtype=np.intp)
+
+
+def _states(n: int, state_names, axis: str) -> tuple[str, ...]:
+    if axis not in AXIS_STATES:
+        raise ValueError(f"axis must be one of {sorted(AXIS_STATES)}, got {axis!r}")
+    names = tuple(AXIS_STATES[axis] if state_names is None else state_names)
+    if len(names) != n:
+        raise ValueError(f"{len(names)} state names for {n} states")
+    return names
+
+
+def _dominant(
+    lam: NDArray[np.complex128],
+    vec: NDArray[np.complex128],
+    names: tuple[str, ...],
+    A: NDArray[np.float64] | None,
+    origin_tol: float,
+) -> tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.intp], NDArray[np.float64]]:
+    """Dominant group and state per eigenvalue, integrator state (or -1), participation."""
+    n = lam.shape[-1]
+    groups = state_groups(names)
+    P, _ = participation_factors(vec)
+    props = modal_properties(lam, origin_tol)
+    integ_state = np.full(lam.shape, -1, dtype=np.intp)
+    if A is not None:
+        A = np.asarray(A, dtype=float)
+        integ = np.all(A == 0.0, axis=-2)  # zero column: pure integrator state
+        order = np.argsort(~integ, axis=-1, kind="stable")  # integrators first
+        rank = np.cumsum(props.at_origin, axis=-1) - 1
+        cand = np.take_along_axis(order, np.clip(rank, 0, n - 1), axis=-1)
+        use = props.at_origin & (rank < integ.sum(axis=-1, keepdims=True))
+        integ_state = np.where(use, cand, -1)
+        # remaining origin modes: ignore the integrators' own participation
+        excl = props.at_origin[..., None, :] & ~use[..., None, :] & integ[..., :, None]
+        P = np.where(excl, 0.0, P)
+    G = np.zeros(P.shape[:-2] + (len(GROUPS), n))
+    for k in range(n):  # sum participation over the states of each group
+        G[..., groups[k], :] += P[..., k, :]
+    group = np.argmax(G, axis=-2)
+    state = np.argmax(P, axis=-2)
+    has = integ_state >= 0
+    group = np.where(has, groups[np.maximum(integ_state, 0)], group)
+    state = np.where(has, integ_state, state)
+    return group, state, integ_state, P
+
+
+def mode_names(
+    eigenvalues: ArrayLike,
+    eigenvectors: ArrayLike,
+    state_names: tuple[str, ...] | list[str] | None = None,
+    axis: str = "longitudinal",
+    A: ArrayLike | None = None,
+    origin_tol: float = 1e-9,
+) -> NDArray[np.str_]:
+    """Physical name of the mode of each eigenvalue, batched.
+
+    Rule: sum the participation factors over the states of each motion group
+    (:data:`GROUPS`); an oscillatory mode is ``"pitch oscillation"``,
+    ``"roll-sway oscillation"`` or ``"<group> oscillation"``, a real mode is
+    the group's name (``"heave"``, ``"yaw"``, ...). At the origin, if ``A`` is
+    given, the k-th origin eigenvalue (in sorted order) is named after the
+    k-th pure-integrator state (zero column of ``A``, in state order); origin
+    eigenvalues beyond the number of integrators use the participation of the
+    other states.
+
+    Parameters
+    ----------
+    eigenvalues : array_like of complex, shape (..., n)
+        As from :func:`eigen_decomposition` [1/s].
+    eigenvectors : array_like of complex, shape (..., n, n)
+        Right eigenvectors as columns.
+    state_names : sequence of str, optional
+        State names; default ``AXIS_STATES[axis]``.
+    axis : {"longitudinal", "lateral", "coupled"}
+        Model axis (gives the default state names).
+    A : array_like, shape (..., n, n), optional
+        State matrix [1/s], for the integrator rule.
+    origin_tol : float
+        As in :func:`modal_properties` [1/s].
+
+    Returns
+    -------
+    numpy.ndarray of str, shape (..., n)
+        Conjugate eigenvalues carry the same name.
+    """
+    lam = np.asarray(eigenvalues, dtype=np.complex128)
+    names = _states(lam.shape[-1], state_names, axis)
+    group, _, _, _ = _dominant(lam, np.asarray(eigenvectors), names, A, origin_tol)
+    osc = modal_properties(lam, origin_tol).is_oscillatory
+    return np.where(osc, _OSCILLATION[group], _APERIODIC[group])
+
+
+@dataclass(frozen=True)
+class Mode:
+    """One mode of one system (a conjugate pair counts once, ``Im > 0``).
+
+    Attributes
+    ----------
+    name : str
+        Physical name (see :func:`mode_names`).
+    eigenvalue : complex
+        [1/s], ``Im >= 0``.
+    natural_frequency, damping_ratio, period, time_constant : float
+        As in :class:`ModalProperties` [rad/s], [-], [s], [s]; NaN where undefined.
+    is_oscillatory, at_origin : bool
+        As in :class:`ModalProperties`.
+    dominant_state : str
+        State with the largest participation (the integrator at the origin).
+    participation : dict of str to float
+        Normalised participation of each state [-], summing to 1.
+    eigenvector : numpy.ndarray of complex, shape (n,)
+        Normalised right eigenvector; the unit vector of the integrator state
+        for an origin mode named by the integrator rule [state units].
+    """
+
+    name: str
+    eigenvalue: complex
+    natural_frequency: float
+    damping_ratio: float
+    period: float
+    time_constant: float
+    is_oscillatory: bool
+    at_origin: bool
+    dominant_state: str
+    participation: dict[str, float]
+    eigenvector: NDArray[np.complex128]
+
+
+def classify_modes(
+    eigenvalues: ArrayLike,
+    eigenvectors: ArrayLike,
+    state_names: tuple[str, ...] | list[str] | None = None,
+    axis: str = "longitudinal",
+    A: ArrayLike | None = None,
+    origin_tol: float = 1e-9,
+) -> list[Mode]:
+    """Group the eigenvalues of one system into named modes.
+
+    Parameters
+    ----------
+    eigenvalues : array_like of complex, shape (n,)
+        Sorted as from :func:`eigen_decomposition` [1/s].
+    eigenvectors : array_like of complex, shape (n, n)
+        Right eigenvectors as columns.
+    state_names, axis, A, origin_tol
+        As in :func:`mode_names`. Pass ``A`` for repeated origin eigenvalues.
+
+    Returns
+    -------
+    list of Mode
+        In eigenvalue order, one per real eigenvalue and per conjugate pair,
+        e.g. ``[pitch oscillation, heave, surge]`` for the hover longitudinal
+        model. Use :func:`mode_names` for batches.
+    """
+    lam = np.asarray(eigenvalues, dtype=np.complex128)
+    vec = np.asarray(eigenvectors, dtype=np.complex128)
+    if lam.ndim != 1 or vec.shape != (lam.size, lam.size):
+        raise ValueError("classify_modes takes one system: shapes (n,) and (n, n)")
+    names = _states(lam.size, state_names, axis)
+    group, state, integ, P = _dominant(lam, vec, names, A, origin_tol)
+    pr = modal_properties(lam, origin_tol)
+    keep = mode_mask(lam, origin_tol)
+    modes = []
+    for k in np.flatnonzero(keep):  # the modes of one system
+        v = vec[:, k] if integ[k] < 0 else np.eye(lam.size, dtype=complex)[:, integ[k]]
+        label = _OSCILLATION[group[k]] if pr.is_oscillatory[k] else _APERIODIC[group[k]]
+        modes.append(
+            Mode(
+                name=str(label),
+                eigenvalue=complex(lam[k]),
+                natural_frequency=float(pr.natural_frequency[k]),
+                damping_ratio=float(pr.damping_ratio[k]),
+                period=float(pr.period[k]),
+                time_constant=float(pr.time_constant[k]),
+                is_oscillatory=bool(pr.is_oscillatory[k]),
+                at_origin=bool(pr.at_origin[k]),
+                dominant_state=names[state[k]],
+                participation={s: float(P[i, k]) for i, s in enumerate(names)},
+                eigenvector=v,
+            )
+        )
+    return modes
+
+
+@dataclass(frozen=True)
+class InstantCenter:
+    """Instant center of an oscillatory mode.
+
+    Attributes
+    ----------
+    height : numpy.ndarray
+        Height of the point about which the mode rotates, above the dynamic
+        center [m] (negative: below).
+    imaginary_ratio : numpy.ndarray
+        ``Im(r) / Re(r)`` of the component ratio ``r`` [-]: 0 for a rotation
+        about a fixed point, growing with damping (about ``-2 zeta`` for the
+        hover models) or with translation out of phase with the rotation.
+    """
+
+    height: NDArray[np.float64]
+    imaginary_ratio: NDArray[np.float64]
+
+
+def instant_center_height(
+    eigenvector: ArrayLike, translational_index: int, rate_index: int, sign: float
+) -> InstantCenter:
+    """Height above the DC of the point that has no horizontal velocity in a mode.
+
+    Longitudinal (states ``u_DC, w_DC, q, theta``): with z down, a point at
+    height h above the DC moves forward at ``u_DC - h q``, so
+    ``h = Re(u_DC / q)``: ``instant_center_height(v, 0, 2, +1.0)``. Lateral
+    (``v_DC, p, r, phi``): sideways velocity ``v_DC + h p``, so
+    ``h = -Re(v_DC / p)``: ``instant_center_height(v, 0, 1, -1.0)``.
+
+    Parameters
+    ----------
+    eigenvector : array_like of complex, shape (..., n)
+        Right eigenvector(s) of the oscillatory mode [state units].
+    translational_index : int
+        Index of the DC velocity [m/s].
+    rate_index : int
+        Index of the body rate [rad/s].
+    sign : float
+        ``+1.0`` when the velocity at height h is ``v_t - h omega``, ``-1.0``
+        when it is ``v_t + h omega``.
+
+    Returns
+    -------
+    InstantCenter
+        ``height = sign Re(v_t / omega)`` [m] and the purity measure.
+    """
+    v = np.asarray(eigenvector, dtype=np.complex128)
+    rate = v[..., rate_index]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        r = v[..., translational_index] / rate
+        imag_ratio = r.imag / r.real
+    return InstantCenter(sign * r.real, imag_ratio)
