@@ -51,7 +51,11 @@ class ThrustTrim:
 
 
 def thrust_distribution(
-    x: ArrayLike, y: ArrayLike, rotor_load: ArrayLike, pitch_moment: ArrayLike = 0.0
+    x: ArrayLike,
+    y: ArrayLike,
+    rotor_load: ArrayLike,
+    pitch_moment: ArrayLike = 0.0,
+    active: ArrayLike | None = None,
 ) -> ThrustTrim:
     """Least-norm thrust distribution with zero moment about the CG.
 
@@ -64,6 +68,9 @@ def thrust_distribution(
     pitch_moment : array_like, shape (...)
         Required ``sum x_i T_i`` [N m] (``X_B F_B``; zero when the CB is above
         the CG).
+    active : array_like of bool, shape (..., n), optional
+        Rotors that exist; others (padding in batches of mixed rotor counts)
+        carry no thrust.
 
     Returns
     -------
@@ -80,6 +87,8 @@ def thrust_distribution(
     x = np.broadcast_to(x, batch + x.shape[-1:])
     y = np.broadcast_to(y, batch + y.shape[-1:])
     a = np.stack([np.ones_like(x), x, y], axis=-2)  # (..., 3, n)
+    if active is not None:
+        a = a * np.broadcast_to(np.asarray(active, dtype=float), x.shape)[..., None, :]
     b = np.stack(np.broadcast_arrays(load, mom, np.zeros(batch)), axis=-1)  # (..., 3)
     # scale rows so that the rank decision does not depend on units
     span = np.maximum(np.max(np.abs(np.concatenate([x, y], axis=-1)), axis=-1), 1e-12)

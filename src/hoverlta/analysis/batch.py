@@ -1,0 +1,371 @@
+"""The hover analysis of many vehicles at once, in array passes.
+
+:class:`VehicleArrays` holds N vehicles as arrays with a leading batch
+dimension (rotor quantities ``(N, n)``; vehicles with fewer rotors are padded
+with inactive rotors). :func:`evaluate` runs the whole chain of the paper on
+them without a Python loop per vehicle: mass properties and dynamic centers,
+trim thrust distribution, rotor trim and derivatives, the coupled and the
+paper's linear models, eigenvalues, modal properties and the Table 2 control
+sensitivities. ``hoverlta analyze`` evaluates a batch of one; the sweep engine
+evaluates chunks: both give the same numbers.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields, replace
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hoverlta.analysis.added_mass import added_masses
+from hoverlta.core.eig4 import eigvals_batched
+from hoverlta.core.linear_model import HoverModel, RotorTerms, hover_model, rotor_controls
+from hoverlta.core.linear_model import rotor_damping
+from hoverlta.core.mass_properties import MassProperties, mass_properties
+from hoverlta.core.mixing import MIXINGS, mixing_sensitivity, standard_mixings
+from hoverlta.core.modes import ModalProperties, modal_properties
+from hoverlta.core.restoring import restoring_stiffness
+from hoverlta.core.rotor.power import max_thrust_from_power
+from hoverlta.core.rotor.state import RotorHoverState, rotor_hover_state
+from hoverlta.core.rotor.trimmed_thrust import max_thrust_trimmed
+from hoverlta.core.trim import thrust_distribution, torque_trim_cyclic
+from hoverlta.model.vehicle import Vehicle
+
+ROTOR_FIELDS = (
+    "x", "y", "z", "spin", "radius", "rotor_speed", "solidity", "lift_slope", "twist",
+    "figure_of_merit", "transmission_efficiency", "installed_power",
+    "profile_drag_coefficient",
+)  # fmt: skip
+
+
+@dataclass(frozen=True)
+class VehicleArrays:
+    """N vehicles as arrays (SI). Rotor arrays are ``(N, n)``, 3-vectors ``(N, 3)``.
+
+    ``active`` marks real rotors; ``twist_law`` is one law for the batch
+    (``"hyperbolic"`` or ``"linear"``; tabulated twist is evaluated one vehicle
+    at a time by :func:`evaluate_vehicle`).
+    """
+
+    mass: NDArray
+    empty_mass: NDArray
+    buoyancy: NDArray
+    X_B: NDArray
+    I_xx: NDArray
+    I_yy: NDArray
+    I_zz: NDArray
+    I_xz: NDArray
+    rho: NDArray
+    r_B: NDArray
+    r_T: NDArray
+    hull_added_mass: NDArray
+    hull_added_inertia: NDArray
+    tail_added_mass: NDArray
+    tail_added_inertia: NDArray
+    x: NDArray
+    y: NDArray
+    z: NDArray
+    spin: NDArray
+    radius: NDArray
+    rotor_speed: NDArray
+    solidity: NDArray
+    lift_slope: NDArray
+    twist: NDArray
+    figure_of_merit: NDArray
+    transmission_efficiency: NDArray
+    installed_power: NDArray
+    profile_drag_coefficient: NDArray
+    active: NDArray
+    twist_law: str = "hyperbolic"
+    twist_table_x: NDArray | None = None
+    twist_table: NDArray | None = None
+    rotor_model: str = "annular"
+    dc_convention: str = "consistent"
+    g: float = 9.80665
+
+    @property
+    def size(self) -> int:
+        return int(self.mass.shape[0])
+
+    def take(self, index) -> VehicleArrays:
+        """A sub-batch (index array or slice along the batch)."""
+        out = {}
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, np.ndarray) and f.name != "twist_table_x":
+                value = value[index]
+            out[f.name] = value
+        return replace(self, **out)
+
+
+def vehicle_arrays(vehicles: list[Vehicle], rotor_model: str | None = None) -> VehicleArrays:
+    """Stack vehicles into :class:`VehicleArrays` (pads rotors to the largest count).
+
+    Parameters
+    ----------
+    vehicles : list of Vehicle
+        All must share one twist law, rotor model and DC convention.
+    rotor_model : str, optional
+        Override of the vehicles' rotor model.
+    """
+    if not vehicles:
+        raise ValueError("no vehicles to evaluate")
+    laws = {r.twist_law for v in vehicles for r in v.rotors}
+    if len(laws) != 1:
+        raise ValueError(f"one twist law per batch, got {sorted(laws)}")
+    law = laws.pop()
+    models = {rotor_model or v.rotor_model for v in vehicles}
+    conventions = {v.dc_convention for v in vehicles}
+    if len(models) != 1 or len(conventions) != 1:
+        raise ValueError("one rotor model and one DC convention per batch")
+    n = max(len(v.rotors) for v in vehicles)
+    rot = {k: np.zeros((len(vehicles), n)) for k in ROTOR_FIELDS}
+    active = np.zeros((len(vehicles), n), dtype=bool)
+    table_x = table = None
+    if law == "tabulated":
+        xs = {tuple(p[0] for p in r.twist_table) for v in vehicles for r in v.rotors}
+        if len(xs) != 1:
+            raise ValueError("tabulated twist: one table of stations per batch")
+        table_x = np.array(xs.pop())
+        table = np.zeros((len(vehicles), n, table_x.size))
+    scal: dict[str, list] = {
+        k: []
+        for k in (
+            "mass",
+            "empty_mass",
+            "buoyancy",
+            "X_B",
+            "I_xx",
+            "I_yy",
+            "I_zz",
+            "I_xz",
+            "rho",
+            "r_B",
+            "r_T",
+            "hull_added_mass",
+            "hull_added_inertia",
+            "tail_added_mass",
+            "tail_added_inertia",
+        )
+    }
+    for i, v in enumerate(vehicles):
+        am = added_masses(v)
+        for key, value in (
+            ("mass", v.mass),
+            ("empty_mass", v.empty_mass),
+            ("buoyancy", v.buoyancy),
+            ("X_B", v.X_B),
+            ("I_xx", v.I_xx),
+            ("I_yy", v.I_yy),
+            ("I_zz", v.I_zz),
+            ("I_xz", v.I_xz),
+            ("rho", v.rho),
+            ("r_B", v.r_B),
+            ("r_T", v.r_T),
+            ("hull_added_mass", am.hull_translational),
+            ("hull_added_inertia", am.hull_rotational),
+            ("tail_added_mass", am.tail_translational),
+            ("tail_added_inertia", am.tail_rotational),
+        ):
+            scal[key].append(value)
+        for j in range(n):
+            r = v.rotors[j] if j < len(v.rotors) else v.rotors[0]
+            for k in ROTOR_FIELDS:
+                rot[k][i, j] = getattr(r, k)
+            active[i, j] = j < len(v.rotors)
+            if table is not None:
+                table[i, j] = [p[1] for p in r.twist_table]
+    return VehicleArrays(
+        **{k: np.asarray(val, dtype=float) for k, val in scal.items()},
+        **rot,
+        active=active,
+        twist_law=law,
+        twist_table_x=table_x,
+        twist_table=table,
+        rotor_model=models.pop(),
+        dc_convention=conventions.pop(),
+        g=vehicles[0].g,
+    )
+
+
+@dataclass(frozen=True)
+class BatchResult:
+    """Everything :func:`evaluate` computes, with a leading batch dimension.
+
+    Attributes
+    ----------
+    arrays : VehicleArrays
+        The inputs.
+    props : MassProperties
+    thrust : numpy.ndarray, shape (N, n)
+        Trim thrusts [N].
+    trim_feasible : numpy.ndarray of bool, shape (N,)
+    rotor : RotorHoverState
+        Per-rotor trim collective, torque, power and derivatives, (N, n).
+    torque_trim_cyclic : numpy.ndarray, shape (N, n)
+        Longitudinal cyclic cancelling the unbalanced torque [rad].
+    coupled, paper : HoverModel
+        8-state models with and without the paper's simplifications.
+    eig_lon, eig_lat : numpy.ndarray of complex, shape (N, 4)
+        Eigenvalues of the paper's 4-state models [1/s].
+    modes_lon, modes_lat : ModalProperties
+    mixing_weights : numpy.ndarray, shape (N, 7, n, 3)
+    mixing_available : numpy.ndarray of bool, shape (N, 7)
+    sensitivity : numpy.ndarray, shape (N, 7, 8)
+        State derivatives per unit mixing (paper model) [SI per rad].
+    max_thrust_untrimmed : numpy.ndarray, shape (N,)
+        Sum of per-rotor maximum thrusts from installed power [N].
+    max_thrust_trimmed : dict of str to numpy.ndarray
+        Trimmed maximum total thrust (zero moment about the CG) for the power
+        models ``"independent"`` and ``"shared"`` [N].
+    """
+
+    arrays: VehicleArrays
+    props: MassProperties
+    thrust: NDArray
+    trim_feasible: NDArray
+    rotor: RotorHoverState
+    torque_trim_cyclic: NDArray
+    coupled: HoverModel
+    paper: HoverModel
+    eig_lon: NDArray
+    eig_lat: NDArray
+    modes_lon: ModalProperties
+    modes_lat: ModalProperties
+    mixing_weights: NDArray
+    mixing_available: NDArray
+    sensitivity: NDArray
+    max_thrust_untrimmed: NDArray
+    max_thrust_trimmed: dict
+
+
+def _rotor_state(a: VehicleArrays, thrust: NDArray) -> RotorHoverState:
+    return rotor_hover_state(
+        thrust,
+        model=a.rotor_model,
+        rho=a.rho[:, None],
+        radius=a.radius,
+        rotor_speed=a.rotor_speed,
+        solidity=a.solidity,
+        lift_slope=a.lift_slope,
+        twist_law=a.twist_law,
+        twist=None if a.twist_law == "tabulated" else a.twist,
+        twist_table_x=a.twist_table_x,
+        twist_table=a.twist_table,
+        profile_drag_coefficient=a.profile_drag_coefficient,
+        figure_of_merit=a.figure_of_merit,
+        transmission_efficiency=a.transmission_efficiency,
+    )
+
+
+def _masked(state: RotorHoverState, active: NDArray) -> RotorHoverState:
+    return RotorHoverState(
+        **{f.name: np.where(active, getattr(state, f.name), 0.0) for f in fields(state)}
+    )
+
+
+def evaluate(a: VehicleArrays, in_plane: bool = False) -> BatchResult:
+    """Run the hover analysis on a batch of vehicles.
+
+    Parameters
+    ----------
+    a : VehicleArrays
+    in_plane : bool
+        Include the rotor in-plane (flapping) terms in the coupled model.
+
+    Returns
+    -------
+    BatchResult
+
+    Raises
+    ------
+    ValueError
+        A rotor that cannot be trimmed (the message names the thrust). Use the
+        sweep engine for batches where some variants may fail.
+    """
+    props = mass_properties(
+        mass=a.mass, empty_mass=a.empty_mass, buoyancy=a.buoyancy, I_xx=a.I_xx, I_yy=a.I_yy,
+        I_zz=a.I_zz, I_xz=a.I_xz, r_B=a.r_B, hull_added_mass=a.hull_added_mass,
+        hull_added_inertia=a.hull_added_inertia, r_T=a.r_T, tail_added_mass=a.tail_added_mass,
+        tail_added_inertia=a.tail_added_inertia, g=a.g, dc_convention=a.dc_convention,
+    )  # fmt: skip
+    load = a.mass * a.g - a.buoyancy
+    x = np.where(a.active, a.x, 0.0)
+    y = np.where(a.active, a.y, 0.0)
+    trim = thrust_distribution(x, y, load, a.X_B * a.buoyancy, active=a.active)
+    thrust = trim.thrust
+    state = _masked(_rotor_state(a, thrust), a.active)
+    yaw = np.sum(a.spin * state.torque, axis=-1)
+    b1_trim = torque_trim_cyclic(x, y, a.z, thrust, yaw)
+    terms = RotorTerms(
+        x=x, y=y, z=a.z, spin=a.spin, thrust=thrust, T_w=state.T_w, T_theta0=state.T_theta0,
+        T_Omega=state.T_Omega, Q_w=state.Q_w, Q_theta0=state.Q_theta0, Q_Omega=state.Q_Omega,
+        a1_mu=_a1_mu(a, state), tip_speed=a.rotor_speed * a.radius,
+    )  # fmt: skip
+    k_cg = restoring_stiffness(props.Z_A, props.buoyancy, a.r_B)
+    g_cg = rotor_controls(terms)
+    paper = hover_model(
+        props.mass_matrix, props.dc.transform, k_cg, rotor_damping(terms), g_cg, paper=True
+    )
+    coupled = hover_model(
+        props.mass_matrix, props.dc.transform, k_cg, rotor_damping(terms, in_plane=in_plane), g_cg
+    )
+    a_lon, _ = paper.longitudinal
+    a_lat, _ = paper.lateral
+    eig_lon = eigvals_batched(a_lon)
+    eig_lat = eigvals_batched(a_lat)
+    xi = x + props.dc.X_DC[:, None]
+    weights, available = standard_mixings(paper.B, y, xi, a.active)
+    sens = mixing_sensitivity(paper.B, weights)
+    area = np.pi * a.radius**2
+    power_kw = dict(
+        rho=a.rho[:, None],
+        disk_area=area,
+        figure_of_merit=a.figure_of_merit,
+        transmission_efficiency=a.transmission_efficiency,
+    )
+    installed = np.where(a.active, a.installed_power, 0.0)
+    t_max = np.where(a.active, max_thrust_from_power(installed, **power_kw), 0.0)
+    # padded rotors must not draw on the shared power pool: a vanishing figure of
+    # merit makes any thrust on them infinitely expensive
+    power_kw["figure_of_merit"] = np.where(a.active, a.figure_of_merit, 1e-12)
+    trimmed = {}
+    for model in ("independent", "shared"):
+        try:
+            trimmed[model] = max_thrust_trimmed(
+                x,
+                y,
+                power_model=model,
+                installed_power=installed,
+                pitching_moment=a.X_B * a.buoyancy,
+                **power_kw,
+            ).total
+        except ValueError:
+            trimmed[model] = np.full(a.size, np.nan)
+    return BatchResult(
+        arrays=a, props=props, thrust=thrust, trim_feasible=trim.feasible, rotor=state,
+        torque_trim_cyclic=b1_trim, coupled=coupled, paper=paper, eig_lon=eig_lon,
+        eig_lat=eig_lat, modes_lon=modal_properties(eig_lon), modes_lat=modal_properties(eig_lat),
+        mixing_weights=weights, mixing_available=available, sensitivity=sens,
+        max_thrust_untrimmed=t_max.sum(axis=-1), max_thrust_trimmed=trimmed,
+    )  # fmt: skip
+
+
+def _a1_mu(a: VehicleArrays, state: RotorHoverState) -> NDArray:
+    """Hover flapping per advance ratio, ``d a1/d mu = 2 (4/3 theta_75 - lambda)``."""
+    x75 = 0.75
+    if a.twist_law == "hyperbolic":
+        theta75 = state.theta0 + a.twist / x75
+    elif a.twist_law == "linear":
+        theta75 = state.theta0 + a.twist * x75
+    else:
+        xs = a.twist_table_x
+        k = int(np.clip(np.searchsorted(xs, x75) - 1, 0, xs.size - 2))
+        frac = (x75 - xs[k]) / (xs[k + 1] - xs[k])
+        table = a.twist_table
+        theta75 = state.theta0 + table[..., k] + frac * (table[..., k + 1] - table[..., k])
+    lam = state.induced_velocity / (a.rotor_speed * a.radius)
+    return 2.0 * (4.0 / 3.0 * theta75 - lam)
+
+
+MIXING_NAMES = MIXINGS
