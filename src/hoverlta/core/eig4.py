@@ -42,6 +42,7 @@ BLOCK = 8192
 """Matrices per block [-]: temporaries of one block fit in the L2 cache."""
 
 _RESOLVENT_STEPS = 1
+_EXTRA_STEPS = 2
 _GAMMA = 16.0 * np.finfo(float).eps
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -242,9 +243,10 @@ def _polish(
     """Newton steps on the monic polynomial, then a first-order error bound.
 
     ``z`` has shape (n, m); ``c`` and ``ca`` hold (m,) coefficients and
-    absolute-term sums. The bound is
-    ``(|p(z)| + gamma sum_k ca_k |z|^(n-k)) / |p'(z)|`` [same unit as z],
-    zero where the numerator is exactly zero (structural zero roots).
+    absolute-term sums. The bound is the first-order estimate
+    ``(2 |p(z)| + gamma sum_k ca_k |z|^(n-k)) / |p'(z)|`` [same unit as z]
+    (``ca_0 = 1``), zero where the numerator is exactly zero (structural zero
+    roots), ``inf`` where ``p'(z) = 0`` otherwise.
     """
     cc = [ci.astype(np.complex128) for ci in c]
 
@@ -261,8 +263,8 @@ def _polish(
 
     for _ in range(steps):
         f, df = horner(z)
-        df += df == 0.0  # p' = 0 only at exact multiple roots, where p = 0 too
-        f /= df
+        # p' = 0 only at exact multiple roots (structural zeros), where p = 0 too
+        np.divide(f, df, out=f, where=df != 0.0)
         z = z - f
     f, df = horner(z)
     az = np.abs(z)
@@ -270,10 +272,9 @@ def _polish(
     for cak in ca[1:]:
         s *= az
         s += cak
-    num = np.abs(f) + _GAMMA * s
+    num = 2.0 * np.abs(f) + _GAMMA * s  # 2: margin over the first-order estimate
     adf = np.abs(df)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        bound = np.where(num == 0.0, 0.0, num / adf)
+    bound = np.where(num == 0.0, 0.0, num / adf)
     return z, bound
 
 
@@ -295,17 +296,32 @@ def _block(
     """Eigenvalues (m, n) and bounds (m, n) of one block of matrices (m, n, n)."""
     m, n = A.shape[0], A.shape[-1]
     rows = np.ascontiguousarray(A.reshape(m, n * n).T)
-    a = [[rows[n * i + j] for j in range(n)] for i in range(n)]
-    c = _charpoly(a)
-    z = _roots(c)
-    if n >= 3:
-        absr = np.abs(rows)
-        ca = _charpoly([[absr[n * i + j] for j in range(n)] for i in range(n)], absolute=True)
-        z, bound = _polish(z, c, ca, polish)
-    else:
-        bound = np.zeros(z.shape)
-    if fallback and n >= 3:
-        bad = np.flatnonzero((bound > tol * (1.0 + np.abs(z))).any(axis=0))
+    absr = np.abs(rows)
+    # exact power-of-two scaling to max |a_ij| in [0.5, 1): no under/overflow
+    scale = np.ldexp(1.0, np.frexp(absr.max(axis=0))[1])
+    rows /= scale
+    absr /= scale
+    with np.errstate(all="ignore"):  # overflow etc. show up as a failed bound
+        c = _charpoly([[rows[n * i + j] for j in range(n)] for i in range(n)])
+        z = _roots(c)
+        if n >= 3:
+            ca = _charpoly([[absr[n * i + j] for j in range(n)] for i in range(n)], absolute=True)
+            z, bound = _polish(z, c, ca, polish)
+            ok = bound <= tol * (1.0 / scale + np.abs(z))  # False for NaN
+            for _ in range(_EXTRA_STEPS):  # more Newton steps where the bound fails
+                bad = np.flatnonzero(~ok.all(axis=0))
+                if bad.size == 0:
+                    break
+                zb, bb = _polish(z[:, bad], [x[bad] for x in c], [x[bad] for x in ca], 1)
+                z[:, bad], bound[:, bad] = zb, bb
+                ok[:, bad] = bb <= tol * (1.0 / scale[bad] + np.abs(zb))
+        else:
+            bound = np.where(np.isfinite(z), 0.0, np.inf)
+            ok = bound == 0.0
+        z *= scale
+        bound *= scale
+    if fallback:
+        bad = np.flatnonzero(~ok.all(axis=0))
         if bad.size:
             z[:, bad] = np.linalg.eigvals(A[bad]).T
     if sort:
@@ -326,7 +342,7 @@ def _run(A: FloatArray, polish: int, tol: float, fallback: bool, sort: bool):
 
 
 def eigvals4(
-    A: ArrayLike, sort: bool = True, polish: int = 2, tol: float = 1e-10, fallback: bool = True
+    A: ArrayLike, sort: bool = True, polish: int = 1, tol: float = 1e-10, fallback: bool = True
 ) -> ComplexArray:
     """Eigenvalues of real 4x4 matrices in closed form.
 
@@ -337,7 +353,8 @@ def eigvals4(
     sort : bool
         Order of :func:`sort_eigenvalues` (default) or the solver's own order.
     polish : int
-        Newton steps on the characteristic polynomial [-].
+        Newton steps on the characteristic polynomial for every matrix [-];
+        up to two more are taken for the roots whose bound exceeds ``tol``.
     tol : float
         Matrices with a root whose error bound exceeds ``tol * (1 + |lambda|)``
         [1/s] are recomputed with ``numpy.linalg.eigvals`` (if ``fallback``).
@@ -354,7 +371,7 @@ def eigvals4(
     return z
 
 
-def eigvals4_bound(A: ArrayLike, polish: int = 2) -> tuple[ComplexArray, FloatArray]:
+def eigvals4_bound(A: ArrayLike, polish: int = 1) -> tuple[ComplexArray, FloatArray]:
     """Closed-form eigenvalues of 4x4 matrices with their error bounds, no fallback.
 
     Returns
@@ -368,7 +385,7 @@ def eigvals4_bound(A: ArrayLike, polish: int = 2) -> tuple[ComplexArray, FloatAr
 
 
 def eigvals3(
-    A: ArrayLike, sort: bool = True, polish: int = 2, tol: float = 1e-10, fallback: bool = True
+    A: ArrayLike, sort: bool = True, polish: int = 1, tol: float = 1e-10, fallback: bool = True
 ) -> ComplexArray:
     """Eigenvalues of real 3x3 matrices in closed form, shape (..., 3) [1/s].
 
@@ -388,7 +405,7 @@ def eigvals_batched(A: ArrayLike, sort: bool = True) -> ComplexArray:
     A = _check(A)
     n = A.shape[-1]
     if n <= 4:
-        z, _ = _run(A, 2, 1e-10, True, sort)
+        z, _ = _run(A, 1, 1e-10, True, sort)
         return z
     z = np.linalg.eigvals(A).astype(np.complex128)
     return sort_eigenvalues(z) if sort else z
