@@ -19,8 +19,13 @@ from numpy.typing import NDArray
 
 from hoverlta.analysis.added_mass import added_masses
 from hoverlta.core.eig4 import eigvals_batched
-from hoverlta.core.linear_model import HoverModel, RotorTerms, hover_model, rotor_controls
-from hoverlta.core.linear_model import rotor_damping
+from hoverlta.core.linear_model import (
+    HoverModel,
+    RotorTerms,
+    hover_model,
+    rotor_controls,
+    rotor_damping,
+)
 from hoverlta.core.mass_properties import MassProperties, mass_properties
 from hoverlta.core.mixing import MIXINGS, mixing_sensitivity, standard_mixings
 from hoverlta.core.modes import ModalProperties, modal_properties

@@ -108,6 +108,28 @@ def rows_table(title: str, rows: list[Row], system: str, show_given: bool = Fals
     return table
 
 
+def load_checked(
+    vehicle: str, payload: str | None, rotor_model: str | None = None, dc: str | None = None
+):
+    """Load a vehicle, apply command-line overrides, and refuse one the rotors cannot trim."""
+    from hoverlta.model.errors import problem
+    from hoverlta.model.feasibility import check_trimmable
+    from hoverlta.model.loader import load_vehicle
+    from hoverlta.model.vehicle import ROTOR_MODELS
+
+    v = load_vehicle(vehicle, payload)
+    if rotor_model is not None:
+        if rotor_model not in ROTOR_MODELS:
+            raise problem("--rotor-model", f"must be one of {', '.join(ROTOR_MODELS)}")
+        v = v.with_options(rotor_model=rotor_model)
+    if dc is not None:
+        if dc not in ("consistent", "paper"):
+            raise problem("--dc", "must be 'consistent' or 'paper'")
+        v = v.with_options(dc_convention=dc)
+    check_trimmable(v, payload_from_cli=payload is not None)
+    return v
+
+
 def run_guarded(fn, *args, **kwargs):
     """Run a command body; bad input exits 2 with a one-line reason, no traceback."""
     try:

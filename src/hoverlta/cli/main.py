@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import typer
 
+from hoverlta.cli import analyze as analyze_cmd
 from hoverlta.cli import mass as mass_cmd
 from hoverlta.cli import vehicles as vehicles_cmd
 
@@ -16,6 +17,7 @@ app = typer.Typer(
 )
 app.add_typer(vehicles_cmd.app, name="vehicles")
 app.command("mass")(mass_cmd.mass)
+app.command("analyze")(analyze_cmd.analyze_cmd)
 
 
 def main() -> None:

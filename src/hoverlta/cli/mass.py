@@ -10,11 +10,11 @@ from hoverlta.cli.common import (
     UnitsOpt,
     VehicleArg,
     console,
+    load_checked,
     print_json,
     rows_table,
     run_guarded,
 )
-from hoverlta.model.loader import load_vehicle
 
 TITLES = {
     "totals": "Mass and buoyancy",
@@ -27,7 +27,7 @@ TITLES = {
 
 
 def _mass(vehicle: str, payload: str | None, output: OutputFormat, units) -> None:
-    v = load_vehicle(vehicle, payload)
+    v = load_checked(vehicle, payload)
     result = analyze_mass(v)
     if output is OutputFormat.json:
         print_json(result.to_dict())
