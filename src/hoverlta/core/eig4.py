@@ -43,6 +43,7 @@ BLOCK = 8192
 
 _RESOLVENT_STEPS = 1
 _EXTRA_STEPS = 2
+_MAX_STEP = 1e-6  # relative to 1 + |z| (scaled units)
 _GAMMA = 16.0 * np.finfo(float).eps
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -265,6 +266,9 @@ def _polish(
         f, df = horner(z)
         # p' = 0 only at exact multiple roots (structural zeros), where p = 0 too
         np.divide(f, df, out=f, where=df != 0.0)
+        # a step larger than _MAX_STEP is rounding noise divided by a near-zero
+        # p' (multiple root) or a poor start: skip it; the bound then decides
+        np.copyto(f, 0.0, where=np.abs(f) > _MAX_STEP * (1.0 + np.abs(z)))
         z = z - f
     f, df = horner(z)
     az = np.abs(z)
@@ -295,7 +299,7 @@ def _block(
 ) -> tuple[ComplexArray, FloatArray]:
     """Eigenvalues (m, n) and bounds (m, n) of one block of matrices (m, n, n)."""
     m, n = A.shape[0], A.shape[-1]
-    rows = np.ascontiguousarray(A.reshape(m, n * n).T)
+    rows = A.reshape(m, n * n).T.copy()  # (n*n, m), never a view of the input
     absr = np.abs(rows)
     # exact power-of-two scaling to max |a_ij| in [0.5, 1): no under/overflow
     scale = np.ldexp(1.0, np.frexp(absr.max(axis=0))[1])
