@@ -185,11 +185,11 @@ def uniform_rotor_trimmed(
 ) -> RotorCoefficients:
     """Uniform-inflow coefficients at a trim point, with lambda exact from the target ``C_T``.
 
-    The inflow ratio has a square-root dependence on C_T near zero thrust, so the
-    derivatives evaluated at a trimmed theta0 (accurate to 1e-12 rad) would be
-    about 1e-6 instead of 0 at C_T = 0. Here lambda solves the momentum relation
-    2 |lambda| (lambda - lambda_c) = C_T exactly, on the branch (sign of lambda,
-    nearest root) of the inflow at ``theta0``; C_T = 0 in hover gives exactly 0.
+    Evaluated at a trimmed theta0 (accurate to about 1e-12 rad) the derivatives
+    at C_T = 0 come out near 1e-12 instead of 0. Here lambda solves the momentum
+    relation 2 |lambda| (lambda - lambda_c) = C_T exactly, on the branch (sign of
+    lambda, nearest root) of the inflow at ``theta0``, so C_T = 0 in hover gives
+    exactly zero dC_T/dtheta0 and dC_T/dwbar (the paper's point about Eq. 10).
 
     Parameters
     ----------
