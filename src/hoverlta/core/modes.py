@@ -52,6 +52,7 @@ _OSCILLATION = np.array(
     + ["roll-sway oscillation", "pitch oscillation", "yaw oscillation"]
 )
 _APERIODIC = np.array(GROUPS)
+_NEUTRAL = (0, 1, 2, 5)  # surge, sway, heave, yaw: may be neutral at the origin
 
 
 @dataclass(frozen=True)
@@ -163,40 +164,73 @@ def eigen_decomposition(A: ArrayLike) -> tuple[NDArray[np.complex128], NDArray[n
     return lam, vec
 
 
+def _origin_basis(A: NDArray[np.float64], k: NDArray[np.intp]) -> NDArray[np.complex128]:
+    """Orthonormal basis of null(A^k) per system, as the last k columns (n, n)."""
+    n = A.shape[-1]
+    power = np.broadcast_to(np.eye(n), A.shape)
+    Ak = power
+    for j in range(1, n + 1):  # A^j for the systems whose origin cluster has size j
+        power = power @ A
+        Ak = np.where((k == j)[..., None, None], power, Ak)
+    _, _, vh = np.linalg.svd(Ak)
+    return np.swapaxes(vh, -1, -2).astype(np.complex128)
+
+
 def participation_factors(
-    eigenvectors: ArrayLike, state_scale: ArrayLike | None = None, max_cond: float = 1e10
+    eigenvalues: ArrayLike,
+    eigenvectors: ArrayLike,
+    A: ArrayLike | None = None,
+    origin_tol: float = 1e-9,
+    max_cond: float = 1e10,
 ) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
     """Normalised modal participation of each state in each mode.
 
-    ``P[k, i] = |V[k, i] W[i, k]|`` with ``W = V^-1`` (left eigenvectors),
-    normalised so that each mode's column sums to 1. It does not depend on the
-    states' units. Where ``V`` is (nearly) singular, as at a defective
-    repeated eigenvalue, ``|V[k, i]| / state_scale[k]`` normalised is used.
+    ``P[k, i] = |V[k, i] W[i, k]|`` with ``W = V^-1`` (rows: left eigenvectors),
+    normalised so that each mode's column sums to 1; independent of the
+    states' units. With ``A`` and two or more eigenvalues at the origin, the
+    origin eigenvectors (often parallel: a Jordan block) are replaced by an
+    orthonormal basis of ``null(A^k)``, the origin's invariant subspace, and
+    every origin mode gets the participation of the whole origin cluster.
 
     Parameters
     ----------
+    eigenvalues : array_like of complex, shape (..., n)
+        Eigenvalues [1/s].
     eigenvectors : array_like of complex, shape (..., n, n)
         Right eigenvectors as columns.
-    state_scale : array_like, shape (n,), optional
-        Typical magnitude of each state for the fallback [state units]; 1.
+    A : array_like, shape (..., n, n), optional
+        State matrix [1/s].
+    origin_tol : float
+        As in :func:`modal_properties` [1/s].
     max_cond : float
-        Condition number of ``V`` above which the fallback is used [-].
+        Above this condition number of the (modified) ``V`` the participation
+        falls back to ``|V[k, i]|`` normalised [-] and ``reliable`` is False.
 
     Returns
     -------
     participation : numpy.ndarray, shape (..., n, n)
         ``[state, mode]`` [-].
     reliable : numpy.ndarray of bool, shape (...)
-        False where the fallback was used.
     """
+    lam = np.asarray(eigenvalues, dtype=np.complex128)
     V = np.asarray(eigenvectors, dtype=np.complex128)
     n = V.shape[-1]
+    origin = np.abs(lam) <= origin_tol
+    cluster = origin & (origin.sum(axis=-1, keepdims=True) >= 2)
+    if A is not None:
+        k = origin.sum(axis=-1)
+        basis = _origin_basis(np.asarray(A, dtype=float), k)
+        col = np.clip(n - k[..., None] + np.cumsum(origin, axis=-1) - 1, 0, n - 1)
+        sel = np.take_along_axis(basis, np.broadcast_to(col[..., None, :], V.shape), axis=-1)
+        V = np.where(cluster[..., None, :], sel, V)
     sv = np.linalg.svd(V, compute_uv=False)
     reliable = sv[..., -1] * max_cond > sv[..., 0]
     Vs = np.where(reliable[..., None, None], V, np.eye(n))
-    P = np.abs(Vs * np.swapaxes(np.linalg.inv(Vs), -1, -2))
-    scale = np.ones(n) if state_scale is None else np.asarray(state_scale, dtype=float)
-    P = np.where(reliable[..., None, None], P, np.abs(V) / scale[:, None])
+    T = Vs * np.swapaxes(np.linalg.inv(Vs), -1, -2)
+    if A is not None:  # the origin cluster's projector diagonal, for each origin mode
+        Tc = np.sum(np.where(cluster[..., None, :], T, 0.0), axis=-1, keepdims=True)
+        T = np.where(cluster[..., None, :], Tc, T)
+    P = np.where(reliable[..., None, None], np.abs(T), np.abs(V))
     tot = P.sum(axis=-2, keepdims=True)
     return P / np.where(tot == 0.0, 1.0, tot), reliable
 
@@ -225,35 +259,35 @@ def _dominant(
     lam: NDArray[np.complex128],
     vec: NDArray[np.complex128],
     names: tuple[str, ...],
-    A: NDArray[np.float64] | None,
+    A: ArrayLike | None,
     origin_tol: float,
 ) -> tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.intp], NDArray[np.float64]]:
-    """Dominant group and state per eigenvalue, integrator state (or -1), participation."""
+    """Group and dominant state per eigenvalue, rule-assigned state (or -1), participation."""
     n = lam.shape[-1]
     groups = state_groups(names)
-    P, _ = participation_factors(vec)
-    props = modal_properties(lam, origin_tol)
-    integ_state = np.full(lam.shape, -1, dtype=np.intp)
+    P, _ = participation_factors(lam, vec, A, origin_tol)
+    origin = np.abs(lam) <= origin_tol
+    assigned = np.full(lam.shape, -1, dtype=np.intp)
     if A is not None:
         A = np.asarray(A, dtype=float)
-        integ = np.all(A == 0.0, axis=-2)  # zero column: pure integrator state
-        order = np.argsort(~integ, axis=-1, kind="stable")  # integrators first
-        rank = np.cumsum(props.at_origin, axis=-1) - 1
+        integ = np.all(A == 0.0, axis=-2)  # zero column: pure integrator
+        undamped = (np.diagonal(A, axis1=-2, axis2=-1) == 0.0) & np.isin(groups, _NEUTRAL)
+        key = np.where(integ, 0, np.where(undamped, 1, 2))
+        order = np.argsort(key, axis=-1, kind="stable")  # candidates in state order
+        rank = np.cumsum(origin, axis=-1) - 1
         cand = np.take_along_axis(order, np.clip(rank, 0, n - 1), axis=-1)
-        use = props.at_origin & (rank < integ.sum(axis=-1, keepdims=True))
-        integ_state = np.where(use, cand, -1)
-        # remaining origin modes: ignore the integrators' own participation
-        excl = props.at_origin[..., None, :] & ~use[..., None, :] & integ[..., :, None]
-        P = np.where(excl, 0.0, P)
+        use = origin & (rank < np.sum(key < 2, axis=-1, keepdims=True))
+        assigned = np.where(use, cand, -1)
+        # other origin modes: leave out the states the rule has already named
+        taken = np.any(assigned[..., None, :] == np.arange(n)[:, None], axis=-1)
+        P = np.where(origin[..., None, :] & ~use[..., None, :] & taken[..., :, None], 0.0, P)
     G = np.zeros(P.shape[:-2] + (len(GROUPS), n))
     for k in range(n):  # sum participation over the states of each group
         G[..., groups[k], :] += P[..., k, :]
-    group = np.argmax(G, axis=-2)
-    state = np.argmax(P, axis=-2)
-    has = integ_state >= 0
-    group = np.where(has, groups[np.maximum(integ_state, 0)], group)
-    state = np.where(has, integ_state, state)
-    return group, state, integ_state, P
+    has = assigned >= 0
+    group = np.where(has, groups[np.maximum(assigned, 0)], np.argmax(G, axis=-2))
+    state = np.where(has, assigned, np.argmax(P, axis=-2))
+    return group, state, assigned, P
 
 
 def mode_names(
@@ -269,11 +303,15 @@ def mode_names(
     Rule: sum the participation factors over the states of each motion group
     (:data:`GROUPS`); an oscillatory mode is ``"pitch oscillation"``,
     ``"roll-sway oscillation"`` or ``"<group> oscillation"``, a real mode is
-    the group's name (``"heave"``, ``"yaw"``, ...). At the origin, if ``A`` is
-    given, the k-th origin eigenvalue (in sorted order) is named after the
-    k-th pure-integrator state (zero column of ``A``, in state order); origin
-    eigenvalues beyond the number of integrators use the participation of the
-    other states.
+    the group's name (``"heave"``, ``"yaw"``, ...). At the origin, where
+    eigenvectors of a repeated eigenvalue are arbitrary or parallel, and if
+    ``A`` is given, the k-th origin eigenvalue (in sorted order) is named
+    after the k-th candidate state: first the pure integrators (zero column
+    of ``A``: ``u_DC``, ``v_DC`` in the hover models), then the undamped
+    translational or yaw states (zero diagonal entry, e.g. ``r`` when
+    ``N_r = 0``), each in state order. Origin eigenvalues beyond the
+    candidates use the participation of the origin cluster without the
+    states already named.
 
     Parameters
     ----------
@@ -317,12 +355,14 @@ class Mode:
     is_oscillatory, at_origin : bool
         As in :class:`ModalProperties`.
     dominant_state : str
-        State with the largest participation (the integrator at the origin).
+        State with the largest participation, or the state that named an
+        origin mode by the rule of :func:`mode_names`.
     participation : dict of str to float
-        Normalised participation of each state [-], summing to 1.
+        Normalised participation of each state [-], summing to 1 (for
+        repeated origin eigenvalues: that of the origin cluster).
     eigenvector : numpy.ndarray of complex, shape (n,)
-        Normalised right eigenvector; the unit vector of the integrator state
-        for an origin mode named by the integrator rule [state units].
+        Normalised right eigenvector; for an origin mode named after a pure
+        integrator, that state's unit vector (an exact eigenvector) [state units].
     """
 
     name: str
@@ -369,12 +409,13 @@ def classify_modes(
     if lam.ndim != 1 or vec.shape != (lam.size, lam.size):
         raise ValueError("classify_modes takes one system: shapes (n,) and (n, n)")
     names = _states(lam.size, state_names, axis)
-    group, state, integ, P = _dominant(lam, vec, names, A, origin_tol)
+    group, state, assigned, P = _dominant(lam, vec, names, A, origin_tol)
+    integ = np.zeros(lam.size, bool) if A is None else np.all(np.asarray(A) == 0.0, axis=0)
     pr = modal_properties(lam, origin_tol)
-    keep = mode_mask(lam, origin_tol)
     modes = []
-    for k in np.flatnonzero(keep):  # the modes of one system
-        v = vec[:, k] if integ[k] < 0 else np.eye(lam.size, dtype=complex)[:, integ[k]]
+    for k in np.flatnonzero(mode_mask(lam, origin_tol)):  # the modes of one system
+        j = assigned[k]
+        v = np.eye(lam.size, dtype=complex)[:, j] if j >= 0 and integ[j] else vec[:, k]
         label = _OSCILLATION[group[k]] if pr.is_oscillatory[k] else _APERIODIC[group[k]]
         modes.append(
             Mode(
