@@ -42,8 +42,11 @@ def printed(id_: str) -> str:
 def printed_tolerance(id_: str) -> float:
     """Half a unit of the last printed digit of a published value (paper units).
 
-    ``62.7`` -> 0.05; ``0.016`` -> 0.0005; ``14800`` -> 50 (trailing zeros of an
-    integer are not significant); ``0.89e6`` -> 0.005e6.
+    ``62.7`` -> 0.05; ``3.0`` -> 0.05; ``0.016`` -> 0.0005; ``14800`` -> 50
+    (trailing zeros of an integer are not significant); ``0.89e6`` -> 0.005e6.
     """
-    d = Decimal(printed(id_)).normalize()
+    text = printed(id_)
+    d = Decimal(text)
+    if "." not in text and "e" not in text.lower():
+        d = d.normalize()
     return 0.5 * 10.0 ** d.as_tuple().exponent
