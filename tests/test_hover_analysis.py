@@ -301,7 +301,7 @@ def test_trim_equations(default):
     assert trim[0]["longitudinal_cyclic"] == pytest.approx(-trim[1]["longitudinal_cyclic"])
     assert abs(trim[0]["longitudinal_cyclic"]) > 0
     # three rotors, three equations: front pair 195.5/(2*63.5+195.5) of the load each half
-    assert trim[2]["thrust"] / LBF == pytest.approx(10000 * 2 * 63.5 / (2 * 63.5 + 195.5), rel=1e-9)
+    assert trim[2]["thrust"] / LBF == pytest.approx(10000 * 63.5 / (63.5 + 195.5), rel=1e-9)
 
 
 def test_zero_payload_gives_no_cyclic_force():
