@@ -111,11 +111,12 @@ def _print_tables(a: HoverAnalysis, system: str) -> None:
             fmt(m["time_constant"], 4),
         )
     out.print(t)
-    units = [to_display(1.0, k, system)[1] for _, k in _RESPONSES]
+    tu = to_display(1.0, "accel_per_angle", system)[1]
+    au = to_display(1.0, "angaccel_per_angle", system)[1]
     t = _table(
-        "Control sensitivity: initial accelerations per unit control (Table 2)",
+        f"Control sensitivity (Table 2): DC accelerations [{tu}], angular [{au}]",
         "mixing",
-        *[f"{r} [{u}]" for (r, _), u in zip(_RESPONSES, units, strict=True)],
+        *[r for r, _ in _RESPONSES],
     )
     for name, resp in d["control_sensitivity"].items():
         if resp is None:
