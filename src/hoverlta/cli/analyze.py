@@ -114,7 +114,7 @@ def _print_tables(a: HoverAnalysis, system: str) -> None:
     tu = to_display(1.0, "accel_per_angle", system)[1]
     au = to_display(1.0, "angaccel_per_angle", system)[1]
     t = _table(
-        f"Control sensitivity (Table 2): DC accelerations [{tu}], angular [{au}]",
+        f"Control sensitivity (Table 2): DC accelerations ({tu}), angular ({au})",
         "mixing",
         *[r for r, _ in _RESPONSES],
     )
