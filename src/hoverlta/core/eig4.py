@@ -78,8 +78,12 @@ def _charpoly(a: list[list[FloatArray]], absolute: bool = False) -> list[FloatAr
     if n == 1:
         return [sgn * a[0][0]]
 
+    memo: dict[tuple[int, int, int, int], FloatArray] = {}
+
     def m2(i: int, j: int, k: int, l: int) -> FloatArray:  # rows i, j; columns k, l
-        return sub(a[i][k] * a[j][l], a[i][l] * a[j][k])
+        if (i, j, k, l) not in memo:  # 20 distinct 2x2 minors for n = 4
+            memo[i, j, k, l] = sub(a[i][k] * a[j][l], a[i][l] * a[j][k])
+        return memo[i, j, k, l]
 
     def m3(i: int, j: int, k: int) -> FloatArray:  # principal minor (i, j, k)
         t = sub(a[i][i] * m2(j, k, j, k), a[i][j] * m2(j, k, i, k))
@@ -126,7 +130,11 @@ def charpoly_coefficients(A: ArrayLike) -> FloatArray:
     return np.stack([np.ones(A.shape[:-2]), *np.broadcast_arrays(*c)], axis=-1)
 
 
-def _quadratic(b: FloatArray, c: FloatArray) -> tuple[ComplexArray, ComplexArray]:
+Roots = tuple[tuple[FloatArray, ...], tuple[FloatArray | float, ...]]
+"""Real and imaginary parts of the roots of a batch of polynomials."""
+
+
+def _quadratic(b: FloatArray, c: FloatArray) -> Roots:
     """Roots of ``y^2 + b y + c`` (real b, c) without cancellation.
 
     Real roots are exactly real (larger magnitude first, the other as c / y1);
@@ -136,20 +144,20 @@ def _quadratic(b: FloatArray, c: FloatArray) -> tuple[ComplexArray, ComplexArray
     real = d >= 0.0
     sq = np.sqrt(np.abs(d))
     k = -0.5 * (b + np.copysign(sq, b))
-    r2 = np.where(k == 0.0, 0.0, c / np.where(k == 0.0, 1.0, k))
-    re1 = np.where(real, k, -0.5 * b)
+    r2 = c / np.where(k == 0.0, 1.0, k)  # k = 0 only if b = d = 0, then c = 0
+    half = -0.5 * b
     im = np.where(real, 0.0, 0.5 * sq)
-    re2 = np.where(real, r2, re1)
-    return re1 + 1j * im, re2 - 1j * im
+    return (np.where(real, k, half), np.where(real, r2, half)), (im, -im)
 
 
-def _cubic_depressed(P: FloatArray, Q: FloatArray) -> tuple[FloatArray, ComplexArray, ComplexArray]:
+def _cubic_depressed(P: FloatArray, Q: FloatArray, largest_only: bool = False):
     """Roots of ``x^3 + P x + Q``: the largest real root first, then the other two.
 
     One real root (``D = (Q/2)^2 + (P/3)^3 > 0``): Cardano on the
     cancellation-free branch ``u = cbrt(-Q/2 - sign(Q) sqrt(D))``,
     ``v = -P / (3 u)``, roots ``u + v`` and ``-(u + v)/2 +/- i sqrt(3)/2 |u - v|``.
     Three real roots: ``2 sqrt(-P/3) cos(theta/3 - 2 pi k/3)``, k = 0 largest.
+    Returns the largest real root only, or :data:`Roots`.
     """
     p3 = P / 3.0
     D = 0.25 * Q * Q + p3 * p3 * p3
@@ -160,24 +168,24 @@ def _cubic_depressed(P: FloatArray, Q: FloatArray) -> tuple[FloatArray, ComplexA
     rad = np.sqrt(np.maximum(-p3, 0.0))
     den = rad * rad * rad
     ct = np.cos(np.arccos(np.clip(-0.5 * Q / np.where(den == 0.0, 1.0, den), -1.0, 1.0)) / 3.0)
-    st = np.sqrt(3.0) * np.sqrt(np.maximum(1.0 - ct * ct, 0.0))
     x1 = np.where(one, u + v, 2.0 * rad * ct)
+    if largest_only:
+        return x1
+    st = np.sqrt(3.0) * np.sqrt(np.maximum(1.0 - ct * ct, 0.0))
     re2 = np.where(one, -0.5 * (u + v), rad * (st - ct))
     im = np.where(one, 0.5 * np.sqrt(3.0) * np.abs(u - v), 0.0)
     re3 = np.where(one, re2, -rad * (st + ct))
-    return x1, re2 + 1j * im, re3 - 1j * im
+    return (x1, re2, re3), (0.0, im, -im)
 
 
-def _cubic(c2: FloatArray, c1: FloatArray, c0: FloatArray) -> tuple[ComplexArray, ...]:
+def _cubic(c2: FloatArray, c1: FloatArray, c0: FloatArray) -> Roots:
     """Unpolished roots of the monic cubic ``s^3 + c2 s^2 + c1 s + c0``."""
     sh = c2 / 3.0
-    x1, x2, x3 = _cubic_depressed(c1 - c2 * sh, (2.0 / 27.0) * c2 * c2 * c2 - sh * c1 + c0)
-    return x1 - sh + 0j, x2 - sh, x3 - sh
+    re, im = _cubic_depressed(c1 - c2 * sh, (2.0 / 27.0) * c2 * c2 * c2 - sh * c1 + c0)
+    return tuple(x - sh for x in re), im
 
 
-def _quartic(
-    c3: FloatArray, c2: FloatArray, c1: FloatArray, c0: FloatArray
-) -> tuple[ComplexArray, ...]:
+def _quartic(c3: FloatArray, c2: FloatArray, c1: FloatArray, c0: FloatArray) -> Roots:
     """Unpolished roots of the monic quartic (Ferrari through the resolvent cubic).
 
     With ``s = y - c3/4``: ``y^4 + p y^2 + q y + r = (y^2 + m)^2 - (S y - T)^2``
@@ -191,8 +199,7 @@ def _quartic(
     r = c0 - c1 * sh + c2 * s2 - 3.0 * s2 * s2
     b, c, d = -0.5 * p, -r, 0.5 * p * r - 0.125 * q * q
     bs = b / 3.0
-    m, _, _ = _cubic_depressed(c - b * bs, (2.0 / 27.0) * b * b * b - bs * c + d)
-    m = m - bs
+    m = _cubic_depressed(c - b * bs, (2.0 / 27.0) * b * b * b - bs * c + d, True) - bs
     for _ in range(_RESOLVENT_STEPS):  # guarded real Newton steps on the resolvent
         f = ((m + b) * m + c) * m + d
         df = (3.0 * m + 2.0 * b) * m + c
@@ -207,13 +214,13 @@ def _quartic(
     T = np.copysign(np.sqrt(T2), q)
     T = np.where(use_s & (S != 0.0), 0.5 * q / np.where(S == 0.0, 1.0, S), T)
     S = np.where(~use_s & (T != 0.0), 0.5 * q / np.where(T == 0.0, 1.0, T), S)
-    y1, y2 = _quadratic(S, m - T)  # y^2 + m = -(S y - T)
-    y3, y4 = _quadratic(-S, m + T)  # y^2 + m = +(S y - T)
-    return y1 - sh, y2 - sh, y3 - sh, y4 - sh
+    (y1, y2), (i1, i2) = _quadratic(S, m - T)  # y^2 + m = -(S y - T)
+    (y3, y4), (i3, i4) = _quadratic(-S, m + T)  # y^2 + m = +(S y - T)
+    return (y1 - sh, y2 - sh, y3 - sh, y4 - sh), (i1, i2, i3, i4)
 
 
-def _linear(c0: FloatArray) -> tuple[ComplexArray]:
-    return (-c0 + 0j,)
+def _linear(c0: FloatArray) -> Roots:
+    return (-c0,), (0.0,)
 
 
 def _roots(c: list[FloatArray]) -> ComplexArray:
@@ -224,17 +231,23 @@ def _roots(c: list[FloatArray]) -> ComplexArray:
     """
     n, m = len(c), c[0].size
     solvers = {1: _linear, 2: _quadratic, 3: _cubic, 4: _quartic}
-    if n <= 2:
-        return np.stack(solvers[n](*c))
     z = np.zeros((n, m), dtype=np.complex128)
     zeros = (c[-1] == 0.0).astype(np.int8)
-    zeros += (c[-1] == 0.0) & (c[-2] == 0.0)
+    if n > 2:
+        zeros += (c[-1] == 0.0) & (c[-2] == 0.0)
+    else:
+        zeros[:] = 0
     for k in (0, 1, 2):
         idx = np.flatnonzero(zeros == k)
-        if idx.size == m:
-            z[k:] = np.stack(solvers[n - k](*c[: n - k]))
-        elif idx.size:
-            z[k:, idx] = np.stack(solvers[n - k](*(ci[idx] for ci in c[: n - k])))
+        if idx.size == 0:
+            continue
+        full = idx.size == m
+        re, im = solvers[n - k](*(ci if full else ci[idx] for ci in c[: n - k]))
+        for i, (x, y) in enumerate(zip(re, im, strict=True)):
+            if full:
+                z.real[k + i], z.imag[k + i] = x, y
+            else:
+                z.real[k + i, idx], z.imag[k + i, idx] = x, y
     return z
 
 
