@@ -28,11 +28,15 @@ def test_max_thrust_inverts_installed_power():
 
 
 def _random_configs(batch, n):
-    x = RNG.uniform(-60.0, 60.0, (batch, n))
-    y = RNG.uniform(-30.0, 30.0, (batch, n))
-    x[:, 0], x[:, 1] = 40.0, -40.0  # CG inside the rotor hull: trim is possible
-    y[:, 0], y[:, 1] = 25.0, -25.0
-    return x, y
+    """Random hub positions [m] with the CG strictly inside their convex hull (n >= 3), or
+    two rotors on a line through the CG (n = 2)."""
+    if n == 2:
+        r = RNG.uniform(10.0, 60.0, (batch, 2)) * [1.0, -1.0]
+        angle = RNG.uniform(0.0, np.pi, (batch, 1))
+        return r * np.cos(angle), r * np.sin(angle)
+    angle = 2 * np.pi * np.arange(n) / n + RNG.uniform(-0.3, 0.3, (batch, n))
+    r = RNG.uniform(10.0, 60.0, (batch, n))
+    return r * np.cos(angle), 0.5 * r * np.sin(angle)
 
 
 @pytest.mark.parametrize("n", [2, 3, 4, 5])
@@ -99,6 +103,16 @@ def test_shared_model_equals_slsqp(n):
     assert np.sum(c * res.thrust**1.5, -1) == pytest.approx(P, rel=1e-12)
     np.testing.assert_allclose(np.sum(res.thrust * x, -1), M, atol=1e-6 * 1e5)
     np.testing.assert_allclose(-np.sum(res.thrust * y, -1), L, atol=1e-6 * 1e5)
+
+
+def test_shared_model_with_the_cg_on_the_edge_of_the_rotor_hull():
+    """Rotors 3 and 4 on one side of the line through rotors 1, 2 and the CG: they must
+    stay unloaded, and the dual is flat in one direction (a general NLP solver stalls)."""
+    x, y = np.array([40.0, -40.0, -34.9, 48.6]), np.array([25.0, -25.0, -22.3, 0.23])
+    c = np.array([0.103, 0.101, 0.121, 0.164])
+    res = max_thrust_trimmed_shared(x, y, c, 1e6)
+    t = (1e6 / (c[0] + c[1])) ** (2 / 3)
+    np.testing.assert_allclose(res.thrust, [t, t, 0.0, 0.0], atol=1e-6 * t)
 
 
 def test_power_models_by_name_and_shared_at_least_independent():

@@ -217,28 +217,37 @@ def max_thrust_trimmed_shared(
 
     z = np.zeros(shape[:-1] + (2,))
     eye = np.eye(2)
+    radius = np.ones(shape[:-1])  # trust radius on the Newton step (|X| <= 1: O(1) in g)
     for _ in range(maxiter):
         g, H, d = dual(z)
         Hz = np.einsum("...n,...kn->...k", 3.0 * w * g**2, X)
         Hzz = np.einsum("...n,...kn,...ln->...kl", 6.0 * w * g, X, X)
         s2 = p23 * H ** (-2.0 / 3.0)
         grad = s2[..., None] * Hz / 3.0 - m
-        if np.all(np.abs(grad) <= 1e-13 * (p23 * np.cbrt(H))[..., None]):
+        done = np.all(np.abs(grad) <= 1e-13 * (p23 * np.cbrt(H))[..., None], axis=-1)
+        if np.all(done):
             break
         hess = s2[..., None, None] * (
             Hzz / 3.0 - (2.0 / 9.0) * Hz[..., :, None] * Hz[..., None, :] / H[..., None, None]
         )
         ridge = 1e-12 * np.trace(hess, axis1=-2, axis2=-1) + 1e-300
         step = -np.linalg.solve(hess + ridge[..., None, None] * eye, grad[..., None])[..., 0]
+        # the dual is flat along a direction in which rotors drop out (g_i <= 0): keep the
+        # step within a trust radius that grows while full steps succeed
+        norm = np.linalg.norm(step, axis=-1)
+        capped = norm > radius
+        step = step * np.where(capped, radius / np.maximum(norm, 1e-300), 1.0)[..., None]
         slope = np.sum(grad * step, axis=-1)
         alpha = np.ones(shape[:-1])
-        for _ in range(40):  # backtracking (Armijo) on the convex dual
+        for _ in range(60):  # backtracking (Armijo) on the convex dual
             trial = dual(z + alpha[..., None] * step)[2]
-            bad = trial > d + 1e-4 * alpha * slope + 1e-15 * np.abs(d)
+            bad = (trial > d + 1e-4 * alpha * slope + 1e-15 * np.abs(d)) & ~done
             if not np.any(bad):
                 break
             alpha = np.where(bad, 0.5 * alpha, alpha)
-        z = z + alpha[..., None] * step
+        z = np.where(done[..., None], z, z + alpha[..., None] * step)  # converged: frozen
+        radius = np.where(alpha == 1.0, np.where(capped, 4.0 * radius, radius), 0.5 * radius)
+        radius = np.maximum(radius, 1e-3)
     else:
         raise ValueError(
             "shared-power trim did not converge: the required moments cannot be balanced "
