@@ -150,7 +150,9 @@ def _quadratic(b: FloatArray, c: FloatArray) -> Roots:
     return (np.where(real, k, half), np.where(real, r2, half)), (im, -im)
 
 
-def _cubic_depressed(P: FloatArray, Q: FloatArray, largest_only: bool = False):
+def _cubic_depressed(
+    P: FloatArray, Q: FloatArray, largest_only: bool = False
+) -> FloatArray | Roots:
     """Roots of ``x^3 + P x + Q``: the largest real root first, then the other two.
 
     One real root (``D = (Q/2)^2 + (P/3)^3 > 0``): Cardano on the
@@ -346,7 +348,10 @@ def _block(
     return z.T, bound.T
 
 
-def _run(A: FloatArray, polish: int, tol: float, fallback: bool, sort: bool):
+def _run(
+    A: FloatArray, polish: int, tol: float, fallback: bool, sort: bool
+) -> tuple[ComplexArray, FloatArray]:
+    """Blocked driver: eigenvalues and bounds of a stack (..., n, n)."""
     n = A.shape[-1]
     shape = A.shape[:-2]
     A = A.reshape(-1, n, n)

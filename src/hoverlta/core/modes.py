@@ -246,7 +246,7 @@ def state_groups(state_names: tuple[str, ...] | list[str]) -> NDArray[np.intp]:
     return np.array(out, dtype=np.intp)
 
 
-def _states(n: int, state_names, axis: str) -> tuple[str, ...]:
+def _states(n: int, state_names: tuple[str, ...] | list[str] | None, axis: str) -> tuple[str, ...]:
     if axis not in AXIS_STATES:
         raise ValueError(f"axis must be one of {sorted(AXIS_STATES)}, got {axis!r}")
     names = tuple(AXIS_STATES[axis] if state_names is None else state_names)
