@@ -256,13 +256,16 @@ def _roots(c: list[FloatArray]) -> ComplexArray:
 def _polish(
     z: ComplexArray, c: list[FloatArray], ca: list[FloatArray], steps: int
 ) -> tuple[ComplexArray, FloatArray]:
-    """Newton steps on the monic polynomial, then a first-order error bound.
+    """Newton steps on the monic polynomial with a first-order error bound.
 
     ``z`` has shape (n, m); ``c`` and ``ca`` hold (m,) coefficients and
-    absolute-term sums. The bound is the first-order estimate
-    ``(2 |p(z)| + gamma sum_k ca_k |z|^(n-k)) / |p'(z)|`` [same unit as z]
-    (``ca_0 = 1``), zero where the numerator is exactly zero (structural zero
-    roots), ``inf`` where ``p'(z) = 0`` otherwise.
+    absolute-term sums. At the last iterate ``s`` before the last step the
+    bound is ``(2 |p(s)| + gamma sum_k ca_k |s|^(n-k)) / |p'(s)|`` (``ca_0 = 1``)
+    [unit of z]: twice the Newton correction plus the effect of the rounding
+    errors of the coefficients, an over-estimate for the returned root
+    ``s - p(s)/p'(s)``. It is 0 where the numerator is exactly 0 (structural
+    zero roots) and ``inf`` where ``p'(s) = 0`` otherwise. With ``steps = 0``
+    the roots are returned unchanged with their bound.
     """
     cc = [ci.astype(np.complex128) for ci in c]
 
@@ -277,23 +280,24 @@ def _polish(
                 df += f
         return f, df
 
-    for _ in range(steps):
+    for i in range(max(steps, 1)):
         f, df = horner(z)
+        if i == max(steps, 1) - 1:
+            az = np.abs(z)
+            s = az + ca[0]
+            for cak in ca[1:]:
+                s *= az
+                s += cak
+            num = 2.0 * np.abs(f) + _GAMMA * s
+            bound = np.where(num == 0.0, 0.0, num / np.abs(df))
+        if steps == 0:
+            break
         # p' = 0 only at exact multiple roots (structural zeros), where p = 0 too
         np.divide(f, df, out=f, where=df != 0.0)
         # a step larger than _MAX_STEP is rounding noise divided by a near-zero
         # p' (multiple root) or a poor start: skip it; the bound then decides
         np.copyto(f, 0.0, where=np.abs(f) > _MAX_STEP * (1.0 + np.abs(z)))
         z = z - f
-    f, df = horner(z)
-    az = np.abs(z)
-    s = az + ca[0]
-    for cak in ca[1:]:
-        s *= az
-        s += cak
-    num = 2.0 * np.abs(f) + _GAMMA * s  # 2: margin over the first-order estimate
-    adf = np.abs(df)
-    bound = np.where(num == 0.0, 0.0, num / adf)
     return z, bound
 
 
@@ -393,17 +397,34 @@ def eigvals4(
     return z
 
 
-def eigvals4_bound(A: ArrayLike, polish: int = 1) -> tuple[ComplexArray, FloatArray]:
+def eigvals4_bound(
+    A: ArrayLike, polish: int = 1, tol: float = 1e-10
+) -> tuple[ComplexArray, FloatArray]:
     """Closed-form eigenvalues of 4x4 matrices with their error bounds, no fallback.
+
+    The same computation as :func:`eigvals4` without the LAPACK fallback:
+    :func:`eigvals4` recomputes exactly the matrices with a root whose
+    ``bound > tol * (1 + |lambda|)``.
+
+    Parameters
+    ----------
+    A : array_like, shape (..., 4, 4)
+        Real, finite matrices [1/s].
+    polish : int
+        Newton steps for every matrix [-].
+    tol : float
+        Roots whose bound exceeds ``tol * (1 + |lambda|)`` get up to two more
+        Newton steps [1/s]; ``numpy.inf``: none.
 
     Returns
     -------
     eigenvalues : numpy.ndarray of complex, shape (..., 4)
         Unsorted closed-form eigenvalues [1/s].
     bound : numpy.ndarray, shape (..., 4)
-        First-order rounding-error bound of each [1/s]; ``inf`` at a multiple root.
+        First-order error estimate of each [1/s] (see ``docs/modes.md``);
+        ``inf`` at a multiple root.
     """
-    return _run(_check(A, 4), polish, np.inf, False, False)
+    return _run(_check(A, 4), polish, tol, False, False)
 
 
 def eigvals3(
