@@ -150,12 +150,19 @@ def test_lateral_instant_center(bi):
     )
 
 
-def test_lateral_ic_below_axis_with_paper_dc_positions(bi_paper):
-    # txt_ZICstar_axis: 9.4 ft below the hull axis; matched with the empty-vehicle DC
-    # positions (model-notes: the paper's apparent convention)
-    below = bi_paper.sections()["instant_centers"][3]
-    assert below.key == "Z_IC_lateral_below_axis"
-    assert below.value / FT == pytest.approx(
+@pytest.mark.xfail(
+    strict=True,
+    reason=(
+        "txt_ZICstar_axis: 9.4 ft below the hull axis with Z*_IC = 1.97 ft needs Z*_DC = "
+        "12.63 ft; the empty-vehicle DC (12.75 ft, IC 1.96 ft) gives 9.28 ft and the loaded DC "
+        "(11.81 ft, IC 1.97 ft) 10.22 ft: the paper's two lateral numbers do not agree"
+    ),
+)
+@pytest.mark.parametrize("convention", ["consistent", "paper"])
+def test_lateral_ic_below_axis(convention):
+    r = analyze_mass(load_vehicle("birotor").with_options(dc_convention=convention))
+    below = {row.key: row.value for row in r.sections()["instant_centers"]}
+    assert below["Z_IC_lateral_below_axis"] / FT == pytest.approx(
         published("txt_ZICstar_axis"), abs=printed_tolerance("txt_ZICstar_axis")
     )
 
@@ -164,7 +171,7 @@ def test_lateral_ic_below_axis_with_paper_dc_positions(bi_paper):
     strict=True,
     reason=(
         "txt_ZIC: the closed form -Z_A/(M'_x omega_theta^2) with the Appendix inputs gives "
-        "62.18 ft (consistent DC) or 62.00 ft (empty-vehicle DC); 62.7 is reached only with "
+        "62.18 ft (consistent DC) or 62.08 ft (empty-vehicle DC); 62.7 is reached only with "
         "the tail inertia also in pitch (62.83 / 62.65 ft). Agreement is 0.8 %, not the "
         "printed 0.05 ft."
     ),
@@ -184,8 +191,8 @@ def test_longitudinal_instant_center_within_one_percent(bi, bi_paper):
     strict=True,
     reason=(
         "txt_ZIC_envelope: 3.75 ft above the envelope needs Z_DC = 1.85 ft (empty-vehicle DC) "
-        "together with Z_IC = 62.7 ft; hoverlta gets 2.98 ft (consistent) and 3.04 ft "
-        "(empty-vehicle DC) because Z_IC is 62.2 / 62.0 ft (see txt_ZIC)."
+        "together with Z_IC = 62.7 ft; hoverlta gets 2.98 ft (consistent) and 3.12 ft "
+        "(empty-vehicle DC) because Z_IC is 62.2 / 62.1 ft (see txt_ZIC)."
     ),
 )
 @pytest.mark.parametrize("convention", ["consistent", "paper"])

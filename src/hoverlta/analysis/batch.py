@@ -310,7 +310,13 @@ def evaluate(a: VehicleArrays, in_plane: bool = False) -> BatchResult:
     k_cg = restoring_stiffness(props.Z_A, props.buoyancy, a.r_B)
     g_cg = rotor_controls(terms)
     paper = hover_model(
-        props.mass_matrix, props.dc.transform, k_cg, rotor_damping(terms), g_cg, paper=True
+        props.mass_matrix,
+        props.dc.transform,
+        k_cg,
+        rotor_damping(terms),
+        g_cg,
+        paper=True,
+        inertia_dc=props.dc.inertia,
     )
     coupled = hover_model(
         props.mass_matrix, props.dc.transform, k_cg, rotor_damping(terms, in_plane=in_plane), g_cg

@@ -58,6 +58,22 @@ class MassResult:
         dc_matrix = transformed_mass_matrix(self.props.mass_matrix, self.props.dc.transform)
         return float(np.max(np.abs(dc_matrix[..., :3, 3:])))
 
+    def warnings(self) -> list[str]:
+        """Physical warnings about the vehicle (not input errors)."""
+        out = []
+        p = self.props
+        if float(p.pitch_stiffness) <= 0:
+            out.append(
+                "statically unstable in pitch: the pitch spring about the DC is not "
+                "positive (CB not far enough above the DC); no pitch frequency"
+            )
+        if float(p.roll_stiffness) <= 0:
+            out.append(
+                "statically unstable in roll: the roll spring about the DC is not "
+                "positive; no roll frequency"
+            )
+        return out
+
     @property
     def longitudinal_ic_height(self) -> float:
         """Longitudinal instant center above the CG [m]."""
@@ -163,7 +179,7 @@ class MassResult:
                     "residual_coupling",
                     "Coupling left in DC coordinates (6x6 check)",
                     self.max_residual_coupling,
-                    "dimensionless",
+                    "mass_length",
                     note="kg m; zero for the consistent convention",
                 ),
             ],
@@ -233,6 +249,7 @@ class MassResult:
             "frame": "body axes from the CG (x forward, y right, z down) [m]",
         }
         out["mass_matrix"] = self.props.mass_matrix.tolist()
+        out["warnings"] = self.warnings()
         return out
 
 

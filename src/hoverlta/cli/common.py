@@ -11,6 +11,7 @@ from typing import Annotated, Any
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 
 from hoverlta.analysis.rows import Row
@@ -135,10 +136,10 @@ def run_guarded(fn, *args, **kwargs):
     try:
         return fn(*args, **kwargs)
     except InputError as exc:
-        err_console().print(f"[bold red]error:[/] {exc.message}", markup=True, soft_wrap=True)
+        err_console().print(f"[bold red]error:[/] {escape(exc.message)}", soft_wrap=True)
         raise typer.Exit(EXIT_INPUT) from None
     except ValueError as exc:
-        err_console().print(f"[bold red]error:[/] {exc}", markup=True, soft_wrap=True)
+        err_console().print(f"[bold red]error:[/] {escape(str(exc))}", soft_wrap=True)
         raise typer.Exit(EXIT_INPUT) from None
     except KeyboardInterrupt:
         err_console().print("interrupted")
@@ -149,9 +150,8 @@ def run_guarded(fn, *args, **kwargs):
         if os.environ.get("HOVERLTA_DEBUG"):
             raise
         err_console().print(
-            f"[bold red]internal error:[/] {type(exc).__name__}: {exc} "
+            f"[bold red]internal error:[/] {type(exc).__name__}: {escape(str(exc))} "
             "(set HOVERLTA_DEBUG=1 for the traceback)",
-            markup=True,
             soft_wrap=True,
         )
         raise typer.Exit(1) from None

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from rich.markup import escape
+
 from hoverlta.analysis.mass import analyze_mass
 from hoverlta.cli.common import (
     FormatOpt,
@@ -10,6 +12,7 @@ from hoverlta.cli.common import (
     UnitsOpt,
     VehicleArg,
     console,
+    err_console,
     load_checked,
     print_json,
     rows_table,
@@ -38,6 +41,8 @@ def _mass(vehicle: str, payload: str | None, output: OutputFormat, units) -> Non
     for key, rows in result.sections().items():
         out.print()
         out.print(rows_table(TITLES[key], rows, system, show_given=(key == "added_mass")))
+    for w in result.warnings():
+        err_console().print(f"[yellow]warning:[/] {escape(w)}")
 
 
 def mass(

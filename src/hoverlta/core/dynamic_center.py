@@ -114,8 +114,9 @@ def dynamic_center(
         Mass matrix used to *place* the DC. ``None`` (default, the consistent
         model) uses ``mass_matrix``. The paper's numbers are matched better by
         placing the DC with the empty vehicle's matrix while keeping the loaded
-        masses and inertias; then ``J_DC = J - T^T M_t T`` and the coupling the
-        placement leaves is reported in ``residual_coupling``.
+        masses and inertias; then ``J_DC`` is the parallel-axis inertia about
+        that point and the coupling the placement leaves is reported in
+        ``residual_coupling`` (the paper's model drops it).
 
     Returns
     -------
@@ -128,8 +129,11 @@ def dynamic_center(
     c = m[..., :3, 3:]
     j = m[..., 3:, 3:]
     tt = np.swapaxes(t, -1, -2)
-    # consistent: J - C^T M_t^-1 C; both cases: the paper's J - T^T M_t T
-    j_dc = j - tt @ mt @ t
+    ct = np.swapaxes(c, -1, -2)
+    # the inertia about the DC point(s): the rotational block of P^-T M P^-1, i.e.
+    # the parallel-axis transfer of every mass; equals J - C^T M_t^-1 C for the
+    # consistent DC, and is J - T^T C - C^T T + T^T M_t T for a DC placed otherwise
+    j_dc = j - tt @ c - ct @ t + tt @ mt @ t
     return DynamicCenter(
         transform=t, translational_mass=mt, inertia=j_dc, residual_coupling=c - mt @ t
     )

@@ -188,6 +188,7 @@ def hover_model(
     damping_cg: NDArray,
     controls_cg: NDArray,
     paper: bool = False,
+    inertia_dc: NDArray | None = None,
 ) -> HoverModel:
     """Assemble the 8-state hover model about the dynamic centers.
 
@@ -208,6 +209,11 @@ def hover_model(
         coordinates, i.e. no product of inertia and no residual coupling, and no
         longitudinal/lateral cross terms: use :attr:`HoverModel.longitudinal`
         and :attr:`HoverModel.lateral`, whose cross terms are then zeroed).
+    inertia_dc : numpy.ndarray, shape (..., 3, 3), optional
+        Inertia about the DCs to use in the paper's model (the
+        :class:`~hoverlta.core.dynamic_center.DynamicCenter` ``inertia``, which
+        for a DC placed with the empty vehicle is the paper's
+        ``I' - M' Z_DC^2 - ...``); default: from the transformed mass matrix.
 
     Returns
     -------
@@ -217,7 +223,10 @@ def hover_model(
     p_inv_t = np.swapaxes(p_inv, -1, -2)
     m_dc = p_inv_t @ mass_matrix @ p_inv
     if paper:
-        m_dc = np.diagonal(m_dc, axis1=-2, axis2=-1)[..., :, None] * np.eye(6)
+        diag = np.diagonal(m_dc, axis1=-2, axis2=-1).copy()
+        if inertia_dc is not None:
+            diag[..., 3:] = np.diagonal(inertia_dc, axis1=-2, axis2=-1)
+        m_dc = diag[..., :, None] * np.eye(6)
     d_dc = p_inv_t @ damping_cg @ p_inv
     k_dc = moments_about_dc(stiffness_cg[..., :, :2], transform)
     g_dc = moments_about_dc(controls_cg, transform)

@@ -132,12 +132,17 @@ class MassProperties:
     @property
     def omega_theta(self) -> NDArray[np.float64]:
         """Undamped pitch frequency, ``sqrt(-dM/dtheta|DC / I'_yyDC)`` [rad/s]."""
-        return np.sqrt(self.pitch_stiffness / self.I_yy_DC)
+        return _sqrt_or_nan(self.pitch_stiffness / self.I_yy_DC)
 
     @property
     def omega_phi(self) -> NDArray[np.float64]:
         """Undamped roll frequency, ``sqrt(-dL/dphi|DC / I'_xxDC)`` [rad/s]."""
-        return np.sqrt(self.roll_stiffness / self.I_xx_DC)
+        return _sqrt_or_nan(self.roll_stiffness / self.I_xx_DC)
+
+    @property
+    def statically_stable(self) -> NDArray[np.bool_]:
+        """Positive pitch and roll springs about the DCs (CB high enough above the DC)."""
+        return (self.pitch_stiffness > 0) & (self.roll_stiffness > 0)
 
     @property
     def Z_IC(self) -> NDArray[np.float64]:
@@ -149,6 +154,13 @@ class MassProperties:
     def Z_IC_lateral(self) -> NDArray[np.float64]:
         """Lateral instant center above the lateral DC, ``-Z_A / (M'_y omega_phi^2)`` [m]."""
         return -self.Z_A / (self.M_y * self.omega_phi**2)
+
+
+def _sqrt_or_nan(x: NDArray) -> NDArray[np.float64]:
+    """Square root of a spring over an inertia; NaN (no frequency) when the spring is
+    negative (statically unstable), without a floating-point warning."""
+    x = np.asarray(x, dtype=float)
+    return np.sqrt(np.where(x >= 0, x, np.nan))
 
 
 def _added_matrix(hull_mass, hull_inertia, r_B, tail_mass, tail_inertia, r_T) -> NDArray:

@@ -26,7 +26,7 @@ def _tail(f: VehicleFile) -> Tail:
     t = f.tail
     inertia = None
     if t.added_inertia is not None:
-        values = [0.0, 0.0, 0.0]
+        values: list[float | None] = [None, None, None]
         for axis in t.added_inertia_axes:
             values[_AXES[axis]] = t.added_inertia
         inertia = tuple(values)
@@ -63,6 +63,10 @@ def _cross_checks(f: VehicleFile, source: str | None) -> None:
                     f"disks need {(a.diameter + b.diameter) / 2:.3g} m",
                 )
             )
+    mixing_names = [m.name for m in f.mixings]
+    for i, name in enumerate(mixing_names):
+        if name in mixing_names[:i]:
+            problems.append(FieldProblem(f"mixings[{i}].name", f"duplicate mixing name {name!r}"))
     for i, m in enumerate(f.mixings):
         for control in ("collective", "longitudinal_cyclic", "lateral_cyclic"):
             for rotor in getattr(m, control):

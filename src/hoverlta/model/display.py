@@ -39,6 +39,7 @@ SI_UNIT = {
     "speed_per_angle": "m/s/rad",
     "per_time": "1/s",
     "speed_per_time": "m/s",
+    "mass_length": "kg*m",
     "dimensionless": "",
     "count": "",
 }
@@ -61,6 +62,7 @@ DISPLAY = {
         "mass": "slug",
         "force": "lbf",
         "moment": "lbf*ft",
+        "mass_length": "slug*ft",
         "inertia": "slug*ft^2",
         "density": "slug/ft^3",
         "angle": "deg",

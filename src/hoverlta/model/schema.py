@@ -9,6 +9,7 @@ docs/vehicle-file.md.
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Literal
 
 from pydantic import BaseModel, BeforeValidator, Field, model_validator
@@ -37,9 +38,18 @@ from hoverlta.model.fields import (
     PositiveSpecificLift,
     PositiveVolume,
     count,
-    quantity,
 )
-from hoverlta.model.units import mass_or_weight_to_kg
+from hoverlta.model.units import mass_or_weight_to_kg, to_si
+
+
+def _altitude(value: object) -> float:
+    h = to_si(value, "length")
+    if not -610.0 <= h <= 20_000.0:
+        raise ValueError(f"the standard atmosphere covers -610 m to 20 km, got {h:g} m")
+    return h
+
+
+Altitude = Annotated[float, BeforeValidator(_altitude)]
 
 
 def _payload(value: object) -> float:
@@ -65,7 +75,7 @@ class VehicleSection(BaseModel):
 class AtmosphereSection(BaseModel):
     model_config = STRICT
     density: PositiveDensity | None = None
-    altitude: Length | None = None
+    altitude: Altitude | None = None
 
     @model_validator(mode="after")
     def _one_of(self):
@@ -202,6 +212,10 @@ class RotorSection(BaseModel):
 
     @model_validator(mode="after")
     def _table(self):
+        if self.twist_law != "tabulated" and self.twist_table is not None:
+            raise ValueError("twist_table is only used with twist_law = 'tabulated'")
+        if self.twist_law == "tabulated" and self.twist != 0.0:
+            raise ValueError("with twist_law = 'tabulated' the twist is the table: drop 'twist'")
         if self.twist_law == "tabulated":
             if not self.twist_table or len(self.twist_table) < 2:
                 raise ValueError("twist_law 'tabulated' needs a twist_table of >= 2 [x, angle]")
@@ -211,7 +225,17 @@ class RotorSection(BaseModel):
         return self
 
 
-ControlMap = dict[str, quantity("angle")]
+def _gearing(value: object) -> float:
+    """A mixing weight: a plain gearing ratio, or the deflection per degree of mixing."""
+    if isinstance(value, int | float) and not isinstance(value, bool):
+        if not math.isfinite(value):
+            raise ValueError(f"value must be finite, got {value!r}")
+        return float(value)
+    # "0.73 deg" is read as in the paper's Table 2: 0.73 deg of control per deg of mixing
+    return to_si(value, "angle") / (math.pi / 180.0)
+
+
+ControlMap = dict[str, Annotated[float, BeforeValidator(_gearing)]]
 
 
 class MixingSection(BaseModel):

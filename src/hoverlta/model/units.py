@@ -63,6 +63,15 @@ def _parse(value: object) -> pint.Quantity:
         raise UnitError(f"cannot read {value!r} as a quantity ({type(exc).__name__})") from None
 
 
+_ANGLE_UNITS = ("radian", "degree", "revolution", "turn", "arcminute", "arcsecond", "grade")
+
+
+def _has_angle(q: pint.Quantity) -> bool:
+    """Whether the unit names an angle (rad/s, deg/s, rpm), not just 1/time (Hz)."""
+    names = [name for name, _ in q.unit_items()]
+    return any(a in name for name in names for a in _ANGLE_UNITS)
+
+
 def to_si(value: object, kind: str) -> float:
     """Convert a quantity from a file to a float in hoverlta's SI unit.
 
@@ -93,12 +102,22 @@ def to_si(value: object, kind: str) -> float:
     try:
         out = float(q.to(target).magnitude)
     except pint.errors.DimensionalityError:
+        noun = kind.replace("_", " ")
         raise UnitError(
-            f'wrong dimension: {value!r} is not a {kind.replace("_", " ")} (e.g. "{example}")'
+            f'wrong dimension: {value!r} is not {_article(kind)} {noun} (e.g. "{example}")'
         ) from None
+    if kind == "angular_velocity" and not _has_angle(q):
+        raise UnitError(
+            f'ambiguous unit in {value!r}: write an angle per time ("48 rad/s", "460 rpm"); '
+            "Hz or 1/s would be read as rad/s"
+        )
     if not math.isfinite(out):
         raise UnitError(f"value must be finite, got {value!r}")
     return out
+
+
+def _article(kind: str) -> str:
+    return "an" if kind[0] in "aeiou" else "a"
 
 
 def mass_or_weight_to_kg(value: object, g: float) -> float:

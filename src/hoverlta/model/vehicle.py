@@ -80,14 +80,15 @@ class Tail:
         ``M_AT`` in y and z [kg]; ``None`` to estimate it from ``fins``.
     added_inertia : tuple of float or None
         Added inertia of the tail about its centre in roll, pitch, yaw
-        [kg m^2]; ``None`` to estimate (roll) from ``fins``.
+        [kg m^2]; ``None`` (whole or per axis) to estimate from ``fins`` (roll)
+        or take zero.
     fins : Fins or None
         Geometry for the estimate.
     """
 
     arm: float
     added_mass: float | None = None
-    added_inertia: tuple[float, float, float] | None = None
+    added_inertia: tuple[float | None, float | None, float | None] | None = None
     fins: Fins | None = None
 
 
