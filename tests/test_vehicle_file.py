@@ -156,6 +156,38 @@ CORPUS = [
         "rotor_defaults.blades",
         "whole number",
     ),
+    (
+        "altitude-out-of-range",
+        lambda t: _sub(t, r"^density = .*$", 'altitude = "30 km"'),
+        "atmosphere.altitude",
+        "standard atmosphere",
+    ),
+    (
+        "rotor-speed-in-hertz",
+        lambda t: _sub(t, r"^rotor_speed = .*$", 'rotor_speed = "8 Hz"'),
+        "rotor_defaults.rotor_speed",
+        "ambiguous unit",
+    ),
+    (
+        "twist-table-with-hyperbolic-law",
+        lambda t: _sub(
+            t, r"^twist = .*$", 'twist = "6.5 deg"\ntwist_table = [[0.0, "1 deg"], [1.0, "0 deg"]]'
+        ),
+        "rotors[0]",
+        "only used with",
+    ),
+    (
+        "duplicate-mixing-name",
+        lambda t: t + '\n[[mixings]]\nname = "m"\n\n[[mixings]]\nname = "m"\n',
+        "mixings[1].name",
+        "duplicate mixing",
+    ),
+    (
+        "markup-in-value",
+        lambda t: _sub(t, r"^Z_B = .*$", 'Z_B = "[/] ft"'),
+        "buoyancy.Z_B",
+        "cannot read",
+    ),
 ]
 
 
@@ -278,3 +310,27 @@ def test_rotor_defaults_merge_and_override():
     v2 = read_vehicle_text(text)
     assert v2.rotors[1].diameter == pytest.approx(20 * 0.3048)
     assert v2.rotors[0].diameter == pytest.approx(25 * 0.3048)
+
+
+@pytest.mark.parametrize(
+    "pattern, replacement, path, words",
+    [
+        (r"^buoyant_force = .*$", 'buoyant_force = "10000 lbf"', "buoyancy", "cannot be trimmed"),
+        (r"^buoyant_force = .*$", 'buoyant_force = "150000 lbf"', "buoyancy", "cannot be trimmed"),
+        (r"^X_B = .*$", 'X_B = "2 ft"', "buoyancy.X_B", "pitching moment"),
+    ],
+)
+def test_vehicle_the_rotors_cannot_trim(tmp_path, pattern, replacement, path, words):
+    f = tmp_path / "heavy.toml"
+    f.write_text(_sub(BIROTOR, pattern, replacement))
+    for command in ("mass", "analyze"):
+        result = CliRunner().invoke(app, [command, str(f)])
+        assert result.exit_code == 2, result.output
+        assert f"{path}:" in result.output and words in result.output
+        assert "Traceback" not in result.output
+
+
+def test_payload_the_rotors_cannot_carry():
+    result = CliRunner().invoke(app, ["analyze", "birotor", "--payload", "20000 lbf"])
+    assert result.exit_code == 2
+    assert "--payload" in result.output and "cannot be trimmed" in result.output
