@@ -1,1 +1,1 @@
-"""hoverlta.report."""
+"""The ``hoverlta reproduce`` report: HTML page, figures and comparison data."""
