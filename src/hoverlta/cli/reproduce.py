@@ -14,6 +14,7 @@ from hoverlta.cli.common import (
     OutputFormat,
     console,
     err_console,
+    fmt,
     print_json,
     run_guarded,
 )
