@@ -1,0 +1,267 @@
+"""``hoverlta rotor`` (per-rotor hover state) and ``hoverlta rotor-curve`` (paper Fig. 3)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import numpy as np
+import typer
+from rich.table import Table
+
+from hoverlta.analysis.hover import analyze
+from hoverlta.analysis.rotor_curve import (
+    DEFAULT_TWISTS,
+    CurveTrimError,
+    RotorCurve,
+    RotorReport,
+    rotor_curve_for_vehicle,
+    rotor_report,
+)
+from hoverlta.cli.analyze import RotorModelOpt
+from hoverlta.cli.common import (
+    FormatOpt,
+    OutputFormat,
+    PayloadOpt,
+    UnitsOpt,
+    VehicleArg,
+    console,
+    fmt,
+    load_checked,
+    print_json,
+    run_guarded,
+)
+from hoverlta.model.display import to_display
+from hoverlta.model.errors import problem
+from hoverlta.model.units import UnitError, to_si
+from hoverlta.plotting.rotor import FORMATS, write_fig3
+
+#: (key, label, kind) of the ``hoverlta rotor`` tables
+_STATE_ROWS = (
+    ("thrust", "trim thrust T", "force"),
+    ("C_T", "thrust coefficient C_T", "dimensionless"),
+    ("theta0", "trim collective theta0", "angle"),
+    ("induced_velocity", "induced velocity v_i (ideal, uniform)", "speed"),
+    ("induced_power", "induced power T v_i", "power"),
+    ("figure_of_merit", "figure of merit FM", "dimensionless"),
+    ("transmission_efficiency", "transmission efficiency eta", "dimensionless"),
+    ("shaft_power", "shaft power T v_i / (FM eta)", "power"),
+    ("torque", "torque Q (blade element, Cd0)", "moment"),
+    ("torque_power", "torque power Q Omega", "power"),
+    ("C_Q", "torque coefficient C_Q", "dimensionless"),
+)
+_DERIVATIVE_ROWS = (
+    ("T_theta0", "T_theta0 = dT/dtheta0", "force_per_angle"),
+    ("T_w", "T_w = dT/dw_s (w_s down)", "force_per_speed"),
+    ("T_Omega", "T_Omega = dT/dOmega", "force_per_rate"),
+    ("Q_theta0", "Q_theta0 = dQ/dtheta0", "moment_per_angle"),
+    ("Q_w", "Q_w = dQ/dw_s (w_s down)", "moment_per_speed"),
+    ("Q_Omega", "Q_Omega = dQ/dOmega", "moment_per_rate"),
+)
+_TABLE_STEP = 0.001  # C_T spacing of the rotor-curve tables
+
+VehicleOpt = Annotated[
+    str | None,
+    typer.Option(
+        "--vehicle",
+        help="Take the blade (sigma, a) from this vehicle: bundled name or TOML path "
+        "(default: birotor, sigma 0.089, a 5.73/rad).",
+    ),
+]
+RotorOpt = Annotated[
+    str | None, typer.Option("--rotor", help="Rotor of the vehicle (default: its first).")
+]
+TwistOpt = Annotated[
+    list[str] | None,
+    typer.Option(
+        "--twist",
+        help='Hyperbolic wash-out twist with its unit, repeatable (default: "0 deg" "3 deg" '
+        '"6.5 deg" "10 deg").',
+    ),
+]
+OutOpt = Annotated[
+    Path, typer.Option("--out", "-o", help="Figure file, .png or .svg (written atomically).")
+]
+SvgOpt = Annotated[bool, typer.Option("--svg", help="Also write the figure as SVG.")]
+
+
+def _table(title: str, *columns: str) -> Table:
+    t = Table(title=title, title_justify="left", show_edge=False, pad_edge=False)
+    for i, c in enumerate(columns):
+        t.add_column(c, justify="left" if i == 0 else "right")
+    return t
+
+
+# ---------------------------------------------------------------- hoverlta rotor
+
+
+def _print_report(report: RotorReport, system: str) -> None:
+    out = console()
+    names = [r["rotor"] for r in report.rotors]
+    payload, mu = to_display(report.payload_mass, "mass", system)
+    model = "annular momentum" if report.rotor_model == "annular" else "uniform inflow, Eq. 10"
+    out.print(
+        f"[bold]{report.vehicle}[/]: payload {fmt(payload)} {mu}, rotor model "
+        f"{report.rotor_model} ({model})"
+    )
+    for title, rows in (
+        ("Rotor trim and power (hover)", _STATE_ROWS),
+        ("Rotor derivatives (inputs of the paper's Eqs. 8-9)", _DERIVATIVE_ROWS),
+    ):
+        t = _table(title, "quantity", "unit", *names)
+        for key, label, kind in rows:
+            unit = to_display(1.0, kind, system)[1]
+            cells = [fmt(to_display(r[key], kind, system)[0]) for r in report.rotors]
+            t.add_row(label, unit, *cells)
+        out.print(t)
+
+
+def _rotor(vehicle, payload, output, units, rotor_model) -> None:
+    v = load_checked(vehicle, payload, rotor_model=rotor_model)
+    report = rotor_report(analyze(v))
+    if output is OutputFormat.json:
+        print_json(report.to_dict())
+        return
+    _print_report(report, units.value if units is not None else v.display_units)
+
+
+def rotor(
+    vehicle: VehicleArg,
+    payload: PayloadOpt = None,
+    rotor_model: RotorModelOpt = None,
+    units: UnitsOpt = None,
+    output: FormatOpt = OutputFormat.table,
+) -> None:
+    """Per-rotor trim thrust, C_T, collective, induced velocity, power and six derivatives."""
+    run_guarded(_rotor, vehicle, payload, output, units, rotor_model)
+
+
+# ---------------------------------------------------------- hoverlta rotor-curve
+
+
+def _parse_twists(values: list[str] | None) -> tuple[float, ...]:
+    if not values:
+        return DEFAULT_TWISTS
+    out = []
+    for value in values:
+        try:
+            out.append(to_si(value, "angle"))
+        except UnitError as exc:
+            raise problem("--twist", str(exc)) from None
+    return tuple(out)
+
+
+def _check_out(out: Path) -> None:
+    if out.suffix.lower().lstrip(".") not in FORMATS:
+        raise problem("--out", f"{str(out)!r}: the file name must end in .png or .svg")
+    parent = out.parent if str(out.parent) else Path(".")
+    if not parent.is_dir():
+        raise problem("--out", f"{str(out)!r}: the directory {str(parent)!r} does not exist")
+
+
+def _print_curve(curve: RotorCurve, files: list[Path]) -> None:
+    out = console()
+    sa2 = 0.5 * curve.solidity * curve.lift_slope
+    twists = [f"{np.rad2deg(t):g} deg" for t in curve.twists]
+    out.print(
+        f"[bold]Fig. 3[/]: blade of {curve.rotor} (sigma {curve.solidity:g}, "
+        f"a {curve.lift_slope:g}/rad), annular momentum, hyperbolic wash-out twist theta_h; "
+        f"Eq. 10 = uniform inflow"
+    )
+    steps = np.arange(
+        np.ceil(curve.C_T.min() / _TABLE_STEP - 1e-9), np.floor(curve.C_T.max() / _TABLE_STEP) + 1
+    )
+    idx = sorted({curve.index(k * _TABLE_STEP) for k in steps})
+    for title, ys, eq in (
+        (
+            f"(2/(a sigma)) dC_T/dtheta0 [1/rad]; dC_T/dtheta0 = value x {sa2:.4g}",
+            curve.normalised_theta0,
+            curve.eq10_normalised_theta0,
+        ),
+        (
+            f"(2/(a sigma)) dC_T/dwbar [-], wbar = w_s/(Omega R); dC_T/dwbar = value x {sa2:.4g}",
+            curve.normalised_wbar,
+            curve.eq10_normalised_wbar,
+        ),
+    ):
+        t = _table(title, "C_T", *twists, "Eq. 10")
+        for i in idx:
+            t.add_row(
+                f"{curve.C_T[i]:.4f}",
+                *[f"{ys[j, i]:.4f}" for j in range(len(twists))],
+                f"{eq[i]:.4f}",
+            )
+        out.print(t)
+    ref = curve.reference_C_T
+    if ref is not None:
+        z = curve.index(0.0)
+        t = _table(
+            f"Zero thrust against C_T = {ref:.4f} (largest trim point; "
+            "paper: 'about a factor of 2')",
+            "twist",
+            "theta0 at C_T = 0 [deg]",
+            "dC_T/dtheta0 at 0 [1/rad]",
+            f"at {ref:.4f} [1/rad]",
+            "ratio",
+        )
+        for j, label in enumerate(twists):
+            theta_zero = np.rad2deg(curve.theta0[j, z]) if curve.C_T[z] == 0.0 else np.nan
+            t.add_row(
+                label,
+                fmt(float(theta_zero), 4),
+                f"{curve.zero_C_T_theta0[j]:.4f}",
+                f"{curve.reference_C_T_theta0[j]:.4f}",
+                f"{curve.zero_thrust_ratio[j]:.3f}",
+            )
+        out.print(t)
+    t = _table(
+        "Trim points marked (annular, each rotor's own blade and twist)",
+        "configuration",
+        "rotors",
+        "C_T",
+        "theta0 [deg]",
+        "twist [deg]",
+        "(2/(a sigma)) dC_T/dtheta0",
+        "dC_T/dtheta0 [1/rad]",
+        "(2/(a sigma)) dC_T/dwbar",
+    )
+    for p in curve.trim_points:
+        t.add_row(
+            p.configuration,
+            "/".join(p.rotors),
+            f"{p.C_T:.4f}",
+            f"{np.rad2deg(p.theta0):.3f}",
+            f"{np.rad2deg(p.twist):g}",
+            f"{p.normalised_theta0:.4f}",
+            f"{p.C_T_theta0:.4f}",
+            f"{p.normalised_wbar:.4f}",
+        )
+    out.print(t)
+    out.print("figure: " + ", ".join(str(f) for f in files))
+
+
+def _rotor_curve(vehicle, rotor_name, twist, out, svg, output) -> None:
+    twists = _parse_twists(twist)
+    _check_out(out)
+    v = None if vehicle is None else load_checked(vehicle, None)
+    try:
+        curve = rotor_curve_for_vehicle(v, rotor=rotor_name, twists=twists)
+    except CurveTrimError as exc:
+        raise problem("--twist", str(exc)) from None
+    files = write_fig3(curve, out, svg=svg)
+    if output is OutputFormat.json:
+        print_json({"files": [str(f) for f in files], **curve.to_dict()})
+        return
+    _print_curve(curve, files)
+
+
+def rotor_curve(
+    vehicle: VehicleOpt = None,
+    rotor_name: RotorOpt = None,
+    twist: TwistOpt = None,
+    out: OutOpt = Path("fig3.png"),
+    svg: SvgOpt = False,
+    output: FormatOpt = OutputFormat.table,
+) -> None:
+    """Paper Fig. 3: dC_T/dtheta0 and dC_T/dwbar vs trim C_T per twist (figure and numbers)."""
+    run_guarded(_rotor_curve, vehicle, rotor_name, twist, out, svg, output)
