@@ -449,12 +449,12 @@ def figure4_steady_states(
             f"{calibrated.drag_coefficient:.3f} ({calibrated.calibration_note})"
         )
     col = np.radians(np.linspace(0.0, 5.0, 51)) if collective is None else collective
-    lat = np.radians(np.linspace(0.0, 15.0, 61)) if lateral_cyclic is None else lateral_cyclic
+    lat = np.radians(np.linspace(0.0, 15.0, 151)) if lateral_cyclic is None else lateral_cyclic
     lat = np.asarray(lat, dtype=float).reshape(-1)
     full = v.payload_mass
     pay = np.array([full, 0.75 * full, 0.5 * full, 0.25 * full] if payloads is None else payloads,
                    dtype=float)  # fmt: skip
-    sweep = np.linspace(0.0, full, 41) if payload_sweep is None else payload_sweep
+    sweep = np.linspace(0.0, full, 201) if payload_sweep is None else payload_sweep
     sweep = np.asarray(sweep, dtype=float).reshape(-1)
     if np.any(pay < 0.0) or np.any(sweep < 0.0):
         raise ValueError("payloads must be non-negative")

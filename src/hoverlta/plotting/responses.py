@@ -1,0 +1,125 @@
+"""Figs. 6-9: time responses of the configurations, one panel per output.
+
+Draws a :class:`hoverlta.analysis.responses.ResponseSet`: one panel per
+output (the paper's Figs. 6-9: DC velocities and attitudes), every series
+(configuration) in each panel, one legend, axes in the paper's units (ft/s,
+deg/s, deg) or SI, and the figure's title naming the paper's figure and the
+input. Written atomically as PNG and/or SVG (:mod:`hoverlta.plotting.style`).
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from hoverlta.analysis.responses import OUTPUT_KINDS, ResponseSet
+from hoverlta.plotting.style import display_factor, new_figure, series_style, write_figure
+
+__all__ = ["LABELS", "response_figure", "write_response_figure"]
+
+#: Axis label of each output (sign conventions: z down, so w_DC > 0 is descent).
+LABELS = {
+    "u_DC": r"$u_{DC}$ (forward)",
+    "v_DC": r"$v_{DC}$ (right)",
+    "w_DC": r"$w_{DC}$ (down +)",
+    "p": r"roll rate $p$",
+    "q": r"pitch rate $q$",
+    "r": r"yaw rate $r$",
+    "phi": r"roll angle $\phi$",
+    "theta": r"pitch angle $\theta$",
+    "psi": r"heading $\psi$",
+}
+
+
+def _moving(rs: ResponseSet) -> tuple[str, ...]:
+    """Outputs that any series moves (for sets that list all outputs)."""
+    keep = []
+    for o in rs.outputs:
+        peak = max(float(np.max(np.abs(r.outputs[o]))) for r in rs.responses)
+        if peak > 1e-9:
+            keep.append(o)
+    return tuple(keep) or rs.outputs
+
+
+def response_figure(
+    rs: ResponseSet, units: str = "us", outputs: Sequence[str] | None = None
+) -> Figure:
+    """The figure of a response set (does not write it).
+
+    Parameters
+    ----------
+    rs : ResponseSet
+    units : {"us", "si"}
+        Display units: the paper's (ft/s, deg/s, deg) or SI (m/s, deg/s, deg).
+    outputs : sequence of str, optional
+        Panels; default the set's outputs (for a set of all outputs, those
+        that move).
+    """
+    if units not in ("us", "si"):
+        raise ValueError(f"units must be 'us' or 'si', got {units!r}")
+    panels = tuple(outputs) if outputs is not None else rs.outputs
+    if outputs is None and len(panels) > 4:
+        panels = _moving(rs)
+    ncols = 2 if len(panels) <= 4 else 3
+    nrows = int(np.ceil(len(panels) / ncols))
+    fig = new_figure(5.2 * ncols, 3.3 * nrows + 0.9)
+    axes = fig.subplots(nrows, ncols, squeeze=False, sharex=True)
+    handles = []
+    for k, o in enumerate(panels):
+        ax = axes.flat[k]
+        factor, unit = display_factor(OUTPUT_KINDS[o], units)
+        for i, r in enumerate(rs.responses):
+            (h,) = ax.plot(r.t, factor * r.outputs[o], label=r.label, **series_style(r.label, i))
+            if k == 0:
+                handles.append(h)
+        ax.axhline(0.0, color="0.6", linewidth=0.7, zorder=0)
+        ax.set_ylabel(f"{LABELS.get(o, o)} [{unit}]")
+        ax.grid(True, color="0.9", linewidth=0.6)
+        ax.set_xlim(float(rs.responses[0].t[0]), float(rs.responses[0].t[-1]))
+        ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4), useMathText=True)
+    for ax in axes[-1]:
+        ax.set_xlabel("time [s]")
+    for ax in axes.flat[len(panels) :]:
+        ax.set_visible(False)
+    for ax in axes[-2] if nrows > 1 else ():
+        if not ax.get_visible():
+            continue
+        ax.tick_params(labelbottom=True)
+    fig.suptitle(rs.title, fontsize=11.5)
+    fig.legend(
+        handles=handles,
+        loc="lower center",
+        ncol=min(len(handles), 4),
+        frameon=False,
+        bbox_to_anchor=(0.5, 0.0),
+        fontsize=9.5,
+    )
+    fig.tight_layout(rect=(0.0, 0.06 if len(handles) <= 4 else 0.1, 1.0, 0.97))
+    return fig
+
+
+def write_response_figure(
+    rs: ResponseSet,
+    path: str | os.PathLike,
+    formats: Iterable[str] | None = None,
+    units: str = "us",
+    outputs: Sequence[str] | None = None,
+) -> list[Path]:
+    """Draw a response set and write it atomically; return the written paths.
+
+    Parameters
+    ----------
+    rs : ResponseSet
+        E.g. :func:`hoverlta.analysis.responses.paper_figure_responses` (Figs. 6-9).
+    path : path-like
+        ``.png`` or ``.svg`` (or any stem with ``formats``).
+    formats : iterable of {"png", "svg"}, optional
+    units : {"us", "si"}
+    outputs : sequence of str, optional
+    """
+    fig = response_figure(rs, units=units, outputs=outputs)
+    return write_figure(fig, path, formats)
