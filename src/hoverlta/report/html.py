@@ -16,6 +16,8 @@ th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: right; verti
 th { background: #f3f3f3; } td.l, th.l { text-align: left; }
 tr.agrees .status { color: #176117; } tr.differs .status { color: #a8321e; font-weight: 600; }
 tr.input .status, tr.not-computed .status { color: #666; }
+tr.differs td { background: #fff4f1; }
+td.reason, .reason { min-width: 24em; }
 .reason { text-align: left; max-width: 34em; font-size: 0.92em; color: #333; }
 figure { margin: 1.5em 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
 figcaption { font-size: 0.9em; color: #333; }

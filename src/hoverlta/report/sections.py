@@ -41,8 +41,8 @@ def summary(rep: Reproduction) -> str:
 def _cmp_cells(c: Comparison) -> list[str]:
     return [
         esc(c.paper_text),
-        num(c.hoverlta, 4),
-        num(c.difference, 3),
+        num(c.hoverlta, 5),
+        "" if c.status == "input" else num(c.difference, 3),
         f'<span class="status">{esc(c.status)}</span>',
     ]
 
