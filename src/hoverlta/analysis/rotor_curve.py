@@ -575,6 +575,8 @@ class RotorReport:
         ``"annular"`` or ``"uniform"`` (Eq. 10).
     payload_mass : float
         [kg].
+    g : float
+        Gravity [m/s^2] (payload weight = payload_mass * g).
     rotors : tuple of dict
         Per rotor: the keys of
         :meth:`hoverlta.analysis.hover.HoverAnalysis.rotor_derivatives` (thrust
@@ -588,6 +590,7 @@ class RotorReport:
     vehicle: str
     rotor_model: str
     payload_mass: float
+    g: float
     rotors: tuple[dict, ...]
 
     def to_dict(self) -> dict:
@@ -596,6 +599,7 @@ class RotorReport:
             "units": "SI; angles in radians",
             "rotor_model": self.rotor_model,
             "payload_mass": self.payload_mass,
+            "payload_weight": self.payload_mass * self.g,
             "rotors": [dict(r) for r in self.rotors],
         }
 
@@ -628,5 +632,6 @@ def rotor_report(analysis: HoverAnalysis) -> RotorReport:
         vehicle=v.name,
         rotor_model=analysis.batch.arrays.rotor_model,
         payload_mass=float(v.payload_mass),
+        g=float(v.g),
         rotors=tuple(rows),
     )

@@ -7,6 +7,7 @@ from typing import Annotated
 
 import numpy as np
 import typer
+from rich.markup import escape
 from rich.table import Table
 
 from hoverlta.analysis.hover import analyze
@@ -86,10 +87,15 @@ SvgOpt = Annotated[bool, typer.Option("--svg", help="Also write the figure as SV
 
 
 def _table(title: str, *columns: str) -> Table:
-    t = Table(title=title, title_justify="left", show_edge=False, pad_edge=False)
+    """A table whose title and headers are plain text ("[deg]" is not rich markup)."""
+    t = Table(title=escape(title), title_justify="left", show_edge=False, pad_edge=False)
     for i, c in enumerate(columns):
-        t.add_column(c, justify="left" if i == 0 else "right")
+        t.add_column(escape(c), justify="left" if i == 0 else "right")
     return t
+
+
+def _add_row(t: Table, *cells: str) -> None:
+    t.add_row(*(escape(str(c)) for c in cells))
 
 
 # ---------------------------------------------------------------- hoverlta rotor
@@ -99,10 +105,11 @@ def _print_report(report: RotorReport, system: str) -> None:
     out = console()
     names = [r["rotor"] for r in report.rotors]
     payload, mu = to_display(report.payload_mass, "mass", system)
+    weight, wu = to_display(report.payload_mass * report.g, "force", system)
     model = "annular momentum" if report.rotor_model == "annular" else "uniform inflow, Eq. 10"
     out.print(
-        f"[bold]{report.vehicle}[/]: payload {fmt(payload)} {mu}, rotor model "
-        f"{report.rotor_model} ({model})"
+        f"[bold]{escape(report.vehicle)}[/]: payload {fmt(payload)} {mu} ({fmt(weight)} {wu}), "
+        f"rotor model {report.rotor_model} ({model})"
     )
     for title, rows in (
         ("Rotor trim and power (hover)", _STATE_ROWS),
@@ -112,7 +119,8 @@ def _print_report(report: RotorReport, system: str) -> None:
         for key, label, kind in rows:
             unit = to_display(1.0, kind, system)[1]
             cells = [fmt(to_display(r[key], kind, system)[0]) for r in report.rotors]
-            t.add_row(label, unit, *cells)
+            _add_row(t, label, unit, *cells)
+        out.print()
         out.print(t)
 
 
@@ -159,12 +167,22 @@ def _check_out(out: Path) -> None:
         raise problem("--out", f"{str(out)!r}: the directory {str(parent)!r} does not exist")
 
 
+def _f4(value: float) -> str:
+    return f"{float(value) + 0.0:.4f}"  # + 0.0: no "-0.0000"
+
+
+def _rotor_group(names: tuple[str, ...]) -> str:
+    """ "front" for front_left/front_right; "left/right" otherwise."""
+    heads = {n.split("_", 1)[0] for n in names}
+    return heads.pop() if len(heads) == 1 and len(names) > 1 else "/".join(names)
+
+
 def _print_curve(curve: RotorCurve, files: list[Path]) -> None:
     out = console()
     sa2 = 0.5 * curve.solidity * curve.lift_slope
     twists = [f"{np.rad2deg(t):g} deg" for t in curve.twists]
     out.print(
-        f"[bold]Fig. 3[/]: blade of {curve.rotor} (sigma {curve.solidity:g}, "
+        f"[bold]Fig. 3[/]: blade of {escape(curve.rotor)} (sigma {curve.solidity:g}, "
         f"a {curve.lift_slope:g}/rad), annular momentum, hyperbolic wash-out twist theta_h; "
         f"Eq. 10 = uniform inflow"
     )
@@ -186,58 +204,58 @@ def _print_curve(curve: RotorCurve, files: list[Path]) -> None:
     ):
         t = _table(title, "C_T", *twists, "Eq. 10")
         for i in idx:
-            t.add_row(
-                f"{curve.C_T[i]:.4f}",
-                *[f"{ys[j, i]:.4f}" for j in range(len(twists))],
-                f"{eq[i]:.4f}",
+            _add_row(
+                t,
+                f"{curve.C_T[i] + 0.0:.4f}",
+                *[_f4(ys[j, i]) for j in range(len(twists))],
+                _f4(eq[i]),
             )
+        out.print()
         out.print(t)
     ref = curve.reference_C_T
     if ref is not None:
         z = curve.index(0.0)
         t = _table(
-            f"Zero thrust against C_T = {ref:.4f} (largest trim point; "
-            "paper: 'about a factor of 2')",
+            f"dC_T/dtheta0 [1/rad] at zero thrust and at C_T = {ref:.4f} (largest trim "
+            "point); paper: 'decrease by about a factor of 2'",
             "twist",
             "theta0 at C_T = 0 [deg]",
-            "dC_T/dtheta0 at 0 [1/rad]",
-            f"at {ref:.4f} [1/rad]",
+            "at C_T = 0",
+            f"at {ref:.4f}",
             "ratio",
         )
+        out.print()
         for j, label in enumerate(twists):
             theta_zero = np.rad2deg(curve.theta0[j, z]) if curve.C_T[z] == 0.0 else np.nan
-            t.add_row(
+            _add_row(
+                t,
                 label,
                 fmt(float(theta_zero), 4),
-                f"{curve.zero_C_T_theta0[j]:.4f}",
-                f"{curve.reference_C_T_theta0[j]:.4f}",
+                _f4(curve.zero_C_T_theta0[j]),
+                _f4(curve.reference_C_T_theta0[j]),
                 f"{curve.zero_thrust_ratio[j]:.3f}",
             )
         out.print(t)
-    t = _table(
-        "Trim points marked (annular, each rotor's own blade and twist)",
-        "configuration",
-        "rotors",
-        "C_T",
-        "theta0 [deg]",
-        "twist [deg]",
-        "(2/(a sigma)) dC_T/dtheta0",
-        "dC_T/dtheta0 [1/rad]",
-        "(2/(a sigma)) dC_T/dwbar",
-    )
+    twist_set = {(p.twist_law, p.twist) for p in curve.trim_points}
+    one_twist = len(twist_set) == 1
+    title = "Trim points marked (annular momentum, each rotor's own blade"
+    if one_twist:
+        law, tw = twist_set.pop()
+        title += f", {law} twist {np.rad2deg(tw):g} deg"
+    columns = ["vehicle", "rotors", "C_T", "theta0\n[deg]"]
+    columns += [] if one_twist else ["twist\n[deg]"]
+    columns += ["N dC_T/\ndtheta0", "dC_T/dtheta0\n[1/rad]", "N dC_T/\ndwbar"]
+    t = _table(title + "; N = 2/(a sigma))", *columns)
     for p in curve.trim_points:
-        t.add_row(
-            p.configuration,
-            "/".join(p.rotors),
-            f"{p.C_T:.4f}",
-            f"{np.rad2deg(p.theta0):.3f}",
-            f"{np.rad2deg(p.twist):g}",
-            f"{p.normalised_theta0:.4f}",
-            f"{p.C_T_theta0:.4f}",
-            f"{p.normalised_wbar:.4f}",
-        )
+        cells = [p.configuration, _rotor_group(p.rotors), f"{p.C_T:.4f}"]
+        cells += [f"{np.rad2deg(p.theta0):.3f}"]
+        cells += [] if one_twist else [f"{np.rad2deg(p.twist):g}"]
+        cells += [_f4(p.normalised_theta0), _f4(p.C_T_theta0), _f4(p.normalised_wbar)]
+        _add_row(t, *cells)
+    out.print()
     out.print(t)
-    out.print("figure: " + ", ".join(str(f) for f in files))
+    out.print()
+    out.print("figure: " + escape(", ".join(str(f) for f in files)))
 
 
 def _rotor_curve(vehicle, rotor_name, twist, out, svg, output) -> None:
