@@ -7,6 +7,7 @@ import typer
 from hoverlta.cli import analyze as analyze_cmd
 from hoverlta.cli import mass as mass_cmd
 from hoverlta.cli import reproduce as reproduce_cmd
+from hoverlta.cli import rotor as rotor_cmd
 from hoverlta.cli import vehicles as vehicles_cmd
 
 app = typer.Typer(
@@ -20,6 +21,8 @@ app.add_typer(vehicles_cmd.app, name="vehicles")
 app.command("mass")(mass_cmd.mass)
 app.command("analyze")(analyze_cmd.analyze_cmd)
 app.command("reproduce")(reproduce_cmd.reproduce)
+app.command("rotor")(rotor_cmd.rotor)
+app.command("rotor-curve")(rotor_cmd.rotor_curve)
 
 
 def main() -> None:
