@@ -472,6 +472,8 @@ def design_mix(
 
     mix = base_vec + cols @ c
     achieved = b6 @ mix
+    weighted = np.abs(achieved) * np.where(_ANGULAR, length_scale, 1.0)
+    achieved = np.where(weighted <= 1e-12 * np.max(weighted), 0.0, achieved)  # rounding noise
     if is_direction:
         i = int(np.flatnonzero(target)[0])
         target = np.where(constrained, 0.0, np.nan)
@@ -479,6 +481,8 @@ def design_mix(
     else:
         target = np.where(constrained, target, np.nan)
     residual = np.where(constrained, achieved - np.nan_to_num(target), np.nan)
+    residual = np.where(np.abs(residual) * np.where(_ANGULAR, length_scale, 1.0)
+                        <= 1e-12 * np.max(weighted), 0.0, residual)  # fmt: skip
     return MixDesign(
         vehicle=analysis.vehicle.name,
         model=model,

@@ -339,6 +339,12 @@ def _per_vehicle(value, k: int, what: str) -> list:
     raise ValueError(f"{what}: give one name for all vehicles or one entry per vehicle")
 
 
+def _snap(x: float) -> float:
+    """Rounding noise of the steady-state solve (< 1e-12 in SI units) as 0."""
+    x = float(x)
+    return 0.0 if abs(x) < 1e-12 else x
+
+
 def forced_responses(
     analyses: HoverAnalysis | Sequence[HoverAnalysis],
     control: str | ArrayLike | Sequence[str | ArrayLike],
@@ -443,8 +449,8 @@ def forced_responses(
                 t=res.t,
                 outputs={name: states[i, :, j].copy() for j, name in enumerate(OUTPUTS)},
                 input=inputs[i],
-                steady_value={n: float(ss.x[i, j]) for j, n in enumerate(OUTPUTS)},
-                drift_rate={n: float(ss.rate[i, j]) for j, n in enumerate(OUTPUTS)},
+                steady_value={n: _snap(ss.x[i, j]) for j, n in enumerate(OUTPUTS)},
+                drift_rate={n: _snap(ss.rate[i, j]) for j, n in enumerate(OUTPUTS)},
                 growth_order={n: int(ss.growth_order[i, j]) for j, n in enumerate(OUTPUTS)},
                 settling_time_constant=float(ss.time_constant[i]),
             )

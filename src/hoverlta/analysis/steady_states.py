@@ -395,6 +395,7 @@ def figure4_steady_states(
     calibration_gust_speed: float = 6.5 * _KNOT,
     calibration_cyclic: float = np.radians(10.0),
     side_force_form: str = "small_angle",
+    calibration_vehicle: Vehicle | None = None,
 ) -> SteadyStateCurves:
     """Fig. 4: steady climb vs collective (with and without drag) and the balanced gust.
 
@@ -425,6 +426,10 @@ def figure4_steady_states(
         and 10 deg at full payload (used only when ``drag_coefficient`` is
         None; otherwise reported for comparison).
     side_force_form : {"small_angle", "sin", "tan"}
+    calibration_vehicle : Vehicle, optional
+        The vehicle at the payload the calibrating claim refers to (the
+        paper: full payload); default ``vehicle`` itself. Its payload is also
+        the "full" payload of the default payload lists.
 
     Returns
     -------
@@ -436,8 +441,9 @@ def figure4_steady_states(
         v = load_vehicle(vehicle) if isinstance(vehicle, str) else vehicle
         analysis = analyze(v)
     v = analysis.vehicle
+    cv = v if calibration_vehicle is None else calibration_vehicle
     calibrated = calibrate_drag_area(
-        v, calibration_gust_speed, calibration_cyclic, side_force_form, reference_area
+        cv, calibration_gust_speed, calibration_cyclic, side_force_form, reference_area
     )
     if drag_coefficient is None:
         drag = calibrated
@@ -451,7 +457,7 @@ def figure4_steady_states(
     col = np.radians(np.linspace(0.0, 5.0, 51)) if collective is None else collective
     lat = np.radians(np.linspace(0.0, 15.0, 151)) if lateral_cyclic is None else lateral_cyclic
     lat = np.asarray(lat, dtype=float).reshape(-1)
-    full = v.payload_mass
+    full = cv.payload_mass
     pay = np.array([full, 0.75 * full, 0.5 * full, 0.25 * full] if payloads is None else payloads,
                    dtype=float)  # fmt: skip
     sweep = np.linspace(0.0, full, 201) if payload_sweep is None else payload_sweep

@@ -6,8 +6,11 @@ import typer
 
 from hoverlta.cli import analyze as analyze_cmd
 from hoverlta.cli import mass as mass_cmd
+from hoverlta.cli import mix as mix_cmd
 from hoverlta.cli import reproduce as reproduce_cmd
+from hoverlta.cli import response as response_cmd
 from hoverlta.cli import rotor as rotor_cmd
+from hoverlta.cli import steady as steady_cmd
 from hoverlta.cli import vehicles as vehicles_cmd
 
 app = typer.Typer(
@@ -21,6 +24,9 @@ app.add_typer(vehicles_cmd.app, name="vehicles")
 app.command("mass")(mass_cmd.mass)
 app.command("analyze")(analyze_cmd.analyze_cmd)
 app.command("reproduce")(reproduce_cmd.reproduce)
+app.command("response")(response_cmd.response_cmd)
+app.command("steady")(steady_cmd.steady_cmd)
+app.command("mix")(mix_cmd.mix_cmd)
 app.command("rotor")(rotor_cmd.rotor)
 app.command("rotor-curve")(rotor_cmd.rotor_curve)
 
