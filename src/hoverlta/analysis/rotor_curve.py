@@ -21,6 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hoverlta.analysis.hover import HoverAnalysis, analyze
+from hoverlta.analysis.rows import finite_or_none
 from hoverlta.core.rotor import (
     TrimError,
     collective_for_thrust_coefficient,
@@ -326,12 +327,13 @@ class RotorCurve:
 
     @property
     def zero_thrust_ratio(self) -> FloatArray:
-        """dC_T/dtheta0 at C_T = 0 over its value at ``reference_C_T``, per twist [-].
+        """dC_T/dtheta0 at C_T = 0 over its value at ``reference_C_T``, per twist [-] (NaN: none).
 
         The paper: "the control derivatives decrease by about a factor of 2 as
         the thrust is reduced from the full payload value to zero thrust".
         """
-        return self.zero_C_T_theta0 / self.reference_C_T_theta0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return self.zero_C_T_theta0 / self.reference_C_T_theta0
 
     def index(self, C_T: float) -> int:
         """Index of the grid point nearest to ``C_T`` [-]."""
@@ -351,8 +353,8 @@ class RotorCurve:
                 "normalised_theta0": self.normalised_theta0[j].tolist(),
                 "normalised_wbar": self.normalised_wbar[j].tolist(),
                 "zero_thrust_C_T_theta0": float(self.zero_C_T_theta0[j]),
-                "reference_C_T_theta0": float(self.reference_C_T_theta0[j]),
-                "zero_to_reference_ratio": float(self.zero_thrust_ratio[j]),
+                "reference_C_T_theta0": finite_or_none(self.reference_C_T_theta0[j]),
+                "zero_to_reference_ratio": finite_or_none(self.zero_thrust_ratio[j]),
             }
             if scale is not None and tip is not None:
                 c["T_theta0"] = (scale * self.C_T_theta0[j]).tolist()
