@@ -256,6 +256,8 @@ def test_figure_content(curve):
     assert any("zero thrust" in s for s in labels)
     assert "Fig. 3" in axes[0].get_title() and "thrust coefficient" in axes[0].get_xlabel()
     assert r"\partial\theta_0" in axes[0].get_ylabel()
+    one = fig3_figure(curve, panels=("theta0",))
+    assert sum(ax.get_legend() is not None for ax in one.axes) == 1
     with pytest.raises(ValueError):
         fig3_figure(curve, panels=("lift",))
 
@@ -272,8 +274,6 @@ def test_png_and_svg_written_atomically(curve, tmp_path):
     assert img[..., :3].std() > 0.05  # not blank
     svg = (tmp_path / "fig3.svg").read_text()
     assert svg.lstrip().startswith("<?xml") and "<svg" in svg and len(svg) > 10_000
-    one = write_fig3(curve, tmp_path / "only.svg", panels=("theta0",))
-    assert one == [tmp_path / "only.svg"]
 
 
 def test_save_figure_refuses_bad_targets(curve, tmp_path):

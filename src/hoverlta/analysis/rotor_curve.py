@@ -16,6 +16,7 @@ of one vehicle for ``hoverlta rotor``. Derivations: ``docs/rotor.md``.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -236,7 +237,9 @@ def trim_points(vehicle: Vehicle) -> tuple[TrimPoint, ...]:
     return tuple(points)
 
 
+@lru_cache(maxsize=1)
 def _bundled_trim_points() -> tuple[TrimPoint, ...]:
+    """The bundled vehicles' trim points (immutable inputs, so computed once per process)."""
     return tuple(p for name in bundled_names() for p in trim_points(load_vehicle(name)))
 
 
