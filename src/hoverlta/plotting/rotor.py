@@ -159,8 +159,8 @@ def fig3_figure(curve: RotorCurve, *, panels: Sequence[str] = PANELS) -> Figure:
     fig.supxlabel(
         f"Blade of {curve.rotor}; annular momentum (Eq. 11 model) in hover; hyperbolic twist "
         r"$\theta = \theta_0 + \theta_h/x$, wash-out $\theta_h > 0$ "
-        r"(paper: $\theta_I = -\theta_h$);"
-        " markers: rotor trim points of each configuration at its file's payload (bundled"
+        r"(paper: $\theta_I = -\theta_h$)."
+        "\nMarkers: rotor trim points of each configuration at its file's payload (bundled"
         " vehicles: full payload), each with its own blade.",
         fontsize=8,
         color="0.25",
