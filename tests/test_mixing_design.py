@@ -341,3 +341,10 @@ def test_cli_mix_errors_exit_2(args, message) -> None:
     res = CliRunner().invoke(app, ["mix", "birotor", *args])
     assert res.exit_code == 2
     assert message in res.output and "Traceback" not in res.output
+
+
+def test_trirotor_yaw_statements_qualitative(statements) -> None:
+    # "a small roll acceleration to the left is induced due to the location of the tail rotor"
+    assert -1.0 < statements["tri_dcyc_roll_yaw"].value < 0.0
+    # "an increased yaw acceleration capability about twice the level" of the birotor's
+    assert statements["tri_pure_yaw_vs_birotor"].value == pytest.approx(2.05, abs=5e-3)

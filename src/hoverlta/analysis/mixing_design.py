@@ -459,6 +459,8 @@ def design_mix(
         note = "direction: minimum-norm mix scaled to a largest variable of " + (
             "the limit" if limit is not None else "1 rad (per unit of the mix)"
         )
+        if not exact:
+            note += "; no exact pure mix: least-squares best (see the residuals)"
     elif limit is not None and (not exact or np.max(np.abs(c)) > limit * (1 + 1e-12)):
         res = lsq_linear(G, rhs, bounds=(-limit, limit), method="bvls", tol=1e-14)
         c = res.x
@@ -687,6 +689,10 @@ def paper_mixing_statements(
         rotation_point(b0["v_dot"], b0["r_dot"]), "m", "length",
         "-v_dot_DC / r_dot of the differential cyclic (front rotors opposite fore-aft cyclic, "
         "tail rotor lateral cyclic)", "txt_tri_yaw_point")  # fmt: skip
+    add("tri_dcyc_roll_yaw", "trirotor", "initial roll / yaw acceleration, differential cyclic",
+        b0["p_dot"] / b0["r_dot"], "", "dimensionless",
+        "p_dot / r_dot of the differential cyclic, signed (< 0: roll to the left; the paper: "
+        "'a small roll acceleration to the left', from the tail rotor's height)")  # fmt: skip
     bi_r = mix_accelerations(bi, "differential_cyclic", model)["r_dot"]
     pure = design_mix(tri, {"v_dot": 0.0, "p_dot": 0.0}, free=("u_dot", "w_dot", "q_dot", "r_dot"),
                       controls=[front_lat, "differential_lateral_collective"], base=base,
@@ -698,6 +704,12 @@ def paper_mixing_statements(
         f"lateral cyclic, differential lateral collective): exact={pure.exact}; "
         f"{pure.coefficients[1]:.4f} rad of differential lateral collective per rad; "
         f"birotor differential cyclic: {bi_r:.4g} rad/s^2/rad")  # fmt: skip
+
+    add("tri_pure_yaw_vs_birotor", "trirotor",
+        "pure-yaw mix r_dot relative to the birotor's differential cyclic",
+        pure.achieved[5] / bi_r, "", "dimensionless",
+        "r_dot(trirotor pure yaw mix) / r_dot(birotor differential cyclic), both per unit "
+        "differential cyclic (paper: 'about twice the level')")  # fmt: skip
 
     # --- quadrotor: lateral cyclic for yaw --------------------------------------------
     front_col = _group(quad, front, "lateral_cyclic")
