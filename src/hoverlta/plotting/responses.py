@@ -85,10 +85,11 @@ def response_figure(
         ax.set_xlabel("time [s]")
     for ax in axes.flat[len(panels) :]:
         ax.set_visible(False)
-    for ax in axes[-2] if nrows > 1 else ():
-        if not ax.get_visible():
-            continue
-        ax.tick_params(labelbottom=True)
+    if nrows > 1:  # panels above an empty slot carry their own time axis
+        for j in range(ncols):
+            if not axes[-1, j].get_visible() and axes[-2, j].get_visible():
+                axes[-2, j].tick_params(labelbottom=True)
+                axes[-2, j].set_xlabel("time [s]")
     fig.suptitle(rs.title, fontsize=11.5)
     fig.legend(
         handles=handles,

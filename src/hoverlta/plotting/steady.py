@@ -92,9 +92,9 @@ def steady_figure(curves: SteadyStateCurves, units: str = "us") -> Figure:
     ax1.set_ylabel(f"balanced gust [{gust_unit}]")
     ax1.set_title("Lateral: steady gust balanced by lateral cyclic", fontsize=10.5)
     ax1.set_xlim(float(c.min()), float(c.max()))
-    ax1.set_ylim(bottom=0.0)
     ax1.grid(True, color="0.9")
-    ax1.legend(loc="upper left", fontsize=8, frameon=False)
+    ax1.set_ylim(0.0, 1.55 * gust_f * float(np.max(g.gust_vs_cyclic)))  # room for the legend
+    ax1.legend(loc="upper left", fontsize=7.8, frameon=False, ncol=2, columnspacing=1.0)
 
     ax2 = fig.add_subplot(grid[1, 1])
     p = pay_f * g.payload_sweep
