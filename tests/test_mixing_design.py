@@ -348,3 +348,22 @@ def test_trirotor_yaw_statements_qualitative(statements) -> None:
     assert -1.0 < statements["tri_dcyc_roll_yaw"].value < 0.0
     # "an increased yaw acceleration capability about twice the level" of the birotor's
     assert statements["tri_pure_yaw_vs_birotor"].value == pytest.approx(2.05, abs=5e-3)
+
+
+def test_maximize_finds_the_largest_pure_yaw(an, statements) -> None:
+    lim = np.radians(10.0)
+    a = an["trirotor"]
+    best = design_mix(a, "yaw", limit=lim, maximize=True)
+    scaled = design_mix(a, "yaw", limit=lim)  # minimum-norm direction, scaled to the limit
+    assert best.exact and best.method == "linprog"
+    assert np.max(np.abs(best.coefficients)) <= lim * (1 + 1e-9)
+    assert best.achieved[5] >= scaled.achieved[5]
+    others = np.delete(_b6(a) @ best.mix.reshape(-1), 5) * np.array([1, 1, 1, 49.4, 49.4])
+    assert np.max(np.abs(others)) <= 1e-9 * 49.4 * best.achieved[5]
+    # the paper's route to pure yaw (differential cyclic + zero-side-force lateral cyclic +
+    # differential lateral collective, largest control 1) reaches the same optimum
+    assert best.achieved[5] == pytest.approx(statements["tri_pure_yaw_rdot"].value * lim, rel=1e-6)
+    with pytest.raises(ValueError, match="maximize needs"):
+        design_mix(a, "yaw", maximize=True)
+    with pytest.raises(ValueError, match="no pure vertical"):
+        design_mix(an["birotor"], "vertical", limit=lim, maximize=True)

@@ -42,7 +42,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import lsq_linear
+from scipy.optimize import linprog, lsq_linear
 
 from hoverlta.analysis.hover import HoverAnalysis, analyze
 from hoverlta.analysis.rows import Row, finite_or_none
@@ -367,6 +367,7 @@ def design_mix(
     limit: float | None = None,
     model: str = "paper",
     length_scale: float | None = None,
+    maximize: bool = False,
 ) -> MixDesign:
     """Per-rotor control mix producing the desired initial accelerations about the DC.
 
@@ -404,6 +405,12 @@ def design_mix(
     length_scale : float, optional
         Weight of the angular rows [m]; default half the hull length (the
         tangential acceleration at the hull's ends), 1 m without a hull.
+    maximize : bool
+        With a direction and a limit: instead of the scaled minimum-norm mix,
+        the largest pure acceleration along the direction within the limits
+        (a linear program, :func:`scipy.optimize.linprog`: maximise the
+        direction's row subject to the other constrained rows being zero and
+        ``|c_j| <= limit``).
 
     Returns
     -------
@@ -444,10 +451,35 @@ def design_mix(
         size = max(float(np.linalg.norm(rhs)), float(np.linalg.norm(G, 2) * np.linalg.norm(coef)))
         return bool(np.linalg.norm(G @ coef - rhs) <= _EXACT_RTOL * size)
 
+    def is_exact_rows(coef: NDArray, rows: NDArray) -> bool:
+        size = float(np.linalg.norm(G, 2) * np.linalg.norm(coef))
+        return bool(rows.size == 0 or np.linalg.norm(rows @ coef) <= _EXACT_RTOL * size)
+
     exact = is_exact(c)
     method, limited, note = "pseudo-inverse", False, ""
 
-    if is_direction:
+    if maximize and not (is_direction and limit is not None):
+        raise ValueError("maximize needs a named direction and a limit")
+    if maximize:
+        i = int(np.flatnonzero(target)[0])
+        rows = np.flatnonzero(constrained)
+        k = int(np.flatnonzero(rows == i)[0])
+        others = np.delete(G, k, axis=0)
+        lp = linprog(-np.sign(target[i]) * G[k], A_eq=others if others.size else None,
+                     b_eq=np.zeros(others.shape[0]) if others.size else None,
+                     bounds=[(-limit, limit)] * G.shape[1], method="highs")  # fmt: skip
+        if lp.status != 0 or -lp.fun <= 1e-12 * float(np.linalg.norm(G[k])) * limit:
+            raise ValueError(
+                f"{analysis.vehicle.name}: the chosen controls produce no pure {want} acceleration"
+            )
+        c = lp.x
+        exact = is_exact_rows(c, others)
+        method, limited = "linprog", True
+        note = (
+            "direction: largest pure acceleration within the limits (linear program; "
+            "one optimal vertex, the optimal mix need not be unique)"
+        )
+    elif is_direction:
         peak = float(np.max(np.abs(c)))
         i = int(np.flatnonzero(target)[0])
         along = float((b6 @ (cols @ c))[i] * target[i])
@@ -473,6 +505,7 @@ def design_mix(
         note = "no exact mix: least-squares minimum-norm best mix"
 
     mix = base_vec + cols @ c
+    mix = np.where(np.abs(mix) <= 1e-12 * np.max(np.abs(mix)), 0.0, mix)  # rounding noise
     achieved = b6 @ mix
     weighted = np.abs(achieved) * np.where(_ANGULAR, length_scale, 1.0)
     achieved = np.where(weighted <= 1e-12 * np.max(weighted), 0.0, achieved)  # rounding noise

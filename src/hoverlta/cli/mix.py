@@ -137,18 +137,27 @@ def _print(d: MixDesign, system: str) -> None:
         )
 
 
-def _mix(vehicle, payload, want, free, controls, base, limit, model, output, units) -> None:
+def _mix(vehicle, payload, want, free, controls, base, limit, model, output, units, maximize):
     if model not in ("paper", "coupled"):
         raise problem("--model", "must be 'paper' or 'coupled'")
     target = parse_want(want)
     lim = None if limit is None else parse_quantity(limit, "angle", "--limit")
     if lim is not None and lim <= 0.0:
         raise problem("--limit", "must be positive")
+    if maximize and (lim is None or not isinstance(target, str)):
+        raise problem("--maximize", "needs a direction (--want yaw) and --limit")
     free_rows = tuple(s.strip() for item in free for s in item.split(",") if s.strip())
     ctrls = [c for item in controls for c in item.split(",") if c.strip()] or None
     v = load_checked(vehicle, payload)
     d = design_mix(
-        analyze(v), target, free=free_rows, controls=ctrls, base=base, limit=lim, model=model
+        analyze(v),
+        target,
+        free=free_rows,
+        controls=ctrls,
+        base=base,
+        limit=lim,
+        model=model,
+        maximize=maximize,
     )
     if output is OutputFormat.json:
         print_json(d.to_dict())
@@ -189,6 +198,16 @@ def mix_cmd(
     payload: PayloadOpt = None,
     output: FormatOpt = OutputFormat.table,
     units: UnitsOpt = None,
+    maximize: Annotated[
+        bool,
+        typer.Option(
+            "--maximize",
+            help="With a direction and --limit: the largest pure "
+            "acceleration within the limits (linear program).",
+        ),
+    ] = False,
 ) -> None:
     """Per-rotor control mix for a pure force or moment about the dynamic center."""
-    run_guarded(_mix, vehicle, payload, want, free, controls, base, limit, model, output, units)
+    run_guarded(
+        _mix, vehicle, payload, want, free, controls, base, limit, model, output, units, maximize
+    )
