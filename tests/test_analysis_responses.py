@@ -109,6 +109,9 @@ def test_per_rotor_history_equals_named_control(an) -> None:
     per_rotor = forced_responses(a, None, t, amp[:, None] * w[None, :]).responses[0]
     for o in OUTPUTS:
         np.testing.assert_allclose(per_rotor.outputs[o], named.outputs[o], rtol=1e-12, atol=1e-15)
+    import json
+
+    json.dumps(per_rotor.to_dict(), allow_nan=False)  # no NaN for the per-rotor weights
     # against python-control's discrete ZOH simulation of the augmented model
     A9, B9 = augmented_model(a)
     sysd = control.c2d(control.ss(A9, B9 @ w[:, None], np.eye(9), np.zeros((9, 1))), 0.5, "zoh")

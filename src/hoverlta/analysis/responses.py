@@ -116,9 +116,9 @@ class ControlInput:
             "description": self.description,
             "weights": {
                 r: {
-                    "collective": float(w[0]),
-                    "longitudinal_cyclic": float(w[1]),
-                    "lateral_cyclic": float(w[2]),
+                    "collective": finite_or_none(w[0]),
+                    "longitudinal_cyclic": finite_or_none(w[1]),
+                    "lateral_cyclic": finite_or_none(w[2]),
                 }
                 for r, w in zip(self.rotor_names, self.weights, strict=True)
             },
