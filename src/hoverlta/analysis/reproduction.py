@@ -30,6 +30,7 @@ import numpy as np
 
 from hoverlta.analysis.hover import HoverAnalysis, analyze
 from hoverlta.analysis.mass import MassResult, analyze_mass
+from hoverlta.analysis.mixing_design import paper_mixing_statements
 from hoverlta.analysis.reproduction_notes import REASONS, UPPER_BOUNDS
 from hoverlta.model.loader import load_vehicle
 
@@ -150,6 +151,10 @@ class Context:
             )
             self._cache[key] = analyze_mass(v)
         return self._cache[key]
+
+    def value(self, id_: str) -> float:
+        """A published value, where the paper's claim is an *input* (a calibration)."""
+        return published_values()[id_].value
 
     def mode(self, cfg: str, axis: str, name: str):
         for m in self.hover(cfg).modes:
@@ -313,13 +318,46 @@ COMPUTED: dict[str, tuple[str, Callable[[Context], float | None]]] = {
                    lambda c: _time_to_yaw_90(c.hover("bi"))),
 }  # fmt: skip
 
-#: ids computed by other analyses (registered by them)
-EXTRA: dict[str, tuple[str, Callable[[Context], float | None]]] = {}
+
+def _mixing_statements(ctx: Context) -> dict[str, float | None]:
+    """The paper's mixing statements (mixing design), in the paper's units, by id."""
+    key = ("mixing",)
+    if key not in ctx._cache:
+        analyses = {name: ctx.hover(cfg, "paper") for cfg, name in CONFIGS.items()}
+        rows = paper_mixing_statements(analyses)
+        out = {}
+        for r in rows:
+            if r.published_id is None or r.value is None:
+                continue
+            value = r.value
+            if r.kind == "length":
+                value /= FT
+            elif r.kind == "accel_per_angle":
+                value = value / FT * DEG
+            out[r.published_id] = value
+        ctx._cache[key] = out
+    return ctx._cache[key]
 
 
-def register(id_: str, setting: str, fn: Callable[[Context], float | None]) -> None:
-    """Register how another analysis computes a published value."""
-    EXTRA[id_] = (setting, fn)
+def _statement(id_: str) -> Callable[[Context], float | None]:
+    return lambda c: _mixing_statements(c).get(id_)
+
+
+_HOW = "paper; mixing design (least-norm mix for the stated accelerations)"
+EXTRA: dict[str, tuple[str, Callable[[Context], float | None]]] = {
+    id_: (_HOW, _statement(id_))
+    for id_ in (
+        "txt_tri_yaw_gain",
+        "txt_tri_roll_yaw",
+        "txt_quad_yaw_eff",
+        "txt_quad_yaw_point",
+        "txt_tri_yaw_point",
+    )
+}
+EXTRA["txt_gust_balance"] = (
+    "input: calibrates the hull's cross-flow drag area (Fig. 4)",
+    lambda c: c.value("txt_gust_balance"),
+)
 
 
 def _compare(pv: PublishedValue, ctx: Context) -> Comparison:

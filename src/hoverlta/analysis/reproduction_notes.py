@@ -81,6 +81,11 @@ REASONS: dict[str, str] = {
     ),
     "txt_quad_yaw_point": "model-notes: the rotation point does not follow from Table 2's entries",
     "txt_tri_yaw_point": "model-notes: the rotation point does not follow from Table 2's entries",
+    "txt_tri_yaw_gain": (
+        "'about 25 %': adding main-rotor lateral cyclic for zero side force raises the yaw "
+        "acceleration about the DC by 23.5 % in hoverlta (read at the printed precision, "
+        "0.25 +- 0.005, this is outside)"
+    ),
     "txt_quad_yaw_eff": "model-notes: 'reduced by about 85 %' is read as reduced to 85 %",
 }
 

@@ -110,7 +110,7 @@ def _page(rep: Reproduction, ctx: Context, figs: dict[str, str]) -> str:
         sections.centers(ctx),
         figs.get("steady", ""),
         figs.get("responses", ""),
-        figs.get("mixing", ""),
+        sections.mixing(ctx),
         sections.all_values(rep),
     ]
     return page("hoverlta: the paper reproduced", "\n".join(body))

@@ -1,12 +1,28 @@
-"""The paper's figures as the report draws them (PNG and SVG)."""
+"""The paper's figures as the report draws them (PNG and SVG).
+
+Each spec draws one figure from the shared analyses of the report's
+:class:`~hoverlta.analysis.reproduction.Context`; the paper's claims that act as
+inputs (the 6.5-knot gust that calibrates the hull's cross-flow drag) are taken
+from the published values and named in the caption.
+"""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from hoverlta.analysis.reproduction import Context
+from hoverlta.analysis.reproduction import CONFIGS, KNOT, Context
+from hoverlta.analysis.responses import paper_figure_responses
+from hoverlta.analysis.rotor_curve import rotor_curve_for_vehicle
+from hoverlta.analysis.steady_states import figure4_steady_states
+from hoverlta.plotting.modes import write_mode_figure
+from hoverlta.plotting.responses import write_response_figure
+from hoverlta.plotting.rotor import write_fig3
+from hoverlta.plotting.steady import write_steady_figure
+
+FORMATS = ("png", "svg")
 
 
 @dataclass(frozen=True)
@@ -32,4 +48,61 @@ class FigureSpec:
     draw: Callable[[Context, Path], tuple[Path, Path]]
 
 
-FIGURES: list[FigureSpec] = []
+def _pair(paths: list[Path]) -> tuple[Path, Path]:
+    png = next(p for p in paths if p.suffix == ".png")
+    svg = next(p for p in paths if p.suffix == ".svg")
+    return png, svg
+
+
+def _analyses(ctx: Context) -> dict:
+    return {name: ctx.hover(cfg) for cfg, name in CONFIGS.items()}
+
+
+def _fig3(ctx: Context, stem: Path) -> tuple[Path, Path]:
+    curve = rotor_curve_for_vehicle(ctx.hover("bi").vehicle)
+    return _pair(write_fig3(curve, stem.with_suffix(".png"), svg=True))
+
+
+def _fig4(ctx: Context, stem: Path) -> tuple[Path, Path]:
+    curves = figure4_steady_states(
+        ctx.hover("quad"),
+        calibration_gust_speed=ctx.value("txt_gust_balance") * KNOT,
+        calibration_cyclic=math.radians(10.0),
+    )
+    return _pair(write_steady_figure(curves, stem, FORMATS))
+
+
+def _fig5(ctx: Context, stem: Path) -> tuple[Path, Path]:
+    return _pair(write_mode_figure(_analyses(ctx), stem, FORMATS))
+
+
+def _response(number: int) -> Callable[[Context, Path], tuple[Path, Path]]:
+    def draw(ctx: Context, stem: Path) -> tuple[Path, Path]:
+        rs = paper_figure_responses(number, _analyses(ctx))
+        return _pair(write_response_figure(rs, stem, FORMATS))
+
+    return draw
+
+
+FIGURES: list[FigureSpec] = [
+    FigureSpec("fig3", "Fig. 3", "Fig. 3: influence of blade twist on dC_T/dtheta0 (left) and "
+               "dC_T/dwbar (right) vs trim C_T, annular momentum theory vs Eq. 10; markers: the "
+               "bundled rotors' trim points.", "rotor", _fig3),
+    FigureSpec("fig4", "Fig. 4", "Fig. 4: quadrotor steady vertical velocity vs collective with "
+               "and without hull cross-flow drag, and the steady lateral gust that lateral cyclic "
+               "balances. The drag area is calibrated from the paper's claim that 10 deg of "
+               "lateral cyclic balances a 6.5-knot gust at full payload.", "steady", _fig4),
+    FigureSpec("fig5", "Fig. 5", "Fig. 5: characteristic roots of the three configurations "
+               "with payload (beta = 0.85), longitudinal and lateral-directional.", "modes",
+               _fig5),
+    FigureSpec("fig6", "Fig. 6", "Fig. 6: longitudinal response to a 1-deg collective step on "
+               "all rotors (beta = 0.85).", "responses", _response(6)),
+    FigureSpec("fig7", "Fig. 7", "Fig. 7: longitudinal response to a 1-deg longitudinal cyclic "
+               "step on all rotors (beta = 0.85).", "responses", _response(7)),
+    FigureSpec("fig8", "Fig. 8", "Fig. 8: lateral response to a 1-deg lateral cyclic step on "
+               "all rotors (beta = 0.85).", "responses", _response(8)),
+    FigureSpec("fig9", "Fig. 9", "Fig. 9: directional response to 1 deg of each "
+               "configuration's yaw control (differential cyclic; trirotor with tail-rotor "
+               "lateral cyclic; dotted: quadrotor equal lateral cyclic).", "responses",
+               _response(9)),
+]  # fmt: skip
