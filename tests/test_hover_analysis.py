@@ -420,3 +420,31 @@ def test_json_contract(default):
     assert lon["states"] == ["u_DC", "w_DC", "q", "theta"]
     assert np.array(lon["A"]).shape == (4, 4) and np.array(lon["B"]).shape == (4, 9)
     assert set(d["max_thrust"]) >= {"untrimmed", "trimmed"}
+
+
+def test_export_to_python_control(default):
+    pytest.importorskip("control")
+    for r in default.values():
+        for axis in ("longitudinal", "lateral", "coupled"):
+            sys = r.to_control(axis, "coupled" if axis == "coupled" else "paper")
+            a, b = r.state_space(axis, "coupled" if axis == "coupled" else "paper")
+            np.testing.assert_array_equal(sys.A, a)
+            np.testing.assert_array_equal(sys.B, b)
+            assert len(sys.input_labels) == 3 * r.n
+        lon = r.to_control("longitudinal")
+        assert lon.state_labels == ["u_DC", "w_DC", "q", "theta"]
+        assert lon.input_labels[0] == f"{r.vehicle.rotors[0].name}_collective"
+        ours = np.concatenate([r.batch.eig_lon[0]])
+        for lam in lon.poles():
+            assert np.min(np.abs(ours - lam)) < 1e-9
+
+
+def test_in_plane_terms_change_only_the_coupled_model():
+    v = load_vehicle("birotor")
+    plain, in_plane = analyze(v), analyze(v, in_plane=True)
+    np.testing.assert_array_equal(plain.batch.paper.A, in_plane.batch.paper.A)
+    a0 = plain.state_space("coupled", "coupled")[0]
+    a1 = in_plane.state_space("coupled", "coupled")[0]
+    assert a1[0, 0] < 0 and a0[0, 0] == 0  # X_u from flapping: speed damping
+    surge = next(m.mode for m in in_plane.coupled_modes if m.mode.name == "surge")
+    assert not surge.at_origin and surge.eigenvalue.real < 0

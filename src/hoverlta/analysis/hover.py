@@ -113,6 +113,33 @@ class HoverAnalysis:
         """``(A, B)`` of ``axis`` ("longitudinal", "lateral" or "coupled")."""
         return self._ab(model, axis)
 
+    def to_control(self, axis: str = "longitudinal", model: str = "paper"):
+        """The linear model as a python-control ``StateSpace`` with signal names.
+
+        Parameters
+        ----------
+        axis : {"longitudinal", "lateral", "coupled"}
+        model : {"paper", "coupled"}
+            The paper's simplified model (Eqs. 8-9) or the coupled one.
+
+        Returns
+        -------
+        control.StateSpace
+            States named as in :data:`~hoverlta.core.linear_model.STATES`, inputs
+            ``"<rotor>_collective"`` etc. [rad] (python-control allows no dots),
+            outputs equal to the states (SI, rad).
+        """
+        import control  # python-control: export and cross-checks
+
+        a, b = self.state_space(axis, model)
+        states = list(_axis_states(axis))
+        n = a.shape[0]
+        return control.ss(
+            a, b, np.eye(n), np.zeros((n, b.shape[1])), states=states,
+            inputs=[name.replace(".", "_") for name in self.input_names], outputs=states,
+            name=f"{self.vehicle.name}_{axis}",
+        )  # fmt: skip
+
     @cached_property
     def modes(self) -> list[ModeResult]:
         """Named modes of the paper's longitudinal and lateral models."""

@@ -31,6 +31,11 @@ DcOpt = Annotated[
     typer.Option("--dc", help="DC convention: consistent (loaded vehicle) or paper (empty)."),
 ]
 
+InPlaneOpt = Annotated[
+    bool,
+    typer.Option("--in-plane", help="Add rotor in-plane (flapping) terms to the coupled model."),
+]
+
 _RESPONSES = (("u_dot", "accel_per_angle"), ("w_dot", "accel_per_angle"),
               ("q_dot", "angaccel_per_angle"), ("v_dot", "accel_per_angle"),
               ("p_dot", "angaccel_per_angle"), ("r_dot", "angaccel_per_angle"))  # fmt: skip
@@ -157,9 +162,9 @@ def _print_tables(a: HoverAnalysis, system: str) -> None:
     out.print(t)
 
 
-def _analyze(vehicle, payload, output, units, rotor_model, dc) -> None:
+def _analyze(vehicle, payload, output, units, rotor_model, dc, in_plane) -> None:
     v = load_checked(vehicle, payload, rotor_model=rotor_model, dc=dc)
-    result = analyze(v)
+    result = analyze(v, in_plane=in_plane)
     if output is OutputFormat.json:
         print_json(result.to_dict())
         return
@@ -173,6 +178,7 @@ def analyze_cmd(
     units: UnitsOpt = None,
     rotor_model: RotorModelOpt = None,
     dc: DcOpt = None,
+    in_plane: InPlaneOpt = False,
 ) -> None:
     """Trim, stability derivatives, modes and control sensitivity of a vehicle in hover."""
-    run_guarded(_analyze, vehicle, payload, output, units, rotor_model, dc)
+    run_guarded(_analyze, vehicle, payload, output, units, rotor_model, dc, in_plane)
