@@ -1,4 +1,4 @@
-"""Control mixing design: per-rotor mixes for desired accelerations about the DC.
+"""Control mixing design: solve for a per-rotor mix giving desired accelerations.
 
 The paper's conclusion 5 ("controls should be mixed such that zero moment is
 produced about the vehicle dynamic center") made into a tool. With the
@@ -28,10 +28,11 @@ acceleration times the length is the tangential acceleration at that radius).
 The result reports the mix, the achieved accelerations, the residual on every
 constrained row, whether the mix is exact, and the yaw rotation point (the
 point ahead of the lateral DC whose initial lateral acceleration is zero,
-``x = -v_dot_DC / r_dot``). :func:`paper_mixing_statements` regenerates the
-paper's statements about mixing (Table 2 gearings, the trirotor and quadrotor
-yaw mixes and rotation points) with this tool. Everything is SI and radians
-(``docs/conventions.md``); the derivation is in ``docs/mixing-design.md``.
+``x = -v_dot_DC / r_dot``); :mod:`hoverlta.analysis.mixing_design.statements`
+regenerates the paper's statements about mixing (Table 2 gearings, the
+trirotor and quadrotor yaw mixes and rotation points) with this tool.
+Everything is SI and radians (``docs/conventions.md``); the derivation is in
+``docs/mixing-design.md``.
 """
 
 from __future__ import annotations
@@ -44,95 +45,22 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import linprog, lsq_linear
 
-from hoverlta.analysis.hover import HoverAnalysis, analyze
-from hoverlta.analysis.rows import Row, finite_or_none
+from hoverlta.analysis.hover import HoverAnalysis
+from hoverlta.analysis.mixing_design.accelerations import (
+    _ANGULAR,
+    ACCELERATIONS,
+    DIRECTIONS,
+    _as_flat,
+    _b6,
+    named_control_vector,
+    rotation_point,
+)
+from hoverlta.analysis.rows import finite_or_none
 from hoverlta.core.linear_model import CONTROLS
-from hoverlta.model.loader import load_vehicle
 
-__all__ = [
-    "ACCELERATIONS",
-    "DIRECTIONS",
-    "MixDesign",
-    "MixingStatement",
-    "design_mix",
-    "mix_accelerations",
-    "paper_mixing_statements",
-    "rotation_point",
-]
-
-#: The six initial accelerations about the DCs, rows 0-5 of the 8-state B.
-ACCELERATIONS = ("u_dot", "v_dot", "w_dot", "p_dot", "q_dot", "r_dot")
-_ANGULAR = np.array([False, False, False, True, True, True])
-
-#: Named pure accelerations: direction -> (row, sign). "vertical" is upward
-#: (w_dot < 0, z down); the others positive along the body axes (side: right,
-#: roll: right wing down, pitch: nose up, yaw: nose right).
-DIRECTIONS: dict[str, tuple[str, float]] = {
-    "longitudinal": ("u_dot", 1.0),
-    "side": ("v_dot", 1.0),
-    "vertical": ("w_dot", -1.0),
-    "roll": ("p_dot", 1.0),
-    "pitch": ("q_dot", 1.0),
-    "yaw": ("r_dot", 1.0),
-}
+__all__ = ["MixDesign", "design_mix"]
 
 _EXACT_RTOL = 1e-9
-
-
-def _b6(analysis: HoverAnalysis, model: str) -> NDArray[np.float64]:
-    if model not in ("paper", "coupled"):
-        raise ValueError(f"model must be 'paper' or 'coupled', got {model!r}")
-    _, b = analysis.state_space("coupled", model)
-    return np.asarray(b[:6], dtype=float)
-
-
-def _as_flat(analysis: HoverAnalysis, value: ArrayLike, what: str) -> NDArray[np.float64]:
-    """A per-rotor control vector (n, 3) or (3 n,) as a flat (3 n,) array [rad]."""
-    n = analysis.n
-    arr = np.asarray(value, dtype=float)
-    if arr.shape == (n, 3):
-        arr = arr.reshape(-1)
-    if arr.shape != (3 * n,):
-        raise ValueError(f"{what} must have shape ({n}, 3) or ({3 * n},), got {arr.shape}")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{what} must be finite")
-    return arr
-
-
-def named_control_vector(analysis: HoverAnalysis, name: str) -> NDArray[np.float64]:
-    """Flat per-rotor control vector (3 n,) [rad per unit] of a mixing or one input.
-
-    Parameters
-    ----------
-    analysis : HoverAnalysis
-    name : str
-        A mixing name (Table 2's or the vehicle file's, see
-        :meth:`HoverAnalysis.mixing_weights`) or a per-rotor input
-        ``"<rotor>.<control>"`` (:attr:`HoverAnalysis.input_names`).
-
-    Raises
-    ------
-    ValueError
-        Unknown name, or a mixing this vehicle cannot form.
-    """
-    names = analysis.input_names
-    if name in names:
-        out = np.zeros(len(names))
-        out[names.index(name)] = 1.0
-        return out
-    weights = analysis.mixing_weights()
-    if name in weights:
-        w = weights[name]
-        if w is None:
-            raise ValueError(
-                f"{analysis.vehicle.name}: mixing {name!r} cannot be formed for this rotor layout"
-            )
-        return np.asarray(w, dtype=float).reshape(-1)
-    raise ValueError(
-        f"unknown control {name!r}: give a mixing ({', '.join(weights)}) or a per-rotor "
-        f"input such as {names[0]!r} (rotors: {', '.join(analysis.vehicle.rotor_names)}; "
-        f"controls: {', '.join(CONTROLS)})"
-    )
 
 
 def _columns(
@@ -210,52 +138,6 @@ def _target(want, free: Sequence[str]) -> tuple[NDArray[np.float64], NDArray[np.
     if not np.all(np.isfinite(target)):
         raise ValueError("desired accelerations must be finite")
     return target, constrained, False
-
-
-def rotation_point(v_dot: float, r_dot: float) -> float | None:
-    """Point ahead of the lateral DC with zero initial lateral acceleration [m].
-
-    A point ``x`` ahead of the DC accelerates laterally at ``v_dot + x r_dot``
-    at the first instant, so the vehicle starts to turn about
-    ``x = -v_dot / r_dot``.
-
-    Parameters
-    ----------
-    v_dot : float
-        Initial lateral acceleration of the DC [m/s^2].
-    r_dot : float
-        Initial yaw acceleration [rad/s^2].
-
-    Returns
-    -------
-    float or None
-        ``x`` [m] (positive ahead of the DC); None without yaw acceleration.
-    """
-    if r_dot == 0.0 or not np.isfinite(r_dot):
-        return None
-    x = -float(v_dot) / float(r_dot)
-    return 0.0 if abs(x) < 1e-9 else x  # rounding noise of a zero side force
-
-
-def mix_accelerations(
-    analysis: HoverAnalysis, mix: str | ArrayLike, model: str = "paper"
-) -> dict[str, float]:
-    """Initial accelerations of a mix (Table 2 row) [m/s^2, rad/s^2 per unit].
-
-    Parameters
-    ----------
-    analysis : HoverAnalysis
-    mix : str or array_like, shape (n, 3) or (3 n,)
-        Mixing or input name, or per-rotor deflections [rad].
-    model : {"paper", "coupled"}
-    """
-    vec = (
-        named_control_vector(analysis, mix)
-        if isinstance(mix, str)
-        else _as_flat(analysis, mix, "mix")
-    )
-    a = _b6(analysis, model) @ vec
-    return {k: float(a[i]) for i, k in enumerate(ACCELERATIONS)}
 
 
 @dataclass(frozen=True)
@@ -539,238 +421,3 @@ def design_mix(
         note=note,
         rotor_names=tuple(analysis.vehicle.rotor_names),
     )
-
-
-# --------------------------------------------------------------------------------------
-# The paper's statements about mixing, regenerated
-# --------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class MixingStatement:
-    """One of the paper's mixing statements as hoverlta computes it.
-
-    Attributes
-    ----------
-    key : str
-        Identifier; the published value's id where the paper prints one
-        (``published_id``), else a hoverlta name.
-    configuration : str
-    quantity : str
-    value : float or None
-        hoverlta's value in SI (``unit``) or dimensionless.
-    unit : str
-        SI unit of ``value`` (``""`` for ratios).
-    kind : str
-        Kind for display conversion (:data:`hoverlta.model.display.SI_UNIT`).
-    how : str
-        How it was computed.
-    published_id : str or None
-        The id in ``published-values.csv`` this regenerates (compared by the
-        report, not here).
-    """
-
-    key: str
-    configuration: str
-    quantity: str
-    value: float | None
-    unit: str
-    kind: str
-    how: str
-    published_id: str | None = None
-
-    def row(self) -> Row:
-        """As an :class:`hoverlta.analysis.rows.Row` for tables."""
-        return Row(
-            self.key,
-            f"{self.configuration}: {self.quantity}",
-            self.value,
-            self.kind,
-            None,
-            self.how,
-        )
-
-    def to_dict(self) -> dict:
-        return {
-            "key": self.key,
-            "configuration": self.configuration,
-            "quantity": self.quantity,
-            "value": finite_or_none(self.value),
-            "unit": self.unit,
-            "how": self.how,
-            "published_id": self.published_id,
-        }
-
-
-def _analyses(analyses: Mapping[str, HoverAnalysis] | None) -> dict[str, HoverAnalysis]:
-    if analyses is not None:
-        return dict(analyses)
-    return {name: analyze(load_vehicle(name)) for name in ("birotor", "trirotor", "quadrotor")}
-
-
-def _idx(analysis: HoverAnalysis, rotor_pred) -> list[int]:
-    return [i for i, r in enumerate(analysis.vehicle.rotors) if rotor_pred(r)]
-
-
-def _group(analysis: HoverAnalysis, rotor_pred, control: str) -> NDArray[np.float64]:
-    """One control on a group of rotors, tied (3 n,) [rad per unit]."""
-    names = analysis.vehicle.rotor_names
-    return np.sum(
-        [
-            named_control_vector(analysis, f"{names[i]}.{control}")
-            for i in _idx(analysis, rotor_pred)
-        ],
-        axis=0,
-    )
-
-
-def paper_mixing_statements(
-    analyses: Mapping[str, HoverAnalysis] | None = None, model: str = "paper"
-) -> list[MixingStatement]:
-    """The paper's mixing statements regenerated with :func:`design_mix`.
-
-    Uses the bundled vehicles at full payload (or the given analyses, keyed
-    ``"birotor"``, ``"trirotor"``, ``"quadrotor"``). Rows:
-
-    - Table 2 geared collective (q_dot = 0): the trirotor's tail-rotor and the
-      quadrotor's front-pair collective ratio, designed with the collectives
-      as variables (w_dot and q_dot, p_dot, u_dot, v_dot = 0 constrained; r_dot
-      from rotor torque free), compared in ``how`` with
-      ``mixing_weights()["geared_collective"]``; and its w_dot.
-    - Trirotor yaw with zero side force: main-rotor lateral cyclic added to
-      the differential cyclic for v_dot = 0; the yaw moment increase
-      (paper: "about 25 %") and the roll-to-yaw acceleration ratio ("40 %
-      larger"); and the fully mixed pure yaw (lateral differential collective
-      added to cancel the roll) per degree.
-    - Quadrotor lateral cyclic proportioned for no side force (front pair
-      right, rear pair left, largest 1 deg): its yaw acceleration relative to
-      equal lateral cyclic (paper: reduced "by about 85 %", read *to*).
-    - Yaw rotation points ``-v_dot / r_dot`` ahead of the DC: trirotor
-      differential cyclic (paper: about 10 ft); quadrotor equal lateral
-      cyclic (paper: about 16 ft) and its roll-to-yaw ratio ("a little
-      larger"); birotor/quadrotor differential cyclic.
-
-    Published values are not compared here (see ``published_id``).
-
-    Parameters
-    ----------
-    analyses : mapping of str to HoverAnalysis, optional
-    model : {"paper", "coupled"}
-
-    Returns
-    -------
-    list of MixingStatement
-    """
-    an = _analyses(analyses)
-    tri, quad, bi = an["trirotor"], an["quadrotor"], an["birotor"]
-    rows: list[MixingStatement] = []
-
-    def add(key, cfg, quantity, value, unit, kind, how, published_id=None) -> None:
-        v = None if value is None else float(value)
-        rows.append(MixingStatement(key, cfg, quantity, v, unit, kind, how, published_id))
-
-    def front(r) -> bool:
-        return r.x > 0.0
-
-    def rear(r) -> bool:
-        return r.x <= 0.0
-
-    # --- geared collective (Table 2): collectives only, q_dot = 0 --------------------
-    for cfg, a, pid, wid in (
-        ("trirotor", tri, "t2_gearing_tri", "t2_geared_wdot_tri"),
-        ("quadrotor", quad, "t2_gearing_quad", "t2_geared_wdot_quad"),
-    ):
-        d = design_mix(a, {"w_dot": -1.0}, free=("r_dot",), controls="*.collective", model=model)
-        peak = float(np.max(np.abs(d.mix[:, 0])))
-
-        def ratio(col: NDArray, a=a, cfg=cfg) -> float:
-            f, r = np.mean(col[_idx(a, front)]), np.mean(col[_idx(a, rear)])
-            return float(r / f if cfg == "trirotor" else f / r)
-
-        group = "tail rotor / front rotors" if cfg == "trirotor" else "front pair / rear pair"
-        ref = a.mixing_weights().get("geared_collective")
-        ref_txt = "" if ref is None else f"; mixing_weights() gives {ratio(ref[:, 0]):.4f}"
-        add(pid, cfg, f"geared collective ratio for q_dot = 0 ({group})", ratio(d.mix[:, 0]),
-            "", "dimensionless",
-            "design_mix(w_dot up; u, v, p, q_dot = 0; r_dot free; each rotor's collective a "
-            f"variable): minimum norm, exact={d.exact}; ratio of the collectives{ref_txt}",
-            pid)  # fmt: skip
-        add(f"geared_wdot_{cfg}", cfg, "geared collective w_dot_DC (largest collective 1)",
-            d.achieved[2] / peak, "m/s^2/rad", "accel_per_angle",
-            "achieved w_dot of the geared mix per unit of its largest collective", wid)  # fmt: skip
-
-    # --- trirotor: yaw with zero side force -------------------------------------------
-    base = named_control_vector(tri, "differential_cyclic")
-    b0 = mix_accelerations(tri, base, model)
-    front_lat = _group(tri, front, "lateral_cyclic")
-    others = ("u_dot", "w_dot", "p_dot", "q_dot", "r_dot")
-    zs = design_mix(tri, {"v_dot": 0.0}, free=others, controls=[front_lat], base=base, model=model)
-    a1 = zs.accelerations()
-    add("tri_zero_side_force_cyclic", "trirotor",
-        "front-rotor lateral cyclic for zero side force per unit differential cyclic",
-        zs.coefficients[0], "rad/rad", "dimensionless",
-        "design_mix(v_dot = 0, rest free; base = differential_cyclic; variable = equal lateral "
-        f"cyclic on the front rotors): exact={zs.exact}")  # fmt: skip
-    add("txt_tri_yaw_gain", "trirotor", "yaw moment increase with zero-side-force mixing",
-        a1["r_dot"] / b0["r_dot"] - 1.0, "", "dimensionless",
-        "r_dot(differential cyclic + zero-side-force lateral cyclic) / r_dot(differential "
-        "cyclic) - 1", "txt_tri_yaw_gain")  # fmt: skip
-    add("txt_tri_roll_yaw", "trirotor", "initial roll / yaw acceleration, zero-side-force mix",
-        abs(a1["p_dot"]) / abs(a1["r_dot"]), "", "dimensionless",
-        "|p_dot| / |r_dot| of the same mix (both rad/s^2)", "txt_tri_roll_yaw")  # fmt: skip
-    add("txt_tri_yaw_point", "trirotor", "yaw rotation point ahead of the DC, differential cyclic",
-        rotation_point(b0["v_dot"], b0["r_dot"]), "m", "length",
-        "-v_dot_DC / r_dot of the differential cyclic (front rotors opposite fore-aft cyclic, "
-        "tail rotor lateral cyclic)", "txt_tri_yaw_point")  # fmt: skip
-    add("tri_dcyc_roll_yaw", "trirotor", "initial roll / yaw acceleration, differential cyclic",
-        b0["p_dot"] / b0["r_dot"], "", "dimensionless",
-        "p_dot / r_dot of the differential cyclic, signed (< 0: roll to the left; the paper: "
-        "'a small roll acceleration to the left', from the tail rotor's height)")  # fmt: skip
-    bi_r = mix_accelerations(bi, "differential_cyclic", model)["r_dot"]
-    pure = design_mix(tri, {"v_dot": 0.0, "p_dot": 0.0}, free=("u_dot", "w_dot", "q_dot", "r_dot"),
-                      controls=[front_lat, "differential_lateral_collective"], base=base,
-                      model=model)  # fmt: skip
-    add("tri_pure_yaw_rdot", "trirotor",
-        "pure yaw (no side force, no roll) r_dot per unit differential cyclic",
-        pure.achieved[5], "rad/s^2/rad", "angaccel_per_angle",
-        "design_mix(v_dot = p_dot = 0; base = differential_cyclic; variables: equal front "
-        f"lateral cyclic, differential lateral collective): exact={pure.exact}; "
-        f"{pure.coefficients[1]:.4f} rad of differential lateral collective per rad; "
-        f"birotor differential cyclic: {bi_r:.4g} rad/s^2/rad")  # fmt: skip
-
-    add("tri_pure_yaw_vs_birotor", "trirotor",
-        "pure-yaw mix r_dot relative to the birotor's differential cyclic",
-        pure.achieved[5] / bi_r, "", "dimensionless",
-        "r_dot(trirotor pure yaw mix) / r_dot(birotor differential cyclic), both per unit "
-        "differential cyclic (paper: 'about twice the level')")  # fmt: skip
-
-    # --- quadrotor: lateral cyclic for yaw --------------------------------------------
-    front_col = _group(quad, front, "lateral_cyclic")
-    rear_col = _group(quad, rear, "lateral_cyclic")
-    ae = mix_accelerations(quad, front_col - rear_col, model)
-    prop = design_mix(quad, "yaw", free=("u_dot", "w_dot", "p_dot", "q_dot"),
-                      controls=[front_col, rear_col], model=model)  # fmt: skip
-    add("txt_quad_yaw_eff", "quadrotor",
-        "yaw effectiveness of lateral cyclic proportioned for no side force, relative to equal "
-        "lateral cyclic", prop.achieved[5] / ae["r_dot"], "", "dimensionless",
-        "design_mix(yaw with v_dot = 0; variables: front-pair and rear-pair lateral cyclic; "
-        "largest 1) r_dot over r_dot(front +1, rear -1): rear/front cyclic "
-        f"{prop.coefficients[1] / prop.coefficients[0]:.4f}, exact={prop.exact}",
-        "txt_quad_yaw_eff")  # fmt: skip
-    add("quad_prop_rotation_point", "quadrotor", "yaw rotation point, proportioned lateral cyclic",
-        prop.rotation_point, "m", "length",
-        "-v_dot_DC / r_dot of the proportioned mix (no side force: the DC)")  # fmt: skip
-    add("txt_quad_yaw_point", "quadrotor",
-        "yaw rotation point ahead of the DC, equal lateral cyclic (front right, rear left)",
-        rotation_point(ae["v_dot"], ae["r_dot"]), "m", "length",
-        "-v_dot_DC / r_dot of lateral cyclic +1 on the front pair and -1 on the rear pair",
-        "txt_quad_yaw_point")  # fmt: skip
-    add("quad_equal_roll_yaw", "quadrotor", "initial roll / yaw acceleration, equal lateral cyclic",
-        abs(ae["p_dot"]) / abs(ae["r_dot"]), "", "dimensionless",
-        "|p_dot| / |r_dot| of the same mix (paper: 'a little larger')")  # fmt: skip
-    for cfg, a in (("birotor", bi), ("quadrotor", quad)):
-        s = mix_accelerations(a, "differential_cyclic", model)
-        add(f"{cfg}_dcyc_rotation_point", cfg, "yaw rotation point, differential cyclic",
-            rotation_point(s["v_dot"], s["r_dot"]), "m", "length",
-            "-v_dot_DC / r_dot of the differential (opposite fore-aft) cyclic")  # fmt: skip
-    return rows
