@@ -1,0 +1,415 @@
+"""Hover rotor state as a function of C_T only: precomputed tables for sweeps.
+
+In hover (no shaft inflow, no root cut-out) the trimmed state of an annular
+(Eq. 11 model) rotor depends on its blade (solidity ``sigma``, lift slope
+``a``, twist law and twist) and on its thrust coefficient ``C_T`` alone; radius,
+rotor speed and density only scale it. A :class:`RotorTable` holds, for one
+blade, the collective ``theta0`` and the coefficient derivatives at dense
+``C_T`` nodes and interpolates them with cubic Hermite polynomials, so that a
+sweep trims millions of rotors without a root finder.
+
+Accuracy
+--------
+``C_T(theta0)`` is smooth except where the zero of the local loading enters or
+leaves the blade (hyperbolic twist: ``theta0 = -theta_h``; linear twist:
+``theta0 = 0`` and ``-theta_tw``). Near such a *kink* the derivatives of the
+tabulated functions grow, and with zero twist ``theta0(C_T)`` even has a
+square-root singularity at zero thrust. The table therefore
+
+* splits the ``C_T`` range at the kinks into segments and, on each, places the
+  nodes at ``C_T = c_k + L u^2`` with ``u`` uniform, clustering them at the kink
+  ``c_k`` (a function of ``C_T`` analytic on one side of ``c_k``, or with a
+  square-root branch there, is analytic in ``u``);
+* interpolates in ``u`` with cubic Hermite polynomials whose slopes are
+  fourth-order finite differences of the node values;
+* verifies every cell at its midpoint against the direct computation (Newton
+  from the interpolated ``theta0`` on the quadrature model, then all
+  coefficients there) and marks a cell *bad* when any quantity misses
+  ``|error| <= rtol |f| + atol_scale max|f|``. Queries in bad cells (and only
+  those) are computed directly (:func:`direct_coefficients`).
+
+The verified bound is returned in :attr:`RotorTable.max_error`; the tests check
+the interpolant against the direct path at random thrusts.
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hoverlta.core.rotor.bemt import annular_rotor
+from hoverlta.core.rotor.trim import collective_for_thrust_coefficient
+
+__all__ = [
+    "QUANTITIES",
+    "BladeKey",
+    "RotorTable",
+    "direct_coefficients",
+    "rotor_table",
+    "uniform_coefficients",
+]
+
+QUANTITIES = ("theta0", "C_T_theta0", "C_T_wbar", "C_Qi", "C_Q_theta0", "C_Q_wbar")
+"""Tabulated quantities: collective [rad], dC_T/dtheta0 [1/rad], dC_T/dwbar [-],
+induced torque coefficient C_Q - sigma Cd0 / 8 [-], dC_Q/dtheta0 [1/rad],
+dC_Q/dwbar [-]."""
+
+COLLECTIVE_LIMITS = (-0.5, 0.5)
+"""Collective range searched by the trim [rad] (that of ``rotor_hover_state``)."""
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class BladeKey:
+    """The blade parameters a table depends on (hashable).
+
+    Attributes
+    ----------
+    solidity : float
+        ``sigma`` [-].
+    lift_slope : float
+        ``a`` [1/rad].
+    twist_law : str
+        ``"hyperbolic"`` or ``"linear"``.
+    twist : float
+        ``theta_h`` or ``theta_tw`` [rad].
+    """
+
+    solidity: float
+    lift_slope: float
+    twist_law: str
+    twist: float
+
+    def blade(self) -> dict:
+        """Keyword arguments of :func:`hoverlta.core.rotor.bemt.annular_rotor`."""
+        return {
+            "solidity": self.solidity,
+            "lift_slope": self.lift_slope,
+            "twist_law": self.twist_law,
+            "twist": self.twist,
+        }
+
+
+def _coefficients_at(theta0: FloatArray, key: BladeKey) -> dict[str, FloatArray]:
+    """All tabulated quantities (and C_T) from the quadrature model at ``theta0`` [rad]."""
+    c = annular_rotor(theta0, **key.blade(), profile_drag_coefficient=0.0)
+    return {
+        "C_T": c.C_T,
+        "theta0": np.asarray(theta0, dtype=float),
+        "C_T_theta0": c.C_T_theta0,
+        "C_T_wbar": c.C_T_wbar,
+        "C_Qi": c.C_Q,
+        "C_Q_theta0": c.C_Q_theta0,
+        "C_Q_wbar": c.C_Q_wbar,
+    }
+
+
+def direct_coefficients(C_T: FloatArray, key: BladeKey) -> dict[str, FloatArray]:
+    """The tabulated quantities computed directly, as ``rotor_hover_state`` does.
+
+    Trim by the bracketed root finder (tolerance 1e-12 rad within
+    :data:`COLLECTIVE_LIMITS`), then the quadrature model at that collective.
+
+    Parameters
+    ----------
+    C_T : numpy.ndarray
+        Thrust coefficients inside the reachable range [-].
+    key : BladeKey
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        :data:`QUANTITIES` (and ``"C_T"``).
+    """
+    c = np.asarray(C_T, dtype=float)
+    if c.size == 0:
+        return {q: np.zeros(0) for q in ("C_T", *QUANTITIES)}
+    theta = collective_for_thrust_coefficient(
+        c, model="annular", collective_limits=COLLECTIVE_LIMITS, **key.blade()
+    )
+    return _coefficients_at(theta, key)
+
+
+def _kinks(key: BladeKey, lo: float, hi: float) -> list[float]:
+    """Collectives where the zero of the local loading meets the hub or the tip [rad]."""
+    tw = key.twist
+    if key.twist_law == "hyperbolic":
+        pts = [-tw]  # phi = theta0 x + theta_h vanishes at the tip
+    elif key.twist_law == "linear":
+        pts = [0.0, -tw]  # phi = x (theta0 + theta_tw x): zero enters at the hub, leaves at tip
+    else:
+        raise ValueError(f"rotor tables support hyperbolic and linear twist, not {key.twist_law!r}")
+    return sorted({p for p in pts if lo < p < hi})
+
+
+def _fd_slopes(f: FloatArray) -> FloatArray:
+    """Fourth-order finite-difference derivative per node step of uniform samples ``f``."""
+    d = np.empty_like(f)
+    d[2:-2] = (f[:-4] - 8.0 * f[1:-3] + 8.0 * f[3:-1] - f[4:]) / 12.0
+    d[0] = (-25.0 * f[0] + 48.0 * f[1] - 36.0 * f[2] + 16.0 * f[3] - 3.0 * f[4]) / 12.0
+    d[1] = (-3.0 * f[0] - 10.0 * f[1] + 18.0 * f[2] - 6.0 * f[3] + f[4]) / 12.0
+    d[-1] = (25.0 * f[-1] - 48.0 * f[-2] + 36.0 * f[-3] - 16.0 * f[-4] + 3.0 * f[-5]) / 12.0
+    d[-2] = (3.0 * f[-1] + 10.0 * f[-2] - 18.0 * f[-3] + 6.0 * f[-4] - f[-5]) / 12.0
+    return d
+
+
+class RotorTable:
+    """Tabulated hover state of one annular-model blade versus ``C_T``.
+
+    Parameters
+    ----------
+    key : BladeKey
+    nodes : int
+        Approximate number of nodes over the whole ``C_T`` range [-].
+    rtol, atol_scale : float
+        Verification tolerance per quantity: ``|error| <= rtol |f| + atol_scale
+        max|f|`` at every cell midpoint [-].
+
+    Attributes
+    ----------
+    c_min, c_max : float
+        Reachable thrust coefficients within :data:`COLLECTIVE_LIMITS` [-].
+    bad_fraction : float
+        Fraction of cells that failed verification (computed directly) [-].
+    max_error : dict of str to float
+        Largest verified error of the good cells per quantity, relative to
+        ``rtol |f| + atol_scale max|f|`` scaled back to ``rtol`` (i.e. the
+        achieved ``rtol``) [-].
+    """
+
+    def __init__(
+        self, key: BladeKey, nodes: int = 8192, rtol: float = 1e-11, atol_scale: float = 1e-12
+    ):
+        self.key = key
+        lo, hi = COLLECTIVE_LIMITS
+        kinks = _kinks(key, lo, hi)
+        th_edges = np.array([lo, *kinks, hi])
+        c_edges = _coefficients_at(th_edges, key)["C_T"]
+        if np.any(np.diff(c_edges) <= 0.0):
+            raise ValueError("C_T is not increasing with the collective for this blade")
+        self.c_min, self.c_max = float(c_edges[0]), float(c_edges[-1])
+        # segments (anchor, far end, theta range): nodes cluster at the anchor (a kink)
+        segs = []
+        last = len(th_edges) - 2
+        for i in range(last + 1):
+            ca, cb = c_edges[i], c_edges[i + 1]
+            ta, tb = th_edges[i], th_edges[i + 1]
+            left, right = i > 0, i < last
+            if left and right:
+                cm = 0.5 * (ca + cb)
+                tm = float(self._solve_nodes(np.array([cm]), ta, tb, grid_size=64)[0])
+                segs += [(ca, cm, ta, tm, ta), (cb, cm, tm, tb, tb)]
+            elif right:
+                segs.append((cb, ca, ta, tb, tb))
+            else:
+                segs.append((ca, cb, ta, tb, ta))
+        c_total = sum(abs(s[1] - s[0]) for s in segs)
+        t_total = sum(s[3] - s[2] for s in segs)
+        anchors, lengths, counts, offsets, coefs = [], [], [], [], []
+        off = 0
+        for anchor, far, t_lo, t_hi, t_anchor in segs:
+            share = 0.5 * abs(far - anchor) / c_total + 0.5 * (t_hi - t_lo) / t_total
+            m = max(64, int(round(nodes * share)))
+            u = np.arange(m + 1) / m
+            c = anchor + (far - anchor) * u * u
+            theta = self._solve_nodes(c, t_lo, t_hi)
+            theta[0] = t_anchor
+            vals = _coefficients_at(theta, key)
+            # cubic per cell in t: f0 + t d0 + t^2 (3 df - 2 d0 - d1) + t^3 (d0 + d1 - 2 df)
+            cell = np.empty((4, len(QUANTITIES), m))
+            for iq, q in enumerate(QUANTITIES):
+                f, d = vals[q], _fd_slopes(vals[q])
+                f0, f1, d0, d1 = f[:-1], f[1:], d[:-1], d[1:]
+                df = f1 - f0
+                cell[:, iq] = (f0, d0, 3.0 * df - 2.0 * d0 - d1, d0 + d1 - 2.0 * df)
+            coefs.append(cell)
+            anchors.append(anchor)
+            lengths.append(far - anchor)
+            counts.append(m)
+            offsets.append(off)
+            off += m
+        order = np.argsort([min(a, a + length) for a, length in zip(anchors, lengths, strict=True)])
+        lengths_arr = np.array(lengths)[order]
+        # per segment: anchor, 1 / signed length, cell count, first cell index
+        self._seg = np.stack(
+            [
+                np.array(anchors)[order],
+                1.0 / lengths_arr,
+                np.array(counts, dtype=float)[order],
+                np.array(offsets, dtype=float)[order],
+            ],
+            axis=-1,
+        )
+        lows = np.minimum(self._seg[:, 0], self._seg[:, 0] + lengths_arr)
+        self._edges = lows[1:].copy()  # interior segment boundaries in C_T, sorted
+        self._coef = np.ascontiguousarray(np.concatenate(coefs, axis=-1))  # (4, Q, cells)
+        self._bad = np.zeros(off, dtype=bool)
+        self._verify(rtol, atol_scale)
+
+    def _solve_nodes(
+        self, c: FloatArray, t_lo: float, t_hi: float, grid_size: int | None = None
+    ) -> FloatArray:
+        """Collectives at the node thrust coefficients: guess, Newton, bracketed fallback."""
+        grid = np.linspace(t_lo, t_hi, grid_size or 2 * c.size + 1)
+        c_grid = _coefficients_at(grid, self.key)["C_T"]
+        theta = np.interp(c, c_grid, grid)
+        for _ in range(3):
+            v = _coefficients_at(theta, self.key)
+            step = np.divide(
+                v["C_T"] - c, v["C_T_theta0"], out=np.zeros_like(c), where=v["C_T_theta0"] > 0
+            )
+            theta = np.clip(theta - step, t_lo, t_hi)
+        res = np.abs(_coefficients_at(theta, self.key)["C_T"] - c)
+        bad = ~(res <= 1e-15 * np.maximum(np.max(np.abs(c)), 1e-300))
+        if np.any(bad):
+            theta[bad] = collective_for_thrust_coefficient(
+                c[bad], model="annular", collective_limits=(t_lo, t_hi), xtol=1e-15,
+                **self.key.blade(),
+            )  # fmt: skip
+        return theta
+
+    def _locate(self, c: FloatArray) -> tuple[NDArray[np.intp], FloatArray]:
+        """Global cell index of each query and the local coordinate t in [0, 1]."""
+        seg = self._seg.take(np.searchsorted(self._edges, c, side="right"), axis=0)
+        s = np.sqrt(np.maximum((c - seg[:, 0]) * seg[:, 1], 0.0))
+        s *= seg[:, 2]
+        j = np.minimum(s.astype(np.intp), seg[:, 2].astype(np.intp) - 1)
+        return seg[:, 3].astype(np.intp) + j, s - j
+
+    def _interpolate(self, c: FloatArray) -> tuple[dict[str, FloatArray], NDArray[np.intp]]:
+        idx, t = self._locate(c)
+        a = self._coef.take(idx, axis=2)  # (4, Q, n)
+        p = a[3] * t
+        p += a[2]
+        p *= t
+        p += a[1]
+        p *= t
+        p += a[0]
+        return dict(zip(QUANTITIES, p, strict=True)), idx
+
+    def _verify(self, rtol: float, atol_scale: float) -> None:
+        cells = np.arange(self._bad.size)
+        seg = np.searchsorted(self._seg[:, 3], cells, side="right") - 1
+        u = (cells - self._seg[seg, 3] + 0.5) / self._seg[seg, 2]
+        c = self._seg[seg, 0] + u * u / self._seg[seg, 1]
+        est, _ = self._interpolate(c)
+        first = _coefficients_at(est["theta0"], self.key)
+        ok = first["C_T_theta0"] > 0
+        theta = est["theta0"] - np.divide(
+            first["C_T"] - c, first["C_T_theta0"], out=np.zeros_like(c), where=ok
+        )
+        truth = _coefficients_at(theta, self.key)
+        bad = ~ok
+        scale = np.max(np.abs(self._coef[0]), axis=-1)
+        allowed = {}
+        for iq, q in enumerate(QUANTITIES):
+            allowed[q] = rtol * np.abs(truth[q]) + atol_scale * scale[iq]
+            bad |= ~(np.abs(est[q] - truth[q]) <= allowed[q])
+        self.max_error: dict[str, float] = {
+            q: float(np.max(np.where(bad, 0.0, np.abs(est[q] - truth[q]) / allowed[q])) * rtol)
+            for q in QUANTITIES
+        }
+        self._bad[cells[bad]] = True
+        self.bad_fraction = float(np.mean(bad))
+        self.rtol, self.atol_scale = rtol, atol_scale
+
+    def in_range(self, C_T: FloatArray) -> NDArray[np.bool_]:
+        """Whether a collective within :data:`COLLECTIVE_LIMITS` gives ``C_T``."""
+        c = np.asarray(C_T, dtype=float)
+        return (c >= self.c_min) & (c <= self.c_max)
+
+    def coefficients(self, C_T: FloatArray) -> dict[str, FloatArray]:
+        """Hover state quantities at thrust coefficients inside the reachable range.
+
+        Parameters
+        ----------
+        C_T : numpy.ndarray, 1-D
+            Thrust coefficients [-]; all must satisfy :meth:`in_range`.
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+            :data:`QUANTITIES`.
+        """
+        c = np.asarray(C_T, dtype=float)
+        out, idx = self._interpolate(c)
+        bad = np.flatnonzero(self._bad.take(idx))
+        if bad.size:
+            direct = direct_coefficients(c[bad], self.key)
+            for q in QUANTITIES:
+                out[q][bad] = direct[q]
+        return out
+
+
+_CACHE: OrderedDict[BladeKey, RotorTable] = OrderedDict()
+_CACHE_SIZE = 64
+
+
+def rotor_table(key: BladeKey) -> RotorTable:
+    """The :class:`RotorTable` of a blade, built once per process (LRU of 64)."""
+    table = _CACHE.get(key)
+    if table is None:
+        table = RotorTable(key)
+        _CACHE[key] = table
+        while len(_CACHE) > _CACHE_SIZE:
+            _CACHE.popitem(last=False)
+    else:
+        _CACHE.move_to_end(key)
+    return table
+
+
+def uniform_coefficients(
+    C_T: FloatArray, solidity: FloatArray, lift_slope: FloatArray, twist_law: str, twist: FloatArray
+) -> dict[str, FloatArray]:
+    """Uniform-inflow (Eq. 10 model) hover state in closed form from ``C_T``.
+
+    With ``lambda = sign(C_T) sqrt(|C_T| / 2)`` (momentum, as
+    ``uniform_rotor_trimmed``) the disc-mean balance ``k (phi - lambda) =
+    |lambda| lambda``, ``k = sigma a / 8``, gives ``phi``, and the pitch moment
+    ``phi / 2 = theta0 / 3 + (theta_tw / 4 | theta_h / 2)`` the collective.
+
+    Parameters
+    ----------
+    C_T : numpy.ndarray
+        Thrust coefficients [-].
+    solidity, lift_slope : numpy.ndarray
+        ``sigma`` [-], ``a`` [1/rad].
+    twist_law : {"hyperbolic", "linear"}
+    twist : numpy.ndarray
+        ``theta_h`` or ``theta_tw`` [rad].
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        :data:`QUANTITIES`.
+    """
+    k = solidity * lift_slope / 8.0
+    lam = np.sign(C_T) * np.sqrt(0.5 * np.abs(C_T))
+    alam = np.abs(lam)
+    phi = lam + alam * lam / k
+    if twist_law == "hyperbolic":
+        tw = 0.5 * twist
+    elif twist_law == "linear":
+        tw = 0.25 * twist
+    else:
+        raise ValueError(
+            f"closed-form uniform rotor needs hyperbolic or linear twist, not {twist_law!r}"
+        )
+    theta0 = 3.0 * (0.5 * phi - tw)
+    phi_theta = 2.0 / 3.0
+    D = k + 2.0 * alam
+    ct = 2.0 * alam * lam
+    ct_theta = 2.0 * k * phi_theta * (2.0 * alam) / D
+    ct_w = 2.0 * k * (alam / D)
+    return {
+        "theta0": theta0,
+        "C_T_theta0": ct_theta,
+        "C_T_wbar": ct_w,
+        "C_Qi": lam * ct,
+        "C_Q_theta0": (k / D) * phi_theta * ct + lam * ct_theta,
+        "C_Q_wbar": -(alam / D) * ct + lam * ct_w,
+    }

@@ -1,0 +1,374 @@
+"""Variants of a sweep: parameter values by index, their vehicles, and chunk evaluation.
+
+Variant ``i`` of a sweep with grid sizes ``n_1 .. n_k`` (grid and list
+parameters in file order, the first varying slowest) and ``S`` samples per
+grid point has grid index ``g = i // S`` and multi-index ``unravel(g, (n_1 ..
+n_k))``. A random parameter's draw for variant ``i`` is the ``i % 65536``-th
+uniform number of block ``i // 65536`` of its own stream (seeded by the sweep
+seed, the parameter name and the block), pushed through the inverse CDF, so
+the values do not depend on the chunking or the scheduler.
+
+:func:`chunk_arrays` builds the :class:`hoverlta.analysis.batch.VehicleArrays`
+of a range of variants without a Python loop per variant (untouched fields are
+broadcast views of the base vehicle); :func:`variant_vehicle` builds the
+:class:`hoverlta.model.vehicle.Vehicle` of one variant for ``hoverlta analyze``.
+"""
+
+from __future__ import annotations
+
+import zlib
+from dataclasses import dataclass, fields
+from functools import lru_cache
+
+import numpy as np
+import pyarrow as pa
+from scipy.special import ndtr, ndtri
+
+from hoverlta.analysis.added_mass import added_masses
+from hoverlta.analysis.batch import VehicleArrays, vehicle_arrays
+from hoverlta.analysis.sweep.columns import IDENTITY, STATUS, Column, result_columns
+from hoverlta.analysis.sweep.engine import REASONS, evaluate_sweep
+from hoverlta.model.sweep_spec import PARAMETERS, Parameter, SweepSpec, apply_parameters
+from hoverlta.model.vehicle import Vehicle
+
+__all__ = [
+    "RANDOM_BLOCK",
+    "chunk_arrays",
+    "chunk_table",
+    "parameter_values",
+    "schema",
+    "variant_values",
+    "variant_vehicle",
+]
+
+RANDOM_BLOCK = 65536
+"""Uniform draws per block of a random parameter's stream [-]."""
+
+_RANGE_TEXT = {"positive": "> 0", "nonnegative": ">= 0", "fraction": "in (0, 1]"}
+
+
+# --------------------------------------------------------------------------- values
+
+
+def _uniforms(seed: int, name: str, start: int, stop: int) -> np.ndarray:
+    """Uniform numbers in (0, 1) for variants [start, stop) of a parameter's stream."""
+    key = zlib.crc32(name.encode())
+    out = []
+    for b in range(start // RANDOM_BLOCK, (stop - 1) // RANDOM_BLOCK + 1):
+        rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, key, b])))
+        u = rng.random(RANDOM_BLOCK) + 2.0**-54  # never exactly 0
+        lo = max(start - b * RANDOM_BLOCK, 0)
+        hi = min(stop - b * RANDOM_BLOCK, RANDOM_BLOCK)
+        out.append(u[lo:hi])
+    return np.concatenate(out)
+
+
+def _draw(p: Parameter, u: np.ndarray) -> np.ndarray:
+    a = p.args
+    if p.distribution == "uniform":
+        return a["low"] + (a["high"] - a["low"]) * u
+    if p.distribution == "normal":
+        if "low" in a or "high" in a:
+            lo = ndtr((a["low"] - a["mean"]) / a["std"]) if "low" in a else 0.0
+            hi = ndtr((a["high"] - a["mean"]) / a["std"]) if "high" in a else 1.0
+            u = lo + (hi - lo) * u
+        return a["mean"] + a["std"] * ndtri(u)
+    if p.distribution == "lognormal":
+        return a["median"] * np.exp(a["sigma"] * ndtri(u))
+    raise ValueError(f"unknown distribution {p.distribution!r}")
+
+
+def parameter_values(spec: SweepSpec, start: int, stop: int) -> dict[str, np.ndarray]:
+    """Parameter values of variants ``[start, stop)``.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Values in SI units; for ``vehicle`` the index into ``spec.bases``.
+    """
+    v = np.arange(start, stop, dtype=np.int64)
+    g = v // spec.samples
+    out: dict[str, np.ndarray] = {}
+    shape = spec.grid_shape
+    strides = [int(np.prod(shape[i + 1 :], dtype=np.int64)) for i in range(len(shape))]
+    for p, n, st in zip(spec.grid_parameters, shape, strides, strict=True):
+        idx = (g // st) % n
+        if p.name == "vehicle":
+            out[p.name] = idx
+        else:
+            out[p.name] = np.asarray(p.values, dtype=float)[idx]
+    for p in spec.random_parameters:
+        out[p.name] = _draw(p, _uniforms(spec.seed, p.name, start, stop))
+    return out
+
+
+def variant_values(spec: SweepSpec, index: int) -> dict[str, float | str]:
+    """Parameter values of one variant (SI; ``vehicle`` as its name in the file)."""
+    if not 0 <= index < spec.size:
+        raise ValueError(f"variant {index} is not in the sweep (0 to {spec.size - 1})")
+    vals = parameter_values(spec, index, index + 1)
+    out: dict[str, float | str] = {}
+    for k, v in vals.items():
+        out[k] = spec.base_names[int(v[0])] if k == "vehicle" else float(v[0])
+    return out
+
+
+def variant_vehicle(spec: SweepSpec, index: int) -> Vehicle:
+    """The vehicle of variant ``index`` (what ``hoverlta analyze`` would be given)."""
+    vals = parameter_values(spec, index, index + 1)
+    base = spec.bases[int(vals.pop("vehicle", np.zeros(1, dtype=int))[0])]
+    return apply_parameters(base, {k: float(v[0]) for k, v in vals.items()})
+
+
+# --------------------------------------------------------------------------- arrays
+
+
+@dataclass(frozen=True)
+class _Base:
+    """A base vehicle as a batch of one, with what the parameters need to know."""
+
+    arrays: VehicleArrays
+    vehicle: Vehicle
+    hull_computed: np.ndarray  # (3,) translational, (3,) rotational: scales with density
+    hull_inertia_computed: np.ndarray
+    tail_computed: bool
+    tail_inertia_computed: np.ndarray
+
+
+@lru_cache(maxsize=32)
+def _base(vehicle: Vehicle) -> _Base:
+    am = added_masses(vehicle)
+    return _Base(
+        arrays=vehicle_arrays([vehicle]),
+        vehicle=vehicle,
+        hull_computed=np.array(
+            [am.M_Ax.given is None, am.M_Ay.given is None, am.M_Az.given is None]
+        ),  # fmt: skip
+        hull_inertia_computed=np.array([True, am.I_A.given is None, am.I_A.given is None]),
+        tail_computed=am.M_AT.given is None,
+        tail_inertia_computed=np.array([i.given is None for i in am.I_T]),
+    )
+
+
+def _view(value: np.ndarray, n: int) -> np.ndarray:
+    return np.broadcast_to(value[0], (n,) + value.shape[1:])
+
+
+def chunk_arrays(base: Vehicle, values: dict[str, np.ndarray], n: int) -> VehicleArrays:
+    """VehicleArrays of ``n`` variants of one base vehicle with the given parameter values.
+
+    Parameters
+    ----------
+    base : Vehicle
+    values : dict of str to numpy.ndarray
+        Parameter name -> (n,) values in SI units (no ``vehicle``).
+    n : int
+        Number of variants.
+
+    Notes
+    -----
+    The same rules as :func:`hoverlta.model.sweep_spec.apply_parameters`.
+    Fields no parameter touches stay broadcast views (no memory per variant).
+    """
+    info = _base(base)
+    a1 = info.arrays
+    f = {fl.name: getattr(a1, fl.name) for fl in fields(a1)}
+    out = {k: (_view(v, n) if isinstance(v, np.ndarray) and k != "twist_table_x" else v)
+           for k, v in f.items()}  # fmt: skip
+    v = values
+    veh = info.vehicle
+
+    def col(name, default):
+        return v[name] if name in v else np.full(n, float(default))
+
+    if "payload" in v or "empty_mass" in v:
+        out["mass"] = col("empty_mass", veh.empty_mass) + col("payload", veh.payload_mass)
+    if "empty_mass" in v:
+        out["empty_mass"] = v["empty_mass"]
+    if "buoyant_force" in v:
+        out["buoyancy"] = v["buoyant_force"]
+    for k in ("I_xx", "I_yy", "I_zz", "I_xz"):
+        if k in v:
+            out[k] = v[k]
+    if "density" in v:
+        out["rho"] = v["density"]
+    s = v.get("hull_scale")
+    if {"Z_B", "X_B", "tail_arm", "hull_scale"} & v.keys():
+        xb = col("X_B", veh.X_B)
+        zb = col("Z_B", veh.Z_B)
+        arm = col("tail_arm", veh.tail.arm) * (1.0 if s is None else s)
+        zero = np.zeros(n)
+        out["X_B"] = xb
+        out["r_B"] = np.stack([-xb, zero, -zb], axis=-1)
+        out["r_T"] = np.stack([-xb - arm, zero, -zb], axis=-1)
+    # added masses: computed ones scale with density, all with the hull scale
+    hull_m, hull_j = a1.hull_added_mass[0], a1.hull_added_inertia[0]
+    tail_m, tail_j = a1.tail_added_mass[0], a1.tail_added_inertia[0]
+    touch = {"density", "hull_scale", "M_Ax", "M_Ay", "M_Az", "I_A", "tail_added_mass"} & v.keys()
+    if touch:
+        ratio = v["density"] / veh.rho if "density" in v else np.ones(n)
+        hm = np.where(info.hull_computed, ratio[:, None] * hull_m, hull_m)
+        hj = np.where(info.hull_inertia_computed, ratio[:, None] * hull_j, hull_j)
+        tm = np.where(info.tail_computed, ratio[:, None] * tail_m, np.broadcast_to(tail_m, (n, 3)))
+        tj = np.where(info.tail_inertia_computed, ratio[:, None] * tail_j, tail_j)
+        for j, k in enumerate(("M_Ax", "M_Ay", "M_Az")):
+            if k in v:
+                hm[:, j] = v[k]
+        if "I_A" in v:
+            hj[:, 1] = hj[:, 2] = v["I_A"]
+        if "tail_added_mass" in v:
+            tm = np.stack([np.zeros(n), v["tail_added_mass"], v["tail_added_mass"]], axis=-1)
+        if s is not None:
+            hm, tm = hm * (s**3)[:, None], tm * (s**3)[:, None]
+            hj, tj = hj * (s**5)[:, None], tj * (s**5)[:, None]
+        out.update(hull_added_mass=hm, hull_added_inertia=hj, tail_added_mass=tm,
+                   tail_added_inertia=tj)  # fmt: skip
+    # rotors
+    names = base.rotor_names
+    nr = a1.active.shape[-1]
+    rotor_cols: dict[str, np.ndarray] = {}
+
+    def rotor_field(name):
+        key = "radius" if name == "diameter" else name
+        if key not in rotor_cols:
+            rotor_cols[key] = np.array(np.broadcast_to(getattr(a1, key)[0], (n, nr)))
+        return rotor_cols[key]
+
+    for name, val in v.items():
+        parts = name.split(".")
+        if parts[0] != "rotor" or name in PARAMETERS:
+            continue
+        fld = parts[-1]
+        arr = rotor_field(fld)
+        value = val / 2.0 if fld == "diameter" else val
+        if len(parts) == 2:
+            arr[:, :] = value[:, None]
+        else:
+            arr[:, names.index(parts[1])] = value
+    if {"rotor.x_shift", "rotor.x_scale"} & v.keys():
+        x = rotor_field("x")
+        x *= col("rotor.x_scale", 1.0)[:, None]
+        x += col("rotor.x_shift", 0.0)[:, None]
+    if "rotor.y_scale" in v:
+        rotor_field("y")[:] *= v["rotor.y_scale"][:, None]
+    out.update(rotor_cols)
+    return VehicleArrays(**out)
+
+
+# --------------------------------------------------------------------------- chunk
+
+
+def _parameter_columns(spec: SweepSpec) -> list[Column]:
+    cols = []
+    for p in spec.parameters:
+        if p.name == "vehicle":
+            cols.append(Column("vehicle", "", "base vehicle", "string"))
+        else:
+            cols.append(Column(p.name, p.info.unit, f"parameter: {p.info.description}"))
+    return cols
+
+
+def n_rotors(spec: SweepSpec) -> int:
+    """Largest rotor count of the sweep's base vehicles."""
+    return max(len(b.rotors) for b in spec.bases)
+
+
+def columns(spec: SweepSpec) -> list[Column]:
+    """All columns of the sweep's results, in order."""
+    return IDENTITY + _parameter_columns(spec) + STATUS + result_columns(n_rotors(spec))
+
+
+_ARROW = {"float64": pa.float64(), "bool": pa.bool_(), "int64": pa.int64(), "string": pa.string()}
+
+
+def schema(spec: SweepSpec) -> pa.Schema:
+    """Arrow schema of the results, with units and descriptions as field metadata."""
+    import json
+
+    out = []
+    for c in columns(spec):
+        meta = {"unit": c.unit, "description": c.description}
+        out.append(pa.field(c.name, _ARROW[c.dtype], nullable=c.name != "variant",
+                            metadata=meta))  # fmt: skip
+    meta = {"hoverlta.sweep": json.dumps(spec.describe())}
+    return pa.schema(out, metadata=meta)
+
+
+def _range_bad(p: Parameter, x: np.ndarray) -> np.ndarray:
+    sign = p.info.sign
+    if sign == "positive":
+        return ~(x > 0)
+    if sign == "nonnegative":
+        return ~(x >= 0)
+    if sign == "fraction":
+        return ~((x > 0) & (x <= 1))
+    return ~np.isfinite(x)
+
+
+def chunk_table(spec: SweepSpec, index: int) -> pa.Table:
+    """Evaluate chunk ``index`` of a sweep; the result as an Arrow table (see :func:`schema`)."""
+    start, stop = spec.chunk(index)
+    n = stop - start
+    vals = parameter_values(spec, start, stop)
+    base_idx = vals.pop("vehicle", np.zeros(n, dtype=np.int64))
+    nr = n_rotors(spec)
+    res_cols = result_columns(nr)
+    data = {c.name: np.zeros(n) for c in res_cols if c.dtype == "float64"}
+    data["lon_modes"] = np.empty(n, dtype=object)
+    data["lat_modes"] = np.empty(n, dtype=object)
+    valid = {c.name: np.zeros(n, dtype=bool) for c in res_cols}
+    reason = np.empty(n, dtype=object)
+    status = np.zeros(n, dtype=np.int8)
+    for b, base in enumerate(spec.bases):
+        rows = np.flatnonzero(base_idx == b)
+        if rows.size == 0:
+            continue
+        sub = {k: v[rows] for k, v in vals.items()} if rows.size != n else vals
+        arrays = chunk_arrays(base, sub, rows.size)
+        res = evaluate_sweep(arrays, max_thrust=spec.max_thrust)
+        for name, v in res.columns.items():
+            data[name][rows] = v
+            valid[name][rows] = res.valid[name]
+        status[rows] = res.status
+    reason[:] = np.array([None, *REASONS[1:]], dtype=object)[status]
+    # parameter values outside their allowed range (random draws) make invalid variants
+    param_bad = np.zeros(n, dtype=bool)
+    for p in spec.random_parameters:
+        bad = _range_bad(p, vals[p.name]) & ~param_bad
+        if np.any(bad):
+            rule = _RANGE_TEXT.get(p.info.sign, "finite")
+            reason[bad] = f"parameter {p.name} outside its range ({rule})"
+            param_bad |= bad
+    feasible = (status == 0) & ~param_bad
+    for name in valid:
+        valid[name] &= feasible | (_keeps_value(name, status) & ~param_bad)
+    arrays_out = {"variant": pa.array(np.arange(start, stop, dtype=np.int64))}
+    for p in spec.parameters:
+        if p.name == "vehicle":
+            arrays_out["vehicle"] = pa.array(np.array(spec.base_names, dtype=object)[base_idx],
+                                             type=pa.string())  # fmt: skip
+        else:
+            arrays_out[p.name] = pa.array(vals[p.name], type=pa.float64())
+    arrays_out["feasible"] = pa.array(feasible)
+    arrays_out["reason"] = pa.array(np.where(feasible, None, reason), type=pa.string())
+    for c in res_cols:
+        mask = ~valid[c.name]
+        if c.dtype == "string":
+            arrays_out[c.name] = pa.array(np.where(mask, None, data[c.name]), type=pa.string())
+        else:
+            arrays_out[c.name] = pa.array(data[c.name], mask=mask, type=pa.float64())
+    return pa.Table.from_arrays(list(arrays_out.values()), schema=schema(spec))
+
+
+_KEEP_WHEN_INFEASIBLE = {
+    "mass", "rotor_load", "beta", "X_DC", "Z_DC", "X_DC_lateral", "Z_DC_lateral", "omega_theta",
+    "omega_phi", "Z_IC", "Z_IC_lateral", "max_thrust_untrimmed", "max_thrust_trimmed",
+    "max_thrust_trimmed_independent",
+}  # fmt: skip
+
+
+def _keeps_value(name: str, status: np.ndarray) -> np.ndarray:
+    """Vehicle figures that stay defined when only the trim fails (valid inputs)."""
+    if name in _KEEP_WHEN_INFEASIBLE:
+        return status >= 5  # trim, power or collective failure: the inputs are valid
+    return np.zeros(status.shape, dtype=bool)
