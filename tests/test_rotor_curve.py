@@ -16,9 +16,9 @@ from hoverlta.analysis.rotor_curve import (
     CurveTrimError,
     rotor_curve,
     rotor_curve_for_vehicle,
-    rotor_report,
     thrust_coefficient_grid,
 )
+from hoverlta.analysis.rotor_report import rotor_report
 from hoverlta.core.rotor import (
     annular_rotor,
     collective_for_thrust_coefficient,

@@ -1,4 +1,4 @@
-"""The data of the paper's Fig. 3 and the per-rotor table of ``hoverlta rotor``.
+"""The data of the paper's Fig. 3: thrust derivatives against trim C_T.
 
 Fig. 3 ("Influence of blade twist on thrust variation with collective pitch as a
 function of trim thrust coefficient") plots the normalised collective derivative
@@ -9,19 +9,25 @@ uniform-inflow result of Eq. 10, which vanishes at zero thrust.
 derivative dC_T/dwbar) on a grid of trim C_T, trimming the collective of every
 grid point and twist in one vectorised call; :func:`rotor_curve_for_vehicle`
 takes the blade from a vehicle and marks the full-payload trim points of the
-bundled configurations. :func:`rotor_report` collects the per-rotor hover state
-of one vehicle for ``hoverlta rotor``. Derivations: ``docs/rotor.md``.
+bundled configurations (:mod:`hoverlta.analysis.rotor_trim_points`).
+Derivations: ``docs/rotor.md``. The per-rotor table of ``hoverlta rotor`` is
+:mod:`hoverlta.analysis.rotor_report` (re-exported here).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from hoverlta.analysis.hover import HoverAnalysis, analyze
+from hoverlta.analysis.rotor_report import RotorReport, rotor_report
+from hoverlta.analysis.rotor_trim_points import (
+    TrimPoint,
+    _bundled_trim_points,
+    _same_point,
+    trim_points,
+)
 from hoverlta.analysis.rows import finite_or_none
 from hoverlta.core.rotor import (
     TrimError,
@@ -30,7 +36,7 @@ from hoverlta.core.rotor import (
     trimmed_coefficients,
 )
 from hoverlta.model.errors import problem
-from hoverlta.model.loader import bundled_names, load_vehicle
+from hoverlta.model.loader import load_vehicle
 from hoverlta.model.vehicle import Vehicle
 
 __all__ = [
@@ -115,132 +121,6 @@ def _trimmed_derivatives(
     theta0 = collective_for_thrust_coefficient(C_T, model="annular", **blade)
     c = trimmed_coefficients(C_T, theta0, model="annular", **blade)
     return theta0, c.C_T_theta0, c.C_T_wbar
-
-
-@dataclass(frozen=True)
-class TrimPoint:
-    """A rotor trim point marked on Fig. 3 (rotors of one vehicle with equal C_T share one).
-
-    Attributes
-    ----------
-    configuration : str
-        Vehicle name.
-    rotors : tuple of str
-        Names of the rotors trimmed at this C_T.
-    C_T : float
-        Trim thrust coefficient at the vehicle's payload [-].
-    theta0 : float
-        Trim collective [rad].
-    twist_law : str
-        The rotor's twist law.
-    twist : float
-        The rotor's twist [rad] (hyperbolic: wash-out positive).
-    solidity, lift_slope : float
-        The rotor's sigma [-] and a [1/rad] (the normalisation of this point).
-    C_T_theta0 : float
-        dC_T/dtheta0 with annular momentum [1/rad].
-    C_T_wbar : float
-        dC_T/dwbar, wbar = w_s / (Omega R), w_s positive down [-].
-    payload_mass : float
-        The vehicle's payload [kg].
-    """
-
-    configuration: str
-    rotors: tuple[str, ...]
-    C_T: float
-    theta0: float
-    twist_law: str
-    twist: float
-    solidity: float
-    lift_slope: float
-    C_T_theta0: float
-    C_T_wbar: float
-    payload_mass: float
-
-    @property
-    def normalised_theta0(self) -> float:
-        """(2 / (a sigma)) dC_T/dtheta0, the ordinate of Fig. 3 [1/rad]."""
-        return 2.0 * self.C_T_theta0 / (self.solidity * self.lift_slope)
-
-    @property
-    def normalised_wbar(self) -> float:
-        """(2 / (a sigma)) dC_T/dwbar [-]."""
-        return 2.0 * self.C_T_wbar / (self.solidity * self.lift_slope)
-
-    def to_dict(self) -> dict:
-        return {
-            "configuration": self.configuration,
-            "rotors": list(self.rotors),
-            "payload_mass": self.payload_mass,
-            "C_T": self.C_T,
-            "theta0": self.theta0,
-            "twist_law": self.twist_law,
-            "twist": self.twist,
-            "solidity": self.solidity,
-            "lift_slope": self.lift_slope,
-            "C_T_theta0": self.C_T_theta0,
-            "C_T_wbar": self.C_T_wbar,
-            "normalised_theta0": self.normalised_theta0,
-            "normalised_wbar": self.normalised_wbar,
-        }
-
-
-def trim_points(vehicle: Vehicle) -> tuple[TrimPoint, ...]:
-    """The rotors' trim points of a vehicle at its payload, with annular momentum.
-
-    The vehicle is trimmed by :func:`hoverlta.analysis.hover.analyze` with
-    ``rotor_model="annular"`` (whatever its file says, so that the points sit on
-    the annular curves), and the coefficients are the dimensional derivatives
-    divided by rho pi R^2 (Omega R)^2 (theta0) and rho pi R^2 Omega R (w_s):
-    the same numbers as ``hoverlta analyze``. Rotors with equal C_T and blade
-    share a point.
-
-    Parameters
-    ----------
-    vehicle : Vehicle
-
-    Returns
-    -------
-    tuple of TrimPoint
-        In the order of the vehicle's rotors.
-    """
-    a = analyze(vehicle, rotor_model="annular")
-    points: list[TrimPoint] = []
-    for rotor, d in zip(vehicle.rotors, a.rotor_derivatives(), strict=True):
-        area = np.pi * rotor.radius**2
-        tip = rotor.rotor_speed * rotor.radius
-        p = TrimPoint(
-            configuration=vehicle.name,
-            rotors=(rotor.name,),
-            C_T=d["C_T"],
-            theta0=d["theta0"],
-            twist_law=rotor.twist_law,
-            twist=float(rotor.twist),
-            solidity=float(rotor.solidity),
-            lift_slope=float(rotor.lift_slope),
-            C_T_theta0=d["T_theta0"] / (vehicle.rho * area * tip**2),
-            C_T_wbar=d["T_w"] / (vehicle.rho * area * tip),
-            payload_mass=float(vehicle.payload_mass),
-        )
-        for i, q in enumerate(points):
-            same = (q.twist_law, q.twist, q.solidity, q.lift_slope) == (
-                p.twist_law,
-                p.twist,
-                p.solidity,
-                p.lift_slope,
-            )
-            if same and abs(q.C_T - p.C_T) <= 1e-9 * max(abs(q.C_T), 1e-12):
-                points[i] = TrimPoint(**{**q.__dict__, "rotors": q.rotors + p.rotors})
-                break
-        else:
-            points.append(p)
-    return tuple(points)
-
-
-@lru_cache(maxsize=1)
-def _bundled_trim_points() -> tuple[TrimPoint, ...]:
-    """The bundled vehicles' trim points (immutable inputs, so computed once per process)."""
-    return tuple(p for name in bundled_names() for p in trim_points(load_vehicle(name)))
 
 
 @dataclass(frozen=True)
@@ -556,87 +436,4 @@ def rotor_curve_for_vehicle(
         rotor=f"{v.name}: rotor {r.name}",
         force_scale=v.rho * np.pi * r.radius**2 * tip**2,
         tip_speed=tip,
-    )
-
-
-def _same_point(p: TrimPoint, q: TrimPoint) -> bool:
-    """The same rotors of the same configuration at the same C_T (to 1e-12)."""
-    return (
-        p.configuration == q.configuration
-        and p.rotors == q.rotors
-        and abs(p.C_T - q.C_T) <= 1e-12
-        and p.payload_mass == q.payload_mass
-    )
-
-
-@dataclass(frozen=True)
-class RotorReport:
-    """Per-rotor hover state of one vehicle, for ``hoverlta rotor`` (SI, radians).
-
-    Attributes
-    ----------
-    vehicle : str
-    rotor_model : str
-        ``"annular"`` or ``"uniform"`` (Eq. 10).
-    payload_mass : float
-        [kg].
-    g : float
-        Gravity [m/s^2] (payload weight = payload_mass * g).
-    rotors : tuple of dict
-        Per rotor: the keys of
-        :meth:`hoverlta.analysis.hover.HoverAnalysis.rotor_derivatives` (thrust
-        [N], C_T, theta0 [rad], induced_velocity [m/s], C_Q, torque [N m],
-        induced_power and shaft_power [W], T_theta0 [N/rad], T_w [N s/m],
-        T_Omega [N s/rad], Q_theta0 [N m/rad], Q_w [N s], Q_Omega [N m s/rad])
-        and rotor_speed [rad/s], figure_of_merit, transmission_efficiency [-],
-        torque_power = torque * Omega [W].
-    """
-
-    vehicle: str
-    rotor_model: str
-    payload_mass: float
-    g: float
-    rotors: tuple[dict, ...]
-
-    def to_dict(self) -> dict:
-        return {
-            "vehicle": self.vehicle,
-            "units": "SI; angles in radians",
-            "rotor_model": self.rotor_model,
-            "payload_mass": self.payload_mass,
-            "payload_weight": self.payload_mass * self.g,
-            "rotors": [dict(r) for r in self.rotors],
-        }
-
-
-def rotor_report(analysis: HoverAnalysis) -> RotorReport:
-    """The per-rotor hover state of an analysed vehicle (same numbers as ``hoverlta analyze``).
-
-    Parameters
-    ----------
-    analysis : HoverAnalysis
-        From :func:`hoverlta.analysis.hover.analyze`.
-
-    Returns
-    -------
-    RotorReport
-    """
-    v = analysis.vehicle
-    rows = []
-    for r, d in zip(v.rotors, analysis.rotor_derivatives(), strict=True):
-        rows.append(
-            {
-                **d,
-                "rotor_speed": float(r.rotor_speed),
-                "figure_of_merit": float(r.figure_of_merit),
-                "transmission_efficiency": float(r.transmission_efficiency),
-                "torque_power": d["torque"] * float(r.rotor_speed),
-            }
-        )
-    return RotorReport(
-        vehicle=v.name,
-        rotor_model=analysis.batch.arrays.rotor_model,
-        payload_mass=float(v.payload_mass),
-        g=float(v.g),
-        rotors=tuple(rows),
     )

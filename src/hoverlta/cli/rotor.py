@@ -15,10 +15,9 @@ from hoverlta.analysis.rotor_curve import (
     DEFAULT_TWISTS,
     CurveTrimError,
     RotorCurve,
-    RotorReport,
     rotor_curve_for_vehicle,
-    rotor_report,
 )
+from hoverlta.analysis.rotor_report import RotorReport, rotor_report
 from hoverlta.cli.analyze import RotorModelOpt
 from hoverlta.cli.common import (
     FormatOpt,
