@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 
 from hoverlta.analysis.hover import analyze
+from hoverlta.analysis.paper_figures import paper_figure_responses
 from hoverlta.analysis.responses import (
     OUTPUTS,
     augmented_model,
     forced_responses,
-    paper_figure_responses,
     step_responses,
     time_vector,
 )

@@ -14,49 +14,57 @@ shape (N, 3 n) are accepted for one vehicle.
 The outputs are the DC velocities and the attitudes, as plotted in the
 paper's Figs. 6-9 (SI: m/s, rad/s, rad; w_DC positive down). Long-time
 behaviour comes from :func:`hoverlta.core.responses.steady_state` (settling
-value, or drift rate of an integrator). :func:`paper_figure_responses` returns
-the data of Figs. 6-9 for the bundled vehicles at full payload (beta = 0.85).
+value, or drift rate of an integrator). The result objects are in
+:mod:`hoverlta.analysis.response_results`; the paper's Figs. 6-9 for the
+bundled vehicles at full payload in :mod:`hoverlta.analysis.paper_figures`.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from hoverlta.analysis.hover import HoverAnalysis, analyze
+from hoverlta.analysis.hover import HoverAnalysis
 from hoverlta.analysis.mixing_design import named_control_vector
-from hoverlta.analysis.rows import finite_or_none
+from hoverlta.analysis.response_results import (
+    OUTPUT_KINDS,
+    OUTPUTS,
+    ControlInput,
+    ResponseSet,
+    VehicleResponse,
+)
 from hoverlta.core.linear_model import STATES
 from hoverlta.core.responses import forced_response, steady_state
-from hoverlta.model.loader import load_vehicle
 
 __all__ = [
     "OUTPUTS",
     "OUTPUT_KINDS",
-    "PAPER_FIGURES",
     "ControlInput",
     "ResponseSet",
     "VehicleResponse",
     "augmented_model",
     "control_input",
     "forced_responses",
-    "paper_figure_responses",
     "step_responses",
     "time_vector",
 ]
 
-#: Output names: the 8 model states and the heading psi.
-OUTPUTS: tuple[str, ...] = (*STATES, "psi")
-#: Kind of each output (for display units: speed m/s, angular velocity rad/s, angle rad).
-OUTPUT_KINDS: dict[str, str] = {
-    "u_DC": "speed", "v_DC": "speed", "w_DC": "speed", "p": "angular_velocity",
-    "q": "angular_velocity", "r": "angular_velocity", "phi": "angle", "theta": "angle",
-    "psi": "angle",
-}  # fmt: skip
-_SI_UNIT = {"speed": "m/s", "angular_velocity": "rad/s", "angle": "rad"}
+#: Names that moved to :mod:`hoverlta.analysis.paper_figures`, still importable from here.
+_PAPER_FIGURE_NAMES = ("PAPER_CONFIGURATIONS", "PAPER_FIGURES", "paper_figure_responses")
+
+
+def __getattr__(name: str):
+    """Compatibility: ``from hoverlta.analysis.responses import paper_figure_responses``.
+
+    Resolved lazily because :mod:`hoverlta.analysis.paper_figures` imports this module.
+    """
+    if name in _PAPER_FIGURE_NAMES:
+        from hoverlta.analysis import paper_figures
+
+        return getattr(paper_figures, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def augmented_model(
@@ -80,49 +88,6 @@ def augmented_model(
     b = np.zeros((9, b8.shape[1]))
     b[:8] = b8
     return a, b
-
-
-@dataclass(frozen=True)
-class ControlInput:
-    """What drives a response: a per-rotor control vector and its history.
-
-    Attributes
-    ----------
-    name : str
-        Mixing or per-rotor input name (or ``"custom"``).
-    weights : numpy.ndarray, shape (n, 3)
-        Per-rotor deflection per unit of the input [rad per unit]:
-        collective, longitudinal cyclic, lateral cyclic.
-    rotor_names : tuple of str
-    kind : str
-        ``"step"`` or ``"history"``.
-    amplitude : float or None
-        Step size [rad] (steps only).
-    description : str
-    """
-
-    name: str
-    weights: NDArray[np.float64]
-    rotor_names: tuple[str, ...]
-    kind: str = "step"
-    amplitude: float | None = None
-    description: str = ""
-
-    def to_dict(self) -> dict:
-        return {
-            "name": self.name,
-            "kind": self.kind,
-            "amplitude": self.amplitude,
-            "description": self.description,
-            "weights": {
-                r: {
-                    "collective": finite_or_none(w[0]),
-                    "longitudinal_cyclic": finite_or_none(w[1]),
-                    "lateral_cyclic": finite_or_none(w[2]),
-                }
-                for r, w in zip(self.rotor_names, self.weights, strict=True)
-            },
-        }
 
 
 def control_input(
@@ -187,132 +152,6 @@ def time_vector(duration: float, dt: float) -> NDArray[np.float64]:
     if steps > 2_000_000:
         raise ValueError(f"{steps} time steps: use a larger dt or a shorter duration")
     return dt * np.arange(steps + 1, dtype=float)
-
-
-@dataclass(frozen=True)
-class VehicleResponse:
-    """Time response of one vehicle (SI: m/s, rad/s, rad; w_DC positive down).
-
-    Attributes
-    ----------
-    label : str
-        Series label (the vehicle name, or a variant of it).
-    vehicle : str
-    beta : float
-        Buoyancy ratio F_B / (M g) [-].
-    model : str
-        ``"paper"`` or ``"coupled"``.
-    t : numpy.ndarray, shape (N,)
-        Sample times [s].
-    outputs : dict of str to numpy.ndarray, shape (N,)
-        :data:`OUTPUTS` at the sample times.
-    input : ControlInput
-    steady_value : dict of str to float
-        Final value of each output from trim under the final input level
-        (NaN where the output ramps or never settles) [SI].
-    drift_rate : dict of str to float
-        Coefficient of t in the secular drift of outputs that do not settle
-        (e.g. u_DC under cyclic: the steady acceleration) [SI/s]; 0 otherwise.
-    growth_order : dict of str to int
-        0 settles, 1 ramps, 2 parabola, -1 nothing claimed.
-    settling_time_constant : float
-        Slowest time constant of the non-integrator poles [s].
-    """
-
-    label: str
-    vehicle: str
-    beta: float
-    model: str
-    t: NDArray[np.float64]
-    outputs: dict[str, NDArray[np.float64]]
-    input: ControlInput
-    steady_value: dict[str, float] = field(default_factory=dict)
-    drift_rate: dict[str, float] = field(default_factory=dict)
-    growth_order: dict[str, int] = field(default_factory=dict)
-    settling_time_constant: float = float("nan")
-
-    @staticmethod
-    def unit(output: str) -> str:
-        """SI unit of an output."""
-        return _SI_UNIT[OUTPUT_KINDS[output]]
-
-    def final(self) -> dict[str, float]:
-        """Values at the last sample [SI]."""
-        return {k: float(v[-1]) for k, v in self.outputs.items()}
-
-    def final_rate(self) -> dict[str, float]:
-        """Rate of change over the last sample interval [SI/s] (e.g. r_dot at the end)."""
-        dt = float(self.t[-1] - self.t[-2])
-        return {k: float(v[-1] - v[-2]) / dt for k, v in self.outputs.items()}
-
-    def at(self, time: float) -> dict[str, float]:
-        """Values at the sample nearest to ``time`` [s] (SI)."""
-        i = int(np.argmin(np.abs(self.t - time)))
-        return {k: float(v[i]) for k, v in self.outputs.items()}
-
-    def to_dict(self, every: int = 1) -> dict:
-        """JSON-ready dictionary (SI); ``every``: keep every k-th sample."""
-        sl = slice(None, None, max(1, int(every)))
-        return {
-            "label": self.label,
-            "vehicle": self.vehicle,
-            "beta": self.beta,
-            "model": self.model,
-            "units": {k: self.unit(k) for k in self.outputs},
-            "input": self.input.to_dict(),
-            "t": self.t[sl].tolist(),
-            "outputs": {k: v[sl].tolist() for k, v in self.outputs.items()},
-            "final": self.final(),
-            "final_rate": self.final_rate(),
-            "steady_value": {k: finite_or_none(v) for k, v in self.steady_value.items()},
-            "drift_rate": {k: finite_or_none(v) for k, v in self.drift_rate.items()},
-            "growth_order": dict(self.growth_order),
-            "settling_time_constant": finite_or_none(self.settling_time_constant),
-        }
-
-
-@dataclass(frozen=True)
-class ResponseSet:
-    """Responses of several vehicles to one kind of input, e.g. one paper figure.
-
-    Attributes
-    ----------
-    title : str
-    input_description : str
-    responses : list of VehicleResponse
-    outputs : tuple of str
-        The outputs to show, in order (the paper's panels).
-    figure : int or None
-        The paper's figure number.
-    note : str
-    """
-
-    title: str
-    input_description: str
-    responses: list[VehicleResponse]
-    outputs: tuple[str, ...]
-    figure: int | None = None
-    note: str = ""
-
-    def __getitem__(self, label: str) -> VehicleResponse:
-        for r in self.responses:
-            if r.label == label:
-                return r
-        raise KeyError(label)
-
-    @property
-    def labels(self) -> list[str]:
-        return [r.label for r in self.responses]
-
-    def to_dict(self, every: int = 1) -> dict:
-        return {
-            "title": self.title,
-            "figure": self.figure,
-            "input": self.input_description,
-            "outputs": list(self.outputs),
-            "note": self.note,
-            "responses": [r.to_dict(every) for r in self.responses],
-        }
 
 
 def _as_list(analyses: HoverAnalysis | Sequence[HoverAnalysis]) -> list[HoverAnalysis]:
@@ -512,97 +351,4 @@ def step_responses(
         kind="step",
         amplitude=float(amplitude),
         description=description,
-    )
-
-
-#: The paper's response figures: figure -> (control, outputs, default duration [s], caption).
-PAPER_FIGURES: dict[int, tuple[str, tuple[str, ...], float, str]] = {
-    6: ("collective", ("w_DC", "u_DC", "q", "theta"), 300.0,
-        "Fig. 6: longitudinal response to a 1-deg collective step on all rotors"),
-    7: ("longitudinal_cyclic", ("u_DC", "w_DC", "q", "theta"), 300.0,
-        "Fig. 7: longitudinal response to a 1-deg longitudinal cyclic step on all rotors"),
-    8: ("lateral_cyclic", ("v_DC", "p", "r", "phi"), 300.0,
-        "Fig. 8: lateral response to a 1-deg lateral cyclic step on all rotors"),
-    9: ("differential_cyclic", ("r", "psi", "v_DC", "p"), 120.0,
-        "Fig. 9: directional response to a 1-deg differential cyclic step"),
-}  # fmt: skip
-PAPER_CONFIGURATIONS = ("birotor", "trirotor", "quadrotor")
-
-
-def paper_figure_responses(
-    figure: int,
-    analyses: Mapping[str, HoverAnalysis] | None = None,
-    amplitude: float = np.radians(1.0),
-    duration: float | None = None,
-    dt: float = 0.2,
-    model: str = "paper",
-    quadrotor_lateral_yaw: bool = True,
-) -> ResponseSet:
-    """The data of the paper's Figs. 6-9: the three configurations at full payload.
-
-    Parameters
-    ----------
-    figure : {6, 7, 8, 9}
-        6: collective on all rotors; 7: longitudinal cyclic on all rotors;
-        8: lateral cyclic on all rotors; 9: each configuration's yaw control,
-        the differential cyclic (birotor and quadrotor: opposite fore-aft
-        cyclic on the left and right rotors; trirotor: plus lateral cyclic on
-        the tail rotor), with r, psi (the integral of r), v_DC and p.
-    analyses : mapping of str to HoverAnalysis, optional
-        Keyed by ``"birotor"``, ``"trirotor"``, ``"quadrotor"``; default the
-        bundled vehicles at full payload (beta = 0.854).
-    amplitude : float
-        Step size [rad] (the paper: 1 deg).
-    duration : float, optional
-        [s]; default 300 s for Figs. 6-8 and 120 s for Fig. 9 (r ramps: psi
-        grows with t^2).
-    dt : float
-        Sample interval [s] (0.2 s resolves the 6-s roll-sway oscillation).
-    model : {"paper", "coupled"}
-    quadrotor_lateral_yaw : bool
-        Fig. 9 only: add the quadrotor's yaw by equal lateral cyclic (front
-        pair right, rear pair left), which the text says gives "the response
-        shown in Fig. 9" with a rotation point ahead of the DC.
-
-    Returns
-    -------
-    ResponseSet
-    """
-    if figure not in PAPER_FIGURES:
-        raise ValueError(f"figure must be one of {sorted(PAPER_FIGURES)}, got {figure!r}")
-    control, outputs, default_duration, caption = PAPER_FIGURES[figure]
-    if analyses is None:
-        analyses = {n: analyze(load_vehicle(n)) for n in PAPER_CONFIGURATIONS}
-    items = [analyses[n] for n in PAPER_CONFIGURATIONS]
-    controls: list[str | NDArray] = [control] * len(items)
-    labels = list(PAPER_CONFIGURATIONS)
-    note = "bundled vehicles at full payload; the paper's model (Eqs. 8-9) unless stated"
-    if figure == 9 and quadrotor_lateral_yaw:
-        quad = analyses["quadrotor"]
-        w = np.zeros((quad.n, 3))
-        w[:, 2] = [1.0 if r.x > 0 else -1.0 for r in quad.vehicle.rotors]
-        items.append(quad)
-        controls.append(w)
-        labels.append("quadrotor, lateral cyclic (front right, rear left)")
-        note += "; the fourth series is the quadrotor's yaw by equal lateral cyclic"
-    beta = float(items[0].batch.props.beta[0])
-    result = step_responses(
-        items,
-        controls,
-        amplitude=amplitude,
-        duration=default_duration if duration is None else duration,
-        dt=dt,
-        model=model,
-        labels=labels,
-        title=f"{caption} (beta = {beta:.2f})",
-        outputs=outputs,
-        description=f"{np.degrees(amplitude):g}-deg {control.replace('_', ' ')} step",
-    )
-    return ResponseSet(
-        title=result.title,
-        input_description=result.input_description,
-        responses=result.responses,
-        outputs=result.outputs,
-        figure=figure,
-        note=note,
     )

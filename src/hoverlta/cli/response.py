@@ -11,7 +11,8 @@ from rich.markup import escape
 from rich.table import Table
 
 from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.responses import OUTPUT_KINDS, VehicleResponse, step_responses
+from hoverlta.analysis.response_results import OUTPUT_KINDS, VehicleResponse
+from hoverlta.analysis.responses import step_responses
 from hoverlta.cli.common import (
     FormatOpt,
     OutputFormat,

@@ -1,6 +1,6 @@
 """Figs. 6-9: time responses of the configurations, one panel per output.
 
-Draws a :class:`hoverlta.analysis.responses.ResponseSet`: one panel per
+Draws a :class:`hoverlta.analysis.response_results.ResponseSet`: one panel per
 output (the paper's Figs. 6-9: DC velocities and attitudes), every series
 (configuration) in each panel, one legend, axes in the paper's units (ft/s,
 deg/s, deg) or SI, and the figure's title naming the paper's figure and the
@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.figure import Figure
 
-from hoverlta.analysis.responses import OUTPUT_KINDS, ResponseSet
+from hoverlta.analysis.response_results import OUTPUT_KINDS, ResponseSet
 from hoverlta.plotting.style import display_factor, new_figure, series_style, write_figure
 
 __all__ = ["LABELS", "response_figure", "write_response_figure"]
@@ -115,7 +115,7 @@ def write_response_figure(
     Parameters
     ----------
     rs : ResponseSet
-        E.g. :func:`hoverlta.analysis.responses.paper_figure_responses` (Figs. 6-9).
+        E.g. :func:`hoverlta.analysis.paper_figures.paper_figure_responses` (Figs. 6-9).
     path : path-like
         ``.png`` or ``.svg`` (or any stem with ``formats``).
     formats : iterable of {"png", "svg"}, optional

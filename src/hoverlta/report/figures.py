@@ -13,8 +13,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+from hoverlta.analysis.paper_figures import paper_figure_responses
 from hoverlta.analysis.reproduction import CONFIGS, KNOT, Context
-from hoverlta.analysis.responses import paper_figure_responses
 from hoverlta.analysis.rotor_curve import rotor_curve_for_vehicle
 from hoverlta.analysis.steady_states import figure4_steady_states
 from hoverlta.plotting.modes import write_mode_figure
