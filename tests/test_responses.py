@@ -1,4 +1,4 @@
-"""Tests of hoverlta.core.responses: ZOH responses and steady states."""
+"""Tests of hoverlta.core.responses (ZOH responses) and hoverlta.core.steady_state."""
 
 from __future__ import annotations
 
@@ -8,10 +8,10 @@ import pytest
 
 from hoverlta.core.responses import (
     forced_response,
-    steady_state,
     step_response,
     zoh_discretize,
 )
+from hoverlta.core.steady_state import steady_state
 
 FT = 0.3048  # [m]
 LBF = 4.4482216152605  # [N]

@@ -13,7 +13,7 @@ shape (N, 3 n) are accepted for one vehicle.
 
 The outputs are the DC velocities and the attitudes, as plotted in the
 paper's Figs. 6-9 (SI: m/s, rad/s, rad; w_DC positive down). Long-time
-behaviour comes from :func:`hoverlta.core.responses.steady_state` (settling
+behaviour comes from :func:`hoverlta.core.steady_state.steady_state` (settling
 value, or drift rate of an integrator). The result objects are in
 :mod:`hoverlta.analysis.response_results`; the paper's Figs. 6-9 for the
 bundled vehicles at full payload in :mod:`hoverlta.analysis.paper_figures`.
@@ -36,7 +36,8 @@ from hoverlta.analysis.response_results import (
     VehicleResponse,
 )
 from hoverlta.core.linear_model import STATES
-from hoverlta.core.responses import forced_response, steady_state
+from hoverlta.core.responses import forced_response
+from hoverlta.core.steady_state import steady_state
 
 __all__ = [
     "OUTPUTS",
