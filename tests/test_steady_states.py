@@ -6,14 +6,12 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
+from hoverlta.analysis.drag_calibration import calibrate_drag_area, given_drag, total_rotor_thrust
 from hoverlta.analysis.hover import analyze
 from hoverlta.analysis.steady_states import (
     balanced_gust,
-    calibrate_drag_area,
     climb_rate_per_radian,
     figure4_steady_states,
-    given_drag,
-    total_rotor_thrust,
 )
 from hoverlta.model.loader import load_vehicle
 from published import DEG, FT, KNOT, LBF, published
