@@ -11,6 +11,7 @@ from hoverlta.cli import reproduce as reproduce_cmd
 from hoverlta.cli import response as response_cmd
 from hoverlta.cli import rotor as rotor_cmd
 from hoverlta.cli import steady as steady_cmd
+from hoverlta.cli import sweep as sweep_cmd
 from hoverlta.cli import vehicles as vehicles_cmd
 
 app = typer.Typer(
@@ -29,6 +30,8 @@ app.command("steady")(steady_cmd.steady_cmd)
 app.command("mix")(mix_cmd.mix_cmd)
 app.command("rotor")(rotor_cmd.rotor)
 app.command("rotor-curve")(rotor_cmd.rotor_curve)
+app.command("sweep")(sweep_cmd.sweep)
+app.command("sweep-plot")(sweep_cmd.sweep_plot)
 
 
 def main() -> None:

@@ -113,7 +113,7 @@ PARAMETERS: dict[str, ParameterInfo] = {
         "positive",
         "-",
         "geometric scale of hull and tail: lengths x s, added masses x s^3, added inertias x s^5",
-    ),  # fmt: skip
+    ),
     "M_Ax": ParameterInfo("mass", "nonnegative", "kg", "hull added mass along x (given)"),
     "M_Ay": ParameterInfo("mass", "nonnegative", "kg", "hull added mass along y (given)"),
     "M_Az": ParameterInfo("mass", "nonnegative", "kg", "hull added mass along z (given)"),
@@ -311,12 +311,19 @@ class SweepSpec:
             "seed": self.seed,
             "samples": self.samples,
             "parameters": [
-                {"name": p.name, "mode": p.mode, "unit": p.info.unit,
-                 **({"values": list(p.values)} if p.mode != "random" else
-                    {"distribution": p.distribution, **p.args})}
+                {
+                    "name": p.name,
+                    "mode": p.mode,
+                    "unit": p.info.unit,
+                    **(
+                        {"values": list(p.values)}
+                        if p.mode != "random"
+                        else {"distribution": p.distribution, **p.args}
+                    ),
+                }
                 for p in self.parameters
             ],
-        }  # fmt: skip
+        }
 
 
 def _convert(value: object, info: ParameterInfo) -> float:
@@ -425,8 +432,11 @@ def _parameter(
     given = {k for k in ParameterSection.model_fields if k != "name"} & p.model_fields_set
     kinds = [k for k, fields in _KIND_FIELDS.items() if given & fields]
     if len(kinds) != 1:
-        probs.add(path, "give one of: a grid (start, stop, num or step), a list (values) or "
-                  "a random distribution (distribution and its arguments)")  # fmt: skip
+        probs.add(
+            path,
+            "give one of: a grid (start, stop, num or step), a list (values) or "
+            "a random distribution (distribution and its arguments)",
+        )
         return None
     mode = kinds[0]
     if info.kind == "vehicle" and mode != "list":
@@ -522,8 +532,10 @@ def parse_sweep(raw: dict, source: str | None = None, base_dir: Path | None = No
         f = SweepFile.model_validate(raw)
     except ValidationError as exc:
         problems = problems_from_validation(exc)
-        problems = [FieldProblem(p.path, p.reason.replace("docs/vehicle-file.md", "docs/sweeps.md"))
-                    for p in problems]  # fmt: skip
+        problems = [
+            FieldProblem(p.path, p.reason.replace("docs/vehicle-file.md", "docs/sweeps.md"))
+            for p in problems
+        ]
         raise SweepError(problems, source) from None
     probs = _Problems()
     params: list[Parameter] = []
@@ -566,8 +578,10 @@ def parse_sweep(raw: dict, source: str | None = None, base_dir: Path | None = No
     _check_bases(bases, params, f, probs)
     has_random = any(p.mode == "random" for p in params)
     if has_random and f.sweep.samples is None:
-        probs.add("sweep.samples", "missing field: random parameters need the number of samples "
-                  "per grid point")  # fmt: skip
+        probs.add(
+            "sweep.samples",
+            "missing field: random parameters need the number of samples per grid point",
+        )
     if not has_random and f.sweep.samples is not None:
         probs.add("sweep.samples", "only used with random parameters (distribution)")
     if probs.items:
@@ -575,15 +589,23 @@ def parse_sweep(raw: dict, source: str | None = None, base_dir: Path | None = No
     samples = f.sweep.samples or 1
     total = math.prod(p.size for p in params if p.mode != "random") * samples
     if total > MAX_VARIANTS:
-        raise SweepError([FieldProblem("parameters", f"{total:.3g} variants; at most 1e12")],
-                         source)  # fmt: skip
+        raise SweepError(
+            [FieldProblem("parameters", f"{total:.3g} variants; at most 1e12")], source
+        )
     digest = _digest(raw, bases)
     return SweepSpec(
-        name=f.sweep.name, description=f.sweep.description, source=source, bases=tuple(bases),
-        base_names=tuple(base_names), parameters=tuple(params), seed=f.sweep.seed,
-        samples=samples, chunk_size=f.sweep.chunk_size, max_thrust=f.sweep.max_thrust,
+        name=f.sweep.name,
+        description=f.sweep.description,
+        source=source,
+        bases=tuple(bases),
+        base_names=tuple(base_names),
+        parameters=tuple(params),
+        seed=f.sweep.seed,
+        samples=samples,
+        chunk_size=f.sweep.chunk_size,
+        max_thrust=f.sweep.max_thrust,
         digest=digest,
-    )  # fmt: skip
+    )
 
 
 def _check_bases(bases, params, f: SweepFile, probs: _Problems) -> None:
@@ -591,15 +613,21 @@ def _check_bases(bases, params, f: SweepFile, probs: _Problems) -> None:
     if len(laws) > 1:
         probs.add("parameters", f"the base vehicles mix twist laws {sorted(laws)}; one per sweep")
     if len({b.rotor_model for b in bases}) > 1 or len({b.dc_convention for b in bases}) > 1:
-        probs.add("parameters", "the base vehicles differ in rotor model or DC convention; set "
-                  "sweep.rotor_model and sweep.dc_convention")  # fmt: skip
+        probs.add(
+            "parameters",
+            "the base vehicles differ in rotor model or DC convention; set "
+            "sweep.rotor_model and sweep.dc_convention",
+        )
     for i, p in enumerate(f.parameters):
         parts = p.name.split(".")
         if len(parts) == 3 and parts[0] == "rotor":
             for b in bases:
                 if parts[1] not in b.rotor_names:
-                    probs.add(f"parameters[{i}].name", f"vehicle {b.name!r} has no rotor "
-                              f"{parts[1]!r} (rotors: {', '.join(b.rotor_names)})")  # fmt: skip
+                    probs.add(
+                        f"parameters[{i}].name",
+                        f"vehicle {b.name!r} has no rotor "
+                        f"{parts[1]!r} (rotors: {', '.join(b.rotor_names)})",
+                    )
         if p.name.endswith(".twist") and "tabulated" in laws:
             probs.add(f"parameters[{i}].name", "twist cannot be swept with a tabulated twist law")
 
@@ -718,23 +746,31 @@ def apply_parameters(vehicle: Vehicle, values: dict[str, float]) -> Vehicle:
     if "hull_scale" in values:
         s = float(values["hull_scale"])
         hull = v.hull
-        changes["hull"] = Hull(hull.length * s, hull.max_diameter * s, hull.volume * s**3,
-                               hull.shape)  # fmt: skip
+        changes["hull"] = Hull(
+            hull.length * s, hull.max_diameter * s, hull.volume * s**3, hull.shape
+        )
         added = AddedMassOverrides(
             *(None if m is None else m * s**3 for m in (added.M_Ax, added.M_Ay, added.M_Az)),
             None if added.I_A is None else added.I_A * s**5,
         )
         fins = tail.fins
         if fins is not None:
-            fins = Fins(fins.root_chord * s, fins.tip_chord * s, fins.span * s, fins.vertical,
-                        fins.horizontal, fins.factor_3d)  # fmt: skip
+            fins = Fins(
+                fins.root_chord * s,
+                fins.tip_chord * s,
+                fins.span * s,
+                fins.vertical,
+                fins.horizontal,
+                fins.factor_3d,
+            )
         tail = Tail(
             arm=tail.arm * s,
             added_mass=None if tail.added_mass is None else tail.added_mass * s**3,
-            added_inertia=None if tail.added_inertia is None
+            added_inertia=None
+            if tail.added_inertia is None
             else tuple(x * s**5 for x in tail.added_inertia),
             fins=fins,
-        )  # fmt: skip
+        )
     return replace(v, rotors=tuple(rotors), tail=tail, added_mass=added, **changes)
 
 

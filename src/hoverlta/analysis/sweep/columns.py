@@ -34,8 +34,14 @@ class Column:
     dtype: str = "float64"
 
 
-ACCEL_UNIT = {"u_dot": "m/s^2/rad", "v_dot": "m/s^2/rad", "w_dot": "m/s^2/rad",
-              "p_dot": "rad/s^2/rad", "q_dot": "rad/s^2/rad", "r_dot": "rad/s^2/rad"}  # fmt: skip
+ACCEL_UNIT = {
+    "u_dot": "m/s^2/rad",
+    "v_dot": "m/s^2/rad",
+    "w_dot": "m/s^2/rad",
+    "p_dot": "rad/s^2/rad",
+    "q_dot": "rad/s^2/rad",
+    "r_dot": "rad/s^2/rad",
+}
 
 SENSITIVITY_RESPONSES: dict[str, tuple[str, ...]] = {
     "longitudinal_cyclic": ("u_dot", "q_dot", "r_dot"),
@@ -74,21 +80,30 @@ def _oscillation(slot: str, axis: str) -> list[Column]:
     return [
         Column(f"{slot}_eigenvalue_real", "1/s", f"Re of {what}; null unless oscillatory"),
         Column(f"{slot}_eigenvalue_imag", "1/s", f"Im > 0 of {what}; null unless oscillatory"),
-        Column(f"{slot}_natural_frequency", "rad/s",
-               f"omega_n of the quadratic factor of {what}; null if its roots differ in sign"),
-        Column(f"{slot}_damping_ratio", "-",
-               f"zeta of the quadratic factor of {what} (> 1: overdamped); null like omega_n"),
+        Column(
+            f"{slot}_natural_frequency",
+            "rad/s",
+            f"omega_n of the quadratic factor of {what}; null if its roots differ in sign",
+        ),
+        Column(
+            f"{slot}_damping_ratio",
+            "-",
+            f"zeta of the quadratic factor of {what} (> 1: overdamped); null like omega_n",
+        ),
         Column(f"{slot}_period", "s", f"2 pi / Im of {what}; null unless oscillatory"),
-    ]  # fmt: skip
+    ]
 
 
 def _aperiodic(slot: str, axis: str) -> list[Column]:
     what = f"the {slot} mode (the real root of the {axis} model with most {slot} participation)"
     return [
         Column(f"{slot}_eigenvalue", "1/s", f"eigenvalue of {what}"),
-        Column(f"{slot}_time_constant", "s",
-               f"-1 / eigenvalue of {what} (negative: divergence); null at the origin"),
-    ]  # fmt: skip
+        Column(
+            f"{slot}_time_constant",
+            "s",
+            f"-1 / eigenvalue of {what} (negative: divergence); null at the origin",
+        ),
+    ]
 
 
 def result_columns(n_rotors: int) -> list[Column]:
@@ -110,22 +125,36 @@ def result_columns(n_rotors: int) -> list[Column]:
     cols += _oscillation("pitch", "longitudinal") + _aperiodic("heave", "longitudinal")
     cols += _oscillation("roll", "lateral") + _aperiodic("yaw", "lateral")
     cols += [
-        Column("lon_max_real", "1/s",
-               "largest real part of the longitudinal eigenvalues (surge integrator left out)"),
-        Column("lat_max_real", "1/s",
-               "largest real part of the lateral eigenvalues (sway integrator left out)"),
-        Column("lon_modes", "", "names of the longitudinal modes as hoverlta analyze gives them",
-               "string"),
-        Column("lat_modes", "", "names of the lateral modes as hoverlta analyze gives them",
-               "string"),
-    ]  # fmt: skip
+        Column(
+            "lon_max_real",
+            "1/s",
+            "largest real part of the longitudinal eigenvalues (surge integrator left out)",
+        ),
+        Column(
+            "lat_max_real",
+            "1/s",
+            "largest real part of the lateral eigenvalues (sway integrator left out)",
+        ),
+        Column(
+            "lon_modes",
+            "",
+            "names of the longitudinal modes as hoverlta analyze gives them",
+            "string",
+        ),
+        Column(
+            "lat_modes", "", "names of the lateral modes as hoverlta analyze gives them", "string"
+        ),
+    ]
     for mixing, responses in SENSITIVITY_RESPONSES.items():
         for r in responses:
             cols.append(
-                Column(f"{mixing}_{r}", ACCEL_UNIT[r],
-                       f"initial {r} per unit {mixing.replace('_', ' ')} (Table 2); "
-                       "null if the layout cannot form the mixing")
-            )  # fmt: skip
+                Column(
+                    f"{mixing}_{r}",
+                    ACCEL_UNIT[r],
+                    f"initial {r} per unit {mixing.replace('_', ' ')} (Table 2); "
+                    "null if the layout cannot form the mixing",
+                )
+            )
     for i in range(1, n_rotors + 1):
         cols += [
             Column(f"rotor{i}_thrust", "N", f"trim thrust of rotor {i} (file order)"),
@@ -137,12 +166,18 @@ def result_columns(n_rotors: int) -> list[Column]:
         Column("shaft_power", "W", "total installed power drawn in hover"),
         Column("yaw_torque", "N m", "unbalanced rotor torque reaction sum spin Q (nose right +)"),
         Column("max_thrust_untrimmed", "N", "sum of the rotors' maximum thrusts (Table 1)"),
-        Column("max_thrust_trimmed", "N",
-               "maximum total thrust with zero moment about the CG, shared power (Table 1)"),
-        Column("max_thrust_trimmed_independent", "N",
-               "maximum total thrust with zero moment about the CG, independent engines"),
+        Column(
+            "max_thrust_trimmed",
+            "N",
+            "maximum total thrust with zero moment about the CG, shared power (Table 1)",
+        ),
+        Column(
+            "max_thrust_trimmed_independent",
+            "N",
+            "maximum total thrust with zero moment about the CG, independent engines",
+        ),
         Column("thrust_margin", "N", "max_thrust_trimmed - rotor_load (heave control margin)"),
-    ]  # fmt: skip
+    ]
     return cols
 
 

@@ -137,8 +137,14 @@ def _rotor_groups(a, sel: NDArray[np.bool_]):
         return []
     raw = [np.asarray(getattr(a, f), dtype=float) for f in ("solidity", "lift_slope", "twist")]
     if all(np.all(f == f.flat[0]) for f in raw):
-        return [(BladeKey(float(raw[0].flat[0]), float(raw[1].flat[0]), a.twist_law,
-                          float(raw[2].flat[0])), flat)]  # fmt: skip
+        return [
+            (
+                BladeKey(
+                    float(raw[0].flat[0]), float(raw[1].flat[0]), a.twist_law, float(raw[2].flat[0])
+                ),
+                flat,
+            )
+        ]
     rows = np.stack([np.broadcast_to(f, sel.shape).reshape(-1)[flat] for f in raw], axis=-1)
     uniq, inverse = np.unique(rows, axis=0, return_inverse=True)
     inverse = inverse.ravel()
@@ -147,8 +153,9 @@ def _rotor_groups(a, sel: NDArray[np.bool_]):
     out = []
     for g in range(uniq.shape[0]):
         idx = flat[order[bounds[g] : bounds[g + 1]]]
-        out.append((BladeKey(float(uniq[g, 0]), float(uniq[g, 1]), a.twist_law, float(uniq[g, 2])),
-                    idx))  # fmt: skip
+        out.append(
+            (BladeKey(float(uniq[g, 0]), float(uniq[g, 1]), a.twist_law, float(uniq[g, 2])), idx)
+        )
     return out
 
 
@@ -250,11 +257,20 @@ def _direct_rotors(a: VehicleArrays, C_T, sel, out, ok) -> None:
     good = idx[inside]
     if good.size == 0:
         return
-    sub = {k: (v[inside] if isinstance(v, np.ndarray) and k != "twist_table_x" else v)
-           for k, v in blade.items()}  # fmt: skip
+    sub = {
+        k: (v[inside] if isinstance(v, np.ndarray) and k != "twist_table_x" else v)
+        for k, v in blade.items()
+    }
     # unit rotor (rho = R = Omega = 1): the state's dimensional fields are the coefficients
-    s = rotor_hover_state(c[inside], model=a.rotor_model, rho=1.0, radius=1.0, rotor_speed=1.0,
-                          profile_drag_coefficient=0.0, **sub)  # fmt: skip
+    s = rotor_hover_state(
+        c[inside],
+        model=a.rotor_model,
+        rho=1.0,
+        radius=1.0,
+        rotor_speed=1.0,
+        profile_drag_coefficient=0.0,
+        **sub,
+    )
     area = np.pi
     vals = {
         "theta0": s.theta0,
@@ -471,8 +487,15 @@ def _block(f: _Fields, out, valid, status, codes) -> None:  # noqa: C901
     C_vr = hm[1] * xb + tm[1] * xt
     C_wq = -(hm[2] * xb + tm[2] * xt)
     Jp = f.s("I_xx") + hj[0] + hm[1] * zb * zb + tj[0] + tm[1] * zt * zt
-    Jq = (f.s("I_yy") + hj[1] + hm[0] * zb * zb + hm[2] * xb * xb + tj[1]
-          + tm[0] * zt * zt + tm[2] * xt * xt)  # fmt: skip
+    Jq = (
+        f.s("I_yy")
+        + hj[1]
+        + hm[0] * zb * zb
+        + hm[2] * xb * xb
+        + tj[1]
+        + tm[0] * zt * zt
+        + tm[2] * xt * xt
+    )
     Jr = f.s("I_zz") + hj[2] + hm[1] * xb * xb + tj[2] + tm[1] * xt * xt
     if a.dc_convention == "paper":
         Px, Py, Pz = Me + add[0], Me + add[1], Me + add[2]
@@ -560,17 +583,31 @@ def _block(f: _Fields, out, valid, status, codes) -> None:  # noqa: C901
     a_rp = (spin * Q_w * y).sum(axis=0) / Jdr
     a_rr = -(spin * spin * Q_Om).sum(axis=0) / Jdr
     a_rf = k_phi_n / Jdr
-    for name, val in (("X_theta", Z_A / Mx), ("Z_w", a_ww), ("Z_q", a_wq), ("M_w", a_qw),
-                      ("M_q", a_qq), ("M_theta", a_qt), ("Y_phi", -Z_A / My), ("L_p", a_pp),
-                      ("L_r", a_pr), ("L_phi", a_pf), ("N_p", a_rp), ("N_r", a_rr),
-                      ("N_phi", a_rf)):  # fmt: skip
+    for name, val in (
+        ("X_theta", Z_A / Mx),
+        ("Z_w", a_ww),
+        ("Z_q", a_wq),
+        ("M_w", a_qw),
+        ("M_q", a_qq),
+        ("M_theta", a_qt),
+        ("Y_phi", -Z_A / My),
+        ("L_p", a_pp),
+        ("L_r", a_pr),
+        ("L_phi", a_pf),
+        ("N_p", a_rp),
+        ("N_r", a_rr),
+        ("N_phi", a_rf),
+    ):
         put(name, val, ok)
     # ---- Table 2 mixings and control sensitivities (paper's B = M_diag^-1 G_DC)
     inv_mx, inv_my, inv_mz = 1.0 / Mx, 1.0 / My, 1.0 / Mz
     inv_p, inv_q, inv_r = 1.0 / Jdp, 1.0 / Jdq, 1.0 / Jdr
     # collective columns of B per rotor (n, B): w_dot, p_dot, q_dot, r_dot per unit theta0
-    bcol = np.stack(np.broadcast_arrays(-T_th * inv_mz, -T_th * y * inv_p, T_th * xi * inv_q,
-                                        spin * Q_th * inv_r))  # fmt: skip
+    bcol = np.stack(
+        np.broadcast_arrays(
+            -T_th * inv_mz, -T_th * y * inv_p, T_th * xi * inv_q, spin * Q_th * inv_r
+        )
+    )
     accels = ("w_dot", "p_dot", "q_dot", "r_dot")
 
     def grouped(pos, neg, signed):
@@ -600,26 +637,40 @@ def _block(f: _Fields, out, valid, status, codes) -> None:  # noqa: C901
     lat_r = T * (x - T_vr) * inv_r
     rows = {
         "longitudinal_cyclic": (
-            {"u_dot": T.sum(axis=0) * inv_mx, "q_dot": lon_q.sum(axis=0),
-             "r_dot": lon_r.sum(axis=0)}, always),
+            {
+                "u_dot": T.sum(axis=0) * inv_mx,
+                "q_dot": lon_q.sum(axis=0),
+                "r_dot": lon_r.sum(axis=0),
+            },
+            always,
+        ),
         "collective": (dict(zip(accels, bcol.sum(axis=1), strict=True)), always),
         "geared_collective": grouped(bcol[2] > 0, bcol[2] < 0, False),
         "differential_longitudinal_collective": grouped(fwd, aft, True),
         "lateral_cyclic": (
-            {"v_dot": T.sum(axis=0) * inv_my, "p_dot": lat_p.sum(axis=0),
-             "r_dot": lat_r.sum(axis=0)}, always),
+            {
+                "v_dot": T.sum(axis=0) * inv_my,
+                "p_dot": lat_p.sum(axis=0),
+                "r_dot": lat_r.sum(axis=0),
+            },
+            always,
+        ),
         "differential_lateral_collective": grouped(left, right, True),
-    }  # fmt: skip
+    }
     wb = (left.astype(float) - right) * actf
     centre = ~(left | right)
     wa = (np.where(centre & fwd, 1.0, 0.0) - (centre & aft)) * actf
     ac = np.any(act & ((np.abs(y) > CENTRE_TOL) | (np.abs(xi) > CENTRE_TOL)), axis=0)
     rows["differential_cyclic"] = (
-        {"u_dot": (wb * T).sum(axis=0) * inv_mx, "v_dot": (wa * T).sum(axis=0) * inv_my,
-         "p_dot": (wa * lat_p).sum(axis=0), "q_dot": (wb * lon_q).sum(axis=0),
-         "r_dot": (wb * lon_r + wa * lat_r).sum(axis=0)},
+        {
+            "u_dot": (wb * T).sum(axis=0) * inv_mx,
+            "v_dot": (wa * T).sum(axis=0) * inv_my,
+            "p_dot": (wa * lat_p).sum(axis=0),
+            "q_dot": (wb * lon_q).sum(axis=0),
+            "r_dot": (wb * lon_r + wa * lat_r).sum(axis=0),
+        },
         ac,
-    )  # fmt: skip
+    )
     for mixing, responses in SENSITIVITY_RESPONSES.items():
         vals, avail = rows[mixing]
         big = np.abs(vals[responses[0]])
@@ -644,11 +695,22 @@ def _modes(out, valid, status, codes) -> None:
     okf = ok.astype(float)
     lon = np.zeros((N, 3, 3))
     lat = np.zeros((N, 3, 3))
-    for (i, j), name in (((0, 0), "Z_w"), ((0, 1), "Z_q"), ((1, 0), "M_w"), ((1, 1), "M_q"),
-                         ((1, 2), "M_theta")):  # fmt: skip
+    for (i, j), name in (
+        ((0, 0), "Z_w"),
+        ((0, 1), "Z_q"),
+        ((1, 0), "M_w"),
+        ((1, 1), "M_q"),
+        ((1, 2), "M_theta"),
+    ):
         np.multiply(np.where(ok, out[name], 0.0), okf, out=lon[:, i, j])
-    for (i, j), name in (((0, 0), "L_p"), ((0, 1), "L_r"), ((0, 2), "L_phi"), ((1, 0), "N_p"),
-                         ((1, 1), "N_r"), ((1, 2), "N_phi")):  # fmt: skip
+    for (i, j), name in (
+        ((0, 0), "L_p"),
+        ((0, 1), "L_r"),
+        ((0, 2), "L_phi"),
+        ((1, 0), "N_p"),
+        ((1, 1), "N_r"),
+        ((1, 2), "N_phi"),
+    ):
         np.multiply(np.where(ok, out[name], 0.0), okf, out=lat[:, i, j])
     lon[:, 2, 1] = 1.0
     lat[:, 2, 0] = 1.0
@@ -669,15 +731,33 @@ def _block_modes(lon, lat, zl, zt, ok, B, out, valid, codes) -> None:
     ar = np.arange(nb)
     zero = np.zeros(nb)
     systems = (
-        (lon, zl, "pitch", "heave", "lon", 0,
-         lambda m: [(-m[:, 1, 1], -m[:, 1, 2]), (-m[:, 0, 0], zero),
-                    (-(m[:, 0, 0] + m[:, 1, 1]),
-                     m[:, 0, 0] * m[:, 1, 1] - m[:, 0, 1] * m[:, 1, 0])]),
-        (lat, zt, "roll", "yaw", "lat", 1,
-         lambda m: [(-m[:, 1, 1], zero), (-m[:, 0, 0], -m[:, 0, 2]),
-                    (-(m[:, 0, 0] + m[:, 1, 1]),
-                     m[:, 0, 0] * m[:, 1, 1] - m[:, 0, 1] * m[:, 1, 0])]),
-    )  # fmt: skip
+        (
+            lon,
+            zl,
+            "pitch",
+            "heave",
+            "lon",
+            0,
+            lambda m: [
+                (-m[:, 1, 1], -m[:, 1, 2]),
+                (-m[:, 0, 0], zero),
+                (-(m[:, 0, 0] + m[:, 1, 1]), m[:, 0, 0] * m[:, 1, 1] - m[:, 0, 1] * m[:, 1, 0]),
+            ],
+        ),
+        (
+            lat,
+            zt,
+            "roll",
+            "yaw",
+            "lat",
+            1,
+            lambda m: [
+                (-m[:, 1, 1], zero),
+                (-m[:, 0, 0], -m[:, 0, 2]),
+                (-(m[:, 0, 0] + m[:, 1, 1]), m[:, 0, 0] * m[:, 1, 1] - m[:, 0, 1] * m[:, 1, 0]),
+            ],
+        ),
+    )
     for A, z, osc_slot, real_slot, key, group, quads_of in systems:
         quads = quads_of(A)
         re, im = z.real, z.imag
@@ -697,10 +777,12 @@ def _block_modes(lon, lat, zl, zt, ok, B, out, valid, codes) -> None:
         has_w = ok & (prod > 0)
         osc_ok = ok & osc
         for name, value, mask in (
-            ("natural_frequency", w_n, has_w), ("damping_ratio", -ssum / (2.0 * w_n), has_w),
-            ("eigenvalue_real", x0, osc_ok), ("eigenvalue_imag", y0, osc_ok),
+            ("natural_frequency", w_n, has_w),
+            ("damping_ratio", -ssum / (2.0 * w_n), has_w),
+            ("eigenvalue_real", x0, osc_ok),
+            ("eigenvalue_imag", y0, osc_ok),
             ("period", 2.0 * np.pi / y0, osc_ok),
-        ):  # fmt: skip
+        ):
             out[f"{osc_slot}_{name}"][B] = value
             valid[f"{osc_slot}_{name}"][B] = mask
         out[f"{real_slot}_eigenvalue"][B] = lam
@@ -756,11 +838,17 @@ def _max_thrust(a: VehicleArrays, out, valid, status, enabled: bool) -> None:
     if not enabled or not np.any(usable):
         return
     raw = {
-        "x": (a.x, (N, n)), "y": (a.y, (N, n)), "installed": (a.installed_power, (N, n)),
-        "radius": (a.radius, (N, n)), "fm": (a.figure_of_merit, (N, n)),
-        "eta": (a.transmission_efficiency, (N, n)), "active": (a.active, (N, n)),
-        "rho": (a.rho, (N,)), "X_B": (a.X_B, (N,)), "buoyancy": (a.buoyancy, (N,)),
-    }  # fmt: skip
+        "x": (a.x, (N, n)),
+        "y": (a.y, (N, n)),
+        "installed": (a.installed_power, (N, n)),
+        "radius": (a.radius, (N, n)),
+        "fm": (a.figure_of_merit, (N, n)),
+        "eta": (a.transmission_efficiency, (N, n)),
+        "active": (a.active, (N, n)),
+        "rho": (a.rho, (N,)),
+        "X_B": (a.X_B, (N,)),
+        "buoyancy": (a.buoyancy, (N,)),
+    }
     views = {k: np.broadcast_to(np.asarray(v), shape) for k, (v, shape) in raw.items()}
     idx = np.flatnonzero(usable)
     if all(v.strides[0] == 0 or N == 1 for v in views.values()):
@@ -772,8 +860,10 @@ def _max_thrust(a: VehicleArrays, out, valid, status, enabled: bool) -> None:
         uniq, inverse = np.unique(stacked, axis=0, return_inverse=True)
         inverse = inverse.ravel()
         splits = np.cumsum([x.shape[1] for x in flat])[:-1]
-        rows = {k: u.reshape((-1,) + views[k].shape[1:])
-                for k, u in zip(views, np.split(uniq, splits, axis=1), strict=True)}  # fmt: skip
+        rows = {
+            k: u.reshape((-1,) + views[k].shape[1:])
+            for k, u in zip(views, np.split(uniq, splits, axis=1), strict=True)
+        }
     act = rows["active"].astype(bool)
     p = {
         "x": np.where(act, rows["x"], 0.0),
@@ -785,8 +875,10 @@ def _max_thrust(a: VehicleArrays, out, valid, status, enabled: bool) -> None:
         "rho": rows["rho"][:, None],
         "moment": rows["X_B"] * rows["buoyancy"],
     }
-    for name, model in (("max_thrust_trimmed", "shared"),
-                        ("max_thrust_trimmed_independent", "independent")):  # fmt: skip
+    for name, model in (
+        ("max_thrust_trimmed", "shared"),
+        ("max_thrust_trimmed_independent", "independent"),
+    ):
         v = _robust_max_thrust(p, model)[inverse]
         good = np.isfinite(v)
         out[name][idx] = v
@@ -802,10 +894,16 @@ def _robust_max_thrust(p: dict, model: str) -> FloatArray:
     m = p["x"].shape[0]
     try:
         return max_thrust_trimmed(
-            p["x"], p["y"], power_model=model, installed_power=p["installed"], rho=p["rho"],
-            disk_area=p["area"], figure_of_merit=p["fm"], transmission_efficiency=p["eta"],
+            p["x"],
+            p["y"],
+            power_model=model,
+            installed_power=p["installed"],
+            rho=p["rho"],
+            disk_area=p["area"],
+            figure_of_merit=p["fm"],
+            transmission_efficiency=p["eta"],
             pitching_moment=p["moment"],
-        ).total  # fmt: skip
+        ).total
     except ValueError:
         if m == 1:
             return np.full(1, np.nan)

@@ -267,9 +267,12 @@ class RotorTable:
         bad = ~(res <= 1e-15 * np.maximum(np.max(np.abs(c)), 1e-300))
         if np.any(bad):
             theta[bad] = collective_for_thrust_coefficient(
-                c[bad], model="annular", collective_limits=(t_lo, t_hi), xtol=1e-15,
+                c[bad],
+                model="annular",
+                collective_limits=(t_lo, t_hi),
+                xtol=1e-15,
                 **self.key.blade(),
-            )  # fmt: skip
+            )
         return theta
 
     def _locate(self, c: FloatArray) -> tuple[NDArray[np.intp], FloatArray]:

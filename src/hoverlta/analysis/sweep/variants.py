@@ -143,7 +143,7 @@ def _base(vehicle: Vehicle) -> _Base:
         vehicle=vehicle,
         hull_computed=np.array(
             [am.M_Ax.given is None, am.M_Ay.given is None, am.M_Az.given is None]
-        ),  # fmt: skip
+        ),
         hull_inertia_computed=np.array([True, am.I_A.given is None, am.I_A.given is None]),
         tail_computed=am.M_AT.given is None,
         tail_inertia_computed=np.array([i.given is None for i in am.I_T]),
@@ -173,8 +173,10 @@ def chunk_arrays(base: Vehicle, values: dict[str, np.ndarray], n: int) -> Vehicl
     info = _base(base)
     a1 = info.arrays
     f = {fl.name: getattr(a1, fl.name) for fl in fields(a1)}
-    out = {k: (_view(v, n) if isinstance(v, np.ndarray) and k != "twist_table_x" else v)
-           for k, v in f.items()}  # fmt: skip
+    out = {
+        k: (_view(v, n) if isinstance(v, np.ndarray) and k != "twist_table_x" else v)
+        for k, v in f.items()
+    }
     v = values
     veh = info.vehicle
 
@@ -221,8 +223,9 @@ def chunk_arrays(base: Vehicle, values: dict[str, np.ndarray], n: int) -> Vehicl
         if s is not None:
             hm, tm = hm * (s**3)[:, None], tm * (s**3)[:, None]
             hj, tj = hj * (s**5)[:, None], tj * (s**5)[:, None]
-        out.update(hull_added_mass=hm, hull_added_inertia=hj, tail_added_mass=tm,
-                   tail_added_inertia=tj)  # fmt: skip
+        out.update(
+            hull_added_mass=hm, hull_added_inertia=hj, tail_added_mass=tm, tail_added_inertia=tj
+        )
     # rotors
     names = base.rotor_names
     nr = a1.active.shape[-1]
@@ -288,8 +291,7 @@ def schema(spec: SweepSpec) -> pa.Schema:
     out = []
     for c in columns(spec):
         meta = {"unit": c.unit, "description": c.description}
-        out.append(pa.field(c.name, _ARROW[c.dtype], nullable=c.name != "variant",
-                            metadata=meta))  # fmt: skip
+        out.append(pa.field(c.name, _ARROW[c.dtype], nullable=c.name != "variant", metadata=meta))
     meta = {"hoverlta.sweep": json.dumps(spec.describe())}
     return pa.schema(out, metadata=meta)
 
@@ -345,8 +347,9 @@ def chunk_table(spec: SweepSpec, index: int) -> pa.Table:
     arrays_out = {"variant": pa.array(np.arange(start, stop, dtype=np.int64))}
     for p in spec.parameters:
         if p.name == "vehicle":
-            arrays_out["vehicle"] = pa.array(np.array(spec.base_names, dtype=object)[base_idx],
-                                             type=pa.string())  # fmt: skip
+            arrays_out["vehicle"] = pa.array(
+                np.array(spec.base_names, dtype=object)[base_idx], type=pa.string()
+            )
         else:
             arrays_out[p.name] = pa.array(vals[p.name], type=pa.float64())
     arrays_out["feasible"] = pa.array(feasible)
@@ -361,10 +364,21 @@ def chunk_table(spec: SweepSpec, index: int) -> pa.Table:
 
 
 _KEEP_WHEN_INFEASIBLE = {
-    "mass", "rotor_load", "beta", "X_DC", "Z_DC", "X_DC_lateral", "Z_DC_lateral", "omega_theta",
-    "omega_phi", "Z_IC", "Z_IC_lateral", "max_thrust_untrimmed", "max_thrust_trimmed",
+    "mass",
+    "rotor_load",
+    "beta",
+    "X_DC",
+    "Z_DC",
+    "X_DC_lateral",
+    "Z_DC_lateral",
+    "omega_theta",
+    "omega_phi",
+    "Z_IC",
+    "Z_IC_lateral",
+    "max_thrust_untrimmed",
+    "max_thrust_trimmed",
     "max_thrust_trimmed_independent",
-}  # fmt: skip
+}
 
 
 def _keeps_value(name: str, status: np.ndarray) -> np.ndarray:

@@ -1,0 +1,220 @@
+"""Run a sweep: chunks in this process or on Dask, results streamed to disk, resumable.
+
+:func:`run_sweep` evaluates the chunks that are not on disk yet, one task per
+chunk, and writes each as it finishes (:class:`.store.PartStore`); at the end
+the parts are merged into the output file. With a Dask client (a scheduler
+address, a local cluster of ``workers`` processes, or a ``client`` object)
+the chunks run on the workers and come back as Arrow tables; the results do
+not depend on where a chunk ran.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Callable
+from contextlib import ExitStack
+from dataclasses import dataclass
+from pathlib import Path
+
+from hoverlta.analysis.sweep.store import PartStore
+from hoverlta.analysis.sweep.variants import chunk_table
+from hoverlta.model.sweep_spec import SweepSpec
+
+__all__ = ["SweepRun", "run_sweep"]
+
+_LIMITED = False
+
+
+def _limit_blas() -> None:
+    """One BLAS thread per process (small-matrix work; parallelism is over chunks)."""
+    global _LIMITED
+    if _LIMITED:
+        return
+    try:
+        from threadpoolctl import threadpool_limits
+
+        threadpool_limits(1)
+    except ImportError:  # pragma: no cover
+        pass
+    _LIMITED = True
+
+
+def _task(spec: SweepSpec, index: int):
+    """One chunk on a worker (or here): the Arrow table of its results."""
+    _limit_blas()
+    return chunk_table(spec, index)
+
+
+@dataclass(frozen=True)
+class SweepRun:
+    """What a run did.
+
+    Attributes
+    ----------
+    out : pathlib.Path
+        The output file.
+    variants : int
+        Variants in the sweep.
+    computed : int
+        Variants evaluated in this run (the rest were on disk already).
+    seconds : float
+        Wall time of this run [s].
+    """
+
+    out: Path
+    variants: int
+    computed: int
+    seconds: float
+
+    @property
+    def rate(self) -> float:
+        """Variants evaluated per second in this run [1/s]."""
+        return self.computed / self.seconds if self.seconds > 0 else float("nan")
+
+
+def run_sweep(
+    spec: SweepSpec,
+    out: str | Path,
+    *,
+    scheduler: str | None = None,
+    workers: int | None = None,
+    client=None,
+    restart: bool = False,
+    overwrite: bool = False,
+    on_start: Callable[[int, int], None] | None = None,
+    on_chunk: Callable[[int], None] | None = None,
+) -> SweepRun:
+    """Evaluate every variant of ``spec`` and write the results to ``out``.
+
+    Parameters
+    ----------
+    spec : SweepSpec
+    out : str or pathlib.Path
+        ``.parquet`` or ``.csv`` output file.
+    scheduler : str, optional
+        Address of a Dask scheduler (``tcp://host:port``).
+    workers : int, optional
+        Start a local Dask cluster with this many single-threaded worker processes.
+    client : distributed.Client, optional
+        An existing Dask client (tests, notebooks).
+    restart : bool
+        Discard partial results of an earlier interrupted run.
+    overwrite : bool
+        Replace an existing output file.
+    on_start : callable, optional
+        ``on_start(total_variants, variants_already_done)``.
+    on_chunk : callable, optional
+        ``on_chunk(rows)`` after each chunk is on disk.
+
+    Returns
+    -------
+    SweepRun
+
+    Raises
+    ------
+    hoverlta.model.errors.InputError
+        Output in the way, partial results of another sweep, bad options.
+    KeyboardInterrupt
+        Passed on; the finished chunks stay on disk for the next run.
+    """
+    if sum(x is not None for x in (scheduler, workers, client)) > 1:
+        raise ValueError("give at most one of --scheduler, --workers and a client")
+    if workers is not None and workers < 1:
+        raise ValueError("--workers must be at least 1")
+    _limit_blas()
+    store = PartStore(Path(out), spec, restart=restart, overwrite=overwrite)
+    done = store.done()
+    pending = [i for i in range(spec.n_chunks) if i not in done]
+    already = sum(spec.chunk(i)[1] - spec.chunk(i)[0] for i in done)
+    if on_start is not None:
+        on_start(spec.size, already)
+    t0 = time.perf_counter()
+    computed = 0
+    with ExitStack() as stack:
+        if client is None and (scheduler is not None or workers is not None):
+            client = stack.enter_context(_Client(scheduler, workers))
+        if client is None:
+            for i in pending:
+                table = _task(spec, i)
+                store.write(i, table)
+                computed += table.num_rows
+                if on_chunk is not None:
+                    on_chunk(table.num_rows)
+        else:
+            computed = _run_dask(client, spec, pending, store, on_chunk)
+    seconds = time.perf_counter() - t0
+    store.finish()
+    return SweepRun(out=Path(out), variants=spec.size, computed=computed, seconds=seconds)
+
+
+class _Client:
+    """A Dask client for a scheduler address or a local cluster (context manager)."""
+
+    def __init__(self, scheduler: str | None, workers: int | None):
+        self.scheduler, self.workers = scheduler, workers
+        self.cluster = self.client = None
+
+    def __enter__(self):
+        from distributed import Client, LocalCluster
+
+        if self.scheduler is not None:
+            try:
+                self.client = Client(self.scheduler, timeout="10s")
+            except (OSError, TimeoutError) as exc:
+                raise ValueError(f"--scheduler {self.scheduler}: cannot connect ({exc})") from None
+        else:
+            env = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+            self.cluster = LocalCluster(
+                n_workers=self.workers,
+                threads_per_worker=1,
+                processes=True,
+                dashboard_address=None,
+                env=env,
+                silence_logs=40,
+            )
+            self.client = Client(self.cluster)
+        return self.client
+
+    def __exit__(self, *exc):
+        if self.client is not None:
+            self.client.close()
+        if self.cluster is not None:
+            self.cluster.close()
+        return False
+
+
+def _run_dask(client, spec: SweepSpec, pending: list[int], store: PartStore, on_chunk) -> int:
+    """One task per chunk, a bounded number in flight; parts written here as they arrive."""
+    from distributed import as_completed
+
+    if not pending:
+        return 0
+    nworkers = max(1, len(client.scheduler_info().get("workers", {})) or os.cpu_count() or 1)
+    window = 2 * nworkers
+    spec_f = client.scatter(spec, broadcast=True)
+    todo = list(pending)
+    futures = {}
+
+    def submit(i):
+        f = client.submit(_task, spec_f, i, pure=False, key=f"hoverlta-sweep-{spec.digest}-{i}")
+        futures[f] = i
+        return f
+
+    ac = as_completed([submit(todo.pop(0)) for _ in range(min(window, len(todo)))])
+    computed = 0
+    try:
+        for f in ac:
+            i = futures.pop(f)
+            table = f.result()
+            store.write(i, table)
+            computed += table.num_rows
+            if on_chunk is not None:
+                on_chunk(table.num_rows)
+            if todo:
+                ac.add(submit(todo.pop(0)))
+    except BaseException:
+        for f in list(futures):
+            f.cancel()
+        raise
+    return computed

@@ -1,0 +1,175 @@
+"""Sweep results on disk: finished chunks as atomic part files, merged at the end.
+
+While a sweep runs, every finished chunk is written to
+``<out>.parts/part-<chunk>.parquet`` (temporary file + ``os.replace``, so a
+part is either complete or absent). The directory also holds a manifest with
+the sweep's digest and chunking: rerunning the same command skips the chunks
+that are there (resume after an interruption). When every chunk is done the
+parts are merged, one at a time, into the output file (Parquet, or CSV for
+small sweeps), again through a temporary file and ``os.replace``, and the
+parts directory is removed.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+from pathlib import Path
+
+import pyarrow as pa
+import pyarrow.csv as pacsv
+import pyarrow.parquet as pq
+
+from hoverlta.model.errors import FieldProblem, InputError
+from hoverlta.model.sweep_spec import SweepSpec
+
+__all__ = ["CSV_MAX_ROWS", "PartStore", "output_format"]
+
+CSV_MAX_ROWS = 5_000_000
+"""Largest sweep written as CSV [-] (Parquet has no limit)."""
+
+_PART = re.compile(r"^part-(\d{7})\.parquet$")
+_FORMAT = 1
+
+
+def output_format(out: Path) -> str:
+    """``"parquet"`` or ``"csv"`` from the output file name."""
+    suffix = out.suffix.lower()
+    if suffix in (".parquet", ".pq"):
+        return "parquet"
+    if suffix == ".csv":
+        return "csv"
+    raise InputError(
+        [
+            FieldProblem(
+                "--out", f"unknown output format {suffix or '(none)'!r}: use .parquet or .csv"
+            )
+        ]
+    )
+
+
+def _atomic_json(path: Path, data: dict) -> None:
+    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    tmp.write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
+    os.replace(tmp, path)
+
+
+class PartStore:
+    """The part files of one sweep run (see the module docstring).
+
+    Parameters
+    ----------
+    out : pathlib.Path
+        Final output file (``.parquet`` or ``.csv``).
+    spec : SweepSpec
+    restart : bool
+        Discard partial results of an earlier run instead of resuming.
+    overwrite : bool
+        Replace an existing output file.
+
+    Raises
+    ------
+    InputError
+        The output exists (without ``overwrite``), or partial results of a
+        different sweep are in the way (without ``restart``).
+    """
+
+    def __init__(self, out: Path, spec: SweepSpec, restart: bool = False, overwrite: bool = False):
+        self.out = Path(out)
+        self.format = output_format(self.out)
+        self.spec = spec
+        if self.format == "csv" and spec.size > CSV_MAX_ROWS:
+            raise InputError(
+                [
+                    FieldProblem(
+                        "--out",
+                        f"{spec.size} variants are too many for CSV "
+                        f"(at most {CSV_MAX_ROWS}); write .parquet",
+                    )
+                ]
+            )
+        if self.out.exists() and not overwrite:
+            raise InputError([FieldProblem("--out", f"{self.out} exists (use --overwrite)")])
+        if not self.out.parent.is_dir():
+            raise InputError([FieldProblem("--out", f"no such directory {self.out.parent}")])
+        self.dir = self.out.with_name(self.out.name + ".parts")
+        self.manifest = {
+            "format": _FORMAT,
+            "sweep": spec.name,
+            "digest": spec.digest,
+            "variants": spec.size,
+            "chunk_size": spec.chunk_size,
+            "chunks": spec.n_chunks,
+        }
+        if self.dir.exists() and restart:
+            shutil.rmtree(self.dir)
+        if self.dir.exists():
+            try:
+                old = json.loads((self.dir / "manifest.json").read_text(encoding="utf-8"))
+            except (OSError, ValueError):
+                old = None
+            if old != self.manifest:
+                raise InputError(
+                    [
+                        FieldProblem(
+                            "--out",
+                            f"{self.dir} holds partial results of a different sweep "
+                            "definition (or chunking); rerun with --restart to discard them",
+                        )
+                    ]
+                )
+        else:
+            self.dir.mkdir()
+            _atomic_json(self.dir / "manifest.json", self.manifest)
+
+    def done(self) -> set[int]:
+        """Indices of the chunks already written."""
+        out = set()
+        for p in self.dir.iterdir():
+            m = _PART.match(p.name)
+            if m:
+                out.add(int(m.group(1)))
+        return {i for i in out if i < self.spec.n_chunks}
+
+    def part(self, index: int) -> Path:
+        return self.dir / f"part-{index:07d}.parquet"
+
+    def write(self, index: int, table: pa.Table) -> None:
+        """Write one finished chunk atomically."""
+        final = self.part(index)
+        tmp = self.dir / f".part-{index:07d}.tmp-{os.getpid()}"
+        pq.write_table(table, tmp, compression="lz4", use_dictionary=_string_columns(table))
+        os.replace(tmp, final)
+
+    def finish(self) -> Path:
+        """Merge the parts (in chunk order) into the output file, atomically; remove the parts."""
+        missing = sorted(set(range(self.spec.n_chunks)) - self.done())
+        if missing:
+            raise RuntimeError(f"chunks not finished: {missing[:5]}")
+        tmp = self.out.with_name(f".{self.out.name}.tmp-{os.getpid()}")
+        schema = pq.read_schema(self.part(0))
+        try:
+            if self.format == "parquet":
+                with pq.ParquetWriter(
+                    tmp, schema, compression="zstd", use_dictionary=_string_columns(schema)
+                ) as w:
+                    for i in range(self.spec.n_chunks):
+                        w.write_table(pq.read_table(self.part(i)))
+            else:
+                plain = pa.schema([f.remove_metadata() for f in schema]).remove_metadata()
+                with pacsv.CSVWriter(tmp, plain) as w:
+                    for i in range(self.spec.n_chunks):
+                        w.write_table(pq.read_table(self.part(i)).cast(plain))
+            os.replace(tmp, self.out)
+        finally:
+            if tmp.exists():
+                tmp.unlink()
+        shutil.rmtree(self.dir)
+        return self.out
+
+
+def _string_columns(table_or_schema) -> list[str]:
+    schema = table_or_schema.schema if isinstance(table_or_schema, pa.Table) else table_or_schema
+    return [f.name for f in schema if pa.types.is_string(f.type)]

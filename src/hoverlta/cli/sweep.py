@@ -1,0 +1,217 @@
+"""``hoverlta sweep`` and ``hoverlta sweep-plot``: design sweeps at scale and their pictures."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.progress import (
+    BarColumn,
+    MofNCompleteColumn,
+    Progress,
+    ProgressColumn,
+    TextColumn,
+    TimeElapsedColumn,
+    TimeRemainingColumn,
+)
+from rich.text import Text
+
+from hoverlta.cli.common import EXIT_INPUT, console, err_console, print_json, run_guarded
+from hoverlta.model.errors import FieldProblem, InputError
+
+
+class _Rate(ProgressColumn):
+    """Variants per second (rich's moving estimate)."""
+
+    def render(self, task) -> Text:
+        speed = task.finished_speed or task.speed
+        if speed is None and task.elapsed:
+            speed = task.completed / task.elapsed
+        return Text("-- variants/s" if not speed else f"{speed:,.0f} variants/s")
+
+
+def _sweep(spec_path, out, scheduler, workers, restart, overwrite, chunk_size, progress, as_json):
+    from hoverlta.analysis.sweep.runner import run_sweep
+    from hoverlta.model.sweep_spec import load_sweep
+
+    spec = load_sweep(spec_path)
+    if chunk_size is not None:
+        if chunk_size < 1:
+            raise InputError([FieldProblem("--chunk-size", "must be at least 1")])
+        spec = dataclasses.replace(spec, chunk_size=chunk_size)
+    err = err_console()
+    bar = Progress(
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        _Rate(),
+        TimeElapsedColumn(),
+        TextColumn("eta"),
+        TimeRemainingColumn(),
+        console=err,
+        disable=not progress,
+        transient=False,
+    )
+    state = {"task": None, "done": 0, "total": spec.size}
+
+    def on_start(total, done):
+        state["done"] = done
+        if done:
+            err.print(f"resuming: {done:,} of {total:,} variants already on disk")
+        bar.start()
+        state["task"] = bar.add_task(spec.name, total=total - done)
+
+    def on_chunk(rows):
+        state["done"] += rows
+        bar.update(state["task"], advance=rows)
+
+    try:
+        run = run_sweep(
+            spec,
+            Path(out),
+            scheduler=scheduler,
+            workers=workers,
+            restart=restart,
+            overwrite=overwrite,
+            on_start=on_start,
+            on_chunk=on_chunk,
+        )
+    except KeyboardInterrupt:
+        bar.stop()
+        err.print(
+            f"interrupted: {state['done']:,} of {state['total']:,} variants are on disk in "
+            f"{out}.parts; run the same command again to resume"
+        )
+        raise typer.Exit(130) from None
+    finally:
+        bar.stop()
+    summary = _summary(run, spec)
+    if as_json:
+        print_json(summary)
+        return
+    console().print(
+        f"{summary['variants']:,} variants, {summary['feasible']:,} feasible: {run.out}\n"
+        f"{summary['computed']:,} computed in {run.seconds:.2f} s "
+        f"({summary['variants_per_s']:,.0f} variants/s)",
+        soft_wrap=True,
+    )
+
+
+def _summary(run, spec) -> dict:
+    import pyarrow.parquet as pq
+
+    feasible = None
+    if run.out.suffix.lower() in (".parquet", ".pq"):
+        col = pq.read_table(run.out, columns=["feasible"]).column("feasible")
+        feasible = int(col.to_numpy(zero_copy_only=False).sum())
+    else:
+        import pyarrow.csv as pacsv
+
+        table = pacsv.read_csv(run.out)
+        feasible = int(table.column("feasible").to_numpy(zero_copy_only=False).sum())
+    return {
+        "sweep": spec.name,
+        "out": str(run.out),
+        "variants": run.variants,
+        "feasible": feasible,
+        "computed": run.computed,
+        "seconds": run.seconds,
+        "variants_per_s": run.rate if run.computed else 0.0,
+    }
+
+
+def sweep(
+    spec: Annotated[str, typer.Argument(help="Sweep definition file (TOML); see docs/sweeps.md.")],
+    out: Annotated[str, typer.Option("--out", "-o", help="Results: .parquet or .csv (small).")],
+    scheduler: Annotated[
+        str | None, typer.Option("--scheduler", help="Dask scheduler address, tcp://HOST:PORT.")
+    ] = None,
+    workers: Annotated[
+        int | None, typer.Option("--workers", help="Run on a local Dask cluster of N processes.")
+    ] = None,
+    restart: Annotated[
+        bool, typer.Option("--restart", help="Discard the partial results of an earlier run.")
+    ] = False,
+    overwrite: Annotated[
+        bool, typer.Option("--overwrite", help="Replace an existing output file.")
+    ] = False,
+    chunk_size: Annotated[
+        int | None, typer.Option("--chunk-size", help="Variants per chunk (default: the file's).")
+    ] = None,
+    progress: Annotated[
+        bool, typer.Option("--progress/--no-progress", help="Show the progress bar (stderr).")
+    ] = True,
+    as_json: Annotated[bool, typer.Option("--json", help="Print the run summary as JSON.")] = False,
+) -> None:
+    """Evaluate every variant of a sweep (trim, derivatives, modes, control power) to a file.
+
+    Interrupt with Ctrl-C at any time: finished chunks stay on disk and the same
+    command resumes.
+    """
+    run_guarded(
+        _sweep, spec, out, scheduler, workers, restart, overwrite, chunk_size, progress, as_json
+    )
+
+
+# --------------------------------------------------------------------------- plots
+
+
+def _sweep_plot(results, x, y, color, limits, mode, out, fmt, title, where):
+    from hoverlta.plotting.sweep import PLOT_KINDS, sweep_plot
+
+    if mode not in PLOT_KINDS:
+        raise InputError([FieldProblem("--kind", f"must be one of {', '.join(PLOT_KINDS)}")])
+    paths = sweep_plot(
+        results,
+        x=x,
+        y=y,
+        color=color,
+        limits=list(limits or []),
+        kind=mode,
+        out=out,
+        fmt=fmt,
+        title=title,
+        where=list(where or []),
+    )
+    for p in paths:
+        console().print(f"wrote {p}")
+
+
+def sweep_plot(
+    results: Annotated[str, typer.Argument(help="Sweep results (.parquet or .csv).")],
+    x: Annotated[str, typer.Option("--x", help="Parameter (column) on the horizontal axis.")],
+    y: Annotated[
+        str | None, typer.Option("--y", help="Second parameter: a map over (x, y).")
+    ] = None,
+    kind: Annotated[
+        str,
+        typer.Option(
+            "--kind",
+            help="modes (damping ratio and period of the oscillatory modes), control "
+            "(control power), feasible (region meeting the limits), or a column name.",
+        ),
+    ] = "modes",
+    limit: Annotated[
+        list[str] | None,
+        typer.Option("--limit", help='Requirement, e.g. "pitch_damping_ratio>=0.05" (repeat).'),
+    ] = None,
+    where: Annotated[
+        list[str] | None,
+        typer.Option("--where", help='Select variants first, e.g. "Z_B==7.3152" (repeat).'),
+    ] = None,
+    color: Annotated[
+        str | None, typer.Option("--color", help="Column for separate curves (1-D plots).")
+    ] = None,
+    out: Annotated[
+        str | None, typer.Option("--out", "-o", help="Output file (default: next to RESULTS).")
+    ] = None,
+    fmt: Annotated[str, typer.Option("--format", "-f", help="png or svg.")] = "png",
+    title: Annotated[str | None, typer.Option("--title", help="Figure title.")] = None,
+) -> None:
+    """Draw the common pictures of a sweep: modes, control power, feasible region."""
+    if fmt not in ("png", "svg"):
+        err_console().print("[bold red]error:[/] --format: must be png or svg")
+        raise typer.Exit(EXIT_INPUT)
+    run_guarded(_sweep_plot, results, x, y, color, limit, kind, out, fmt, title, where)
