@@ -67,7 +67,7 @@ def eq10_derivatives(
     return C_T_theta0, 0.75 * C_T_theta0
 
 
-def _prepare(
+def _disc_balance(
     theta0: ArrayLike,
     solidity: ArrayLike,
     lift_slope: ArrayLike,
@@ -77,8 +77,13 @@ def _prepare(
     twist_table: ArrayLike | None,
     wbar: ArrayLike,
     root_cutout: ArrayLike,
+    profile_drag_coefficient: ArrayLike,
 ) -> tuple[FloatArray, ...]:
-    """phi, lambda_c, k_u, phi_theta = dphi/dtheta0 and x0 of the disc-mean balance."""
+    """The disc-mean balance at ``theta0``: lambda, lambda_c, k_u, dphi/dtheta0, profile C_Q.
+
+    The blade plumbing shared by :func:`uniform_rotor` and
+    :func:`uniform_rotor_trimmed`; the profile torque is sigma Cd0 (1 - x0^4) / 8.
+    """
     tw = make_twist(twist_law, twist, twist_table_x, twist_table)
     sa = check_positive("solidity", solidity) * check_positive("lift_slope", lift_slope)
     x0 = check_root_cutout(root_cutout)
@@ -87,7 +92,9 @@ def _prepare(
     lambda_c = -as_float(wbar)
     check_climb_inflow(lambda_c, k)
     phi = tw.pitch_moment(as_float(theta0), x0) / m1
-    return phi, lambda_c, k, (1.0 - x0**3) / 3.0 / m1, x0
+    lam = solve_inflow(phi, lambda_c, k)[0]
+    profile = as_float(solidity) * as_float(profile_drag_coefficient) * (1.0 - x0**4) / 8.0
+    return lam, lambda_c, k, (1.0 - x0**3) / 3.0 / m1, profile
 
 
 def _coefficients(
@@ -153,7 +160,7 @@ def uniform_rotor(
     RotorCoefficients
         C_T, C_Q, their theta0 and wbar derivatives, and the inflow ratio lambda.
     """
-    phi, lambda_c, k, phi_theta, x0 = _prepare(
+    lam, lambda_c, k, phi_theta, profile = _disc_balance(
         theta0,
         solidity,
         lift_slope,
@@ -163,9 +170,8 @@ def uniform_rotor(
         twist_table,
         wbar,
         root_cutout,
+        profile_drag_coefficient,
     )
-    lam = solve_inflow(phi, lambda_c, k)[0]
-    profile = as_float(solidity) * as_float(profile_drag_coefficient) * (1.0 - x0**4) / 8.0
     return _coefficients(lam, lambda_c, k, phi_theta, profile)
 
 
@@ -201,7 +207,7 @@ def uniform_rotor_trimmed(
     profile_drag_coefficient
         As for :func:`uniform_rotor`.
     """
-    phi, lambda_c, k, phi_theta, x0 = _prepare(
+    guess, lambda_c, k, phi_theta, profile = _disc_balance(
         theta0,
         solidity,
         lift_slope,
@@ -211,8 +217,8 @@ def uniform_rotor_trimmed(
         twist_table,
         wbar,
         root_cutout,
+        profile_drag_coefficient,
     )
-    guess = solve_inflow(phi, lambda_c, k)[0]
     s = np.where(guess >= 0.0, 1.0, -1.0)
     # lambda^2 - lambda_c lambda - s C_T / 2 = 0, roots without cancellation
     half = 0.5 * lambda_c
@@ -221,5 +227,4 @@ def uniform_rotor_trimmed(
     with np.errstate(divide="ignore", invalid="ignore"):
         small = np.where(big != 0.0, -0.5 * s * as_float(C_T) / big, 0.0)
     lam = np.where(np.abs(big - guess) < np.abs(small - guess), big, small)
-    profile = as_float(solidity) * as_float(profile_drag_coefficient) * (1.0 - x0**4) / 8.0
     return _coefficients(lam, lambda_c, k, phi_theta, profile)
