@@ -6,14 +6,13 @@ for each hyperbolic twist, the uniform-inflow result of Eq. 10, a line at zero
 thrust and the trim points of the bundled configurations; beside it the same
 for the shaft-velocity derivative dC_T/dwbar (the paper's "similar approach").
 Matplotlib's object API with the Agg canvas: no pyplot, no global state.
-Files are written atomically (temporary file in the target directory, then
-:func:`os.replace`).
+Files are written atomically by :func:`hoverlta.plotting.style.save_atomically`
+(temporary file in the target directory, then :func:`os.replace`).
 """
 
 from __future__ import annotations
 
 import os
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -22,10 +21,10 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from hoverlta.analysis.rotor_curve import RotorCurve
+from hoverlta.plotting.style import FORMATS, save_atomically
 
 __all__ = ["FORMATS", "fig3_figure", "save_figure", "write_fig3"]
 
-FORMATS = ("png", "svg")
 PANELS = ("theta0", "wbar")
 _MARKERS = {"birotor": "o", "trirotor": "s", "quadrotor": "^"}
 _EXTRA_MARKERS = ("D", "v", "P", "X", "*")
@@ -168,12 +167,6 @@ def fig3_figure(curve: RotorCurve, *, panels: Sequence[str] = PANELS) -> Figure:
     return fig
 
 
-def _umask() -> int:
-    mask = os.umask(0o022)
-    os.umask(mask)
-    return mask
-
-
 def save_figure(fig: Figure, path: str | os.PathLike, fmt: str | None = None) -> Path:
     """Write a figure atomically: a temporary file in the target directory, then rename.
 
@@ -196,17 +189,8 @@ def save_figure(fig: Figure, path: str | os.PathLike, fmt: str | None = None) ->
         raise ValueError(f"figure format must be one of {FORMATS}, got {fmt!r} ({target})")
     if not target.parent.is_dir():
         raise ValueError(f"directory {str(target.parent)!r} does not exist ({target})")
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
-    os.close(fd)
-    os.chmod(tmp, 0o666 & ~_umask())  # mkstemp creates 0600; give the usual permissions
-    try:
-        metadata = {"Date": None} if fmt == "svg" else None
-        fig.savefig(tmp, format=fmt, metadata=metadata)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return target
+    metadata = {"Date": None} if fmt == "svg" else None
+    return save_atomically(fig, target, fmt, metadata=metadata)
 
 
 def write_fig3(

@@ -26,6 +26,7 @@ __all__ = [
     "MARKERS",
     "display_factor",
     "new_figure",
+    "save_atomically",
     "series_style",
     "write_figure",
 ]
@@ -114,15 +115,41 @@ def write_figure(
     written = []
     for fmt in fmts:
         target = path if formats is None else path.with_suffix("." + fmt)
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=directory)
-        try:
-            with os.fdopen(fd, "wb") as fh:
-                fig.savefig(fh, format=fmt, dpi=DPI, bbox_inches="tight")
-            os.chmod(tmp, 0o666 & ~_umask())  # mkstemp creates 0600; use the usual mode
-            os.replace(tmp, target)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
-        written.append(target)
+        written.append(save_atomically(fig, target, fmt, dpi=DPI, bbox_inches="tight"))
     return written
+
+
+def save_atomically(fig: Figure, target: Path, fmt: str, **savefig_kwargs: object) -> Path:
+    """Draw ``fig`` into a temporary file beside ``target``, then move it into place.
+
+    The one atomic writer of hoverlta's figures (:func:`write_figure`,
+    :func:`hoverlta.plotting.rotor.save_figure`): the temporary file gets the
+    usual permissions (``0o666`` less the umask) and is removed on any error,
+    so ``target`` is either the complete new figure or untouched.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    target : pathlib.Path
+        Final file; its directory must exist (the callers check it).
+    fmt : {"png", "svg"}
+    **savefig_kwargs
+        Passed to :meth:`matplotlib.figure.Figure.savefig` (dpi, bbox_inches,
+        metadata).
+
+    Returns
+    -------
+    pathlib.Path
+        ``target``.
+    """
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fig.savefig(fh, format=fmt, **savefig_kwargs)
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp creates 0600; use the usual mode
+        os.replace(tmp, target)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return target
