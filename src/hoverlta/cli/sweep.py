@@ -159,10 +159,8 @@ def sweep(
 
 
 def _sweep_plot(results, x, y, color, limits, mode, out, fmt, title, where):
-    from hoverlta.plotting.sweep import PLOT_KINDS, sweep_plot
+    from hoverlta.plotting.sweep import sweep_plot
 
-    if mode not in PLOT_KINDS:
-        raise InputError([FieldProblem("--kind", f"must be one of {', '.join(PLOT_KINDS)}")])
     paths = sweep_plot(
         results,
         x=x,

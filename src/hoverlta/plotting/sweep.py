@@ -37,7 +37,8 @@ from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.patches import Patch
 
 from hoverlta.model.errors import FieldProblem, InputError
-from hoverlta.plotting.style import new_figure, write_figure
+from hoverlta.plotting.style import new_figure as _new_figure
+from hoverlta.plotting.style import write_figure
 
 __all__ = ["PLOT_KINDS", "Limit", "parse_limit", "sweep_plot"]
 
@@ -83,6 +84,13 @@ _EXTRA = (
 )
 
 
+def new_figure(width: float, height: float):
+    """A figure with constrained layout (colour bars and titles never overlap) [inches]."""
+    fig = _new_figure(width, height)
+    fig.set_layout_engine("constrained")
+    return fig
+
+
 class Limit:
     """A requirement ``column OP value`` on sweep results (SI value)."""
 
@@ -91,6 +99,9 @@ class Limit:
 
     def holds(self, v: np.ndarray) -> np.ndarray:
         """Where the requirement is met (a null value never meets it)."""
+        if isinstance(self.value, str):  # text columns: == and != only
+            eq = np.array([x == self.value for x in v], dtype=bool)
+            return eq if self.op == "==" else ~eq & np.array([x is not None for x in v])
         with np.errstate(invalid="ignore"):
             if self.op == "==":
                 ok = np.isclose(v, self.value, rtol=1e-9, atol=1e-12)
@@ -118,7 +129,9 @@ def _to_unit(text: str, unit: str, where: str) -> float:
         ) from None
 
 
-def parse_limit(text: str, units: dict[str, str], where: str = "--limit") -> Limit:
+def parse_limit(
+    text: str, units: dict[str, str], where: str = "--limit", strings: frozenset = frozenset()
+) -> Limit:
     """Parse ``"pitch_damping_ratio>=0.05"`` (a unit may follow: ``"Z_B==24 ft"``).
 
     Raises
@@ -147,6 +160,10 @@ def parse_limit(text: str, units: dict[str, str], where: str = "--limit") -> Lim
                 )
             ]
         )
+    if col in strings:
+        if op not in ("==", "!="):
+            raise InputError([FieldProblem(where, f"{col!r} is text: use == or !=")])
+        return Limit(col, op, value.strip("\"'"), text.strip())
     return Limit(col, op, _to_unit(value, units[col], where), text.strip())
 
 
@@ -175,6 +192,7 @@ class _Data:
                 [FieldProblem("", f"cannot read the results ({exc})")], str(path)
             ) from None
         self.units = {}
+        self.strings = frozenset(f.name for f in self.schema if pa.types.is_string(f.type))
         for f in self.schema:
             meta = f.metadata or {}
             self.units[f.name] = meta.get(b"unit", b"").decode()
@@ -207,10 +225,28 @@ class _Data:
         return arr if self.rows is None else arr[self.rows]
 
     def select(self, limits: list[Limit]) -> None:
+        """Keep the variants meeting every selection; ``==`` snaps to the nearest value."""
         keep = None
+        self.selection = []
         for lim in limits:
-            ok = lim.holds(self.column(lim.column, "--where"))
+            v = self.column(lim.column, "--where")
+            if lim.op == "==" and v.dtype != object and not isinstance(lim.value, str):
+                values = np.unique(v[np.isfinite(v)])
+                if values.size:
+                    lim = Limit(
+                        lim.column,
+                        "==",
+                        float(values[np.argmin(np.abs(values - lim.value))]),
+                        lim.text,
+                    )
+            ok = lim.holds(v)
             keep = ok if keep is None else keep & ok
+            f, unit = self.display(lim.column)
+            if isinstance(lim.value, str):
+                shown = lim.value
+            else:
+                shown = f"{lim.value * f:.4g} {unit}".strip() if lim.op == "==" else lim.text
+            self.selection.append(f"{lim.column} = {shown}" if lim.op == "==" else shown)
         if keep is not None:
             self.rows = np.flatnonzero(keep)
             if self.rows.size == 0:
@@ -345,7 +381,8 @@ def _title(d: _Data, what: str, title: str | None) -> str:
     if title:
         return title
     name = d.sweep.get("name", "sweep")
-    return f"{name}: {what}"
+    where = getattr(d, "selection", [])
+    return f"{name}: {what}" + (f"\n({', '.join(where)})" if where else "")
 
 
 def _default_out(results: Path, kind: str, x: str, y: str | None, fmt: str) -> Path:
@@ -357,32 +394,29 @@ def _default_out(results: Path, kind: str, x: str, y: str | None, fmt: str) -> P
 
 
 def _modes_1d(d, x, modes, groups, title):
-    fig = new_figure(7.5, 6.4)
-    ax_z, ax_t = fig.subplots(2, 1, sharex=True)
+    fig = new_figure(5.0 * len(modes) + 1.0, 6.4)
+    axes = np.atleast_2d(fig.subplots(2, len(modes), sharex=True, squeeze=False))
     xs = _numeric(d, x, "--x")
-    styles = ("-", "--", ":", "-.")
     drew = False
-    for gi, (glabel, rows) in enumerate(groups):
-        for mi, mode in enumerate(modes):
-            color = _EXTRA[(gi * len(modes) + mi) % len(_EXTRA)]
-            label = mode if glabel is None else f"{mode}, {glabel}"
-            z = d.column(f"{mode}_damping_ratio", "--mode")
-            t = d.column(f"{mode}_period", "--mode")
-            drew |= _curve(ax_z, xs[rows], z[rows], label, color)
-            _curve(ax_t, xs[rows], t[rows], label, color)
-            for line in ax_z.lines[-1:] + ax_t.lines[-1:]:
-                line.set_linestyle(styles[gi % len(styles)] if len(groups) > 1 else "-")
+    for mi, mode in enumerate(modes):
+        ax_z, ax_t = axes[0, mi], axes[1, mi]
+        z = d.column(f"{mode}_damping_ratio", "--mode")
+        t = d.column(f"{mode}_period", "--mode")
+        for gi, (glabel, rows) in enumerate(groups):
+            color = _EXTRA[gi % len(_EXTRA)]
+            drew |= _curve(ax_z, xs[rows], z[rows], glabel, color)
+            _curve(ax_t, xs[rows], t[rows], glabel, color)
+        ax_z.set_title(f"{mode} mode", fontsize=10)
+        ax_z.set_ylabel("damping ratio ζ [-]")
+        ax_t.set_ylabel("period [s]")
+        ax_t.set_xlabel(d.label(x))
+        for ax in (ax_z, ax_t):
+            ax.grid(True, alpha=0.3)
     if not drew:
         raise InputError([FieldProblem("--x", "no feasible variant has these modes")])
-    ax_z.set_ylabel("damping ratio ζ [-]")
-    ax_t.set_ylabel("period [s]")
-    ax_t.set_xlabel(d.label(x))
-    for ax in (ax_z, ax_t):
-        ax.grid(True, alpha=0.3)
-    ax_z.legend(fontsize=8, loc="best")
-    ax_z.set_title(
-        _title(d, "damping ratio and period of the oscillatory modes", title), fontsize=11
-    )
+    if any(g[0] for g in groups) or any(len(ax.collections) for ax in axes.ravel()):
+        axes[0, -1].legend(fontsize=8, loc="best")
+    fig.suptitle(_title(d, "damping ratio and period of the oscillatory modes", title), fontsize=11)
     return fig
 
 
@@ -454,7 +488,7 @@ def _status(d, limits: list[Limit]) -> tuple[np.ndarray, list[str]]:
         cat[fail] = k
         open_ &= ~fail
     cat[~feasible] = len(limits) + 1
-    labels = ["meets all limits"] + [f"fails {lim.text}" for lim in limits]
+    labels = ["meets all limits"] + [f"misses {lim.text}" for lim in limits]
     labels.append("cannot hover (untrimmable or invalid)")
     return cat, labels
 
@@ -465,6 +499,8 @@ def _feasible(d, x, y, limits, groups, title):
     cat, labels = _status(d, limits)
     xs = _numeric(d, x, "--x")
     what = "feasible region for " + ", ".join(lim.text for lim in limits)
+    if y is None:
+        what = "share of variants meeting " + ", ".join(lim.text for lim in limits)
     if y is not None:
         ys = _numeric(d, y, "--y")
         fig = new_figure(8.5, 6.2)
@@ -480,6 +516,8 @@ def _feasible(d, x, y, limits, groups, title):
             bar = fig.colorbar(im, ax=ax)
             bar.set_label(f"fraction of variants meeting all limits ({n} per point)")
         else:
+            if len(limits) > 1:
+                what += " (colour: first limit missed)"
             if g is not None:
                 ux, uy, V, _ = g
                 ax.pcolormesh(
@@ -608,8 +646,8 @@ def sweep_plot(
     """
     path = Path(results)
     d = _Data(path)
-    d.select([parse_limit(w, d.units, "--where") for w in (where or [])])
-    lims = [parse_limit(t, d.units) for t in (limits or [])]
+    d.select([parse_limit(w, d.units, "--where", d.strings) for w in (where or [])])
+    lims = [parse_limit(t, d.units, "--limit", d.strings) for t in (limits or [])]
     for m in modes:
         if m not in ("pitch", "roll"):
             raise InputError([FieldProblem("--mode", f"{m!r}: use pitch or roll")])

@@ -851,19 +851,18 @@ def _max_thrust(a: VehicleArrays, out, valid, status, enabled: bool) -> None:
     }
     views = {k: np.broadcast_to(np.asarray(v), shape) for k, (v, shape) in raw.items()}
     idx = np.flatnonzero(usable)
-    if all(v.strides[0] == 0 or N == 1 for v in views.values()):
-        rows = {k: v[:1] for k, v in views.items()}
+    if all(_is_constant(v[idx]) for v in views.values()):
+        rows = {k: v[idx[:1]] for k, v in views.items()}
         inverse = np.zeros(idx.size, dtype=np.intp)
     else:
-        flat = [v[idx].reshape(idx.size, -1).astype(float) for v in views.values()]
-        stacked = np.concatenate(flat, axis=1)
-        uniq, inverse = np.unique(stacked, axis=0, return_inverse=True)
+        flat = [
+            np.ascontiguousarray(v[idx].reshape(idx.size, -1), dtype=float) for v in views.values()
+        ]
+        stacked = np.ascontiguousarray(np.concatenate(flat, axis=1))
+        keys = stacked.view(np.dtype((np.void, stacked.dtype.itemsize * stacked.shape[1])))
+        _, first, inverse = np.unique(keys.ravel(), return_index=True, return_inverse=True)
         inverse = inverse.ravel()
-        splits = np.cumsum([x.shape[1] for x in flat])[:-1]
-        rows = {
-            k: u.reshape((-1,) + views[k].shape[1:])
-            for k, u in zip(views, np.split(uniq, splits, axis=1), strict=True)
-        }
+        rows = {k: v[idx[first]] for k, v in views.items()}
     act = rows["active"].astype(bool)
     p = {
         "x": np.where(act, rows["x"], 0.0),

@@ -17,7 +17,7 @@ from contextlib import ExitStack
 from dataclasses import dataclass
 from pathlib import Path
 
-from hoverlta.analysis.sweep.store import PartStore
+from hoverlta.analysis.sweep.store import PartStore, write_part
 from hoverlta.analysis.sweep.variants import chunk_table
 from hoverlta.model.sweep_spec import SweepSpec
 
@@ -27,7 +27,14 @@ _LIMITED = False
 
 
 def _limit_blas() -> None:
-    """One BLAS thread per process (small-matrix work; parallelism is over chunks)."""
+    """Tune this process for the engine (once): one BLAS thread, and no malloc trimming.
+
+    The engine works on many short-lived temporaries of a few hundred kB. With
+    glibc, memory returned to the system after each (Dask's nanny sets
+    ``MALLOC_TRIM_THRESHOLD_=65536``) is page-faulted back in on the next
+    allocation, which made chunks 3x slower on Dask workers; so large blocks
+    are kept in the heap (``mallopt``; no effect on other C libraries).
+    """
     global _LIMITED
     if _LIMITED:
         return
@@ -37,6 +44,14 @@ def _limit_blas() -> None:
         threadpool_limits(1)
     except ImportError:  # pragma: no cover
         pass
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL("libc.so.6")
+        libc.mallopt(-1, 512 * 2**20)  # M_TRIM_THRESHOLD
+        libc.mallopt(-3, 512 * 2**20)  # M_MMAP_THRESHOLD
+    except (OSError, AttributeError):  # pragma: no cover - not glibc
+        pass
     _LIMITED = True
 
 
@@ -44,6 +59,13 @@ def _task(spec: SweepSpec, index: int):
     """One chunk on a worker (or here): the Arrow table of its results."""
     _limit_blas()
     return chunk_table(spec, index)
+
+
+def _task_to_disk(spec: SweepSpec, index: int, directory: str) -> int:
+    """One chunk on a worker that shares the file system: write the part, return the rows."""
+    table = _task(spec, index)
+    write_part(Path(directory), index, table)
+    return table.num_rows
 
 
 @dataclass(frozen=True)
@@ -82,6 +104,7 @@ def run_sweep(
     client=None,
     restart: bool = False,
     overwrite: bool = False,
+    shared_filesystem: bool | None = None,
     on_start: Callable[[int, int], None] | None = None,
     on_chunk: Callable[[int], None] | None = None,
 ) -> SweepRun:
@@ -102,6 +125,10 @@ def run_sweep(
         Discard partial results of an earlier interrupted run.
     overwrite : bool
         Replace an existing output file.
+    shared_filesystem : bool, optional
+        The Dask workers see the output directory and write their parts
+        themselves (default: True for a local cluster, False otherwise, when
+        the tables are sent back and written here).
     on_start : callable, optional
         ``on_start(total_variants, variants_already_done)``.
     on_chunk : callable, optional
@@ -135,14 +162,10 @@ def run_sweep(
         if client is None and (scheduler is not None or workers is not None):
             client = stack.enter_context(_Client(scheduler, workers))
         if client is None:
-            for i in pending:
-                table = _task(spec, i)
-                store.write(i, table)
-                computed += table.num_rows
-                if on_chunk is not None:
-                    on_chunk(table.num_rows)
+            computed = _run_here(spec, pending, store, on_chunk)
         else:
-            computed = _run_dask(client, spec, pending, store, on_chunk)
+            shared = workers is not None if shared_filesystem is None else shared_filesystem
+            computed = _run_dask(client, spec, pending, store, on_chunk, shared)
     seconds = time.perf_counter() - t0
     store.finish()
     return SweepRun(out=Path(out), variants=spec.size, computed=computed, seconds=seconds)
@@ -184,8 +207,40 @@ class _Client:
         return False
 
 
-def _run_dask(client, spec: SweepSpec, pending: list[int], store: PartStore, on_chunk) -> int:
-    """One task per chunk, a bounded number in flight; parts written here as they arrive."""
+def _run_here(spec: SweepSpec, pending: list[int], store: PartStore, on_chunk) -> int:
+    """Chunks in this process; each part is written by a background thread while the next
+    chunk is computed (pyarrow releases the GIL while it encodes and writes)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    computed = 0
+    with ThreadPoolExecutor(max_workers=1) as pool:
+        last = None
+        for i in pending:
+            table = _task(spec, i)
+            if last is not None:
+                computed += _finish_write(last, on_chunk)
+            last = (pool.submit(store.write, i, table), table.num_rows)
+        if last is not None:
+            computed += _finish_write(last, on_chunk)
+    return computed
+
+
+def _finish_write(item, on_chunk) -> int:
+    future, rows = item
+    future.result()
+    if on_chunk is not None:
+        on_chunk(rows)
+    return rows
+
+
+def _run_dask(
+    client, spec: SweepSpec, pending: list[int], store: PartStore, on_chunk, shared: bool
+) -> int:
+    """One task per chunk, a bounded number in flight.
+
+    With ``shared`` (a local cluster) the workers write their parts themselves;
+    otherwise the tables come back here and are written as they arrive.
+    """
     from distributed import as_completed
 
     if not pending:
@@ -197,7 +252,11 @@ def _run_dask(client, spec: SweepSpec, pending: list[int], store: PartStore, on_
     futures = {}
 
     def submit(i):
-        f = client.submit(_task, spec_f, i, pure=False, key=f"hoverlta-sweep-{spec.digest}-{i}")
+        key = f"hoverlta-sweep-{spec.digest}-{i}"
+        if shared:
+            f = client.submit(_task_to_disk, spec_f, i, str(store.dir), pure=False, key=key)
+        else:
+            f = client.submit(_task, spec_f, i, pure=False, key=key)
         futures[f] = i
         return f
 
@@ -206,11 +265,15 @@ def _run_dask(client, spec: SweepSpec, pending: list[int], store: PartStore, on_
     try:
         for f in ac:
             i = futures.pop(f)
-            table = f.result()
-            store.write(i, table)
-            computed += table.num_rows
+            result = f.result()
+            if shared:
+                rows = int(result)
+            else:
+                store.write(i, result)
+                rows = result.num_rows
+            computed += rows
             if on_chunk is not None:
-                on_chunk(table.num_rows)
+                on_chunk(rows)
             if todo:
                 ac.add(submit(todo.pop(0)))
     except BaseException:

@@ -134,14 +134,11 @@ class PartStore:
         return {i for i in out if i < self.spec.n_chunks}
 
     def part(self, index: int) -> Path:
-        return self.dir / f"part-{index:07d}.parquet"
+        return part_path(self.dir, index)
 
     def write(self, index: int, table: pa.Table) -> None:
         """Write one finished chunk atomically."""
-        final = self.part(index)
-        tmp = self.dir / f".part-{index:07d}.tmp-{os.getpid()}"
-        pq.write_table(table, tmp, compression="lz4", use_dictionary=_string_columns(table))
-        os.replace(tmp, final)
+        write_part(self.dir, index, table)
 
     def finish(self) -> Path:
         """Merge the parts (in chunk order) into the output file, atomically; remove the parts."""
@@ -168,6 +165,29 @@ class PartStore:
                 tmp.unlink()
         shutil.rmtree(self.dir)
         return self.out
+
+
+def part_path(directory: Path, index: int) -> Path:
+    """The part file of chunk ``index`` in a parts directory."""
+    return Path(directory) / f"part-{index:07d}.parquet"
+
+
+def write_part(directory: Path, index: int, table: pa.Table) -> None:
+    """Write chunk ``index`` into a parts directory atomically (temporary file + os.replace).
+
+    Safe to call from several processes at once (the temporary name holds the
+    process id and the thread id).
+    """
+    import threading
+
+    final = part_path(directory, index)
+    tmp = Path(directory) / f".part-{index:07d}.tmp-{os.getpid()}-{threading.get_ident()}"
+    try:
+        pq.write_table(table, tmp, compression="lz4", use_dictionary=_string_columns(table))
+        os.replace(tmp, final)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
 
 
 def _string_columns(table_or_schema) -> list[str]:

@@ -181,7 +181,7 @@ def chunk_arrays(base: Vehicle, values: dict[str, np.ndarray], n: int) -> Vehicl
     veh = info.vehicle
 
     def col(name, default):
-        return v[name] if name in v else np.full(n, float(default))
+        return v[name] if name in v else np.broadcast_to(float(default), (n,))
 
     if "payload" in v or "empty_mass" in v:
         out["mass"] = col("empty_mass", veh.empty_mass) + col("payload", veh.payload_mass)
@@ -200,7 +200,8 @@ def chunk_arrays(base: Vehicle, values: dict[str, np.ndarray], n: int) -> Vehicl
         zb = col("Z_B", veh.Z_B)
         arm = col("tail_arm", veh.tail.arm) * (1.0 if s is None else s)
         zero = np.zeros(n)
-        out["X_B"] = xb
+        if "X_B" in v:
+            out["X_B"] = xb
         out["r_B"] = np.stack([-xb, zero, -zb], axis=-1)
         out["r_T"] = np.stack([-xb - arm, zero, -zb], axis=-1)
     # added masses: computed ones scale with density, all with the hull scale

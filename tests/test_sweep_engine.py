@@ -1,0 +1,304 @@
+"""The sweep engine against ``hoverlta analyze``, and the rotor tables against the direct trim.
+
+"To rounding" here is a stated tolerance: the annular rotor is trimmed in the
+sweep through a table whose verified error (below) is at most 1e-10 of each
+quantity (plus 1e-12 of its range), everything else is the same arithmetic in
+another order. Every figure of a variant must agree with ``analyze`` of that
+variant's vehicle to RTOL relative, with an absolute floor of RTOL times the
+scale of the figure's group (e.g. the largest acceleration of a Table 2 row).
+"""
+
+import numpy as np
+import pytest
+
+from hoverlta.analysis.batch import vehicle_arrays
+from hoverlta.analysis.hover import analyze
+from hoverlta.analysis.sweep import engine
+from hoverlta.analysis.sweep.engine import REASONS, evaluate_sweep
+from hoverlta.analysis.sweep.rotor_table import (
+    QUANTITIES,
+    BladeKey,
+    RotorTable,
+    _coefficients_at,
+    direct_coefficients,
+    rotor_table,
+    uniform_coefficients,
+)
+from hoverlta.analysis.sweep.variants import chunk_table, variant_vehicle
+from hoverlta.core.rotor.uniform import uniform_rotor_trimmed
+from hoverlta.model.loader import load_vehicle
+from hoverlta.model.sweep_spec import read_sweep_text
+
+RTOL = 1e-9
+DEG = np.pi / 180.0
+
+BLADES = [
+    BladeKey(0.089, 5.73, "hyperbolic", 6.5 * DEG),  # the paper's XV-15 equivalent
+    BladeKey(0.05, 6.0, "hyperbolic", 0.0),  # untwisted: sqrt branch at zero thrust
+    BladeKey(0.12, 5.73, "hyperbolic", -3.0 * DEG),  # wash-in
+    BladeKey(0.089, 5.73, "linear", -10.0 * DEG),  # two kinks
+]
+
+
+@pytest.mark.parametrize("key", BLADES, ids=lambda k: f"{k.twist_law}{k.twist / DEG:+.1f}")
+def test_rotor_table_error_bound_against_direct_trim(key):
+    table = RotorTable(key)
+    rng = np.random.default_rng(7)
+    c = rng.uniform(table.c_min, table.c_max, 3000)
+    c = np.concatenate([c, [table.c_min, table.c_max, 0.0], np.linspace(-2e-5, 2e-5, 41)])
+    c = c[table.in_range(c)]
+    est = table.coefficients(c)
+    truth = direct_coefficients(c, key)
+    # one Newton step on the direct trim (its own tolerance is 1e-12 rad)
+    f = _coefficients_at(truth["theta0"], key)
+    ok = f["C_T_theta0"] > 0
+    theta = truth["theta0"] - np.divide(
+        f["C_T"] - c, f["C_T_theta0"], out=np.zeros_like(c), where=ok
+    )
+    truth = _coefficients_at(theta, key)
+    assert table.bad_fraction < 0.01
+    for q in QUANTITIES:
+        scale = np.max(np.abs(truth[q]))
+        err = np.abs(est[q] - truth[q])
+        assert np.all(err <= 1e-10 * np.abs(truth[q]) + 1e-12 * scale), (q, np.max(err) / scale)
+        assert table.max_error[q] <= 1e-11  # the verified bound of the build
+
+
+def test_uniform_closed_form_equals_trimmed_uniform_model():
+    rng = np.random.default_rng(3)
+    c = rng.uniform(-0.01, 0.02, 500)
+    sig, lift = 0.089, 5.73
+    for law, tw in (("hyperbolic", 6.5 * DEG), ("linear", -8 * DEG)):
+        got = uniform_coefficients(c, sig, lift, law, np.full(c.size, tw))
+        ref = uniform_rotor_trimmed(
+            c,
+            got["theta0"],
+            solidity=sig,
+            lift_slope=lift,
+            twist_law=law,
+            twist=tw,
+            profile_drag_coefficient=0.0,
+        )
+        for q, r in (
+            ("C_T_theta0", ref.C_T_theta0),
+            ("C_T_wbar", ref.C_T_wbar),
+            ("C_Qi", ref.C_Q),
+            ("C_Q_theta0", ref.C_Q_theta0),
+            ("C_Q_wbar", ref.C_Q_wbar),
+        ):
+            np.testing.assert_allclose(got[q], r, rtol=1e-13, atol=1e-17)
+
+
+def _close(a, b, scale, what):
+    assert b is not None, what
+    assert abs(a - b) <= RTOL * (abs(b) + scale), (what, a, b)
+
+
+def check_against_analyze(row: dict, vehicle) -> None:
+    """Every figure of one engine row against ``analyze(vehicle)``."""
+    d = analyze(vehicle).to_dict()
+    for name, value in d["derivatives"].items():
+        _close(row[name], value, max(map(abs, d["derivatives"].values())), name)
+    modes = {(m["axis"], m["name"]): m for m in d["modes"]}
+    lon, lat = (
+        [m["name"] for m in d["modes"] if m["axis"] == "longitudinal"],
+        [m["name"] for m in d["modes"] if m["axis"] == "lateral"],
+    )
+    assert row["lon_modes"] == ", ".join(lon)
+    assert row["lat_modes"] == ", ".join(lat)
+    for axis, osc, real, osc_name, real_name in (
+        ("longitudinal", "pitch", "heave", "pitch oscillation", "heave"),
+        ("lateral", "roll", "yaw", "roll-sway oscillation", "yaw"),
+    ):
+        m = modes[(axis, osc_name)]
+        re, im = m["eigenvalue"]
+        scale = abs(complex(re, im))
+        _close(row[f"{osc}_eigenvalue_real"], re, scale, f"{osc} re")
+        _close(row[f"{osc}_eigenvalue_imag"], im, scale, f"{osc} im")
+        _close(row[f"{osc}_natural_frequency"], m["natural_frequency"], 0, f"{osc} wn")
+        _close(row[f"{osc}_damping_ratio"], m["damping_ratio"], 1e-6, f"{osc} zeta")
+        _close(row[f"{osc}_period"], m["period"], 0, f"{osc} period")
+        r = modes[(axis, real_name)]
+        _close(row[f"{real}_eigenvalue"], r["eigenvalue"][0], scale, f"{real} eig")
+        if r["time_constant"] is not None:
+            # relative to |lambda|: the yaw root (~1e-5 1/s) is small against the pair
+            tau = r["time_constant"]
+            assert abs(row[f"{real}_time_constant"] - tau) <= RTOL * abs(tau) * (
+                1 + scale * abs(tau)
+            ), real
+    for mixing, resp in d["control_sensitivity"].items():
+        if mixing not in row_mixings():
+            continue  # the vehicle file's own mixings are not swept
+        if resp is None:
+            assert all(row[f"{mixing}_{k}"] is None for k in row_mixings()[mixing]), mixing
+            continue
+        scale = max(abs(v) for v in resp.values())
+        for k, v in resp.items():
+            if k in row_mixings()[mixing]:
+                _close(row[f"{mixing}_{k}"], v, scale, f"{mixing} {k}")
+            else:
+                assert v == 0.0, (mixing, k, v)  # structurally zero in the paper's model
+    for i, t in enumerate(d["trim"], start=1):
+        _close(row[f"rotor{i}_thrust"], t["thrust"], abs(t["thrust"]) + 1.0, f"T{i}")
+        assert abs(row[f"rotor{i}_collective"] - t["collective"]) <= 1e-10, f"theta0 {i}"
+        _close(row[f"rotor{i}_shaft_power"], t["shaft_power"], 1.0, f"P{i}")
+    lon_dc, lat_dc = d["dynamic_center"]["longitudinal"], d["dynamic_center"]["lateral"]
+    _close(row["X_DC"], -lon_dc[0], 1e-3, "X_DC")
+    _close(row["Z_DC"], -lon_dc[2], 1e-3, "Z_DC")
+    _close(row["X_DC_lateral"], -lat_dc[0], 1e-3, "X*_DC")
+    _close(row["Z_DC_lateral"], -lat_dc[2], 1e-3, "Z*_DC")
+    _close(row["omega_theta"], d["omega_theta"], 0, "omega_theta")
+    _close(row["omega_phi"], d["omega_phi"], 0, "omega_phi")
+    _close(row["beta"], d["beta"], 0, "beta")
+    mt = d["max_thrust"]
+    _close(row["max_thrust_untrimmed"], mt["untrimmed"], 0, "T max")
+    _close(row["max_thrust_trimmed"], mt["trimmed"], 0, "T max trimmed")
+    _close(row["max_thrust_trimmed_independent"], mt["trimmed_independent"], 0, "T max ind")
+
+
+def row_mixings():
+    from hoverlta.analysis.sweep.columns import SENSITIVITY_RESPONSES
+
+    return SENSITIVITY_RESPONSES
+
+
+def _row(table, i):
+    return {k: v[i] for k, v in table.to_pydict().items()}
+
+
+SPEC = """
+[sweep]
+name = "check"
+seed = 11
+samples = 3
+{extra}
+
+[[parameters]]
+name = "vehicle"
+values = ["birotor", "trirotor", "quadrotor"]
+
+[[parameters]]
+name = "payload"
+values = ["2000 lbf", "9000 lbf"]
+
+[[parameters]]
+name = "Z_B"
+distribution = "normal"
+mean = "24 ft"
+std = "2 ft"
+
+[[parameters]]
+name = "rotor.z"
+distribution = "uniform"
+low = "4 ft"
+high = "12 ft"
+
+[[parameters]]
+name = "rotor.twist"
+values = ["6.5 deg", "3 deg"]
+
+[[parameters]]
+name = "I_yy"
+distribution = "uniform"
+low = "8e6 slug*ft^2"
+high = "11e6 slug*ft^2"
+"""
+
+
+@pytest.mark.parametrize(
+    "extra",
+    ["", 'rotor_model = "uniform"\ndc_convention = "paper"'],
+    ids=["annular-consistent", "uniform-paper"],
+)
+def test_every_variant_equals_analyze_of_its_vehicle(extra, monkeypatch):
+    spec = read_sweep_text(SPEC.format(extra=extra), "check.toml")
+    assert spec.size == 3 * 2 * 2 * 3
+    if not extra:  # trim the annular rotors through the tables, as a large sweep does
+        twists = next(p.values for p in spec.parameters if p.name == "rotor.twist")
+        for tw in twists:
+            rotor_table(BladeKey(0.089, 5.73, "hyperbolic", tw))
+
+        def no_direct(*args):
+            raise AssertionError("the direct trim was used instead of the table")
+
+        monkeypatch.setattr(engine, "_direct_annular", no_direct)
+    table = chunk_table(spec, 0)
+    assert table.num_rows == spec.size
+    feasible = table.column("feasible").to_pylist()
+    assert sum(feasible) >= 30
+    for i in range(spec.size):
+        row = _row(table, i)
+        if not row["feasible"]:
+            continue
+        check_against_analyze(row, variant_vehicle(spec, i))
+
+
+def test_x_b_offset_and_mixed_rotor_counts_against_batch_and_analyze():
+    # a CB aft of the CG needs a fore-aft thrust split: the birotor (rotors abeam) cannot
+    vehicles = [load_vehicle(n) for n in ("trirotor", "quadrotor")]
+    vehicles = [v.with_options(X_B=1.5) for v in vehicles] + [
+        load_vehicle("birotor").with_options(X_B=1.5)
+    ]
+    for v in vehicles:
+        res = evaluate_sweep(vehicle_arrays([v]))
+        if v.name == "birotor":
+            assert REASONS[res.status[0]].startswith("the rotors cannot balance")
+            with pytest.raises(ValueError, match="cannot trim"):
+                analyze(v)
+            continue
+        assert res.status[0] == 0
+        row = {k: (res.columns[k][0] if res.valid[k][0] else None) for k in res.columns}
+        check_against_analyze(row, v)
+
+
+def test_infeasible_variants_are_kept_with_a_reason_and_nulls():
+    text = """
+[sweep]
+name = "failures"
+base = "quadrotor"
+seed = 2
+samples = 40
+
+[[parameters]]
+name = "payload"
+values = ["0 lbf", "40000 lbf"]
+
+[[parameters]]
+name = "I_yy"
+distribution = "normal"
+mean = "1e6 slug*ft^2"
+std = "2e6 slug*ft^2"
+"""
+    spec = read_sweep_text(text, "f.toml")
+    t = chunk_table(spec, 0).to_pydict()
+    reasons = set(t["reason"])
+    assert "parameter I_yy outside its range (> 0)" in reasons
+    assert REASONS[6] in reasons  # 40000 lbf: more than the installed power
+    assert None in reasons
+    for i, ok in enumerate(t["feasible"]):
+        if ok:
+            assert t["reason"][i] is None and t["pitch_damping_ratio"][i] is not None
+            assert t["I_yy"][i] > 0
+        else:
+            assert t["reason"][i] is not None
+            for col in ("pitch_damping_ratio", "M_q", "collective_w_dot", "rotor1_collective"):
+                assert t[col][i] is None
+            if t["I_yy"][i] <= 0:
+                assert t["mass"][i] is None
+            else:  # trim failure: the vehicle's own figures stay defined
+                assert t["mass"][i] is not None and t["max_thrust_untrimmed"][i] > 0
+    # never NaN presented as a number
+    for name, values in t.items():
+        assert not any(isinstance(v, float) and np.isnan(v) for v in values), name
+
+
+def test_results_do_not_depend_on_the_chunking():
+    spec = read_sweep_text(SPEC.format(extra=""), "check.toml")
+    whole = chunk_table(spec, 0)
+    from dataclasses import replace
+
+    small = replace(spec, chunk_size=5)
+    import pyarrow as pa
+
+    parts = pa.concat_tables([chunk_table(small, i) for i in range(small.n_chunks)])
+    assert parts.equals(whole)
