@@ -302,3 +302,35 @@ def test_results_do_not_depend_on_the_chunking():
 
     parts = pa.concat_tables([chunk_table(small, i) for i in range(small.n_chunks)])
     assert parts.equals(whole)
+
+
+@pytest.mark.parametrize(
+    "Z_B,payload", [(0.05, 4500.0), (-0.5, 2000.0)], ids=["roll-overdamped", "CB-below-CG"]
+)
+def test_overdamped_and_unstable_modes_as_analyze_names_them(Z_B, payload):
+    v = load_vehicle("quadrotor").with_options(Z_B=Z_B, payload_mass=payload)
+    res = evaluate_sweep(vehicle_arrays([v]))
+    row = {k: (res.columns[k][0] if res.valid[k][0] else None) for k in res.columns}
+    modes = analyze(v).modes
+    for axis, key, osc, real, group in (
+        ("longitudinal", "lon_modes", "pitch", "heave", "pitch"),
+        ("lateral", "lat_modes", "roll", "yaw", "roll"),
+    ):
+        names = [m.mode.name for m in modes if m.axis == axis]
+        assert row[key] == ", ".join(names)
+        if f"{group} oscillation" in names or "roll-sway oscillation" in names:
+            continue
+        # no oscillation: the two real roots of the group form the quadratic factor
+        lams = [m.mode.eigenvalue.real for m in modes if m.axis == axis and m.mode.name == group]
+        assert len(lams) == 2
+        prod, total = lams[0] * lams[1], lams[0] + lams[1]
+        if prod > 0:  # overdamped: zeta > 1
+            assert row[f"{osc}_natural_frequency"] == pytest.approx(np.sqrt(prod), rel=1e-9)
+            assert row[f"{osc}_damping_ratio"] == pytest.approx(-total / (2 * np.sqrt(prod)))
+            assert row[f"{osc}_damping_ratio"] > 1.0
+        else:  # a divergence: no frequency, no damping ratio
+            assert row[f"{osc}_natural_frequency"] is None
+            assert row[f"{osc}_damping_ratio"] is None
+        assert row[f"{osc}_period"] is None
+        other = [m.mode for m in modes if m.axis == axis and m.mode.name == real][0]
+        assert row[f"{real}_eigenvalue"] == pytest.approx(other.eigenvalue.real, rel=1e-9)

@@ -158,7 +158,7 @@ def sweep(
 # --------------------------------------------------------------------------- plots
 
 
-def _sweep_plot(results, x, y, color, limits, mode, out, fmt, title, where):
+def _sweep_plot(results, x, y, color, limits, kind, modes, out, fmt, title, where):
     from hoverlta.plotting.sweep import sweep_plot
 
     paths = sweep_plot(
@@ -167,7 +167,8 @@ def _sweep_plot(results, x, y, color, limits, mode, out, fmt, title, where):
         y=y,
         color=color,
         limits=list(limits or []),
-        kind=mode,
+        kind=kind,
+        modes=tuple(modes or ("pitch", "roll")),
         out=out,
         fmt=fmt,
         title=title,
@@ -191,6 +192,10 @@ def sweep_plot(
             "(control power), feasible (region meeting the limits), or a column name.",
         ),
     ] = "modes",
+    mode: Annotated[
+        list[str] | None,
+        typer.Option("--mode", help="Mode(s) for --kind modes: pitch, roll (default both)."),
+    ] = None,
     limit: Annotated[
         list[str] | None,
         typer.Option("--limit", help='Requirement, e.g. "pitch_damping_ratio>=0.05" (repeat).'),
@@ -212,4 +217,4 @@ def sweep_plot(
     if fmt not in ("png", "svg"):
         err_console().print("[bold red]error:[/] --format: must be png or svg")
         raise typer.Exit(EXIT_INPUT)
-    run_guarded(_sweep_plot, results, x, y, color, limit, kind, out, fmt, title, where)
+    run_guarded(_sweep_plot, results, x, y, color, limit, kind, mode, out, fmt, title, where)

@@ -65,7 +65,7 @@ __all__ = [
 ]
 
 MAX_VARIANTS = 10**12
-DEFAULT_CHUNK = 65536
+DEFAULT_CHUNK = 32768
 
 
 class SweepError(InputError):

@@ -56,8 +56,11 @@ from hoverlta.core.rotor.trimmed_thrust import max_thrust_trimmed
 
 __all__ = ["BLOCK", "REASONS", "EngineResult", "evaluate_sweep"]
 
-BLOCK = 4096
+BLOCK = 8192
 """Variants per inner block [-] (temporaries stay in the L2 cache)."""
+
+MODES_BLOCK = 32768
+"""Variants per block of the mode post-processing (arrays of 3 per variant) [-]."""
 
 ORIGIN_TOL = 1e-9
 """As :func:`hoverlta.core.modes.modal_properties`: ``|lambda|`` at or below is the origin [1/s]."""
@@ -673,14 +676,13 @@ def _block(f: _Fields, out, valid, status, codes) -> None:  # noqa: C901
     )
     for mixing, responses in SENSITIVITY_RESPONSES.items():
         vals, avail = rows[mixing]
-        big = np.abs(vals[responses[0]])
-        for k in responses[1:]:
-            big = np.maximum(big, np.abs(vals[k]))
-        tiny = 1e-12 * big  # as analyze: rounding noise below 1e-12 of the row is 0
+        stacked = np.stack([np.broadcast_to(vals[k], (nb,)) for k in responses])
+        mag = np.abs(stacked)
+        tiny = 1e-12 * mag.max(axis=0)  # as analyze: rounding noise below 1e-12 of the row is 0
+        stacked[mag <= tiny] = 0.0
         mask = ok & avail
-        for k in responses:
-            v = vals[k]
-            put(f"{mixing}_{k}", np.where(np.abs(v) <= tiny, 0.0, v), mask)
+        for k, v in zip(responses, stacked, strict=True):
+            put(f"{mixing}_{k}", v, mask)
     status[B] = st
 
 
@@ -716,63 +718,78 @@ def _modes(out, valid, status, codes) -> None:
     lat[:, 2, 0] = 1.0
     z_lon = eigvals3(lon)
     z_lat = eigvals3(lat)
-    for start in range(0, N, BLOCK):
-        B = slice(start, min(start + BLOCK, N))
+    for start in range(0, N, MODES_BLOCK):
+        B = slice(start, min(start + MODES_BLOCK, N))
         _block_modes(lon[B], lat[B], z_lon[B], z_lat[B], ok[B], B, out, valid, codes)
+
+
+def _quads(m: FloatArray, lateral: bool, zero: FloatArray):
+    """``(p_i, q_i)`` with ``det(l I - A_ii) = l^2 + p_i l + q_i`` for the three states."""
+    a00, a01, a10, a11 = m[:, 0, 0], m[:, 0, 1], m[:, 1, 0], m[:, 1, 1]
+    last = (-(a00 + a11), a00 * a11 - a01 * a10)
+    if lateral:  # [p, r, phi]: without p, without r, without phi
+        return [(-a11, zero), (-a00, -m[:, 0, 2]), last]
+    return [(-a11, -m[:, 1, 2]), (-a00, zero), last]  # [w, q, theta]
+
+
+def _aperiodic_share(quads, group: int, x: FloatArray) -> FloatArray:
+    """Participation of state ``group`` in the real eigenvalue ``x`` (residue rule)."""
+    mags = [np.abs((x + p) * x + q) for p, q in quads]
+    tot = mags[0] + mags[1] + mags[2]
+    return np.divide(mags[group], tot, out=np.zeros_like(tot), where=tot > 0)
 
 
 def _block_modes(lon, lat, zl, zt, ok, B, out, valid, codes) -> None:
     """Mode slots, properties and names of one block from sorted 3x3 eigenvalues.
 
     ``zl``, ``zt`` are in the order of :func:`hoverlta.core.eig4.sort_eigenvalues`:
-    a conjugate pair gives ``[l+, real, l-]``, three real roots ``[r0 <= r1 <= r2]``.
+    a conjugate pair gives ``[l+, real, l-]`` (the usual case: the real root is
+    then the heave or yaw mode), three real roots ``[r0 <= r1 <= r2]`` (the
+    real-root slot is then the one with the most heave or yaw participation).
     """
     nb = ok.size
-    ar = np.arange(nb)
     zero = np.zeros(nb)
-    systems = (
-        (
-            lon,
-            zl,
-            "pitch",
-            "heave",
-            "lon",
-            0,
-            lambda m: [
-                (-m[:, 1, 1], -m[:, 1, 2]),
-                (-m[:, 0, 0], zero),
-                (-(m[:, 0, 0] + m[:, 1, 1]), m[:, 0, 0] * m[:, 1, 1] - m[:, 0, 1] * m[:, 1, 0]),
-            ],
-        ),
-        (
-            lat,
-            zt,
-            "roll",
-            "yaw",
-            "lat",
-            1,
-            lambda m: [
-                (-m[:, 1, 1], zero),
-                (-m[:, 0, 0], -m[:, 0, 2]),
-                (-(m[:, 0, 0] + m[:, 1, 1]), m[:, 0, 0] * m[:, 1, 1] - m[:, 0, 1] * m[:, 1, 0]),
-            ],
-        ),
-    )
-    for A, z, osc_slot, real_slot, key, group, quads_of in systems:
-        quads = quads_of(A)
+    for A, z, osc_slot, real_slot, key, group, lateral in (
+        (lon, zl, "pitch", "heave", "lon", 0, False),
+        (lat, zt, "roll", "yaw", "lat", 1, True),
+    ):
+        quads = _quads(A, lateral, zero)
         re, im = z.real, z.imag
-        osc = im[:, 0] > ORIGIN_TOL
-        # participation of the aperiodic group, for the roots as real numbers
-        mags = [np.abs((re + p[:, None]) * re + q[:, None]) for p, q in quads]
-        tot = mags[0] + mags[1] + mags[2]
-        part = np.divide(mags[group], tot, out=np.zeros_like(tot), where=tot > 0)
-        k = np.where(osc, 1, np.argmax(part, axis=1))
-        lam = re[ar, k]
-        i1, i2 = np.where(k == 0, 1, 0), np.where(k == 2, 1, 2)
-        r1, r2 = re[ar, i1], re[ar, i2]
-        x0, y0 = re[:, 0], im[:, 0]
-        ssum = np.where(osc, 2.0 * x0, r1 + r2)
-        prod = np.where(osc, x0 * x0 + y0 * y0, r1 * r2)
+        x0, y0, x1 = re[:, 0], im[:, 0], re[:, 1]
+        osc = y0 > ORIGIN_TOL
+        lam = x1.copy()
+        ssum = 2.0 * x0
+        prod = x0 * x0 + y0 * y0
+        c_real1 = np.where(_aperiodic_share(quads, group, x1) >= 0.5, 0, 1)
+        # the pair's group from the complex residues at x0 + i y0
+        y2 = y0 * y0
+        cm = []
+        for p, q in quads:
+            real = x0 * x0 - y2 + p * x0 + q
+            imag = y0 * (2.0 * x0 + p)
+            cm.append(np.sqrt(real * real + imag * imag))
+        c_pair = np.where(cm[group] >= (cm[0] + cm[1] + cm[2]) - cm[group], 2, 3)
+        neg1 = x1 < 0  # digits: 0/1 aperiodic/other group, +2 oscillatory, 4 integrator, 7 none
+        d = [c_pair, np.where(neg1, c_real1, 4), np.where(neg1, 4, c_real1), np.full(nb, 7)]
+        top = np.maximum(x0, x1)
+        real_rows = np.flatnonzero(~osc)
+        if real_rows.size:  # three real roots (overdamped): pick the real-root slot
+            r = re[real_rows]
+            qs = [(p[real_rows], q[real_rows]) for p, q in quads]
+            part = np.stack([_aperiodic_share(qs, group, r[:, j]) for j in range(3)], axis=1)
+            k = np.argmax(part, axis=1)
+            ar = np.arange(real_rows.size)
+            lam[real_rows] = r[ar, k]
+            r1, r2 = r[ar, np.where(k == 0, 1, 0)], r[ar, np.where(k == 2, 1, 2)]
+            ssum[real_rows] = r1 + r2
+            prod[real_rows] = r1 * r2
+            top[real_rows] = r[:, 2]
+            cr = np.where(part >= 0.5, 0, 1)
+            m = (r < 0).sum(axis=1)  # where the integrator's 0 goes among the roots
+            for j in range(4):
+                d[j][real_rows] = np.where(
+                    j < m, cr[:, min(j, 2)], np.where(j == m, 4, cr[:, max(j - 1, 0)])
+                )
         w_n = np.sqrt(prod)
         has_w = ok & (prod > 0)
         osc_ok = ok & osc
@@ -789,27 +806,8 @@ def _block_modes(lon, lat, zl, zt, ok, B, out, valid, codes) -> None:
         valid[f"{real_slot}_eigenvalue"][B] = ok
         out[f"{real_slot}_time_constant"][B] = -1.0 / lam
         valid[f"{real_slot}_time_constant"][B] = ok & (np.abs(lam) > ORIGIN_TOL)
-        out[f"{key}_max_real"][B] = re.max(axis=1)
+        out[f"{key}_max_real"][B] = top
         valid[f"{key}_max_real"][B] = ok
-        # names (digits: 0/1 aperiodic/other group, +2 oscillatory, 4 integrator, 7 none)
-        y2 = y0 * y0
-        cm = []
-        for p, q in quads:
-            real = x0 * x0 - y2 + p * x0 + q
-            imag = y0 * (2.0 * x0 + p)
-            cm.append(np.sqrt(real * real + imag * imag))
-        pair_aper = cm[group] >= (cm[0] + cm[1] + cm[2]) - cm[group]
-        c_pair = np.where(pair_aper, 2, 3)
-        c_real = np.where(part >= 1.0 - part, 0, 1)  # per sorted root, as a real root
-        c1 = c_real[:, 1]
-        neg1 = re[:, 1] < 0
-        osc_digits = (c_pair, np.where(neg1, c1, 4), np.where(neg1, 4, c1), np.full(nb, 7))
-        m = (re < 0).sum(axis=1)  # where the integrator's 0 goes among three real roots
-        real_digits = tuple(
-            np.where(j < m, c_real[:, min(j, 2)], np.where(j == m, 4, c_real[:, max(j - 1, 0)]))
-            for j in range(4)
-        )
-        d = [np.where(osc, a, b) for a, b in zip(osc_digits, real_digits, strict=True)]
         codes[key][B] = ((d[0] * 8 + d[1]) * 8 + d[2]) * 8 + d[3]
 
 
@@ -851,7 +849,7 @@ def _max_thrust(a: VehicleArrays, out, valid, status, enabled: bool) -> None:
     }
     views = {k: np.broadcast_to(np.asarray(v), shape) for k, (v, shape) in raw.items()}
     idx = np.flatnonzero(usable)
-    if all(_is_constant(v[idx]) for v in views.values()):
+    if all(v.strides[0] == 0 or _is_constant(v[idx]) for v in views.values()):
         rows = {k: v[idx[:1]] for k, v in views.items()}
         inverse = np.zeros(idx.size, dtype=np.intp)
     else:
