@@ -334,3 +334,116 @@ def test_overdamped_and_unstable_modes_as_analyze_names_them(Z_B, payload):
         assert row[f"{osc}_period"] is None
         other = [m.mode for m in modes if m.axis == axis and m.mode.name == real][0]
         assert row[f"{real}_eigenvalue"] == pytest.approx(other.eigenvalue.real, rel=1e-9)
+
+
+EVERY_PARAMETER = """
+[sweep]
+name = "every parameter"
+base = "trirotor"
+seed = 21
+samples = 6
+
+[[parameters]]
+name = "hull_scale"
+values = [0.8, 1.25]
+
+[[parameters]]
+name = "density"
+distribution = "uniform"
+low = "1.0 kg/m^3"
+high = "1.25 kg/m^3"
+
+[[parameters]]
+name = "X_B"
+distribution = "uniform"
+low = "-1 ft"
+high = "1 ft"
+
+[[parameters]]
+name = "tail_arm"
+distribution = "uniform"
+low = "120 ft"
+high = "150 ft"
+
+[[parameters]]
+name = "M_Ay"
+distribution = "uniform"
+low = "1700 slug"
+high = "2100 slug"
+
+[[parameters]]
+name = "tail_added_mass"
+distribution = "uniform"
+low = "150 slug"
+high = "210 slug"
+
+[[parameters]]
+name = "empty_mass"
+distribution = "uniform"
+low = "56000 lbf"
+high = "60000 lbf"
+
+[[parameters]]
+name = "buoyant_force"
+distribution = "uniform"
+low = "57000 lbf"
+high = "60000 lbf"
+
+[[parameters]]
+name = "I_xx"
+distribution = "uniform"
+low = "0.4e6 slug*ft^2"
+high = "0.5e6 slug*ft^2"
+
+[[parameters]]
+name = "rotor.x_shift"
+distribution = "uniform"
+low = "-3 ft"
+high = "3 ft"
+
+[[parameters]]
+name = "rotor.y_scale"
+distribution = "uniform"
+low = 0.9
+high = 1.2
+
+[[parameters]]
+name = "rotor.tail.x"
+distribution = "uniform"
+low = "-90 ft"
+high = "-70 ft"
+
+[[parameters]]
+name = "rotor.diameter"
+distribution = "uniform"
+low = "23 ft"
+high = "27 ft"
+
+[[parameters]]
+name = "rotor.solidity"
+values = [0.08, 0.1]
+
+[[parameters]]
+name = "rotor.rotor_speed"
+distribution = "uniform"
+low = "44 rad/s"
+high = "52 rad/s"
+
+[[parameters]]
+name = "rotor.front_left.installed_power"
+distribution = "uniform"
+low = "800 hp"
+high = "1200 hp"
+"""
+
+
+def test_every_kind_of_parameter_equals_analyze():
+    spec = read_sweep_text(EVERY_PARAMETER, "every.toml")
+    table = chunk_table(spec, 0)
+    assert table.num_rows == 24
+    feasible = table.column("feasible").to_pylist()
+    assert sum(feasible) >= 12, table.column("reason").to_pylist()
+    for i in range(spec.size):
+        row = _row(table, i)
+        if row["feasible"]:
+            check_against_analyze(row, variant_vehicle(spec, i))

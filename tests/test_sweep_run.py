@@ -147,3 +147,18 @@ def test_bad_options_exit_2(spec_file, tmp_path):
     assert r.exit_code == 2 and "at most one" in r.output
     r = CliRunner().invoke(app, ["sweep", str(spec_file), "--out", str(tmp_path / "no/r.parquet")])
     assert r.exit_code == 2 and "no such directory" in r.output
+
+
+def test_cli_variant_prints_analyze_of_that_variant(spec_file, tmp_path):
+    out = tmp_path / "r.parquet"
+    run_sweep(load_sweep(spec_file), out)
+    row = pq.read_table(out).slice(13, 1).to_pylist()[0]
+    r = CliRunner().invoke(app, ["sweep", str(spec_file), "--variant", "13"])
+    assert r.exit_code == 0, r.output
+    d = json.loads(r.stdout)
+    assert d["parameters"]["rotor.z"] == pytest.approx(row["rotor.z"], rel=1e-15)
+    pitch = [m for m in d["analysis"]["modes"] if m["name"] == "pitch oscillation"][0]
+    assert pitch["damping_ratio"] == pytest.approx(row["pitch_damping_ratio"], rel=1e-9)
+    assert d["analysis"]["derivatives"]["M_q"] == pytest.approx(row["M_q"], rel=1e-9)
+    r = CliRunner().invoke(app, ["sweep", str(spec_file), "--variant", "25"])
+    assert r.exit_code == 2 and "--variant" in r.output

@@ -32,11 +32,37 @@ class _Rate(ProgressColumn):
         return Text("-- variants/s" if not speed else f"{speed:,.0f} variants/s")
 
 
-def _sweep(spec_path, out, scheduler, workers, restart, overwrite, chunk_size, progress, as_json):
+def _variant(spec, index: int) -> None:
+    """Print one variant's parameters and its ``hoverlta analyze`` result (JSON)."""
+    from hoverlta.analysis.hover import analyze
+    from hoverlta.analysis.sweep.variants import variant_values, variant_vehicle
+    from hoverlta.model.feasibility import check_trimmable
+
+    if not 0 <= index < spec.size:
+        raise InputError([FieldProblem("--variant", f"must be in 0 .. {spec.size - 1}")])
+    vehicle = variant_vehicle(spec, index)
+    check_trimmable(vehicle)
+    print_json(
+        {
+            "variant": index,
+            "parameters": variant_values(spec, index),
+            "analysis": analyze(vehicle).to_dict(),
+        }
+    )
+
+
+def _sweep(
+    spec_path, out, scheduler, workers, restart, overwrite, chunk_size, progress, as_json, variant
+):
     from hoverlta.analysis.sweep.runner import run_sweep
     from hoverlta.model.sweep_spec import load_sweep
 
     spec = load_sweep(spec_path)
+    if variant is not None:
+        _variant(spec, variant)
+        return
+    if out is None:
+        raise InputError([FieldProblem("--out", "missing option: the results file (.parquet)")])
     if chunk_size is not None:
         if chunk_size < 1:
             raise InputError([FieldProblem("--chunk-size", "must be at least 1")])
@@ -124,7 +150,9 @@ def _summary(run, spec) -> dict:
 
 def sweep(
     spec: Annotated[str, typer.Argument(help="Sweep definition file (TOML); see docs/sweeps.md.")],
-    out: Annotated[str, typer.Option("--out", "-o", help="Results: .parquet or .csv (small).")],
+    out: Annotated[
+        str | None, typer.Option("--out", "-o", help="Results: .parquet or .csv (small).")
+    ] = None,
     scheduler: Annotated[
         str | None, typer.Option("--scheduler", help="Dask scheduler address, tcp://HOST:PORT.")
     ] = None,
@@ -144,6 +172,12 @@ def sweep(
         bool, typer.Option("--progress/--no-progress", help="Show the progress bar (stderr).")
     ] = True,
     as_json: Annotated[bool, typer.Option("--json", help="Print the run summary as JSON.")] = False,
+    variant: Annotated[
+        int | None,
+        typer.Option(
+            "--variant", help="Print variant I's parameters and its analyze JSON instead."
+        ),
+    ] = None,
 ) -> None:
     """Evaluate every variant of a sweep (trim, derivatives, modes, control power) to a file.
 
@@ -151,7 +185,17 @@ def sweep(
     command resumes.
     """
     run_guarded(
-        _sweep, spec, out, scheduler, workers, restart, overwrite, chunk_size, progress, as_json
+        _sweep,
+        spec,
+        out,
+        scheduler,
+        workers,
+        restart,
+        overwrite,
+        chunk_size,
+        progress,
+        as_json,
+        variant,
     )
 
 

@@ -768,7 +768,7 @@ def apply_parameters(vehicle: Vehicle, values: dict[str, float]) -> Vehicle:
             added_mass=None if tail.added_mass is None else tail.added_mass * s**3,
             added_inertia=None
             if tail.added_inertia is None
-            else tuple(x * s**5 for x in tail.added_inertia),
+            else tuple(None if x is None else x * s**5 for x in tail.added_inertia),
             fins=fins,
         )
     return replace(v, rotors=tuple(rotors), tail=tail, added_mass=added, **changes)
