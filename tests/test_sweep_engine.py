@@ -447,3 +447,30 @@ def test_every_kind_of_parameter_equals_analyze():
         row = _row(table, i)
         if row["feasible"]:
             check_against_analyze(row, variant_vehicle(spec, i))
+
+
+def test_random_blade_parameters_are_trimmed_directly_and_equal_analyze(monkeypatch):
+    text = """
+[sweep]
+name = "random twist"
+base = "birotor"
+seed = 8
+samples = 6
+
+[[parameters]]
+name = "rotor.twist"
+distribution = "uniform"
+low = "2 deg"
+high = "10 deg"
+"""
+    spec = read_sweep_text(text, "rt.toml")
+    from hoverlta.analysis.sweep import rotor_table as rt
+
+    def no_table(key):
+        raise AssertionError("a table was built for a random blade")
+
+    monkeypatch.setattr(engine, "rotor_table", no_table)
+    table = chunk_table(spec, 0)
+    assert rt is not None and table.num_rows == 6
+    for i in range(6):
+        check_against_analyze(_row(table, i), variant_vehicle(spec, i))

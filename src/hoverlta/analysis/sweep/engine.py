@@ -69,8 +69,8 @@ CENTRE_TOL = 1e-6
 """As :func:`hoverlta.core.mixing.standard_mixings`: rotors with ``|y|`` below are central [m]."""
 
 TABLE_MIN_ROTORS = 4096
-"""Build a rotor table for a blade with at least this many rotors in a chunk [-]
-(fewer are trimmed directly; a table takes about 0.3 s to build)."""
+"""With ``rotor_tables=None``: build a rotor table for a blade with at least this many
+rotors in the batch [-] (fewer are trimmed directly; a table takes about 0.3 s)."""
 
 REASONS = (
     "",
@@ -162,7 +162,9 @@ def _rotor_groups(a, sel: NDArray[np.bool_]):
     return out
 
 
-def _rotor_coefficients(a: VehicleArrays, C_T: FloatArray, sel: NDArray[np.bool_]):
+def _rotor_coefficients(
+    a: VehicleArrays, C_T: FloatArray, sel: NDArray[np.bool_], tables: set[BladeKey] | None
+):
     """Hover-state coefficients of the selected rotors; returns (dict of (N, n), ok (N, n)).
 
     ``ok`` is False where no collective within the limits gives ``C_T``.
@@ -190,7 +192,7 @@ def _rotor_coefficients(a: VehicleArrays, C_T: FloatArray, sel: NDArray[np.bool_
     for key, idx in _rotor_groups(a, sel):
         every = idx.size == sel.size
         c = flat_c if every else flat_c[idx]
-        if idx.size >= TABLE_MIN_ROTORS or _table_cached(key):
+        if tables is None or key in tables:
             table = rotor_table(key)
             inside = table.in_range(c)
             vals = table.coefficients(np.where(inside, c, 0.5 * (table.c_min + table.c_max)))
@@ -204,20 +206,20 @@ def _rotor_coefficients(a: VehicleArrays, C_T: FloatArray, sel: NDArray[np.bool_
     return out, ok
 
 
-def _prepare_tables(a: VehicleArrays) -> None:
-    """Build (once per process) the tables of the blades with many rotors in ``a``."""
-    if a.rotor_model != "annular" or a.twist_law == "tabulated":
-        return
+def _prepare_tables(a: VehicleArrays, rotor_tables: bool | None) -> set[BladeKey] | None:
+    """The blades trimmed through a table (built once per process); None: all of them."""
+    if a.rotor_model != "annular" or a.twist_law == "tabulated" or rotor_tables is False:
+        return set()
     n = a.active.shape[-1]
-    for key, idx in _rotor_groups(a, np.broadcast_to(a.active, (a.size, n))):
-        if idx.size >= TABLE_MIN_ROTORS:
+    groups = _rotor_groups(a, np.broadcast_to(a.active, (a.size, n)))
+    if rotor_tables is True:
+        for key, _ in groups:
             rotor_table(key)
-
-
-def _table_cached(key: BladeKey) -> bool:
-    from hoverlta.analysis.sweep import rotor_table as rt
-
-    return key in rt._CACHE
+        return None
+    keys = {key for key, idx in groups if idx.size >= TABLE_MIN_ROTORS}
+    for key in keys:
+        rotor_table(key)
+    return keys
 
 
 def _direct_annular(key: BladeKey, c: FloatArray):
@@ -416,7 +418,9 @@ def _validity(f: _Fields, act: NDArray[np.bool_]) -> NDArray[np.int8]:
     return status
 
 
-def evaluate_sweep(a: VehicleArrays, max_thrust: bool = True) -> EngineResult:
+def evaluate_sweep(
+    a: VehicleArrays, max_thrust: bool = True, rotor_tables: bool | None = None
+) -> EngineResult:
     """Hover analysis (paper's decoupled models) of every variant in ``a``.
 
     Parameters
@@ -426,6 +430,11 @@ def evaluate_sweep(a: VehicleArrays, max_thrust: bool = True) -> EngineResult:
     max_thrust : bool
         Compute the trimmed maximum thrusts (an optimisation per distinct rotor
         layout and power; cheap when the layout does not vary).
+    rotor_tables : bool, optional
+        Trim annular rotors through per-blade tables (True), directly (False),
+        or through a table only for blades with at least
+        :data:`TABLE_MIN_ROTORS` rotors in ``a`` (None). A sweep fixes this per
+        sweep so that results do not depend on the chunking.
 
     Returns
     -------
@@ -447,11 +456,11 @@ def evaluate_sweep(a: VehicleArrays, max_thrust: bool = True) -> EngineResult:
     valid = {c: np.zeros(N, dtype=bool) for c in cols}
     codes = {"lon": np.zeros(N, dtype=np.int64), "lat": np.zeros(N, dtype=np.int64)}
     status = np.zeros(N, dtype=np.int8)
-    _prepare_tables(a)
+    tables = _prepare_tables(a, rotor_tables)
     for start in range(0, N, BLOCK):
         B = slice(start, min(start + BLOCK, N))
         with np.errstate(all="ignore"):
-            _block(_Fields(a, B), out, valid, status, codes)
+            _block(_Fields(a, B), out, valid, status, codes, tables)
     with np.errstate(all="ignore"):
         _modes(out, valid, status, codes)
     out["lon_modes"] = _decode(codes["lon"], _LON_NAMES)
@@ -464,7 +473,7 @@ def evaluate_sweep(a: VehicleArrays, max_thrust: bool = True) -> EngineResult:
     return EngineResult(columns=out, valid=valid, status=status)
 
 
-def _block(f: _Fields, out, valid, status, codes) -> None:  # noqa: C901
+def _block(f: _Fields, out, valid, status, codes, tables) -> None:  # noqa: C901
     B, n, a = f.B, f.n, f.a
     act = f.r("active", dtype=bool)
     actf = act.astype(float)
@@ -549,7 +558,7 @@ def _block(f: _Fields, out, valid, status, codes) -> None:  # noqa: C901
     force = rho * area * tip * tip
     sel = act & (st == OK)
     C_T = T / np.where(sel, force, 1.0)
-    coef, in_range = _rotor_coefficients(_BlockView(f), C_T, sel)
+    coef, in_range = _rotor_coefficients(_BlockView(f), C_T, sel, tables)
     st[(st == OK) & np.any(sel & ~in_range, axis=0)] = COLLECTIVE
     ok = st == OK
     okr = ok & act

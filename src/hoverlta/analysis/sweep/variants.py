@@ -297,6 +297,17 @@ def schema(spec: SweepSpec) -> pa.Schema:
     return pa.schema(out, metadata=meta)
 
 
+def rotor_tables(spec: SweepSpec) -> bool:
+    """Whether a sweep trims its annular rotors through blade tables.
+
+    Yes unless a blade parameter (solidity, lift slope, twist) is random: then
+    every rotor has its own blade and is trimmed directly. Decided per sweep,
+    not per chunk, so the results do not depend on the chunking.
+    """
+    blade = ("solidity", "lift_slope", "twist")
+    return not any(p.mode == "random" and p.name.split(".")[-1] in blade for p in spec.parameters)
+
+
 def _range_bad(p: Parameter, x: np.ndarray) -> np.ndarray:
     sign = p.info.sign
     if sign == "positive":
@@ -328,7 +339,7 @@ def chunk_table(spec: SweepSpec, index: int) -> pa.Table:
             continue
         sub = {k: v[rows] for k, v in vals.items()} if rows.size != n else vals
         arrays = chunk_arrays(base, sub, rows.size)
-        res = evaluate_sweep(arrays, max_thrust=spec.max_thrust)
+        res = evaluate_sweep(arrays, max_thrust=spec.max_thrust, rotor_tables=rotor_tables(spec))
         for name, v in res.columns.items():
             data[name][rows] = v
             valid[name][rows] = res.valid[name]
