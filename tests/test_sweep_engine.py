@@ -474,3 +474,19 @@ high = "10 deg"
     assert rt is not None and table.num_rows == 6
     for i in range(6):
         check_against_analyze(_row(table, i), variant_vehicle(spec, i))
+
+
+def test_overlapping_rotors_are_invalid_variants():
+    text = """
+[sweep]
+name = "spacing"
+base = "birotor"
+
+[[parameters]]
+name = "rotor.y_scale"
+values = [1.0, 0.5, 0.2]
+"""
+    t = chunk_table(read_sweep_text(text, "s.toml"), 0).to_pydict()
+    # hubs 88, 44 and 17.6 ft apart; 25 ft disks overlap below 25 ft
+    assert t["feasible"] == [True, True, False]
+    assert t["reason"][2] == "rotors overlap" and t["mass"][2] is None

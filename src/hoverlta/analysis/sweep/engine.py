@@ -413,7 +413,9 @@ def _validity(f: _Fields, act: NDArray[np.bool_]) -> NDArray[np.int8]:
         for j in range(i + 1, f.n):
             gap = np.hypot(x[i] - x[j], y[i] - y[j])
             need = rad[i] + rad[j]
-            over = over | (act[i] & act[j] & (gap < need) & (np.abs(z[i] - z[j]) < need))
+            close = act[i] & act[j] & (gap < need)
+            if np.any(close):  # only then the heights matter
+                over = over | (close & (np.abs(z[i] - z[j]) < need))
     flag(over, OVERLAP)
     return status
 
