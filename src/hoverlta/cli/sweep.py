@@ -106,8 +106,11 @@ def _sweep(
         )
     except KeyboardInterrupt:
         bar.stop()
+        from hoverlta.analysis.sweep.store import chunks_on_disk
+
+        done = sum(spec.chunk(i)[1] - spec.chunk(i)[0] for i in chunks_on_disk(Path(out), spec))
         err.print(
-            f"interrupted: {state['done']:,} of {state['total']:,} variants are on disk in "
+            f"interrupted: {done:,} of {state['total']:,} variants are on disk in "
             f"{out}.parts; run the same command again to resume"
         )
         raise typer.Exit(130) from None

@@ -126,12 +126,7 @@ class PartStore:
 
     def done(self) -> set[int]:
         """Indices of the chunks already written."""
-        out = set()
-        for p in self.dir.iterdir():
-            m = _PART.match(p.name)
-            if m:
-                out.add(int(m.group(1)))
-        return {i for i in out if i < self.spec.n_chunks}
+        return chunks_on_disk(self.out, self.spec)
 
     def part(self, index: int) -> Path:
         return part_path(self.dir, index)
@@ -165,6 +160,15 @@ class PartStore:
                 tmp.unlink()
         shutil.rmtree(self.dir)
         return self.out
+
+
+def chunks_on_disk(out: Path, spec: SweepSpec) -> set[int]:
+    """Chunks of ``spec`` whose parts are next to ``out`` (empty if none)."""
+    directory = Path(out).with_name(Path(out).name + ".parts")
+    if not directory.is_dir():
+        return set()
+    found = {int(m.group(1)) for p in directory.iterdir() if (m := _PART.match(p.name))}
+    return {i for i in found if i < spec.n_chunks}
 
 
 def part_path(directory: Path, index: int) -> Path:
