@@ -448,8 +448,8 @@ def _control(d, x, y, groups, title):
         xs, ys = _numeric(d, x, "--x"), _numeric(d, y, "--y")
         for ax, (col, what) in zip(axes, CONTROL_PANELS, strict=False):
             v = _numeric(d, col, "--kind")
-            _map(fig, ax, xs, ys, v, d.label(col))
-            ax.set_title(what, fontsize=9)
+            _map(fig, ax, xs, ys, v, f"[{d.display(col)[1]}]")
+            ax.set_title(f"{what}\n{col}", fontsize=8)
             ax.set_xlabel(d.label(x))
             ax.set_ylabel(d.label(y))
         axes[-1].axis("off")
