@@ -74,7 +74,10 @@ def _print_tables(a: HoverAnalysis, system: str) -> None:
         )
     out.print(t)
     t = _table(
-        "Stability derivatives (paper's Eqs. 8-9, normalised by mass and inertia)", "derivative", "value", "unit"
+        "Stability derivatives (paper's Eqs. 8-9, normalised by mass and inertia)",
+        "derivative",
+        "value",
+        "unit",
     )
     for name, value in d["derivatives"].items():
         state = name.split("_", 1)[1]
