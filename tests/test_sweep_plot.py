@@ -66,7 +66,7 @@ def test_plots_are_written(results, args, fmt, tmp_path):
     assert data[:8] == b"\x89PNG\r\n\x1a\n" if fmt == "png" else b"<svg" in data[:2000]
     if fmt == "svg":
         text = data.decode()
-        assert "payload [kg]" in text  # labelled axis with its unit
+        assert "payload [lbf]" in text  # labelled axis, the bundled vehicles' US units
         assert "plot test" in text  # title
     assert not list(tmp_path.glob(".*.tmp"))
 

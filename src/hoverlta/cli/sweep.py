@@ -18,7 +18,14 @@ from rich.progress import (
 )
 from rich.text import Text
 
-from hoverlta.cli.common import EXIT_INPUT, console, err_console, print_json, run_guarded
+from hoverlta.cli.common import (
+    EXIT_INPUT,
+    UnitSystem,
+    console,
+    err_console,
+    print_json,
+    run_guarded,
+)
 from hoverlta.model.errors import FieldProblem, InputError
 
 
@@ -205,7 +212,7 @@ def sweep(
 # --------------------------------------------------------------------------- plots
 
 
-def _sweep_plot(results, x, y, color, limits, kind, modes, out, fmt, title, where):
+def _sweep_plot(results, x, y, color, limits, kind, modes, out, fmt, title, where, units):
     from hoverlta.plotting.sweep import sweep_plot
 
     paths = sweep_plot(
@@ -220,6 +227,7 @@ def _sweep_plot(results, x, y, color, limits, kind, modes, out, fmt, title, wher
         fmt=fmt,
         title=title,
         where=list(where or []),
+        units=units.value if units is not None else None,
     )
     for p in paths:
         console().print(f"wrote {p}")
@@ -249,7 +257,11 @@ def sweep_plot(
     ] = None,
     where: Annotated[
         list[str] | None,
-        typer.Option("--where", help='Select variants first, e.g. "Z_B==7.3152" (repeat).'),
+        typer.Option(
+            "--where",
+            help='Select variants first, e.g. "Z_B==24 ft", "payload==5000 lbf" (repeat; '
+            "a bare number is SI).",
+        ),
     ] = None,
     color: Annotated[
         str | None, typer.Option("--color", help="Column for separate curves (1-D plots).")
@@ -259,9 +271,15 @@ def sweep_plot(
     ] = None,
     fmt: Annotated[str, typer.Option("--format", "-f", help="png or svg.")] = "png",
     title: Annotated[str | None, typer.Option("--title", help="Figure title.")] = None,
+    units: Annotated[
+        UnitSystem | None,
+        typer.Option(
+            "--units", help="Plot units: si or us (default: the base vehicle file's units)."
+        ),
+    ] = None,
 ) -> None:
     """Draw the common pictures of a sweep: modes, control power, feasible region."""
     if fmt not in ("png", "svg"):
         err_console().print("[bold red]error:[/] --format: must be png or svg")
         raise typer.Exit(EXIT_INPUT)
-    run_guarded(_sweep_plot, results, x, y, color, limit, kind, mode, out, fmt, title, where)
+    run_guarded(_sweep_plot, results, x, y, color, limit, kind, mode, out, fmt, title, where, units)

@@ -1,15 +1,65 @@
-"""The result columns of a design sweep: names, units and meaning.
+"""The result columns of a design sweep: names, units, kinds of quantity and meaning.
 
 Every figure is SI with angles and controls in radians. A value that is not
 defined for a variant (an infeasible variant, a mode that is not oscillatory,
 a mixing the layout cannot form) is *null*, never NaN.
+
+Each column also has a *kind* of quantity: a kind of
+:data:`hoverlta.model.display.SI_UNIT` (``"length"``, ``"angle"``,
+``"accel_per_angle"``, ...) or one of :data:`EXTRA_KINDS`, which tells a
+reader (``hoverlta sweep-plot``) how to show it in SI or US units.
+:func:`column_kind` finds the kind of a column by its name, for results
+written before the kinds were stored.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+import re
+from dataclasses import dataclass, field
+from functools import lru_cache
 
 from hoverlta.core.mixing import MIXINGS
+from hoverlta.model.display import SI_UNIT
+from hoverlta.model.sweep_spec import ParameterInfo, parameter_info
+
+EXTRA_KINDS: dict[str, str] = {
+    "weight": "kg",
+    "per_length_time": "rad/(s m)",
+    "per_time_squared": "1/s^2",
+    "per_angle": "1/rad",
+    "text": "",
+    "flag": "",
+    "index": "",
+}
+"""Kinds of sweep columns beyond :data:`hoverlta.model.display.SI_UNIT`, with their SI
+unit: ``weight`` is a mass given as a mass or a weight (payload; shown in lbf in US
+units), ``per_length_time`` the derivative M_w, ``per_time_squared`` M_theta and the
+other angle stiffnesses, ``per_angle`` the lift slope; ``text``, ``flag`` and
+``index`` have no unit."""
+
+UNIT_KIND: dict[str, str] = {
+    "kg": "mass",
+    "N": "force",
+    "N m": "moment",
+    "W": "power",
+    "m": "length",
+    "s": "time",
+    "1/s": "per_time",
+    "1/s^2": "per_time_squared",
+    "rad": "angle",
+    "rad/s": "frequency",
+    "m/s/rad": "speed_per_angle",
+    "m/s^2/rad": "accel_per_angle",
+    "rad/s^2/rad": "angaccel_per_angle",
+    "rad/(s m)": "per_length_time",
+    "kg m^2": "inertia",
+    "kg/m^3": "density",
+    "1/rad": "per_angle",
+    "-": "dimensionless",
+}
+"""The kind of a figure column from its SI unit (parameters: :func:`parameter_kind`)."""
+
+_PARAMETER_KIND = {"mass_or_weight": "weight", "number": "dimensionless", "vehicle": "text"}
 
 
 @dataclass(frozen=True)
@@ -26,12 +76,37 @@ class Column:
         What it is.
     dtype : str
         ``"float64"``, ``"bool"``, ``"int64"`` or ``"string"``.
+    kind : str
+        Kind of quantity (module docstring); by default from ``unit`` and ``dtype``.
     """
 
     name: str
     unit: str
     description: str
     dtype: str = "float64"
+    kind: str = field(default="")
+
+    def __post_init__(self):
+        if not self.kind:
+            if self.dtype == "string":
+                kind = "text"
+            elif self.dtype == "bool":
+                kind = "flag"
+            elif self.dtype == "int64":
+                kind = "index"
+            else:
+                kind = UNIT_KIND[self.unit]
+            object.__setattr__(self, "kind", kind)
+
+
+def kind_unit(kind: str) -> str:
+    """The SI unit of a kind (as :data:`hoverlta.model.display.SI_UNIT` writes it)."""
+    return EXTRA_KINDS[kind] if kind in EXTRA_KINDS else SI_UNIT[kind]
+
+
+def parameter_kind(info: ParameterInfo) -> str:
+    """The column kind of a sweep parameter."""
+    return _PARAMETER_KIND.get(info.kind, info.kind)
 
 
 ACCEL_UNIT = {
@@ -188,3 +263,26 @@ STATUS = [
     Column("feasible", "", "the variant can be trimmed in hover and is physically valid", "bool"),
     Column("reason", "", "why the variant is infeasible (null if feasible)", "string"),
 ]
+
+
+@lru_cache(maxsize=1)
+def _figure_kinds() -> dict[str, str]:
+    return {c.name: c.kind for c in IDENTITY + STATUS + result_columns(1)}
+
+
+_ROTOR_COLUMN = re.compile(r"^rotor\d+_")
+
+
+def column_kind(name: str) -> str | None:
+    """The kind of a result column from its name alone (None if it is not a sweep column).
+
+    For results without stored kinds (written by an older hoverlta, or a CSV
+    without its ``.units.json``): parameters by :func:`parameter_kind`
+    (``rotor.<name>.x`` included), figures and ``rotor<i>_*`` by their column.
+    """
+    if name == "vehicle":
+        return "text"
+    info = parameter_info(name)
+    if info is not None:
+        return parameter_kind(info)
+    return _figure_kinds().get(_ROTOR_COLUMN.sub("rotor1_", name))

@@ -8,6 +8,11 @@ that are there (resume after an interruption). When every chunk is done the
 parts are merged, one at a time, into the output file (Parquet, or CSV for
 small sweeps), again through a temporary file and ``os.replace``, and the
 parts directory is removed.
+
+A Parquet output carries every column's SI unit, kind of quantity and
+description as field metadata. CSV has no place for them: they go to a
+sidecar ``<out>.units.json`` (:func:`units_sidecar`), written atomically
+before the CSV itself, so a CSV from ``hoverlta sweep`` always has its units.
 """
 
 from __future__ import annotations
@@ -25,13 +30,57 @@ import pyarrow.parquet as pq
 from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.model.sweep_spec import SweepSpec
 
-__all__ = ["CSV_MAX_ROWS", "PartStore", "output_format"]
+__all__ = [
+    "CSV_MAX_ROWS",
+    "PartStore",
+    "output_format",
+    "read_units_sidecar",
+    "units_sidecar",
+    "units_sidecar_data",
+]
 
 CSV_MAX_ROWS = 5_000_000
 """Largest sweep written as CSV [-] (Parquet has no limit)."""
 
 _PART = re.compile(r"^part-(\d{7})\.parquet$")
 _FORMAT = 1
+_SIDECAR_FORMAT = 1
+
+
+def units_sidecar(out: Path) -> Path:
+    """The units sidecar of a CSV results file: ``<out>.units.json``."""
+    out = Path(out)
+    return out.with_name(out.name + ".units.json")
+
+
+def units_sidecar_data(schema: pa.Schema) -> dict:
+    """The sidecar's content for a results schema: the schema and field metadata as JSON.
+
+    ``{"format": 1, "display_units": "us", "sweep": {...}, "columns": {name:
+    {"unit": ..., "kind": ..., "description": ...}}}``
+    """
+    meta = schema.metadata or {}
+    cols = {}
+    for f in schema:
+        m = {k.decode(): v.decode() for k, v in (f.metadata or {}).items()}
+        cols[f.name] = {k: m[k] for k in ("unit", "kind", "description") if k in m}
+    return {
+        "format": _SIDECAR_FORMAT,
+        "display_units": meta.get(b"hoverlta.display_units", b"").decode() or None,
+        "sweep": json.loads(meta.get(b"hoverlta.sweep", b"{}").decode() or "{}"),
+        "columns": cols,
+    }
+
+
+def read_units_sidecar(out: Path) -> dict | None:
+    """The sidecar of a CSV results file, or None if it is missing or unreadable."""
+    try:
+        data = json.loads(units_sidecar(out).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    if not isinstance(data, dict) or not isinstance(data.get("columns"), dict):
+        return None
+    return data
 
 
 def output_format(out: Path) -> str:
@@ -154,6 +203,8 @@ class PartStore:
                 with pacsv.CSVWriter(tmp, plain) as w:
                     for i in range(self.spec.n_chunks):
                         w.write_table(pq.read_table(self.part(i)).cast(plain))
+                # the units first: a CSV of this run is never without its sidecar
+                _atomic_json(units_sidecar(self.out), units_sidecar_data(schema))
             os.replace(tmp, self.out)
         finally:
             if tmp.exists():

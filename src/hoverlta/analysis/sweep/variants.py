@@ -26,7 +26,13 @@ from scipy.special import ndtr, ndtri
 
 from hoverlta.analysis.added_mass import added_masses
 from hoverlta.analysis.batch import VehicleArrays, vehicle_arrays
-from hoverlta.analysis.sweep.columns import IDENTITY, STATUS, Column, result_columns
+from hoverlta.analysis.sweep.columns import (
+    IDENTITY,
+    STATUS,
+    Column,
+    parameter_kind,
+    result_columns,
+)
 from hoverlta.analysis.sweep.engine import REASONS, evaluate_sweep
 from hoverlta.model.sweep_spec import PARAMETERS, Parameter, SweepSpec, apply_parameters
 from hoverlta.model.vehicle import Vehicle
@@ -268,7 +274,14 @@ def _parameter_columns(spec: SweepSpec) -> list[Column]:
         if p.name == "vehicle":
             cols.append(Column("vehicle", "", "base vehicle", "string"))
         else:
-            cols.append(Column(p.name, p.info.unit, f"parameter: {p.info.description}"))
+            cols.append(
+                Column(
+                    p.name,
+                    p.info.unit,
+                    f"parameter: {p.info.description}",
+                    kind=parameter_kind(p.info),
+                )
+            )
     return cols
 
 
@@ -285,15 +298,27 @@ def columns(spec: SweepSpec) -> list[Column]:
 _ARROW = {"float64": pa.float64(), "bool": pa.bool_(), "int64": pa.int64(), "string": pa.string()}
 
 
+def display_units(spec: SweepSpec) -> str:
+    """The display units of the sweep's pictures: the (first) base vehicle's, ``"si"`` or
+    ``"us"``."""
+    return spec.bases[0].display_units
+
+
 def schema(spec: SweepSpec) -> pa.Schema:
-    """Arrow schema of the results, with units and descriptions as field metadata."""
+    """Arrow schema of the results, with the SI unit, kind of quantity
+    (:mod:`.columns`) and description of every column as field metadata, the
+    sweep definition (``hoverlta.sweep``, JSON) and the base vehicle's display
+    units (``hoverlta.display_units``) as schema metadata."""
     import json
 
     out = []
     for c in columns(spec):
-        meta = {"unit": c.unit, "description": c.description}
+        meta = {"unit": c.unit, "kind": c.kind, "description": c.description}
         out.append(pa.field(c.name, _ARROW[c.dtype], nullable=c.name != "variant", metadata=meta))
-    meta = {"hoverlta.sweep": json.dumps(spec.describe())}
+    meta = {
+        "hoverlta.sweep": json.dumps(spec.describe()),
+        "hoverlta.display_units": display_units(spec),
+    }
     return pa.schema(out, metadata=meta)
 
 
