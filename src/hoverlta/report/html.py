@@ -9,7 +9,7 @@ from pathlib import Path
 
 CSS = """
 body { font-family: system-ui, -apple-system, Segoe UI, Roboto, sans-serif; margin: 2em auto;
-       max-width: 1200px; padding: 0 1em; color: #1a1a1a; line-height: 1.45; }
+       max-width: 1500px; padding: 0 1em; color: #1a1a1a; line-height: 1.45; }
 h1 { font-size: 1.6em; } h2 { margin-top: 2em; border-bottom: 1px solid #ccc; }
 table { border-collapse: collapse; margin: 1em 0; font-size: 0.9em; }
 th, td { border: 1px solid #ccc; padding: 0.25em 0.6em; text-align: right; vertical-align: top; }
@@ -17,8 +17,9 @@ th { background: #f3f3f3; } td.l, th.l { text-align: left; }
 tr.agrees .status { color: #176117; } tr.differs .status { color: #a8321e; font-weight: 600; }
 tr.input .status, tr.not-computed .status { color: #666; }
 tr.differs td { background: #fff4f1; }
-td.reason, .reason { min-width: 24em; }
-.reason { text-align: left; max-width: 34em; font-size: 0.92em; color: #333; }
+.reason { display: block; text-align: left; min-width: 20em; max-width: 32em;
+          font-size: 0.92em; color: #333; }
+.setting { display: block; text-align: left; min-width: 11em; font-size: 0.92em; }
 figure { margin: 1.5em 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
 figcaption { font-size: 0.9em; color: #333; }
 .note { background: #f7f7ef; border-left: 4px solid #c9c46b; padding: 0.5em 1em; }
@@ -50,7 +51,10 @@ def table(
             f'<td class="{"l" if i < left else ""}">{c}</td>' for i, c in enumerate(row)
         )
         body.append(f"<tr{cls}>{cells}</tr>")
-    return f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>"
+    return (
+        f'<div style="overflow-x: auto"><table><thead><tr>{head}</tr></thead>'
+        f"<tbody>{''.join(body)}</tbody></table></div>"
+    )
 
 
 def figure(png: Path, caption: str, svg_name: str | None = None) -> str:

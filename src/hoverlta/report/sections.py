@@ -221,24 +221,19 @@ def all_values(rep: Reproduction) -> str:
     for c in rep.comparisons:
         rows.append(
             [
-                f"<code>{esc(c.id)}</code>",
-                esc(c.source),
-                esc(c.configuration),
-                esc(c.quantity),
-                esc(c.unit),
+                f"<code>{esc(c.id)}</code><br><small>{esc(c.source)}, {esc(c.configuration)}"
+                "</small>",
+                f"{esc(c.quantity)} [{esc(c.unit)}]",
                 *_cmp_cells(c),
-                esc(c.setting),
+                f'<span class="setting">{esc(c.setting)}</span>',
                 f'<span class="reason">{esc(c.reason)}</span>',
             ]
         )
         classes.append(c.status.replace(" ", "-"))
     return "<h2>Every published value</h2>" + table(
         [
-            "id",
-            "source",
-            "configuration",
-            "quantity",
-            "unit",
+            "id (source, configuration)",
+            "quantity [paper's unit]",
             "paper",
             "hoverlta",
             "difference",
@@ -248,7 +243,7 @@ def all_values(rep: Reproduction) -> str:
         ],
         rows,
         classes,
-        left=5,
+        left=2,
     )
 
 
@@ -273,7 +268,7 @@ def mixing(ctx: Context) -> str:
                 esc(r.quantity),
                 num(value, 4),
                 esc(unit),
-                esc(r.how),
+                f'<span class="setting">{esc(r.how)}</span>',
             ]
         )
     return (
