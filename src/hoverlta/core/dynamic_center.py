@@ -23,7 +23,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-U, V, W, P, Q, R = range(6)
+U, V, W = range(3)  # rows of T (translation)
+P, Q, R = range(3)  # columns of T (rotation)
 
 
 @dataclass(frozen=True)
@@ -54,19 +55,19 @@ class DynamicCenter:
 
     @property
     def X_DC(self) -> NDArray[np.float64]:
-        return self.transform[..., W, Q - 3]
+        return self.transform[..., W, Q]
 
     @property
     def Z_DC(self) -> NDArray[np.float64]:
-        return -self.transform[..., U, Q - 3]
+        return -self.transform[..., U, Q]
 
     @property
     def X_DC_lateral(self) -> NDArray[np.float64]:
-        return -self.transform[..., V, R - 3]
+        return -self.transform[..., V, R]
 
     @property
     def Z_DC_lateral(self) -> NDArray[np.float64]:
-        return self.transform[..., V, P - 3]
+        return self.transform[..., V, P]
 
     @property
     def longitudinal_position(self) -> NDArray[np.float64]:

@@ -49,12 +49,25 @@ _W_DOT, _Q_DOT = 2, 4  # rows of the 8-state B
 
 
 def _two_group(effect: NDArray, signs: NDArray, active: NDArray) -> tuple[NDArray, NDArray]:
-    """Weights +a on group (+) and -b... see callers; returns (weights, ok).
+    """Gearing of two rotor groups whose total effects balance.
 
-    ``effect``: the quantity each group's unit control produces, per rotor;
-    group membership by ``signs`` (+1 / -1 / 0). Returns weights that make the
-    two groups' total effects equal in magnitude (with the larger group scaled
-    down so that no weight exceeds 1) and whether both groups exist.
+    Parameters
+    ----------
+    effect : numpy.ndarray, shape (..., n)
+        What each rotor's unit control produces (e.g. its q_dot) [SI per rad].
+    signs : numpy.ndarray, shape (..., n)
+        Group of each rotor: +1, -1, or 0 (in neither group).
+    active : numpy.ndarray of bool, shape (..., n)
+        Real rotors.
+
+    Returns
+    -------
+    weights : numpy.ndarray, shape (..., n)
+        Non-negative gearing per rotor: 1 in the group with the smaller total
+        effect, the ratio of the two totals in the other, so that the groups'
+        total effects are equal in magnitude and no weight exceeds 1.
+    ok : numpy.ndarray of bool, shape (...)
+        Whether both groups exist (else the mixing cannot be formed).
     """
     pos = np.where((signs > 0) & active, effect, 0.0).sum(axis=-1)
     neg = np.where((signs < 0) & active, effect, 0.0).sum(axis=-1)
