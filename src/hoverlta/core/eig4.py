@@ -1,16 +1,22 @@
 """Closed-form batched eigenvalues of real 2x2, 3x3 and 4x4 matrices.
 
+One reason: the public eigenvalue kernel (polish, error bound, LAPACK fallback,
+blocking and order); coefficients and closed-form roots are in their own
+modules and re-exported here for compatibility.
+
 ``numpy.linalg.eigvals`` on a stack of small matrices is bound by per-matrix
 call overhead (about 4e5 4x4 matrices/s on one core). The hover models are 4x4
 (paper Eqs. 8-9), so this module computes eigenvalues as the roots of the
 characteristic polynomial with whole-array arithmetic:
 
 1. coefficients from the entries (principal-minor sums, written out), and the
-   same sums of absolute values of the terms, for an error bound;
-2. roots in closed form: quadratic formula, Cardano/trigonometric cubic, and
-   Ferrari's factorisation of the quartic into two real quadratics through the
-   largest real root of the resolvent cubic; an exactly zero determinant
-   (a state without feedback) is deflated, giving an exact zero eigenvalue;
+   same sums of absolute values of the terms, for an error bound
+   (:mod:`hoverlta.core.charpoly`);
+2. roots in closed form (:mod:`hoverlta.core.polyroots`): quadratic formula,
+   Cardano/trigonometric cubic, and Ferrari's factorisation of the quartic
+   into two real quadratics through the largest real root of the resolvent
+   cubic; an exactly zero determinant (a state without feedback) is deflated,
+   giving an exact zero eigenvalue;
 3. Newton steps on the polynomial, then a first-order error bound per root;
    matrices whose bound exceeds the tolerance (multiple or nearly multiple
    eigenvalues, strongly non-normal matrices) are recomputed with
@@ -27,6 +33,15 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from hoverlta.core.charpoly import charpoly_coefficients, charpoly_from_entries
+from hoverlta.core.matrix_check import check_square_stack
+from hoverlta.core.polyroots import (
+    ComplexArray,
+    FloatArray,
+    Roots,  # noqa: F401  (re-exported)
+    polynomial_roots,
+)
+
 __all__ = [
     "BLOCK",
     "charpoly_coefficients",
@@ -41,216 +56,9 @@ __all__ = [
 BLOCK = 8192
 """Matrices per block [-]: temporaries of one block fit in the L2 cache."""
 
-_RESOLVENT_STEPS = 1
 _EXTRA_STEPS = 2
 _MAX_STEP = 1e-6  # relative to 1 + |z| (scaled units)
 _GAMMA = 16.0 * np.finfo(float).eps
-FloatArray = NDArray[np.float64]
-ComplexArray = NDArray[np.complex128]
-
-
-def _check(A: ArrayLike, n: int | None = None) -> FloatArray:
-    """Validate a stack of real, finite, square matrices; return float64."""
-    A = np.asarray(A)
-    if A.ndim < 2 or A.shape[-1] != A.shape[-2]:
-        raise ValueError(f"expected square matrices of shape (..., n, n), got {A.shape}")
-    if n is not None and A.shape[-1] != n:
-        raise ValueError(f"expected {n}x{n} matrices, got {A.shape[-2]}x{A.shape[-1]}")
-    if np.iscomplexobj(A) or not np.issubdtype(A.dtype, np.number):
-        raise ValueError("expected real matrices")
-    A = A.astype(np.float64, copy=False)
-    if not np.isfinite(A).all():
-        raise ValueError("matrix entries must be finite (no NaN or inf)")
-    return A
-
-
-def _charpoly(a: list[list[FloatArray]], absolute: bool = False) -> list[FloatArray]:
-    """Coefficients ``[c1, ..., cn]`` of ``det(s I - A)`` from entries ``a[i][j]``.
-
-    Every term is a product with one factor from each column (Leibniz), so a
-    zero column gives an exactly zero determinant. With ``absolute`` the
-    entries must be ``|a_ij|`` and every sign is ``+``: the result is the sum
-    of the absolute values of the terms of each coefficient.
-    """
-    n = len(a)
-    sub = np.add if absolute else np.subtract
-    sgn = 1.0 if absolute else -1.0
-    if n == 1:
-        return [sgn * a[0][0]]
-
-    memo: dict[tuple[int, int, int, int], FloatArray] = {}
-
-    def m2(i: int, j: int, k: int, l: int) -> FloatArray:  # rows i, j; columns k, l
-        if (i, j, k, l) not in memo:  # 20 distinct 2x2 minors for n = 4
-            memo[i, j, k, l] = sub(a[i][k] * a[j][l], a[i][l] * a[j][k])
-        return memo[i, j, k, l]
-
-    def m3(i: int, j: int, k: int) -> FloatArray:  # principal minor (i, j, k)
-        t = sub(a[i][i] * m2(j, k, j, k), a[i][j] * m2(j, k, i, k))
-        return t + a[i][k] * m2(j, k, i, j)
-
-    tr = a[0][0] + a[1][1]
-    e2 = m2(0, 1, 0, 1)
-    if n == 2:
-        return [sgn * tr, e2]
-    tr = tr + a[2][2]
-    e2 = e2 + m2(0, 2, 0, 2) + m2(1, 2, 1, 2)
-    if n == 3:
-        return [sgn * tr, e2, sgn * m3(0, 1, 2)]
-    tr = tr + a[3][3]
-    e2 = e2 + m2(0, 3, 0, 3) + m2(1, 3, 1, 3) + m2(2, 3, 2, 3)
-    e3 = m3(0, 1, 2) + m3(0, 1, 3) + m3(0, 2, 3) + m3(1, 2, 3)
-    det = sub(m2(0, 1, 0, 1) * m2(2, 3, 2, 3), m2(0, 1, 0, 2) * m2(2, 3, 1, 3))
-    det = det + m2(0, 1, 0, 3) * m2(2, 3, 1, 2) + m2(0, 1, 1, 2) * m2(2, 3, 0, 3)
-    det = sub(det, m2(0, 1, 1, 3) * m2(2, 3, 0, 2)) + m2(0, 1, 2, 3) * m2(2, 3, 0, 1)
-    return [sgn * tr, e2, sgn * e3, det]
-
-
-def charpoly_coefficients(A: ArrayLike) -> FloatArray:
-    """Characteristic polynomial ``det(s I - A)`` of real n x n matrices, n <= 4.
-
-    Parameters
-    ----------
-    A : array_like, shape (..., n, n)
-        Real matrices [1/s for a state matrix]; n in 1..4.
-
-    Returns
-    -------
-    numpy.ndarray, shape (..., n + 1)
-        Coefficients, highest power first, leading 1 (``numpy.poly`` order):
-        ``s^n + c[1] s^(n-1) + ... + c[n]``, ``c[k] = (-1)^k E_k``, ``E_k`` the
-        sum of the k x k principal minors [1/s^k].
-    """
-    A = _check(A)
-    n = A.shape[-1]
-    if n > 4:
-        raise ValueError("charpoly_coefficients supports n <= 4")
-    a = [[A[..., i, j] for j in range(n)] for i in range(n)]
-    c = _charpoly(a)
-    return np.stack([np.ones(A.shape[:-2]), *np.broadcast_arrays(*c)], axis=-1)
-
-
-Roots = tuple[tuple[FloatArray, ...], tuple[FloatArray | float, ...]]
-"""Real and imaginary parts of the roots of a batch of polynomials."""
-
-
-def _quadratic(b: FloatArray, c: FloatArray) -> Roots:
-    """Roots of ``y^2 + b y + c`` (real b, c) without cancellation.
-
-    Real roots are exactly real (larger magnitude first, the other as c / y1);
-    complex roots are exact conjugates, positive imaginary part first.
-    """
-    d = b * b - 4.0 * c
-    real = d >= 0.0
-    sq = np.sqrt(np.abs(d))
-    k = -0.5 * (b + np.copysign(sq, b))
-    r2 = c / np.where(k == 0.0, 1.0, k)  # k = 0 only if b = d = 0, then c = 0
-    half = -0.5 * b
-    im = np.where(real, 0.0, 0.5 * sq)
-    return (np.where(real, k, half), np.where(real, r2, half)), (im, -im)
-
-
-def _cubic_depressed(
-    P: FloatArray, Q: FloatArray, largest_only: bool = False
-) -> FloatArray | Roots:
-    """Roots of ``x^3 + P x + Q``: the largest real root first, then the other two.
-
-    One real root (``D = (Q/2)^2 + (P/3)^3 > 0``): Cardano on the
-    cancellation-free branch ``u = cbrt(-Q/2 - sign(Q) sqrt(D))``,
-    ``v = -P / (3 u)``, roots ``u + v`` and ``-(u + v)/2 +/- i sqrt(3)/2 |u - v|``.
-    Three real roots: ``2 sqrt(-P/3) cos(theta/3 - 2 pi k/3)``, k = 0 largest.
-    Returns the largest real root only, or :data:`Roots`.
-    """
-    p3 = P / 3.0
-    D = 0.25 * Q * Q + p3 * p3 * p3
-    one = D > 0.0
-    u = np.cbrt(-0.5 * Q - np.copysign(np.sqrt(np.where(one, D, 0.0)), Q))
-    u = np.where(u == 0.0, 1.0, u)  # u = 0 only where three real roots are taken
-    v = -p3 / u
-    rad = np.sqrt(np.maximum(-p3, 0.0))
-    den = rad * rad * rad
-    ct = np.cos(np.arccos(np.clip(-0.5 * Q / np.where(den == 0.0, 1.0, den), -1.0, 1.0)) / 3.0)
-    x1 = np.where(one, u + v, 2.0 * rad * ct)
-    if largest_only:
-        return x1
-    st = np.sqrt(3.0) * np.sqrt(np.maximum(1.0 - ct * ct, 0.0))
-    re2 = np.where(one, -0.5 * (u + v), rad * (st - ct))
-    im = np.where(one, 0.5 * np.sqrt(3.0) * np.abs(u - v), 0.0)
-    re3 = np.where(one, re2, -rad * (st + ct))
-    return (x1, re2, re3), (0.0, im, -im)
-
-
-def _cubic(c2: FloatArray, c1: FloatArray, c0: FloatArray) -> Roots:
-    """Unpolished roots of the monic cubic ``s^3 + c2 s^2 + c1 s + c0``."""
-    sh = c2 / 3.0
-    re, im = _cubic_depressed(c1 - c2 * sh, (2.0 / 27.0) * c2 * c2 * c2 - sh * c1 + c0)
-    return tuple(x - sh for x in re), im
-
-
-def _quartic(c3: FloatArray, c2: FloatArray, c1: FloatArray, c0: FloatArray) -> Roots:
-    """Unpolished roots of the monic quartic (Ferrari through the resolvent cubic).
-
-    With ``s = y - c3/4``: ``y^4 + p y^2 + q y + r = (y^2 + m)^2 - (S y - T)^2``
-    where m is the largest real root of ``8m^3 - 4p m^2 - 8r m + 4pr - q^2``,
-    ``S^2 = 2m - p >= 0``, ``T^2 = m^2 - r`` and ``2 S T = q``.
-    """
-    sh = 0.25 * c3
-    s2 = sh * sh
-    p = c2 - 6.0 * s2
-    q = c1 - 2.0 * c2 * sh + 8.0 * s2 * sh
-    r = c0 - c1 * sh + c2 * s2 - 3.0 * s2 * s2
-    b, c, d = -0.5 * p, -r, 0.5 * p * r - 0.125 * q * q
-    bs = b / 3.0
-    m = _cubic_depressed(c - b * bs, (2.0 / 27.0) * b * b * b - bs * c + d, True) - bs
-    for _ in range(_RESOLVENT_STEPS):  # guarded real Newton steps on the resolvent
-        f = ((m + b) * m + c) * m + d
-        df = (3.0 * m + 2.0 * b) * m + c
-        m_new = m - np.where(df != 0.0, f, 0.0) / np.where(df != 0.0, df, 1.0)
-        f_new = ((m_new + b) * m_new + c) * m_new + d
-        m = np.where(np.abs(f_new) <= np.abs(f), m_new, m)
-    S2 = np.maximum(2.0 * m - p, 0.0)
-    T2 = np.maximum(m * m - r, 0.0)
-    # compute directly whichever of S^2, T^2 suffers less cancellation, the other from q
-    use_s = S2 * (m * m + np.abs(r)) >= T2 * (2.0 * np.abs(m) + np.abs(p))
-    S = np.sqrt(S2)
-    T = np.copysign(np.sqrt(T2), q)
-    T = np.where(use_s & (S != 0.0), 0.5 * q / np.where(S == 0.0, 1.0, S), T)
-    S = np.where(~use_s & (T != 0.0), 0.5 * q / np.where(T == 0.0, 1.0, T), S)
-    (y1, y2), (i1, i2) = _quadratic(S, m - T)  # y^2 + m = -(S y - T)
-    (y3, y4), (i3, i4) = _quadratic(-S, m + T)  # y^2 + m = +(S y - T)
-    return (y1 - sh, y2 - sh, y3 - sh, y4 - sh), (i1, i2, i3, i4)
-
-
-def _linear(c0: FloatArray) -> Roots:
-    return (-c0,), (0.0,)
-
-
-def _roots(c: list[FloatArray]) -> ComplexArray:
-    """Unpolished roots, shape (n, m), deflating exactly zero constant terms.
-
-    Where ``c_n == 0`` one root is exactly 0 and the others are those of the
-    polynomial of degree n - 1 (and likewise twice where ``c_(n-1) == 0`` too).
-    """
-    n, m = len(c), c[0].size
-    solvers = {1: _linear, 2: _quadratic, 3: _cubic, 4: _quartic}
-    z = np.zeros((n, m), dtype=np.complex128)
-    zeros = (c[-1] == 0.0).astype(np.int8)
-    if n > 2:
-        zeros += (c[-1] == 0.0) & (c[-2] == 0.0)
-    else:
-        zeros[:] = 0
-    for k in (0, 1, 2):
-        idx = np.flatnonzero(zeros == k)
-        if idx.size == 0:
-            continue
-        full = idx.size == m
-        re, im = solvers[n - k](*(ci if full else ci[idx] for ci in c[: n - k]))
-        for i, (x, y) in enumerate(zip(re, im, strict=True)):
-            if full:
-                z.real[k + i], z.imag[k + i] = x, y
-            else:
-                z.real[k + i, idx], z.imag[k + i, idx] = x, y
-    return z
 
 
 def _polish(
@@ -325,10 +133,12 @@ def _block(
     rows /= scale
     absr /= scale
     with np.errstate(all="ignore"):  # overflow etc. show up as a failed bound
-        c = _charpoly([[rows[n * i + j] for j in range(n)] for i in range(n)])
-        z = _roots(c)
+        c = charpoly_from_entries([[rows[n * i + j] for j in range(n)] for i in range(n)])
+        z = polynomial_roots(c)
         if n >= 3:
-            ca = _charpoly([[absr[n * i + j] for j in range(n)] for i in range(n)], absolute=True)
+            ca = charpoly_from_entries(
+                [[absr[n * i + j] for j in range(n)] for i in range(n)], absolute=True
+            )
             z, bound = _polish(z, c, ca, polish)
             ok = bound <= tol * (1.0 / scale + np.abs(z))  # False for NaN
             for _ in range(_EXTRA_STEPS):  # more Newton steps where the bound fails
@@ -393,7 +203,7 @@ def eigvals4(
         Eigenvalues [1/s]; real ones exactly real, complex ones in exact
         conjugate pairs; an exactly zero determinant gives an exact 0.
     """
-    z, _ = _run(_check(A, 4), polish, tol, fallback, sort)
+    z, _ = _run(check_square_stack(A, 4), polish, tol, fallback, sort)
     return z
 
 
@@ -424,7 +234,7 @@ def eigvals4_bound(
         First-order error estimate of each [1/s] (see ``docs/modes.md``);
         ``inf`` at a multiple root.
     """
-    return _run(_check(A, 4), polish, tol, False, False)
+    return _run(check_square_stack(A, 4), polish, tol, False, False)
 
 
 def eigvals3(
@@ -434,7 +244,7 @@ def eigvals3(
 
     Parameters and conventions as :func:`eigvals4`.
     """
-    z, _ = _run(_check(A, 3), polish, tol, fallback, sort)
+    z, _ = _run(check_square_stack(A, 3), polish, tol, fallback, sort)
     return z
 
 
@@ -445,7 +255,7 @@ def eigvals_batched(A: ArrayLike, sort: bool = True) -> ComplexArray:
     formula for n = 2), ``numpy.linalg.eigvals`` for n > 4. With ``sort`` the
     order is that of :func:`sort_eigenvalues` whatever the method.
     """
-    A = _check(A)
+    A = check_square_stack(A)
     n = A.shape[-1]
     if n <= 4:
         z, _ = _run(A, 1, 1e-10, True, sort)
