@@ -25,6 +25,19 @@ def charpoly_from_entries(a: list[list[FloatArray]], absolute: bool = False) -> 
     zero column gives an exactly zero determinant. With ``absolute`` the
     entries must be ``|a_ij|`` and every sign is ``+``: the result is the sum
     of the absolute values of the terms of each coefficient.
+
+    Parameters
+    ----------
+    a : list of list of numpy.ndarray
+        ``a[i][j]`` the (i, j) entries over the batch, n x n lists, n in 1..4
+        [1/s for a state matrix].
+    absolute : bool
+        Sum absolute values of the terms (entries must be ``|a_ij|``).
+
+    Returns
+    -------
+    list of numpy.ndarray
+        ``[c1, ..., cn]`` of the monic polynomial [1/s^k for ``c_k``].
     """
     n = len(a)
     sub = np.add if absolute else np.subtract

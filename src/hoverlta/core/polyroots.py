@@ -126,6 +126,17 @@ def polynomial_roots(c: list[FloatArray]) -> ComplexArray:
 
     Where ``c_n == 0`` one root is exactly 0 and the others are those of the
     polynomial of degree n - 1 (and likewise twice where ``c_(n-1) == 0`` too).
+
+    Parameters
+    ----------
+    c : list of numpy.ndarray
+        ``[c1, ..., cn]``, each of shape (m,), of ``s^n + c1 s^(n-1) + ... + cn``,
+        n in 1..4 [1/s^k for ``c_k``].
+
+    Returns
+    -------
+    numpy.ndarray of complex, shape (n, m)
+        The roots, unpolished and in the solver's order [1/s].
     """
     n, m = len(c), c[0].size
     solvers = {1: _linear, 2: quadratic_roots, 3: cubic_roots, 4: quartic_roots}
