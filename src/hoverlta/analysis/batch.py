@@ -27,7 +27,7 @@ from hoverlta.core.linear_model import (
     rotor_damping,
 )
 from hoverlta.core.mass_properties import MassProperties, mass_properties
-from hoverlta.core.mixing import MIXINGS, mixing_sensitivity, standard_mixings
+from hoverlta.core.mixing import mixing_sensitivity, standard_mixings
 from hoverlta.core.modes import ModalProperties, modal_properties
 from hoverlta.core.restoring import restoring_stiffness
 from hoverlta.core.rotor.power import max_thrust_from_power
@@ -377,6 +377,3 @@ def _a1_mu(a: VehicleArrays, state: RotorHoverState) -> NDArray:
         theta75 = state.theta0 + table[..., k] + frac * (table[..., k + 1] - table[..., k])
     lam = state.induced_velocity / (a.rotor_speed * a.radius)
     return 2.0 * (4.0 / 3.0 * theta75 - lam)
-
-
-MIXING_NAMES = MIXINGS

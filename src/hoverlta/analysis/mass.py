@@ -9,7 +9,6 @@ import numpy as np
 from hoverlta.analysis.added_mass import AddedMasses, added_masses
 from hoverlta.analysis.rows import Row, rows_to_dict
 from hoverlta.core.dynamic_center import transformed_mass_matrix
-from hoverlta.core.mass_matrix import rigid_body_matrix
 from hoverlta.core.mass_properties import MassProperties, mass_properties
 from hoverlta.model.vehicle import Vehicle
 
@@ -276,4 +275,4 @@ def analyze_mass(vehicle: Vehicle) -> MassResult:
     return MassResult(vehicle=vehicle, added=am, props=vehicle_mass_properties(vehicle, am))
 
 
-__all__ = ["MassResult", "analyze_mass", "vehicle_mass_properties", "rigid_body_matrix"]
+__all__ = ["MassResult", "analyze_mass", "vehicle_mass_properties"]

@@ -60,7 +60,6 @@ def _payload(value: object) -> float:
 
 
 PayloadMass = Annotated[float, BeforeValidator(_payload)]
-SignedLength = Length
 
 
 class VehicleSection(BaseModel):
@@ -120,8 +119,8 @@ class BuoyancySection(BaseModel):
     buoyant_force: NonNegativeForce | None = None
     gas_volume: PositiveVolume | None = None
     lift_per_volume: PositiveSpecificLift | None = None
-    Z_B: SignedLength
-    X_B: SignedLength = 0.0
+    Z_B: Length
+    X_B: Length = 0.0
 
     @model_validator(mode="after")
     def _one_of(self):
