@@ -45,6 +45,10 @@ def test_vehicle_file_with_fins_computes_the_tail():
     r = analyze_mass(read_vehicle_text(text))
     rows = {row.key: row for row in r.sections()["added_mass"]}
     assert rows["M_AT"].given is None and rows["M_AT"].note == "computed"
+    assert rows["M_AT"].computed == rows["M_AT"].value
+    # the hull's Appendix values are given; Lamb's are shown beside them (app_MAx: 152 slug)
+    assert rows["M_Ax"].given / 14.593902937206364 == pytest.approx(152, rel=1e-12)
+    assert rows["M_Ax"].computed / 14.593902937206364 == pytest.approx(150.42, abs=0.01)
     # order of the paper's 180 slug for fins of this size
     assert 50 < rows["M_AT"].value / 14.593902937206364 < 500
     assert rows["I_T_roll"].value > 0

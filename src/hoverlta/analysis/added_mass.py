@@ -27,15 +27,20 @@ class AddedMassValue:
         From geometry [kg or kg m^2]; ``None`` if no method applies.
     given : float or None
         From the vehicle file.
+    default : float or None
+        Used when neither exists (a tail inertia axis with no data: zero).
     """
 
     computed: float | None
     given: float | None
+    default: float | None = None
 
     @property
     def used(self) -> float:
-        """The given value where there is one, else the computed value."""
+        """The given value where there is one, else the computed one, else the default."""
         value = self.given if self.given is not None else self.computed
+        if value is None:
+            value = self.default
         if value is None:
             raise ValueError("no added-mass value available")
         return value
@@ -130,10 +135,7 @@ def added_masses(vehicle: Vehicle) -> AddedMasses:
     m_at_comp, i_t_comp = _fins(vehicle)
     tail = vehicle.tail
     i_t_given = tail.added_inertia if tail.added_inertia is not None else (None, None, None)
-    i_t = tuple(
-        AddedMassValue(c, g) if (c is not None or g is not None) else AddedMassValue(0.0, None)
-        for c, g in zip(i_t_comp, i_t_given, strict=True)
-    )
+    i_t = tuple(AddedMassValue(c, g, default=0.0) for c, g in zip(i_t_comp, i_t_given, strict=True))
     return AddedMasses(
         M_Ax=AddedMassValue(comp["M_Ax"], over.M_Ax),
         M_Ay=AddedMassValue(comp["M_Ay"], over.M_Ay),

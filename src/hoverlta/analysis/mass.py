@@ -103,55 +103,14 @@ class MassResult:
                 Row("k1", "Lamb k1 (axial)", a.k1),
                 Row("k2", "Lamb k2 (transverse)", a.k2),
                 Row("k_prime", "Lamb k' (rotation)", a.k_prime),
-                Row(
-                    "M_Ax", "Hull added mass M_Ax", a.M_Ax.used, "mass", a.M_Ax.given, _src(a.M_Ax)
-                ),
-                Row(
-                    "M_Ay", "Hull added mass M_Ay", a.M_Ay.used, "mass", a.M_Ay.given, _src(a.M_Ay)
-                ),
-                Row(
-                    "M_Az", "Hull added mass M_Az", a.M_Az.used, "mass", a.M_Az.given, _src(a.M_Az)
-                ),
-                Row(
-                    "I_A",
-                    "Hull added inertia I_A (pitch, yaw)",
-                    a.I_A.used,
-                    "inertia",
-                    a.I_A.given,
-                    _src(a.I_A),
-                ),
-                Row(
-                    "M_AT",
-                    "Tail added mass M_AT (y, z)",
-                    a.M_AT.used,
-                    "mass",
-                    a.M_AT.given,
-                    _src(a.M_AT),
-                ),
-                Row(
-                    "I_T_roll",
-                    "Tail added inertia, roll",
-                    a.I_T[0].used,
-                    "inertia",
-                    a.I_T[0].given,
-                    _src(a.I_T[0]),
-                ),
-                Row(
-                    "I_T_pitch",
-                    "Tail added inertia, pitch",
-                    a.I_T[1].used,
-                    "inertia",
-                    a.I_T[1].given,
-                    _src(a.I_T[1]),
-                ),
-                Row(
-                    "I_T_yaw",
-                    "Tail added inertia, yaw",
-                    a.I_T[2].used,
-                    "inertia",
-                    a.I_T[2].given,
-                    _src(a.I_T[2]),
-                ),
+                _added("M_Ax", "Hull added mass M_Ax", a.M_Ax, "mass"),
+                _added("M_Ay", "Hull added mass M_Ay", a.M_Ay, "mass"),
+                _added("M_Az", "Hull added mass M_Az", a.M_Az, "mass"),
+                _added("I_A", "Hull added inertia I_A (pitch, yaw)", a.I_A, "inertia"),
+                _added("M_AT", "Tail added mass M_AT (y, z)", a.M_AT, "mass"),
+                _added("I_T_roll", "Tail added inertia, roll", a.I_T[0], "inertia"),
+                _added("I_T_pitch", "Tail added inertia, pitch", a.I_T[1], "inertia"),
+                _added("I_T_yaw", "Tail added inertia, yaw", a.I_T[2], "inertia"),
                 Row("X_B_star", "X_B*: added-mass centre aft of CB", a.X_B_star, "length"),
             ],
             "primed": [
@@ -252,12 +211,10 @@ class MassResult:
         return out
 
 
-def _src(v) -> str:
-    if v.given is not None and v.computed is not None:
-        return f"given; computed {v.computed:.6g} (SI)"
-    if v.given is not None:
-        return "given"
-    return "computed"
+def _added(key: str, label: str, v, kind: str) -> Row:
+    """A row for an added-mass quantity: the value used, the file's, the computed one."""
+    source = "given" if v.given is not None else "computed" if v.computed is not None else "zero"
+    return Row(key, label, v.used, kind, v.given, source, v.computed)
 
 
 def analyze_mass(vehicle: Vehicle) -> MassResult:

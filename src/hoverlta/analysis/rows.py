@@ -22,6 +22,9 @@ class Row:
         Kind of quantity (see :data:`hoverlta.model.display.SI_UNIT`).
     given : float or None
         The vehicle file's given value where one exists beside a computed one.
+    computed : float or None
+        The value hoverlta computes from geometry, where it does (shown beside
+        ``given``).
     note : str
         Short remark (source, convention).
     """
@@ -32,6 +35,7 @@ class Row:
     kind: str = "dimensionless"
     given: float | None = None
     note: str = ""
+    computed: float | None = None
 
 
 def finite_or_none(x: float | None) -> float | None:

@@ -98,12 +98,7 @@ def rows_table(title: str, rows: list[Row], system: str, show_given: bool = Fals
             cells = [r.label, fmt(value), unit]
         if show_given:
             given = "" if r.given is None else fmt(to_display(r.given, r.kind, system)[0])
-            computed = ""
-            if r.note.startswith("given; computed "):
-                si = float(r.note.split()[2])
-                computed = fmt(to_display(si, r.kind, system)[0])
-            elif r.note == "computed":
-                computed = cells[1]
+            computed = "" if r.computed is None else fmt(to_display(r.computed, r.kind, system)[0])
             cells += [given, computed]
         table.add_row(*cells)
     return table
