@@ -22,6 +22,13 @@ from hoverlta.model.vehicle import (
 _AXES = {"roll": 0, "pitch": 1, "yaw": 2}
 
 
+def _hull(f: VehicleFile) -> Hull:
+    h = f.hull
+    profile = None if h.profile is None else tuple((float(x), float(r)) for x, r in h.profile)
+    return Hull(length=h.length, max_diameter=h.max_diameter, volume=h.volume, shape=h.shape,
+                profile=profile)  # fmt: skip
+
+
 def _tail(f: VehicleFile) -> Tail:
     t = f.tail
     inertia = None
@@ -122,7 +129,8 @@ def build_vehicle(f: VehicleFile, source: str | None = None) -> Vehicle:
     return Vehicle(
         name=f.vehicle.name,
         description=f.vehicle.description,
-        hull=Hull(**f.hull.model_dump()),
+        notes=tuple(f.vehicle.notes),
+        hull=_hull(f),
         empty_mass=empty_mass,
         payload_mass=m.payload,
         buoyancy=buoyancy,

@@ -69,6 +69,7 @@ class VehicleSection(BaseModel):
     units: Literal["si", "us"] = "si"
     rotor_model: Literal["annular", "uniform"] = "annular"
     dc_convention: Literal["consistent", "paper"] = "consistent"
+    notes: list[str] = Field(default_factory=list)
 
 
 class AtmosphereSection(BaseModel):
@@ -89,12 +90,40 @@ class HullSection(BaseModel):
     max_diameter: PositiveLength
     volume: PositiveVolume
     shape: Literal["spheroid", "custom"] = "spheroid"
+    profile: list[tuple[float, float]] | None = None
 
     @model_validator(mode="after")
     def _prolate(self):
         if self.shape == "spheroid" and self.length < self.max_diameter:
             raise ValueError("a spheroid hull needs length >= max_diameter (prolate)")
         return self
+
+    @model_validator(mode="after")
+    def _profile(self):
+        if self.profile is None:
+            return self
+        if self.shape != "custom":
+            raise ValueError("'profile' is only used with shape = 'custom' (a spheroid's outline "
+                             "is its equation)")  # fmt: skip
+        _check_profile(self.profile)
+        return self
+
+
+def _check_profile(profile: list[tuple[float, float]]) -> None:
+    """A hull profile: [x/L from the nose, r/(D_m/2)] pairs along the hull."""
+    if len(profile) < 3:
+        raise ValueError("'profile' needs at least 3 [x/L, r/R] points, nose to tail")
+    xs = [p[0] for p in profile]
+    rs = [p[1] for p in profile]
+    if not all(math.isfinite(v) for v in xs + rs):
+        raise ValueError("'profile' values must be finite numbers")
+    if xs[0] != 0.0 or xs[-1] != 1.0:
+        raise ValueError("'profile' x/L must run from 0 (nose) to 1 (tail)")
+    if any(b <= a for a, b in zip(xs, xs[1:], strict=False)):
+        raise ValueError("'profile' x/L must increase strictly")
+    if min(rs) < 0.0 or abs(max(rs) - 1.0) > 1e-6:
+        raise ValueError("'profile' r/R must lie in [0, 1] with largest value 1 (R = "
+                         "max_diameter / 2)")  # fmt: skip
 
 
 class MassSection(BaseModel):

@@ -32,12 +32,16 @@ class Hull:
     shape : str
         ``"spheroid"`` (added mass from Lamb's coefficients) or ``"custom"``
         (added masses must be given).
+    profile : tuple of (float, float) or None
+        Custom hull outline, ``(x / L from the nose, r / (D_m / 2))`` pairs
+        [-]; used for drawings only. ``None``: a spheroid of ``L`` and ``D_m``.
     """
 
     length: float
     max_diameter: float
     volume: float
     shape: str = "spheroid"
+    profile: tuple[tuple[float, float], ...] | None = None
 
     @property
     def fineness_ratio(self) -> float:
@@ -225,6 +229,9 @@ class Vehicle:
         ``"consistent"`` or ``"paper"`` (see :mod:`hoverlta.core.mass_properties`).
     display_units : str
         ``"si"`` or ``"us"``: the units tables use by default.
+    notes : tuple of str
+        The file's notes on its own data (e.g. inferred values), shown on
+        drawings and reports.
     g : float
         Gravity [m/s^2].
     """
@@ -249,6 +256,7 @@ class Vehicle:
     dc_convention: str = "consistent"
     display_units: str = "si"
     description: str = ""
+    notes: tuple[str, ...] = ()
     g: float = 9.80665
 
     @property

@@ -1,0 +1,319 @@
+"""The geometry of a vehicle for its drawings: hull, fins, rotors and centers.
+
+One reason: everything a three-view drawing shows, in body axes from the CG
+(x forward, y right, z down) [m], computed from the vehicle file and its hover
+analysis (docs/drawings.md). The hull's axis passes through the CB and the
+hull is placed with its volume centroid at the CB (a spheroid: its middle).
+Fins are trapezoids with their mid-chord line unswept, the root chord centred
+on the tail's added-mass centre ``l_T`` aft of the CB on the hull surface.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hoverlta.analysis.hover import HoverAnalysis
+from hoverlta.model.vehicle import Vehicle
+
+__all__ = [
+    "CenterPoint",
+    "FinShape",
+    "HullOutline",
+    "RotorDisk",
+    "VehicleLayout",
+    "hull_outline",
+    "vehicle_layout",
+]
+
+_STATIONS = 161
+
+
+@dataclass(frozen=True)
+class HullOutline:
+    """Hull of revolution about an axis parallel to x through the CB.
+
+    Attributes
+    ----------
+    x : numpy.ndarray, shape (n,)
+        Body x of the stations, nose first [m].
+    radius : numpy.ndarray, shape (n,)
+        Hull radius at each station [m].
+    axis_y, axis_z : float
+        Body y and z of the hull axis [m] (the CB's).
+    description : str
+        How the outline was obtained (spheroid, the file's profile, or a
+        spheroid standing in for a custom hull without profile).
+    profile_volume : float
+        Volume of the drawn body of revolution [m^3] (compare with the file's).
+    """
+
+    x: NDArray[np.float64]
+    radius: NDArray[np.float64]
+    axis_y: float
+    axis_z: float
+    description: str
+    profile_volume: float
+
+    def radius_at(self, x: float) -> float:
+        """Hull radius at body x [m] (0 outside the hull)."""
+        return float(np.interp(x, self.x[::-1], self.radius[::-1], left=0.0, right=0.0))
+
+
+@dataclass(frozen=True)
+class FinShape:
+    """One trapezoidal fin; ``direction`` is its outward unit vector in the y-z plane.
+
+    Attributes
+    ----------
+    root_x : float
+        Body x of the root mid-chord [m].
+    root_chord, tip_chord, span : float
+        Planform [m].
+    root_radius : float
+        Distance of the root from the hull axis [m].
+    direction : tuple of float
+        ``(dy, dz)``, e.g. ``(0, -1)`` for the upper vertical fin.
+    """
+
+    root_x: float
+    root_chord: float
+    tip_chord: float
+    span: float
+    root_radius: float
+    direction: tuple[float, float]
+
+
+@dataclass(frozen=True)
+class RotorDisk:
+    """A rotor disk in hover (disk plane parallel to the body x-y plane).
+
+    Attributes
+    ----------
+    name : str
+    center : numpy.ndarray, shape (3,)
+        Hub position from the CG [m].
+    radius : float
+        Rotor radius [m].
+    spin : int
+        +1 counter-clockwise seen from above, -1 clockwise.
+    """
+
+    name: str
+    center: NDArray[np.float64]
+    radius: float
+    spin: int
+
+
+@dataclass(frozen=True)
+class CenterPoint:
+    """A named point of the drawing.
+
+    Attributes
+    ----------
+    key : str
+        ``"CG"``, ``"CB"``, ``"DC_longitudinal"``, ``"DC_lateral"``,
+        ``"IC_longitudinal"``, ``"IC_lateral"`` or ``"tail"``.
+    label : str
+        Short label drawn beside the point.
+    description : str
+        What the point is.
+    position : numpy.ndarray, shape (3,)
+        Body axes from the CG [m].
+    """
+
+    key: str
+    label: str
+    description: str
+    position: NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class VehicleLayout:
+    """What the drawings of one vehicle show (SI, body axes from the CG).
+
+    Attributes
+    ----------
+    vehicle : Vehicle
+    hull : HullOutline
+    fins : tuple of FinShape
+        Empty when the file gives the tail's added mass without fin geometry.
+    rotors : tuple of RotorDisk
+    points : tuple of CenterPoint
+    notes : tuple of str
+        The vehicle file's notes and the layout's own remarks.
+    """
+
+    vehicle: Vehicle
+    hull: HullOutline
+    fins: tuple[FinShape, ...]
+    rotors: tuple[RotorDisk, ...]
+    points: tuple[CenterPoint, ...]
+    notes: tuple[str, ...]
+
+    def point(self, key: str) -> CenterPoint | None:
+        """The point named ``key``, or None when the vehicle has none (e.g. no IC)."""
+        return next((p for p in self.points if p.key == key), None)
+
+    def to_dict(self) -> dict:
+        """JSON-ready geometry (SI, body axes from the CG)."""
+        h = self.hull
+        return {
+            "vehicle": self.vehicle.name,
+            "frame": "body axes from the CG, x fwd, y right, z down [m]",
+            "hull": {
+                "description": h.description,
+                "axis": [0.0, h.axis_y, h.axis_z],
+                "nose_x": float(h.x[0]),
+                "tail_x": float(h.x[-1]),
+                "max_radius": float(h.radius.max()),
+                "profile_volume": h.profile_volume,
+            },
+            "fins": [
+                {
+                    "root_x": f.root_x,
+                    "root_chord": f.root_chord,
+                    "tip_chord": f.tip_chord,
+                    "span": f.span,
+                    "root_radius": f.root_radius,
+                    "direction": list(f.direction),
+                }
+                for f in self.fins
+            ],
+            "rotors": [
+                {
+                    "name": r.name,
+                    "center": r.center.tolist(),
+                    "radius": r.radius,
+                    "spin": "ccw" if r.spin > 0 else "cw",
+                }
+                for r in self.rotors
+            ],  # fmt: skip
+            "points": {p.key: p.position.tolist() for p in self.points},
+            "notes": list(self.notes),
+        }
+
+
+def _piecewise_volume(x: NDArray, r: NDArray) -> tuple[float, float]:
+    """Volume of revolution of a piecewise-linear r(x) and the x of its centroid."""
+    x0, x1, r0, r1 = x[:-1], x[1:], r[:-1], r[1:]
+    dx = x1 - x0
+    # exact: int (r0 + (r1-r0) s)^2 dx over each segment, and its first moment
+    area = dx * (r0**2 + r0 * r1 + r1**2) / 3.0
+    # first moment: int x r^2 dx, with x = x0 + s dx
+    m = dx * (x0 * (r0**2 + r0 * r1 + r1**2) / 3.0
+              + dx * (r0**2 / 12.0 + r0 * r1 / 6.0 + r1**2 / 4.0))  # fmt: skip
+    vol = float(np.pi * area.sum())
+    cx = float(m.sum() / area.sum()) if area.sum() > 0 else float(0.5 * (x[0] + x[-1]))
+    return vol, cx
+
+
+def hull_outline(vehicle: Vehicle) -> HullOutline:
+    """The hull's outline for drawing, volume centroid at the CB.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+
+    Returns
+    -------
+    HullOutline
+    """
+    h = vehicle.hull
+    length, radius = h.length, 0.5 * h.max_diameter
+    x_cb, z_cb = float(vehicle.r_B[0]), float(vehicle.r_B[2])
+    if h.profile is not None:
+        s = np.array([p[0] for p in h.profile])  # from the nose, / L
+        rr = np.array([p[1] for p in h.profile]) * radius
+        dist = s * length
+        vol, centroid = _piecewise_volume(dist, rr)
+        x = x_cb + centroid - dist  # nose first, centroid at the CB
+        return HullOutline(x, rr, 0.0, z_cb, "the file's profile", vol)
+    s = 0.5 * (1.0 - np.cos(np.linspace(0.0, np.pi, _STATIONS)))  # denser at the ends
+    xr = length * (0.5 - s)
+    rr = radius * np.sqrt(np.clip(1.0 - (2.0 * xr / length) ** 2, 0.0, None))
+    vol = 4.0 / 3.0 * np.pi * radius**2 * 0.5 * length
+    desc = "prolate spheroid" if h.shape == "spheroid" else (
+        "custom hull without profile: drawn as a spheroid of its length and diameter")  # fmt: skip
+    return HullOutline(x_cb + xr, rr, 0.0, z_cb, desc, float(vol))
+
+
+_FIN_DIRECTIONS = {
+    "vertical": ((0.0, -1.0), (0.0, 1.0)),  # up, down
+    "horizontal": ((1.0, 0.0), (-1.0, 0.0)),  # right, left
+}
+
+
+def _fins(vehicle: Vehicle, hull: HullOutline) -> tuple[tuple[FinShape, ...], list[str]]:
+    f = vehicle.tail.fins
+    if f is None:
+        return (), ["No fin geometry in the file (tail added mass given): the tail is drawn as "
+                    "its added-mass centre only."]  # fmt: skip
+    x_t = float(vehicle.r_T[0])
+    r0 = hull.radius_at(x_t)
+    out, notes = [], []
+    for kind, count in (("vertical", f.vertical), ("horizontal", f.horizontal)):
+        dirs = _FIN_DIRECTIONS[kind]
+        if count > len(dirs):
+            notes.append(f"{count} {kind} fins: only {len(dirs)} are drawn.")
+        for d in dirs[: min(count, len(dirs))]:
+            out.append(FinShape(x_t, f.root_chord, f.tip_chord, f.span, r0, d))
+    notes.append("Fins drawn with an unswept mid-chord line centred on the tail arm l_T.")
+    return tuple(out), notes
+
+
+def _center_points(analysis: HoverAnalysis) -> tuple[tuple[CenterPoint, ...], list[str]]:
+    v = analysis.vehicle
+    dc = analysis.batch.props.dc
+    lon = np.asarray(dc.longitudinal_position[0], dtype=float)
+    lat = np.asarray(dc.lateral_position[0], dtype=float)
+    pts = [
+        CenterPoint("CG", "CG", "center of gravity (origin)", np.zeros(3)),
+        CenterPoint("CB", "CB", "center of buoyancy", np.asarray(v.r_B, dtype=float)),
+        CenterPoint("DC_longitudinal", "DC lon", "dynamic center, longitudinal", lon),
+        CenterPoint("DC_lateral", "DC lat", "dynamic center, lateral-directional", lat),
+    ]
+    notes = []
+    ic = analysis.instant_centers_from_modes()
+    for axis, base, what in (("longitudinal", lon, "pitch"), ("lateral", lat, "roll")):
+        h = ic[axis]
+        if h is None:
+            notes.append(f"No oscillatory {axis} mode: no {what} instant center.")
+            continue
+        pos = base + np.array([0.0, 0.0, -h])
+        pts.append(CenterPoint(f"IC_{axis}", f"IC {axis[:3]}",
+                               f"instant center of the {axis} oscillation", pos))  # fmt: skip
+    pts.append(CenterPoint("tail", "tail", "tail added-mass centre (l_T aft of the CB)",
+                           np.asarray(v.r_T, dtype=float)))  # fmt: skip
+    return tuple(pts), notes
+
+
+def vehicle_layout(analysis: HoverAnalysis) -> VehicleLayout:
+    """The drawing geometry of an analysed vehicle.
+
+    Parameters
+    ----------
+    analysis : HoverAnalysis
+        Its dynamic centers (loaded vehicle, the analysis' convention) and
+        the instant centers of its oscillatory modes (from the eigenvectors of
+        the paper's models, Eqs. 8-9) are drawn.
+
+    Returns
+    -------
+    VehicleLayout
+    """
+    v = analysis.vehicle
+    hull = hull_outline(v)
+    fins, fin_notes = _fins(v, hull)
+    rotors = tuple(
+        RotorDisk(r.name, np.array([r.x, r.y, r.z], dtype=float), 0.5 * r.diameter, int(r.spin))
+        for r in v.rotors
+    )
+    points, point_notes = _center_points(analysis)
+    notes = list(v.notes) + fin_notes + point_notes
+    if abs(hull.profile_volume - v.hull.volume) > 0.05 * v.hull.volume:
+        notes.append(f"The drawn hull's volume ({hull.profile_volume:.4g} m^3) differs from the "
+                     f"file's ({v.hull.volume:.4g} m^3) by more than 5 %.")  # fmt: skip
+    return VehicleLayout(v, hull, fins, rotors, points, tuple(notes))
