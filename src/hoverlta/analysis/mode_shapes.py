@@ -30,6 +30,9 @@ _MAPS = {
 _KIND = {"u_DC": "speed", "v_DC": "speed", "w_DC": "speed", "p": "angular_velocity",
          "q": "angular_velocity", "r": "angular_velocity", "phi": "angle",
          "theta": "angle"}  # fmt: skip
+_MEANING = {"u_DC": "surge velocity of the DC", "v_DC": "sway velocity of the DC",
+            "w_DC": "heave velocity of the DC", "p": "roll rate", "q": "pitch rate",
+            "r": "yaw rate", "phi": "roll angle", "theta": "pitch angle"}  # fmt: skip
 _VIEW = {3: "front", 4: "side", 5: "top"}
 _ANGLE = {3: "phi", 4: "theta", 5: "psi"}
 _DISPLACEMENT = (("x", "DC displacement x", "length"), ("y", "DC displacement y", "length"),
@@ -97,7 +100,8 @@ class ModeShape:
     decayed : bool
         Whether the snapshots include the decay (the true free response).
     rows : tuple of ModeShapeRow
-        Eigenvector states, then the displacements they integrate to.
+        Eigenvector states, then the displacements they integrate to (the DC
+        translations and, lateral, the yaw angle; the other angle is a state).
     """
 
     layout: VehicleLayout
@@ -207,9 +211,9 @@ def mode_shapes(
         vref = m.eigenvector[states.index(_ANGLE[ref])] if _ANGLE[ref] in states else (
             m.eigenvector[states.index("r")] / lam)  # fmt: skip
         scale = amplitude / vref  # the same scaling as motion.phasor
-        rows = [ModeShapeRow(s, s, _KIND[s], float(abs(c * scale)), _phase(c * scale))
+        rows = [ModeShapeRow(s, _MEANING[s], _KIND[s], float(abs(c * scale)), _phase(c * scale))
                 for s, c in zip(states, m.eigenvector, strict=True)]  # fmt: skip
-        moving = [0, 2, 4] if mr.axis == "longitudinal" else [1, 3, 5]
+        moving = [0, 2] if mr.axis == "longitudinal" else [1, 5]  # the angle is a state
         rows += [ModeShapeRow(_DISPLACEMENT[i][0], _DISPLACEMENT[i][1], _DISPLACEMENT[i][2],
                               float(abs(motion.phasor[i])), _phase(motion.phasor[i]))
                  for i in moving]  # fmt: skip
