@@ -118,3 +118,28 @@ def test_cli_reproduce_json(tmp_path):
     data = json.loads(result.stdout)
     assert data["counts"]["agrees"] > 40
     assert Path(data["report"]).exists()
+
+
+def test_figures_drawn_in_worker_processes_match_the_serial_run(tmp_path, monkeypatch):
+    import os
+
+    def fake(ctx, stem):
+        png, svg = stem.with_suffix(".png"), stem.with_suffix(".svg")
+        png.write_text(f"{stem.name} {os.getpid()}")
+        svg.write_text(stem.name)
+        return png, svg
+
+    specs = [FigureSpec(f"f{k}", f"F{k}", "c", "rotor", fake) for k in range(4)]
+    monkeypatch.setattr(build_mod, "FIGURES", specs)
+    steps = []
+    for workers in (1, 2):
+        d = tmp_path / f"w{workers}"
+        d.mkdir()
+        drawn = build_mod._draw_figures(Context(), d, workers, lambda t, k: steps.append(t))
+        assert [p.name for p, _ in drawn] == [f"f{k}.png" for k in range(4)]  # spec order
+        pids = {p.read_text().split()[1] for p, _ in drawn}
+        if workers == 1:
+            assert pids == {str(os.getpid())}
+        else:
+            assert str(os.getpid()) not in pids  # drawn in forked workers
+    assert len(steps) == 8

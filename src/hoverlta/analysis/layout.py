@@ -284,8 +284,8 @@ def _center_points(analysis: HoverAnalysis) -> tuple[tuple[CenterPoint, ...], li
             continue
         pos = base + np.array([0.0, 0.0, -h])
         pts.append(CenterPoint(f"IC_{axis}", f"IC {axis[:3]}",
-                               f"instant center of the {axis} oscillation", pos))  # fmt: skip
-    pts.append(CenterPoint("tail", "tail", "tail added-mass centre (l_T aft of the CB)",
+                               f"instant center, {axis} oscillation", pos))  # fmt: skip
+    pts.append(CenterPoint("tail", "tail l_T", "tail added-mass centre (l_T aft of the CB)",
                            np.asarray(v.r_T, dtype=float)))  # fmt: skip
     return tuple(pts), notes
 

@@ -71,7 +71,8 @@ def parse_quantity(text: str, kind: str, option: str) -> float:
             raise problem(option, f'give the unit, e.g. "{example}" (a bare number is ambiguous)')
         raise problem(option, f'missing unit: e.g. "{example}"')
     if not q.check(dim):
-        raise problem(option, f'{text!r} is not a {kind} (e.g. "{example}")')
+        article = "an" if kind[0] in "aeiou" else "a"
+        raise problem(option, f'{text!r} is not {article} {kind} (e.g. "{example}")')
     value = float(q.to(si).magnitude)
     if not math.isfinite(value):
         raise problem(option, f"{text!r} is not finite")

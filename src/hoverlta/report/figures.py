@@ -13,14 +13,18 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+from hoverlta.analysis.layout import vehicle_layout
+from hoverlta.analysis.mode_shapes import mode_shapes
 from hoverlta.analysis.paper_figures import paper_figure_responses
 from hoverlta.analysis.reproduction import CONFIGS, KNOT, Context
 from hoverlta.analysis.rotor_curve import rotor_curve_for_vehicle
 from hoverlta.analysis.steady_states import figure4_steady_states
+from hoverlta.plotting.mode_shapes import write_mode_shape_figure
 from hoverlta.plotting.modes import write_mode_figure
 from hoverlta.plotting.responses import write_response_figure
 from hoverlta.plotting.rotor import write_fig3
 from hoverlta.plotting.steady import write_steady_figure
+from hoverlta.plotting.vehicle import write_centers_figure, write_layout_figure
 
 FORMATS = ("png", "svg")
 
@@ -58,6 +62,24 @@ def _analyses(ctx: Context) -> dict:
     return {name: ctx.hover(cfg) for cfg, name in CONFIGS.items()}
 
 
+def _fig1(ctx: Context, stem: Path) -> tuple[Path, Path]:
+    layouts = [vehicle_layout(ctx.hover(cfg)) for cfg in CONFIGS]
+    return _pair(write_layout_figure(layouts, stem, units="us", formats=FORMATS))
+
+
+def _fig2(ctx: Context, stem: Path) -> tuple[Path, Path]:
+    return _pair(write_centers_figure(vehicle_layout(ctx.hover("bi")), stem, units="us",
+                                      formats=FORMATS))  # fmt: skip
+
+
+def _mode_shapes(cfg: str) -> Callable[[Context, Path], tuple[Path, Path]]:
+    def draw(ctx: Context, stem: Path) -> tuple[Path, Path]:
+        shapes = mode_shapes(ctx.hover(cfg))
+        return _pair(write_mode_shape_figure(shapes, stem, units="us", formats=FORMATS))
+
+    return draw
+
+
 def _fig3(ctx: Context, stem: Path) -> tuple[Path, Path]:
     curve = rotor_curve_for_vehicle(ctx.hover("bi").vehicle)
     return _pair(write_fig3(curve, stem.with_suffix(".png"), svg=True))
@@ -85,6 +107,16 @@ def _response(number: int) -> Callable[[Context, Path], tuple[Path, Path]]:
 
 
 FIGURES: list[FigureSpec] = [
+    FigureSpec("fig1", "Fig. 1", "Fig. 1: configuration geometry of the birotor, trirotor and "
+               "quadrotor to scale (side, top and front views; rotor disks with their spin "
+               "sense seen from above). Lateral rotor spacing as printed: 88, 70 and 85 ft; the "
+               "rotor x and z positions are inferred (the paper's Fig. 1 is missing).",
+               "geometry", _fig1),
+    FigureSpec("fig2", "Fig. 2", "Fig. 2: CG, CB and dynamic center (DC) locations, with the "
+               "instant centers (IC) of the pitch and roll oscillations, birotor with payload "
+               "(default setting: DC of the loaded vehicle). The three configurations share the "
+               "inertial properties, so their DCs coincide; their ICs differ by < 2 ft.",
+               "geometry", _fig2),
     FigureSpec("fig3", "Fig. 3", "Fig. 3: influence of blade twist on dC_T/dtheta0 (left) and "
                "dC_T/dwbar (right) vs trim C_T, annular momentum theory vs Eq. 10; markers: the "
                "bundled rotors' trim points.", "rotor", _fig3),
@@ -105,4 +137,12 @@ FIGURES: list[FigureSpec] = [
                "configuration's yaw control (differential cyclic; trirotor with tail-rotor "
                "lateral cyclic; dotted: quadrotor equal lateral cyclic).", "responses",
                _response(9)),
+    *(
+        FigureSpec(f"modeshapes_{name}", f"mode shapes, {name}", f"Mode shapes of the {name}: "
+                   "the free response in each oscillatory mode over one period (decay "
+                   "included), exaggerated to 10 deg at t = 0, about the instant center (IC) "
+                   "marked; the eigenvector table beside each strip.", "mode_shapes",
+                   _mode_shapes(cfg))
+        for cfg, name in CONFIGS.items()
+    ),
 ]  # fmt: skip

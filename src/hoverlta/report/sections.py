@@ -279,3 +279,36 @@ def mixing(ctx: Context) -> str:
         "below.</p>"
         + table(["id", "configuration", "quantity", "hoverlta", "unit", "how"], rows, left=3)
     )
+
+
+def geometry(ctx: Context) -> str:
+    """Figs. 1-2 preamble: the rotor positions drawn, which of them are printed."""
+    rows = []
+    for cfg, name in CONFIGS.items():
+        v = ctx.hover(cfg).vehicle
+        for r in v.rotors:
+            rows.append([esc(name), esc(r.name), num(r.x / FT, 4), num(r.y / FT, 4),
+                         num(r.z / FT, 4), num(r.diameter / FT, 3),
+                         "ccw" if r.spin > 0 else "cw"])  # fmt: skip
+    return (
+        "<h2>Figs. 1 and 2: configuration geometry and centers</h2>"
+        "<p>The paper's Figs. 1 and 2 are missing from its available copy; hoverlta draws them "
+        "from the bundled vehicle files. Only the lateral spacings (88, 70, 85 ft) are printed; "
+        "the rotor x and z positions below were inferred from Table 2 and the text (model "
+        "notes). Body axes from the CG, x forward, y right, z down; spin seen from above.</p>"
+        + table(
+            ["configuration", "rotor", "x [ft]", "y [ft]", "z [ft]", "diameter [ft]", "spin"], rows
+        )  # fmt: skip
+    )
+
+
+def mode_shapes(figures: str) -> str:
+    """The mode-shape sheets under their heading (empty when none were drawn)."""
+    if not figures:
+        return ""
+    return (
+        "<h2>Mode shapes</h2><p>Each oscillatory mode of the paper's models as the free "
+        "response over one period, drawn from its eigenvector (docs/drawings.md): the hull "
+        "swings about the instant center (IC), fixed in space for an undamped mode; the table "
+        "gives each state's amplitude and phase relative to the pitch or roll angle.</p>" + figures
+    )
