@@ -85,3 +85,20 @@ def test_bad_vehicle_file_exits_2(tmp_path):
     r = _run(f, "--out", tmp_path / "x.png")
     assert r.exit_code == 2
     assert "hull.length" in r.output
+
+
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["steady", "quadrotor", "--plot", "fig4.jpg"],
+        ["response", "birotor", "--input", "collective", "--plot", "missing/r.png"],
+        ["rotor-curve", "--out", "fig3.pdf"],
+    ],
+)
+def test_every_figure_option_checks_its_path_first(args, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    r = runner.invoke(app, args)
+    assert r.exit_code == 2, r.output
+    option = args[-2]
+    assert option in r.output and ("png or .svg" in r.output or "does not exist" in r.output)
+    assert list(tmp_path.iterdir()) == []

@@ -7,6 +7,7 @@ import math
 import os
 import sys
 from enum import StrEnum
+from pathlib import Path
 from typing import Annotated, Any
 
 import typer
@@ -150,3 +151,17 @@ def run_guarded(fn, *args, **kwargs):
             soft_wrap=True,
         )
         raise typer.Exit(1) from None
+
+
+FIGURE_SUFFIXES = ("png", "svg")
+
+
+def check_figure_path(path: Path, option: str) -> None:
+    """Refuse a figure path without .png/.svg or in a missing directory (names ``option``)."""
+    from hoverlta.model.errors import problem
+
+    if path.suffix.lower().lstrip(".") not in FIGURE_SUFFIXES:
+        raise problem(option, f"{str(path)!r}: the file name must end in .png or .svg")
+    parent = path.parent if str(path.parent) else Path(".")
+    if not parent.is_dir():
+        raise problem(option, f"{str(path)!r}: the directory {str(parent)!r} does not exist")

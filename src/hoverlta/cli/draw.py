@@ -19,6 +19,7 @@ from hoverlta.cli.common import (
     PayloadOpt,
     UnitsOpt,
     VehicleArg,
+    check_figure_path,
     console,
     fmt,
     load_checked,
@@ -28,16 +29,6 @@ from hoverlta.cli.common import (
 from hoverlta.cli.response import parse_quantity
 from hoverlta.model.display import to_display
 from hoverlta.model.errors import problem
-
-_FORMATS = ("png", "svg")
-
-
-def _check_out(path: Path, option: str) -> None:
-    if path.suffix.lower().lstrip(".") not in _FORMATS:
-        raise problem(option, f"{str(path)!r}: the file name must end in .png or .svg")
-    parent = path.parent if str(path.parent) else Path(".")
-    if not parent.is_dir():
-        raise problem(option, f"{str(path)!r}: the directory {str(parent)!r} does not exist")
 
 
 def _print(lay: VehicleLayout, shapes: list[ModeShape], system: str, files: list[Path]) -> None:
@@ -90,7 +81,7 @@ def _draw(vehicle, out, modes, centers, amplitude, snapshots, no_decay, payload,
     out = out if out is not None else Path(f"{v.name}-views.png")
     for path, option in ((out, "--out"), (modes, "--modes"), (centers, "--centers")):
         if path is not None:
-            _check_out(path, option)
+            check_figure_path(path, option)
     system = units.value if units is not None else v.display_units
     a = analyze(v)
     lay = vehicle_layout(a)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from pathlib import Path
 from typing import Annotated
 
 import typer
@@ -19,6 +20,7 @@ from hoverlta.cli.common import (
     PayloadOpt,
     UnitsOpt,
     VehicleArg,
+    check_figure_path,
     console,
     fmt,
     load_checked,
@@ -162,6 +164,8 @@ def _print(r: VehicleResponse, system: str, duration: float) -> None:
 def _response(vehicle, payload, control, amplitude, duration, dt, plot, output, units, model):
     if model not in ("paper", "coupled"):
         raise problem("--model", "must be 'paper' or 'coupled'")
+    if plot is not None:
+        check_figure_path(Path(plot), "--plot")
     amp = parse_quantity(amplitude, "angle", "--amplitude")
     dur = parse_quantity(duration, "time", "--duration")
     step = parse_quantity(dt, "time", "--dt")

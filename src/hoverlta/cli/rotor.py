@@ -25,6 +25,7 @@ from hoverlta.cli.common import (
     PayloadOpt,
     UnitsOpt,
     VehicleArg,
+    check_figure_path,
     console,
     fmt,
     load_checked,
@@ -34,7 +35,7 @@ from hoverlta.cli.common import (
 from hoverlta.model.display import to_display
 from hoverlta.model.errors import problem
 from hoverlta.model.units import UnitError, to_si
-from hoverlta.plotting.rotor import FORMATS, write_fig3
+from hoverlta.plotting.rotor import write_fig3
 
 #: (key, label, kind) of the ``hoverlta rotor`` tables
 _STATE_ROWS = (
@@ -158,14 +159,6 @@ def _parse_twists(values: list[str] | None) -> tuple[float, ...]:
     return tuple(out)
 
 
-def _check_out(out: Path) -> None:
-    if out.suffix.lower().lstrip(".") not in FORMATS:
-        raise problem("--out", f"{str(out)!r}: the file name must end in .png or .svg")
-    parent = out.parent if str(out.parent) else Path(".")
-    if not parent.is_dir():
-        raise problem("--out", f"{str(out)!r}: the directory {str(parent)!r} does not exist")
-
-
 def _f4(value: float) -> str:
     return f"{float(value) + 0.0:.4f}"  # + 0.0: no "-0.0000"
 
@@ -259,7 +252,7 @@ def _print_curve(curve: RotorCurve, files: list[Path]) -> None:
 
 def _rotor_curve(vehicle, rotor_name, twist, out, svg, output) -> None:
     twists = _parse_twists(twist)
-    _check_out(out)
+    check_figure_path(out, "--out")
     v = None if vehicle is None else load_checked(vehicle, None)
     try:
         curve = rotor_curve_for_vehicle(v, rotor=rotor_name, twists=twists)

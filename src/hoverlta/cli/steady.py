@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import Annotated
 
 import numpy as np
@@ -18,6 +19,7 @@ from hoverlta.cli.common import (
     PayloadOpt,
     UnitsOpt,
     VehicleArg,
+    check_figure_path,
     console,
     fmt,
     load_checked,
@@ -40,6 +42,8 @@ def _table(title: str, *columns: str) -> Table:
 def _steady(
     vehicle, payload, drag_coefficient, reference_area, gust, cyclic, plot, output, units
 ) -> None:
+    if plot is not None:
+        check_figure_path(Path(plot), "--plot")
     v = load_checked(vehicle, payload)
     kwargs = {}
     if drag_coefficient is not None:
