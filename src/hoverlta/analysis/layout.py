@@ -6,6 +6,8 @@ analysis (docs/drawings.md). The hull's axis passes through the CB and the
 hull is placed with its volume centroid at the CB (a spheroid: its middle).
 Fins are trapezoids with their mid-chord line unswept, the root chord centred
 on the tail's added-mass centre ``l_T`` aft of the CB on the hull surface.
+Each rotor hub gets a schematic strut end on the hull surface, and rotors at
+the same x station on opposite sides are paired for their lateral spacing.
 """
 
 from __future__ import annotations
@@ -25,10 +27,13 @@ __all__ = [
     "RotorDisk",
     "VehicleLayout",
     "hull_outline",
+    "strut_end",
     "vehicle_layout",
 ]
 
 _STATIONS = 161
+_THICK = 0.3  # a strut stays in the hub's cross-section where r >= _THICK * max. radius
+_SAME_X = 0.05  # a left/right pair: hubs' x within _SAME_X * the larger rotor radius
 
 
 @dataclass(frozen=True)
@@ -99,12 +104,17 @@ class RotorDisk:
         Rotor radius [m].
     spin : int
         +1 counter-clockwise seen from above, -1 clockwise.
+    strut_end : numpy.ndarray, shape (3,), or None
+        Where the schematic strut from the hub meets the hull surface, from
+        the CG [m] (see :func:`strut_end`); None for a hub inside the hull's
+        outline (no strut).
     """
 
     name: str
     center: NDArray[np.float64]
     radius: float
     spin: int
+    strut_end: NDArray[np.float64] | None = None
 
 
 @dataclass(frozen=True)
@@ -157,6 +167,25 @@ class VehicleLayout:
         """The point named ``key``, or None when the vehicle has none (e.g. no IC)."""
         return next((p for p in self.points if p.key == key), None)
 
+    def lateral_pairs(self) -> tuple[tuple[str, str, float], ...]:
+        """The left/right rotor pairs at the same x station and their lateral spacing.
+
+        A rotor on the left (y < 0) is paired with the unpaired rotor on the
+        right (y > 0) whose hub x is within 5 % of the larger rotor radius
+        and whose y mirrors its own most closely; rotors on the centreline
+        are never paired.
+
+        Returns
+        -------
+        tuple of (str, str, float)
+            Left rotor's name, right rotor's name and their y distance [m],
+            in the order of the left rotors.
+        """
+        return tuple(
+            (a.name, b.name, float(b.center[1] - a.center[1]))
+            for a, b in _paired_disks(self.rotors)
+        )
+
     def to_dict(self) -> dict:
         """JSON-ready geometry (SI, body axes from the CG)."""
         h = self.hull
@@ -188,12 +217,79 @@ class VehicleLayout:
                     "center": r.center.tolist(),
                     "radius": r.radius,
                     "spin": "ccw" if r.spin > 0 else "cw",
+                    "strut_end": None if r.strut_end is None else r.strut_end.tolist(),
                 }
                 for r in self.rotors
             ],  # fmt: skip
+            "lateral_pairs": [
+                {"left": a, "right": b, "spacing": d} for a, b, d in self.lateral_pairs()
+            ],
             "points": {p.key: p.position.tolist() for p in self.points},
             "notes": list(self.notes),
         }
+
+
+def _paired_disks(rotors: tuple[RotorDisk, ...]) -> list[tuple[RotorDisk, RotorDisk]]:
+    """Left/right rotor pairs: the same x station, opposite sides."""
+    pairs, used = [], set()
+    for i, a in enumerate(rotors):
+        if i in used or a.center[1] >= 0:
+            continue
+        best = None
+        for j, b in enumerate(rotors):
+            if j in used or j == i or b.center[1] <= 0:
+                continue
+            if abs(a.center[0] - b.center[0]) <= _SAME_X * max(a.radius, b.radius):
+                if best is None or abs(b.center[1] + a.center[1]) < abs(
+                    rotors[best].center[1] + a.center[1]
+                ):
+                    best = j
+        if best is not None:
+            used |= {i, best}
+            pairs.append((a, rotors[best]))
+    return pairs
+
+
+def strut_end(hull: HullOutline, hub: NDArray[np.float64]) -> NDArray[np.float64] | None:
+    """Where a schematic strut from a rotor hub meets the hull surface.
+
+    Where the hull is thick at the hub's station (radius at least 30 % of
+    its maximum) the strut lies in the hub's cross-section, pointing at the
+    hull axis; otherwise (a hub near or beyond the hull's ends) it goes to
+    the nearest point of the hull's meridian, in the hub's meridian plane.
+
+    Parameters
+    ----------
+    hull : HullOutline
+    hub : numpy.ndarray, shape (3,)
+        Hub position from the CG [m].
+
+    Returns
+    -------
+    numpy.ndarray, shape (3,), or None
+        The point on the hull surface from the CG [m]; None when the hub is
+        inside the hull's outline.
+    """
+    h, c = hull, hub
+    off = np.array([c[1] - h.axis_y, c[2] - h.axis_z])
+    rho = float(np.hypot(*off))
+    unit = off / rho if rho > 1e-9 else np.array([0.0, 1.0])
+    r_here = h.radius_at(float(c[0]))
+    if r_here >= _THICK * float(h.radius.max()):
+        if rho <= r_here:
+            return None  # the hub is inside the hull's outline
+        return np.array([c[0], h.axis_y + unit[0] * r_here, h.axis_z + unit[1] * r_here])
+    # nearest point of the meridian polyline (x_i, r_i) to (x_hub, rho)
+    best, best_d = None, np.inf
+    for x0, x1, r0, r1 in zip(h.x[:-1], h.x[1:], h.radius[:-1], h.radius[1:], strict=True):
+        a, b = np.array([x0, r0]), np.array([x1, r1])
+        ab = b - a
+        t = float(np.clip(np.dot(np.array([c[0], rho]) - a, ab) / max(np.dot(ab, ab), 1e-12), 0, 1))
+        q = a + t * ab
+        d = float(np.hypot(c[0] - q[0], rho - q[1]))
+        if d < best_d:
+            best, best_d = q, d
+    return np.array([best[0], h.axis_y + unit[0] * best[1], h.axis_z + unit[1] * best[1]])
 
 
 def _piecewise_volume(x: NDArray, r: NDArray) -> tuple[float, float]:
@@ -307,9 +403,10 @@ def vehicle_layout(analysis: HoverAnalysis) -> VehicleLayout:
     v = analysis.vehicle
     hull = hull_outline(v)
     fins, fin_notes = _fins(v, hull)
+    hubs = [np.array([r.x, r.y, r.z], dtype=float) for r in v.rotors]
     rotors = tuple(
-        RotorDisk(r.name, np.array([r.x, r.y, r.z], dtype=float), 0.5 * r.diameter, int(r.spin))
-        for r in v.rotors
+        RotorDisk(r.name, c, 0.5 * r.diameter, int(r.spin), strut_end(hull, c))
+        for r, c in zip(v.rotors, hubs, strict=True)
     )
     points, point_notes = _center_points(analysis)
     notes = list(v.notes) + fin_notes + point_notes
