@@ -133,22 +133,12 @@ def _rotor_points(rotor, view: str) -> NDArray:
 def _strut_points(layout: VehicleLayout, rotor) -> NDArray | None:
     """Strut from the hull surface to a rotor hub, body points (2, 3) [m], or None.
 
-    Towards the hull axis at the hub's station; a hub beyond the hull's ends
-    is joined to the nearer end of the axis; a hub inside the hull has none.
+    The layout's strut end (:func:`hoverlta.analysis.layout.strut_end`, the
+    same as in the three views); a hub inside the hull has none.
     """
-    h = layout.hull
-    c = np.asarray(rotor.center, dtype=float)
-    r_here = h.radius_at(float(c[0]))
-    if r_here <= 0.0:
-        ends = [np.array([h.x[0], h.axis_y, h.axis_z]), np.array([h.x[-1], h.axis_y, h.axis_z])]
-        end = min(ends, key=lambda e: float(np.linalg.norm(e - c)))
-        return np.array([end, c])
-    axis_point = np.array([c[0], h.axis_y, h.axis_z])
-    d = c - axis_point
-    dist = float(np.linalg.norm(d))
-    if dist <= r_here:
+    if rotor.strut_end is None:
         return None
-    return np.array([axis_point + d / dist * r_here, c])
+    return np.array([np.asarray(rotor.strut_end, dtype=float), np.asarray(rotor.center, float)])
 
 
 def _fin_points(layout: VehicleLayout, fin) -> NDArray:
