@@ -200,15 +200,7 @@ class HoverAnalysis:
 
     def user_mixings(self) -> dict[str, np.ndarray]:
         """The vehicle file's mixings as per-rotor weights (n, 3) [rad per unit]."""
-        names = self.vehicle.rotor_names
-        out = {}
-        for m in self.vehicle.mixings:
-            w = np.zeros((self.n, 3))
-            for c, control in enumerate(CONTROLS):
-                for rotor, value in getattr(m, control).items():
-                    w[names.index(rotor), c] = value
-            out[m.name] = w
-        return out
+        return self.vehicle.mixing_weights()
 
     def mixing_weights(self) -> dict[str, np.ndarray | None]:
         """Per-rotor weights of every named mixing (n, 3) [rad per unit]."""

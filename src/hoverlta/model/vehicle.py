@@ -193,9 +193,11 @@ class Mixing:
 
     name: str
     description: str = ""
-    collective: dict[str, float] = field(default_factory=dict)
-    longitudinal_cyclic: dict[str, float] = field(default_factory=dict)
-    lateral_cyclic: dict[str, float] = field(default_factory=dict)
+    # dicts are compared but not hashed, so a Vehicle with mixings stays hashable
+    # (equal mixings still hash equal: the hash uses the name and description)
+    collective: dict[str, float] = field(default_factory=dict, hash=False)
+    longitudinal_cyclic: dict[str, float] = field(default_factory=dict, hash=False)
+    lateral_cyclic: dict[str, float] = field(default_factory=dict, hash=False)
 
 
 @dataclass(frozen=True)
@@ -277,6 +279,22 @@ class Vehicle:
     @property
     def rotor_names(self) -> tuple[str, ...]:
         return tuple(r.name for r in self.rotors)
+
+    def mixing_weights(self) -> dict[str, np.ndarray]:
+        """The file's mixings as per-rotor weights ``(n, 3)`` [rad per unit].
+
+        Columns in the order collective, longitudinal cyclic, lateral cyclic
+        (:data:`hoverlta.core.linear_model.CONTROLS`); rows in rotor order.
+        """
+        names = self.rotor_names
+        out = {}
+        for m in self.mixings:
+            w = np.zeros((len(names), 3))
+            for c, control in enumerate(("collective", "longitudinal_cyclic", "lateral_cyclic")):
+                for rotor, value in getattr(m, control).items():
+                    w[names.index(rotor), c] = value
+            out[m.name] = w
+        return out
 
     def with_payload(self, payload_mass: float) -> Vehicle:
         """A copy with another payload [kg]."""

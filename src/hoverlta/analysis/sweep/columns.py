@@ -286,3 +286,34 @@ def column_kind(name: str) -> str | None:
     if info is not None:
         return parameter_kind(info)
     return _figure_kinds().get(_ROTOR_COLUMN.sub("rotor1_", name))
+
+
+USER_MIXING_PREFIX = "mixing."
+
+
+def user_mixing_column(mixing: str, acceleration: str) -> str:
+    """Column of a vehicle-file mixing's response: ``"mixing.<name>.<acceleration>"``."""
+    return f"{USER_MIXING_PREFIX}{mixing}.{acceleration}"
+
+
+def user_mixing_columns(names: list[str]) -> list[Column]:
+    """Columns of the vehicle files' own mixings: every initial acceleration per unit.
+
+    Parameters
+    ----------
+    names : list of str
+        Mixing names (the union over a sweep's base vehicles, in first-seen order).
+
+    Returns
+    -------
+    list of Column
+        ``mixing.<name>.u_dot`` .. ``r_dot``; null for variants whose base
+        vehicle has no mixing of that name.
+    """
+    return [
+        Column(user_mixing_column(name, r), ACCEL_UNIT[r],
+               f"initial {r} per unit of the vehicle file's mixing {name!r}; null where the "
+               "base vehicle has no such mixing")
+        for name in names
+        for r in ("u_dot", "v_dot", "w_dot", "p_dot", "q_dot", "r_dot")
+    ]  # fmt: skip

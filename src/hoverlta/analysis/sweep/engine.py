@@ -35,13 +35,26 @@ and no figures (nulls). The agreement with ``hoverlta analyze`` is a test
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
 from hoverlta.analysis.batch import VehicleArrays
-from hoverlta.analysis.sweep.columns import SENSITIVITY_RESPONSES, result_columns
+from hoverlta.analysis.sweep.columns import (
+    SENSITIVITY_RESPONSES,
+    result_columns,
+    user_mixing_column,
+    user_mixing_columns,
+)
+from hoverlta.analysis.sweep.control_power import (
+    ACCELERATIONS,
+    ControlColumns,
+    clean_rows,
+    table2_rows,
+    user_mixing_rows,
+)
 from hoverlta.analysis.sweep.rotor_table import (
     COLLECTIVE_LIMITS,
     QUANTITIES,
@@ -421,7 +434,10 @@ def _validity(f: _Fields, act: NDArray[np.bool_]) -> NDArray[np.int8]:
 
 
 def evaluate_sweep(
-    a: VehicleArrays, max_thrust: bool = True, rotor_tables: bool | None = None
+    a: VehicleArrays,
+    max_thrust: bool = True,
+    rotor_tables: bool | None = None,
+    mixings: Mapping[str, NDArray[np.float64]] | None = None,
 ) -> EngineResult:
     """Hover analysis (paper's decoupled models) of every variant in ``a``.
 
@@ -437,6 +453,10 @@ def evaluate_sweep(
         or through a table only for blades with at least
         :data:`TABLE_MIN_ROTORS` rotors in ``a`` (None). A sweep fixes this per
         sweep so that results do not depend on the chunking.
+    mixings : mapping of str to numpy.ndarray, optional
+        Vehicle-file mixings: name -> per-rotor weights ``(n, 3)`` (collective,
+        longitudinal cyclic, lateral cyclic) [rad per unit], the same for every
+        variant; adds the columns :func:`~hoverlta.analysis.sweep.columns.user_mixing_columns`.
 
     Returns
     -------
@@ -453,7 +473,11 @@ def evaluate_sweep(
             raise ValueError(f"{name} must lie in the plane of symmetry (y = 0)")
     N = a.size
     n = a.active.shape[-1]
-    cols = [c.name for c in result_columns(n)]
+    mixings = {k: np.asarray(w, dtype=float) for k, w in (mixings or {}).items()}
+    for k, w in mixings.items():
+        if w.shape != (n, 3):
+            raise ValueError(f"mixing {k!r}: weights must have shape ({n}, 3), got {w.shape}")
+    cols = [c.name for c in result_columns(n) + user_mixing_columns(list(mixings))]
     out = {c: np.empty(N) for c in cols if c not in ("lon_modes", "lat_modes")}
     valid = {c: np.zeros(N, dtype=bool) for c in cols}
     codes = {"lon": np.zeros(N, dtype=np.int64), "lat": np.zeros(N, dtype=np.int64)}
@@ -462,7 +486,7 @@ def evaluate_sweep(
     for start in range(0, N, BLOCK):
         B = slice(start, min(start + BLOCK, N))
         with np.errstate(all="ignore"):
-            _block(_Fields(a, B), out, valid, status, codes, tables)
+            _block(_Fields(a, B), out, valid, status, codes, tables, mixings)
     with np.errstate(all="ignore"):
         _modes(out, valid, status, codes)
     out["lon_modes"] = _decode(codes["lon"], _LON_NAMES)
@@ -475,7 +499,7 @@ def evaluate_sweep(
     return EngineResult(columns=out, valid=valid, status=status)
 
 
-def _block(f: _Fields, out, valid, status, codes, tables) -> None:  # noqa: C901
+def _block(f: _Fields, out, valid, status, codes, tables, mixings) -> None:  # noqa: C901
     B, n, a = f.B, f.n, f.a
     act = f.r("active", dtype=bool)
     actf = act.astype(float)
@@ -613,87 +637,30 @@ def _block(f: _Fields, out, valid, status, codes, tables) -> None:  # noqa: C901
         ("N_phi", a_rf),
     ):
         put(name, val, ok)
-    # ---- Table 2 mixings and control sensitivities (paper's B = M_diag^-1 G_DC)
-    inv_mx, inv_my, inv_mz = 1.0 / Mx, 1.0 / My, 1.0 / Mz
+    # ---- Table 2 and vehicle-file mixings: control sensitivities (B = M_diag^-1 G_DC)
     inv_p, inv_q, inv_r = 1.0 / Jdp, 1.0 / Jdq, 1.0 / Jdr
-    # collective columns of B per rotor (n, B): w_dot, p_dot, q_dot, r_dot per unit theta0
-    bcol = np.stack(
-        np.broadcast_arrays(
-            -T_th * inv_mz, -T_th * y * inv_p, T_th * xi * inv_q, spin * Q_th * inv_r
-        )
-    )
-    accels = ("w_dot", "p_dot", "q_dot", "r_dot")
-
-    def grouped(pos, neg, signed):
-        """A two-group collective mixing (as :func:`hoverlta.core.mixing._two_group`).
-
-        Rows are linear in the weights: scale_+ sum_+ B + (-)scale_- sum_- B, and the
-        group effects are entries of those sums (geared: q_dot; differential: w_dot).
-        """
-        s_pos = (bcol * pos).sum(axis=1)
-        s_neg = (bcol * neg).sum(axis=1)
-        e = 2 if not signed else 0
-        p_, n_ = s_pos[e], s_neg[e]
-        avail = (np.abs(p_) > 0) & (np.abs(n_) > 0)
-        big = np.abs(p_) >= np.abs(n_)
-        sp, sn = np.where(avail, p_, 1.0), np.where(avail, n_, 1.0)
-        scale_p = np.where(big, np.abs(sn / sp), 1.0)
-        scale_n = np.where(big, 1.0, np.abs(sp / sn))
-        v = scale_p * s_pos + (-scale_n if signed else scale_n) * s_neg
-        return dict(zip(accels, v, strict=True)), avail
-
-    always = np.ones(nb, dtype=bool)
-    right, left = y > CENTRE_TOL, y < -CENTRE_TOL  # lateral group +1: left (y < 0)
-    fwd, aft = xi > 0, xi < 0
-    lon_q = T * (z - T_uq) * inv_q  # q_dot per unit B1, per rotor
-    lon_r = -T * y * inv_r
-    lat_p = -T * (z + T_vp) * inv_p  # p_dot per unit A1
-    lat_r = T * (x - T_vr) * inv_r
-    rows = {
-        "longitudinal_cyclic": (
-            {
-                "u_dot": T.sum(axis=0) * inv_mx,
-                "q_dot": lon_q.sum(axis=0),
-                "r_dot": lon_r.sum(axis=0),
-            },
-            always,
-        ),
-        "collective": (dict(zip(accels, bcol.sum(axis=1), strict=True)), always),
-        "geared_collective": grouped(bcol[2] > 0, bcol[2] < 0, False),
-        "differential_longitudinal_collective": grouped(fwd, aft, True),
-        "lateral_cyclic": (
-            {
-                "v_dot": T.sum(axis=0) * inv_my,
-                "p_dot": lat_p.sum(axis=0),
-                "r_dot": lat_r.sum(axis=0),
-            },
-            always,
-        ),
-        "differential_lateral_collective": grouped(left, right, True),
-    }
-    wb = (left.astype(float) - right) * actf
-    centre = ~(left | right)
-    wa = (np.where(centre & fwd, 1.0, 0.0) - (centre & aft)) * actf
-    ac = np.any(act & ((np.abs(y) > CENTRE_TOL) | (np.abs(xi) > CENTRE_TOL)), axis=0)
-    rows["differential_cyclic"] = (
-        {
-            "u_dot": (wb * T).sum(axis=0) * inv_mx,
-            "v_dot": (wa * T).sum(axis=0) * inv_my,
-            "p_dot": (wa * lat_p).sum(axis=0),
-            "q_dot": (wb * lon_q).sum(axis=0),
-            "r_dot": (wb * lon_r + wa * lat_r).sum(axis=0),
-        },
-        ac,
-    )
+    cc = ControlColumns(
+        collective=np.stack(np.broadcast_arrays(
+            -T_th / Mz, -T_th * y * inv_p, T_th * xi * inv_q, spin * Q_th * inv_r)),
+        thrust=T,
+        lon_q=T * (z - T_uq) * inv_q,
+        lon_r=-T * y * inv_r,
+        lat_p=-T * (z + T_vp) * inv_p,
+        lat_r=T * (x - T_vr) * inv_r,
+        inv_mx=1.0 / Mx,
+        inv_my=1.0 / My,
+    )  # fmt: skip
+    rows = table2_rows(cc, y, xi, act, CENTRE_TOL)
     for mixing, responses in SENSITIVITY_RESPONSES.items():
         vals, avail = rows[mixing]
-        stacked = np.stack([np.broadcast_to(vals[k], (nb,)) for k in responses])
-        mag = np.abs(stacked)
-        tiny = 1e-12 * mag.max(axis=0)  # as analyze: rounding noise below 1e-12 of the row is 0
-        stacked[mag <= tiny] = 0.0
+        stacked = clean_rows(np.stack([np.broadcast_to(vals[k], (nb,)) for k in responses]))
         mask = ok & avail
         for k, v in zip(responses, stacked, strict=True):
             put(f"{mixing}_{k}", v, mask)
+    for name, vals in user_mixing_rows(cc, mixings).items():
+        stacked = clean_rows(np.stack([np.broadcast_to(vals[k], (nb,)) for k in ACCELERATIONS]))
+        for k, v in zip(ACCELERATIONS, stacked, strict=True):
+            put(user_mixing_column(name, k), v, ok)
     status[B] = st
 
 

@@ -32,6 +32,7 @@ from hoverlta.analysis.sweep.columns import (
     Column,
     parameter_kind,
     result_columns,
+    user_mixing_columns,
 )
 from hoverlta.analysis.sweep.engine import REASONS, evaluate_sweep
 from hoverlta.model.sweep_spec import PARAMETERS, Parameter, SweepSpec, apply_parameters
@@ -290,9 +291,15 @@ def n_rotors(spec: SweepSpec) -> int:
     return max(len(b.rotors) for b in spec.bases)
 
 
+def mixing_names(spec: SweepSpec) -> list[str]:
+    """The base vehicles' own mixing names, in first-seen order."""
+    return list(dict.fromkeys(m.name for b in spec.bases for m in b.mixings))
+
+
 def columns(spec: SweepSpec) -> list[Column]:
     """All columns of the sweep's results, in order."""
-    return IDENTITY + _parameter_columns(spec) + STATUS + result_columns(n_rotors(spec))
+    return (IDENTITY + _parameter_columns(spec) + STATUS + result_columns(n_rotors(spec))
+            + user_mixing_columns(mixing_names(spec)))  # fmt: skip
 
 
 _ARROW = {"float64": pa.float64(), "bool": pa.bool_(), "int64": pa.int64(), "string": pa.string()}
@@ -351,7 +358,7 @@ def chunk_table(spec: SweepSpec, index: int) -> pa.Table:
     vals = parameter_values(spec, start, stop)
     base_idx = vals.pop("vehicle", np.zeros(n, dtype=np.int64))
     nr = n_rotors(spec)
-    res_cols = result_columns(nr)
+    res_cols = result_columns(nr) + user_mixing_columns(mixing_names(spec))
     data = {c.name: np.zeros(n) for c in res_cols if c.dtype == "float64"}
     data["lon_modes"] = np.empty(n, dtype=object)
     data["lat_modes"] = np.empty(n, dtype=object)
@@ -364,7 +371,8 @@ def chunk_table(spec: SweepSpec, index: int) -> pa.Table:
             continue
         sub = {k: v[rows] for k, v in vals.items()} if rows.size != n else vals
         arrays = chunk_arrays(base, sub, rows.size)
-        res = evaluate_sweep(arrays, max_thrust=spec.max_thrust, rotor_tables=rotor_tables(spec))
+        res = evaluate_sweep(arrays, max_thrust=spec.max_thrust, rotor_tables=rotor_tables(spec),
+                             mixings=base.mixing_weights())  # fmt: skip
         for name, v in res.columns.items():
             data[name][rows] = v
             valid[name][rows] = res.valid[name]
