@@ -10,11 +10,8 @@ from __future__ import annotations
 
 import datetime as _dt
 import json
-import multiprocessing
-import os
 import time
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -24,6 +21,7 @@ from hoverlta.report import sections
 from hoverlta.report.atomic import write_directory_atomically
 from hoverlta.report.figures import FIGURES, FigureSpec
 from hoverlta.report.html import esc, figure, page
+from hoverlta.report.parallel import default_workers, draw_figures
 
 Progress = Callable[[str, int, int], None]
 
@@ -54,58 +52,14 @@ class ReportResult:
         return self.out / "index.html"
 
 
-_WORKER_CONTEXT: Context | None = None
-
-
-def _draw_one(k: int, figdir: Path) -> tuple[int, Path, Path]:
-    """Draw figure ``k`` in a worker process (forked: it inherits the analyses)."""
-    ctx = _WORKER_CONTEXT if _WORKER_CONTEXT is not None else Context()
-    png, svg = FIGURES[k].draw(ctx, figdir / FIGURES[k].stem)
-    return k, png, svg
-
-
 def _draw_figures(
     ctx: Context, figdir: Path, workers: int, step: Callable[[str, int], None]
 ) -> list[tuple[Path, Path]]:
-    """Draw every figure, in ``workers`` forked processes when there are several.
-
-    Drawing (text layout and rasterising in matplotlib) is most of a report's
-    time and each figure is independent, so two cores halve it. Processes are
-    forked after the analyses are computed, so they reuse them; where fork is
-    not available the figures are drawn one after the other.
-    """
-    global _WORKER_CONTEXT
-    n = len(FIGURES)
-    if workers <= 1 or n <= 1 or "fork" not in multiprocessing.get_all_start_methods():
-        out = []
-        for k, spec in enumerate(FIGURES):
-            step(f"drawing {spec.title}", k)
-            out.append(spec.draw(ctx, figdir / spec.stem))
-        return out
-    for cfg in CONFIGS:  # the analyses every figure uses, computed once before forking
-        ctx.hover(cfg)
-    _WORKER_CONTEXT = ctx
-    results: list[tuple[Path, Path] | None] = [None] * n
-    try:
-        pool = ProcessPoolExecutor(min(workers, n), mp_context=multiprocessing.get_context("fork"))
-        with pool:
-            futures = [pool.submit(_draw_one, k, figdir) for k in range(n)]
-            for done, fut in enumerate(as_completed(futures)):
-                k, png, svg = fut.result()
-                results[k] = (png, svg)
-                step(f"drew {FIGURES[k].title}", done)
-    finally:
-        _WORKER_CONTEXT = None
-    return [r for r in results if r is not None]
-
-
-def default_workers() -> int:
-    """Processes for drawing: ``HOVERLTA_WORKERS`` or the available cores (at most 4)."""
-    env = os.environ.get("HOVERLTA_WORKERS")
-    if env is not None and env.strip().isdigit() and int(env) >= 1:
-        return int(env)
-    return max(1, min(4, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity")
-                      else (os.cpu_count() or 1)))  # fmt: skip
+    """The paper's figures (:data:`FIGURES`), drawn by :func:`draw_figures`."""
+    if workers > 1:
+        for cfg in CONFIGS:  # the analyses every figure uses, computed once before forking
+            ctx.hover(cfg)
+    return draw_figures(FIGURES, ctx, figdir, workers, step)
 
 
 def build_report(

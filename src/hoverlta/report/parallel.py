@@ -1,0 +1,88 @@
+"""Draw a report's figures in forked worker processes, one per core.
+
+One reason: drawing (text layout and rasterising in matplotlib) is most of a
+report's time and each figure is independent, so two cores halve it. The
+workers are forked after the analyses are computed, so they inherit them;
+where fork is not available (or with one worker) the figures are drawn one
+after the other. The figures come back in the order of the specs.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from pathlib import Path
+from typing import Any
+
+__all__ = ["default_workers", "draw_figures"]
+
+#: (specs, context) of the current drawing, inherited by the forked workers
+_WORK: tuple[Sequence[Any], Any] | None = None
+
+
+def default_workers() -> int:
+    """Processes for drawing: ``HOVERLTA_WORKERS`` or the available cores (at most 4)."""
+    env = os.environ.get("HOVERLTA_WORKERS")
+    if env is not None and env.strip().isdigit() and int(env) >= 1:
+        return int(env)
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    return max(1, min(4, cores or 1))
+
+
+def _draw_one(k: int, figdir: Path) -> tuple[int, Path, Path]:
+    """Draw spec ``k`` in a worker (forked: it inherits the specs and the context)."""
+    assert _WORK is not None, "draw_figures sets the work before forking"
+    specs, ctx = _WORK
+    png, svg = specs[k].draw(ctx, figdir / specs[k].stem)
+    return k, png, svg
+
+
+def draw_figures(
+    specs: Sequence[Any],
+    ctx: Any,
+    figdir: Path,
+    workers: int,
+    step: Callable[[str, int], None],
+) -> list[tuple[Path, Path]]:
+    """Draw every spec's figure; return ``(png, svg)`` per spec, in order.
+
+    Parameters
+    ----------
+    specs : sequence
+        Objects with ``stem``, ``title`` and ``draw(ctx, path_stem) -> (png, svg)``.
+    ctx : object
+        What the specs draw from (computed before the workers fork).
+    figdir : pathlib.Path
+        Directory of the figure files.
+    workers : int
+        Processes; 1 draws in this process.
+    step : callable
+        ``step(message, done)`` after each figure (progress).
+
+    Returns
+    -------
+    list of (pathlib.Path, pathlib.Path)
+    """
+    global _WORK
+    n = len(specs)
+    if workers <= 1 or n <= 1 or "fork" not in multiprocessing.get_all_start_methods():
+        out = []
+        for k, spec in enumerate(specs):
+            step(f"drawing {spec.title}", k)
+            out.append(spec.draw(ctx, figdir / spec.stem))
+        return out
+    _WORK = (specs, ctx)
+    results: list[tuple[Path, Path] | None] = [None] * n
+    try:
+        pool = ProcessPoolExecutor(min(workers, n), mp_context=multiprocessing.get_context("fork"))
+        with pool:
+            futures = [pool.submit(_draw_one, k, figdir) for k in range(n)]
+            for done, fut in enumerate(as_completed(futures)):
+                k, png, svg = fut.result()
+                results[k] = (png, svg)
+                step(f"drew {specs[k].title}", done)
+    finally:
+        _WORK = None
+    return [r for r in results if r is not None]
