@@ -20,7 +20,7 @@ from hoverlta.cli.common import (
     print_json,
     run_guarded,
 )
-from hoverlta.model.display import to_display
+from hoverlta.model.display import derivative_display, to_display
 
 RotorModelOpt = Annotated[
     str | None,
@@ -80,20 +80,7 @@ def _print_tables(a: HoverAnalysis, system: str) -> None:
         "unit",
     )
     for name, value in d["derivatives"].items():
-        state = name.split("_", 1)[1]
-        if state in ("theta", "phi") and name[0] in "XYZ":
-            val, unit = to_display(value, "acceleration", system)
-            unit += "/rad"
-        elif state in ("theta", "phi"):
-            val, unit = value, "1/s^2"
-        elif name[0] in "XYZ" and state in ("p", "q", "r"):
-            val, unit = to_display(value, "speed", system)
-            unit += "/rad"
-        elif name[0] in "LMN" and state in ("u", "v", "w"):
-            val, unit = 1.0 / to_display(1.0 / value, "length", system)[0], "rad/(s "
-            unit += to_display(1, "length", system)[1] + ")"
-        else:
-            val, unit = value, "1/s"
+        val, unit = derivative_display(name, value, system)
         t.add_row(name, fmt(val), unit)
     out.print(t)
     t = _table(

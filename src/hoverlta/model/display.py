@@ -113,3 +113,40 @@ def to_display(value: float, kind: str, system: str) -> tuple[float, str]:
     if not unit or unit == SI_UNIT[kind]:
         return float(value), unit
     return from_si(float(value), unit), unit
+
+
+def derivative_display(name: str, value: float, system: str) -> tuple[float, str]:
+    """A normalised stability derivative (``Z_w``, ``M_q``, ``X_theta``) in display units.
+
+    The derivatives of the paper's Eqs. 8-9 are accelerations per state: force
+    rows (X, Y, Z) per attitude angle are accelerations per radian, per rate
+    speeds per radian, per velocity 1/s; moment rows (L, M, N) per velocity are
+    rad/(s length), per rate 1/s, per angle 1/s^2.
+
+    Parameters
+    ----------
+    name : str
+        ``"<row>_<state>"`` with row in X, Y, Z, L, M, N and state in u, v, w,
+        p, q, r, theta, phi.
+    value : float
+        SI value [m/s^2/rad, m/s/rad, 1/s, rad/(s m), 1/s^2].
+    system : {"si", "us"}
+
+    Returns
+    -------
+    tuple of (float, str)
+        Value and unit in ``system``.
+    """
+    row, state = name[0], name.split("_", 1)[1]
+    if state in ("theta", "phi") and row in "XYZ":
+        val, unit = to_display(value, "acceleration", system)
+        return val, unit + "/rad"
+    if state in ("theta", "phi"):
+        return value, "1/s^2"
+    if row in "XYZ" and state in ("p", "q", "r"):
+        val, unit = to_display(value, "speed", system)
+        return val, unit + "/rad"
+    if row in "LMN" and state in ("u", "v", "w"):
+        per_length = 1.0 / to_display(1.0, "length", system)[0]  # [1/m] -> [1/ft]
+        return value * per_length, f"rad/(s {display_unit('length', system)})"
+    return value, "1/s"
