@@ -1,0 +1,154 @@
+"""The validated sweep definition: its parameters and the variant count and chunks.
+
+One reason: what a valid sweep *is* once read — :class:`Parameter` (one
+parameter's values or distribution, in SI units) and :class:`SweepSpec`
+(base vehicles, parameters, seed, samples; the grid shape, the number of
+variants and their split into chunks). Made by
+:func:`hoverlta.model.sweep_parse.parse_sweep`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from hoverlta.model.sweep_parameters import ParameterInfo
+from hoverlta.model.vehicle import Vehicle
+
+__all__ = ["Parameter", "SweepSpec"]
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One validated sweep parameter (values in SI units).
+
+    Attributes
+    ----------
+    name : str
+    info : ParameterInfo
+    mode : str
+        ``"grid"`` (values from start/stop), ``"list"`` or ``"random"``.
+    values : tuple
+        Grid or list values [SI] (vehicle names for ``vehicle``).
+    distribution : str or None
+        ``"uniform"`` (``low``, ``high``), ``"normal"`` (``mean``, ``std``,
+        optional truncation ``low``/``high``) or ``"lognormal"`` (``median``,
+        ``sigma`` of the log).
+    args : dict
+        Distribution arguments [SI].
+    """
+
+    name: str
+    info: ParameterInfo
+    mode: str
+    values: tuple = ()
+    distribution: str | None = None
+    args: dict = field(default_factory=dict)
+
+    @property
+    def size(self) -> int:
+        """Number of values of a grid or list parameter (1 for random)."""
+        return len(self.values) if self.mode != "random" else 1
+
+
+@dataclass(frozen=True)
+class SweepSpec:
+    """A validated sweep definition.
+
+    Attributes
+    ----------
+    name, description : str
+    source : str or None
+        The sweep file (for messages).
+    bases : tuple of Vehicle
+        Base vehicles: one, or the values of the ``vehicle`` parameter.
+    base_names : tuple of str
+        How each base was named in the file.
+    parameters : tuple of Parameter
+    seed : int
+    samples : int
+        Random draws per grid point (1 without random parameters).
+    chunk_size : int
+        Variants per chunk [-].
+    max_thrust : bool
+        Compute the trimmed maximum thrusts.
+    digest : str
+        Hash of everything the results depend on (resume check).
+    """
+
+    name: str
+    description: str
+    source: str | None
+    bases: tuple[Vehicle, ...]
+    base_names: tuple[str, ...]
+    parameters: tuple[Parameter, ...]
+    seed: int
+    samples: int
+    chunk_size: int
+    max_thrust: bool
+    digest: str
+
+    @property
+    def grid_parameters(self) -> tuple[Parameter, ...]:
+        """The grid and list parameters, in file order (the first varies slowest)."""
+        return tuple(p for p in self.parameters if p.mode != "random")
+
+    @property
+    def random_parameters(self) -> tuple[Parameter, ...]:
+        """The random parameters, in file order."""
+        return tuple(p for p in self.parameters if p.mode == "random")
+
+    @property
+    def grid_shape(self) -> tuple[int, ...]:
+        """Number of values of each grid or list parameter [-]."""
+        return tuple(p.size for p in self.grid_parameters)
+
+    @property
+    def size(self) -> int:
+        """Total number of variants."""
+        return math.prod(self.grid_shape) * self.samples
+
+    @property
+    def n_chunks(self) -> int:
+        """Number of chunks of :attr:`chunk_size` variants (the last may be shorter) [-]."""
+        return -(-self.size // self.chunk_size)
+
+    def chunk(self, index: int) -> tuple[int, int]:
+        """Variant range ``[start, stop)`` of chunk ``index``.
+
+        Parameters
+        ----------
+        index : int
+            Chunk number, ``0 <= index < n_chunks`` [-].
+
+        Returns
+        -------
+        tuple of int
+            First variant and one past the last [-].
+        """
+        start = index * self.chunk_size
+        return start, min(start + self.chunk_size, self.size)
+
+    def describe(self) -> dict:
+        """A JSON-able summary (stored in the results' metadata)."""
+        return {
+            "name": self.name,
+            "description": self.description,
+            "base": list(self.base_names),
+            "variants": self.size,
+            "seed": self.seed,
+            "samples": self.samples,
+            "parameters": [
+                {
+                    "name": p.name,
+                    "mode": p.mode,
+                    "unit": p.info.unit,
+                    **(
+                        {"values": list(p.values)}
+                        if p.mode != "random"
+                        else {"distribution": p.distribution, **p.args}
+                    ),
+                }
+                for p in self.parameters
+            ],
+        }
