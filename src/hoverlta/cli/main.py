@@ -8,6 +8,7 @@ from hoverlta.cli import analyze as analyze_cmd
 from hoverlta.cli import draw as draw_cmd
 from hoverlta.cli import mass as mass_cmd
 from hoverlta.cli import mix as mix_cmd
+from hoverlta.cli import report as report_cmd
 from hoverlta.cli import reproduce as reproduce_cmd
 from hoverlta.cli import response as response_cmd
 from hoverlta.cli import rotor as rotor_cmd
@@ -27,6 +28,7 @@ app.command("mass")(mass_cmd.mass)
 app.command("analyze")(analyze_cmd.analyze_cmd)
 app.command("draw")(draw_cmd.draw_cmd)
 app.command("reproduce")(reproduce_cmd.reproduce)
+app.command("report")(report_cmd.report_cmd)
 app.command("response")(response_cmd.response_cmd)
 app.command("steady")(steady_cmd.steady_cmd)
 app.command("mix")(mix_cmd.mix_cmd)

@@ -87,13 +87,18 @@ def _panel(fig, ax, analysis: HoverAnalysis, axis: str, title: str, color: str, 
     ins.set_facecolor("#fbfbf6")
 
 
-def mode_figure(analyses: Mapping[str, HoverAnalysis]) -> Figure:
+_FIG5_TITLE = "Fig. 5: characteristic modes of the configurations with payload (paper's Eqs. 8-9)"
+
+
+def mode_figure(analyses: Mapping[str, HoverAnalysis], title: str | None = None) -> Figure:
     """The Fig. 5 figure of several configurations (does not write it).
 
     Parameters
     ----------
     analyses : mapping of str to HoverAnalysis
         Label -> analysis, e.g. the bundled birotor, trirotor and quadrotor.
+    title : str, optional
+        Figure title (default: the paper's Fig. 5 caption).
     """
     if not analyses:
         raise ValueError("no configurations to plot")
@@ -108,10 +113,7 @@ def mode_figure(analyses: Mapping[str, HoverAnalysis]) -> Figure:
         for i, (axis, name) in enumerate(_AXES):
             _panel(fig, axes[i, j], a, axis, f"{label}: {name} (beta = {beta:.3f})", color,
                    marker)  # fmt: skip
-    fig.suptitle(
-        "Fig. 5: characteristic modes of the configurations with payload (paper's Eqs. 8-9)",
-        fontsize=12,
-    )
+    fig.suptitle(title or _FIG5_TITLE, fontsize=12)
     fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.965))
     return fig
 
@@ -120,6 +122,7 @@ def write_mode_figure(
     analyses: Mapping[str, HoverAnalysis],
     path: str | os.PathLike,
     formats: Iterable[str] | None = None,
+    title: str | None = None,
 ) -> list[Path]:
     """Draw Fig. 5 and write it atomically; return the written paths.
 
@@ -128,5 +131,6 @@ def write_mode_figure(
     analyses : mapping of str to HoverAnalysis
     path : path-like
     formats : iterable of {"png", "svg"}, optional
+    title : str, optional
     """
-    return write_figure(mode_figure(analyses), path, formats)
+    return write_figure(mode_figure(analyses, title), path, formats)

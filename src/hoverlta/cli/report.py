@@ -1,0 +1,70 @@
+"""``hoverlta report``: a design-review report of one vehicle (HTML, figures, JSON)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.markup import escape
+from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+from hoverlta.cli.common import (
+    FormatOpt,
+    OutputFormat,
+    PayloadOpt,
+    UnitsOpt,
+    VehicleArg,
+    console,
+    err_console,
+    load_checked,
+    print_json,
+    run_guarded,
+)
+from hoverlta.model.errors import problem
+
+
+def _run(vehicle, out, payload, output, units) -> None:
+    v = load_checked(vehicle, payload)
+    out = out if out is not None else Path(f"{v.name}-report")
+    parent = out.parent if str(out.parent) else Path(".")
+    if not parent.is_dir():
+        raise problem("--out", f"{str(out)!r}: the directory {str(parent)!r} does not exist")
+    if out.exists() and not out.is_dir():
+        raise problem("--out", f"{str(out)!r} exists and is not a directory")
+    from hoverlta.report.vehicle_report import build_vehicle_report
+
+    with Progress(TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn(),
+                  console=err_console(), transient=True) as bar:  # fmt: skip
+        task = bar.add_task("starting", total=1)
+
+        def progress(step: str, done: int, total: int) -> None:
+            bar.update(task, description=step, completed=done, total=total)
+
+        result = build_vehicle_report(v, out, source=str(vehicle),
+                                      units=None if units is None else units.value,
+                                      progress=progress)  # fmt: skip
+    if output is OutputFormat.json:
+        print_json({"report": str(result.index), "figures": result.figures,
+                    "skipped": result.skipped, "seconds": result.seconds})  # fmt: skip
+        return
+    c = console()
+    for s in result.skipped:
+        c.print(f"not drawn: {escape(s)}")
+    c.print(f"{len(result.figures)} figure files, analysis.json, mass.json, layout.json; "
+            f"{result.seconds:.1f} s")  # fmt: skip
+    c.print(f"report: {escape(str(result.index))}")
+
+
+def report_cmd(
+    vehicle: VehicleArg,
+    out: Annotated[
+        Path | None,
+        typer.Option("--out", "-o", help="Report directory (default NAME-report)."),
+    ] = None,
+    payload: PayloadOpt = None,
+    output: FormatOpt = OutputFormat.table,
+    units: UnitsOpt = None,
+) -> None:
+    """Design-review report of a vehicle: drawings, masses, trim, modes, control, responses."""
+    run_guarded(_run, vehicle, out, payload, output, units)

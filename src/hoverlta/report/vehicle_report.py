@@ -1,0 +1,257 @@
+"""``hoverlta report``: a design-review report of one vehicle, as one HTML page.
+
+One reason: put every analysis of one vehicle file on one self-contained page
+for a design review: the drawings (three views, the centers close up, mode
+shapes), mass properties and dynamic centers, trim and thrust limits,
+stability derivatives, the modes of the paper's and the coupled models,
+control power of every mixing (Table 2 and the file's own) and the step
+responses to the principal mixings; beside it the figures as PNG and SVG and
+the numbers as JSON. The directory is written atomically.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import json
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from hoverlta import __version__
+from hoverlta.analysis.hover import HoverAnalysis, analyze
+from hoverlta.analysis.layout import VehicleLayout, vehicle_layout
+from hoverlta.analysis.mass import MassResult, analyze_mass
+from hoverlta.analysis.mode_shapes import ModeShape, mode_shapes
+from hoverlta.analysis.responses import step_responses
+from hoverlta.model.vehicle import Vehicle
+from hoverlta.plotting.mode_shapes import write_mode_shape_figure
+from hoverlta.plotting.modes import write_mode_figure
+from hoverlta.plotting.responses import write_response_figure
+from hoverlta.plotting.vehicle import write_centers_figure, write_layout_figure
+from hoverlta.report import vehicle_sections as sec
+from hoverlta.report.atomic import write_directory_atomically
+from hoverlta.report.html import esc, figure, page
+from hoverlta.report.parallel import default_workers, draw_figures
+
+__all__ = ["VehicleReport", "build_vehicle_report", "response_controls"]
+
+FORMATS = ("png", "svg")
+Progress = Callable[[str, int, int], None]
+
+#: the mixings whose step responses the report shows, with their duration [s]
+_RESPONSES = (("collective", 300.0), ("longitudinal_cyclic", 300.0),
+              ("lateral_cyclic", 120.0), ("differential_cyclic", 120.0))  # fmt: skip
+
+
+@dataclass(frozen=True)
+class _Context:
+    analysis: HoverAnalysis
+    layout: VehicleLayout
+    shapes: list[ModeShape]
+    system: str
+
+
+@dataclass(frozen=True)
+class _Spec:
+    stem: str
+    title: str
+    caption: str
+    section: str
+    draw: Callable[[_Context, Path], tuple[Path, Path]]
+
+
+@dataclass
+class VehicleReport:
+    """What :func:`build_vehicle_report` wrote.
+
+    Attributes
+    ----------
+    out : pathlib.Path
+        The report directory.
+    figures : list of str
+        Figure files written (PNG and SVG).
+    skipped : list of str
+        Figures left out, with the reason (e.g. a mixing the layout cannot form).
+    seconds : float
+        Wall time [s].
+    """
+
+    out: Path
+    figures: list[str] = field(default_factory=list)
+    skipped: list[str] = field(default_factory=list)
+    seconds: float = 0.0
+
+    @property
+    def index(self) -> Path:
+        return self.out / "index.html"
+
+
+def _pair(paths: list[Path]) -> tuple[Path, Path]:
+    return (next(p for p in paths if p.suffix == ".png"),
+            next(p for p in paths if p.suffix == ".svg"))  # fmt: skip
+
+
+def response_controls(a: HoverAnalysis) -> tuple[list[tuple[str, float]], list[str]]:
+    """Controls whose 1-deg step responses the report draws, and those it leaves out.
+
+    Returns
+    -------
+    tuple of (list of (str, float), list of str)
+        ``(mixing name, duration [s])`` of the principal Table 2 mixings the
+        layout can form and of the file's own mixings (300 s); the reasons for
+        those left out.
+    """
+    weights = a.mixing_weights()
+    out, skipped = [], []
+    for name, duration in _RESPONSES:
+        if weights.get(name) is None:
+            skipped.append(f"{name}: the rotor layout cannot form this mixing")
+        else:
+            out.append((name, duration))
+    out += [(m.name, 300.0) for m in a.vehicle.mixings]
+    return out, skipped
+
+
+def _response_spec(name: str, duration: float) -> _Spec:
+    def draw(ctx: _Context, stem: Path) -> tuple[Path, Path]:
+        rs = step_responses(ctx.analysis, name, duration=duration, dt=0.5,
+                            title=f"{ctx.analysis.vehicle.name}: response to a 1-deg step of "
+                            f"{name.replace('_', ' ')} (paper's model, Eqs. 8-9)")  # fmt: skip
+        return _pair(write_response_figure(rs, stem, FORMATS, units=ctx.system))
+
+    return _Spec(f"response_{name}", f"response to {name}",
+                 f"Step response to 1 deg of {name.replace('_', ' ')} from trim, "
+                 f"{duration:g} s (exact zero-order-hold samples every 0.5 s).", "responses",
+                 draw)  # fmt: skip
+
+
+def _specs(ctx: _Context, controls: list[tuple[str, float]]) -> list[_Spec]:
+    name = ctx.analysis.vehicle.name
+    specs = [
+        _Spec("views", "three views", "The vehicle to scale: side, top and front views with "
+              "rotors (spin seen from above), CG, CB, dynamic centers (DC) and instant centers "
+              "(IC).", "geometry",
+              lambda c, s: _pair(write_layout_figure(c.layout, s, units=c.system,
+                                                     formats=FORMATS))),
+        _Spec("centers", "centers", "CG, CB, dynamic and instant centers close up, with their "
+              "heights above the CG.", "geometry",
+              lambda c, s: _pair(write_centers_figure(c.layout, s, units=c.system,
+                                                      formats=FORMATS))),
+        _Spec("roots", "characteristic roots", "Characteristic roots of the paper's "
+              "longitudinal and lateral-directional models.", "modes",
+              lambda c, s: _pair(write_mode_figure({name: c.analysis}, s, FORMATS,
+                                                   title=f"{name}: characteristic roots "
+                                                   "(paper's Eqs. 8-9)"))),
+    ]  # fmt: skip
+    if ctx.shapes:
+        specs.append(_Spec("mode_shapes", "mode shapes", "Each oscillatory mode over one "
+                           "period (decay included), exaggerated to 10 deg at t = 0, about its "
+                           "instant center; the eigenvector tables beside.", "modes",
+                           lambda c, s: _pair(write_mode_shape_figure(
+                               c.shapes, s, units=c.system, formats=FORMATS))))  # fmt: skip
+    specs += [_response_spec(n, d) for n, d in controls]
+    return specs
+
+
+def build_vehicle_report(
+    vehicle: Vehicle,
+    out: Path,
+    source: str = "",
+    units: str | None = None,
+    progress: Progress | None = None,
+    workers: int | None = None,
+) -> VehicleReport:
+    """Analyse ``vehicle`` and write its design-review report directory.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    out : pathlib.Path
+        Report directory (replaced atomically when the run succeeds).
+    source : str, optional
+        Where the vehicle came from (printed on the page).
+    units : {"si", "us"}, optional
+        Display units (default: the vehicle file's).
+    progress : callable, optional
+        ``progress(step, done, total)``.
+    workers : int, optional
+        Processes drawing the figures (default: one per core, at most 4).
+
+    Returns
+    -------
+    VehicleReport
+    """
+    t0 = time.perf_counter()
+    report = progress or (lambda *_: None)
+    system = units or vehicle.display_units
+    workers = default_workers() if workers is None else int(workers)
+    report("analysing", 0, 1)
+    a = analyze(vehicle)
+    mass = analyze_mass(vehicle)
+    lay = vehicle_layout(a)
+    ctx = _Context(a, lay, mode_shapes(a, amplitude=math.radians(10.0), layout=lay), system)
+    controls, skipped = response_controls(a)
+    specs = _specs(ctx, controls)
+    total = len(specs) + 2
+    result = VehicleReport(out=out, skipped=skipped)
+    html_figs: dict[str, str] = {}
+
+    def fill(tmp: Path) -> None:
+        figdir = tmp / "figures"
+        figdir.mkdir()
+        drawn = draw_figures(specs, ctx, figdir, workers, lambda m, k: report(m, 1 + k, total))
+        for spec, (png, svg) in zip(specs, drawn, strict=True):
+            result.figures.extend([png.name, svg.name])
+            html_figs[spec.section] = html_figs.get(spec.section, "") + figure(
+                png, spec.caption, svg.name)  # fmt: skip
+        (tmp / "analysis.json").write_text(json.dumps(_clean(a.to_dict()), indent=2) + "\n")
+        (tmp / "mass.json").write_text(json.dumps(_clean(mass.to_dict()), indent=2) + "\n")
+        (tmp / "layout.json").write_text(json.dumps(_clean(lay.to_dict()), indent=2) + "\n")
+        (tmp / "index.html").write_text(_page(ctx, mass, source, html_figs, skipped),
+                                        encoding="utf-8")  # fmt: skip
+        report("writing the page", total, total)
+
+    result.out = write_directory_atomically(out, fill)
+    result.seconds = time.perf_counter() - t0
+    return result
+
+
+def _clean(obj):
+    """JSON without NaN or infinity (null instead)."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _clean(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [_clean(v) for v in obj]
+    return obj
+
+
+def _page(ctx: _Context, mass: MassResult, source: str, figs: dict[str, str],
+          skipped: list[str]) -> str:  # fmt: skip
+    a, system = ctx.analysis, ctx.system
+    v = a.vehicle
+    stamp = _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M UTC")
+    left_out = "".join(f'<p class="note">Not drawn: {esc(s)}.</p>' for s in skipped)
+    body = [
+        f"<h1>{esc(v.name)}: stability and control in hover</h1>",
+        f"<p>hoverlta {esc(__version__)}, {esc(stamp)}; units: {esc(system)} (angles in "
+        "degrees); analysis.json, mass.json and layout.json beside this page hold every number "
+        "in SI units and radians.</p>",
+        sec.summary(a, mass, system, source),
+        "<h2>Configuration</h2>",
+        figs.get("geometry", ""),
+        sec.mass_properties(mass, system),
+        sec.trim(a, system),
+        sec.thrust_limits(a, system),
+        sec.derivatives(a, system),
+        sec.modes(a),
+        figs.get("modes", ""),
+        sec.control_power(a, system),
+        "<h2>Step responses</h2>",
+        left_out,
+        figs.get("responses", ""),
+    ]
+    return page(f"hoverlta: {v.name}", "\n".join(body))
