@@ -16,47 +16,33 @@ an inverted axis, so the right side +y is on the viewer's left and the tick
 labels read body y; vertical -z) and top (horizontal x; vertical y on an
 inverted axis, the right side down). Lengths in the display unit of the
 vehicle (ft or m) or of ``units``.
+
+This module lays the blocks out on the page; the parts, one reason each:
+
+- :mod:`hoverlta.plotting.mode_shape_geometry`: body points of hull, fins,
+  struts and rotors per view, hidden rotors, projection, motion, limits;
+- :mod:`hoverlta.plotting.mode_shape_strip`: the snapshot panels and the overlay;
+- :mod:`hoverlta.plotting.mode_shape_table`: the eigenvector table, the block
+  headers and the snapshot titles.
 """
 
 from __future__ import annotations
 
-import math
 import os
 from collections.abc import Sequence
-from fractions import Fraction
 from pathlib import Path
 
-import numpy as np
 from matplotlib.figure import Figure
-from numpy.typing import NDArray
 
-from hoverlta.analysis.layout import VehicleLayout
-from hoverlta.analysis.mode_shapes import ModeShape, ModeShapeRow
-from hoverlta.core.mode_motion import move_points
+from hoverlta.analysis.mode_shapes import ModeShape
+from hoverlta.plotting.mode_shape_geometry import limits
+from hoverlta.plotting.mode_shape_strip import draw_overlay, draw_snapshot, style_axes
+from hoverlta.plotting.mode_shape_table import draw_table, header, snapshot_title, table_rows
 from hoverlta.plotting.style import display_factor, new_figure, series_style, write_figure
 
 __all__ = ["mode_shape_figure", "write_mode_shape_figure"]
 
 _UNITS = ("si", "us")
-_TRIM = {"color": "0.55", "linestyle": "--", "linewidth": 0.8}
-_IC_COLOR = "#000000"
-_DC_COLOR = "#ff7f0e"
-_PATH_COLOR = "0.35"
-_CIRCLE = 73  # points of a drawn circle
-_PATH_SAMPLES = 121  # samples of the point paths over one period
-_SYMBOL = {"theta": "theta", "phi": "phi", "psi": "psi"}
-_ANGLE_INDEX = {"phi": 0, "theta": 1, "psi": 2}  # in ModalMotion.attitude
-_STATE_TEXT = {
-    "u_DC": "surge velocity of the DC",
-    "v_DC": "sway velocity of the DC",
-    "w_DC": "heave velocity of the DC",
-    "p": "roll rate",
-    "q": "pitch rate",
-    "r": "yaw rate",
-    "phi": "roll angle",
-    "theta": "pitch angle",
-}
-_DC_KEY = {"longitudinal": "DC_longitudinal", "lateral": "DC_lateral"}
 
 # layout of one mode block [in]
 _WIDTH = 15.0
@@ -70,408 +56,6 @@ _MAX_OVERLAY_H = 3.6
 _LEGEND_H = 0.85
 _MAX_TABLE_W = 6.0  # the overlay's legend, under the table
 _OVERLAY_FRACTION = 0.6
-
-
-# --------------------------------------------------------------------- geometry
-
-
-def _project(points: NDArray, view: str, factor: float) -> tuple[NDArray, NDArray]:
-    """Earth/body points (..., 3) [m] -> horizontal, vertical plot data [display unit]."""
-    p = np.asarray(points, dtype=float) * factor
-    if view == "side":
-        return p[..., 0], -p[..., 2]
-    if view == "front":
-        return p[..., 1], -p[..., 2]  # drawn on an inverted horizontal axis
-    if view == "top":
-        return p[..., 0], p[..., 1]  # drawn on an inverted vertical axis
-    raise ValueError(f"unknown view {view!r}")
-
-
-def _hull_points(layout: VehicleLayout, view: str) -> NDArray:
-    """Closed outline of the hull as body points (n, 3) [m].
-
-    Side and top views: the upper (left) line nose to tail, then the lower
-    (right) line back to the nose, so point 0 is the nose station and point
-    ``len(x) - 1`` the tail station. Front view: the circle of the largest
-    radius about the hull axis.
-    """
-    h = layout.hull
-    x, r = np.asarray(h.x, dtype=float), np.asarray(h.radius, dtype=float)
-    if view == "front":
-        i = int(np.argmax(r))
-        a = np.linspace(0.0, 2.0 * math.pi, _CIRCLE)
-        return np.column_stack([np.full_like(a, x[i]), h.axis_y + r[i] * np.cos(a),
-                                h.axis_z + r[i] * np.sin(a)])  # fmt: skip
-    ay, az = np.full_like(x, h.axis_y), np.full_like(x, h.axis_z)
-    if view == "side":
-        one, other = np.column_stack([x, ay, az - r]), np.column_stack([x, ay, az + r])
-    else:
-        one, other = np.column_stack([x, ay - r, az]), np.column_stack([x, ay + r, az])
-    return np.vstack([one, other[::-1], one[:1]])
-
-
-def _hull_axis(layout: VehicleLayout, view: str) -> NDArray:
-    """The hull's axis (side/top: nose to tail) or its centre (front), body points [m]."""
-    h = layout.hull
-    if view == "front":
-        i = int(np.argmax(h.radius))
-        return np.array([[h.x[i], h.axis_y, h.axis_z]])
-    return np.array([[h.x[0], h.axis_y, h.axis_z], [h.x[-1], h.axis_y, h.axis_z]])
-
-
-def _rotor_points(rotor, view: str) -> NDArray:
-    """A rotor disk (plane parallel to body x-y) as body points [m]."""
-    c, rad = np.asarray(rotor.center, dtype=float), float(rotor.radius)
-    if view == "side":
-        return np.array([c - [rad, 0.0, 0.0], c + [rad, 0.0, 0.0]])
-    if view == "front":
-        return np.array([c - [0.0, rad, 0.0], c + [0.0, rad, 0.0]])
-    a = np.linspace(0.0, 2.0 * math.pi, _CIRCLE)
-    return np.column_stack([c[0] + rad * np.cos(a), c[1] + rad * np.sin(a), np.full_like(a, c[2])])
-
-
-def _strut_points(layout: VehicleLayout, rotor) -> NDArray | None:
-    """Strut from the hull surface to a rotor hub, body points (2, 3) [m], or None.
-
-    The layout's strut end (:func:`hoverlta.analysis.layout.strut_end`, the
-    same as in the three views); a hub inside the hull has none.
-    """
-    if rotor.strut_end is None:
-        return None
-    return np.array([np.asarray(rotor.strut_end, dtype=float), np.asarray(rotor.center, float)])
-
-
-def _fin_points(layout: VehicleLayout, fin) -> NDArray:
-    """A trapezoidal fin as a closed polygon of body points (5, 3) [m]."""
-    h = layout.hull
-    dy, dz = fin.direction
-    root, tip = fin.root_radius, fin.root_radius + fin.span
-    pts = [
-        (fin.root_x + 0.5 * fin.root_chord, root),
-        (fin.root_x + 0.5 * fin.tip_chord, tip),
-        (fin.root_x - 0.5 * fin.tip_chord, tip),
-        (fin.root_x - 0.5 * fin.root_chord, root),
-        (fin.root_x + 0.5 * fin.root_chord, root),
-    ]
-    return np.array([[x, h.axis_y + dy * s, h.axis_z + dz * s] for x, s in pts])
-
-
-def _hidden(layout: VehicleLayout, rotor, view: str) -> bool:
-    """Whether the hull hides a rotor's hub in ``view`` (hub inside the silhouette, behind)."""
-    h = layout.hull
-    x, y, z = (float(c) for c in rotor.center)
-    if view == "front":  # the viewer is ahead of the nose: behind = aft of the largest section
-        i = int(np.argmax(h.radius))
-        return x < float(h.x[i]) and math.hypot(y - h.axis_y, z - h.axis_z) < float(h.radius[i])
-    if view == "side":  # the viewer is on the right side (+y)
-        return y < h.axis_y and abs(z - h.axis_z) < h.radius_at(x)
-    return z > h.axis_z and abs(y - h.axis_y) < h.radius_at(x)  # top: the viewer is above
-
-
-def _pieces(layout: VehicleLayout, view: str) -> list[tuple[str, NDArray]]:
-    """Everything drawn of the vehicle: (kind, body points).
-
-    Kinds: hull, axis, fin, strut, rotor, and hidden-rotor for a rotor behind
-    the hull in this view.
-    """
-    out: list[tuple[str, NDArray]] = [("hull", _hull_points(layout, view))]
-    if view != "front":
-        out.append(("axis", _hull_axis(layout, view)))
-    out += [("fin", _fin_points(layout, f)) for f in layout.fins]
-    for rotor in layout.rotors:
-        strut = _strut_points(layout, rotor)
-        if strut is not None:
-            out.append(("strut", strut))
-        kind = "hidden-rotor" if _hidden(layout, rotor, view) else "rotor"
-        out.append((kind, _rotor_points(rotor, view)))
-    return out
-
-
-def _tracked(layout: VehicleLayout, view: str) -> NDArray:
-    """Body points whose paths the overlay shows: hull extremes in the view, rotor hubs [m]."""
-    hull = _hull_points(layout, view)
-    h, v = _project(hull, view, 1.0)
-    idx = {int(np.argmin(h)), int(np.argmax(h)), int(np.argmin(v)), int(np.argmax(v))}
-    pts = [hull[i] for i in sorted(idx)]
-    pts += [np.asarray(r.center, dtype=float) for r in layout.rotors]
-    return np.array(pts)
-
-
-def _pose(shape: ModeShape, times: NDArray) -> tuple[NDArray, NDArray]:
-    """Displacement (n, 3) [m] and attitude (n, 3) [rad] at any times, from the phasors."""
-    lam = complex(shape.eigenvalue)
-    rate = lam if shape.decayed else complex(0.0, lam.imag)
-    series = np.real(shape.motion.phasor[None, :] * np.exp(rate * np.asarray(times))[:, None])
-    return series[:, :3], series[:, 3:]
-
-
-def _moved_at(shape: ModeShape, points: NDArray, times: NDArray) -> NDArray:
-    """Body points (m, 3) at each of ``times``: earth points (n, m, 3) [m]."""
-    disp, att = _pose(shape, times)
-    return np.stack(
-        [move_points(points, shape.pivot, d, a) for d, a in zip(disp, att, strict=True)]
-    )
-
-
-# ------------------------------------------------------------------------ texts
-
-
-def _time_label(k: int, n: int, period: float) -> str:
-    """``t = 0``, ``t = T/4 = 5.9 s``, ``t = 3T/4 = 17.8 s``, ``t = T = 23.7 s``."""
-    frac = Fraction(k, n - 1)
-    if frac == 0:
-        return "t = 0"
-    num = "" if frac.numerator == 1 else str(frac.numerator)
-    sym = f"{num}T" if frac.denominator == 1 else f"{num}T/{frac.denominator}"
-    return f"t = {sym} = {float(frac) * period:.1f} s"
-
-
-def _fmt(value: float) -> str:
-    if value == 0.0 or not math.isfinite(value):
-        return f"{value:g}"
-    return f"{value:.3g}" if 1e-3 <= abs(value) < 1e4 else f"{value:.2e}"
-
-
-def _table_rows(shape: ModeShape, units: str) -> list[list[str]]:
-    """Eigenvector table: state, what it is, amplitude, unit, phase [deg]."""
-    seen: set[str] = set()
-    out = []
-    for row in shape.rows:
-        if row.name in seen:  # the angle state again among the displacements
-            continue
-        seen.add(row.name)
-        out.append(_table_row(row, units))
-    return out
-
-
-def _table_row(row: ModeShapeRow, units: str) -> list[str]:
-    factor, unit = display_factor(row.kind, units)
-    what = _STATE_TEXT.get(row.name, row.description)
-    phase = round(math.degrees(row.phase), 1) + 0.0  # no "-0.0"
-    return [row.name, what, _fmt(row.amplitude * factor), unit, f"{phase:+.1f}"]
-
-
-def _ic_drift(shape: ModeShape, view: str, factor: float) -> float:
-    """Largest horizontal excursion of the body point at the IC over one period [display]."""
-    if shape.instant_center is None:
-        return float("nan")
-    t = np.linspace(0.0, shape.period, _PATH_SAMPLES)
-    moved = _moved_at(shape, shape.instant_center[None, :], t)[:, 0, :]
-    h, _ = _project(moved, view, factor)
-    h0, _ = _project(shape.instant_center, view, factor)
-    return float(np.max(np.abs(h - h0)))
-
-
-def _header(shape: ModeShape, units: str) -> tuple[str, str]:
-    """Bold first line and the lines under it of a mode block."""
-    f, lu = display_factor("length", units)
-    sym = _SYMBOL[shape.reference]
-    amp = math.degrees(shape.amplitude)
-    view = {"side": "side view", "front": "front view, looking aft (right side +y on the left)",
-            "top": "top view (right side +y down)"}[shape.view]  # fmt: skip
-    hidden = [r.name for r in shape.layout.rotors if _hidden(shape.layout, r, shape.view)]
-    if hidden:
-        word = "rotor" if len(hidden) == 1 else "rotors"
-        view += f"; dotted: behind the hull ({', '.join(hidden)} {word})"
-    first = f"{shape.layout.vehicle.name}: {shape.name} ({shape.axis}), {view}"
-    decay = f"decay per period {shape.decay_per_period:.3g}, " + (
-        "included in the snapshots" if shape.decayed else "not included (undamped shape)"
-    )
-    lines = [
-        f"period T = {shape.period:.1f} s, damping ratio zeta = {shape.damping_ratio:.3g}; {decay}",
-        f"exaggerated: reference angle {sym} {amp:.3g} deg at t = 0 (linear model, any "
-        f"amplitude scales the picture)",
-    ]
-    ic = shape.instant_center
-    if ic is None:
-        lines.append("no instant center (no point without horizontal motion)")
-    else:
-        dc = shape.layout.point(_DC_KEY.get(shape.axis, ""))
-        base = shape.pivot if dc is None else dc.position
-        height = float(base[2] - ic[2]) * f
-        where = "above" if height >= 0 else "below"
-        drift = _ic_drift(shape, shape.view, f)
-        lines.append(
-            f"pivots about the instant center IC, {abs(height):.3g} {lu} {where} the DC "
-            f"(fixed marker); the body point at the IC moves at most {drift:.2g} {lu} "
-            f"horizontally over the period"
-        )
-    return first, "\n".join(lines)
-
-
-# ----------------------------------------------------------------------- drawing
-
-
-def _limits(shape: ModeShape, factor: float) -> tuple[tuple[float, float], tuple[float, float]]:
-    """Common plot limits of a mode's panels [display unit]."""
-    pts = [p for _, p in _pieces(shape.layout, shape.view)]
-    allp = np.vstack(pts)
-    t = np.linspace(0.0, shape.period, _PATH_SAMPLES)
-    clouds = [allp, _moved_at(shape, allp, np.asarray(shape.times)).reshape(-1, 3),
-              _moved_at(shape, _tracked(shape.layout, shape.view), t).reshape(-1, 3)]  # fmt: skip
-    if shape.instant_center is not None:
-        clouds.append(shape.instant_center[None, :])
-    h, v = _project(np.vstack(clouds), shape.view, factor)
-    span = max(float(h.max() - h.min()), float(v.max() - v.min()), 1e-9)
-    pad_h = pad_v = 0.035 * span
-    return (float(h.min()) - pad_h, float(h.max()) + pad_h), (
-        float(v.min()) - pad_v,
-        float(v.max()) + pad_v,
-    )
-
-
-def _style_axes(ax, shape: ModeShape, lims, units: str, ylabel: bool) -> None:
-    _, lu = display_factor("length", units)
-    (h0, h1), (v0, v1) = lims
-    ax.set_aspect("equal", adjustable="box")
-    if shape.view == "front":
-        ax.set_xlim(h1, h0)  # looking aft: +y on the viewer's left
-        ax.set_ylim(v0, v1)
-        xl, yl = f"y [{lu}]", f"height -z [{lu}]"
-    elif shape.view == "top":
-        ax.set_xlim(h0, h1)
-        ax.set_ylim(v1, v0)  # right side down
-        xl, yl = f"x [{lu}]", f"y [{lu}]"
-    else:
-        ax.set_xlim(h0, h1)
-        ax.set_ylim(v0, v1)
-        xl, yl = f"x [{lu}]", f"height -z [{lu}]"
-    ax.set_xlabel(xl, fontsize=7, labelpad=1)
-    if ylabel:
-        ax.set_ylabel(yl, fontsize=7, labelpad=1)
-    ax.tick_params(labelsize=6.5, length=2.5, pad=1.5)
-    ax.grid(True, color="0.93", linewidth=0.6)
-    ax.set_axisbelow(True)
-
-
-def _draw_vehicle(ax, pieces, view: str, factor: float, style: dict, gid_prefix: str,
-                  label: str | None = None) -> None:  # fmt: skip
-    first = True
-    for kind, pts in pieces:
-        h, v = _project(pts, view, factor)
-        kw = dict(style)
-        if kind == "axis":
-            kw.update(linestyle="-." if style.get("linestyle") != "--" else ":",
-                      linewidth=0.6)  # fmt: skip
-        elif kind == "rotor":
-            kw.update(linewidth=kw.get("linewidth", 1.0) + 1.0 if view != "top" else
-                      kw.get("linewidth", 1.0))  # fmt: skip
-        elif kind == "hidden-rotor":
-            kw.update(linestyle=":", linewidth=kw.get("linewidth", 1.0) + 0.3)
-        elif kind in ("strut", "fin"):
-            kw.update(linewidth=0.8 * kw.get("linewidth", 1.0))
-        (line,) = ax.plot(h, v, **kw)
-        line.set_gid(f"{gid_prefix}{kind}")
-        if first and label is not None:
-            line.set_label(label)
-            first = False
-
-
-def _draw_ic(ax, shape: ModeShape, factor: float, label: bool) -> None:
-    if shape.instant_center is None:
-        return
-    h, v = _project(shape.instant_center, shape.view, factor)
-    (m,) = ax.plot([h], [v], marker="X", ms=7, color=_IC_COLOR, mfc="white", mew=1.4,
-                   ls="none", zorder=6)  # fmt: skip
-    m.set_gid("ic")
-    if label:
-        m.set_label("IC: instant center (fixed in space)")
-    ax.annotate("IC", xy=(float(h), float(v)), xytext=(5, 3), textcoords="offset points",
-                fontsize=7, fontweight="bold", color=_IC_COLOR, zorder=7)  # fmt: skip
-
-
-def _draw_dc(ax, shape: ModeShape, moved_dc: NDArray, factor: float, label: bool,
-             text: bool = True) -> None:  # fmt: skip
-    h, v = _project(moved_dc, shape.view, factor)
-    (m,) = ax.plot([h], [v], marker="o", ms=4.5, color=_DC_COLOR, mec="black", mew=0.5,
-                   ls="none", zorder=5)  # fmt: skip
-    m.set_gid("dc")
-    if label:
-        m.set_label("DC: dynamic center (moves with the hull)")
-    if text:
-        ax.annotate("DC", xy=(float(h), float(v)), xytext=(-5, 1), textcoords="offset points",
-                    ha="right", fontsize=6.5, color="#a04000", zorder=7)  # fmt: skip
-    if shape.instant_center is not None:
-        hi, vi = _project(shape.instant_center, shape.view, factor)
-        (rod,) = ax.plot([hi, h], [vi, v], color=_IC_COLOR, lw=0.7, ls=":", zorder=4)
-        rod.set_gid("rod")
-        if label:
-            rod.set_label("IC to DC")
-
-
-def _snapshot(ax, shape: ModeShape, k: int, factor: float, color: str, first: bool) -> None:
-    pieces = _pieces(shape.layout, shape.view)
-    _draw_vehicle(ax, pieces, shape.view, factor, _TRIM, "trim-",
-                  "trim (neutral) outline" if first else None)  # fmt: skip
-    moved = [(kind, shape.moved(p, k)) for kind, p in pieces]
-    _draw_vehicle(ax, moved, shape.view, factor, {"color": color, "linewidth": 1.3}, "",
-                  "displaced hull, fins and rotors" if first else None)  # fmt: skip
-    _draw_dc(ax, shape, shape.moved(shape.pivot, k), factor, first)
-    _draw_ic(ax, shape, factor, first)
-
-
-def _tint(color: str, weight: float) -> tuple[float, float, float]:
-    """``color`` mixed with white: weight 1 the colour, 0 white."""
-    c = color.lstrip("#")
-    rgb = [int(c[i : i + 2], 16) / 255.0 for i in (0, 2, 4)]
-    return tuple(1.0 - weight * (1.0 - x) for x in rgb)  # type: ignore[return-value]
-
-
-def _overlay(ax, shape: ModeShape, factor: float, color: str) -> None:
-    pieces = _pieces(shape.layout, shape.view)
-    _draw_vehicle(ax, pieces, shape.view, factor, _TRIM, "trim-")
-    n = len(shape.times)
-    for k in range(n):
-        w = 1.0 - 0.7 * k / max(n - 1, 1)
-        moved = [(kind, shape.moved(p, k)) for kind, p in pieces if kind != "axis"]
-        _draw_vehicle(ax, moved, shape.view, factor,
-                      {"color": _tint(color, w), "linewidth": 1.0}, "overlay-",
-                      _time_label(k, n, shape.period))  # fmt: skip
-        _draw_dc(ax, shape, shape.moved(shape.pivot, k), factor, False, text=False)
-    t = np.linspace(0.0, shape.period, _PATH_SAMPLES)
-    paths = _moved_at(shape, _tracked(shape.layout, shape.view), t)
-    for j in range(paths.shape[1]):
-        h, v = _project(paths[:, j, :], shape.view, factor)
-        (line,) = ax.plot(h, v, color=_PATH_COLOR, lw=0.9, zorder=3)
-        line.set_gid("path")
-        if j == 0:
-            line.set_label("paths over one period")
-    dc_path = _moved_at(shape, shape.pivot[None, :], t)[:, 0, :]
-    h, v = _project(dc_path, shape.view, factor)
-    (line,) = ax.plot(h, v, color=_DC_COLOR, lw=1.2, zorder=4)
-    line.set_gid("dc-path")
-    _draw_ic(ax, shape, factor, False)
-
-
-def _table(ax, shape: ModeShape, units: str) -> None:
-    ax.axis("off")
-    rows = _table_rows(shape, units)
-    sym = _SYMBOL[shape.reference]
-    tab = ax.table(
-        cellText=rows,
-        colLabels=["state", "meaning", "amplitude", "unit", "phase [deg]"],
-        colWidths=[0.13, 0.45, 0.16, 0.11, 0.17],
-        cellLoc="left",
-        loc="upper center",
-    )
-    tab.auto_set_font_size(False)
-    tab.set_fontsize(7.5)
-    tab.scale(1.0, 1.35)
-    for (r, c), cell in tab.get_celld().items():
-        cell.set_linewidth(0.4)
-        if r == 0:
-            cell.set_facecolor("0.9")
-            cell.set_text_props(fontweight="bold")
-        if c in (2, 4):
-            cell.set_text_props(ha="right")
-            cell._loc = "right"  # noqa: SLF001 - matplotlib has no public setter
-    tab.set_gid("eigenvector-table")
-    ax.set_title(
-        f"eigenvector, scaled to {sym} = {math.degrees(shape.amplitude):.3g} deg;\n"
-        f"phase relative to {sym} (states, then the DC displacements)",
-        fontsize=7.5,
-        loc="left",
-    )
 
 
 def mode_shape_figure(
@@ -518,7 +102,7 @@ def mode_shape_figure(
     plans = []
     height = 0.7  # figure title and legend
     for s in shapes:
-        lims = _limits(s, factor)
+        lims = limits(s, factor)
         aspect = (lims[1][1] - lims[1][0]) / (lims[0][1] - lims[0][0])
         n = len(s.times)
         pw = (usable - (n - 1) * _GAP) / n
@@ -526,7 +110,7 @@ def mode_shape_figure(
         ow = _OVERLAY_FRACTION * usable
         oh = min(ow * aspect, _MAX_OVERLAY_H)
         ow = min(ow, oh / aspect)
-        table_h = 0.25 * (len(_table_rows(s, sys_)) + 1) + 0.6
+        table_h = 0.25 * (len(table_rows(s, sys_)) + 1) + 0.6
         lower = max(oh, table_h + _LEGEND_H)
         block = _HEADER + _TITLE + ph + _TICKS + _TITLE + lower + _TICKS + _BLOCK_GAP
         plans.append((s, lims, n, pw, ph, ow, oh, lower, block))
@@ -545,7 +129,7 @@ def mode_shape_figure(
     first_axes = None
     for i, (s, lims, n, pw, ph, ow, oh, lower, block) in enumerate(plans):
         color = series_style(s.layout.vehicle.name, i)["color"]
-        bold, rest = _header(s, sys_)
+        bold, rest = header(s, sys_)
         fig.text(_LEFT / _WIDTH, 1.0 - top / height, bold, ha="left", va="top", fontsize=10.5,
                  fontweight="bold")  # fmt: skip
         fig.text(_LEFT / _WIDTH, 1.0 - (top + 0.24) / height, rest, ha="left", va="top",
@@ -554,18 +138,16 @@ def mode_shape_figure(
         for k in range(n):
             ax = fig.add_axes(box(_LEFT + k * (pw + _GAP), y, pw, ph))
             ax.set_gid(f"snapshot-{i}-{k}")
-            _snapshot(ax, s, k, factor, color, first=(i == 0 and k == 0))
-            _style_axes(ax, s, lims, sys_, ylabel=(k == 0))
-            ang = round(math.degrees(s.motion.attitude[k][_ANGLE_INDEX[s.reference]]), 1) + 0.0
-            ax.set_title(f"{_time_label(k, n, s.period)}\n{_SYMBOL[s.reference]} = "
-                         f"{ang:+.1f} deg", fontsize=7.5, pad=3)  # fmt: skip
+            draw_snapshot(ax, s, k, factor, color, first=(i == 0 and k == 0))
+            style_axes(ax, s, lims, sys_, ylabel=(k == 0))
+            ax.set_title(snapshot_title(s, k), fontsize=7.5, pad=3)
             if first_axes is None:
                 first_axes = ax
         y += ph + _TICKS + _TITLE
         ax = fig.add_axes(box(_LEFT, y, ow, oh))
         ax.set_gid(f"overlay-{i}")
-        _overlay(ax, s, factor, color)
-        _style_axes(ax, s, lims, sys_, ylabel=True)
+        draw_overlay(ax, s, factor, color)
+        style_axes(ax, s, lims, sys_, ylabel=True)
         ax.set_title("all snapshots overlaid (darker: earlier); paths over the period of the "
                      "hull's extreme points\nand the rotor hubs (grey) and of the DC (orange)",
                      fontsize=7.5, loc="left", pad=3)  # fmt: skip
@@ -573,7 +155,7 @@ def mode_shape_figure(
         tx = _LEFT + ow + 0.7
         tax = fig.add_axes(box(tx, y, min(_WIDTH - _RIGHT - tx, _MAX_TABLE_W), lower))
         tax.set_gid(f"table-{i}")
-        _table(tax, s, sys_)
+        draw_table(tax, s, sys_)
         tax.legend(handles, labels, loc="lower left", ncol=3, fontsize=7, frameon=False,
                    title="overlay", title_fontsize=7.5, alignment="left")  # fmt: skip
         top += block
