@@ -268,9 +268,11 @@ def _direct_rotors(a: BladeView, C_T, sel, out, ok) -> None:
         k: (v[inside] if isinstance(v, np.ndarray) and k != "twist_table_x" else v)
         for k, v in blade.items()
     }
-    # unit rotor (rho = R = Omega = 1): the state's dimensional fields are the coefficients
+    # unit rotor (rho = R = Omega = 1, disk area pi): thrust = pi C_T, and the state's
+    # dimensional derivatives divided by the area are the coefficients
+    area = np.pi
     s = rotor_hover_state(
-        c[inside],
+        area * c[inside],
         model=a.rotor_model,
         rho=1.0,
         radius=1.0,
@@ -278,7 +280,6 @@ def _direct_rotors(a: BladeView, C_T, sel, out, ok) -> None:
         profile_drag_coefficient=0.0,
         **sub,
     )
-    area = np.pi
     vals = {
         "theta0": s.theta0,
         "C_T_theta0": s.T_theta0 / area,
