@@ -74,6 +74,9 @@ class SweepSpec:
         Compute the trimmed maximum thrusts.
     digest : str
         Hash of everything the results depend on (resume check).
+    coupled : bool
+        Also assemble the coupled 8-state model and compare its roots with
+        the paper's (the ``coupled_*`` columns; about 10x slower per variant).
     """
 
     name: str
@@ -87,6 +90,7 @@ class SweepSpec:
     chunk_size: int
     max_thrust: bool
     digest: str
+    coupled: bool = False
 
     @property
     def grid_parameters(self) -> tuple[Parameter, ...]:

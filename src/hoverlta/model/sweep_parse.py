@@ -153,6 +153,7 @@ def parse_sweep(raw: dict, source: str | None = None, base_dir: Path | None = No
         chunk_size=f.sweep.chunk_size,
         max_thrust=f.sweep.max_thrust,
         digest=digest,
+        coupled=f.sweep.coupled,
     )
 
 

@@ -31,6 +31,7 @@ class SweepSection(BaseModel):
     rotor_model: Literal["annular", "uniform"] | None = None
     dc_convention: Literal["consistent", "paper"] | None = None
     max_thrust: bool = True
+    coupled: bool = False
 
 
 class ParameterSection(BaseModel):

@@ -42,6 +42,7 @@ from numpy.typing import NDArray
 
 from hoverlta.analysis.batch import VehicleArrays
 from hoverlta.analysis.sweep.columns import result_columns, user_mixing_columns
+from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS, put_coupled
 from hoverlta.analysis.sweep.engine_fields import VariantBlock
 from hoverlta.analysis.sweep.engine_hover import (
     hover_thrust_limit,
@@ -118,6 +119,7 @@ def evaluate_sweep(
     max_thrust: bool = True,
     rotor_tables: bool | None = None,
     mixings: Mapping[str, NDArray[np.float64]] | None = None,
+    coupled: bool = False,
 ) -> EngineResult:
     """Hover analysis (paper's decoupled models) of every variant in ``a``.
 
@@ -137,6 +139,9 @@ def evaluate_sweep(
         Vehicle-file mixings: name -> per-rotor weights ``(n, 3)`` (collective,
         longitudinal cyclic, lateral cyclic) [rad per unit], the same for every
         variant; adds the columns :func:`~hoverlta.analysis.sweep.columns.user_mixing_columns`.
+    coupled : bool
+        Also the coupled 8-state model's roots against the paper's
+        (:data:`~hoverlta.analysis.sweep.engine_coupled.COUPLED_COLUMNS`).
 
     Returns
     -------
@@ -158,6 +163,7 @@ def evaluate_sweep(
         if w.shape != (n, 3):
             raise ValueError(f"mixing {k!r}: weights must have shape ({n}, 3), got {w.shape}")
     cols = [c.name for c in result_columns(n) + user_mixing_columns(list(mixings))]
+    cols += [c.name for c in COUPLED_COLUMNS] if coupled else []
     out = {c: np.empty(N) for c in cols if c not in ("lon_modes", "lat_modes")}
     valid = {c: np.zeros(N, dtype=bool) for c in cols}
     status = np.zeros(N, dtype=np.int8)
@@ -165,7 +171,7 @@ def evaluate_sweep(
     for start in range(0, N, BLOCK):
         B = slice(start, min(start + BLOCK, N))
         with np.errstate(all="ignore"):
-            _block(VariantBlock(a, B), out, valid, status, tables, mixings)
+            _block(VariantBlock(a, B), out, valid, status, tables, mixings, coupled)
     put_modes(out, valid, status)
     with np.errstate(all="ignore"):
         put_max_thrust(a, out, valid, status, max_thrust)
@@ -179,6 +185,7 @@ def _block(
     status: NDArray[np.int8],
     tables: set[BladeKey] | None,
     mixings: Mapping[str, NDArray[np.float64]],
+    coupled: bool = False,
 ) -> None:
     """Every per-block step: checks, mass and DCs, trim, rotors, the paper's models."""
     B, n = f.B, f.n
@@ -222,4 +229,6 @@ def _block(
     xi = x + dc.T_wq
     put_stability_derivatives(put, dc, hover, xi, y, spin, ok)
     put_control_sensitivities(put, dc, hover, x, xi, y, f.r("z"), spin, act, ok, mixings)
+    if coupled:  # ---- the coupled 8-state model (opt-in)
+        put_coupled(put, f, hover, x, y, spin, ok)
     status[B] = st

@@ -35,6 +35,7 @@ from hoverlta.analysis.sweep.columns import (
     user_mixing_columns,
 )
 from hoverlta.analysis.sweep.engine import REASONS, evaluate_sweep
+from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS
 from hoverlta.model.sweep_spec import PARAMETERS, Parameter, SweepSpec, apply_parameters
 from hoverlta.model.vehicle import Vehicle
 
@@ -299,7 +300,8 @@ def mixing_names(spec: SweepSpec) -> list[str]:
 def columns(spec: SweepSpec) -> list[Column]:
     """All columns of the sweep's results, in order."""
     return (IDENTITY + _parameter_columns(spec) + STATUS + result_columns(n_rotors(spec))
-            + user_mixing_columns(mixing_names(spec)))  # fmt: skip
+            + user_mixing_columns(mixing_names(spec))
+            + (COUPLED_COLUMNS if spec.coupled else []))  # fmt: skip
 
 
 _ARROW = {"float64": pa.float64(), "bool": pa.bool_(), "int64": pa.int64(), "string": pa.string()}
@@ -359,6 +361,7 @@ def chunk_table(spec: SweepSpec, index: int) -> pa.Table:
     base_idx = vals.pop("vehicle", np.zeros(n, dtype=np.int64))
     nr = n_rotors(spec)
     res_cols = result_columns(nr) + user_mixing_columns(mixing_names(spec))
+    res_cols += COUPLED_COLUMNS if spec.coupled else []
     data = {c.name: np.zeros(n) for c in res_cols if c.dtype == "float64"}
     data["lon_modes"] = np.empty(n, dtype=object)
     data["lat_modes"] = np.empty(n, dtype=object)
@@ -372,7 +375,7 @@ def chunk_table(spec: SweepSpec, index: int) -> pa.Table:
         sub = {k: v[rows] for k, v in vals.items()} if rows.size != n else vals
         arrays = chunk_arrays(base, sub, rows.size)
         res = evaluate_sweep(arrays, max_thrust=spec.max_thrust, rotor_tables=rotor_tables(spec),
-                             mixings=base.mixing_weights())  # fmt: skip
+                             mixings=base.mixing_weights(), coupled=spec.coupled)  # fmt: skip
         for name, v in res.columns.items():
             data[name][rows] = v
             valid[name][rows] = res.valid[name]
