@@ -166,8 +166,10 @@ def collective_for_thrust_coefficient(
     goal = target.ravel()
 
     def residual(theta0: FloatArray, idx: NDArray[np.intp]) -> FloatArray:
-        sub = {k: (v[idx] if isinstance(v, np.ndarray) and k != "twist_table_x" else v)
-               for k, v in flat.items()}  # the table's stations are shared, not per element
+        sub = {
+            k: (v[idx] if isinstance(v, np.ndarray) and k != "twist_table_x" else v)
+            for k, v in flat.items()
+        }  # the table's stations are shared, not per element
         return rotor_coefficients(theta0, model=model, **sub).C_T - goal[idx]
 
     return bracketed_root(residual, np.full(target.shape, lo), np.full(target.shape, hi), xtol=xtol)
