@@ -49,3 +49,25 @@ def finite_or_none(x: float | None) -> float | None:
 def rows_to_dict(rows: list[Row]) -> dict[str, float | None]:
     """``{key: SI value}`` with NaN mapped to ``None``."""
     return {r.key: finite_or_none(r.value) for r in rows}
+
+
+def json_ready(obj: object) -> object:
+    """A JSON document with every non-finite float replaced by ``None`` (never NaN).
+
+    Parameters
+    ----------
+    obj : object
+        Nested dicts, lists and tuples of plain values.
+
+    Returns
+    -------
+    object
+        The same structure (tuples become lists).
+    """
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: json_ready(v) for k, v in obj.items()}
+    if isinstance(obj, list | tuple):
+        return [json_ready(v) for v in obj]
+    return obj

@@ -15,7 +15,7 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
-from hoverlta.analysis.rows import Row
+from hoverlta.analysis.rows import Row, json_ready
 from hoverlta.model.display import to_display
 from hoverlta.model.errors import InputError
 
@@ -58,20 +58,9 @@ def err_console() -> Console:
     return Console(stderr=True, highlight=False)
 
 
-def _clean(obj: Any) -> Any:
-    """Replace non-finite floats by None so that JSON never holds NaN."""
-    if isinstance(obj, float):
-        return obj if math.isfinite(obj) else None
-    if isinstance(obj, dict):
-        return {k: _clean(v) for k, v in obj.items()}
-    if isinstance(obj, list | tuple):
-        return [_clean(v) for v in obj]
-    return obj
-
-
 def print_json(data: Any) -> None:
     """Write one JSON document to stdout (no NaN, ever)."""
-    sys.stdout.write(json.dumps(_clean(data), indent=2, allow_nan=False) + "\n")
+    sys.stdout.write(json.dumps(json_ready(data), indent=2, allow_nan=False) + "\n")
 
 
 def fmt(x: float | None, digits: int = 5) -> str:

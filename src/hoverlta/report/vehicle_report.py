@@ -25,6 +25,7 @@ from hoverlta.analysis.layout import VehicleLayout, vehicle_layout
 from hoverlta.analysis.mass import MassResult, analyze_mass
 from hoverlta.analysis.mode_shapes import ModeShape, mode_shapes
 from hoverlta.analysis.responses import step_responses
+from hoverlta.analysis.rows import json_ready
 from hoverlta.model.vehicle import Vehicle
 from hoverlta.plotting.mode_shapes import write_mode_shape_figure
 from hoverlta.plotting.modes import write_mode_figure
@@ -206,9 +207,9 @@ def build_vehicle_report(
             result.figures.extend([png.name, svg.name])
             html_figs[spec.section] = html_figs.get(spec.section, "") + figure(
                 png, spec.caption, svg.name)  # fmt: skip
-        (tmp / "analysis.json").write_text(json.dumps(_clean(a.to_dict()), indent=2) + "\n")
-        (tmp / "mass.json").write_text(json.dumps(_clean(mass.to_dict()), indent=2) + "\n")
-        (tmp / "layout.json").write_text(json.dumps(_clean(lay.to_dict()), indent=2) + "\n")
+        (tmp / "analysis.json").write_text(json.dumps(json_ready(a.to_dict()), indent=2) + "\n")
+        (tmp / "mass.json").write_text(json.dumps(json_ready(mass.to_dict()), indent=2) + "\n")
+        (tmp / "layout.json").write_text(json.dumps(json_ready(lay.to_dict()), indent=2) + "\n")
         (tmp / "index.html").write_text(_page(ctx, mass, source, html_figs, skipped),
                                         encoding="utf-8")  # fmt: skip
         report("writing the page", total, total)
@@ -216,17 +217,6 @@ def build_vehicle_report(
     result.out = write_directory_atomically(out, fill)
     result.seconds = time.perf_counter() - t0
     return result
-
-
-def _clean(obj):
-    """JSON without NaN or infinity (null instead)."""
-    if isinstance(obj, float):
-        return obj if math.isfinite(obj) else None
-    if isinstance(obj, dict):
-        return {k: _clean(v) for k, v in obj.items()}
-    if isinstance(obj, list | tuple):
-        return [_clean(v) for v in obj]
-    return obj
 
 
 def _page(ctx: _Context, mass: MassResult, source: str, figs: dict[str, str],
