@@ -147,3 +147,19 @@ def test_fins_sit_on_the_hull_at_the_tail_arm():
     assert not any("No fin geometry" in n for n in lay.notes)
     d = lay.to_dict()
     assert len(d["fins"]) == 4 and d["hull"]["description"] == "the file's profile"
+
+
+def test_a_heavily_damped_mode_has_no_pivot_drawn():
+    """Z_B = 0.5 ft: pitch zeta = 0.84, the DC's translation far out of phase with the
+    rotation; Re(u/q) would put the 'IC' 1290 ft below the DC, so none is drawn."""
+    text = re.sub(r'^Z_B = "24.0 ft"', 'Z_B = "0.5 ft"', bundled_text("trirotor"), flags=re.M)
+    a = analyze(read_vehicle_text(text, "weak.toml"))
+    lay = vehicle_layout(a)
+    assert lay.point("IC_longitudinal") is None
+    assert lay.point("IC_lateral") is not None  # the roll-sway mode still pivots (zeta 0.25)
+    note = next(n for n in lay.notes if "no well-defined pivot" in n)
+    assert "pitch oscillation" in note and "ft below the DC" in note
+    # the bundled vehicles keep both (zeta <= 0.12)
+    for name in ("birotor", "trirotor", "quadrotor"):
+        lay = vehicle_layout(analyze(load_vehicle(name)))
+        assert lay.point("IC_longitudinal") is not None and lay.point("IC_lateral") is not None

@@ -18,6 +18,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hoverlta.analysis.hover import HoverAnalysis
+from hoverlta.core.instant_center import instant_center_height
+from hoverlta.model.display import to_display
 from hoverlta.model.vehicle import Vehicle
 
 __all__ = [
@@ -32,6 +34,15 @@ __all__ = [
 ]
 
 _STATIONS = 161
+
+IC_MAX_IMAGINARY_RATIO = 1.0
+"""An instant center is drawn only while ``|Im/Re|`` of ``u_DC/q`` (``v_DC/p``) is at
+most this: the DC's translation within 45 deg of the rotation's phase. Damping
+makes the ratio about ``-2 zeta`` (docs/modes.md), so this keeps every mode with
+``zeta`` up to about 0.45; beyond, the motion is no rotation about a point."""
+
+IC_REACH = 3.0
+"""... and only within this many hull lengths of its dynamic center [-]."""
 _THICK = 0.3  # a strut stays in the hub's cross-section where r >= _THICK * max. radius
 _SAME_X = 0.05  # a left/right pair: hubs' x within _SAME_X * the larger rotor radius
 
@@ -360,6 +371,11 @@ def _fins(vehicle: Vehicle, hull: HullOutline) -> tuple[tuple[FinShape, ...], li
     return tuple(out), notes
 
 
+def _length(x: float, v: Vehicle) -> str:
+    value, unit = to_display(x, "length", v.display_units)
+    return f"{value:.3g} {unit}"
+
+
 def _center_points(analysis: HoverAnalysis) -> tuple[tuple[CenterPoint, ...], list[str]]:
     v = analysis.vehicle
     dc = analysis.batch.props.dc
@@ -372,11 +388,23 @@ def _center_points(analysis: HoverAnalysis) -> tuple[tuple[CenterPoint, ...], li
         CenterPoint("DC_lateral", "DC lat", "dynamic center, lateral-directional", lat),
     ]
     notes = []
-    ic = analysis.instant_centers_from_modes()
     for axis, base, what in (("longitudinal", lon, "pitch"), ("lateral", lat, "roll")):
-        h = ic[axis]
-        if h is None:
+        mode = next((m.mode for m in analysis.modes
+                     if m.axis == axis and m.mode.is_oscillatory), None)  # fmt: skip
+        if mode is None:
             notes.append(f"No oscillatory {axis} mode: no {what} instant center.")
+            continue
+        args = (0, 2, +1.0) if axis == "longitudinal" else (0, 1, -1.0)
+        ic = instant_center_height(mode.eigenvector, *args)
+        h, ratio = float(ic.height), float(ic.imaginary_ratio)
+        reach = IC_REACH * analysis.vehicle.hull.length
+        if not (np.isfinite(h) and abs(ratio) <= IC_MAX_IMAGINARY_RATIO and abs(h) <= reach):
+            notes.append(
+                f"The {mode.name} (zeta = {mode.damping_ratio:.2f}) has no well-defined pivot: "
+                f"the DC's translation is {abs(np.degrees(np.arctan(ratio))):.0f} deg out of "
+                f"phase with the rotation (Re(u/q) would put it {_length(abs(h), v)} "
+                f"{'above' if h > 0 else 'below'} the DC); its instant center is not drawn."
+            )
             continue
         pos = base + np.array([0.0, 0.0, -h])
         pts.append(CenterPoint(f"IC_{axis}", f"IC {axis[:3]}",
@@ -411,6 +439,8 @@ def vehicle_layout(analysis: HoverAnalysis) -> VehicleLayout:
     points, point_notes = _center_points(analysis)
     notes = list(v.notes) + fin_notes + point_notes
     if abs(hull.profile_volume - v.hull.volume) > 0.05 * v.hull.volume:
-        notes.append(f"The drawn hull's volume ({hull.profile_volume:.4g} m^3) differs from the "
-                     f"file's ({v.hull.volume:.4g} m^3) by more than 5 %.")  # fmt: skip
+        drawn, unit = to_display(hull.profile_volume, "volume", v.display_units)
+        given = to_display(v.hull.volume, "volume", v.display_units)[0]
+        notes.append(f"The drawn hull's volume ({drawn:.4g} {unit}) differs from the "
+                     f"file's ({given:.4g} {unit}) by more than 5 %.")  # fmt: skip
     return VehicleLayout(v, hull, fins, rotors, points, tuple(notes))
