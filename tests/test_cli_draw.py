@@ -102,3 +102,17 @@ def test_every_figure_option_checks_its_path_first(args, tmp_path, monkeypatch):
     option = args[-2]
     assert option in r.output and ("png or .svg" in r.output or "does not exist" in r.output)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_modes_of_a_vehicle_without_oscillations_are_refused_before_writing(tmp_path):
+    from hoverlta.model.loader import bundled_text
+
+    f = tmp_path / "unstable.toml"
+    f.write_text(bundled_text("birotor").replace('Z_B = "24.0 ft"', 'Z_B = "-5.0 ft"'))
+    r = _run(f, "--out", tmp_path / "v.png", "--modes", tmp_path / "m.png")
+    assert r.exit_code == 2, r.output
+    assert "no oscillatory mode" in r.output
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["unstable.toml"]
+    r = _run(f, "--out", tmp_path / "v.png")  # the views alone are fine
+    assert r.exit_code == 0, r.output
+    assert "no pitch instant center" in " ".join(r.output.split())

@@ -89,12 +89,13 @@ def _draw(vehicle, out, modes, centers, amplitude, snapshots, no_decay, payload,
     from hoverlta.plotting.mode_shapes import write_mode_shape_figure
     from hoverlta.plotting.vehicle import write_centers_figure, write_layout_figure
 
+    if modes is not None and not shapes:  # refuse before writing anything
+        raise problem("--modes", f"{v.name} has no oscillatory mode to draw (every root is "
+                      "real: see hoverlta analyze)")  # fmt: skip
     files = list(write_layout_figure(lay, out, units=system))
     if centers is not None:
         files += write_centers_figure(lay, centers, units=system)
     if modes is not None:
-        if not shapes:
-            raise problem("--modes", f"{v.name} has no oscillatory mode to draw")
         files += write_mode_shape_figure(shapes, modes, units=system)
     if output is OutputFormat.json:
         print_json({"files": [str(f) for f in files], "layout": lay.to_dict(),
