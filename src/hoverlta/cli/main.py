@@ -5,6 +5,7 @@ from __future__ import annotations
 import typer
 
 from hoverlta.cli import analyze as analyze_cmd
+from hoverlta.cli import check as check_cmd
 from hoverlta.cli import draw as draw_cmd
 from hoverlta.cli import mass as mass_cmd
 from hoverlta.cli import mix as mix_cmd
@@ -27,6 +28,7 @@ app.add_typer(vehicles_cmd.app, name="vehicles")
 app.command("mass")(mass_cmd.mass)
 app.command("analyze")(analyze_cmd.analyze_cmd)
 app.command("draw")(draw_cmd.draw_cmd)
+app.command("check")(check_cmd.check_cmd)
 app.command("reproduce")(reproduce_cmd.reproduce)
 app.command("report")(report_cmd.report_cmd)
 app.command("response")(response_cmd.response_cmd)

@@ -9,6 +9,7 @@ import typer
 from rich.markup import escape
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
+from hoverlta.cli.check import LimitOpt
 from hoverlta.cli.common import (
     FormatOpt,
     OutputFormat,
@@ -24,7 +25,7 @@ from hoverlta.cli.common import (
 from hoverlta.model.errors import problem
 
 
-def _run(vehicle, out, payload, output, units) -> None:
+def _run(vehicle, out, payload, output, units, limits) -> None:
     v = load_checked(vehicle, payload)
     out = out if out is not None else Path(f"{v.name}-report")
     parent = out.parent if str(out.parent) else Path(".")
@@ -43,16 +44,23 @@ def _run(vehicle, out, payload, output, units) -> None:
 
         result = build_vehicle_report(v, out, source=str(vehicle),
                                       units=None if units is None else units.value,
-                                      progress=progress)  # fmt: skip
+                                      progress=progress, limits=limits)  # fmt: skip
     if output is OutputFormat.json:
+        reqs = result.requirements
         print_json({"report": str(result.index), "figures": result.figures,
-                    "skipped": result.skipped, "seconds": result.seconds})  # fmt: skip
+                    "skipped": result.skipped, "seconds": result.seconds,
+                    "requirements": None if reqs is None else reqs.to_dict()})  # fmt: skip
         return
     c = console()
     for s in result.skipped:
         c.print(f"not drawn: {escape(s)}")
     c.print(f"{len(result.figures)} figure files, analysis.json, mass.json, layout.json; "
             f"{result.seconds:.1f} s")  # fmt: skip
+    if result.requirements is not None:
+        r = result.requirements
+        failed = [c.limit.text for c in r.checks if not c.passed]
+        c.print("requirements: all met" if not failed else
+                f"requirements not met: {escape(', '.join(failed))}")  # fmt: skip
     c.print(f"report: {escape(str(result.index))}")
 
 
@@ -65,6 +73,7 @@ def report_cmd(
     payload: PayloadOpt = None,
     output: FormatOpt = OutputFormat.table,
     units: UnitsOpt = None,
+    limit: LimitOpt = None,
 ) -> None:
     """Design-review report of a vehicle: drawings, masses, trim, modes, control, responses."""
-    run_guarded(_run, vehicle, out, payload, output, units)
+    run_guarded(_run, vehicle, out, payload, output, units, limit)

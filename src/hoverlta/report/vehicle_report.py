@@ -24,6 +24,7 @@ from hoverlta.analysis.hover import HoverAnalysis, analyze
 from hoverlta.analysis.layout import VehicleLayout, vehicle_layout
 from hoverlta.analysis.mass import MassResult, analyze_mass
 from hoverlta.analysis.mode_shapes import ModeShape, mode_shapes
+from hoverlta.analysis.requirements import Requirements, check_requirements
 from hoverlta.analysis.responses import step_responses
 from hoverlta.analysis.rows import json_ready
 from hoverlta.model.vehicle import Vehicle
@@ -75,6 +76,8 @@ class VehicleReport:
         Figure files written (PNG and SVG).
     skipped : list of str
         Figures left out, with the reason (e.g. a mixing the layout cannot form).
+    requirements : Requirements or None
+        The design requirements checked (``limits``), if any.
     seconds : float
         Wall time [s].
     """
@@ -82,6 +85,7 @@ class VehicleReport:
     out: Path
     figures: list[str] = field(default_factory=list)
     skipped: list[str] = field(default_factory=list)
+    requirements: Requirements | None = None
     seconds: float = 0.0
 
     @property
@@ -163,6 +167,7 @@ def build_vehicle_report(
     units: str | None = None,
     progress: Progress | None = None,
     workers: int | None = None,
+    limits: list[str] | None = None,
 ) -> VehicleReport:
     """Analyse ``vehicle`` and write its design-review report directory.
 
@@ -179,6 +184,9 @@ def build_vehicle_report(
         ``progress(step, done, total)``.
     workers : int, optional
         Processes drawing the figures (default: one per core, at most 4).
+    limits : list of str, optional
+        Design requirements ``COLUMN OP VALUE`` (:mod:`hoverlta.analysis.requirements`),
+        checked and tabulated first on the page; bad ones raise before anything is drawn.
 
     Returns
     -------
@@ -189,6 +197,7 @@ def build_vehicle_report(
     system = units or vehicle.display_units
     workers = default_workers() if workers is None else int(workers)
     report("analysing", 0, 1)
+    reqs = check_requirements(vehicle, list(limits)) if limits else None
     a = analyze(vehicle)
     mass = analyze_mass(vehicle)
     lay = vehicle_layout(a)
@@ -196,7 +205,7 @@ def build_vehicle_report(
     controls, skipped = response_controls(a)
     specs = _specs(ctx, controls)
     total = len(specs) + 2
-    result = VehicleReport(out=out, skipped=skipped)
+    result = VehicleReport(out=out, skipped=skipped, requirements=reqs)
     html_figs: dict[str, str] = {}
 
     def fill(tmp: Path) -> None:
@@ -210,7 +219,10 @@ def build_vehicle_report(
         (tmp / "analysis.json").write_text(json.dumps(json_ready(a.to_dict()), indent=2) + "\n")
         (tmp / "mass.json").write_text(json.dumps(json_ready(mass.to_dict()), indent=2) + "\n")
         (tmp / "layout.json").write_text(json.dumps(json_ready(lay.to_dict()), indent=2) + "\n")
-        (tmp / "index.html").write_text(_page(ctx, mass, source, html_figs, skipped),
+        if reqs is not None:
+            (tmp / "requirements.json").write_text(
+                json.dumps(json_ready(reqs.to_dict(system)), indent=2) + "\n")  # fmt: skip
+        (tmp / "index.html").write_text(_page(ctx, mass, source, html_figs, skipped, reqs),
                                         encoding="utf-8")  # fmt: skip
         report("writing the page", total, total)
 
@@ -220,7 +232,7 @@ def build_vehicle_report(
 
 
 def _page(ctx: _Context, mass: MassResult, source: str, figs: dict[str, str],
-          skipped: list[str]) -> str:  # fmt: skip
+          skipped: list[str], reqs: Requirements | None = None) -> str:  # fmt: skip
     a, system = ctx.analysis, ctx.system
     v = a.vehicle
     stamp = _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M UTC")
@@ -231,6 +243,7 @@ def _page(ctx: _Context, mass: MassResult, source: str, figs: dict[str, str],
         "degrees); analysis.json, mass.json and layout.json beside this page hold every number "
         "in SI units and radians.</p>",
         sec.summary(a, mass, system, source),
+        "" if reqs is None else sec.requirements(reqs, system),
         "<h2>Configuration</h2>",
         figs.get("geometry", ""),
         sec.mass_properties(mass, system),

@@ -11,11 +11,13 @@ import math
 
 from hoverlta.analysis.hover import HoverAnalysis
 from hoverlta.analysis.mass import MassResult
+from hoverlta.analysis.requirements import Requirements
 from hoverlta.model.display import derivative_display, to_display
 from hoverlta.report.html import esc, num, table
 
 __all__ = [
     "control_power",
+    "requirements",
     "derivatives",
     "mass_properties",
     "modes",
@@ -170,3 +172,27 @@ def control_power(a: HoverAnalysis, system: str) -> str:
         "method); n/a: the layout cannot form the mixing.</p>"
         + table(["mixing", *[r for r, _ in _RESPONSES]], rows)
     )
+
+
+def requirements(r: Requirements, system: str) -> str:
+    """The design requirements, pass or fail, first on the page."""
+    rows, classes = [], []
+    for c in r.checks:
+        rows.append(
+            [
+                esc(c.limit.shown(system)),
+                esc(c.shown_value(system)),
+                f'<span class="status">{"pass" if c.passed else "FAIL"}</span>',
+            ]
+        )
+        classes.append("agrees" if c.passed else "differs")
+    n_fail = sum(not c.passed for c in r.checks)
+    verdict = (
+        "every requirement is met"
+        if r.passed
+        else f"{n_fail} of {len(r.checks)} requirements are not met"
+    )
+    why = "" if r.reason is None else f'<p class="note">Cannot be trimmed: {esc(r.reason)}.</p>'
+    return (f"<h2>Design requirements</h2><p><b>{esc(verdict)}</b> (the figures of a sweep, "
+            "docs/sweeps.md section 4; a value that is not defined does not pass).</p>" + why
+            + table(["requirement", "value", "result"], rows, classes))  # fmt: skip

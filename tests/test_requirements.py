@@ -1,0 +1,106 @@
+"""Design requirements (``hoverlta check``, ``report --limit``) on one vehicle."""
+
+import json
+
+import pytest
+from typer.testing import CliRunner
+
+from hoverlta.analysis.hover import analyze
+from hoverlta.analysis.requirements import check_requirements, vehicle_figures
+from hoverlta.cli.main import app
+from hoverlta.model.errors import InputError
+from hoverlta.model.loader import load_vehicle
+
+runner = CliRunner()
+LBF = 4.4482216152605
+
+
+@pytest.fixture(scope="module")
+def tri():
+    return load_vehicle("trirotor")
+
+
+def test_the_figures_are_analyzes(tri):
+    values, reason = vehicle_figures(tri)
+    assert reason is None
+    a = analyze(tri)
+    modes = {m.mode.name: m.mode for m in a.modes}
+    assert values["pitch_damping_ratio"] == pytest.approx(
+        modes["pitch oscillation"].damping_ratio, rel=1e-9)  # fmt: skip
+    assert values["heave_time_constant"] == pytest.approx(modes["heave"].time_constant, rel=1e-9)
+    mt = a.max_thrust()
+    load = float(-a.batch.props.Z_A[0])
+    assert values["thrust_margin"] == pytest.approx(mt["trimmed"] - load, rel=1e-9)
+    coupled = {m.mode.name: m.mode for m in a.coupled_modes}
+    assert values["coupled_roll_damping_ratio"] == pytest.approx(
+        coupled["roll-sway oscillation"].damping_ratio, rel=1e-9)  # fmt: skip
+    r_dot = a.control_sensitivity()["differential_cyclic"]["r_dot"]
+    assert values["differential_cyclic_r_dot"] == pytest.approx(r_dot, rel=1e-9)
+
+
+def test_pass_fail_and_units(tri):
+    r = check_requirements(tri, ["pitch_damping_ratio>=0.05", "roll_damping_ratio>=0.05",
+                                 "thrust_margin>=5000 lbf", "thrust_margin>=7000 lbf",
+                                 "heave_time_constant<=1 min"])  # fmt: skip
+    assert [c.passed for c in r.checks] == [True, False, True, False, True]
+    assert not r.passed
+    assert r.checks[2].limit.value == pytest.approx(5000 * LBF)
+    assert r.checks[2].shown_value("us") == "6641 lbf"
+    d = r.to_dict("us")
+    assert d["passed"] is False and d["checks"][1]["shown"]["value"] == "0.02663"
+    assert check_requirements(tri, ["pitch_damping_ratio>=0.05"]).passed
+
+
+def test_an_undefined_value_never_passes():
+    # the birotor cannot form the geared collective (its two rotors are abeam the CG)
+    r = check_requirements(load_vehicle("birotor"), ["geared_collective_w_dot<=0",
+                                                     "geared_collective_w_dot>=0"])  # fmt: skip
+    assert [c.value for c in r.checks] == [None, None]
+    assert [c.passed for c in r.checks] == [False, False]
+
+
+@pytest.mark.parametrize(
+    "text, words",
+    [
+        ("pitch_dampin>=0.05", "did you mean 'pitch_damping_ratio'"),
+        ("thrust_margin>=3 s", "thrust_margin"),
+        ("pitch_damping_ratio=>0.05", "COLUMN OP VALUE"),
+    ],
+)
+def test_bad_requirements_are_input_errors(tri, text, words):
+    with pytest.raises(InputError) as info:
+        check_requirements(tri, [text])
+    assert words in info.value.message
+
+
+def test_cli_check_exit_codes(tmp_path):
+    ok = runner.invoke(app, ["check", "trirotor", "--limit", "pitch_damping_ratio>=0.05"])
+    assert ok.exit_code == 0, ok.output
+    assert "all requirements met" in ok.output
+    bad = runner.invoke(app, ["check", "trirotor", "--limit", "pitch_damping_ratio>=0.05",
+                              "--limit", "roll_damping_ratio>=0.05"])  # fmt: skip
+    assert bad.exit_code == 1, bad.output
+    assert "FAIL" in bad.output and "1 of 2 not met" in bad.output
+    js = runner.invoke(app, ["check", "quadrotor", "--limit", "thrust_margin>=4000 N",
+                             "-f", "json", "--units", "si"])  # fmt: skip
+    assert js.exit_code == 0, js.output
+    d = json.loads(js.stdout)
+    assert d["passed"] is True and d["checks"][0]["shown"]["requirement"].endswith("N")
+    for args in (["check", "trirotor"], ["check", "trirotor", "--limit", "nope>1"]):
+        r = runner.invoke(app, args)
+        assert r.exit_code == 2, r.output
+        assert "--limit" in r.output and "Traceback" not in r.output
+
+
+def test_report_with_requirements(tmp_path):
+    out = tmp_path / "r"
+    r = runner.invoke(app, ["report", "birotor", "--out", str(out), "--limit",
+                            "pitch_damping_ratio>=0.05"])  # fmt: skip
+    assert r.exit_code == 0, r.output
+    assert "requirements not met: pitch_damping_ratio>=0.05" in " ".join(r.output.split())
+    html = (out / "index.html").read_text()
+    assert "<h2>Design requirements</h2>" in html and "FAIL" in html
+    assert json.loads((out / "requirements.json").read_text())["passed"] is False
+    bad = runner.invoke(app, ["report", "birotor", "--out", str(tmp_path / "x"), "--limit",
+                              "nope>1"])  # fmt: skip
+    assert bad.exit_code == 2 and not (tmp_path / "x").exists()
