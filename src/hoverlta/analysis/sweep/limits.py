@@ -165,12 +165,12 @@ def no_column_error(name: str, columns, parameters, where: str) -> InputError:
     """
     close = difflib.get_close_matches(name, list(columns), n=3, cutoff=0.6)
     hint = f" (did you mean {' or '.join(repr(c) for c in close)}?)" if close else ""
-    params = ", ".join(parameters) if parameters else "none"
+    params = f"; parameters: {', '.join(parameters)}" if parameters else ""
     return InputError(
         [
             FieldProblem(
                 where,
-                f"no column {name!r} in the results{hint}; parameters: {params}; "
+                f"no column {name!r} in the results{hint}{params}; "
                 "figure columns: docs/sweeps.md section 4",
             )
         ]
