@@ -116,3 +116,15 @@ def test_modes_of_a_vehicle_without_oscillations_are_refused_before_writing(tmp_
     r = _run(f, "--out", tmp_path / "v.png")  # the views alone are fine
     assert r.exit_code == 0, r.output
     assert "no pitch instant center" in " ".join(r.output.split())
+
+
+def test_an_unwritable_output_is_an_error_not_a_traceback(tmp_path, monkeypatch):
+    import hoverlta.plotting.style as style
+
+    def denied(*args, **kwargs):
+        raise PermissionError(13, "Permission denied", str(tmp_path / "v.png"))
+
+    monkeypatch.setattr(style.tempfile, "mkstemp", denied)
+    r = _run("birotor", "--out", tmp_path / "v.png")
+    assert r.exit_code == 2, r.output
+    assert "Permission denied" in r.output and "Traceback" not in r.output

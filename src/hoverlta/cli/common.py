@@ -126,6 +126,11 @@ def run_guarded(fn, *args, **kwargs):
     except ValueError as exc:
         err_console().print(f"[bold red]error:[/] {escape(str(exc))}", soft_wrap=True)
         raise typer.Exit(EXIT_INPUT) from None
+    except OSError as exc:  # a path the user named cannot be read or written
+        where = f"{exc.filename}: " if exc.filename else ""
+        err_console().print(f"[bold red]error:[/] {escape(where + (exc.strerror or str(exc)))}",
+                            soft_wrap=True)  # fmt: skip
+        raise typer.Exit(EXIT_INPUT) from None
     except KeyboardInterrupt:
         err_console().print("interrupted")
         raise typer.Exit(130) from None
