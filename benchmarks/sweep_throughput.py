@@ -68,12 +68,12 @@ CHUNK = 65536
 _SPEC = None  # set in the parent before the workers fork
 
 
-def _engine_chunk(bounds: tuple[int, int]) -> int:
+def _engine_chunk(bounds: tuple[int, int], coupled: bool = False) -> int:
     """Arrays and engine for variants [start, stop); returns the feasible count."""
     start, stop = bounds
     vals = parameter_values(_SPEC, start, stop)
     arrays = chunk_arrays(_SPEC.bases[0], vals, stop - start)
-    return int(np.count_nonzero(evaluate_sweep(arrays).status == 0))
+    return int(np.count_nonzero(evaluate_sweep(arrays, coupled=coupled).status == 0))
 
 
 def _warm(_: int) -> int:
@@ -89,6 +89,14 @@ def engine_one_process(n: int) -> float:
     t = time.perf_counter()
     for b in _chunks(n):
         _engine_chunk(b)
+    return n / (time.perf_counter() - t)
+
+
+def engine_coupled_one_process(n: int) -> float:
+    """The engine with the coupled 8-state model (``coupled = true``), one process."""
+    t = time.perf_counter()
+    for b in _chunks(n):
+        _engine_chunk(b, coupled=True)
     return n / (time.perf_counter() - t)
 
 
@@ -169,18 +177,22 @@ def main() -> None:
     stack = np.concatenate([lon[0], lat[0]])
     stack = np.concatenate([stack] * max(1, 200_000 // stack.shape[0]))
     ctx = mp.get_context("fork")
-    rates: dict[str, list[float]] = {k: [] for k in ("engine", "engine1", "api", "control", "np")}
+    rates: dict[str, list[float]] = {
+        k: [] for k in ("engine", "engine1", "coupled1", "api", "control", "np")
+    }
     with ctx.Pool(args.processes) as pool:
         pool.map(_warm, range(args.processes), chunksize=1)
         for _ in range(args.repeats):  # interleaved: the machine is shared and noisy
             rates["engine"].append(engine_processes(pool, n))
             rates["engine1"].append(engine_one_process(min(n, 262_144)))
+            rates["coupled1"].append(engine_coupled_one_process(min(n, 65_536)))
             rates["api"].append(api_loop(spec, idx_api))
             rates["control"].append(control_loop(lon, lat))
             rates["np"].append(numpy_eigvals(stack))
     med = {k: statistics.median(v) for k, v in rates.items()}
     print(f"  engine, {args.processes} processes  {med['engine']:12,.0f} variants/s")
     print(f"  engine, 1 process     {med['engine1']:12,.0f} variants/s")
+    print(f"  engine, coupled model {med['coupled1']:12,.0f} variants/s  (1 process)")
     print(f"  analyze() loop        {med['api']:12,.1f} variants/s  ({args.api} variants)")
     print(f"  python-control loop   {med['control']:12,.0f} variants/s  ({args.control} variants,"
           " matrices given)")  # fmt: skip
@@ -189,6 +201,8 @@ def main() -> None:
     print(f"  engine / python-control loop = {med['engine'] / med['control']:,.0f}")
     print(f"  engine / numpy eigvals       = {med['engine'] / med['np']:.2f}  "
           f"(1 process: {med['engine1'] / med['np']:.2f})")  # fmt: skip
+    print(f"  coupled / decoupled engine   = {med['coupled1'] / med['engine1']:.3f}  (1 process); "
+          f"coupled / analyze loop = {med['coupled1'] / med['api']:,.0f}")  # fmt: skip
     result = {
         "engine_variants_per_s": med["engine"],
         "api_loop_variants_per_s": med["api"],
@@ -196,6 +210,7 @@ def main() -> None:
         "variants": n,
         "engine_processes": args.processes,
         "engine_1process_variants_per_s": med["engine1"],
+        "engine_coupled_1process_variants_per_s": med["coupled1"],
         "numpy_eigvals_variants_per_s": med["np"],
         "ratio_engine_over_python_control": med["engine"] / med["control"],
         "ratio_engine_over_api_loop": med["engine"] / med["api"],
