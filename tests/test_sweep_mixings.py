@@ -125,3 +125,25 @@ def test_evaluate_sweep_checks_the_weights_shape():
     w_dot = res.columns[user_mixing_column("one", "w_dot")][0]
     assert w_dot == pytest.approx(b[1, 0], rel=1e-9)  # row w_DC, input rotor 1 collective
     assert not math.isnan(w_dot)
+
+
+def test_the_control_picture_shows_the_files_mixings(tmp_path):
+    from typer.testing import CliRunner
+
+    from hoverlta.analysis.sweep.results import SweepResults
+    from hoverlta.cli.main import app
+    from hoverlta.plotting.sweep.control import CONTROL_PANELS, control_panels
+
+    (tmp_path / "q.toml").write_text(bundled_text("quadrotor") + MIXINGS)
+    spec = '[sweep]\nname = "m"\nbase = "q.toml"\n\n[[parameters]]\nname = "payload"\n'
+    (tmp_path / "s.toml").write_text(spec + 'values = ["2000 lbf", "8000 lbf"]\n')
+    run = CliRunner()
+    r = run.invoke(app, ["sweep", str(tmp_path / "s.toml"), "--out", str(tmp_path / "r.parquet")])
+    assert r.exit_code == 0, r.output
+    panels = control_panels(SweepResults(tmp_path / "r.parquet"))
+    assert [c for c, _ in panels] == [c for c, _ in CONTROL_PANELS[:-1]] + [
+        "mixing.pitch.q_dot", "mixing.yaw.r_dot", "thrust_margin"]  # fmt: skip
+    r = run.invoke(app, ["sweep-plot", str(tmp_path / "r.parquet"), "--x", "payload",
+                         "--kind", "control", "--out", str(tmp_path / "c.png")])  # fmt: skip
+    assert r.exit_code == 0, r.output
+    assert (tmp_path / "c.png").stat().st_size > 20_000

@@ -1,13 +1,21 @@
-"""The ``control`` picture: control power of the Table 2 mixings and the heave thrust margin."""
+"""The ``control`` picture: control power of the Table 2 mixings and the heave thrust margin.
+
+With results of a base vehicle that has its own ``[[mixings]]``, each of them
+(up to :data:`MAX_FILE_MIXINGS`) gets a panel of its largest response.
+"""
 
 from __future__ import annotations
+
+import math
+
+import numpy as np
 
 from hoverlta.analysis.sweep.results import SweepResults, numeric_column
 from hoverlta.plotting.sweep.curves import draw_groups
 from hoverlta.plotting.sweep.layout import figure_title, new_figure, tidy_ticks
 from hoverlta.plotting.sweep.maps import draw_map
 
-__all__ = ["CONTROL_PANELS", "control_figure"]
+__all__ = ["CONTROL_PANELS", "MAX_FILE_MIXINGS", "control_figure", "control_panels"]
 
 CONTROL_PANELS = (
     ("collective_w_dot", "heave: collective"),
@@ -16,6 +24,40 @@ CONTROL_PANELS = (
     ("differential_cyclic_r_dot", "yaw: differential cyclic"),
     ("thrust_margin", "heave thrust margin (trimmed max thrust - load)"),
 )
+
+
+MAX_FILE_MIXINGS = 4
+_PREFIX = "mixing."
+
+
+def control_panels(d: SweepResults) -> list[tuple[str, str]]:
+    """The panels: :data:`CONTROL_PANELS` with the vehicle file's mixings before the margin.
+
+    Each file mixing (columns ``mixing.<name>.<acceleration>``) is shown by the
+    response with the largest median magnitude over the selected variants.
+
+    Parameters
+    ----------
+    d : SweepResults
+
+    Returns
+    -------
+    list of (str, str)
+        (column, description) per panel.
+    """
+    names = [f.name for f in d.schema]
+    mixes = list(dict.fromkeys(n[len(_PREFIX):n.rindex(".")] for n in names
+                               if n.startswith(_PREFIX) and n.count(".") >= 2))  # fmt: skip
+    extra = []
+    for mix in mixes[:MAX_FILE_MIXINGS]:
+        cols = [n for n in names if n.startswith(f"{_PREFIX}{mix}.")]
+        sizes = []
+        for c in cols:
+            v = np.abs(numeric_column(d, c, "--kind"))
+            sizes.append(float(np.nanmedian(v)) if np.any(np.isfinite(v)) else -1.0)
+        best = cols[int(np.argmax(sizes))]
+        extra.append((best, f"{mix} (vehicle file mixing)"))
+    return [*CONTROL_PANELS[:-1], *extra, CONTROL_PANELS[-1]]
 
 
 def control_figure(d: SweepResults, x: str, y: str | None, groups, title: str | None):
@@ -41,11 +83,13 @@ def control_figure(d: SweepResults, x: str, y: str | None, groups, title: str | 
     -------
     matplotlib.figure.Figure
     """
+    panels = control_panels(d)
     if y is not None:
-        fig = new_figure(11.0, 9.6)
-        axes = fig.subplots(3, 2).ravel()
+        rows = math.ceil(len(panels) / 2)
+        fig = new_figure(11.0, 3.2 * rows)
+        axes = fig.subplots(rows, 2).ravel()
         xs, ys = numeric_column(d, x, "--x"), numeric_column(d, y, "--y")
-        for ax, (col, what) in zip(axes, CONTROL_PANELS, strict=False):
+        for ax, (col, what) in zip(axes, panels, strict=False):
             v = numeric_column(d, col, "--kind")
             why = "cannot hover" if col == "thrust_margin" else "the layout cannot form this mixing"
             draw_map(fig, ax, xs, ys, v, f"[{d.display(col)[1]}]", why=why)
@@ -53,7 +97,8 @@ def control_figure(d: SweepResults, x: str, y: str | None, groups, title: str | 
             tidy_ticks(ax)
             ax.set_xlabel(d.label(x))
             ax.set_ylabel(d.label(y))
-        axes[-1].axis("off")
+        for ax in axes[len(panels) :]:
+            ax.axis("off")
         fig.suptitle(
             figure_title(
                 d, "control power per degree of control (blank: not defined or cannot hover)", title
@@ -61,11 +106,11 @@ def control_figure(d: SweepResults, x: str, y: str | None, groups, title: str | 
             fontsize=11,
         )
         return fig
-    fig = new_figure(8.0, 10.5)
-    axes = fig.subplots(len(CONTROL_PANELS), 1, sharex=True)
+    fig = new_figure(8.0, 2.1 * len(panels))
+    axes = fig.subplots(len(panels), 1, sharex=True)
     xs = numeric_column(d, x, "--x")
     scattered = d.scattered(x)
-    for ax, (col, what) in zip(axes, CONTROL_PANELS, strict=True):
+    for ax, (col, what) in zip(axes, panels, strict=True):
         v = numeric_column(d, col, "--kind")
         why = "cannot hover" if col == "thrust_margin" else "the layout cannot form this mixing"
         draw_groups(ax, xs, v, groups, what, scattered, why)
