@@ -62,18 +62,22 @@ class AddedMasses:
 
     @property
     def hull_translational(self) -> np.ndarray:
+        """Hull added masses along body x, y, z, ``[M_Ax, M_Ay, M_Az]``, at the CB ``r_B`` [kg]."""
         return np.array([self.M_Ax.used, self.M_Ay.used, self.M_Az.used])
 
     @property
     def hull_rotational(self) -> np.ndarray:
+        """Hull added inertias about its centre in roll, pitch, yaw, ``[0, I_A, I_A]`` [kg m^2]."""
         return np.array([0.0, self.I_A.used, self.I_A.used])
 
     @property
     def tail_translational(self) -> np.ndarray:
+        """Tail added masses along body x, y, z, ``[0, M_AT, M_AT]``, at ``r_T`` [kg]."""
         return np.array([0.0, self.M_AT.used, self.M_AT.used])
 
     @property
     def tail_rotational(self) -> np.ndarray:
+        """Tail added inertias about its centre in roll, pitch, yaw [kg m^2]."""
         return np.array([v.used for v in self.I_T])
 
     @property

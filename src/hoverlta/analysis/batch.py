@@ -90,6 +90,7 @@ class VehicleArrays:
 
     @property
     def size(self) -> int:
+        """Number of vehicles (variants) in the batch [-]."""
         return int(self.mass.shape[0])
 
     def take(self, index) -> VehicleArrays:

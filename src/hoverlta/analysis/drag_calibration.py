@@ -69,6 +69,7 @@ class DragCalibration:
     calibration_note: str
 
     def to_dict(self) -> dict:
+        """JSON-ready dictionary of the attributes (SI)."""
         return {
             "drag_area": self.drag_area,
             "drag_coefficient": self.drag_coefficient,

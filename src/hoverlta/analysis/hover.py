@@ -46,6 +46,7 @@ class ModeResult:
     mode: Mode
 
     def to_dict(self) -> dict:
+        """JSON-ready mode (SI, rad): eigenvalue ``[re, im]`` [1/s]; ``None`` where undefined."""
         m = self.mode
         return {
             "axis": self.axis,
@@ -93,6 +94,7 @@ class HoverAnalysis:
 
     @property
     def n(self) -> int:
+        """Number of rotors [-]."""
         return len(self.vehicle.rotors)
 
     @property

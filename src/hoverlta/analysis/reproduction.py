@@ -62,6 +62,7 @@ class PublishedValue:
 
     @property
     def value(self) -> float:
+        """The published value as a number, in the paper's ``unit``."""
         return float(self.text)
 
     @property
@@ -118,9 +119,11 @@ class Comparison:
 
     @property
     def difference(self) -> float | None:
+        """hoverlta's value minus the paper's, in the paper's unit; ``None`` if not computed."""
         return None if self.hoverlta is None else self.hoverlta - self.paper
 
     def to_dict(self) -> dict:
+        """JSON-ready dictionary of the fields plus ``difference`` (the paper's units)."""
         out = asdict(self)
         out["difference"] = self.difference
         return out
@@ -136,6 +139,23 @@ class Context:
     def hover(
         self, cfg: str, setting: str = "default", payload: str | None = None
     ) -> HoverAnalysis:
+        """The hover analysis of a bundled configuration, computed once.
+
+        Parameters
+        ----------
+        cfg : str
+            ``"bi"``, ``"tri"`` or ``"quad"`` (keys of :data:`CONFIGS`).
+        setting : str
+            ``"default"`` (hoverlta's model) or ``"paper"`` (the paper's method),
+            keys of :data:`SETTINGS`.
+        payload : str, optional
+            Payload override as a mass or a weight (``"2000 kg"``, ``"5000 lbf"``);
+            ``None`` keeps the file's.
+
+        Returns
+        -------
+        HoverAnalysis
+        """
         key = ("hover", cfg, setting, payload)
         if key not in self._cache:
             self._progress(f"analysing {CONFIGS[cfg]} ({setting}, payload {payload or 'file'})")
@@ -144,6 +164,17 @@ class Context:
         return self._cache[key]
 
     def mass(self, setting: str = "default") -> MassResult:
+        """Mass properties of the bundled birotor, computed once.
+
+        Parameters
+        ----------
+        setting : str
+            ``"default"`` or ``"paper"``: selects the dynamic-center convention.
+
+        Returns
+        -------
+        MassResult
+        """
         key = ("mass", setting)
         if key not in self._cache:
             v = load_vehicle("birotor").with_options(
@@ -157,6 +188,26 @@ class Context:
         return published_values()[id_].value
 
     def mode(self, cfg: str, axis: str, name: str):
+        """One named mode of a configuration (default setting, the file's payload).
+
+        Parameters
+        ----------
+        cfg : str
+            ``"bi"``, ``"tri"`` or ``"quad"``.
+        axis : str
+            ``"longitudinal"`` or ``"lateral"``.
+        name : str
+            Mode name, e.g. ``"heave"`` or ``"pitch oscillation"``.
+
+        Returns
+        -------
+        hoverlta.core.modes.Mode
+
+        Raises
+        ------
+        KeyError
+            If the configuration has no such mode.
+        """
         for m in self.hover(cfg).modes:
             if m.axis == axis and m.mode.name == name:
                 return m.mode
@@ -401,12 +452,14 @@ class Reproduction:
 
     @cached_property
     def counts(self) -> dict[str, int]:
+        """Number of comparisons by status (``"agrees"``, ``"differs"``, ...) [-]."""
         out: dict[str, int] = {}
         for c in self.comparisons:
             out[c.status] = out.get(c.status, 0) + 1
         return out
 
     def to_dict(self) -> dict:
+        """JSON-ready dictionary: ``counts`` and every comparison (the paper's units)."""
         return {"counts": self.counts, "comparisons": [c.to_dict() for c in self.comparisons]}
 
 

@@ -57,6 +57,7 @@ class ControlInput:
     description: str = ""
 
     def to_dict(self) -> dict:
+        """JSON-ready dictionary; per-rotor weights by control [rad per unit]."""
         return {
             "name": self.name,
             "kind": self.kind,
@@ -186,9 +187,21 @@ class ResponseSet:
 
     @property
     def labels(self) -> list[str]:
+        """Labels of the responses, in order."""
         return [r.label for r in self.responses]
 
     def to_dict(self, every: int = 1) -> dict:
+        """JSON-ready dictionary of the set and its responses (SI).
+
+        Parameters
+        ----------
+        every : int
+            Keep every k-th time sample of each response [-].
+
+        Returns
+        -------
+        dict
+        """
         return {
             "title": self.title,
             "figure": self.figure,

@@ -44,6 +44,7 @@ class RotorReport:
     rotors: tuple[dict, ...]
 
     def to_dict(self) -> dict:
+        """JSON-ready dictionary (SI, rad) with the payload weight [N]."""
         return {
             "vehicle": self.vehicle,
             "units": "SI; angles in radians",

@@ -71,6 +71,7 @@ class TrimPoint:
         return 2.0 * self.C_T_wbar / (self.solidity * self.lift_slope)
 
     def to_dict(self) -> dict:
+        """JSON-ready dictionary of the fields and the normalised derivatives (SI, rad)."""
         return {
             "configuration": self.configuration,
             "rotors": list(self.rotors),

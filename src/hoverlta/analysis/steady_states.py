@@ -104,6 +104,7 @@ class VerticalSteadyCurve:
     drag: DragCalibration
 
     def to_dict(self) -> dict:
+        """JSON-ready dictionary (SI, rad; NaN as None)."""
         return {
             "vehicle": self.vehicle,
             "collective": _vec(self.collective),
@@ -187,6 +188,7 @@ class GustBalance:
     drag: DragCalibration
 
     def to_dict(self) -> dict:
+        """JSON-ready dictionary (SI, rad; NaN as None)."""
         return {
             "vehicle": self.vehicle,
             "lateral_cyclic": _vec(self.lateral_cyclic),
@@ -235,6 +237,7 @@ class SteadyStateCurves:
     calibration_note: str
 
     def to_dict(self) -> dict:
+        """JSON-ready dictionary of both curves (SI, rad; NaN as None)."""
         return {
             "units": "SI: rad, m/s, kg, m^2",
             "vertical": self.vertical.to_dict(),

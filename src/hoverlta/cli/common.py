@@ -23,11 +23,15 @@ EXIT_INPUT = 2
 
 
 class OutputFormat(StrEnum):
+    """``--format``: ``table`` (terminal tables) or ``json`` (SI, radians)."""
+
     table = "table"
     json = "json"
 
 
 class UnitSystem(StrEnum):
+    """``--units``: display units of the tables, ``si`` or ``us`` (US customary)."""
+
     si = "si"
     us = "us"
 
@@ -51,10 +55,22 @@ UnitsOpt = Annotated[
 
 
 def console() -> Console:
+    """A rich console on stdout, without automatic highlighting.
+
+    Returns
+    -------
+    rich.console.Console
+    """
     return Console(highlight=False)
 
 
 def err_console() -> Console:
+    """A rich console on stderr (messages and errors), without automatic highlighting.
+
+    Returns
+    -------
+    rich.console.Console
+    """
     return Console(stderr=True, highlight=False)
 
 
@@ -64,6 +80,20 @@ def print_json(data: Any) -> None:
 
 
 def fmt(x: float | None, digits: int = 5) -> str:
+    """A number for a table cell: ``digits`` significant digits.
+
+    Parameters
+    ----------
+    x : float or None
+        The value, already in its display unit.
+    digits : int
+        Significant digits [-].
+
+    Returns
+    -------
+    str
+        ``"-"`` for ``None`` or a non-finite value, ``"0"`` for zero.
+    """
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
         return "-"
     if x == 0:

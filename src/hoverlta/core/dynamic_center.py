@@ -55,18 +55,37 @@ class DynamicCenter:
 
     @property
     def X_DC(self) -> NDArray[np.float64]:
+        """Longitudinal DC distance aft of the CG, ``T[w, q]`` [m] (paper Eq. 4).
+
+        Positive aft; the body-axis x of the DC is ``-X_DC`` (Eq. 6:
+        ``w_dot_DC = w_dot + X_DC q_dot``).
+        """
         return self.transform[..., W, Q]
 
     @property
     def Z_DC(self) -> NDArray[np.float64]:
+        """Longitudinal DC height above the CG, ``-T[u, q]`` [m] (paper Eq. 4).
+
+        Positive up; the body-axis z (down) of the DC is ``-Z_DC`` (Eq. 6:
+        ``u_dot_DC = u_dot - Z_DC q_dot``).
+        """
         return -self.transform[..., U, Q]
 
     @property
     def X_DC_lateral(self) -> NDArray[np.float64]:
+        """Lateral-directional DC distance aft of the CG, X*_DC = ``-T[v, r]`` [m] (paper Eq. 5).
+
+        Positive aft; the body-axis x of the DC is ``-X_DC_lateral`` (Eq. 6:
+        ``v_dot_DC = v_dot - X*_DC r_dot + Z*_DC p_dot``).
+        """
         return -self.transform[..., V, R]
 
     @property
     def Z_DC_lateral(self) -> NDArray[np.float64]:
+        """Lateral-directional DC height above the CG, Z*_DC = ``T[v, p]`` [m] (paper Eq. 5).
+
+        Positive up; the body-axis z (down) of the DC is ``-Z_DC_lateral`` (Eq. 6).
+        """
         return self.transform[..., V, P]
 
     @property

@@ -43,6 +43,7 @@ class InputError(ValueError):
 
     @property
     def message(self) -> str:
+        """All problems as one text, after ``"<source>: "``; several: a count, then one per line."""
         head = f"{self.source}: " if self.source else ""
         lines = [str(p) for p in self.problems]
         if len(lines) == 1:

@@ -63,6 +63,8 @@ PayloadMass = Annotated[float, BeforeValidator(_payload)]
 
 
 class VehicleSection(BaseModel):
+    """The ``[vehicle]`` table: name, display units and model options (docs/vehicle-file.md)."""
+
     model_config = STRICT
     name: str = Field(min_length=1)
     description: str = ""
@@ -73,6 +75,8 @@ class VehicleSection(BaseModel):
 
 
 class AtmosphereSection(BaseModel):
+    """The ``[atmosphere]`` table: air density or altitude, exactly one (docs/vehicle-file.md)."""
+
     model_config = STRICT
     density: PositiveDensity | None = None
     altitude: Altitude | None = None
@@ -85,6 +89,8 @@ class AtmosphereSection(BaseModel):
 
 
 class HullSection(BaseModel):
+    """The ``[hull]`` table: length, maximum diameter, volume and shape (docs/vehicle-file.md)."""
+
     model_config = STRICT
     length: PositiveLength
     max_diameter: PositiveLength
@@ -127,6 +133,8 @@ def _check_profile(profile: list[tuple[float, float]]) -> None:
 
 
 class MassSection(BaseModel):
+    """The ``[mass]`` table: empty weight or mass, payload and inertias (docs/vehicle-file.md)."""
+
     model_config = STRICT
     empty_weight: PositiveForce | None = None
     empty_mass: PositiveMass | None = None
@@ -144,6 +152,8 @@ class MassSection(BaseModel):
 
 
 class BuoyancySection(BaseModel):
+    """The ``[buoyancy]`` table: buoyant force or gas lift, and the CB (docs/vehicle-file.md)."""
+
     model_config = STRICT
     buoyant_force: NonNegativeForce | None = None
     gas_volume: PositiveVolume | None = None
@@ -164,6 +174,8 @@ class BuoyancySection(BaseModel):
 
 
 class AddedMassSection(BaseModel):
+    """Optional ``[added_mass]`` table: hull added-mass overrides (docs/vehicle-file.md)."""
+
     model_config = STRICT
     M_Ax: NonNegativeMass | None = None
     M_Ay: NonNegativeMass | None = None
@@ -172,6 +184,8 @@ class AddedMassSection(BaseModel):
 
 
 class FinsSection(BaseModel):
+    """The optional ``[tail.fins]`` table: tail fin geometry (docs/vehicle-file.md)."""
+
     model_config = STRICT
     root_chord: PositiveLength
     tip_chord: NonNegativeLength
@@ -185,6 +199,8 @@ Axis = Literal["roll", "pitch", "yaw"]
 
 
 class TailSection(BaseModel):
+    """The ``[tail]`` table: tail arm and added masses (docs/vehicle-file.md)."""
+
     model_config = STRICT
     arm: Length
     added_mass: NonNegativeMass | None = None
@@ -219,6 +235,8 @@ class RotorDefaults(BaseModel):
 
 
 class RotorSection(BaseModel):
+    """A ``[[rotors]]`` table, ``[rotor_defaults]`` merged in (docs/vehicle-file.md)."""
+
     model_config = STRICT
     name: str = Field(min_length=1)
     x: Length
@@ -267,6 +285,8 @@ ControlMap = dict[str, Annotated[float, BeforeValidator(_gearing)]]
 
 
 class MixingSection(BaseModel):
+    """One ``[[mixings]]`` table: a named mixing's control weights (docs/vehicle-file.md)."""
+
     model_config = STRICT
     name: str = Field(min_length=1)
     description: str = ""

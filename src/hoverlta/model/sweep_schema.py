@@ -21,6 +21,8 @@ Raw = str | int | float
 
 
 class SweepSection(BaseModel):
+    """The ``[sweep]`` table: name, base vehicle, seed, samples, chunks (docs/sweeps.md)."""
+
     model_config = STRICT
     name: str = Field(min_length=1)
     description: str = ""
@@ -35,6 +37,8 @@ class SweepSection(BaseModel):
 
 
 class ParameterSection(BaseModel):
+    """One ``[[parameters]]`` table: a grid, list or random parameter (docs/sweeps.md)."""
+
     model_config = STRICT
     name: str = Field(min_length=1)
     # grid
@@ -56,6 +60,8 @@ class ParameterSection(BaseModel):
 
 
 class SweepFile(BaseModel):
+    """A whole sweep file: its ``[sweep]`` table and ``[[parameters]]`` tables (docs/sweeps.md)."""
+
     model_config = STRICT
     sweep: SweepSection
     parameters: list[ParameterSection] = Field(min_length=1)

@@ -278,6 +278,7 @@ class Vehicle:
 
     @property
     def rotor_names(self) -> tuple[str, ...]:
+        """Names of the rotors, in file order."""
         return tuple(r.name for r in self.rotors)
 
     def mixing_weights(self) -> dict[str, np.ndarray]:

@@ -49,6 +49,7 @@ class ReportResult:
 
     @property
     def index(self) -> Path:
+        """The report's page, ``<out>/index.html``."""
         return self.out / "index.html"
 
 

@@ -28,10 +28,35 @@ code { background: #f3f3f3; padding: 0 0.2em; }
 
 
 def esc(text: object) -> str:
+    """``str(text)`` escaped for HTML, quotes included.
+
+    Parameters
+    ----------
+    text : object
+        Anything; converted with ``str``.
+
+    Returns
+    -------
+    str
+    """
     return html.escape(str(text), quote=True)
 
 
 def num(x: float | None, digits: int = 4) -> str:
+    """A number for a table cell: ``digits`` significant digits, escaped.
+
+    Parameters
+    ----------
+    x : float or None
+        The value, in the unit of its column.
+    digits : int
+        Significant digits [-].
+
+    Returns
+    -------
+    str
+        ``"&ndash;"`` for ``None`` or a non-finite value, ``"0"`` for zero.
+    """
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
         return "&ndash;"
     if x == 0:
@@ -68,6 +93,19 @@ def figure(png: Path, caption: str, svg_name: str | None = None) -> str:
 
 
 def page(title: str, body: str) -> str:
+    """A complete, self-contained HTML page with the report's CSS.
+
+    Parameters
+    ----------
+    title : str
+        Page title (escaped here).
+    body : str
+        The page's HTML, inserted as given.
+
+    Returns
+    -------
+    str
+    """
     return (
         f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">'
         f"<title>{esc(title)}</title><style>{CSS}</style></head><body>{body}</body></html>"

@@ -22,6 +22,18 @@ def _by_id(rep: Reproduction) -> dict[str, Comparison]:
 
 
 def summary(rep: Reproduction) -> str:
+    """The summary: how many published values agree, differ, are inputs or are not computed.
+
+    Parameters
+    ----------
+    rep : Reproduction
+        The comparison with the paper.
+
+    Returns
+    -------
+    str
+        HTML: a heading and its content.
+    """
     c = rep.counts
     computed = c.get("agrees", 0) + c.get("differs", 0)
     return (
@@ -48,6 +60,20 @@ def _cmp_cells(c: Comparison) -> list[str]:
 
 
 def table1(rep: Reproduction, ctx: Context) -> str:
+    """Table 1: maximum thrust from 2500 installed hp, paper beside hoverlta [lb].
+
+    Parameters
+    ----------
+    rep : Reproduction
+        The comparison with the paper.
+    ctx : Context
+        The shared analyses.
+
+    Returns
+    -------
+    str
+        HTML: a heading and its content.
+    """
     by = _by_id(rep)
     rows = []
     for cfg, name in CONFIGS.items():
@@ -93,6 +119,20 @@ _T2_ROWS = [
 
 
 def table2(rep: Reproduction, ctx: Context) -> str:
+    """Table 2: control sensitivity at full payload [ft/s^2/deg, deg/s^2/deg].
+
+    Parameters
+    ----------
+    rep : Reproduction
+        The comparison with the paper.
+    ctx : Context
+        The shared analyses.
+
+    Returns
+    -------
+    str
+        HTML: a heading and its content.
+    """
     by = _by_id(rep)
     rows, classes = [], []
     for label, mix, resp, resp_label in _T2_ROWS:
@@ -133,6 +173,18 @@ def _default_t2(ctx: Context, mix: str, resp: str, cfg: str) -> float | None:
 
 
 def modes(ctx: Context) -> str:
+    """The modes of every configuration (default setting) with their eigenvalues [1/s].
+
+    Parameters
+    ----------
+    ctx : Context
+        The shared analyses.
+
+    Returns
+    -------
+    str
+        HTML: a heading and its content.
+    """
     rows = []
     for cfg, name in CONFIGS.items():
         for m in ctx.hover(cfg).modes:
@@ -174,6 +226,18 @@ def modes(ctx: Context) -> str:
 
 
 def centers(ctx: Context) -> str:
+    """Dynamic and instant centers of every configuration, default and paper settings [ft].
+
+    Parameters
+    ----------
+    ctx : Context
+        The shared analyses.
+
+    Returns
+    -------
+    str
+        HTML: a heading and its content.
+    """
     rows = []
     for cfg, name in CONFIGS.items():
         for setting in ("default", "paper"):
@@ -217,6 +281,18 @@ def centers(ctx: Context) -> str:
 
 
 def all_values(rep: Reproduction) -> str:
+    """Every published value beside hoverlta's, with its status, setting and reason.
+
+    Parameters
+    ----------
+    rep : Reproduction
+        The comparison with the paper.
+
+    Returns
+    -------
+    str
+        HTML: a heading and its content.
+    """
     rows, classes = [], []
     for c in rep.comparisons:
         rows.append(

@@ -90,6 +90,7 @@ class VehicleReport:
 
     @property
     def index(self) -> Path:
+        """The report's page, ``<out>/index.html``."""
         return self.out / "index.html"
 
 

@@ -72,6 +72,7 @@ class MixingStatement:
         )
 
     def to_dict(self) -> dict:
+        """JSON-ready dictionary (``value`` SI in ``unit``; NaN as None)."""
         return {
             "key": self.key,
             "configuration": self.configuration,

@@ -105,6 +105,7 @@ class EngineResult:
 
     @property
     def feasible(self) -> NDArray[np.bool_]:
+        """Where a variant is feasible (status 0), bool array of shape (N,)."""
         return self.status == OK
 
     @property

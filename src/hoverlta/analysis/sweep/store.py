@@ -178,6 +178,17 @@ class PartStore:
         return chunks_on_disk(self.out, self.spec)
 
     def part(self, index: int) -> Path:
+        """The part file of one chunk, ``<out>.parts/part-<index>.parquet``.
+
+        Parameters
+        ----------
+        index : int
+            Chunk index [-].
+
+        Returns
+        -------
+        pathlib.Path
+        """
         return part_path(self.dir, index)
 
     def write(self, index: int, table: pa.Table) -> None:
