@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
+from rich.markup import escape
 from rich.progress import (
     BarColumn,
     MofNCompleteColumn,
@@ -39,8 +40,40 @@ class _Rate(ProgressColumn):
         return Text("-- variants/s" if not speed else f"{speed:,.0f} variants/s")
 
 
-def _variant(spec, index: int) -> None:
-    """Print one variant's parameters and its ``hoverlta analyze`` result (JSON)."""
+def _write_variant(spec, index: int, vehicle, path: str) -> None:
+    """Write variant ``index``'s vehicle file atomically (SI units, reads back exactly)."""
+    import os
+    import tempfile
+
+    from hoverlta.analysis.sweep.variants import variant_values
+    from hoverlta.model.writer import vehicle_to_toml
+
+    target = Path(path)
+    if target.suffix.lower() != ".toml":
+        raise InputError([FieldProblem("--vehicle-file", f"{path!r}: must end in .toml")])
+    parent = target.parent if str(target.parent) else Path(".")
+    if not parent.is_dir():
+        raise InputError([FieldProblem("--vehicle-file", f"the directory {str(parent)!r} "
+                                       "does not exist")])  # fmt: skip
+    values = ", ".join(f"{k} = {v!r}" for k, v in variant_values(spec, index).items())
+    text = vehicle_to_toml(vehicle, f"Variant {index} of the sweep {spec.name!r} "
+                           f"({spec.source}); parameters (SI): {values}")  # fmt: skip
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, target)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _variant(spec, index: int, vehicle_file: str | None = None) -> None:
+    """Print one variant's parameters and its ``hoverlta analyze`` result (JSON).
+
+    With ``vehicle_file``, also write the variant as a vehicle file.
+    """
     from hoverlta.analysis.hover import analyze
     from hoverlta.analysis.sweep.variants import variant_values, variant_vehicle
     from hoverlta.model.feasibility import check_trimmable
@@ -48,6 +81,10 @@ def _variant(spec, index: int) -> None:
     if not 0 <= index < spec.size:
         raise InputError([FieldProblem("--variant", f"must be in 0 .. {spec.size - 1}")])
     vehicle = variant_vehicle(spec, index)
+    if vehicle_file is not None:
+        _write_variant(spec, index, vehicle, vehicle_file)
+        err_console().print(f"wrote {escape(vehicle_file)} (variant {index})")
+        return
     check_trimmable(vehicle)
     print_json(
         {
@@ -59,14 +96,17 @@ def _variant(spec, index: int) -> None:
 
 
 def _sweep(
-    spec_path, out, scheduler, workers, restart, overwrite, chunk_size, progress, as_json, variant
-):
+    spec_path, out, scheduler, workers, restart, overwrite, chunk_size, progress, as_json, variant,
+    vehicle_file=None,
+):  # fmt: skip
     from hoverlta.analysis.sweep.runner import run_sweep
     from hoverlta.model.sweep_spec import load_sweep
 
     spec = load_sweep(spec_path)
+    if vehicle_file is not None and variant is None:
+        raise InputError([FieldProblem("--vehicle-file", "needs --variant I")])
     if variant is not None:
-        _variant(spec, variant)
+        _variant(spec, variant, vehicle_file)
         return
     if out is None:
         raise InputError([FieldProblem("--out", "missing option: the results file (.parquet)")])
@@ -188,6 +228,14 @@ def sweep(
             "--variant", help="Print variant I's parameters and its analyze JSON instead."
         ),
     ] = None,
+    vehicle_file: Annotated[
+        str | None,
+        typer.Option(
+            "--vehicle-file",
+            help="With --variant: write that variant as a vehicle "
+            "file (.toml) for analyze, draw, report.",
+        ),
+    ] = None,
 ) -> None:
     """Evaluate every variant of a sweep (trim, derivatives, modes, control power) to a file.
 
@@ -206,6 +254,7 @@ def sweep(
         progress,
         as_json,
         variant,
+        vehicle_file,
     )
 
 
