@@ -85,7 +85,8 @@ def test_a_failed_run_keeps_the_old_report(tmp_path, monkeypatch):
     def boom(ctx, stem):
         raise RuntimeError("figure failed")
 
-    monkeypatch.setattr(vr, "_specs", lambda ctx, controls: [vr._Spec("x", "x", "x", "x", boom)])
+    spec = vr.FigureSpec("x", "x", "x", "x", boom)
+    monkeypatch.setattr(vr, "_specs", lambda ctx, controls: [spec])
     with pytest.raises(RuntimeError, match="figure failed"):
         vr.build_vehicle_report(load_vehicle("birotor"), out, workers=1)
     assert (out / "index.html").read_text() == "old"

@@ -15,6 +15,7 @@ import numpy as np
 
 from hoverlta.analysis.batch import BatchResult, evaluate, vehicle_arrays
 from hoverlta.analysis.rows import finite_or_none
+from hoverlta.core.instant_center import InstantCenter
 from hoverlta.core.linear_model import (
     ACCELERATIONS,
     CONTROLS,
@@ -159,18 +160,30 @@ class HoverAnalysis:
         lam, vec = eigen_decomposition(a)
         return [ModeResult("coupled", m) for m in classify_modes(lam, vec, axis="coupled", A=a)]
 
+    def oscillation_pivots(self) -> dict[str, tuple[Mode, InstantCenter] | None]:
+        """Per axis, the oscillatory mode and its instant center from the eigenvector.
+
+        Each axis' 3x3 block (the DC velocity is an integrator) has at most one
+        conjugate pair, so at most one oscillatory mode.
+
+        Returns
+        -------
+        dict
+            ``"longitudinal"``, ``"lateral"`` -> (mode, :class:`InstantCenter`:
+            height above the DC [m] and ``Im/Re`` of the ratio [-]), or None.
+        """
+        out: dict[str, tuple[Mode, InstantCenter] | None] = {"longitudinal": None,
+                                                             "lateral": None}  # fmt: skip
+        for mr in self.modes:
+            if mr.mode.is_oscillatory and out[mr.axis] is None:
+                args = (0, 2, +1.0) if mr.axis == "longitudinal" else (0, 1, -1.0)
+                out[mr.axis] = (mr.mode, instant_center_height(mr.mode.eigenvector, *args))
+        return out
+
     def instant_centers_from_modes(self) -> dict[str, float | None]:
         """Height of each oscillatory mode's instant center above its DC [m]."""
-        out: dict[str, float | None] = {"longitudinal": None, "lateral": None}
-        for mr in self.modes:
-            if not mr.mode.is_oscillatory:
-                continue
-            if mr.axis == "longitudinal":
-                ic = instant_center_height(mr.mode.eigenvector, 0, 2, +1.0)
-            else:
-                ic = instant_center_height(mr.mode.eigenvector, 0, 1, -1.0)
-            out[mr.axis] = finite_or_none(float(ic.height))
-        return out
+        return {axis: None if p is None else finite_or_none(float(p[1].height))
+                for axis, p in self.oscillation_pivots().items()}  # fmt: skip
 
     def derivatives(self) -> dict[str, float]:
         """Nonzero normalised stability derivatives of the paper's models (A entries)."""

@@ -19,7 +19,6 @@ from numpy.typing import NDArray
 
 from hoverlta.analysis.hover import HoverAnalysis
 from hoverlta.analysis.hull_outline import HullOutline, hull_outline, strut_end
-from hoverlta.core.instant_center import instant_center_height
 from hoverlta.model.display import to_display
 from hoverlta.model.vehicle import Vehicle
 
@@ -269,14 +268,12 @@ def _center_points(analysis: HoverAnalysis) -> tuple[tuple[CenterPoint, ...], li
         CenterPoint("DC_lateral", "DC lat", "dynamic center, lateral-directional", lat),
     ]
     notes = []
+    pivots = analysis.oscillation_pivots()
     for axis, base, what in (("longitudinal", lon, "pitch"), ("lateral", lat, "roll")):
-        mode = next((m.mode for m in analysis.modes
-                     if m.axis == axis and m.mode.is_oscillatory), None)  # fmt: skip
-        if mode is None:
+        if pivots[axis] is None:
             notes.append(f"No oscillatory {axis} mode: no {what} instant center.")
             continue
-        args = (0, 2, +1.0) if axis == "longitudinal" else (0, 1, -1.0)
-        ic = instant_center_height(mode.eigenvector, *args)
+        mode, ic = pivots[axis]
         h, ratio = float(ic.height), float(ic.imaginary_ratio)
         reach = IC_REACH * analysis.vehicle.hull.length
         if not (np.isfinite(h) and abs(ratio) <= IC_MAX_IMAGINARY_RATIO and abs(h) <= reach):

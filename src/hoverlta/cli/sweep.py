@@ -42,10 +42,8 @@ class _Rate(ProgressColumn):
 
 def _write_variant(spec, index: int, vehicle, path: str) -> None:
     """Write variant ``index``'s vehicle file atomically (SI units, reads back exactly)."""
-    import os
-    import tempfile
-
     from hoverlta.analysis.sweep.variants import variant_values
+    from hoverlta.model.files import write_text_atomically
     from hoverlta.model.writer import vehicle_to_toml
 
     target = Path(path)
@@ -58,15 +56,7 @@ def _write_variant(spec, index: int, vehicle, path: str) -> None:
     values = ", ".join(f"{k} = {v!r}" for k, v in variant_values(spec, index).items())
     text = vehicle_to_toml(vehicle, f"Variant {index} of the sweep {spec.name!r} "
                            f"({spec.source}); parameters (SI): {values}")  # fmt: skip
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, target)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    write_text_atomically(target, text)
 
 
 def _variant(spec, index: int, vehicle_file: str | None = None) -> None:

@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 
 from hoverlta.analysis.layout import vehicle_layout
@@ -25,37 +24,11 @@ from hoverlta.plotting.responses import write_response_figure
 from hoverlta.plotting.rotor import write_fig3
 from hoverlta.plotting.steady import write_steady_figure
 from hoverlta.plotting.vehicle import write_centers_figure, write_layout_figure
+from hoverlta.report.parallel import FigureSpec, png_svg
 
 FORMATS = ("png", "svg")
 
-
-@dataclass(frozen=True)
-class FigureSpec:
-    """One figure of the report.
-
-    Attributes
-    ----------
-    stem : str
-        File name without suffix.
-    title, caption : str
-        Short title (progress) and caption (page).
-    section : str
-        Where it goes on the page.
-    draw : callable
-        ``draw(ctx, path_stem) -> (png_path, svg_path)``.
-    """
-
-    stem: str
-    title: str
-    caption: str
-    section: str
-    draw: Callable[[Context, Path], tuple[Path, Path]]
-
-
-def _pair(paths: list[Path]) -> tuple[Path, Path]:
-    png = next(p for p in paths if p.suffix == ".png")
-    svg = next(p for p in paths if p.suffix == ".svg")
-    return png, svg
+__all__ = ["FIGURES", "FORMATS", "FigureSpec"]
 
 
 def _analyses(ctx: Context) -> dict:
@@ -64,25 +37,25 @@ def _analyses(ctx: Context) -> dict:
 
 def _fig1(ctx: Context, stem: Path) -> tuple[Path, Path]:
     layouts = [vehicle_layout(ctx.hover(cfg)) for cfg in CONFIGS]
-    return _pair(write_layout_figure(layouts, stem, units="us", formats=FORMATS))
+    return png_svg(write_layout_figure(layouts, stem, units="us", formats=FORMATS))
 
 
 def _fig2(ctx: Context, stem: Path) -> tuple[Path, Path]:
-    return _pair(write_centers_figure(vehicle_layout(ctx.hover("bi")), stem, units="us",
+    return png_svg(write_centers_figure(vehicle_layout(ctx.hover("bi")), stem, units="us",
                                       formats=FORMATS))  # fmt: skip
 
 
 def _mode_shapes(cfg: str) -> Callable[[Context, Path], tuple[Path, Path]]:
     def draw(ctx: Context, stem: Path) -> tuple[Path, Path]:
         shapes = mode_shapes(ctx.hover(cfg))
-        return _pair(write_mode_shape_figure(shapes, stem, units="us", formats=FORMATS))
+        return png_svg(write_mode_shape_figure(shapes, stem, units="us", formats=FORMATS))
 
     return draw
 
 
 def _fig3(ctx: Context, stem: Path) -> tuple[Path, Path]:
     curve = rotor_curve_for_vehicle(ctx.hover("bi").vehicle)
-    return _pair(write_fig3(curve, stem.with_suffix(".png"), svg=True))
+    return png_svg(write_fig3(curve, stem.with_suffix(".png"), svg=True))
 
 
 def _fig4(ctx: Context, stem: Path) -> tuple[Path, Path]:
@@ -91,17 +64,17 @@ def _fig4(ctx: Context, stem: Path) -> tuple[Path, Path]:
         calibration_gust_speed=ctx.value("txt_gust_balance") * KNOT,
         calibration_cyclic=math.radians(10.0),
     )
-    return _pair(write_steady_figure(curves, stem, FORMATS))
+    return png_svg(write_steady_figure(curves, stem, FORMATS))
 
 
 def _fig5(ctx: Context, stem: Path) -> tuple[Path, Path]:
-    return _pair(write_mode_figure(_analyses(ctx), stem, FORMATS))
+    return png_svg(write_mode_figure(_analyses(ctx), stem, FORMATS))
 
 
 def _response(number: int) -> Callable[[Context, Path], tuple[Path, Path]]:
     def draw(ctx: Context, stem: Path) -> tuple[Path, Path]:
         rs = paper_figure_responses(number, _analyses(ctx))
-        return _pair(write_response_figure(rs, stem, FORMATS))
+        return png_svg(write_response_figure(rs, stem, FORMATS))
 
     return draw
 

@@ -13,10 +13,43 @@ import multiprocessing
 import os
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-__all__ = ["default_workers", "draw_figures"]
+__all__ = ["FigureSpec", "default_workers", "draw_figures", "png_svg"]
+
+
+@dataclass(frozen=True)
+class FigureSpec:
+    """One figure of a report.
+
+    Attributes
+    ----------
+    stem : str
+        File name without suffix.
+    title, caption : str
+        Short title (progress) and caption (page).
+    section : str
+        Where it goes on the page.
+    draw : callable
+        ``draw(ctx, path_stem) -> (png_path, svg_path)``; ``ctx`` is what the
+        report draws from (the paper's analyses, or one vehicle's).
+    """
+
+    stem: str
+    title: str
+    caption: str
+    section: str
+    draw: Callable[[Any, Path], tuple[Path, Path]]
+
+
+def png_svg(paths: Sequence[Path]) -> tuple[Path, Path]:
+    """The PNG and the SVG among the files a figure writer returned."""
+    png = next(p for p in paths if p.suffix == ".png")
+    svg = next(p for p in paths if p.suffix == ".svg")
+    return png, svg
+
 
 #: (specs, context) of the current drawing, inherited by the forked workers
 _WORK: tuple[Sequence[Any], Any] | None = None

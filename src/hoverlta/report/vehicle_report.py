@@ -35,7 +35,7 @@ from hoverlta.plotting.vehicle import write_centers_figure, write_layout_figure
 from hoverlta.report import vehicle_sections as sec
 from hoverlta.report.atomic import write_directory_atomically
 from hoverlta.report.html import esc, figure, page
-from hoverlta.report.parallel import default_workers, draw_figures
+from hoverlta.report.parallel import FigureSpec, default_workers, draw_figures, png_svg
 
 __all__ = ["VehicleReport", "build_vehicle_report", "response_controls"]
 
@@ -53,15 +53,6 @@ class _Context:
     layout: VehicleLayout
     shapes: list[ModeShape]
     system: str
-
-
-@dataclass(frozen=True)
-class _Spec:
-    stem: str
-    title: str
-    caption: str
-    section: str
-    draw: Callable[[_Context, Path], tuple[Path, Path]]
 
 
 @dataclass
@@ -94,11 +85,6 @@ class VehicleReport:
         return self.out / "index.html"
 
 
-def _pair(paths: list[Path]) -> tuple[Path, Path]:
-    return (next(p for p in paths if p.suffix == ".png"),
-            next(p for p in paths if p.suffix == ".svg"))  # fmt: skip
-
-
 def response_controls(a: HoverAnalysis) -> tuple[list[tuple[str, float]], list[str]]:
     """Controls whose 1-deg step responses the report draws, and those it leaves out.
 
@@ -120,42 +106,42 @@ def response_controls(a: HoverAnalysis) -> tuple[list[tuple[str, float]], list[s
     return out, skipped
 
 
-def _response_spec(name: str, duration: float) -> _Spec:
+def _response_spec(name: str, duration: float) -> FigureSpec:
     def draw(ctx: _Context, stem: Path) -> tuple[Path, Path]:
         rs = step_responses(ctx.analysis, name, duration=duration, dt=0.5,
                             title=f"{ctx.analysis.vehicle.name}: response to a 1-deg step of "
                             f"{name.replace('_', ' ')} (paper's model, Eqs. 8-9)")  # fmt: skip
-        return _pair(write_response_figure(rs, stem, FORMATS, units=ctx.system))
+        return png_svg(write_response_figure(rs, stem, FORMATS, units=ctx.system))
 
-    return _Spec(f"response_{name}", f"response to {name}",
+    return FigureSpec(f"response_{name}", f"response to {name}",
                  f"Step response to 1 deg of {name.replace('_', ' ')} from trim, "
                  f"{duration:g} s (exact zero-order-hold samples every 0.5 s).", "responses",
                  draw)  # fmt: skip
 
 
-def _specs(ctx: _Context, controls: list[tuple[str, float]]) -> list[_Spec]:
+def _specs(ctx: _Context, controls: list[tuple[str, float]]) -> list[FigureSpec]:
     name = ctx.analysis.vehicle.name
     specs = [
-        _Spec("views", "three views", "The vehicle to scale: side, top and front views with "
+        FigureSpec("views", "three views", "The vehicle to scale: side, top and front views with "
               "rotors (spin seen from above), CG, CB, dynamic centers (DC) and instant centers "
               "(IC).", "geometry",
-              lambda c, s: _pair(write_layout_figure(c.layout, s, units=c.system,
+              lambda c, s: png_svg(write_layout_figure(c.layout, s, units=c.system,
                                                      formats=FORMATS))),
-        _Spec("centers", "centers", "CG, CB, dynamic and instant centers close up, with their "
+        FigureSpec("centers", "centers", "CG, CB, dynamic and instant centers close up, with their "
               "heights above the CG.", "geometry",
-              lambda c, s: _pair(write_centers_figure(c.layout, s, units=c.system,
+              lambda c, s: png_svg(write_centers_figure(c.layout, s, units=c.system,
                                                       formats=FORMATS))),
-        _Spec("roots", "characteristic roots", "Characteristic roots of the paper's "
+        FigureSpec("roots", "characteristic roots", "Characteristic roots of the paper's "
               "longitudinal and lateral-directional models.", "modes",
-              lambda c, s: _pair(write_mode_figure({name: c.analysis}, s, FORMATS,
+              lambda c, s: png_svg(write_mode_figure({name: c.analysis}, s, FORMATS,
                                                    title=f"{name}: characteristic roots "
                                                    "(paper's Eqs. 8-9)"))),
     ]  # fmt: skip
     if ctx.shapes:
-        specs.append(_Spec("mode_shapes", "mode shapes", "Each oscillatory mode over one "
+        specs.append(FigureSpec("mode_shapes", "mode shapes", "Each oscillatory mode over one "
                            "period (decay included), exaggerated to 10 deg at t = 0, about its "
                            "instant center; the eigenvector tables beside.", "modes",
-                           lambda c, s: _pair(write_mode_shape_figure(
+                           lambda c, s: png_svg(write_mode_shape_figure(
                                c.shapes, s, units=c.system, formats=FORMATS))))  # fmt: skip
     specs += [_response_spec(n, d) for n, d in controls]
     return specs

@@ -28,6 +28,7 @@ import pyarrow.csv as pacsv
 import pyarrow.parquet as pq
 
 from hoverlta.model.errors import FieldProblem, InputError
+from hoverlta.model.files import write_text_atomically
 from hoverlta.model.sweep_spec import SweepSpec
 
 __all__ = [
@@ -100,9 +101,7 @@ def output_format(out: Path) -> str:
 
 
 def _atomic_json(path: Path, data: dict) -> None:
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    tmp.write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
-    os.replace(tmp, path)
+    write_text_atomically(path, json.dumps(data, indent=2) + "\n")
 
 
 class PartStore:
