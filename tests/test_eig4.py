@@ -17,8 +17,6 @@ from hoverlta.core.eig4 import (
     sort_eigenvalues,
 )
 
-RNG = np.random.default_rng(20240611)
-
 
 def matched_error(z, ref):
     """Per matrix: max_k |z_k - ref_pi(k)| / (1 + |z_k|), minimised over permutations pi."""
@@ -29,7 +27,7 @@ def matched_error(z, ref):
     return err.max(axis=-1).min(axis=-1)
 
 
-def lon_matrices(n, rng=RNG):
+def lon_matrices(n, rng):
     """Hover longitudinal A, states [u_DC, w_DC, q, theta] (paper Eq. 8)."""
     u = lambda lo, hi: rng.uniform(lo, hi, n)  # noqa: E731
     A = np.zeros((n, 4, 4))
@@ -43,7 +41,7 @@ def lon_matrices(n, rng=RNG):
     return A
 
 
-def lat_matrices(n, rng=RNG):
+def lat_matrices(n, rng):
     """Hover lateral A, states [v_DC, p, r, phi] (paper Eq. 9)."""
     u = lambda lo, hi: rng.uniform(lo, hi, n)  # noqa: E731
     A = np.zeros((n, 4, 4))
@@ -57,8 +55,8 @@ def lat_matrices(n, rng=RNG):
     return A
 
 
-def test_random_matrices_agree_with_numpy():
-    A = RNG.standard_normal((20000, 4, 4))
+def test_random_matrices_agree_with_numpy(rng):
+    A = rng.standard_normal((20000, 4, 4))
     err = matched_error(eigvals4(A), np.linalg.eigvals(A))
     assert err.max() < 1e-9
     assert np.median(err) < 1e-14
@@ -66,8 +64,8 @@ def test_random_matrices_agree_with_numpy():
 
 
 @pytest.mark.parametrize("make", [lon_matrices, lat_matrices], ids=["lon", "lat"])
-def test_hover_matrices_agree_with_numpy_and_have_exact_zero(make):
-    A = make(20000)
+def test_hover_matrices_agree_with_numpy_and_have_exact_zero(make, rng):
+    A = make(20000, rng)
     z = eigvals4(A)
     err = matched_error(z, np.linalg.eigvals(A))
     assert err.max() < 1e-12
@@ -85,9 +83,9 @@ def test_lateral_paper_values():
     assert z[2] == 0.0 and -2e-4 < z[1].real < -5e-5 and z[1].imag == 0.0
 
 
-def test_double_zero_is_exact():
+def test_double_zero_is_exact(rng):
     # N_p = N_r = 0: the yaw row is empty, so c1 = c0 = 0 exactly
-    A = lat_matrices(500)
+    A = lat_matrices(500, rng)
     A[:, 2, :] = 0.0
     z = eigvals4(A)
     assert np.all(np.sum(z == 0.0, axis=-1) == 2)
@@ -95,21 +93,21 @@ def test_double_zero_is_exact():
     assert err.max() < 1e-12
 
 
-def test_zero_plus_complex_pair():
+def test_zero_plus_complex_pair(rng):
     sigma, omega, d = -0.3, 1.7, -2.5
     B = np.array([[0, 0, 0, 0], [0, sigma, omega, 0], [0, -omega, sigma, 0], [0, 0, 0, d]])
-    Q, _ = np.linalg.qr(RNG.standard_normal((4, 4)))
+    Q, _ = np.linalg.qr(rng.standard_normal((4, 4)))
     z = eigvals4(Q @ B @ Q.T)
     ref = np.array([sigma + 1j * omega, d, 0.0, sigma - 1j * omega])
     np.testing.assert_allclose(z, ref, rtol=0, atol=1e-12)
     assert z[0] == np.conj(z[3]) and z[1].imag == 0.0 and z[2].imag == 0.0
 
 
-def test_defective_double_root_is_sqrt_eps_accurate():
+def test_defective_double_root_is_sqrt_eps_accurate(rng):
     # Jordan block at -1 in a random similarity: the eigenvalue has condition
     # ~1/sqrt(eps); closed form and LAPACK both err by ~sqrt(eps) times the scale
     J = np.array([[-1, 1, 0, 0], [0, -1, 0, 0], [0, 0, -3, 0], [0, 0, 0, 0.5]])
-    V = RNG.standard_normal((200, 4, 4))
+    V = rng.standard_normal((200, 4, 4))
     A = V @ J @ np.linalg.inv(V)
     exact = np.array([-1.0, -1.0, -3.0, 0.5], dtype=complex)
     scale = np.abs(A).max(axis=(-1, -2))
@@ -127,9 +125,9 @@ def test_defective_double_root_is_sqrt_eps_accurate():
     assert np.all((bound > 1e-10 * (1 + np.abs(z))).any(axis=-1))
 
 
-def test_nondefective_double_root_falls_back_to_lapack_accuracy():
+def test_nondefective_double_root_falls_back_to_lapack_accuracy(rng):
     D = np.diag([-1.0, -1.0, 2.0, 0.25])
-    Q, _ = np.linalg.qr(RNG.standard_normal((50, 4, 4)))
+    Q, _ = np.linalg.qr(rng.standard_normal((50, 4, 4)))
     A = Q @ D @ np.swapaxes(Q, -1, -2)
     err = matched_error(eigvals4(A), np.broadcast_to(np.diag(D) + 0j, (50, 4)))
     assert err.max() < 1e-13  # via the numpy fallback
@@ -137,19 +135,19 @@ def test_nondefective_double_root_falls_back_to_lapack_accuracy():
     assert e_cf.max() < 1e-6  # closed form alone: ~sqrt(eps)
 
 
-def test_near_degenerate_separated_by_1e6():
+def test_near_degenerate_separated_by_1e6(rng):
     # two real roots 1e-6 apart
     D = np.diag([-0.5, -0.5 + 1e-6, 0.3, 1.2])
-    V = RNG.standard_normal((200, 4, 4))
+    V = rng.standard_normal((200, 4, 4))
     A = V @ D @ np.linalg.inv(V)
     err = matched_error(eigvals4(A), np.linalg.eigvals(A))
     cond = np.linalg.cond(V)
     assert np.all(err[cond < 100] < 1e-8)
 
 
-def test_bound_is_conservative_on_ill_conditioned_matrices():
-    lam = 10 ** RNG.uniform(-4, 1, (5000, 4)) * RNG.choice([-1, 1], (5000, 4))
-    V = RNG.standard_normal((5000, 4, 4))
+def test_bound_is_conservative_on_ill_conditioned_matrices(rng):
+    lam = 10 ** rng.uniform(-4, 1, (5000, 4)) * rng.choice([-1, 1], (5000, 4))
+    V = rng.standard_normal((5000, 4, 4))
     A = V @ (lam[..., None] * np.linalg.inv(V))
     z, bound = eigvals4_bound(A)
     order = np.argsort(np.abs(z[..., :, None] - lam[..., None, :]), axis=-1)[..., 0]
@@ -165,14 +163,14 @@ def test_bound_is_conservative_on_ill_conditioned_matrices():
 
 
 @pytest.mark.parametrize("scale", [1e-200, 1e-8, 1e8, 1e200])
-def test_scale_invariance(scale):
-    A = RNG.standard_normal((300, 4, 4))
+def test_scale_invariance(scale, rng):
+    A = rng.standard_normal((300, 4, 4))
     z1 = eigvals4(A)
     np.testing.assert_allclose(eigvals4(A * scale) / scale, z1, rtol=0, atol=1e-12)
 
 
-def test_sorted_order_and_exact_structure():
-    A = np.concatenate([RNG.standard_normal((3000, 4, 4)), lon_matrices(1000)])
+def test_sorted_order_and_exact_structure(rng):
+    A = np.concatenate([rng.standard_normal((3000, 4, 4)), lon_matrices(1000, rng)])
     z = eigvals4(A)
     np.testing.assert_array_equal(z, sort_eigenvalues(z))
     # complex roots in exact conjugate pairs, real roots exactly real
@@ -192,10 +190,10 @@ def test_sort_eigenvalues_documented_order():
     np.testing.assert_array_equal(lam[eigenvalue_order(lam)], expect)
 
 
-def test_three_by_three_and_two_by_two():
-    A3 = RNG.standard_normal((5000, 3, 3))
+def test_three_by_three_and_two_by_two(rng):
+    A3 = rng.standard_normal((5000, 3, 3))
     assert matched_error(eigvals3(A3), np.linalg.eigvals(A3)).max() < 1e-9
-    A2 = RNG.standard_normal((5000, 2, 2))
+    A2 = rng.standard_normal((5000, 2, 2))
     assert matched_error(eigvals_batched(A2), np.linalg.eigvals(A2)).max() < 1e-13
     # 3x3 with a zero column: exact zero
     A3[:, :, 0] = 0.0
@@ -203,31 +201,31 @@ def test_three_by_three_and_two_by_two():
 
 
 @pytest.mark.parametrize("n", [1, 2, 3, 4, 5, 6, 8])
-def test_dispatcher_shapes_and_values(n):
-    A = RNG.standard_normal((3, 5, n, n))
+def test_dispatcher_shapes_and_values(n, rng):
+    A = rng.standard_normal((3, 5, n, n))
     z = eigvals_batched(A)
     assert z.shape == (3, 5, n)
     ref = sort_eigenvalues(np.linalg.eigvals(A))
     np.testing.assert_allclose(z, ref, rtol=0, atol=1e-9)
 
 
-def test_blocks_boundaries():
-    A = lon_matrices(2 * eig4.BLOCK + 17)
+def test_blocks_boundaries(rng):
+    A = lon_matrices(2 * eig4.BLOCK + 17, rng)
     z = eigvals4(A)
     np.testing.assert_array_equal(z[-17:], eigvals4(A[-17:]))
     assert matched_error(z, np.linalg.eigvals(A)).max() < 1e-12
 
 
-def test_charpoly_matches_numpy_poly():
-    A = RNG.standard_normal((50, 4, 4))
+def test_charpoly_matches_numpy_poly(rng):
+    A = rng.standard_normal((50, 4, 4))
     c = charpoly_coefficients(A)
     ref = np.array([np.poly(a) for a in A])
     np.testing.assert_allclose(c, ref, rtol=0, atol=1e-12)
     assert charpoly_coefficients(A[0]).shape == (5,)
 
 
-def test_against_python_control_poles():
-    for A in [*lon_matrices(3), *lat_matrices(3), RNG.standard_normal((4, 4))]:
+def test_against_python_control_poles(rng):
+    for A in [*lon_matrices(3, rng), *lat_matrices(3, rng), rng.standard_normal((4, 4))]:
         sys = control.ss(A, np.zeros((4, 1)), np.eye(4), np.zeros((4, 1)))
         ref = sort_eigenvalues(sys.poles())
         np.testing.assert_allclose(eigvals4(A), ref, rtol=0, atol=1e-12)

@@ -13,8 +13,6 @@ from hoverlta.core.rotor import (
     power_coefficient,
 )
 
-RNG = np.random.default_rng(7)
-
 
 def test_max_thrust_inverts_installed_power():
     kw = dict(rho=1.225, disk_area=45.6, figure_of_merit=0.65, transmission_efficiency=0.92)
@@ -27,24 +25,24 @@ def test_max_thrust_inverts_installed_power():
         power_coefficient(rho=1.2, disk_area=1.0, figure_of_merit=1.2)
 
 
-def _random_configs(batch, n):
+def _random_configs(rng, batch, n):
     """Random hub positions [m] with the CG strictly inside their convex hull (n >= 3), or
     two rotors on a line through the CG (n = 2)."""
     if n == 2:
-        r = RNG.uniform(10.0, 60.0, (batch, 2)) * [1.0, -1.0]
-        angle = RNG.uniform(0.0, np.pi, (batch, 1))
+        r = rng.uniform(10.0, 60.0, (batch, 2)) * [1.0, -1.0]
+        angle = rng.uniform(0.0, np.pi, (batch, 1))
         return r * np.cos(angle), r * np.sin(angle)
-    angle = 2 * np.pi * np.arange(n) / n + RNG.uniform(-0.3, 0.3, (batch, n))
-    r = RNG.uniform(10.0, 60.0, (batch, n))
+    angle = 2 * np.pi * np.arange(n) / n + rng.uniform(-0.3, 0.3, (batch, n))
+    r = rng.uniform(10.0, 60.0, (batch, n))
     return r * np.cos(angle), 0.5 * r * np.sin(angle)
 
 
 @pytest.mark.parametrize("n", [2, 3, 4, 5])
-def test_independent_model_equals_linprog(n):
-    x, y = _random_configs(20, n)
-    t_max = RNG.uniform(1e4, 4e4, (20, n))
+def test_independent_model_equals_linprog(n, rng):
+    x, y = _random_configs(rng, 20, n)
+    t_max = rng.uniform(1e4, 4e4, (20, n))
     # moments of a random admissible thrust set, so that every case is feasible
-    t_any = RNG.uniform(0.0, 1.0, (20, n)) * t_max * (n > 2)
+    t_any = rng.uniform(0.0, 1.0, (20, n)) * t_max * (n > 2)
     M, L = np.sum(x * t_any, -1), -np.sum(y * t_any, -1)
     res = max_thrust_trimmed_independent(x, y, t_max, pitching_moment=M, rolling_moment=L)
     for i in range(20):
@@ -66,23 +64,73 @@ def test_independent_model_refuses_untrimmable_moments():
         max_thrust_trimmed_independent([10.0, -10.0], [0.0, 0.0], [1.0, 1.0], pitching_moment=50.0)
 
 
-@pytest.mark.parametrize("n", [2, 3, 4])
-def test_shared_model_equals_slsqp(n):
-    batch = 6
-    x, y = _random_configs(batch, n)
-    c = RNG.uniform(0.1, 0.2, (batch, n))
-    P = RNG.uniform(1e6, 2e6, batch)
-    # moments of a random thrust set using at most half the power: always feasible
-    t_any = RNG.uniform(0.0, 1.0, (batch, n)) * (n > 2)
-    t_any *= ((0.5 * P / np.sum(c * t_any**1.5, -1).clip(1e-300)) ** (2 / 3))[:, None]
+def _shared_case(rng, batch, n):
+    """Random shared-power problems that are always feasible: the moments are those of a
+    random thrust set using half the power (zero moments for two rotors in line)."""
+    x, y = _random_configs(rng, batch, n)
+    c = rng.uniform(0.1, 0.2, (batch, n))
+    P = rng.uniform(1e6, 2e6, batch)
+    if n == 2:  # a thrust ratio that balances the two arms: t1 x1 + t2 x2 = 0
+        t_any = np.abs(x[:, ::-1])
+    else:
+        t_any = rng.uniform(0.0, 1.0, (batch, n))
+    t_any = t_any * ((0.5 * P / np.sum(c * t_any**1.5, -1)) ** (2 / 3))[:, None]
     M, L = np.sum(x * t_any, -1), -np.sum(y * t_any, -1)
+    return x, y, c, P, M, L, t_any
+
+
+def _kkt_residual(t, x, y, c, *, active_tol=1e-9):
+    """Optimality certificate of max sum t s.t. sum c t^1.5 <= P, [x; y] t = b, t >= 0.
+
+    The problem is convex, so the KKT conditions are sufficient for the global optimum:
+    1 - (A^T nu)_i = 1.5 lam c_i sqrt(t_i) with lam >= 0 where t_i > 0, and
+    1 - (A^T nu)_i <= 0 where t_i = 0. Solves for (lam, nu) by least squares on the
+    loaded rotors and returns (stationarity residual, lam, largest violation on the
+    unloaded ones), all dimensionless.
+    """
+    loaded = t > active_tol * t.max()
+    A = np.array([x, y])  # (2, n)
+    # unknowns (lam, nu_x, nu_y): 1.5 c_i sqrt(t_i) lam + A_i . nu = 1 on the loaded rotors
+    G = np.column_stack([1.5 * c * np.sqrt(t), A.T])[loaded]
+    sol, *_ = np.linalg.lstsq(G, np.ones(loaded.sum()), rcond=None)
+    stationarity = np.abs(G @ sol - 1.0).max()
+    unloaded = 1.0 - A.T[~loaded] @ sol[1:]
+    violation = float(unloaded.max()) if unloaded.size else 0.0
+    return stationarity, sol[0], violation
+
+
+@pytest.mark.parametrize("n", [2, 3, 4])
+def test_shared_model_is_the_optimum(n, rng):
+    """Properties, not another solver's digits: the answer uses exactly the available power,
+    balances the moments, and satisfies the KKT conditions of the convex program."""
+    x, y, c, P, M, L, _ = _shared_case(rng, 8, n)
+    res = max_thrust_trimmed_shared(x, y, c, P, pitching_moment=M, rolling_moment=L)
+    np.testing.assert_allclose(np.sum(c * res.thrust**1.5, -1), P, rtol=1e-12)
+    np.testing.assert_allclose(np.sum(res.thrust * x, -1), M, atol=1e-6 * 1e5)
+    np.testing.assert_allclose(-np.sum(res.thrust * y, -1), L, atol=1e-6 * 1e5)
+    assert np.all(res.thrust >= 0.0)
+    for i in range(len(P)):
+        if n == 2:  # one moment row (the y row is a multiple of the x row)
+            xi, yi = x[i], np.zeros(n)
+        else:
+            xi, yi = x[i], y[i]
+        stationarity, lam, violation = _kkt_residual(res.thrust[i], xi, yi, c[i])
+        assert stationarity < 1e-8
+        assert lam > 0.0
+        assert violation <= 1e-8
+
+
+@pytest.mark.parametrize("n", [2, 3, 4])
+def test_shared_model_no_worse_than_slsqp(n, rng):
+    """SLSQP from a feasible start, as an independent check: hoverlta's answer is never below
+    a feasible SLSQP point, and SLSQP's converged value is within a loose 1e-3 of it."""
+    x, y, c, P, M, L, t_any = _shared_case(rng, 6, n)
     res = max_thrust_trimmed_shared(x, y, c, P, pitching_moment=M, rolling_moment=L)
     rows = 1 if n == 2 else 2  # two rotors in line with the CG: the y row is redundant
-    for i in range(batch):
-        t0 = t_any[i] if n > 2 else np.full(n, 0.5 * (P[i] / c[i].sum()) ** (2 / 3))  # feasible
+    for i in range(len(P)):
         opt = minimize(
             lambda t: -t.sum() / 1e4,
-            t0,
+            t_any[i],
             jac=lambda t: -np.ones(n) / 1e4,
             method="SLSQP",
             bounds=[(0.0, None)] * n,
@@ -95,14 +143,16 @@ def test_shared_model_equals_slsqp(n):
                     ],
                 },
             ],
-            options={"ftol": 1e-14, "maxiter": 500},
+            options={"ftol": 1e-12, "maxiter": 500},
         )
-        assert opt.success
-        assert res.total[i] == pytest.approx(-opt.fun * 1e4, rel=2e-6)
-        assert res.total[i] >= -opt.fun * 1e4 * (1 - 1e-9)  # ours is the exact optimum
-    assert np.sum(c * res.thrust**1.5, -1) == pytest.approx(P, rel=1e-12)
-    np.testing.assert_allclose(np.sum(res.thrust * x, -1), M, atol=1e-6 * 1e5)
-    np.testing.assert_allclose(-np.sum(res.thrust * y, -1), L, atol=1e-6 * 1e5)
+        t = np.clip(opt.x, 0.0, None)
+        feasible = (np.sum(c[i] * t**1.5) <= P[i] * (1 + 1e-9)) and np.allclose(
+            (np.array([x[i], y[i]]) @ t)[:rows], [M[i], -L[i]][:rows], atol=1.0
+        )
+        if feasible:
+            assert res.total[i] >= t.sum() * (1 - 1e-9)  # ours is the exact optimum
+        if opt.success and feasible:
+            assert res.total[i] == pytest.approx(t.sum(), rel=1e-3)
 
 
 def test_shared_model_with_the_cg_on_the_edge_of_the_rotor_hull():
