@@ -31,7 +31,7 @@ def an():
 
 def _stub(A8: np.ndarray, B8: np.ndarray):
     """A stand-in for HoverAnalysis with one rotor and a given 8-state model."""
-    names = ["r.collective", "r.longitudinal_cyclic", "r.lateral_cyclic"]
+    names = ["r_collective", "r_longitudinal_cyclic", "r_lateral_cyclic"]
     return SimpleNamespace(
         n=1,
         input_names=names,

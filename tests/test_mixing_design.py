@@ -185,11 +185,11 @@ def test_design_errors(an) -> None:
     with pytest.raises(ValueError, match="both requested and free"):
         design_mix(a, {"r_dot": 1.0}, free=("r_dot",))
     with pytest.raises(ValueError, match="produce no"):
-        design_mix(a, "pitch", controls=["*.lateral_cyclic"])
+        design_mix(a, "pitch", controls=["*_lateral_cyclic"])
     with pytest.raises(ValueError, match="limit"):
         design_mix(a, "yaw", limit=-1.0)
     with pytest.raises(ValueError, match="unknown control"):
-        design_mix(a, "yaw", controls=["tail.collective"])
+        design_mix(a, "yaw", controls=["tail_collective"])
 
 
 def test_to_dict(an) -> None:
@@ -330,7 +330,7 @@ def test_cli_mix_targets_with_units_and_table() -> None:
         (["--want", "x_dot=1"], "unknown acceleration"),
         (["--want", "r_dot=1 ft"], "not an angular acceleration"),
         (["--want", "yaw", "--limit", "-3 deg"], "must be positive"),
-        (["--want", "yaw", "--controls", "tail.collective"], "unknown control"),
+        (["--want", "yaw", "--controls", "tail_collective"], "unknown control"),
     ],
 )
 def test_cli_mix_errors_exit_2(args, message) -> None:
@@ -367,3 +367,16 @@ def test_maximize_finds_the_largest_pure_yaw(an, statements) -> None:
         design_mix(a, "yaw", maximize=True)
     with pytest.raises(ValueError, match="no pure vertical"):
         design_mix(an["birotor"], "vertical", limit=lim, maximize=True)
+
+
+def test_input_names_use_one_naming_everywhere(an) -> None:
+    """One naming: JSON, input_names, python-control export and mixing design all use
+    ``<rotor>_<control>``; the old dotted form gets the new spelling in the error."""
+    a = an["trirotor"]
+    assert "tail_lateral_cyclic" in a.input_names
+    assert a.to_dict()["state_space"]["longitudinal"]["inputs"] == a.input_names
+    assert list(a.to_control("lateral").input_labels) == a.input_names
+    d = design_mix(a, "yaw", controls=["tail_lateral_cyclic"])
+    assert d.variables == ("tail_lateral_cyclic",)
+    with pytest.raises(ValueError, match="write 'tail_lateral_cyclic'"):
+        design_mix(a, "yaw", controls=["tail.lateral_cyclic"])

@@ -47,7 +47,7 @@ def test_response_figures(an, tmp_path, figure) -> None:
 
 
 def test_response_figure_svg_and_png(an, tmp_path) -> None:
-    rs = step_responses(an["trirotor"], "tail.lateral_cyclic", duration=60.0)
+    rs = step_responses(an["trirotor"], "tail_lateral_cyclic", duration=60.0)
     paths = write_response_figure(rs, tmp_path / "tail", formats=["png", "svg"], units="si")
     assert [p.suffix for p in paths] == [".png", ".svg"]
     _check_png(paths[0])

@@ -334,3 +334,11 @@ def test_payload_the_rotors_cannot_carry():
     result = CliRunner().invoke(app, ["analyze", "birotor", "--payload", "20000 lbf"])
     assert result.exit_code == 2
     assert "--payload" in result.output and "cannot be trimmed" in result.output
+
+
+@pytest.mark.parametrize("bad", ["le.ft", "1st", "a b", "x/y", "[/]", "a" * 65])
+def test_rotor_names_are_identifiers(bad):
+    """A rotor's name becomes input names (python-control allows no dots) and sweep paths."""
+    text = re.sub(r'name = "left"', f'name = "{bad}"', bundled_text("birotor"), count=1)
+    with pytest.raises(VehicleError, match=r"rotors\[0\]\.name: .*starts with a letter"):
+        read_vehicle_text(text, "x.toml")

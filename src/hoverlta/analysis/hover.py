@@ -8,6 +8,7 @@ vehicle file's own mixings.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -100,8 +101,9 @@ class HoverAnalysis:
 
     @property
     def input_names(self) -> list[str]:
-        """Per-rotor inputs, ``"<rotor>.collective"`` etc."""
-        return [f"{r}.{c}" for r in self.vehicle.rotor_names for c in CONTROLS]
+        """Per-rotor inputs, ``"<rotor>_collective"`` etc.: one naming for the JSON, the
+        python-control export (which allows no dots), mixing design and responses."""
+        return [f"{r}_{c}" for r in self.vehicle.rotor_names for c in CONTROLS]
 
     def _ab(self, model: str, axis: str):
         m = getattr(self.batch, model)
@@ -129,7 +131,7 @@ class HoverAnalysis:
         -------
         control.StateSpace
             States named as in :data:`~hoverlta.core.linear_model.STATES`, inputs
-            ``"<rotor>_collective"`` etc. [rad] (python-control allows no dots),
+            :attr:`input_names` (``"<rotor>_collective"`` etc.) [rad],
             outputs equal to the states (SI, rad).
         """
         import control  # python-control: export and cross-checks
@@ -139,9 +141,23 @@ class HoverAnalysis:
         n = a.shape[0]
         return control.ss(
             a, b, np.eye(n), np.zeros((n, b.shape[1])), states=states,
-            inputs=[name.replace(".", "_") for name in self.input_names], outputs=states,
-            name=f"{self.vehicle.name}_{axis}",
+            inputs=self.input_names, outputs=states,
+            name=self.model_name(axis, model),
         )  # fmt: skip
+
+    def model_name(self, axis: str = "longitudinal", model: str = "paper") -> str:
+        """A distinct name for each exported model: ``<vehicle>_<model>_<axis>``.
+
+        ``<axis>`` is ``longitudinal``, ``lateral`` or ``8state`` (both axes together),
+        ``<model>`` is ``paper`` (Eqs. 8-9) or ``coupled``; characters other than letters,
+        digits and ``_`` in the vehicle's name become ``_`` (python-control allows no dots).
+        """
+        if axis not in ("longitudinal", "lateral", "coupled"):
+            raise ValueError(f"axis must be longitudinal, lateral or coupled, got {axis!r}")
+        if model not in ("paper", "coupled"):
+            raise ValueError(f"model must be paper or coupled, got {model!r}")
+        vehicle = re.sub(r"\W", "_", self.vehicle.name, flags=re.ASCII)
+        return f"{vehicle}_{model}_{'8state' if axis == 'coupled' else axis}"
 
     @cached_property
     def modes(self) -> list[ModeResult]:

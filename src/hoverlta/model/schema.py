@@ -10,9 +10,10 @@ docs/vehicle-file.md.
 from __future__ import annotations
 
 import math
+import re
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, BeforeValidator, Field, model_validator
+from pydantic import BaseModel, BeforeValidator, Field, field_validator, model_validator
 
 from hoverlta.core.constants import G0
 from hoverlta.model.fields import (
@@ -238,6 +239,9 @@ class RotorSection(BaseModel):
     """A ``[[rotors]]`` table, ``[rotor_defaults]`` merged in (docs/vehicle-file.md)."""
 
     model_config = STRICT
+    #: letters, digits, ``_`` and ``-``: a rotor's name becomes its input names
+    #: (``<rotor>_collective``, python-control allows no dots) and sweep parameter paths
+    #: (``rotor.<name>.diameter``)
     name: str = Field(min_length=1)
     x: Length
     y: Length
@@ -255,6 +259,16 @@ class RotorSection(BaseModel):
     transmission_efficiency: Fraction
     installed_power: PositivePower
     profile_drag_coefficient: NonNegativeNumber = 0.01
+
+    @field_validator("name")
+    @classmethod
+    def _name(cls, value: str) -> str:
+        if not re.fullmatch(r"[A-Za-z][A-Za-z0-9_-]{0,63}", value):
+            raise ValueError(
+                f"{value!r}: a rotor name starts with a letter and has only letters, digits, "
+                "'_' and '-' (at most 64)"
+            )
+        return value
 
     @model_validator(mode="after")
     def _table(self):

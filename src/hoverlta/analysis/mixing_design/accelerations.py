@@ -72,7 +72,7 @@ def named_control_vector(analysis: HoverAnalysis, name: str) -> NDArray[np.float
     name : str
         A mixing name (Table 2's or the vehicle file's, see
         :meth:`HoverAnalysis.mixing_weights`) or a per-rotor input
-        ``"<rotor>.<control>"`` (:attr:`HoverAnalysis.input_names`).
+        ``"<rotor>_<control>"`` (:attr:`HoverAnalysis.input_names`).
 
     Raises
     ------
@@ -92,6 +92,9 @@ def named_control_vector(analysis: HoverAnalysis, name: str) -> NDArray[np.float
                 f"{analysis.vehicle.name}: mixing {name!r} cannot be formed for this rotor layout"
             )
         return np.asarray(w, dtype=float).reshape(-1)
+    dotted = name.replace(".", "_")
+    if dotted != name and (dotted in names or dotted in weights):
+        raise ValueError(f"unknown control {name!r}: inputs are named with '_', write {dotted!r}")
     raise ValueError(
         f"unknown control {name!r}: give a mixing ({', '.join(weights)}) or a per-rotor "
         f"input such as {names[0]!r} (rotors: {', '.join(analysis.vehicle.rotor_names)}; "

@@ -271,8 +271,8 @@ def design_mix(
         Accelerations left unconstrained (e.g. ``("r_dot",)``).
     controls : sequence of str or array_like, optional
         Design variables; default every per-rotor input. Strings are input
-        names (``"tail.lateral_cyclic"``), glob patterns over them
-        (``"*.collective"``: each rotor's collective separately) or mixing
+        names (``"tail_lateral_cyclic"``), glob patterns over them
+        (``"*_collective"``: each rotor's collective separately) or mixing
         names (one tied variable, e.g. ``"lateral_cyclic"``); arrays (n, 3)
         are tied columns. Tied columns are scaled to a largest weight of 1.
     base : str or array_like, optional

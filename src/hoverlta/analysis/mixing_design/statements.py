@@ -99,7 +99,7 @@ def _group(analysis: HoverAnalysis, rotor_pred, control: str) -> NDArray[np.floa
     names = analysis.vehicle.rotor_names
     return np.sum(
         [
-            named_control_vector(analysis, f"{names[i]}.{control}")
+            named_control_vector(analysis, f"{names[i]}_{control}")
             for i in _idx(analysis, rotor_pred)
         ],
         axis=0,
@@ -162,7 +162,7 @@ def paper_mixing_statements(
         ("trirotor", tri, "t2_gearing_tri", "t2_geared_wdot_tri"),
         ("quadrotor", quad, "t2_gearing_quad", "t2_geared_wdot_quad"),
     ):
-        d = design_mix(a, {"w_dot": -1.0}, free=("r_dot",), controls="*.collective", model=model)
+        d = design_mix(a, {"w_dot": -1.0}, free=("r_dot",), controls="*_collective", model=model)
         peak = float(np.max(np.abs(d.mix[:, 0])))
 
         def ratio(col: NDArray, a=a, cfg=cfg) -> float:
