@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.table import Table
 
-from hoverlta.analysis.hover import HoverAnalysis, analyze
 from hoverlta.cli.common import (
     FormatOpt,
     OutputFormat,
@@ -20,7 +19,9 @@ from hoverlta.cli.common import (
     print_json,
     run_guarded,
 )
-from hoverlta.model.display import derivative_display, to_display
+
+if TYPE_CHECKING:
+    from hoverlta.analysis.hover import HoverAnalysis
 
 RotorModelOpt = Annotated[
     str | None,
@@ -52,6 +53,8 @@ def _table(title: str, *columns: str) -> Table:
 
 
 def _print_tables(a: HoverAnalysis, system: str) -> None:
+    from hoverlta.model.display import derivative_display, to_display
+
     out = console()
     v = a.vehicle
     d = a.to_dict()
@@ -153,6 +156,8 @@ def _print_tables(a: HoverAnalysis, system: str) -> None:
 
 
 def _analyze(vehicle, payload, output, units, rotor_model, dc, in_plane) -> None:
+    from hoverlta.analysis.hover import analyze
+
     v = load_checked(vehicle, payload, rotor_model=rotor_model, dc=dc)
     result = analyze(v, in_plane=in_plane)
     if output is OutputFormat.json:

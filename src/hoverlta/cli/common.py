@@ -1,4 +1,10 @@
-"""Shared command-line pieces: options, output, and the error boundary."""
+"""Shared command-line pieces: options, output, and the error boundary.
+
+Start-up: every command module is imported to build ``hoverlta --help``, so the
+command modules import only typer, rich and this module at their top; the
+numerics, units (pint), plotting and report code are imported inside the
+command bodies that use them (``tests/test_cli_startup.py`` checks it).
+"""
 
 from __future__ import annotations
 
@@ -16,7 +22,6 @@ from rich.markup import escape
 from rich.table import Table
 
 from hoverlta.analysis.rows import Row, json_ready
-from hoverlta.model.display import to_display
 from hoverlta.model.errors import InputError
 
 EXIT_INPUT = 2
@@ -103,6 +108,8 @@ def fmt(x: float | None, digits: int = 5) -> str:
 
 def rows_table(title: str, rows: list[Row], system: str, show_given: bool = False) -> Table:
     """A rich table of rows converted to the display units of ``system``."""
+    from hoverlta.model.display import to_display
+
     table = Table(title=title, title_justify="left", show_edge=False, pad_edge=False)
     table.add_column("quantity")
     table.add_column("value", justify="right")

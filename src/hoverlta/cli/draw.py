@@ -4,15 +4,12 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.markup import escape
 from rich.table import Table
 
-from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.layout import VehicleLayout, vehicle_layout
-from hoverlta.analysis.mode_shapes import ModeShape, mode_shapes
 from hoverlta.cli.common import (
     FormatOpt,
     OutputFormat,
@@ -27,11 +24,16 @@ from hoverlta.cli.common import (
     run_guarded,
 )
 from hoverlta.cli.response import parse_quantity
-from hoverlta.model.display import to_display
 from hoverlta.model.errors import problem
+
+if TYPE_CHECKING:
+    from hoverlta.analysis.layout import VehicleLayout
+    from hoverlta.analysis.mode_shapes import ModeShape
 
 
 def _print(lay: VehicleLayout, shapes: list[ModeShape], system: str, files: list[Path]) -> None:
+    from hoverlta.model.display import to_display
+
     out = console()
     lu = to_display(1.0, "length", system)[1]
 
@@ -72,6 +74,10 @@ def _print(lay: VehicleLayout, shapes: list[ModeShape], system: str, files: list
 
 def _draw(vehicle, out, modes, centers, amplitude, snapshots, no_decay, payload, output,
           units) -> None:  # fmt: skip
+    from hoverlta.analysis.hover import analyze
+    from hoverlta.analysis.layout import vehicle_layout
+    from hoverlta.analysis.mode_shapes import mode_shapes
+
     amp = parse_quantity(amplitude, "angle", "--amplitude")
     if not 0.0 < amp < 0.5 * math.pi:
         raise problem("--amplitude", f"must lie between 0 and 90 deg, got {amplitude!r}")

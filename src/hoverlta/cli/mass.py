@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from rich.markup import escape
 
-from hoverlta.analysis.mass import analyze_mass
 from hoverlta.cli.common import (
     FormatOpt,
     OutputFormat,
@@ -30,6 +29,8 @@ TITLES = {
 
 
 def _mass(vehicle: str, payload: str | None, output: OutputFormat, units) -> None:
+    from hoverlta.analysis.mass import analyze_mass
+
     v = load_checked(vehicle, payload)
     result = analyze_mass(v)
     if output is OutputFormat.json:

@@ -3,14 +3,12 @@
 from __future__ import annotations
 
 import math
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.markup import escape
 from rich.table import Table
 
-from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.mixing_design import ACCELERATIONS, DIRECTIONS, MixDesign, design_mix
 from hoverlta.cli.common import (
     FormatOpt,
     OutputFormat,
@@ -24,8 +22,10 @@ from hoverlta.cli.common import (
     run_guarded,
 )
 from hoverlta.cli.response import parse_quantity
-from hoverlta.model.display import to_display
 from hoverlta.model.errors import problem
+
+if TYPE_CHECKING:
+    from hoverlta.analysis.mixing_design import MixDesign
 
 _TRANSLATIONAL = ("u_dot", "v_dot", "w_dot")
 
@@ -56,6 +56,8 @@ def _acceleration_si(key: str, text: str) -> float:
 
 def parse_want(items: list[str]) -> str | dict[str, float]:
     """``["yaw"]`` or ``["r_dot=0.01 deg/s^2", "v_dot=0"]`` -> a direction or targets (SI)."""
+    from hoverlta.analysis.mixing_design import ACCELERATIONS, DIRECTIONS
+
     if not items:
         raise problem("--want", f"give a direction ({', '.join(DIRECTIONS)}) or key=value")
     if len(items) == 1 and "=" not in items[0]:
@@ -80,6 +82,8 @@ def parse_want(items: list[str]) -> str | dict[str, float]:
 
 
 def _disp_acc(key: str, value: float, system: str) -> tuple[float, str]:
+    from hoverlta.model.display import to_display
+
     kind = "acceleration" if key in _TRANSLATIONAL else "angular_acceleration"
     return to_display(value, kind, system)
 
@@ -92,6 +96,9 @@ def _table(title: str, *columns: str) -> Table:
 
 
 def _print(d: MixDesign, system: str) -> None:
+    from hoverlta.analysis.mixing_design import ACCELERATIONS
+    from hoverlta.model.display import to_display
+
     out = console()
     per_unit = d.direction is not None and d.limit is None
     head = f"[bold]{d.vehicle}[/]: mix for "
@@ -138,6 +145,9 @@ def _print(d: MixDesign, system: str) -> None:
 
 
 def _mix(vehicle, payload, want, free, controls, base, limit, model, output, units, maximize):
+    from hoverlta.analysis.hover import analyze
+    from hoverlta.analysis.mixing_design import design_mix
+
     if model not in ("paper", "coupled"):
         raise problem("--model", "must be 'paper' or 'coupled'")
     target = parse_want(want)

@@ -18,12 +18,13 @@ from hoverlta.cli.common import (
     print_json,
     run_guarded,
 )
-from hoverlta.report.build import build_report
 
 OutOpt = Annotated[Path, typer.Option("--out", "-o", help="Report directory to write.")]
 
 
 def _run(out: Path, output: OutputFormat) -> None:
+    from hoverlta.report.build import build_report
+
     with Progress(
         TextColumn("{task.description}"),
         BarColumn(),

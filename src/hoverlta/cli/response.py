@@ -5,15 +5,12 @@ from __future__ import annotations
 import math
 from dataclasses import replace
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.markup import escape
 from rich.table import Table
 
-from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.response_results import OUTPUT_KINDS, VehicleResponse
-from hoverlta.analysis.responses import step_responses
 from hoverlta.cli.common import (
     FormatOpt,
     OutputFormat,
@@ -27,8 +24,10 @@ from hoverlta.cli.common import (
     print_json,
     run_guarded,
 )
-from hoverlta.model.display import to_display
 from hoverlta.model.errors import problem
+
+if TYPE_CHECKING:
+    from hoverlta.analysis.response_results import VehicleResponse
 
 _DIMENSION = {
     "angle": ("[]", "rad", "1 deg"),
@@ -82,6 +81,8 @@ def parse_quantity(text: str, kind: str, option: str) -> float:
 
 
 def _disp(value: float, kind: str, system: str) -> tuple[float, str]:
+    from hoverlta.model.display import to_display
+
     if kind == "angular_velocity":
         v, _ = to_display(value, "angle", system)
         return v, "deg/s"
@@ -104,6 +105,9 @@ def _moving(r: VehicleResponse) -> list[str]:
 
 
 def _print(r: VehicleResponse, system: str, duration: float) -> None:
+    from hoverlta.analysis.response_results import OUTPUT_KINDS
+    from hoverlta.model.display import to_display
+
     out = console()
     ci = r.input
     amp = to_display(ci.amplitude or 0.0, "angle", system)[0]
@@ -162,6 +166,9 @@ def _print(r: VehicleResponse, system: str, duration: float) -> None:
 
 
 def _response(vehicle, payload, control, amplitude, duration, dt, plot, output, units, model):
+    from hoverlta.analysis.hover import analyze
+    from hoverlta.analysis.responses import step_responses
+
     if model not in ("paper", "coupled"):
         raise problem("--model", "must be 'paper' or 'coupled'")
     if plot is not None:

@@ -3,21 +3,12 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
-import numpy as np
 import typer
 from rich.markup import escape
 from rich.table import Table
 
-from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.rotor_curve import (
-    DEFAULT_TWISTS,
-    CurveTrimError,
-    RotorCurve,
-    rotor_curve_for_vehicle,
-)
-from hoverlta.analysis.rotor_report import RotorReport, rotor_report
 from hoverlta.cli.analyze import RotorModelOpt
 from hoverlta.cli.common import (
     FormatOpt,
@@ -32,10 +23,11 @@ from hoverlta.cli.common import (
     print_json,
     run_guarded,
 )
-from hoverlta.model.display import to_display
 from hoverlta.model.errors import problem
-from hoverlta.model.units import UnitError, to_si
-from hoverlta.plotting.rotor import write_fig3
+
+if TYPE_CHECKING:
+    from hoverlta.analysis.rotor_curve import RotorCurve
+    from hoverlta.analysis.rotor_report import RotorReport
 
 #: (key, label, kind) of the ``hoverlta rotor`` tables
 _STATE_ROWS = (
@@ -102,6 +94,8 @@ def _add_row(t: Table, *cells: str) -> None:
 
 
 def _print_report(report: RotorReport, system: str) -> None:
+    from hoverlta.model.display import to_display
+
     out = console()
     names = [r["rotor"] for r in report.rotors]
     payload, mu = to_display(report.payload_mass, "mass", system)
@@ -125,6 +119,9 @@ def _print_report(report: RotorReport, system: str) -> None:
 
 
 def _rotor(vehicle, payload, output, units, rotor_model) -> None:
+    from hoverlta.analysis.hover import analyze
+    from hoverlta.analysis.rotor_report import rotor_report
+
     v = load_checked(vehicle, payload, rotor_model=rotor_model)
     report = rotor_report(analyze(v))
     if output is OutputFormat.json:
@@ -148,6 +145,9 @@ def rotor(
 
 
 def _parse_twists(values: list[str] | None) -> tuple[float, ...]:
+    from hoverlta.analysis.rotor_curve import DEFAULT_TWISTS
+    from hoverlta.model.units import UnitError, to_si
+
     if not values:
         return DEFAULT_TWISTS
     out = []
@@ -170,6 +170,8 @@ def _rotor_group(names: tuple[str, ...]) -> str:
 
 
 def _print_curve(curve: RotorCurve, files: list[Path]) -> None:
+    import numpy as np
+
     out = console()
     sa2 = 0.5 * curve.solidity * curve.lift_slope
     twists = [f"{np.rad2deg(t):g} deg" for t in curve.twists]
@@ -251,6 +253,9 @@ def _print_curve(curve: RotorCurve, files: list[Path]) -> None:
 
 
 def _rotor_curve(vehicle, rotor_name, twist, out, svg, output) -> None:
+    from hoverlta.analysis.rotor_curve import CurveTrimError, rotor_curve_for_vehicle
+    from hoverlta.plotting.rotor import write_fig3
+
     twists = _parse_twists(twist)
     check_figure_path(out, "--out")
     v = None if vehicle is None else load_checked(vehicle, None)

@@ -6,13 +6,10 @@ import math
 from pathlib import Path
 from typing import Annotated
 
-import numpy as np
 import typer
 from rich.markup import escape
 from rich.table import Table
 
-from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.steady_states import figure4_steady_states
 from hoverlta.cli.common import (
     FormatOpt,
     OutputFormat,
@@ -27,9 +24,7 @@ from hoverlta.cli.common import (
     run_guarded,
 )
 from hoverlta.cli.response import parse_quantity
-from hoverlta.model.display import to_display
 from hoverlta.model.errors import problem
-from hoverlta.model.units import from_si
 
 
 def _table(title: str, *columns: str) -> Table:
@@ -42,6 +37,13 @@ def _table(title: str, *columns: str) -> Table:
 def _steady(
     vehicle, payload, drag_coefficient, reference_area, gust, cyclic, plot, output, units
 ) -> None:
+    import numpy as np
+
+    from hoverlta.analysis.hover import analyze
+    from hoverlta.analysis.steady_states import figure4_steady_states
+    from hoverlta.model.display import to_display
+    from hoverlta.model.units import from_si
+
     if plot is not None:
         check_figure_path(Path(plot), "--plot")
     v = load_checked(vehicle, payload)

@@ -9,7 +9,6 @@ import typer
 from rich.table import Table
 
 from hoverlta.cli.common import FormatOpt, OutputFormat, console, print_json, run_guarded
-from hoverlta.model.loader import bundled_names, bundled_text, load_vehicle
 
 app = typer.Typer(
     help="List the bundled vehicles or export one as TOML.", invoke_without_command=True
@@ -17,6 +16,8 @@ app = typer.Typer(
 
 
 def _list(output: OutputFormat) -> None:
+    from hoverlta.model.loader import bundled_names, load_vehicle
+
     items = []
     for name in bundled_names():
         v = load_vehicle(name)
@@ -44,4 +45,6 @@ def vehicles(ctx: typer.Context, output: FormatOpt = OutputFormat.table) -> None
 @app.command("export")
 def export(name: Annotated[str, typer.Argument(help="Bundled vehicle name.")]) -> None:
     """Print a bundled vehicle as TOML (a starting point for your own file)."""
+    from hoverlta.model.loader import bundled_text
+
     run_guarded(lambda: sys.stdout.write(bundled_text(name)))
