@@ -7,6 +7,7 @@ import typer
 from hoverlta.cli import analyze as analyze_cmd
 from hoverlta.cli import check as check_cmd
 from hoverlta.cli import draw as draw_cmd
+from hoverlta.cli import help as help_cls
 from hoverlta.cli import mass as mass_cmd
 from hoverlta.cli import mix as mix_cmd
 from hoverlta.cli import report as report_cmd
@@ -23,21 +24,25 @@ app = typer.Typer(
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    cls=help_cls.HelpGroup,
 )
 app.add_typer(vehicles_cmd.app, name="vehicles")
-app.command("mass")(mass_cmd.mass)
-app.command("analyze")(analyze_cmd.analyze_cmd)
-app.command("draw")(draw_cmd.draw_cmd)
-app.command("check")(check_cmd.check_cmd)
-app.command("reproduce")(reproduce_cmd.reproduce)
-app.command("report")(report_cmd.report_cmd)
-app.command("response")(response_cmd.response_cmd)
-app.command("steady")(steady_cmd.steady_cmd)
-app.command("mix")(mix_cmd.mix_cmd)
-app.command("rotor")(rotor_cmd.rotor)
-app.command("rotor-curve")(rotor_cmd.rotor_curve)
-app.command("sweep")(sweep_cmd.sweep)
-app.command("sweep-plot")(sweep_cmd.sweep_plot)
+for _name, _function in (
+    ("mass", mass_cmd.mass),
+    ("analyze", analyze_cmd.analyze_cmd),
+    ("draw", draw_cmd.draw_cmd),
+    ("check", check_cmd.check_cmd),
+    ("reproduce", reproduce_cmd.reproduce),
+    ("report", report_cmd.report_cmd),
+    ("response", response_cmd.response_cmd),
+    ("steady", steady_cmd.steady_cmd),
+    ("mix", mix_cmd.mix_cmd),
+    ("rotor", rotor_cmd.rotor),
+    ("rotor-curve", rotor_cmd.rotor_curve),
+    ("sweep", sweep_cmd.sweep),
+    ("sweep-plot", sweep_cmd.sweep_plot),
+):
+    app.command(_name, cls=help_cls.HelpCommand)(_function)
 
 
 def main() -> None:

@@ -9,9 +9,12 @@ import typer
 from rich.table import Table
 
 from hoverlta.cli.common import FormatOpt, OutputFormat, console, print_json, run_guarded
+from hoverlta.cli.help import HelpCommand, HelpGroup
 
 app = typer.Typer(
-    help="List the bundled vehicles or export one as TOML.", invoke_without_command=True
+    help="List the bundled vehicles or export one as TOML.",
+    invoke_without_command=True,
+    cls=HelpGroup,
 )
 
 
@@ -42,7 +45,7 @@ def vehicles(ctx: typer.Context, output: FormatOpt = OutputFormat.table) -> None
         run_guarded(_list, output)
 
 
-@app.command("export")
+@app.command("export", cls=HelpCommand)
 def export(name: Annotated[str, typer.Argument(help="Bundled vehicle name.")]) -> None:
     """Print a bundled vehicle as TOML (a starting point for your own file)."""
     from hoverlta.model.loader import bundled_text
