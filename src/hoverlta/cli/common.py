@@ -59,14 +59,25 @@ UnitsOpt = Annotated[
 ]
 
 
+#: line width [characters] when stdout is a file or a pipe: wide enough that no table is cut
+FILE_WIDTH = 10_000
+
+
 def console() -> Console:
     """A rich console on stdout, without automatic highlighting.
+
+    On a terminal, tables fit its width. Written to a file or a pipe (and
+    ``COLUMNS`` unset), they keep their full width: rich's default of 80
+    columns would cut cells (``longitudi…``) in ``hoverlta analyze > file``.
 
     Returns
     -------
     rich.console.Console
     """
-    return Console(highlight=False)
+    out = Console(highlight=False)
+    if not out.is_terminal and not os.environ.get("COLUMNS"):
+        out.width = FILE_WIDTH
+    return out
 
 
 def err_console() -> Console:
