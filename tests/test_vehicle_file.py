@@ -188,6 +188,43 @@ CORPUS = [
         "buoyancy.Z_B",
         "cannot read",
     ),
+    # input that once made the reader fail inside Python (RecursionError, OverflowError)
+    (
+        "nested-arrays",
+        lambda t: _sub(t, r'^length = "324 ft"', "length = " + "[" * 5000 + "]" * 5000),
+        "hull.length",
+        "nested more than 16 deep",
+    ),
+    (
+        "nested-inline-tables-in-a-rotor",
+        lambda t: _sub(t, r'^y = "44.0 ft"', "y = " + "{a = " * 400 + "1" + "}" * 400),
+        "rotors[1].y",
+        "nested more than 16 deep",
+    ),
+    (
+        "integer-beyond-float",
+        lambda t: _sub(t, r"^lift_slope = .*$", f"lift_slope = {10**350}"),
+        "rotor_defaults.lift_slope",
+        "number too large",
+    ),
+    (
+        "integer-beyond-float-dimensionless",
+        lambda t: _sub(t, r"^solidity = .*$", f"solidity = -{10**350}"),
+        "rotor_defaults.solidity",
+        "number too large",
+    ),
+    (
+        "integer-of-5000-digits",
+        lambda t: _sub(t, r'^length = "324 ft"', "length = " + "9" * 5000),
+        "hull.length",
+        "a number of 5000 digits",
+    ),
+    (
+        "integer-beyond-float-in-a-mixing",
+        lambda t: t + f'\n[[mixings]]\nname = "m"\ncollective = {{ left = {10**350} }}\n',
+        "mixings[0].collective.left",
+        "number too large",
+    ),
 ]
 
 
@@ -207,6 +244,15 @@ def test_malformed_file_refused_with_field_path(case, mutate, path, words, tmp_p
     assert result.exit_code == 2, result.output
     assert path in result.output
     assert "Traceback" not in result.output
+
+
+def test_brackets_and_digits_in_strings_and_comments_are_text():
+    """The nesting and digit scanner ignores strings and comments: such a file loads."""
+    deep = "[" * 40 + "]" * 40
+    text = _sub(BIROTOR, r'^name = "birotor"', f'name = "{deep}{"9" * 500}"  # {deep}')
+    text = _sub(text, r"^description = .*$", f"description = '''{deep}\n{deep}'''")
+    v = read_vehicle_text(text, "strings.toml")
+    assert v.name == deep + "9" * 500 and v.description == deep + "\n" + deep
 
 
 def test_toml_syntax_error(tmp_path):

@@ -12,9 +12,50 @@ from typing import Annotated
 
 from pydantic import BeforeValidator, ConfigDict
 
-from hoverlta.model.units import to_si
+from hoverlta.model.units import mass_or_weight_to_kg, to_si
 
 STRICT = ConfigDict(extra="forbid", frozen=True)
+
+_FLOAT_MAX = 1.7976931348623157e308
+
+
+def shown(value: object, limit: int = 60) -> str:
+    """``repr(value)`` for a message, shortened to about ``limit`` characters."""
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) > 10**limit:
+        return f"an integer of {len(str(abs(value)))} digits"
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _readable(value: object) -> None:
+    """Refuse a TOML integer no float can hold (before any float conversion)."""
+    if isinstance(value, int) and not isinstance(value, bool) and abs(value) > _FLOAT_MAX:
+        raise ValueError(f"number too large: {shown(value)} exceeds the largest float (1.8e308)")
+
+
+def si_value(value: object, kind: str) -> float:
+    """A file value of ``kind`` in SI (:func:`hoverlta.model.units.to_si`), never an overflow.
+
+    Raises
+    ------
+    ValueError
+        Whatever :func:`to_si` refuses, and integers or results that do not fit
+        a float.
+    """
+    _readable(value)
+    try:
+        return to_si(value, kind)
+    except (OverflowError, RecursionError, MemoryError):
+        raise ValueError(f"cannot read {shown(value)} as a number with a unit: too large") from None
+
+
+def si_mass_or_weight(value: object, g: float) -> float:
+    """A mass or a weight in kg (:func:`hoverlta.model.units.mass_or_weight_to_kg`), safely."""
+    _readable(value)
+    try:
+        return mass_or_weight_to_kg(value, g)
+    except (OverflowError, RecursionError, MemoryError):
+        raise ValueError(f"cannot read {shown(value)} as a mass or a weight: too large") from None
 
 
 def _check_sign(x: float, sign: str | None) -> float:
@@ -37,7 +78,7 @@ def quantity(kind: str, sign: str | None = None):
     """
 
     def convert(value: object) -> float:
-        return _check_sign(to_si(value, kind), sign)
+        return _check_sign(si_value(value, kind), sign)
 
     return Annotated[float, BeforeValidator(convert)]
 
@@ -47,7 +88,8 @@ def number(sign: str | None = None, upper: float | None = None):
 
     def convert(value: object) -> float:
         if isinstance(value, bool) or not isinstance(value, int | float):
-            raise ValueError(f"expected a plain number, got {value!r}")
+            raise ValueError(f"expected a plain number, got {shown(value)}")
+        _readable(value)
         x = float(value)
         if not math.isfinite(x):
             raise ValueError(f"value must be finite, got {value!r}")
@@ -64,7 +106,7 @@ def count(minimum: int = 1):
 
     def convert(value: object) -> int:
         if isinstance(value, bool) or not isinstance(value, int):
-            raise ValueError(f"expected a whole number, got {value!r}")
+            raise ValueError(f"expected a whole number, got {shown(value)}")
         if value < minimum:
             raise ValueError(f"must be at least {minimum}, got {value}")
         return value

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 import tomllib
 from importlib import resources
 from pathlib import Path
@@ -90,14 +91,101 @@ def parse_vehicle(raw: dict, source: str | None = None) -> Vehicle:
     return build_vehicle(f, source)
 
 
+MAX_NESTING = 16
+"""Deepest nesting of inline arrays and tables a file may have [-] (a vehicle file
+needs 2: ``profile`` and ``twist_table`` pairs); deeper input is refused before
+the TOML parser recurses into it."""
+
+MAX_DIGITS = 400
+"""Longest run of digits a number in a vehicle file may have [-] (a float holds 17
+significant digits and at most 309 before the point)."""
+
+_HEADER = re.compile(r"\s*(\[\[?)\s*([^\]]*?)\s*\]\]?")
+_KEY = re.compile(r"\s*([^=\s]+)\s*=")
+
+
+def _scan_problem(text: str, limit: int = MAX_NESTING) -> FieldProblem | None:
+    """The field whose inline arrays or tables nest deeper than ``limit``, or whose
+    number has more than :data:`MAX_DIGITS` digits; None if there is none.
+
+    A small scanner of TOML brackets and numbers outside strings and comments, so
+    that no input makes the (recursive) TOML parser exhaust the stack or Python's
+    integer conversion refuse a number; the field path is built from the table
+    headers (``[[rotors]]`` counted) and the key.
+    """
+    section, counts, key = "", {}, ""
+    depth, i, n, line = 0, 0, len(text), 1
+
+    def where() -> str:
+        return f"{section}.{key}" if section and key else section or key
+
+    while i < n:
+        c = text[i]
+        if depth == 0 and (i == 0 or text[i - 1] == "\n"):
+            end = text.find("\n", i)
+            head = text[i : n if end < 0 else end]
+            m = _HEADER.match(head)
+            if m and not _KEY.match(head):
+                name = m.group(2).strip()
+                if m.group(1) == "[[":
+                    counts[name] = counts.get(name, -1) + 1
+                    section = f"{name}[{counts[name]}]"
+                else:
+                    section = name
+                i = n if end < 0 else end
+                continue
+            k = _KEY.match(head)
+            if k:
+                key = k.group(1)
+        if c == "\n":
+            line += 1
+        elif c == "#":
+            end = text.find("\n", i)
+            i = n if end < 0 else end
+            continue
+        elif c in "\"'":
+            quote = text[i : i + 3] if text[i : i + 3] in ('"""', "'''") else c
+            j = i + len(quote)
+            while j < n and not text.startswith(quote, j):
+                if quote[0] == '"' and text[j] == "\\":
+                    j += 1
+                line += text[j] == "\n" if j < n else 0
+                j += 1
+            i = j + len(quote)
+            continue
+        elif c in "[{":
+            depth += 1
+            if depth > limit:
+                return FieldProblem(where(), f"values nested more than {limit} deep (line "
+                                    f"{line}); a vehicle file needs at most 2")  # fmt: skip
+        elif c in "]}":
+            depth = max(depth - 1, 0)
+        elif c.isdigit():
+            j = i
+            while j < n and (text[j].isdigit() or text[j] == "_"):
+                j += 1
+            if j - i > MAX_DIGITS:
+                return FieldProblem(where(), f"a number of {j - i} digits (line {line}); no "
+                                    "value needs more than 17")  # fmt: skip
+            i = j
+            continue
+        i += 1
+    return None
+
+
 def read_vehicle_text(text: str, source: str | None = None) -> Vehicle:
     """Parse and validate vehicle TOML text."""
     if not text.strip():
         raise problem("", "the vehicle file is empty", source)
+    deep = _scan_problem(text)
+    if deep is not None:
+        raise VehicleError([deep], source)
     try:
         raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise problem("", f"TOML syntax error: {exc}", source) from None
+    except RecursionError:  # the scanner above should have refused it first
+        raise problem("", f"values nested too deeply (at most {MAX_NESTING})", source) from None
     return parse_vehicle(raw, source)
 
 

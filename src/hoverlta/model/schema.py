@@ -39,12 +39,14 @@ from hoverlta.model.fields import (
     PositiveSpecificLift,
     PositiveVolume,
     count,
+    shown,
+    si_mass_or_weight,
+    si_value,
 )
-from hoverlta.model.units import mass_or_weight_to_kg, to_si
 
 
 def _altitude(value: object) -> float:
-    h = to_si(value, "length")
+    h = si_value(value, "length")
     if not -610.0 <= h <= 20_000.0:
         raise ValueError(f"the standard atmosphere covers -610 m to 20 km, got {h:g} m")
     return h
@@ -54,7 +56,7 @@ Altitude = Annotated[float, BeforeValidator(_altitude)]
 
 
 def _payload(value: object) -> float:
-    kg = mass_or_weight_to_kg(value, G0)
+    kg = si_mass_or_weight(value, G0)
     if kg < 0:
         raise ValueError("payload must not be negative")
     return kg
@@ -288,11 +290,13 @@ class RotorSection(BaseModel):
 def _gearing(value: object) -> float:
     """A mixing weight: a plain gearing ratio, or the deflection per degree of mixing."""
     if isinstance(value, int | float) and not isinstance(value, bool):
+        if isinstance(value, int) and abs(value) > 1e308:
+            raise ValueError(f"number too large: {shown(value)}")
         if not math.isfinite(value):
             raise ValueError(f"value must be finite, got {value!r}")
         return float(value)
     # "0.73 deg" is read as in the paper's Table 2: 0.73 deg of control per deg of mixing
-    return to_si(value, "angle") / (math.pi / 180.0)
+    return si_value(value, "angle") / (math.pi / 180.0)
 
 
 ControlMap = dict[str, Annotated[float, BeforeValidator(_gearing)]]
