@@ -14,6 +14,7 @@ from matplotlib.image import imread
 from hoverlta.analysis.hover import analyze
 from hoverlta.analysis.rotor_curve import (
     CurveTrimError,
+    blade_curve,
     rotor_curve,
     rotor_curve_for_vehicle,
     thrust_coefficient_grid,
@@ -26,7 +27,7 @@ from hoverlta.core.rotor import (
     trimmed_coefficients,
 )
 from hoverlta.model.errors import VehicleError
-from hoverlta.model.loader import load_vehicle
+from hoverlta.model.loader import bundled_text, load_vehicle, read_vehicle_text
 from hoverlta.plotting.rotor import fig3_figure, save_figure, write_fig3
 
 SIGMA, A = 0.089, 5.73
@@ -244,20 +245,27 @@ def test_rotor_report_equals_analyze():
 # ------------------------------------------------------------------ the figure
 
 
+def _legend_labels(fig):
+    (legend,) = fig.legends
+    return [t.get_text() for t in legend.get_texts()]
+
+
 def test_figure_content(curve):
     fig = fig3_figure(curve)
-    axes = [ax for ax in fig.axes if ax.get_legend() is not None]
-    assert len(axes) == 2
-    labels = [t.get_text() for t in axes[0].get_legend().get_texts()]
+    assert all(ax.get_legend() is None for ax in fig.axes)  # one figure legend for both panels
+    labels = _legend_labels(fig)
     for deg in ("0", "3", "6.5", "10"):
         assert any(rf"$\theta_h$ = {deg}$^\circ$" in s for s in labels), labels
     assert "Eq. 10 (uniform inflow)" in labels
-    assert any(s.startswith("birotor trim: 0.0119") for s in labels)
+    assert any(s.startswith("birotor trim (file's blade): 0.0119") for s in labels), labels
+    assert any(s.startswith("file's blade, birotor left/right: hyperbolic") for s in labels)
     assert any("zero thrust" in s for s in labels)
+    axes = [ax for ax in fig.axes if ax.get_title()]
+    assert len(axes) == 2
     assert "Fig. 3" in axes[0].get_title() and "thrust coefficient" in axes[0].get_xlabel()
     assert r"\partial\theta_0" in axes[0].get_ylabel()
     one = fig3_figure(curve, panels=("theta0",))
-    assert sum(ax.get_legend() is not None for ax in one.axes) == 1
+    assert len(one.legends) == 1 and sum(bool(ax.get_title()) for ax in one.axes) == 1
     with pytest.raises(ValueError):
         fig3_figure(curve, panels=("lift",))
 
@@ -283,3 +291,193 @@ def test_save_figure_refuses_bad_targets(curve, tmp_path):
     with pytest.raises(ValueError, match="does not exist"):
         save_figure(fig, tmp_path / "missing" / "f.png")
     assert list(tmp_path.iterdir()) == []
+
+
+# ------------------------------------------------- the file's own blade (its twist law)
+
+
+def _birotor_with(twist_lines: str, name: str):
+    """The bundled birotor file with its [rotor_defaults] twist replaced."""
+    text = bundled_text("birotor")
+    old = 'twist_law = "hyperbolic"\ntwist = "6.5 deg"'
+    head, sep, tail = text.partition(old)
+    assert sep, "the bundled birotor's twist lines changed"
+    text = head + twist_lines + tail.split("\n", 1)[1]
+    return read_vehicle_text(text.replace('name = "birotor"', f'name = "{name}"', 1), "x.toml")
+
+
+LINEAR = 'twist_law = "linear"\ntwist = "-10 deg"\n'
+TABLE = 'twist_law = "tabulated"\ntwist_table = [[0.0, "6 deg"], [0.3, "3 deg"], [1.0, "-6 deg"]]\n'
+STEEP = 'twist_law = "tabulated"\ntwist_table = [[0.0, "10 deg"], [1.0, "-21 deg"]]\n'
+
+
+@pytest.fixture(scope="module")
+def linear_curve():
+    return rotor_curve_for_vehicle(_birotor_with(LINEAR, "linear-birotor"))
+
+
+@pytest.mark.parametrize(
+    "lines, law, blade_kw",
+    [
+        (LINEAR, "linear", dict(twist_law="linear", twist=-10 * DEG)),
+        (
+            TABLE,
+            "tabulated",
+            dict(
+                twist_law="tabulated",
+                twist=None,
+                twist_table_x=[0.0, 0.3, 1.0],
+                twist_table=np.deg2rad([6.0, 3.0, -6.0]),
+            ),
+        ),
+    ],
+)
+def test_file_blade_curve_uses_the_file_twist(lines, law, blade_kw):
+    v = _birotor_with(lines, f"{law}-birotor")
+    c = rotor_curve_for_vehicle(v)
+    b = c.blade
+    assert (b.configuration, b.rotors, b.twist_law) == (f"{law}-birotor", ("left", "right"), law)
+    assert np.array_equal(b.C_T, c.C_T) and np.all(b.reachable)
+    # the trim reproduces every grid C_T with the file's twist law (direct evaluation)
+    blade = dict(solidity=SIGMA, lift_slope=A, **blade_kw)
+    direct = annular_rotor(b.theta0, **blade)
+    np.testing.assert_allclose(direct.C_T, b.C_T, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(direct.C_T_theta0, b.C_T_theta0, rtol=1e-13)
+    # the analytic derivative is the slope of the thrust (finite differences)
+    k, h = b.C_T.size // 2, 1e-6
+    up, dn = (annular_rotor(b.theta0[k] + s, **blade).C_T for s in (h, -h))
+    assert (up - dn) / (2 * h) == pytest.approx(b.C_T_theta0[k], rel=1e-7)
+    # the file's trim point (hoverlta analyze's numbers) is on this curve ...
+    (p,) = b.trim_points
+    assert p in c.trim_points and p.configuration == f"{law}-birotor"
+    d = analyze(v, rotor_model="annular").rotor_derivatives()[0]
+    r = v.rotors[0]
+    scale = v.rho * np.pi * r.radius**2 * (r.rotor_speed * r.radius) ** 2
+    assert p.C_T == d["C_T"] and p.C_T_theta0 == pytest.approx(d["T_theta0"] / scale, rel=1e-14)
+    exact = blade_curve(r, [p.C_T])
+    assert exact.C_T_theta0[0] == pytest.approx(p.C_T_theta0, rel=1e-10)
+    assert exact.C_T_wbar[0] == pytest.approx(p.C_T_wbar, rel=1e-10)
+    assert exact.theta0[0] == pytest.approx(p.theta0, abs=1e-10)
+    on_grid = np.interp(p.C_T, b.C_T, b.normalised_theta0)
+    assert p.normalised_theta0 == pytest.approx(on_grid, abs=2e-5)
+    # ... and the curve is not one of the hyperbolic reference curves
+    for j in range(c.twists.size):
+        assert np.max(np.abs(b.normalised_theta0 - c.normalised_theta0[j])) > 0.02
+    d = json.loads(json.dumps(c.to_dict(), allow_nan=False))["blade_curve"]
+    assert d["twist_law"] == law and d["C_T_theta0"] == pytest.approx(b.C_T_theta0.tolist())
+
+
+def test_bundled_blade_is_the_65_deg_reference(curve):
+    b = curve.blade
+    assert (b.twist_law, b.twist, b.rotors) == (
+        "hyperbolic",
+        pytest.approx(6.5 * DEG),
+        ("left", "right"),
+    )
+    j = _twist_row(curve, 6.5)
+    np.testing.assert_allclose(b.C_T_theta0, curve.C_T_theta0[j], rtol=1e-12)
+    np.testing.assert_allclose(b.C_T_wbar, curve.C_T_wbar[j], rtol=1e-12, atol=1e-15)
+    assert [p.configuration for p in b.trim_points] == ["birotor"]
+
+
+def test_blade_outside_its_reach_is_nan_not_an_error():
+    v = _birotor_with(STEEP, "steep")
+    c = rotor_curve_for_vehicle(v)
+    b = c.blade
+    lo, hi = b.reachable_C_T
+    blade = dict(
+        solidity=SIGMA, lift_slope=A, twist_law="tabulated", twist=None,
+        twist_table_x=[0.0, 1.0], twist_table=np.deg2rad([10.0, -21.0]),
+    )  # fmt: skip
+    assert annular_rotor(0.5, **blade).C_T == pytest.approx(hi, rel=1e-12)
+    assert annular_rotor(-0.5, **blade).C_T == pytest.approx(lo, rel=1e-12)
+    assert 0.0119 < hi < 0.014  # trims at full payload, not over the whole grid
+    assert np.array_equal(np.isnan(b.C_T_theta0), b.C_T > hi)
+    assert np.all(np.isfinite(b.C_T_theta0[b.C_T <= hi]))
+    d = json.loads(json.dumps(c.to_dict(), allow_nan=False))["blade_curve"]
+    assert d["C_T_theta0"][-1] is None and d["reachable_C_T"] == pytest.approx([lo, hi])
+    labels = _legend_labels(fig3_figure(c))
+    assert any("trimmable" in s and f"{hi:.4f}" in s for s in labels), labels
+
+
+def test_grid_widened_to_show_a_heavy_vehicle():
+    v = load_vehicle("birotor", "14000 lbf")
+    c = rotor_curve_for_vehicle(v)
+    (p,) = c.blade.trim_points
+    assert p.C_T > 0.014 and c.C_T.max() == pytest.approx(1.1 * p.C_T)
+    assert c.C_T.min() == pytest.approx(-0.004) and 0.0 in c.C_T
+
+
+def _data_boxes(fig):
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    (legend,) = fig.legends
+    panels = [ax for ax in fig.axes if ax.get_title()]
+    return (
+        renderer,
+        legend.get_window_extent(renderer),
+        [ax.get_window_extent(renderer) for ax in panels],
+    )
+
+
+@pytest.mark.parametrize("panels", [("theta0", "wbar"), ("theta0",), ("wbar",)])
+def test_legend_covers_no_data_area(linear_curve, panels):
+    fig = fig3_figure(linear_curve, panels=panels)
+    renderer, legend, boxes = _data_boxes(fig)
+    assert len(boxes) == len(panels) and len(fig.legends[0].get_texts()) >= 10
+    for box in boxes:  # the axes' data area (the axes patch) and the legend are disjoint
+        overlap_w = min(box.x1, legend.x1) - max(box.x0, legend.x0)
+        overlap_h = min(box.y1, legend.y1) - max(box.y0, legend.y0)
+        assert overlap_w <= 0 or overlap_h <= 0, (box, legend)
+    page = fig.bbox
+    assert page.x0 <= legend.x0 and legend.x1 <= page.x1 and page.y0 <= legend.y0  # not cut off
+    # the legend's entries (the file's marker set included) are all inside it
+    for text in fig.legends[0].get_texts():
+        bb = text.get_window_extent(renderer)
+        assert legend.x0 <= bb.x0 and bb.x1 <= legend.x1 + 1 and legend.y0 <= bb.y0
+
+
+def test_figure_draws_the_file_blade_and_its_markers(linear_curve):
+    fig = fig3_figure(linear_curve)
+    b = linear_curve.blade
+    panels = [ax for ax in fig.axes if ax.get_title()]
+    for ax, ys in zip(panels, (b.normalised_theta0, b.normalised_wbar), strict=True):
+        (line,) = [ln for ln in ax.get_lines() if ln.get_label().startswith("file's blade")]
+        assert r"linear twist $\theta_{tw}$ = -10$^\circ$" in line.get_label()
+        np.testing.assert_array_equal(line.get_xdata(), b.C_T)
+        np.testing.assert_array_equal(line.get_ydata(), ys)
+        (marks,) = [ln for ln in ax.get_lines() if ln.get_label().startswith("linear-birotor trim")]
+        assert "(file's blade)" in marks.get_label() and marks.get_markerfacecolor() != "white"
+        (p,) = b.trim_points
+        assert marks.get_xdata()[0] == p.C_T
+        lo, hi = ax.get_xlim()
+        assert lo <= p.C_T <= hi
+    others = [ln for ln in panels[0].get_lines() if ln.get_label().startswith("birotor trim")]
+    assert len(others) == 1 and others[0].get_markerfacecolor() == "white"
+
+
+def test_file_text_is_not_mathtext():
+    v = _birotor_with(LINEAR, "cost $5 to $9")
+    labels = _legend_labels(fig3_figure(rotor_curve_for_vehicle(v)))
+    assert any(s.startswith(r"cost \$5 to \$9 trim (file's blade)") for s in labels), labels
+
+
+def test_cli_prints_the_file_blade_column(tmp_path, monkeypatch):
+    from typer.testing import CliRunner
+
+    from hoverlta.cli.main import app
+
+    monkeypatch.chdir(tmp_path)
+    text = bundled_text("birotor").replace('twist_law = "hyperbolic"\ntwist = "6.5 deg"', LINEAR)
+    (tmp_path / "lin.toml").write_text(text.replace('name = "birotor"', 'name = "lin"', 1))
+    result = CliRunner().invoke(app, ["rotor-curve", "--vehicle", "lin.toml", "--out", "rc.png"])
+    assert result.exit_code == 0, result.output
+    assert "linear twist theta_tw = -10 deg" in result.output
+    c = rotor_curve_for_vehicle(load_vehicle(tmp_path / "lin.toml"))
+    header = next(line for line in result.output.splitlines() if line.startswith("C_T "))
+    assert "file's blade" in header
+    row = next(line for line in result.output.splitlines() if line.startswith("0.0000"))
+    cells = [cell.strip() for cell in row.split("│")]
+    assert cells[-2] == f"{c.blade.normalised_theta0[c.index(0.0)]:.4f}"  # before Eq. 10
+    assert "lin *" in result.output and "lin -10" in result.output
+    assert (tmp_path / "rc.png").stat().st_size > 10_000

@@ -8,15 +8,17 @@ uniform-inflow result of Eq. 10, which vanishes at zero thrust.
 :func:`rotor_curve` computes those curves (and the same for the shaft-velocity
 derivative dC_T/dwbar) on a grid of trim C_T, trimming the collective of every
 grid point and twist in one vectorised call; :func:`rotor_curve_for_vehicle`
-takes the blade from a vehicle and marks the full-payload trim points of the
-bundled configurations (:mod:`hoverlta.analysis.rotor_trim_points`).
+takes the blade from a vehicle, adds the curve of that blade with its own twist
+law (:class:`BladeCurve`, e.g. a linear or tabulated twist, which the hyperbolic
+family does not contain) and marks the full-payload trim points of the bundled
+configurations (:mod:`hoverlta.analysis.rotor_trim_points`).
 Derivations: ``docs/rotor.md``. The per-rotor table of ``hoverlta rotor`` is
 :mod:`hoverlta.analysis.rotor_report` (re-exported here).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -33,18 +35,21 @@ from hoverlta.core.rotor import (
     TrimError,
     collective_for_thrust_coefficient,
     eq10_derivatives,
+    rotor_coefficients,
     trimmed_coefficients,
 )
 from hoverlta.model.errors import problem
 from hoverlta.model.loader import load_vehicle
-from hoverlta.model.vehicle import Vehicle
+from hoverlta.model.vehicle import Rotor, Vehicle
 
 __all__ = [
     "DEFAULT_TWISTS",
+    "BladeCurve",
     "CurveTrimError",
     "RotorCurve",
     "RotorReport",
     "TrimPoint",
+    "blade_curve",
     "rotor_curve",
     "rotor_curve_for_vehicle",
     "rotor_report",
@@ -60,6 +65,9 @@ DEFAULT_TWISTS = tuple(float(np.deg2rad(d)) for d in (0.0, 3.0, 6.5, 10.0))
 #: The Appendix rotor (XV-15) of the bundled birotor: solidity [-], lift slope [1/rad].
 APPENDIX_SOLIDITY = 0.089
 APPENDIX_LIFT_SLOPE = 5.73
+
+#: Collective range searched by every trim of the curves [rad] (+-28.6 deg).
+COLLECTIVE_LIMITS = (-0.5, 0.5)
 
 
 def thrust_coefficient_grid(
@@ -118,9 +126,205 @@ def _trimmed_derivatives(
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Trim collective and derivatives, annular model, hyperbolic twist, hover (broadcast)."""
     blade = dict(solidity=solidity, lift_slope=lift_slope, twist_law="hyperbolic", twist=twist)
-    theta0 = collective_for_thrust_coefficient(C_T, model="annular", **blade)
+    return _trim_blade(C_T, blade)
+
+
+def _trim_blade(C_T: ArrayLike, blade: dict) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Trim collective [rad], dC_T/dtheta0 [1/rad] and dC_T/dwbar [-] at ``C_T`` (annular)."""
+    theta0 = collective_for_thrust_coefficient(
+        C_T, model="annular", collective_limits=COLLECTIVE_LIMITS, **blade
+    )
     c = trimmed_coefficients(C_T, theta0, model="annular", **blade)
     return theta0, c.C_T_theta0, c.C_T_wbar
+
+
+def _blade_arguments(rotor: Rotor) -> dict:
+    """The blade keywords of :func:`hoverlta.core.rotor.annular_rotor` for a vehicle's rotor.
+
+    The same arguments as the hover analysis (``hoverlta.analysis.batch``): the
+    file's twist law with its twist or table.
+    """
+    table = rotor.twist_table
+    return {
+        "solidity": float(rotor.solidity),
+        "lift_slope": float(rotor.lift_slope),
+        "twist_law": rotor.twist_law,
+        "twist": None if rotor.twist_law == "tabulated" else float(rotor.twist),
+        "twist_table_x": None if table is None else np.array([x for x, _ in table]),
+        "twist_table": None if table is None else np.array([t for _, t in table]),
+    }
+
+
+def _blade_key(rotor: Rotor) -> tuple:
+    """What makes two rotors' blades equal on Fig. 3 (sigma, a and the twist)."""
+    return (rotor.solidity, rotor.lift_slope, rotor.twist_law, rotor.twist, rotor.twist_table)
+
+
+@dataclass(frozen=True)
+class BladeCurve:
+    """One vehicle blade on the grid of Fig. 3, with its own twist law (annular, hover).
+
+    The hyperbolic-twist family of :class:`RotorCurve` is the paper's reference;
+    this is the blade the vehicle file actually has (linear, hyperbolic or
+    tabulated twist), trimmed and differentiated the same way, so the file's
+    trim points lie on it.
+
+    Attributes
+    ----------
+    configuration : str
+        Vehicle name.
+    rotors : tuple of str
+        The vehicle's rotors with this blade, the selected rotor first.
+    twist_law : str
+        ``"linear"``, ``"hyperbolic"`` or ``"tabulated"``.
+    twist : float
+        theta_tw (linear, wash-out negative) or theta_h (hyperbolic, wash-out
+        positive) [rad]; 0 for a tabulated twist.
+    twist_table : tuple of (float, float) or None
+        ``(x [-], delta_theta [rad])`` pairs of a tabulated twist.
+    solidity, lift_slope : float
+        sigma [-] and a [1/rad].
+    C_T : ndarray, shape (m,)
+        Trim thrust coefficients, the grid of the :class:`RotorCurve` [-].
+    reachable_C_T : tuple of float
+        C_T at the collective limits :data:`COLLECTIVE_LIMITS` (+-0.5 rad) [-]:
+        the range this blade can be trimmed to.
+    theta0 : ndarray, shape (m,)
+        Trim collective [rad]; NaN where ``C_T`` is outside ``reachable_C_T``.
+    C_T_theta0 : ndarray, shape (m,)
+        dC_T/dtheta0 [1/rad]; NaN outside ``reachable_C_T``.
+    C_T_wbar : ndarray, shape (m,)
+        dC_T/dwbar, wbar = w_s / (Omega R), w_s positive down [-]; NaN outside
+        ``reachable_C_T``.
+    trim_points : tuple of TrimPoint
+        The vehicle's trim points of these rotors (they lie on this curve).
+    """
+
+    configuration: str
+    rotors: tuple[str, ...]
+    twist_law: str
+    twist: float
+    twist_table: tuple[tuple[float, float], ...] | None
+    solidity: float
+    lift_slope: float
+    C_T: FloatArray
+    reachable_C_T: tuple[float, float]
+    theta0: FloatArray
+    C_T_theta0: FloatArray
+    C_T_wbar: FloatArray
+    trim_points: tuple[TrimPoint, ...] = ()
+
+    @property
+    def reachable(self) -> NDArray[np.bool_]:
+        """Grid points inside ``reachable_C_T``, shape (m,)."""
+        lo, hi = self.reachable_C_T
+        return (self.C_T >= lo) & (self.C_T <= hi)
+
+    @property
+    def normalisation(self) -> float:
+        """2 / (a sigma) [rad]."""
+        return 2.0 / (self.solidity * self.lift_slope)
+
+    @property
+    def normalised_theta0(self) -> FloatArray:
+        """(2 / (a sigma)) dC_T/dtheta0, shape (m,) [1/rad]."""
+        return self.normalisation * self.C_T_theta0
+
+    @property
+    def normalised_wbar(self) -> FloatArray:
+        """(2 / (a sigma)) dC_T/dwbar, shape (m,) [-]."""
+        return self.normalisation * self.C_T_wbar
+
+    @property
+    def twist_description(self) -> str:
+        """Plain text of the twist law, e.g. ``"linear twist theta_tw = -10 deg"``."""
+        if self.twist_law == "tabulated":
+            table = self.twist_table or ()
+            nodes = ", ".join(f"{x:g}: {np.rad2deg(t):+.3g}" for x, t in table)
+            return f"tabulated twist (x: deg) {nodes}"
+        symbol = "theta_tw" if self.twist_law == "linear" else "theta_h"
+        return f"{self.twist_law} twist {symbol} = {np.rad2deg(self.twist):g} deg"
+
+    def to_dict(self) -> dict:
+        """JSON form: SI and radians, arrays as lists, ``None`` where not reachable."""
+        table = self.twist_table
+        return {
+            "configuration": self.configuration,
+            "rotors": list(self.rotors),
+            "twist_law": self.twist_law,
+            "twist": self.twist,
+            "twist_table": None if table is None else [list(p) for p in table],
+            "solidity": self.solidity,
+            "lift_slope": self.lift_slope,
+            "reachable_C_T": list(self.reachable_C_T),
+            "theta0": [finite_or_none(v) for v in self.theta0],
+            "C_T_theta0": [finite_or_none(v) for v in self.C_T_theta0],
+            "C_T_wbar": [finite_or_none(v) for v in self.C_T_wbar],
+            "normalised_theta0": [finite_or_none(v) for v in self.normalised_theta0],
+            "normalised_wbar": [finite_or_none(v) for v in self.normalised_wbar],
+            "trim_points": [p.to_dict() for p in self.trim_points],
+        }
+
+
+def blade_curve(
+    rotor: Rotor,
+    C_T: ArrayLike | None = None,
+    *,
+    configuration: str = "given blade",
+    rotors: tuple[str, ...] | None = None,
+    trim_points: tuple[TrimPoint, ...] = (),
+) -> BladeCurve:
+    """The curve of one rotor's own blade (its twist law) on a grid of trim C_T.
+
+    Every reachable grid point is trimmed in one vectorised call, with the
+    same functions as :func:`rotor_curve`
+    (:func:`hoverlta.core.rotor.collective_for_thrust_coefficient`,
+    :func:`hoverlta.core.rotor.trimmed_coefficients`, annular model, hover).
+
+    Parameters
+    ----------
+    rotor : Rotor
+        Its solidity, lift slope and twist (law, value or table) are used.
+    C_T : array_like, shape (m,), optional
+        Trim thrust coefficients [-] (default :func:`thrust_coefficient_grid`).
+    configuration : str
+        Vehicle name.
+    rotors : tuple of str, optional
+        Rotors sharing the blade (default: ``(rotor.name,)``).
+    trim_points : tuple of TrimPoint
+        The trim points of those rotors.
+
+    Returns
+    -------
+    BladeCurve
+        NaN at grid points outside the C_T range that a collective within
+        :data:`COLLECTIVE_LIMITS` reaches (``reachable_C_T``).
+    """
+    ct = thrust_coefficient_grid() if C_T is None else np.atleast_1d(np.asarray(C_T, float))
+    if ct.ndim != 1 or ct.size == 0 or not np.all(np.isfinite(ct)):
+        raise problem("C_T", "must be a non-empty 1-D array of finite values")
+    blade = _blade_arguments(rotor)
+    limits = rotor_coefficients(np.asarray(COLLECTIVE_LIMITS), model="annular", **blade).C_T
+    reach = (float(limits[0]), float(limits[1]))
+    ok = (ct >= reach[0]) & (ct <= reach[1])
+    theta0, d_theta, d_wbar = (np.full(ct.shape, np.nan) for _ in range(3))
+    if np.any(ok):
+        theta0[ok], d_theta[ok], d_wbar[ok] = _trim_blade(ct[ok], blade)
+    return BladeCurve(
+        configuration=configuration,
+        rotors=(rotor.name,) if rotors is None else tuple(rotors),
+        twist_law=rotor.twist_law,
+        twist=0.0 if rotor.twist_law == "tabulated" else float(rotor.twist),
+        twist_table=rotor.twist_table,
+        solidity=float(rotor.solidity),
+        lift_slope=float(rotor.lift_slope),
+        C_T=ct,
+        reachable_C_T=reach,
+        theta0=theta0,
+        C_T_theta0=d_theta,
+        C_T_wbar=d_wbar,
+        trim_points=tuple(trim_points),
+    )
 
 
 @dataclass(frozen=True)
@@ -164,6 +368,9 @@ class RotorCurve:
         into dT/dtheta0 [N/rad]; ``None`` for given blade parameters.
     tip_speed : float or None
         Omega R [m/s] (dT/dw_s = force_scale dC_T/dwbar / (Omega R)).
+    blade : BladeCurve or None
+        The vehicle's own blade with its twist law (from
+        :func:`rotor_curve_for_vehicle`); ``None`` for given blade parameters.
     """
 
     C_T: FloatArray
@@ -182,6 +389,7 @@ class RotorCurve:
     zero_C_T_theta0: FloatArray
     force_scale: float | None = None
     tip_speed: float | None = None
+    blade: BladeCurve | None = None
 
     @property
     def normalisation(self) -> float:
@@ -267,6 +475,7 @@ class RotorCurve:
             "eq10": eq10,
             "reference_C_T": self.reference_C_T,
             "trim_points": [p.to_dict() for p in self.trim_points],
+            "blade_curve": None if self.blade is None else self.blade.to_dict(),
         }
 
 
@@ -390,18 +599,21 @@ def rotor_curve_for_vehicle(
 ) -> RotorCurve:
     """Fig. 3 for the blade of one of a vehicle's rotors.
 
-    The curves use the rotor's solidity and lift slope (only these enter the
-    non-dimensional derivatives; the twist is varied); its radius, speed and
-    the air density give the dimensional derivatives. The marked trim points
-    are the bundled configurations at full payload and, if the vehicle is not
-    one of them, the vehicle's own rotors.
+    The hyperbolic-twist family uses the rotor's solidity and lift slope (only
+    these enter the non-dimensional derivatives; the twist is varied); its
+    radius, speed and the air density give the dimensional derivatives. The
+    rotor's own blade, with the file's twist law, is added as
+    :attr:`RotorCurve.blade`. The marked trim points are the bundled
+    configurations at full payload and, if the vehicle is not one of them, the
+    vehicle's own rotors. The default grid is widened when a trim point of the
+    vehicle lies outside -0.004 <= C_T <= 0.014.
 
     Parameters
     ----------
     vehicle : Vehicle, optional
         Default: the bundled birotor (sigma 0.089, a 5.73 / rad).
     rotor : str, optional
-        Rotor name (default: the first rotor).
+        Rotor name (default: the first).
     twists : array_like, shape (k,)
         Hyperbolic twists, wash-out positive [rad].
     C_T : array_like, shape (m,), optional
@@ -410,6 +622,7 @@ def rotor_curve_for_vehicle(
     Returns
     -------
     RotorCurve
+        With ``blade`` set.
 
     Raises
     ------
@@ -424,10 +637,15 @@ def rotor_curve_for_vehicle(
         r = v.rotors[names.index(rotor)]
     else:
         raise problem("--rotor", f"no rotor {rotor!r} in {v.name} (rotors: {', '.join(names)})")
+    own = trim_points(v)
     points = _bundled_trim_points()
-    points += tuple(p for p in trim_points(v) if not any(_same_point(p, q) for q in points))
+    points += tuple(p for p in own if not any(_same_point(p, q) for q in points))
+    if C_T is None:
+        lo = min([-0.004] + [1.1 * p.C_T for p in own])
+        hi = max([0.014] + [1.1 * p.C_T for p in own])
+        C_T = thrust_coefficient_grid(lo, hi)
     tip = r.rotor_speed * r.radius
-    return rotor_curve(
+    curve = rotor_curve(
         solidity=r.solidity,
         lift_slope=r.lift_slope,
         twists=twists,
@@ -437,3 +655,15 @@ def rotor_curve_for_vehicle(
         force_scale=v.rho * np.pi * r.radius**2 * tip**2,
         tip_speed=tip,
     )
+    same = [q.name for q in v.rotors if _blade_key(q) == _blade_key(r)]
+    on_blade = tuple(
+        next(q for q in points if _same_point(p, q)) for p in own if set(p.rotors) <= set(same)
+    )
+    blade = blade_curve(
+        r,
+        curve.C_T,
+        configuration=v.name,
+        rotors=(r.name, *(n for n in same if n != r.name)),
+        trim_points=on_blade,
+    )
+    return replace(curve, blade=blade)

@@ -169,6 +169,15 @@ def _rotor_group(names: tuple[str, ...]) -> str:
     return heads.pop() if len(heads) == 1 and len(names) > 1 else "/".join(names)
 
 
+def _twist_cell(p) -> str:
+    """Twist of a trim point with its law: "hyp 6.5", "lin -10", "table"."""
+    import numpy as np
+
+    if p.twist_law == "tabulated":
+        return "table"
+    return f"{p.twist_law[:3]} {np.rad2deg(p.twist):g}"
+
+
 def _print_curve(curve: RotorCurve, files: list[Path]) -> None:
     import numpy as np
 
@@ -180,28 +189,47 @@ def _print_curve(curve: RotorCurve, files: list[Path]) -> None:
         f"a {curve.lift_slope:g}/rad), annular momentum, hyperbolic wash-out twist theta_h; "
         f"Eq. 10 = uniform inflow"
     )
+    blade = curve.blade
+    own_column: list[str] = []
+    if blade is not None:
+        own_column = ["file's blade"]
+        out.print(
+            f"file's blade: {escape(blade.configuration)} rotors "
+            f"{escape(', '.join(blade.rotors))}, {escape(blade.twist_description)} "
+            '(column "file\'s blade", same trim and model)'
+        )
+        if not np.all(blade.reachable):
+            lo, hi = blade.reachable_C_T
+            out.print(
+                f"file's blade: collective within +-0.5 rad reaches only {lo:.4f} <= C_T <= "
+                f"{hi:.4f}; '-' outside"
+            )
     steps = np.arange(
         np.ceil(curve.C_T.min() / _TABLE_STEP - 1e-9), np.floor(curve.C_T.max() / _TABLE_STEP) + 1
     )
     idx = sorted({curve.index(k * _TABLE_STEP) for k in steps})
-    for title, ys, eq in (
+    for title, ys, eq, own in (
         (
             f"(2/(a sigma)) dC_T/dtheta0 [1/rad]; dC_T/dtheta0 = value x {sa2:.4g}",
             curve.normalised_theta0,
             curve.eq10_normalised_theta0,
+            None if blade is None else blade.normalised_theta0,
         ),
         (
             f"(2/(a sigma)) dC_T/dwbar [-], wbar = w_s/(Omega R); dC_T/dwbar = value x {sa2:.4g}",
             curve.normalised_wbar,
             curve.eq10_normalised_wbar,
+            None if blade is None else blade.normalised_wbar,
         ),
     ):
-        t = _table(title, "C_T", *twists, "Eq. 10")
+        t = _table(title, "C_T", *twists, *own_column, "Eq. 10")
         for i in idx:
+            own_cell = [] if own is None else [_f4(own[i]) if np.isfinite(own[i]) else "-"]
             _add_row(
                 t,
                 f"{curve.C_T[i] + 0.0:.4f}",
                 *[_f4(ys[j, i]) for j in range(len(twists))],
+                *own_cell,
                 _f4(eq[i]),
             )
         out.print()
@@ -238,16 +266,20 @@ def _print_curve(curve: RotorCurve, files: list[Path]) -> None:
         title += f", {law} twist {np.rad2deg(tw):g} deg"
     columns = ["vehicle", "rotors", "C_T", "theta0\n[deg]"]
     columns += [] if one_twist else ["twist\n[deg]"]
+    on_blade = () if blade is None else blade.trim_points
     columns += ["N dC_T/\ndtheta0", "dC_T/dtheta0\n[1/rad]", "N dC_T/\ndwbar"]
     t = _table(title + "; N = 2/(a sigma))", *columns)
     for p in curve.trim_points:
-        cells = [p.configuration, _rotor_group(p.rotors), f"{p.C_T:.4f}"]
+        mark = " *" if p in on_blade else ""
+        cells = [p.configuration + mark, _rotor_group(p.rotors), f"{p.C_T:.4f}"]
         cells += [f"{np.rad2deg(p.theta0):.3f}"]
-        cells += [] if one_twist else [f"{np.rad2deg(p.twist):g}"]
+        cells += [] if one_twist else [_twist_cell(p)]
         cells += [_f4(p.normalised_theta0), _f4(p.C_T_theta0), _f4(p.normalised_wbar)]
         _add_row(t, *cells)
     out.print()
     out.print(t)
+    if on_blade:
+        out.print("* on the file's blade curve")
     out.print()
     out.print("figure: " + escape(", ".join(str(f) for f in files)))
 

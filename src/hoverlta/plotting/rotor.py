@@ -2,17 +2,22 @@
 
 Draws a :class:`hoverlta.analysis.rotor_curve.RotorCurve`: the normalised
 collective derivative (2 / (a sigma)) dC_T/dtheta0 of the annular-momentum rotor
-for each hyperbolic twist, the uniform-inflow result of Eq. 10, a line at zero
-thrust and the trim points of the bundled configurations; beside it the same
-for the shaft-velocity derivative dC_T/dwbar (the paper's "similar approach").
-Matplotlib's object API with the Agg canvas: no pyplot, no global state.
-Files are written atomically by :func:`hoverlta.plotting.style.save_atomically`
-(temporary file in the target directory, then :func:`os.replace`).
+for each hyperbolic twist (the paper's reference family), the vehicle's own
+blade with its file's twist law (linear, hyperbolic or tabulated; red dash-dot,
+its trim points filled in red), the uniform-inflow result of Eq. 10, a line at
+zero thrust and the trim points of the bundled configurations; beside it the
+same for the shaft-velocity derivative dC_T/dwbar (the paper's "similar
+approach"). One legend for both panels, below them in room reserved by the
+constrained layout, so it covers no data. Matplotlib's object API with the Agg
+canvas: no pyplot, no global state. Files are written atomically by
+:func:`hoverlta.plotting.style.save_atomically` (temporary file in the target
+directory, then :func:`os.replace`).
 """
 
 from __future__ import annotations
 
 import os
+import textwrap
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -20,7 +25,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from hoverlta.analysis.rotor_curve import RotorCurve
+from hoverlta.analysis.rotor_curve import BladeCurve, RotorCurve
 from hoverlta.plotting.style import FORMATS, save_atomically
 
 __all__ = ["FORMATS", "fig3_figure", "save_figure", "write_fig3"]
@@ -29,11 +34,39 @@ PANELS = ("theta0", "wbar")
 _MARKERS = {"birotor": "o", "trirotor": "s", "quadrotor": "^"}
 _EXTRA_MARKERS = ("D", "v", "P", "X", "*")
 _ZERO_COLOR = "0.35"
+_BLADE_COLOR = "#d62728"
+
+
+def _plain(text: str) -> str:
+    """Text from a vehicle file shown literally by matplotlib (no mathtext from ``$``)."""
+    return text.replace("$", r"\$")
 
 
 def _twist_label(twist: float) -> str:
     deg = float(np.rad2deg(twist))
     return rf"annular, $\theta_h$ = {deg:g}$^\circ$" + (" (untwisted)" if deg == 0.0 else "")
+
+
+def _blade_twist_label(blade: BladeCurve) -> str:
+    """The file's twist law as mathtext, e.g. linear twist theta_tw = -10 deg."""
+    if blade.twist_law == "tabulated":
+        table = blade.twist_table or ()
+        cells = [rf"{x:g}: {np.rad2deg(t):+.3g}$^\circ$" for x, t in table]
+        if len(cells) > 4:
+            cells = [*cells[:2], "...", cells[-1]]
+        return r"tabulated twist $\Delta\theta(x)$ = " + ", ".join(cells)
+    symbol = r"\theta_{tw}" if blade.twist_law == "linear" else r"\theta_h"
+    return rf"{blade.twist_law} twist ${symbol}$ = {np.rad2deg(blade.twist):g}$^\circ$"
+
+
+def _blade_label(blade: BladeCurve) -> str:
+    heads = dict.fromkeys(n.split("_", 1)[0] for n in blade.rotors)  # front/rear, in order
+    rotors = _plain("/".join(heads))
+    label = f"file's blade, {_plain(blade.configuration)} {rotors}: {_blade_twist_label(blade)}"
+    if not np.all(blade.reachable):
+        lo, hi = blade.reachable_C_T
+        label += f"\n(trimmable within $\\pm$0.5 rad only for {lo:.4f} $\\leq C_T \\leq$ {hi:.4f})"
+    return label
 
 
 def _rotor_group(names: tuple[str, ...]) -> str:
@@ -42,8 +75,17 @@ def _rotor_group(names: tuple[str, ...]) -> str:
     return heads.pop() if len(heads) == 1 and len(names) > 1 else "/".join(names)
 
 
+def _marker_groups(curve: RotorCurve) -> list[tuple[str, list, bool]]:
+    """(configuration, points, on the file's blade) per configuration and payload."""
+    own = () if curve.blade is None else curve.blade.trim_points
+    groups: dict[tuple[str, float, bool], list] = {}
+    for p in curve.trim_points:
+        groups.setdefault((p.configuration, p.payload_mass, p in own), []).append(p)
+    return [(config, points, mine) for (config, _, mine), points in groups.items()]
+
+
 def _panel(ax, curve: RotorCurve, which: str) -> None:
-    """Draw one panel of the figure."""
+    """Draw one panel of the figure (its legend entries are the figure legend's)."""
     sa2 = 0.5 * curve.solidity * curve.lift_slope
     if which == "theta0":
         ys, eq10 = curve.normalised_theta0, curve.eq10_normalised_theta0
@@ -75,26 +117,30 @@ def _panel(ax, curve: RotorCurve, which: str) -> None:
         ax.plot(x, ys[j], color=colors[j], lw=2.0, label=_twist_label(tw))
     ax.plot(x, eq10, color="black", lw=1.6, ls="--", label="Eq. 10 (uniform inflow)")
     ax.axvline(0.0, color=_ZERO_COLOR, lw=1.0, ls=":", label=r"zero thrust, $C_T = 0$")
+    blade = curve.blade
+    if blade is not None:
+        own = blade.normalised_theta0 if which == "theta0" else blade.normalised_wbar
+        ax.plot(
+            blade.C_T, own, color=_BLADE_COLOR, lw=2.0, ls="-.", zorder=4, label=_blade_label(blade)
+        )
     extra = iter(_EXTRA_MARKERS)
-    groups: dict[tuple[str, float], list] = {}
-    for p in curve.trim_points:
-        groups.setdefault((p.configuration, p.payload_mass), []).append(p)
-    for (config, _), points in groups.items():
+    on_blade = " (file's blade)"
+    for config, points, mine in _marker_groups(curve):
         marker = _MARKERS.get(config) or next(extra, "o")
         xs = [p.C_T for p in points]
         ys_p = [p.normalised_theta0 if which == "theta0" else p.normalised_wbar for p in points]
-        where = ", ".join(f"{p.C_T:.4f} ({_rotor_group(p.rotors)})" for p in points)
+        where = ", ".join(f"{p.C_T:.4f} ({_plain(_rotor_group(p.rotors))})" for p in points)
         ax.plot(
             xs,
             ys_p,
             ls="none",
             marker=marker,
             ms=8,
-            mfc="white",
+            mfc=_BLADE_COLOR if mine else "white",
             mec="black",
             mew=1.5,
             zorder=5,
-            label=f"{config} trim: {where}",
+            label=f"{_plain(config)} trim{on_blade if mine else ''}: {where}",
         )
     ax.set_xlim(x.min(), x.max())
     ax.set_ylim(0.0, 1.08 * limit)
@@ -105,18 +151,10 @@ def _panel(ax, curve: RotorCurve, which: str) -> None:
     ax.ticklabel_format(axis="x", style="plain")
     sec = ax.secondary_yaxis("right", functions=(lambda v: v * sa2, lambda v: v / sa2))
     sec.set_ylabel(right + rf"  (= left $\times\ a\sigma/2$ = left $\times$ {sa2:.4g})")
-    ax.legend(
-        loc="upper center",
-        ncol=2,
-        fontsize=8,
-        framealpha=0.95,
-        title=_legend_title(curve),
-        title_fontsize=8,
-    )
 
 
-def _legend_title(curve: RotorCurve) -> str:
-    return rf"blade: $\sigma$ = {curve.solidity:g}, a = {curve.lift_slope:g}/rad"
+def _blade_parameters(curve: RotorCurve) -> str:
+    return rf"$\sigma$ = {curve.solidity:g}, a = {curve.lift_slope:g}/rad"
 
 
 def _colors(n: int) -> list:
@@ -145,24 +183,48 @@ def fig3_figure(curve: RotorCurve, *, panels: Sequence[str] = PANELS) -> Figure:
     panels = tuple(panels)
     if not panels or any(p not in PANELS for p in panels):
         raise ValueError(f"panels must be a non-empty selection of {PANELS}, got {panels}")
-    fig = Figure(figsize=(6.4 * len(panels) + 0.6, 5.6), dpi=150, layout="constrained")
+    width, height = (6.4 * len(panels) + 0.6, 7.0) if len(panels) > 1 else (9.0, 9.0)
+    fig = Figure(figsize=(width, height), dpi=150, layout="constrained")
     FigureCanvasAgg(fig)
     axes = fig.subplots(1, len(panels), squeeze=False)[0]
     for ax, which in zip(axes, panels, strict=True):
         _panel(ax, curve, which)
     fig.suptitle(
-        "Influence of blade twist on the rotor thrust derivatives vs trim thrust coefficient",
+        textwrap.fill(
+            "Influence of blade twist on the rotor thrust derivatives vs trim thrust coefficient",
+            int(8 * width),  # 12.5-pt bold: about 8 characters per inch
+        ),
         fontsize=12.5,
         fontweight="bold",
     )
-    fig.supxlabel(
-        f"Blade of {curve.rotor}; annular momentum (Eq. 11 model) in hover; hyperbolic twist "
-        r"$\theta = \theta_0 + \theta_h/x$, wash-out $\theta_h > 0$ "
-        r"(paper: $\theta_I = -\theta_h$)."
-        "\nMarkers: rotor trim points of each configuration at its file's payload (bundled"
-        " vehicles: full payload), each with its own blade.",
+    own = (
+        ""
+        if curve.blade is None
+        else "; red dash-dot: the file's own blade with its twist law, its trim points filled"
+    )
+    note = (
+        f"Blade of {_plain(curve.rotor)} ({_blade_parameters(curve)}); annular momentum "
+        "(Eq. 11 model) in hover.\nReference family: hyperbolic twist "
+        r"$\theta=\theta_0+\theta_h/x$, wash-out $\theta_h>0$ (paper: $\theta_I=-\theta_h$)"
+        + own
+        + ".\nMarkers: rotor trim points of each configuration at its file's payload (bundled "
+        "vehicles: full payload), each with its own blade."
+    )  # no spaces inside $...$: the lines are wrapped at spaces (8-pt: ~16 characters/inch)
+    note = "\n".join(textwrap.fill(line, int(16 * width)) for line in note.split("\n"))
+    # one legend for both panels (the entries are the same), below them in room the
+    # constrained layout reserves ("outside"), so it hides no curve or marker
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(
+        handles,
+        labels,
+        loc="outside lower center",
+        ncol=3 if len(panels) > 1 else 1,
         fontsize=8,
-        color="0.25",
+        title=note,
+        title_fontsize=8,
+        alignment="left",
+        handlelength=3.0,
+        frameon=False,
     )
     return fig
 
