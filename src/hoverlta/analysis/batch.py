@@ -301,8 +301,7 @@ def evaluate(a: VehicleArrays, in_plane: bool = False) -> BatchResult:
     trim = thrust_distribution(x, y, load, a.X_B * a.buoyancy, active=a.active)
     thrust = trim.thrust
     state = _masked(_rotor_state(a, thrust), a.active)
-    yaw = np.sum(a.spin * state.torque, axis=-1)
-    b1_trim = torque_trim_cyclic(x, y, a.z, thrust, yaw)
+    b1_trim = torque_trim_cyclic(x, y, a.z, thrust, a.spin * state.torque)
     terms = RotorTerms(
         x=x, y=y, z=a.z, spin=a.spin, thrust=thrust, T_w=state.T_w, T_theta0=state.T_theta0,
         T_Omega=state.T_Omega, Q_w=state.Q_w, Q_theta0=state.Q_theta0, Q_Omega=state.Q_Omega,

@@ -26,6 +26,11 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+#: [-] a torque-trim cyclic below this fraction of its scale (the cyclic that would cancel
+#: the sum of every rotor's torque magnitude) is rounding, not torque: the torques, the
+#: thrust distribution and the least-norm solve each carry ~1e-16 relative error
+ROUNDING_RTOL = 1e-12
+
 
 class TrimError(ValueError):
     """No trim exists for the request."""
@@ -113,7 +118,7 @@ def require_trim(trim: ThrustTrim) -> NDArray[np.float64]:
 
 
 def torque_trim_cyclic(
-    x: ArrayLike, y: ArrayLike, z: ArrayLike, thrust: ArrayLike, yaw_moment: ArrayLike
+    x: ArrayLike, y: ArrayLike, z: ArrayLike, thrust: ArrayLike, torque_reaction: ArrayLike
 ) -> NDArray[np.float64]:
     """Longitudinal cyclic that cancels an unbalanced rotor torque.
 
@@ -123,8 +128,9 @@ def torque_trim_cyclic(
         Hub positions [m].
     thrust : array_like, shape (..., n)
         Trim thrusts [N].
-    yaw_moment : array_like, shape (...)
-        Unbalanced torque reaction ``sum spin_i Q_i`` to cancel [N m].
+    torque_reaction : array_like, shape (..., n)
+        Each rotor's torque reaction on the vehicle ``spin_i Q_i`` [N m]; their
+        sum is the yaw moment to cancel.
 
     Returns
     -------
@@ -132,12 +138,20 @@ def torque_trim_cyclic(
         Longitudinal cyclic ``B1_i`` [rad], least norm, with zero net X force
         and zero pitching moment. Rotors at zero thrust get zero cyclic; if no
         combination can cancel the torque (e.g. all rotors on the centre line),
-        the result leaves the residual and the caller reports it.
+        the result leaves the residual and the caller reports it. A cyclic that
+        is zero to rounding is exactly zero (see :data:`ROUNDING_RTOL`): the
+        torques of a symmetric pair cancel, and a rotor on the centre line of a
+        trirotor takes none.
     """
-    x, y, z, t = (np.asarray(v, dtype=float) for v in (x, y, z, thrust))
-    x, y, z, t = np.broadcast_arrays(x, y, z, t)
-    n_yaw = np.broadcast_to(np.asarray(yaw_moment, dtype=float), t.shape[:-1])
+    x, y, z, t, q = (np.asarray(v, dtype=float) for v in (x, y, z, thrust, torque_reaction))
+    x, y, z, t, q = np.broadcast_arrays(x, y, z, t, q)
     # rows: X force, pitching moment (z F_x), yaw moment (-y F_x) per unit B1
     a = np.stack([t, z * t, -y * t], axis=-2)
-    b = np.stack([np.zeros_like(n_yaw), np.zeros_like(n_yaw), -n_yaw], axis=-1)
-    return np.einsum("...ij,...j->...i", np.linalg.pinv(a, rcond=1e-10), b)
+    zero = np.zeros(t.shape[:-1])
+    b = np.stack([zero, zero, -np.sum(q, axis=-1)], axis=-1)
+    # the scale: the cyclic that would cancel every rotor's torque at once
+    b_scale = np.stack([zero, zero, np.sum(np.abs(q), axis=-1)], axis=-1)
+    pinv = np.linalg.pinv(a, rcond=1e-10)
+    b1 = np.einsum("...ij,...j->...i", pinv, b)
+    scale = np.max(np.abs(np.einsum("...ij,...j->...i", pinv, b_scale)), axis=-1, keepdims=True)
+    return np.where(np.abs(b1) <= ROUNDING_RTOL * scale, 0.0, b1)
