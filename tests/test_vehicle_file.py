@@ -359,16 +359,22 @@ def test_rotor_defaults_merge_and_override():
 
 
 @pytest.mark.parametrize(
-    "pattern, replacement, path, words",
+    "subs, path, words",
     [
-        (r"^buoyant_force = .*$", 'buoyant_force = "10000 lbf"', "buoyancy", "cannot be trimmed"),
-        (r"^buoyant_force = .*$", 'buoyant_force = "150000 lbf"', "buoyancy", "cannot be trimmed"),
-        (r"^X_B = .*$", 'X_B = "2 ft"', "buoyancy.X_B", "pitching moment"),
+        ([(r"^buoyant_force = .*$", 'buoyant_force = "10000 lbf"')], "buoyancy",
+         "cannot be trimmed"),
+        # more buoyancy than the rotors can push down (in air dense enough for it: Archimedes)
+        ([(r"^buoyant_force = .*$", 'buoyant_force = "150000 lbf"'),
+          (r"^density = .*$", 'density = "0.006 slug/ft^3"')], "buoyancy", "cannot be trimmed"),
+        ([(r"^X_B = .*$", 'X_B = "2 ft"')], "buoyancy.X_B", "pitching moment"),
     ],
-)
-def test_vehicle_the_rotors_cannot_trim(tmp_path, pattern, replacement, path, words):
+)  # fmt: skip
+def test_vehicle_the_rotors_cannot_trim(tmp_path, subs, path, words):
     f = tmp_path / "heavy.toml"
-    f.write_text(_sub(BIROTOR, pattern, replacement))
+    text = BIROTOR
+    for pattern, replacement in subs:
+        text = _sub(text, pattern, replacement)
+    f.write_text(text)
     for command in ("mass", "analyze"):
         result = CliRunner().invoke(app, [command, str(f)])
         assert result.exit_code == 2, result.output

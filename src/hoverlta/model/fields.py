@@ -66,7 +66,35 @@ def _check_sign(x: float, sign: str | None) -> float:
     return x
 
 
-def quantity(kind: str, sign: str | None = None):
+_SI_UNIT = {"length": "m", "volume": "m^3", "mass": "kg", "force": "N", "inertia": "kg*m^2",
+            "density": "kg/m^3", "angle": "deg", "angular_velocity": "rad/s", "power": "W",
+            "per_angle": "1/rad", "specific_lift": "N/m^3"}  # fmt: skip
+
+
+def _shown_si(x: float, kind: str) -> str:
+    """An SI value for a message, angles in degrees."""
+    return f"{math.degrees(x) if kind == 'angle' else x:.4g} {_SI_UNIT.get(kind, '')}".strip()
+
+
+def _check_bounds(x: float, kind: str, lower: float | None, upper: float | None, why: str) -> float:
+    """Refuse a value beyond its physical bounds (SI), naming the bound and the reason."""
+    because = f" ({why})" if why else ""
+    if lower is not None and x < lower:
+        raise ValueError(f"must be at least {_shown_si(lower, kind)}{because}, got "
+                         f"{_shown_si(x, kind)}")  # fmt: skip
+    if upper is not None and x > upper:
+        raise ValueError(f"must be at most {_shown_si(upper, kind)}{because}, got "
+                         f"{_shown_si(x, kind)}")  # fmt: skip
+    return x
+
+
+def quantity(
+    kind: str,
+    sign: str | None = None,
+    lower: float | None = None,
+    upper: float | None = None,
+    why: str = "",
+):
     """An annotated float field given with a unit of ``kind``.
 
     Parameters
@@ -75,16 +103,23 @@ def quantity(kind: str, sign: str | None = None):
         A kind of :data:`hoverlta.model.units.KINDS`.
     sign : {None, "positive", "nonnegative"}
         Constraint checked on the SI value.
+    lower, upper : float, optional
+        Physical bounds on the SI value [SI unit of ``kind``]; beyond them a
+        value can only be wrong.
+    why : str
+        The reason for the bounds, for the message.
     """
 
     def convert(value: object) -> float:
-        return _check_sign(si_value(value, kind), sign)
+        x = _check_sign(si_value(value, kind), sign)
+        return _check_bounds(x, kind, lower, upper, why)
 
     return Annotated[float, BeforeValidator(convert)]
 
 
-def number(sign: str | None = None, upper: float | None = None):
-    """An annotated plain number (dimensionless), finite, with a sign constraint."""
+def number(sign: str | None = None, upper: float | None = None, why: str = ""):
+    """An annotated plain number (dimensionless), finite, with a sign constraint and an
+    optional upper bound (``why``: its reason, for the message)."""
 
     def convert(value: object) -> float:
         if isinstance(value, bool) or not isinstance(value, int | float):
@@ -95,20 +130,24 @@ def number(sign: str | None = None, upper: float | None = None):
             raise ValueError(f"value must be finite, got {value!r}")
         x = _check_sign(x, sign)
         if upper is not None and x > upper:
-            raise ValueError(f"must not exceed {upper:g}, got {x:g}")
+            because = f" ({why})" if why else ""
+            raise ValueError(f"must not exceed {upper:g}{because}, got {x:g}")
         return x
 
     return Annotated[float, BeforeValidator(convert)]
 
 
-def count(minimum: int = 1):
-    """An annotated integer count (no floats, no booleans)."""
+def count(minimum: int = 1, maximum: int | None = None, why: str = ""):
+    """An annotated integer count (no floats, no booleans), at most ``maximum``."""
 
     def convert(value: object) -> int:
         if isinstance(value, bool) or not isinstance(value, int):
             raise ValueError(f"expected a whole number, got {shown(value)}")
         if value < minimum:
             raise ValueError(f"must be at least {minimum}, got {value}")
+        if maximum is not None and value > maximum:
+            because = f" ({why})" if why else ""
+            raise ValueError(f"must be at most {maximum}{because}, got {shown(value)}")
         return value
 
     return Annotated[int, BeforeValidator(convert)]
@@ -130,7 +169,23 @@ Angle = quantity("angle")
 PositiveAngularVelocity = quantity("angular_velocity", "positive")
 PositivePower = quantity("power", "positive")
 PositivePerAngle = quantity("per_angle", "positive")
+
+# Physical bounds: beyond them a value can only be wrong (docs/vehicle-file.md section 4)
+AirDensity = quantity("density", "positive", 1e-3, 100.0,
+                      "air at 50 km altitude has 1e-3 kg/m^3, the surface of Venus 65")  # fmt: skip
+HullLength = quantity("length", "positive", None, 5000.0,
+                      "20 times the longest airship built, 245 m")  # fmt: skip
+TwistAngle = quantity("angle", None, -math.pi / 2, math.pi / 2, "a blade twist within 90 deg")
+LiftSlope = quantity("per_angle", "positive", None, 10.0,
+                     "thin-aerofoil theory gives 2 pi = 6.28 per radian; a slope per degree "
+                     "written per radian would be 57 times too large")  # fmt: skip
+RotorPower = quantity("power", "positive", None, 1e9,
+                      "1 GW per rotor; the largest helicopter, the Mi-26, has 17 MW")  # fmt: skip
 PositiveSpecificLift = quantity("specific_lift", "positive")
 Fraction = number("positive", upper=1.0)
 PositiveNumber = number("positive")
 NonNegativeNumber = number("nonnegative")
+ProfileDrag = number("nonnegative", upper=0.5,
+                     why="a mean blade profile drag coefficient is about 0.01")  # fmt: skip
+Blades = count(1, 32, "no rotor has more")
+FinCount = count(0, 8, "fins of one orientation around a hull")

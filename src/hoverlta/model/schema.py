@@ -18,31 +18,36 @@ from pydantic import BaseModel, BeforeValidator, Field, field_validator, model_v
 from hoverlta.core.constants import G0
 from hoverlta.model.fields import (
     STRICT,
-    Angle,
+    AirDensity,
+    Blades,
+    FinCount,
     Fraction,
+    HullLength,
     Inertia,
     Length,
+    LiftSlope,
     NonNegativeForce,
     NonNegativeInertia,
     NonNegativeLength,
     NonNegativeMass,
-    NonNegativeNumber,
     PositiveAngularVelocity,
-    PositiveDensity,
     PositiveForce,
     PositiveInertia,
     PositiveLength,
     PositiveMass,
-    PositiveNumber,
-    PositivePerAngle,
-    PositivePower,
     PositiveSpecificLift,
     PositiveVolume,
-    count,
+    ProfileDrag,
+    RotorPower,
+    TwistAngle,
+    number,
     shown,
     si_mass_or_weight,
     si_value,
 )
+
+MAX_ROTORS = 64
+"""Most rotors a vehicle file may have [-]."""
 
 
 def _altitude(value: object) -> float:
@@ -81,7 +86,7 @@ class AtmosphereSection(BaseModel):
     """The ``[atmosphere]`` table: air density or altitude, exactly one (docs/vehicle-file.md)."""
 
     model_config = STRICT
-    density: PositiveDensity | None = None
+    density: AirDensity | None = None
     altitude: Altitude | None = None
 
     @model_validator(mode="after")
@@ -95,8 +100,8 @@ class HullSection(BaseModel):
     """The ``[hull]`` table: length, maximum diameter, volume and shape (docs/vehicle-file.md)."""
 
     model_config = STRICT
-    length: PositiveLength
-    max_diameter: PositiveLength
+    length: HullLength
+    max_diameter: HullLength
     volume: PositiveVolume
     shape: Literal["spheroid", "custom"] = "spheroid"
     profile: list[tuple[float, float]] | None = None
@@ -193,9 +198,9 @@ class FinsSection(BaseModel):
     root_chord: PositiveLength
     tip_chord: NonNegativeLength
     span: PositiveLength
-    vertical: count(0) = 2
-    horizontal: count(0) = 2
-    factor_3d: PositiveNumber = 0.8
+    vertical: FinCount = 2
+    horizontal: FinCount = 2
+    factor_3d: number("positive", 1.0, "it reduces the two-dimensional strip value") = 0.8
 
 
 Axis = Literal["roll", "pitch", "yaw"]
@@ -224,17 +229,17 @@ class RotorDefaults(BaseModel):
     model_config = STRICT
     spin: Literal["ccw", "cw"] | None = None
     diameter: PositiveLength | None = None
-    blades: count(1) | None = None
+    blades: Blades | None = None
     solidity: Fraction | None = None
-    lift_slope: PositivePerAngle | None = None
+    lift_slope: LiftSlope | None = None
     rotor_speed: PositiveAngularVelocity | None = None
     twist_law: Literal["hyperbolic", "linear", "tabulated"] | None = None
-    twist: Angle | None = None
-    twist_table: list[tuple[float, Angle]] | None = None
+    twist: TwistAngle | None = None
+    twist_table: list[tuple[float, TwistAngle]] | None = None
     figure_of_merit: Fraction | None = None
     transmission_efficiency: Fraction | None = None
-    installed_power: PositivePower | None = None
-    profile_drag_coefficient: NonNegativeNumber | None = None
+    installed_power: RotorPower | None = None
+    profile_drag_coefficient: ProfileDrag | None = None
 
 
 class RotorSection(BaseModel):
@@ -250,17 +255,17 @@ class RotorSection(BaseModel):
     z: Length
     spin: Literal["ccw", "cw"]
     diameter: PositiveLength
-    blades: count(1)
+    blades: Blades
     solidity: Fraction
-    lift_slope: PositivePerAngle
+    lift_slope: LiftSlope
     rotor_speed: PositiveAngularVelocity
     twist_law: Literal["hyperbolic", "linear", "tabulated"] = "hyperbolic"
-    twist: Angle = 0.0
-    twist_table: list[tuple[float, Angle]] | None = None
+    twist: TwistAngle = 0.0
+    twist_table: list[tuple[float, TwistAngle]] | None = None
     figure_of_merit: Fraction
     transmission_efficiency: Fraction
-    installed_power: PositivePower
-    profile_drag_coefficient: NonNegativeNumber = 0.01
+    installed_power: RotorPower
+    profile_drag_coefficient: ProfileDrag = 0.01
 
     @field_validator("name")
     @classmethod
@@ -325,5 +330,5 @@ class VehicleFile(BaseModel):
     added_mass: AddedMassSection = AddedMassSection()
     tail: TailSection
     rotor_defaults: RotorDefaults = RotorDefaults()
-    rotors: list[RotorSection] = Field(min_length=1)
+    rotors: list[RotorSection] = Field(min_length=1, max_length=MAX_ROTORS)
     mixings: list[MixingSection] = Field(default_factory=list)
