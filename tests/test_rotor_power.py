@@ -59,6 +59,69 @@ def test_independent_model_equals_linprog(n, rng):
     assert np.all(res.thrust <= t_max * (1 + 1e-12)) and np.all(res.thrust >= 0.0)
 
 
+def _dual_minimum(x, y, lo, hi, M, L):
+    """The LP's optimum by its dual, independently of any solver: the minimum of the convex
+    piecewise-linear g(lam) = b.lam + sum max(c_i hi_i, c_i lo_i), c_i = 1 - a_i.lam,
+    over the vertices of the lines c_i = 0 (with the CG inside the hubs' hull the
+    minimum is attained at one of them; strong duality for a feasible LP)."""
+    a, b = np.column_stack([x, y]), np.array([M, -L])
+    best = np.inf
+    for i in range(len(x)):
+        for j in range(i + 1, len(x)):
+            pair = a[[i, j]]
+            if abs(np.linalg.det(pair)) < 1e-9 * np.abs(pair).max() ** 2:
+                continue
+            lam = np.linalg.solve(pair, [1.0, 1.0])
+            c = 1.0 - a @ lam
+            best = min(best, b @ lam + np.sum(np.maximum(c * hi, c * lo)))
+    return best
+
+
+@pytest.mark.parametrize("n", [13, 20, 40])
+def test_independent_model_beyond_the_enumeration_is_the_dual_optimum(n, rng):
+    """More than 12 rotors (HiGHS instead of the 2^n vertices): the thrusts balance the
+    moments within their bounds, and their sum equals the dual minimum found without a
+    solver; a grid of rotors in rows (many ties in the dual) included."""
+    x, y = _random_configs(rng, 4, n)
+    grid_x, grid_y = np.meshgrid(np.linspace(-60, 60, n // 2), [-20.0, 20.0])
+    x = np.vstack([x, grid_x.ravel()[: n - 1].tolist() + [0.0]])
+    y = np.vstack([y, grid_y.ravel()[: n - 1].tolist() + [-5.0]])
+    t_max = rng.uniform(1e4, 4e4, (5, n))
+    t_any = rng.uniform(0.0, 1.0, (5, n)) * t_max
+    M, L = np.sum(x * t_any, -1), -np.sum(y * t_any, -1)
+    M[-1] = L[-1] = 0.0
+    res = max_thrust_trimmed_independent(x, y, t_max, pitching_moment=M, rolling_moment=L)
+    assert np.all(res.thrust <= t_max) and np.all(res.thrust >= 0.0)
+    np.testing.assert_allclose(np.sum(res.thrust * x, -1), M, atol=1e-6 * np.abs(M).max() + 1e-3)
+    np.testing.assert_allclose(-np.sum(res.thrust * y, -1), L, atol=1e-6 * np.abs(L).max() + 1e-3)
+    for i in range(5):
+        dual = _dual_minimum(x[i], y[i], 0.0, t_max[i], M[i], L[i])
+        assert res.total[i] == pytest.approx(dual, rel=1e-9)
+        assert res.total[i] >= t_any[i].sum() * (1 - 1e-12)  # never below a feasible set
+
+
+def test_independent_model_simplex_equals_the_enumeration(rng):
+    """Both methods of the independent model on the same 4- to 12-rotor problems."""
+    from hoverlta.core.rotor.trimmed_thrust import _independent_by_simplex, _moment_rows
+
+    for n in (4, 8, 12):
+        x, y = _random_configs(rng, 6, n)
+        t_max = rng.uniform(1e4, 4e4, (6, n))
+        t_any = rng.uniform(0.0, 1.0, (6, n)) * t_max
+        M, L = np.sum(x * t_any, -1), -np.sum(y * t_any, -1)
+        enum = max_thrust_trimmed_independent(x, y, t_max, pitching_moment=M, rolling_moment=L)
+        A, b = _moment_rows(x, y, M, L)
+        lp = _independent_by_simplex(A, b, np.zeros_like(t_max), t_max)
+        np.testing.assert_allclose(lp.total, enum.total, rtol=1e-9)
+
+
+def test_independent_model_beyond_the_enumeration_refuses_untrimmable_moments():
+    x, y = np.linspace(10.0, 40.0, 13), np.zeros(13)  # every hub ahead of the CG
+    assert max_thrust_trimmed_independent(x, y, np.ones(13)).total == 0.0  # all off
+    with pytest.raises(ValueError, match="balance"):  # no upward thrust gives nose down
+        max_thrust_trimmed_independent(x, y, np.ones(13), pitching_moment=-5.0)
+
+
 def test_independent_model_refuses_untrimmable_moments():
     with pytest.raises(ValueError, match="balance"):
         max_thrust_trimmed_independent([10.0, -10.0], [0.0, 0.0], [1.0, 1.0], pitching_moment=50.0)

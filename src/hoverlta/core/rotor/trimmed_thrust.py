@@ -6,7 +6,9 @@ above the CG), with one of two power models:
 
 - ``"independent"``: each rotor is limited by its own installed power,
   T_min <= T_i <= T_max,i: a linear program, solved exactly by enumerating its
-  vertices (at most 2 rotors off their bounds), vectorised over the batch.
+  vertices (at most 2 rotors off their bounds), vectorised over the batch, for up
+  to 12 rotors; beyond (the vertices grow as 2^n) by the HiGHS simplex solver,
+  one configuration at a time.
 - ``"shared"``: cross-shafted rotors draw on one pool, sum c_i T_i^(3/2) <= P,
   T_i >= 0: a convex program, solved exactly through its 2-D concave dual
   (Lagrange: sqrt(T_i) proportional to max(0, 1 + mu x_i + nu y_i) / c_i) by
@@ -93,22 +95,27 @@ def max_thrust_trimmed_independent(
     Raises
     ------
     ValueError
-        No thrust distribution within the bounds balances the moments, or more
-        than 12 rotors (the enumeration grows as 2^n).
+        No thrust distribution within the bounds balances the moments.
+
+    Notes
+    -----
+    Up to :data:`MAX_ROTORS_ENUMERATED` rotors the vertices are enumerated
+    (exact, vectorised); with more, whose vertices grow as 2^n, each
+    configuration is solved by the HiGHS dual simplex (``scipy.optimize.linprog``).
     """
     A, b = _moment_rows(x, y, pitching_moment, rolling_moment)
     hi = as_float(thrust_max)
     shape = np.broadcast_shapes(A.shape[:-2] + A.shape[-1:], hi.shape, np.shape(thrust_min))
     shape = np.broadcast_shapes(shape, b.shape[:-1] + shape[-1:])
     n = shape[-1]
-    if n > MAX_ROTORS_ENUMERATED:
-        raise ValueError(f"vertex enumeration supports at most {MAX_ROTORS_ENUMERATED} rotors")
     A = np.broadcast_to(A, shape[:-1] + (2, n))
     b = np.broadcast_to(b, shape[:-1] + (2,))
     hi = np.broadcast_to(hi, shape)
     lo = np.broadcast_to(as_float(thrust_min), shape)
     if np.any(lo > hi):
         raise ValueError("thrust_min must not exceed thrust_max")
+    if n > MAX_ROTORS_ENUMERATED:
+        return _independent_by_simplex(A, b, lo, hi)
     bound = np.maximum(np.abs(lo), np.abs(hi))
     tol_b = 1e-9 * (np.sum(np.abs(A) * bound[..., None, :], axis=-1) + np.abs(b) + 1e-300)
     tol_t = 1e-9 * (np.max(bound, axis=-1, keepdims=True) + 1e-300)
@@ -140,6 +147,49 @@ def max_thrust_trimmed_independent(
             f"no rotor thrusts within their limits balance the required moments (element {i})"
         )
     thrust = np.clip(best_t, lo, hi)
+    return TrimmedMaxThrust(total=thrust.sum(axis=-1), thrust=thrust)
+
+
+def _independent_by_simplex(A: FloatArray, b: FloatArray, lo: FloatArray,
+                            hi: FloatArray) -> TrimmedMaxThrust:  # fmt: skip
+    """The independent-power linear program by the HiGHS solver, element by element.
+
+    Parameters
+    ----------
+    A : ndarray, shape (..., 2, n)
+        Moment rows ``[x; y]`` [m].
+    b : ndarray, shape (..., 2)
+        Their right-hand sides [N m].
+    lo, hi : ndarray, shape (..., n)
+        Thrust bounds [N].
+    """
+    from scipy.optimize import linprog  # only for more than 12 rotors
+
+    n = hi.shape[-1]
+    flat = int(np.prod(hi.shape[:-1], dtype=int))
+    A2, b2 = A.reshape(flat, 2, n), b.reshape(flat, 2)
+    lo2, hi2 = lo.reshape(flat, n), hi.reshape(flat, n)
+    thrust = np.zeros((flat, n))
+    for k in range(flat):
+        # scale rows and thrusts to order one so that HiGHS' absolute tolerances are relative
+        t_scale = max(float(np.max(np.abs(hi2[k]))), float(np.max(np.abs(lo2[k]))), 1e-300)
+        row = np.maximum(np.max(np.abs(A2[k]), axis=-1), 1e-300)
+        keep = np.max(np.abs(A2[k]), axis=-1) > 0.0  # the birotor's x row is zero
+        if np.any(~keep & (np.abs(b2[k]) > 1e-9 * t_scale * row)):
+            raise ValueError(f"no rotor thrusts within their limits balance the required "
+                             f"moments (element {np.unravel_index(k, hi.shape[:-1])})")  # fmt: skip
+        lp = linprog(
+            -np.ones(n),
+            A_eq=(A2[k] / row[:, None])[keep],
+            b_eq=(b2[k] / (row * t_scale))[keep],
+            bounds=np.column_stack([lo2[k], hi2[k]]) / t_scale,
+            method="highs",
+        )
+        if lp.status != 0:
+            raise ValueError(f"no rotor thrusts within their limits balance the required "
+                             f"moments (element {np.unravel_index(k, hi.shape[:-1])})")  # fmt: skip
+        thrust[k] = lp.x * t_scale
+    thrust = np.clip(thrust.reshape(hi.shape), lo, hi)
     return TrimmedMaxThrust(total=thrust.sum(axis=-1), thrust=thrust)
 
 
