@@ -28,7 +28,9 @@ variants, and collects their columns and status codes. One module per step:
 * :mod:`.engine_thrust` -- trimmed maximum thrusts per distinct layout.
 
 Variants that are physically invalid or cannot be trimmed get a reason code
-and no figures (nulls). The agreement with ``hoverlta analyze`` is a test
+and no figures (nulls); so do variants whose numbers overflow (a figure would
+be infinite or NaN: :data:`.engine_status.NOT_FINITE`), so that no result is
+ever inf or NaN where it is marked valid. The agreement with ``hoverlta analyze`` is a test
 (``tests/test_sweep_engine.py``).
 """
 
@@ -65,6 +67,7 @@ from hoverlta.analysis.sweep.engine_rotors import (
 from hoverlta.analysis.sweep.engine_status import (
     COLLECTIVE,
     NO_TRIM,
+    NOT_FINITE,
     OK,
     POWER,
     REASONS,
@@ -176,7 +179,30 @@ def evaluate_sweep(
     put_modes(out, valid, status)
     with np.errstate(all="ignore"):
         put_max_thrust(a, out, valid, status, max_thrust)
+    _overflow(out, valid, status)
     return EngineResult(columns=out, valid=valid, status=status)
+
+
+def _not_finite(out, valid, names, rows=slice(None)) -> NDArray[np.bool_]:
+    """Where a value marked valid in one of the columns ``names`` is inf or NaN."""
+    bad = None
+    for name in names:
+        v = out[name][rows]
+        if v.dtype != object:
+            b = valid[name][rows] & ~np.isfinite(v)
+            bad = b if bad is None else bad | b
+    return bad
+
+
+def _overflow(out, valid, status: NDArray[np.int8]) -> None:
+    """Variants with a valid figure that is not finite: :data:`NOT_FINITE`, no figures."""
+    bad = _not_finite(out, valid, out)
+    if bad is not None:
+        status[bad] = NOT_FINITE
+    gone = status == NOT_FINITE
+    if np.any(gone):
+        for name in valid:
+            valid[name][gone] = False
 
 
 def _block(
@@ -195,9 +221,12 @@ def _block(
     st = validity(f, np.broadcast_to(act, (n, B.stop - B.start)))
     nb = st.size
 
+    written: list[str] = []
+
     def put(name, value, mask):
         out[name][B] = value
         valid[name][B] = mask
+        written.append(name)
 
     valid_in = st == OK
     # ---- mass properties and dynamic centers (Eqs. 3-6)
@@ -230,6 +259,10 @@ def _block(
     xi = x + dc.T_wq
     put_stability_derivatives(put, dc, hover, xi, y, spin, ok)
     put_control_sensitivities(put, dc, hover, x, xi, y, f.r("z"), spin, act, ok, mixings)
+    # ---- overflow: no mode, maximum thrust or coupled model from numbers that are not finite
+    bad = _not_finite(out, valid, written, B)
+    if bad is not None:
+        st[bad] = NOT_FINITE
     if coupled:  # ---- the coupled 8-state model (opt-in)
-        put_coupled(put, f, hover, x, y, spin, ok)
+        st[put_coupled(put, f, hover, x, y, spin, st == OK)] = NOT_FINITE
     status[B] = st

@@ -81,6 +81,20 @@ def _models(f: VariantBlock, h: RotorHover, x, y, spin, idx: NDArray[np.intp]):
     return coupled.A, paper.A
 
 
+def _solvable_models(f: VariantBlock, h: RotorHover, x, y, spin, idx: NDArray[np.intp]):
+    """:func:`_models`; variants whose mass matrix cannot be inverted (numbers far out of
+    range) get NaN matrices, found by bisection."""
+    try:
+        return _models(f, h, x, y, spin, idx)
+    except np.linalg.LinAlgError:
+        if idx.size == 1:
+            nan = np.full((1, 8, 8), np.nan)
+            return nan, nan.copy()
+    half = idx.size // 2
+    lo, hi = (_solvable_models(f, h, x, y, spin, part) for part in (idx[:half], idx[half:]))
+    return np.concatenate([lo[0], hi[0]]), np.concatenate([lo[1], hi[1]])
+
+
 def _nearest_oscillation(roots: NDArray, target: NDArray) -> NDArray:
     """Per variant, the root with ``Im > 0`` nearest ``target`` (NaN where none)."""
     upper = np.where(roots.imag > 0, roots, np.nan + 1j * np.nan)
@@ -106,7 +120,7 @@ def put_coupled(
     y: FloatArray,
     spin: FloatArray,
     ok: NDArray[np.bool_],
-) -> None:
+) -> NDArray[np.bool_]:
     """Write the :data:`COUPLED_COLUMNS` of a block (feasible variants only).
 
     Parameters
@@ -122,22 +136,55 @@ def put_coupled(
         +1 counter-clockwise seen from above [-].
     ok : numpy.ndarray of bool, shape (B,)
         Feasible variants; the others stay null.
+
+    Returns
+    -------
+    numpy.ndarray of bool, shape (B,)
+        Feasible variants whose model matrices overflow (entries not finite, or
+        no eigenvalues): their coupled figures are null, the caller marks them.
     """
     nb = ok.size
+    overflow = np.zeros(nb, dtype=bool)
     idx = np.flatnonzero(ok)
     cols = {c.name: np.full(nb, np.nan) for c in COUPLED_COLUMNS}
     if idx.size:
-        a_c, a_p = _models(f, h, x, y, spin, idx)
-        roots = np.linalg.eigvals(a_c[:, _REDUCED][:, :, _REDUCED])
-        lon = np.linalg.eigvals(a_p[:, _LON3][:, :, _LON3])
-        lat = np.linalg.eigvals(a_p[:, _LAT3][:, :, _LAT3])
+        with np.errstate(all="ignore"):
+            a_c, a_p = _solvable_models(f, h, x, y, spin, idx)
+        finite = np.all(np.isfinite(a_c), axis=(1, 2)) & np.all(np.isfinite(a_p), axis=(1, 2))
+        roots = _eigvals(a_c[:, _REDUCED][:, :, _REDUCED], finite)
+        lon = _eigvals(a_p[:, _LON3][:, :, _LON3], finite)
+        lat = _eigvals(a_p[:, _LAT3][:, :, _LAT3], finite)
+        overflow[idx[~finite]] = True
+        keep = idx[finite]
+        roots, lon, lat = roots[finite], lon[finite], lat[finite]
         paper = np.concatenate([lon, lat], axis=1)
         for slot, block in (("pitch", lon), ("roll", lat)):
             lam = _nearest_oscillation(roots, _oscillation(block))
-            cols[f"coupled_{slot}_damping_ratio"][idx] = -lam.real / np.abs(lam)
-            cols[f"coupled_{slot}_period"][idx] = 2.0 * np.pi / lam.imag
-        cols["coupled_max_real"][idx] = roots.real.max(axis=1)
+            cols[f"coupled_{slot}_damping_ratio"][keep] = -lam.real / np.abs(lam)
+            cols[f"coupled_{slot}_period"][keep] = 2.0 * np.pi / lam.imag
+        cols["coupled_max_real"][keep] = roots.real.max(axis=1)
         shift = np.abs(roots[:, :, None] - paper[:, None, :]).min(axis=2).max(axis=1)
-        cols["coupling_shift"][idx] = shift
+        cols["coupling_shift"][keep] = shift
     for name, v in cols.items():
-        put(name, v, ok & np.isfinite(v))
+        put(name, v, ok & ~overflow & np.isfinite(v))
+    return overflow
+
+
+def _eigvals(a: NDArray, finite: NDArray[np.bool_]) -> NDArray:
+    """Eigenvalues of the stacked matrices ``a``; rows LAPACK cannot solve become not finite.
+
+    ``finite`` (updated in place) marks the rows to solve; rows that fail are
+    cleared from it.
+    """
+    z = np.full(a.shape[:2], np.nan + 0j)
+    rows = np.flatnonzero(finite)
+    try:
+        z[rows] = np.linalg.eigvals(a[rows])
+    except np.linalg.LinAlgError:  # one row did not converge: solve them one at a time
+        for r in rows:
+            try:
+                z[r] = np.linalg.eigvals(a[r])
+            except np.linalg.LinAlgError:
+                finite[r] = False
+    finite &= np.all(np.isfinite(z), axis=1)
+    return z

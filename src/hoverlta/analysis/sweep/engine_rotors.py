@@ -202,13 +202,31 @@ def prepare_tables(
     n = a.active.shape[-1]
     groups = _rotor_groups(a, np.broadcast_to(a.active, (a.size, n)))
     if rotor_tables is True:
-        for key, _ in groups:
+        keys = {key for key, _ in groups}
+        built = {key for key in keys if _built(key, table_of)}
+        return None if built == keys else built
+    return {key for key, idx in groups if idx.size >= TABLE_MIN_ROTORS and _built(key, table_of)}
+
+
+_NO_TABLE: set[BladeKey] = set()
+"""Blades whose table cannot be built (``C_T`` not increasing with the collective over
+the limits: blade numbers far outside any rotor); their rotors are trimmed directly,
+which finds no collective for them. A property of the blade, so the same in every chunk."""
+
+
+def _built(key: BladeKey, table_of: TableBuilder) -> bool:
+    """Build the table of a blade; False if the blade has none (:data:`_NO_TABLE`)."""
+    if key in _NO_TABLE:
+        return False
+    try:
+        with np.errstate(all="ignore"):
             table_of(key)
-        return None
-    keys = {key for key, idx in groups if idx.size >= TABLE_MIN_ROTORS}
-    for key in keys:
-        table_of(key)
-    return keys
+    except ValueError:
+        if len(_NO_TABLE) >= 1024:
+            _NO_TABLE.clear()
+        _NO_TABLE.add(key)
+        return False
+    return True
 
 
 def direct_annular(key: BladeKey, c: FloatArray) -> tuple[Coefficients, NDArray[np.bool_]]:

@@ -4,7 +4,9 @@ One reason: why a variant gets no figures. :data:`REASONS` lists the reasons
 by status code (0: feasible); :func:`validity` flags the variants whose inputs
 are not physical (masses, air and added masses, rotor parameters, overlapping
 disks), as the vehicle-file checks do. The later codes (no trim, not enough
-power, no collective) are set by the engine's trim steps.
+power, no collective) are set by the engine's trim steps, and :data:`NOT_FINITE`
+where the numbers of a variant overflow (inputs far outside any vehicle: a
+figure would be infinite or NaN).
 """
 
 from __future__ import annotations
@@ -19,11 +21,13 @@ __all__ = [
     "BAD_MASS",
     "BAD_ROTOR",
     "COLLECTIVE",
+    "NOT_FINITE",
     "NO_TRIM",
     "OK",
     "OVERLAP",
     "POWER",
     "REASONS",
+    "TRIM_FAILURES",
     "validity",
 ]
 
@@ -37,10 +41,16 @@ REASONS = (
     "the rotors cannot balance the pitching moment about the CG",
     "a rotor needs more thrust than its installed power gives in hover",
     "no collective within the limits gives a rotor's thrust",
+    "the numbers overflow: a figure is not finite for these inputs",
 )
 """Reason of each status code (0: feasible)."""
 
-(OK, BAD_MASS, BAD_AIR, BAD_ROTOR, OVERLAP, NO_TRIM, POWER, COLLECTIVE) = range(len(REASONS))
+(OK, BAD_MASS, BAD_AIR, BAD_ROTOR, OVERLAP, NO_TRIM, POWER, COLLECTIVE, NOT_FINITE) = range(
+    len(REASONS)
+)
+TRIM_FAILURES = (NO_TRIM, POWER, COLLECTIVE)
+"""Codes of variants whose inputs are valid but which cannot be trimmed (their mass
+properties, dynamic centers and untrimmed maximum thrust are kept)."""
 
 
 def validity(f: VariantBlock, act: NDArray[np.bool_]) -> NDArray[np.int8]:

@@ -22,7 +22,7 @@ from functools import lru_cache
 
 import numpy as np
 import pyarrow as pa
-from scipy.special import ndtr, ndtri
+from scipy.special import log_ndtr, ndtri, ndtri_exp
 
 from hoverlta.analysis.added_mass import added_masses
 from hoverlta.analysis.batch import VehicleArrays, vehicle_arrays
@@ -36,6 +36,7 @@ from hoverlta.analysis.sweep.columns import (
 )
 from hoverlta.analysis.sweep.engine import REASONS, evaluate_sweep
 from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS
+from hoverlta.analysis.sweep.engine_status import TRIM_FAILURES
 from hoverlta.model.sweep_spec import PARAMETERS, Parameter, SweepSpec, apply_parameters
 from hoverlta.model.vehicle import Vehicle
 
@@ -71,15 +72,32 @@ def _uniforms(seed: int, name: str, start: int, stop: int) -> np.ndarray:
     return np.concatenate(out)
 
 
+def _truncated_normal(a: float, b: float, u: np.ndarray) -> np.ndarray:
+    """Standard normal draws truncated to ``[a, b]`` (``a < b``, either infinite).
+
+    The inverse CDF in logarithms (:func:`scipy.special.log_ndtr`,
+    :func:`scipy.special.ndtri_exp`), on the lower tail (an interval above the
+    mean is mirrored), so that a truncation far out in a tail (``low`` 40
+    standard deviations above the mean) still gives its draws instead of
+    ``ndtr`` rounding to 1.
+    """
+    if a > 0:  # mirror: the interval in the lower tail, where log_ndtr keeps its precision
+        return -_truncated_normal(-b, -a, 1.0 - u)
+    log_a, log_b = log_ndtr(a), log_ndtr(b)
+    # log(Phi(a) + u (Phi(b) - Phi(a))) = log((1 - u) Phi(a) + u Phi(b))
+    log_p = np.logaddexp(np.log1p(-u) + log_a, np.log(u) + log_b)
+    return ndtri_exp(np.minimum(log_p, 0.0))
+
+
 def _draw(p: Parameter, u: np.ndarray) -> np.ndarray:
     a = p.args
     if p.distribution == "uniform":
         return a["low"] + (a["high"] - a["low"]) * u
     if p.distribution == "normal":
         if "low" in a or "high" in a:
-            lo = ndtr((a["low"] - a["mean"]) / a["std"]) if "low" in a else 0.0
-            hi = ndtr((a["high"] - a["mean"]) / a["std"]) if "high" in a else 1.0
-            u = lo + (hi - lo) * u
+            lo = (a["low"] - a["mean"]) / a["std"] if "low" in a else -np.inf
+            hi = (a["high"] - a["mean"]) / a["std"] if "high" in a else np.inf
+            return a["mean"] + a["std"] * _truncated_normal(lo, hi, u)
         return a["mean"] + a["std"] * ndtri(u)
     if p.distribution == "lognormal":
         return a["median"] * np.exp(a["sigma"] * ndtri(u))
@@ -106,7 +124,8 @@ def parameter_values(spec: SweepSpec, start: int, stop: int) -> dict[str, np.nda
         else:
             out[p.name] = np.asarray(p.values, dtype=float)[idx]
     for p in spec.random_parameters:
-        out[p.name] = _draw(p, _uniforms(spec.seed, p.name, start, stop))
+        with np.errstate(all="ignore"):  # a draw that overflows makes an invalid variant
+            out[p.name] = _draw(p, _uniforms(spec.seed, p.name, start, stop))
     return out
 
 
@@ -343,14 +362,16 @@ def rotor_tables(spec: SweepSpec) -> bool:
 
 
 def _range_bad(p: Parameter, x: np.ndarray) -> np.ndarray:
+    """Draws outside the parameter's range, or not finite (overflowed)."""
     sign = p.info.sign
+    bad = ~np.isfinite(x)
     if sign == "positive":
-        return ~(x > 0)
+        return bad | ~(x > 0)
     if sign == "nonnegative":
-        return ~(x >= 0)
+        return bad | ~(x >= 0)
     if sign == "fraction":
-        return ~((x > 0) & (x <= 1))
-    return ~np.isfinite(x)
+        return bad | ~((x > 0) & (x <= 1))
+    return bad
 
 
 def chunk_table(spec: SweepSpec, index: int) -> pa.Table:
@@ -373,9 +394,11 @@ def chunk_table(spec: SweepSpec, index: int) -> pa.Table:
         if rows.size == 0:
             continue
         sub = {k: v[rows] for k, v in vals.items()} if rows.size != n else vals
-        arrays = chunk_arrays(base, sub, rows.size)
-        res = evaluate_sweep(arrays, max_thrust=spec.max_thrust, rotor_tables=rotor_tables(spec),
-                             mixings=base.mixing_weights(), coupled=spec.coupled)  # fmt: skip
+        with np.errstate(all="ignore"):  # overflow is a reason code, not a warning
+            arrays = chunk_arrays(base, sub, rows.size)
+            res = evaluate_sweep(arrays, max_thrust=spec.max_thrust,
+                                 rotor_tables=rotor_tables(spec), mixings=base.mixing_weights(),
+                                 coupled=spec.coupled)  # fmt: skip
         for name, v in res.columns.items():
             data[name][rows] = v
             valid[name][rows] = res.valid[name]
@@ -388,6 +411,7 @@ def chunk_table(spec: SweepSpec, index: int) -> pa.Table:
         if np.any(bad):
             rule = _RANGE_TEXT.get(p.info.sign, "finite")
             reason[bad] = f"parameter {p.name} outside its range ({rule})"
+            reason[bad & ~np.isfinite(vals[p.name])] = f"parameter {p.name} overflows (not finite)"
             param_bad |= bad
     feasible = (status == 0) & ~param_bad
     for name in valid:
@@ -398,8 +422,9 @@ def chunk_table(spec: SweepSpec, index: int) -> pa.Table:
             arrays_out["vehicle"] = pa.array(
                 np.array(spec.base_names, dtype=object)[base_idx], type=pa.string()
             )
-        else:
-            arrays_out[p.name] = pa.array(vals[p.name], type=pa.float64())
+        else:  # a draw that overflowed is null (its reason says so), never inf or NaN
+            x = vals[p.name]
+            arrays_out[p.name] = pa.array(x, mask=~np.isfinite(x), type=pa.float64())
     arrays_out["feasible"] = pa.array(feasible)
     arrays_out["reason"] = pa.array(np.where(feasible, None, reason), type=pa.string())
     for c in res_cols:
@@ -432,5 +457,5 @@ _KEEP_WHEN_INFEASIBLE = {
 def _keeps_value(name: str, status: np.ndarray) -> np.ndarray:
     """Vehicle figures that stay defined when only the trim fails (valid inputs)."""
     if name in _KEEP_WHEN_INFEASIBLE:
-        return status >= 5  # trim, power or collective failure: the inputs are valid
+        return np.isin(status, TRIM_FAILURES)  # the inputs are valid
     return np.zeros(status.shape, dtype=bool)
