@@ -15,6 +15,7 @@ from functools import cached_property
 import numpy as np
 
 from hoverlta.analysis.batch import BatchResult, evaluate, vehicle_arrays
+from hoverlta.analysis.mass import static_stability_warnings
 from hoverlta.analysis.rows import finite_or_none
 from hoverlta.core.instant_center import InstantCenter
 from hoverlta.core.linear_model import (
@@ -279,6 +280,11 @@ class HoverAnalysis:
             "trimmed_model": "shared (cross-shafted power pool); see trimmed_independent",
         }
 
+    def warnings(self) -> list[str]:
+        """Physical warnings about the vehicle (not input errors), as ``hoverlta mass``
+        gives them: static instability in pitch or roll."""
+        return static_stability_warnings(self.batch.props, 0)
+
     def to_dict(self) -> dict:
         """The JSON output contract of ``hoverlta analyze --format json`` (SI, rad)."""
         p = self.batch.props
@@ -341,6 +347,7 @@ class HoverAnalysis:
             },
             "state_space": state_space,
             "max_thrust": self.max_thrust(),
+            "warnings": self.warnings(),
         }
 
 

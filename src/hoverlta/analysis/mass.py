@@ -35,6 +35,41 @@ def vehicle_mass_properties(vehicle: Vehicle, am: AddedMasses | None = None) -> 
     )
 
 
+def static_stability_warnings(props: MassProperties, index: int | None = None) -> list[str]:
+    """Warnings of static instability: an attitude spring about the DC that is not positive.
+
+    The one place the warning is decided: ``hoverlta mass``, ``analyze``, ``report`` and
+    the other commands that analyse a vehicle print it, and their JSON carries it.
+
+    Parameters
+    ----------
+    props : MassProperties
+        Mass properties of one vehicle (arrays of shape ()) or of a batch.
+    index : int, optional
+        The vehicle of a batch (``None`` for one vehicle).
+
+    Returns
+    -------
+    list of str
+        Empty for a vehicle that is statically stable in pitch and roll.
+    """
+    pitch, roll = props.pitch_stiffness, props.roll_stiffness
+    if index is not None:
+        pitch, roll = pitch[index], roll[index]
+    out = []
+    if float(pitch) <= 0:
+        out.append(
+            "statically unstable in pitch: the pitch spring about the DC is not "
+            "positive (CB not far enough above the DC); no pitch frequency"
+        )
+    if float(roll) <= 0:
+        out.append(
+            "statically unstable in roll: the roll spring about the DC is not "
+            "positive; no roll frequency"
+        )
+    return out
+
+
 @dataclass(frozen=True)
 class MassResult:
     """Mass properties, added masses and dynamic centers of one vehicle.
@@ -58,20 +93,9 @@ class MassResult:
         return float(np.max(np.abs(dc_matrix[..., :3, 3:])))
 
     def warnings(self) -> list[str]:
-        """Physical warnings about the vehicle (not input errors)."""
-        out = []
-        p = self.props
-        if float(p.pitch_stiffness) <= 0:
-            out.append(
-                "statically unstable in pitch: the pitch spring about the DC is not "
-                "positive (CB not far enough above the DC); no pitch frequency"
-            )
-        if float(p.roll_stiffness) <= 0:
-            out.append(
-                "statically unstable in roll: the roll spring about the DC is not "
-                "positive; no roll frequency"
-            )
-        return out
+        """Physical warnings about the vehicle (not input errors): see
+        :func:`static_stability_warnings`."""
+        return static_stability_warnings(self.props)
 
     @property
     def longitudinal_ic_height(self) -> float:
@@ -232,4 +256,4 @@ def analyze_mass(vehicle: Vehicle) -> MassResult:
     return MassResult(vehicle=vehicle, added=am, props=vehicle_mass_properties(vehicle, am))
 
 
-__all__ = ["MassResult", "analyze_mass", "vehicle_mass_properties"]
+__all__ = ["MassResult", "analyze_mass", "static_stability_warnings", "vehicle_mass_properties"]

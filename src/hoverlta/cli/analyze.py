@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Annotated
 
 import typer
+from rich.markup import escape
 from rich.table import Table
 
 from hoverlta.cli.common import (
@@ -17,6 +18,7 @@ from hoverlta.cli.common import (
     fmt,
     load_checked,
     print_json,
+    print_warnings,
     run_guarded,
 )
 
@@ -59,7 +61,7 @@ def _print_tables(a: HoverAnalysis, system: str) -> None:
     v = a.vehicle
     d = a.to_dict()
     out.print(
-        f"[bold]{v.name}[/]: payload {fmt(to_display(v.payload_mass, 'mass', system)[0])} "
+        f"[bold]{escape(v.name)}[/]: payload {fmt(to_display(v.payload_mass, 'mass', system)[0])} "
         f"{to_display(1, 'mass', system)[1]}, beta = {d['beta']:.4f}, rotor model "
         f"{d['rotor_model']}, DC convention {d['dc_convention']}"
     )
@@ -162,8 +164,9 @@ def _analyze(vehicle, payload, output, units, rotor_model, dc, in_plane) -> None
     result = analyze(v, in_plane=in_plane)
     if output is OutputFormat.json:
         print_json(result.to_dict())
-        return
-    _print_tables(result, units.value if units is not None else v.display_units)
+    else:
+        _print_tables(result, units.value if units is not None else v.display_units)
+    print_warnings(result.warnings())
 
 
 def analyze_cmd(

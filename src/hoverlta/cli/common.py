@@ -90,6 +90,17 @@ def err_console() -> Console:
     return Console(stderr=True, highlight=False)
 
 
+def print_warnings(warnings: list[str]) -> None:
+    """Physical warnings about the vehicle (``HoverAnalysis.warnings()``) on stderr.
+
+    Every command that analyses a vehicle prints them, after its output and with
+    ``--format json`` too (stdout stays one JSON document).
+    """
+    err = err_console()
+    for w in warnings:
+        err.print(f"[yellow]warning:[/] {escape(w)}", soft_wrap=True)
+
+
 def print_json(data: Any) -> None:
     """Write one JSON document to stdout (no NaN, ever)."""
     sys.stdout.write(json.dumps(json_ready(data), indent=2, allow_nan=False) + "\n")

@@ -21,6 +21,7 @@ from hoverlta.cli.common import (
     fmt,
     load_checked,
     print_json,
+    print_warnings,
     run_guarded,
 )
 from hoverlta.cli.response import parse_quantity
@@ -106,8 +107,9 @@ def _draw(vehicle, out, modes, centers, amplitude, snapshots, no_decay, payload,
     if output is OutputFormat.json:
         print_json({"files": [str(f) for f in files], "layout": lay.to_dict(),
                     "mode_shapes": [s.to_dict() for s in shapes]})  # fmt: skip
-        return
-    _print(lay, shapes, system, files)
+    else:
+        _print(lay, shapes, system, files)
+    print_warnings(a.warnings())
 
 
 def draw_cmd(

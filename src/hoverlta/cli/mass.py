@@ -11,9 +11,9 @@ from hoverlta.cli.common import (
     UnitsOpt,
     VehicleArg,
     console,
-    err_console,
     load_checked,
     print_json,
+    print_warnings,
     rows_table,
     run_guarded,
 )
@@ -35,15 +35,14 @@ def _mass(vehicle: str, payload: str | None, output: OutputFormat, units) -> Non
     result = analyze_mass(v)
     if output is OutputFormat.json:
         print_json(result.to_dict())
-        return
-    system = units.value if units is not None else v.display_units
-    out = console()
-    out.print(f"[bold]{v.name}[/]: {v.description}")
-    for key, rows in result.sections().items():
-        out.print()
-        out.print(rows_table(TITLES[key], rows, system, show_given=(key == "added_mass")))
-    for w in result.warnings():
-        err_console().print(f"[yellow]warning:[/] {escape(w)}")
+    else:
+        system = units.value if units is not None else v.display_units
+        out = console()
+        out.print(f"[bold]{escape(v.name)}[/]: {escape(v.description)}")
+        for key, rows in result.sections().items():
+            out.print()
+            out.print(rows_table(TITLES[key], rows, system, show_given=(key == "added_mass")))
+    print_warnings(result.warnings())
 
 
 def mass(

@@ -19,6 +19,7 @@ from hoverlta.cli.common import (
     fmt,
     load_checked,
     print_json,
+    print_warnings,
     run_guarded,
 )
 from hoverlta.cli.response import parse_quantity
@@ -159,8 +160,9 @@ def _mix(vehicle, payload, want, free, controls, base, limit, model, output, uni
     free_rows = tuple(s.strip() for item in free for s in item.split(",") if s.strip())
     ctrls = [c for item in controls for c in item.split(",") if c.strip()] or None
     v = load_checked(vehicle, payload)
+    a = analyze(v)
     d = design_mix(
-        analyze(v),
+        a,
         target,
         free=free_rows,
         controls=ctrls,
@@ -171,8 +173,9 @@ def _mix(vehicle, payload, want, free, controls, base, limit, model, output, uni
     )
     if output is OutputFormat.json:
         print_json(d.to_dict())
-        return
-    _print(d, units.value if units is not None else v.display_units)
+    else:
+        _print(d, units.value if units is not None else v.display_units)
+    print_warnings(a.warnings())
 
 
 def mix_cmd(

@@ -22,6 +22,7 @@ from hoverlta.cli.common import (
     fmt,
     load_checked,
     print_json,
+    print_warnings,
     run_guarded,
 )
 from hoverlta.model.errors import problem
@@ -198,10 +199,11 @@ def _response(vehicle, payload, control, amplitude, duration, dt, plot, output, 
         data = r.to_dict()
         data["plot"] = [str(p) for p in written]
         print_json(data)
-        return
-    _print(r, system, dur)
-    for p in written:
-        console().print(f"wrote {p}")
+    else:
+        _print(r, system, dur)
+        for p in written:
+            console().print(f"wrote {p}")
+    print_warnings(a.warnings())
 
 
 def response_cmd(

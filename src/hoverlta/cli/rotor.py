@@ -21,6 +21,7 @@ from hoverlta.cli.common import (
     fmt,
     load_checked,
     print_json,
+    print_warnings,
     run_guarded,
 )
 from hoverlta.model.errors import problem
@@ -123,11 +124,13 @@ def _rotor(vehicle, payload, output, units, rotor_model) -> None:
     from hoverlta.analysis.rotor_report import rotor_report
 
     v = load_checked(vehicle, payload, rotor_model=rotor_model)
-    report = rotor_report(analyze(v))
+    a = analyze(v)
+    report = rotor_report(a)
     if output is OutputFormat.json:
         print_json(report.to_dict())
-        return
-    _print_report(report, units.value if units is not None else v.display_units)
+    else:
+        _print_report(report, units.value if units is not None else v.display_units)
+    print_warnings(a.warnings())
 
 
 def rotor(

@@ -21,6 +21,7 @@ from hoverlta.cli.common import (
     fmt,
     load_checked,
     print_json,
+    print_warnings,
     run_guarded,
 )
 from hoverlta.cli.response import parse_quantity
@@ -64,7 +65,8 @@ def _steady(
         kwargs["calibration_cyclic"] = parse_quantity(cyclic, "angle", "--calibration-cyclic")
     if payload is not None:  # the calibrating claim refers to the file's (full) payload
         kwargs["calibration_vehicle"] = load_checked(vehicle, None)
-    curves = figure4_steady_states(analyze(v), **kwargs)
+    a = analyze(v)
+    curves = figure4_steady_states(a, **kwargs)
     system = units.value if units is not None else v.display_units
     written = []
     if plot is not None:
@@ -75,11 +77,12 @@ def _steady(
         data = curves.to_dict()
         data["plot"] = [str(p) for p in written]
         print_json(data)
+        print_warnings(a.warnings())
         return
     out = console()
     vc, g = curves.vertical, curves.gust
     su = to_display(1.0, "speed", system)[1]
-    out.print(f"[bold]{v.name}[/]: steady translation with hull cross-flow drag (Fig. 4)")
+    out.print(f"[bold]{escape(v.name)}[/]: steady translation with hull cross-flow drag (Fig. 4)")
     out.print(f"drag: {curves.calibration_note}")
     per_deg = to_display(vc.climb_per_radian * math.pi / 180.0, "speed", system)[0]
     out.print(
@@ -123,6 +126,7 @@ def _steady(
     out.print(t)
     for p in written:
         out.print(f"wrote {p}")
+    print_warnings(a.warnings())
 
 
 def steady_cmd(
