@@ -33,25 +33,27 @@ _TRANSLATIONAL = ("u_dot", "v_dot", "w_dot")
 
 def _acceleration_si(key: str, text: str) -> float:
     """``r_dot=0.01 deg/s^2`` -> rad/s^2; a bare number is SI (m/s^2 or rad/s^2)."""
-    from hoverlta.model.units import registry
+    from hoverlta.model.units import UnitError, read_quantity
 
-    ureg = registry()
     try:
-        q = ureg.Quantity(text.strip())
-    except Exception:
-        raise problem("--want", f"cannot read {text!r} as an acceleration") from None
-    if not hasattr(q, "units") or q.unitless:
-        value = float(getattr(q, "magnitude", q))
-    elif key in _TRANSLATIONAL:
-        if not q.check("[length]/[time]**2"):
-            raise problem("--want", f"{key}: {text!r} is not an acceleration (e.g. 0.01 ft/s^2)")
-        value = float(q.to("m/s^2").magnitude)
-    else:
-        if not q.check("1/[time]**2"):
-            raise problem("--want", f"{key}: {text!r} is not an angular acceleration (deg/s^2)")
-        value = float(q.to("rad/s^2").magnitude)
-    if not math.isfinite(value):
-        raise problem("--want", f"{key}: not finite")
+        q = read_quantity(text)
+    except UnitError as exc:
+        raise problem("--want", f"{key}: {exc}") from None
+    try:
+        if not q.has_unit:
+            value = q.si()
+        elif key in _TRANSLATIONAL:
+            if not q.fits("m/s^2"):
+                raise problem(
+                    "--want", f"{key}: {text!r} is not an acceleration (e.g. 0.01 ft/s^2)"
+                )
+            value = q.to("m/s^2")
+        else:
+            if not q.fits("rad/s^2", angles=False):
+                raise problem("--want", f"{key}: {text!r} is not an angular acceleration (deg/s^2)")
+            value = q.to("rad/s^2", angles=False)
+    except UnitError as exc:
+        raise problem("--want", f"{key}: {exc}") from None
     return value
 
 

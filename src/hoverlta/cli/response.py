@@ -31,11 +31,11 @@ if TYPE_CHECKING:
     from hoverlta.analysis.response_results import VehicleResponse
 
 _DIMENSION = {
-    "angle": ("[]", "rad", "1 deg"),
-    "time": ("[time]", "s", "300 s"),
-    "length": ("[length]", "m", "10 ft"),
-    "speed": ("[length]/[time]", "m/s", "6.5 knot"),
-    "area": ("[length]**2", "m^2", "1000 m^2"),
+    "angle": ("rad", "1 deg"),
+    "time": ("s", "300 s"),
+    "length": ("m", "10 ft"),
+    "speed": ("m/s", "6.5 knot"),
+    "area": ("m^2", "1000 m^2"),
 }
 
 InputOpt = Annotated[
@@ -60,25 +60,24 @@ def parse_quantity(text: str, kind: str, option: str) -> float:
     VehicleError
         Missing or wrong unit, or a value that is not finite (names ``option``).
     """
-    from hoverlta.model.units import registry
+    from hoverlta.model.units import UnitError, read_quantity
 
-    dim, si, example = _DIMENSION[kind]
-    ureg = registry()
+    si, example = _DIMENSION[kind]
     try:
-        q = ureg.Quantity(text.strip())
-    except Exception:
-        raise problem(option, f'cannot read {text!r} as a quantity (e.g. "{example}")') from None
-    if not hasattr(q, "units") or q.unitless:
+        q = read_quantity(text)
+    except UnitError as exc:
+        raise problem(option, f'{exc} (e.g. "{example}")') from None
+    if not q.has_unit:
         if kind == "angle":
             raise problem(option, f'give the unit, e.g. "{example}" (a bare number is ambiguous)')
         raise problem(option, f'missing unit: e.g. "{example}"')
-    if not q.check(dim):
+    if not q.fits(si):
         article = "an" if kind[0] in "aeiou" else "a"
         raise problem(option, f'{text!r} is not {article} {kind} (e.g. "{example}")')
-    value = float(q.to(si).magnitude)
-    if not math.isfinite(value):
-        raise problem(option, f"{text!r} is not finite")
-    return value
+    try:
+        return q.to(si)
+    except UnitError as exc:  # beyond MAX_MAGNITUDE
+        raise problem(option, str(exc)) from None
 
 
 def _disp(value: float, kind: str, system: str) -> tuple[float, str]:

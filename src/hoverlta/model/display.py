@@ -1,8 +1,9 @@
 """Display units for tables: SI or US customary, per kind of quantity.
 
-JSON output is always SI with angles in radians; tables convert with pint to the
-user's choice (``--units si|us``). Angles and angular accelerations are shown in
-degrees in both systems, as engineers read them.
+JSON output is always SI with angles in radians; tables convert to the user's
+choice (``--units si|us``) with :func:`hoverlta.model.units.from_si` (hoverlta's
+unit table, made from pint; pint itself is not imported). Angles and angular
+accelerations are shown in degrees in both systems, as engineers read them.
 """
 
 from __future__ import annotations

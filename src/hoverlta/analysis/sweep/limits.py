@@ -8,7 +8,6 @@ variant misses first.
 from __future__ import annotations
 
 import difflib
-import math
 import re
 from typing import TYPE_CHECKING
 
@@ -19,7 +18,7 @@ from hoverlta.analysis.sweep.display_units import display_unit_of, format_value,
 from hoverlta.core.constants import G0
 from hoverlta.model.display import SI_UNIT, UNIT_SYSTEMS, display_unit
 from hoverlta.model.errors import FieldProblem, InputError
-from hoverlta.model.units import UnitError, mass_or_weight_to_kg
+from hoverlta.model.units import UnitError, mass_or_weight_to_kg, read_quantity
 
 if TYPE_CHECKING:
     from hoverlta.analysis.sweep.results import SweepResults
@@ -73,16 +72,17 @@ def _value_si(text: str, kind: str | None, column: str, where: str) -> float:
             return mass_or_weight_to_kg(text, G0)
         except UnitError:
             raise bad(f"expected {_units_hint(kind)}") from None
-    from hoverlta.model.units import registry
-
-    target = kind_unit(kind).replace(" ", "*") or "dimensionless"
+    target = kind_unit(kind)
     try:
-        value = float(registry().Quantity(text).to(target).magnitude)
-    except Exception:  # pint parse and dimensionality errors
-        raise bad(f"expected {_units_hint(kind)}") from None
-    if not math.isfinite(value):
-        raise bad("the value must be finite")
-    return value
+        q = read_quantity(text)
+    except UnitError as exc:
+        raise bad(f"{exc}; expected {_units_hint(kind)}") from None
+    if not q.fits(target):
+        raise bad(f"expected {_units_hint(kind)}")
+    try:
+        return q.to(target)
+    except UnitError as exc:  # beyond MAX_MAGNITUDE
+        raise bad(str(exc)) from None
 
 
 class Limit:
