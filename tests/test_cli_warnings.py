@@ -85,3 +85,15 @@ def test_json_and_report_carry_the_same_warnings(unstable):
     assert all(w in html for w in a.warnings())
     stable = load_vehicle("trirotor")
     assert analyze(stable).warnings() == [] == analyze_mass(stable).warnings()
+
+
+def test_report_prints_the_warnings_and_its_page_and_json_carry_them(unstable, tmp_path):
+    out = tmp_path / "report"
+    r = runner.invoke(app, ["report", unstable, "--out", str(out), "--format", "json"])
+    assert r.exit_code == 0, r.output
+    assert r.stderr.count(PITCH) == 1 and r.stderr.count(ROLL) == 1, r.stderr
+    json.loads(r.stdout)
+    warnings = json.loads((out / "analysis.json").read_text())["warnings"]
+    assert [w.split(":")[0] for w in warnings] == [PITCH, ROLL]
+    page = (out / "index.html").read_text()
+    assert all(w in page for w in warnings)

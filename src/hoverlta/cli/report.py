@@ -20,6 +20,7 @@ from hoverlta.cli.common import (
     err_console,
     load_checked,
     print_json,
+    print_warnings,
     run_guarded,
 )
 from hoverlta.model.errors import problem
@@ -50,6 +51,7 @@ def _run(vehicle, out, payload, output, units, limits) -> None:
         print_json({"report": str(result.index), "figures": result.figures,
                     "skipped": result.skipped, "seconds": result.seconds,
                     "requirements": None if reqs is None else reqs.to_dict()})  # fmt: skip
+        print_warnings(result.warnings)
         return
     c = console()
     for s in result.skipped:
@@ -62,6 +64,7 @@ def _run(vehicle, out, payload, output, units, limits) -> None:
         c.print("requirements: all met" if not failed else
                 f"requirements not met: {escape(', '.join(failed))}")  # fmt: skip
     c.print(f"report: {escape(str(result.index))}")
+    print_warnings(result.warnings)
 
 
 def report_cmd(

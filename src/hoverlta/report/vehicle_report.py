@@ -69,6 +69,9 @@ class VehicleReport:
         Figures left out, with the reason (e.g. a mixing the layout cannot form).
     requirements : Requirements or None
         The design requirements checked (``limits``), if any.
+    warnings : list of str
+        Physical warnings about the vehicle (:meth:`HoverAnalysis.warnings`), as the
+        page gives them.
     seconds : float
         Wall time [s].
     """
@@ -77,6 +80,7 @@ class VehicleReport:
     figures: list[str] = field(default_factory=list)
     skipped: list[str] = field(default_factory=list)
     requirements: Requirements | None = None
+    warnings: list[str] = field(default_factory=list)
     seconds: float = 0.0
 
     @property
@@ -192,7 +196,8 @@ def build_vehicle_report(
     controls, skipped = response_controls(a)
     specs = _specs(ctx, controls)
     total = len(specs) + 2
-    result = VehicleReport(out=out, skipped=skipped, requirements=reqs)
+    result = VehicleReport(out=out, skipped=skipped, requirements=reqs,
+                           warnings=a.warnings())  # fmt: skip
     html_figs: dict[str, str] = {}
 
     def fill(tmp: Path) -> None:
