@@ -47,7 +47,7 @@ def test_importing_the_cli_loads_no_heavy_module():
                                                       "hoverlta.core"))) == []  # fmt: skip
 
 
-def test_analyze_json_loads_neither_plots_nor_optimisers():
+def test_analyze_json_loads_neither_plots_nor_optimisers_nor_pint():
     code = (
         "from hoverlta.cli.main import app\n"
         "try:\n    app(['analyze', 'trirotor', '--format', 'json'])\n"
@@ -55,8 +55,7 @@ def test_analyze_json_loads_neither_plots_nor_optimisers():
     )
     modules = _modules_after(code)
     assert "hoverlta.analysis.hover" in modules  # it did analyse
-    assert _loaded(modules, ("matplotlib", "pyarrow", "scipy.optimize", "scipy.linalg",
-                             "control")) == []  # fmt: skip
+    assert _loaded(modules, HEAVY + ("scipy", "pint")) == []
     unneeded = ("hoverlta.plotting", "hoverlta.report", "hoverlta.analysis.mixing_design",
                 "hoverlta.analysis.sweep")  # fmt: skip
     assert sorted(m for m in modules if m.startswith(unneeded)) == []
