@@ -75,3 +75,9 @@ def test_help_lists_every_command():
     for name, cmd in typer.main.get_command(app).commands.items():
         summary = cmd.get_short_help_str(limit=60)
         assert summary and summary[:30] in " ".join(done.stdout.split()), name
+
+
+def test_responses_and_mixing_design_load_the_optimisers_only_when_they_optimise():
+    modules = _modules_after("import hoverlta.analysis.responses, hoverlta.analysis.mixing_design")
+    assert "hoverlta.analysis.mixing_design.design" in modules
+    assert _loaded(modules, ("scipy.optimize", "matplotlib", "control", "dask", "pyarrow")) == []

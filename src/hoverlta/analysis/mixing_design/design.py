@@ -43,7 +43,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import linprog, lsq_linear
 
 from hoverlta.analysis.hover import HoverAnalysis
 from hoverlta.analysis.mixing_design.accelerations import (
@@ -343,6 +342,8 @@ def design_mix(
     if maximize and not (is_direction and limit is not None):
         raise ValueError("maximize needs a named direction and a limit")
     if maximize:
+        from scipy.optimize import linprog  # only here: responses import this module
+
         i = int(np.flatnonzero(target)[0])
         rows = np.flatnonzero(constrained)
         k = int(np.flatnonzero(rows == i)[0])
@@ -376,6 +377,8 @@ def design_mix(
         if not exact:
             note += "; no exact pure mix: least-squares best (see the residuals)"
     elif limit is not None and (not exact or np.max(np.abs(c)) > limit * (1 + 1e-12)):
+        from scipy.optimize import lsq_linear
+
         res = lsq_linear(G, rhs, bounds=(-limit, limit), method="bvls", tol=1e-14)
         c = res.x
         method, limited = "lsq_linear", True
