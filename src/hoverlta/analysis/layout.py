@@ -256,6 +256,15 @@ def _length(x: float, v: Vehicle) -> str:
     return f"{value:.3g} {unit}"
 
 
+def _no_spring(what: str, spring: float, v: Vehicle) -> str:
+    """Why an axis has no oscillation, when its attitude spring says so (else "")."""
+    if spring > 0:
+        return ""
+    where = "; the CB is at the CG" if v.Z_B == 0 and v.X_B == 0 else ""
+    sign = "zero" if spring == 0 else "negative"
+    return f" (the {what} spring about the DC is {sign}{where})"
+
+
 def _center_points(analysis: HoverAnalysis) -> tuple[tuple[CenterPoint, ...], list[str]]:
     v = analysis.vehicle
     dc = analysis.batch.props.dc
@@ -269,9 +278,12 @@ def _center_points(analysis: HoverAnalysis) -> tuple[tuple[CenterPoint, ...], li
     ]
     notes = []
     pivots = analysis.oscillation_pivots()
+    props = analysis.batch.props
+    springs = {"pitch": float(props.pitch_stiffness[0]), "roll": float(props.roll_stiffness[0])}
     for axis, base, what in (("longitudinal", lon, "pitch"), ("lateral", lat, "roll")):
         if pivots[axis] is None:
-            notes.append(f"No oscillatory {axis} mode: no {what} instant center.")
+            notes.append(f"{what.capitalize()} instant center undefined: no oscillatory {axis} "
+                         f"mode{_no_spring(what, springs[what], v)}.")  # fmt: skip
             continue
         mode, ic = pivots[axis]
         h, ratio = float(ic.height), float(ic.imaginary_ratio)

@@ -147,13 +147,26 @@ class MassProperties:
     @property
     def Z_IC(self) -> NDArray[np.float64]:
         """Longitudinal instant center above the longitudinal DC,
-        ``-Z_A / (M'_x omega_theta^2)`` [m]."""
-        return -self.Z_A / (self.M_x * self.omega_theta**2)
+        ``-Z_A / (M'_x omega_theta^2)`` [m]; NaN (undefined) without a pitch
+        frequency, e.g. the CB at the CG."""
+        return _instant_center(self.Z_A, self.M_x, self.omega_theta)
 
     @property
     def Z_IC_lateral(self) -> NDArray[np.float64]:
-        """Lateral instant center above the lateral DC, ``-Z_A / (M'_y omega_phi^2)`` [m]."""
-        return -self.Z_A / (self.M_y * self.omega_phi**2)
+        """Lateral instant center above the lateral DC, ``-Z_A / (M'_y omega_phi^2)`` [m];
+        NaN (undefined) without a roll frequency."""
+        return _instant_center(self.Z_A, self.M_y, self.omega_phi)
+
+
+def _instant_center(Z_A: NDArray, mass: NDArray, omega: NDArray) -> NDArray[np.float64]:
+    """``-Z_A / (M' omega^2)`` [m], NaN where ``omega`` is zero or undefined (no warning).
+
+    With no resultant force (``Z_A = 0``) and a frequency the IC is at the DC (0).
+    """
+    denominator = np.asarray(mass * omega**2, dtype=float)
+    defined = np.isfinite(denominator) & (denominator > 0)
+    safe = np.where(defined, denominator, 1.0)
+    return np.where(defined, -np.asarray(Z_A, dtype=float) / safe, np.nan)
 
 
 def _sqrt_or_nan(x: NDArray) -> NDArray[np.float64]:
