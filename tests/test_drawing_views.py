@@ -279,3 +279,72 @@ def test_layout_without_lateral_instant_center(layouts) -> None:
     assert "IC lon" in items and "IC lat" not in items
     assert not any(t.startswith("IC lat") for t in _texts(fig))  # nor in the legend
     assert "IC lat" not in _items(centers_figure(no_ic))
+
+
+HOSTILE_TEXT = ["$x^", "$\\alpha$", "[/]", "<script>alert(1)</script>", "a_b^c", "C:\\x\\",
+                "50 % $", "\\$", "{}", "名前", "$$", "\\frac{1}{0}"]  # fmt: skip
+
+
+@pytest.mark.parametrize("text", HOSTILE_TEXT)
+def test_plain_text_is_drawn_literally(text) -> None:
+    """plain_text(s) is never mathtext and matplotlib shows exactly s, alone or next to
+    hoverlta's own $...$ (which still parses)."""
+    from matplotlib.cbook import is_math_text
+    from matplotlib.mathtext import MathTextParser
+
+    from hoverlta.plotting.style import plain_text
+
+    shown = plain_text(text)
+    assert not is_math_text(shown)
+    assert Text(0, 0, shown)._preprocess_math(shown) == (text + " " * text.endswith("\\"), False)
+    mixed = f"{shown}: $\\theta$"
+    assert is_math_text(mixed)
+    MathTextParser("path").parse(mixed)  # no parse error from the user's part
+
+
+def test_user_text_in_drawings_is_literal(tmp_path) -> None:
+    """A vehicle whose name, description and notes are markup, mathtext and HTML: every
+    text of its drawings is literal (no mathtext at all: these figures use none), and
+    the PNG and SVG are written (the SVG well-formed)."""
+    import xml.etree.ElementTree as ET
+
+    from matplotlib.cbook import is_math_text
+
+    from hoverlta.analysis.mode_shapes import mode_shapes
+    from hoverlta.plotting.mode_shapes import mode_shape_figure
+
+    name = "$\\alpha$ [/] <b>x</b> $x^"
+    text = bundled_text("quadrotor").replace('name = "quadrotor"', f"name = '{name}'")
+    text = text.replace("description = ", "description = '$\\frac{1}{0}$' # ", 1)
+    text = text.replace("notes = [", "notes = ['cost $5 and $6', '$\\theta$', ", 1)
+    path = tmp_path / "hostile.toml"
+    path.write_text(text, encoding="utf-8")
+    analysis = analyze(load_vehicle(path))
+    lay = vehicle_layout(analysis)
+    assert lay.vehicle.name == name and "$\\theta$" in lay.notes
+    figures = {"views": layout_figure(lay), "centers": centers_figure(lay),
+               "modes": mode_shape_figure(mode_shapes(analysis, layout=lay))}  # fmt: skip
+    for what, fig in figures.items():
+        texts = _texts(fig)
+        assert any("\\$\\alpha\\$" in t for t in texts), what  # the name, escaped
+        assert not [t for t in texts if is_math_text(t)], what
+    assert any("\\$\\theta\\$" in t for t in _texts(figures["views"]))  # a note, escaped
+    for p in write_layout_figure(lay, tmp_path / "views", formats=["png", "svg"]):
+        assert p.stat().st_size > 10_000
+    ET.parse(tmp_path / "views.svg")
+
+
+def test_centers_figure_with_the_cb_at_the_cg(tmp_path) -> None:
+    """Z_B = 0: every point at one height. The zoom stays finite (the instant center is
+    undefined and said so in a note, not put at infinity)."""
+    text = re.sub(r'^Z_B = .*$', 'Z_B = "0 ft"', bundled_text("birotor"), flags=re.M)
+    path = tmp_path / "zb0.toml"
+    path.write_text(text)
+    lay = vehicle_layout(analyze(load_vehicle(path)))
+    assert lay.point("IC_longitudinal") is None
+    assert any(n.startswith("Pitch instant center undefined") and "the CB is at the CG" in n
+               for n in lay.notes)  # fmt: skip
+    png = write_centers_figure(lay, tmp_path / "c.png")[0]
+    width, height = _png_size(png)
+    assert 1000 < width < 4000 and 600 < height < 2000
+    assert any("Pitch instant center undefined" in t for t in _texts(centers_figure(lay)))

@@ -16,7 +16,7 @@ import numpy as np
 
 from hoverlta.analysis.mode_shapes import ModeShape, ModeShapeRow
 from hoverlta.plotting.mode_shape_geometry import PATH_SAMPLES, hidden, moved_at, project
-from hoverlta.plotting.style import display_factor
+from hoverlta.plotting.style import display_factor, plain_text
 
 __all__ = ["draw_table", "header", "snapshot_title", "table_rows", "time_label"]
 
@@ -153,11 +153,12 @@ def header(shape: ModeShape, units: str) -> tuple[str, str]:
     amp = math.degrees(shape.amplitude)
     view = {"side": "side view", "front": "front view, looking aft (right side +y on the left)",
             "top": "top view (right side +y down)"}[shape.view]  # fmt: skip
-    behind = [r.name for r in shape.layout.rotors if hidden(shape.layout, r, shape.view)]
+    behind = [plain_text(r.name) for r in shape.layout.rotors
+              if hidden(shape.layout, r, shape.view)]  # fmt: skip
     if behind:
         word = "rotor" if len(behind) == 1 else "rotors"
         view += f"; dotted: behind the hull ({', '.join(behind)} {word})"
-    first = f"{shape.layout.vehicle.name}: {shape.name} ({shape.axis}), {view}"
+    first = f"{plain_text(shape.layout.vehicle.name)}: {shape.name} ({shape.axis}), {view}"
     decay = f"decay per period {shape.decay_per_period:.3g}, " + (
         "included in the snapshots" if shape.decayed else "not included (undamped shape)"
     )

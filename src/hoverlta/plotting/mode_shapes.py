@@ -38,7 +38,13 @@ from hoverlta.analysis.mode_shapes import ModeShape
 from hoverlta.plotting.mode_shape_geometry import limits
 from hoverlta.plotting.mode_shape_strip import draw_overlay, draw_snapshot, style_axes
 from hoverlta.plotting.mode_shape_table import draw_table, header, snapshot_title, table_rows
-from hoverlta.plotting.style import display_factor, new_figure, series_style, write_figure
+from hoverlta.plotting.style import (
+    display_factor,
+    new_figure,
+    plain_text,
+    series_style,
+    write_figure,
+)
 
 __all__ = ["mode_shape_figure", "write_mode_shape_figure"]
 
@@ -117,8 +123,8 @@ def mode_shape_figure(
         height += block
 
     fig = new_figure(_WIDTH, height)
-    names = list(dict.fromkeys(s.layout.vehicle.name for s in shapes))
-    fig.suptitle(title if title is not None else f"Mode shapes: {', '.join(names)}",
+    names = list(dict.fromkeys(plain_text(s.layout.vehicle.name) for s in shapes))
+    fig.suptitle(plain_text(title) if title is not None else f"Mode shapes: {', '.join(names)}",
                  x=_LEFT / _WIDTH, y=1.0 - 0.12 / height, ha="left", va="top",
                  fontsize=13, fontweight="bold")  # fmt: skip
 

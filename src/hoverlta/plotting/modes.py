@@ -18,7 +18,7 @@ from pathlib import Path
 from matplotlib.figure import Figure
 
 from hoverlta.analysis.hover import HoverAnalysis
-from hoverlta.plotting.style import COLORS, MARKERS, new_figure, write_figure
+from hoverlta.plotting.style import COLORS, MARKERS, new_figure, plain_text, write_figure
 
 __all__ = ["mode_figure", "write_mode_figure"]
 
@@ -111,9 +111,9 @@ def mode_figure(analyses: Mapping[str, HoverAnalysis], title: str | None = None)
         color = COLORS.get(label, "#333333")
         marker = MARKERS.get(label, "o")
         for i, (axis, name) in enumerate(_AXES):
-            _panel(fig, axes[i, j], a, axis, f"{label}: {name} (beta = {beta:.3f})", color,
-                   marker)  # fmt: skip
-    fig.suptitle(title or _FIG5_TITLE, fontsize=12)
+            _panel(fig, axes[i, j], a, axis, f"{plain_text(label)}: {name} (beta = {beta:.3f})",
+                   color, marker)  # fmt: skip
+    fig.suptitle(plain_text(title) if title else _FIG5_TITLE, fontsize=12)
     fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.965))
     return fig
 

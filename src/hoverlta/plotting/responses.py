@@ -17,7 +17,13 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from hoverlta.analysis.response_results import OUTPUT_KINDS, ResponseSet
-from hoverlta.plotting.style import display_factor, new_figure, series_style, write_figure
+from hoverlta.plotting.style import (
+    display_factor,
+    new_figure,
+    plain_text,
+    series_style,
+    write_figure,
+)
 
 __all__ = ["LABELS", "response_figure", "write_response_figure"]
 
@@ -73,7 +79,8 @@ def response_figure(
         ax = axes.flat[k]
         factor, unit = display_factor(OUTPUT_KINDS[o], units)
         for i, r in enumerate(rs.responses):
-            (h,) = ax.plot(r.t, factor * r.outputs[o], label=r.label, **series_style(r.label, i))
+            (h,) = ax.plot(r.t, factor * r.outputs[o], label=plain_text(r.label),
+                           **series_style(r.label, i))  # fmt: skip
             if k == 0:
                 handles.append(h)
         ax.axhline(0.0, color="0.6", linewidth=0.7, zorder=0)
@@ -90,7 +97,7 @@ def response_figure(
             if not axes[-1, j].get_visible() and axes[-2, j].get_visible():
                 axes[-2, j].tick_params(labelbottom=True)
                 axes[-2, j].set_xlabel("time [s]")
-    fig.suptitle(rs.title, fontsize=11.5)
+    fig.suptitle(plain_text(rs.title), fontsize=11.5)
     fig.legend(
         handles=handles,
         loc="lower center",

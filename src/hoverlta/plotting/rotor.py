@@ -26,7 +26,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from hoverlta.analysis.rotor_curve import BladeCurve, RotorCurve
-from hoverlta.plotting.style import FORMATS, save_atomically
+from hoverlta.plotting.style import FORMATS, plain_text, save_atomically
 
 __all__ = ["FORMATS", "fig3_figure", "save_figure", "write_fig3"]
 
@@ -35,11 +35,6 @@ _MARKERS = {"birotor": "o", "trirotor": "s", "quadrotor": "^"}
 _EXTRA_MARKERS = ("D", "v", "P", "X", "*")
 _ZERO_COLOR = "0.35"
 _BLADE_COLOR = "#d62728"
-
-
-def _plain(text: str) -> str:
-    """Text from a vehicle file shown literally by matplotlib (no mathtext from ``$``)."""
-    return text.replace("$", r"\$")
 
 
 def _twist_label(twist: float) -> str:
@@ -61,8 +56,8 @@ def _blade_twist_label(blade: BladeCurve) -> str:
 
 def _blade_label(blade: BladeCurve) -> str:
     heads = dict.fromkeys(n.split("_", 1)[0] for n in blade.rotors)  # front/rear, in order
-    rotors = _plain("/".join(heads))
-    label = f"file's blade, {_plain(blade.configuration)} {rotors}: {_blade_twist_label(blade)}"
+    rotors = plain_text("/".join(heads))
+    label = f"file's blade, {plain_text(blade.configuration)} {rotors}: {_blade_twist_label(blade)}"
     if not np.all(blade.reachable):
         lo, hi = blade.reachable_C_T
         label += f"\n(trimmable within $\\pm$0.5 rad only for {lo:.4f} $\\leq C_T \\leq$ {hi:.4f})"
@@ -129,7 +124,7 @@ def _panel(ax, curve: RotorCurve, which: str) -> None:
         marker = _MARKERS.get(config) or next(extra, "o")
         xs = [p.C_T for p in points]
         ys_p = [p.normalised_theta0 if which == "theta0" else p.normalised_wbar for p in points]
-        where = ", ".join(f"{p.C_T:.4f} ({_plain(_rotor_group(p.rotors))})" for p in points)
+        where = ", ".join(f"{p.C_T:.4f} ({plain_text(_rotor_group(p.rotors))})" for p in points)
         ax.plot(
             xs,
             ys_p,
@@ -140,7 +135,7 @@ def _panel(ax, curve: RotorCurve, which: str) -> None:
             mec="black",
             mew=1.5,
             zorder=5,
-            label=f"{_plain(config)} trim{on_blade if mine else ''}: {where}",
+            label=f"{plain_text(config)} trim{on_blade if mine else ''}: {where}",
         )
     ax.set_xlim(x.min(), x.max())
     ax.set_ylim(0.0, 1.08 * limit)
@@ -203,7 +198,7 @@ def fig3_figure(curve: RotorCurve, *, panels: Sequence[str] = PANELS) -> Figure:
         else "; red dash-dot: the file's own blade with its twist law, its trim points filled"
     )
     note = (
-        f"Blade of {_plain(curve.rotor)} ({_blade_parameters(curve)}); annular momentum "
+        f"Blade of {plain_text(curve.rotor)} ({_blade_parameters(curve)}); annular momentum "
         "(Eq. 11 model) in hover.\nReference family: hyperbolic twist "
         r"$\theta=\theta_0+\theta_h/x$, wash-out $\theta_h>0$ (paper: $\theta_I=-\theta_h$)"
         + own

@@ -20,7 +20,7 @@ from matplotlib.figure import Figure
 
 from hoverlta.analysis.steady_states import SteadyStateCurves
 from hoverlta.model.units import from_si
-from hoverlta.plotting.style import display_factor, new_figure, write_figure
+from hoverlta.plotting.style import display_factor, new_figure, plain_text, write_figure
 
 __all__ = ["steady_figure", "write_steady_figure"]
 
@@ -69,8 +69,8 @@ def steady_figure(curves: SteadyStateCurves, units: str = "us") -> Figure:
             label=f"with hull cross-flow drag (C_D = {v.drag.drag_coefficient:.2f})")  # fmt: skip
     ax.set_xlabel("collective pitch on all rotors [deg]")
     ax.set_ylabel(f"steady climb rate [{speed_unit}] (up +)")
-    ax.set_title(f"Vertical: {v.vehicle}, heave time constant {v.heave_time_constant:.0f} s",
-                 fontsize=10.5)  # fmt: skip
+    ax.set_title(f"Vertical: {plain_text(v.vehicle)}, heave time constant "
+                 f"{v.heave_time_constant:.0f} s", fontsize=10.5)  # fmt: skip
     ax.grid(True, color="0.9")
     ax.set_xlim(float(x.min()), float(x.max()))
     ax.set_ylim(bottom=0.0)

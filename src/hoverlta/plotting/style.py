@@ -11,11 +11,13 @@ from __future__ import annotations
 
 import os
 import tempfile
+import warnings
 from collections.abc import Iterable
 from pathlib import Path
 
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.text import Text
 
 from hoverlta.model.display import to_display
 
@@ -26,6 +28,7 @@ __all__ = [
     "MARKERS",
     "display_factor",
     "new_figure",
+    "plain_text",
     "save_atomically",
     "series_style",
     "write_figure",
@@ -37,6 +40,44 @@ MARKERS = {"birotor": "o", "trirotor": "s", "quadrotor": "^"}
 LINESTYLES = {"birotor": "-", "trirotor": "--", "quadrotor": "-."}
 _EXTRA_COLORS = ("#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf")
 DPI = 130
+
+
+def plain_text(text: object) -> str:
+    """Text from a file (a vehicle, rotor or mixing name, a description, a note) for a
+    matplotlib string, shown literally: every ``$`` is escaped, so it never starts
+    mathtext, alone or beside hoverlta's own ``$...$`` in the same string.
+
+    Parameters
+    ----------
+    text : object
+        The user's text (converted with ``str``).
+
+    Returns
+    -------
+    str
+        ``text`` with ``$`` written ``\\$`` (matplotlib draws ``$``); a trailing
+        backslash gets a space after it, so that it cannot escape a ``$`` that
+        follows in hoverlta's format.
+    """
+    out = str(text).replace("$", r"\$")
+    return out + " " if out.endswith("\\") else out
+
+
+def _literal_if_unparsable(fig: Figure) -> None:
+    """The safety net of :func:`save_atomically`: a text whose mathtext does not parse
+    (user text that reached a figure unescaped) is drawn literally instead of failing."""
+    from matplotlib.cbook import is_math_text
+    from matplotlib.mathtext import MathTextParser
+
+    parser = MathTextParser("path")
+    for t in fig.findobj(Text):
+        text = t.get_text()
+        if not (t.get_parse_math() and is_math_text(text)):
+            continue
+        try:
+            parser.parse(text, 72, t.get_fontproperties())
+        except Exception:  # noqa: BLE001 - pyparsing's and matplotlib's parse errors alike
+            t.set_parse_math(False)
 
 
 def series_style(label: str, index: int) -> dict:
@@ -142,9 +183,12 @@ def save_atomically(fig: Figure, target: Path, fmt: str, **savefig_kwargs: objec
     pathlib.Path
         ``target``.
     """
+    _literal_if_unparsable(fig)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
     try:
-        with os.fdopen(fd, "wb") as fh:
+        with os.fdopen(fd, "wb") as fh, warnings.catch_warnings():
+            # a character of a user's name the font lacks is drawn as a box, not a warning
+            warnings.filterwarnings("ignore", r"Glyph \d+ .* missing from font", UserWarning)
             fig.savefig(fh, format=fmt, **savefig_kwargs)
         os.chmod(tmp, 0o666 & ~_umask())  # mkstemp creates 0600; use the usual mode
         os.replace(tmp, target)

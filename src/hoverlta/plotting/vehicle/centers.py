@@ -8,6 +8,7 @@ the hull outline cut by the zoom for context, and a table of the values.
 from __future__ import annotations
 
 import os
+import re
 import textwrap
 from collections.abc import Sequence
 from pathlib import Path
@@ -17,7 +18,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from hoverlta.analysis.layout import CenterPoint, VehicleLayout
-from hoverlta.plotting.style import display_factor, new_figure, write_figure
+from hoverlta.plotting.style import display_factor, new_figure, plain_text, write_figure
 from hoverlta.plotting.vehicle.dimensions import DIM_FS, dimension, fmt_length, stations
 from hoverlta.plotting.vehicle.labels import draw_points, label_text
 from hoverlta.plotting.vehicle.parts import draw_hull
@@ -172,7 +173,13 @@ def centers_figure(layout: VehicleLayout, units: str | None = None) -> Figure:
     lo2, hi2 = min(h_lo, c - rmax), max(h_hi, c + rmax)
     if hi2 - lo2 <= 2.0 * (h_hi - h_lo):
         h_lo, h_hi = lo2, hi2
-    span_h = max(h_hi - h_lo, 1e-6)
+    # points at one height (the CB at the CG) or spread far along x: a floor on the
+    # height shown keeps the zoom finite and the page no wider than about 3 panel heights
+    floor = max(0.1 * 2.0 * rmax, (float(xs.max()) - float(xs.min())) / 3.0)
+    if h_hi - h_lo < floor:
+        grow = 0.5 * (floor - (h_hi - h_lo))
+        h_lo, h_hi = h_lo - grow, h_hi + grow
+    span_h = h_hi - h_lo
     margin = 0.12 * span_h
     n_ladder = int(np.sum(np.abs(hs) > 1e-6 * span_h))
     k = _PANEL_H / (span_h + 2.6 * margin)  # inch per display unit
@@ -185,13 +192,14 @@ def centers_figure(layout: VehicleLayout, units: str | None = None) -> Figure:
     width_side = (side_x[1] - side_x[0]) * k
     width_front = 2 * half * k
     width = LEFT + width_side + GAP + width_front + 0.5 + _TABLE_W + RIGHT
-    notes = [n for n in layout.notes if "fin" not in n.lower()]
-    notes_text = "\n".join(textwrap.fill("\u2022 " + n, 150) for n in notes)
+    # the fin notes belong to the three views (no fins here); "well-defined" is not a fin
+    notes = [n for n in layout.notes if not re.search(r"\bfins?\b", n, re.IGNORECASE)]
+    notes_text = plain_text("\n".join(textwrap.fill("\u2022 " + n, 150) for n in notes))
     bottom = 0.7 + (0.16 * (notes_text.count("\n") + 1) + 0.1 if notes else 0.0)
     height = _PANEL_H + 0.6 + bottom
     fig = new_figure(width, height)
     fig.suptitle(
-        f"{CENTERS_TITLE}: {layout.vehicle.name}",
+        f"{CENTERS_TITLE}: {plain_text(layout.vehicle.name)}",
         y=1.0 - 0.1 / height,
         va="top",
         fontsize=12,

@@ -14,6 +14,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 from hoverlta.analysis.layout import VehicleLayout
+from hoverlta.plotting.style import plain_text
 from hoverlta.plotting.vehicle.labels import POINT_STYLE
 from hoverlta.plotting.vehicle.parts import (
     FIN_FACE,
@@ -98,4 +99,4 @@ def notes_text(layouts: Sequence[VehicleLayout], width: int) -> str:
     lines.append(
         textwrap.fill(_CONVENTIONS, width, initial_indent="\u2022 ", subsequent_indent="  ")
     )
-    return "\n".join(lines)
+    return plain_text("\n".join(lines))  # the file's notes and vehicle names are text

@@ -15,6 +15,7 @@ from matplotlib.axes import Axes
 from matplotlib.patches import Circle, Polygon
 
 from hoverlta.analysis.layout import FinShape, RotorDisk, VehicleLayout
+from hoverlta.plotting.style import plain_text
 from hoverlta.plotting.vehicle.views import Scale, View
 
 __all__ = [
@@ -192,7 +193,7 @@ def _rotor_name(ax: Axes, rotor: RotorDisk, u: float, v: float, r: float, sc: Sc
         t = ax.text(
             u - sc.view.sx * (r + sc.pt(3)),
             v,
-            f"{rotor.name}\n({spin})",
+            f"{plain_text(rotor.name)}\n({spin})",
             fontsize=_NAME_FS,
             ha="right",
             va="center",
@@ -203,7 +204,7 @@ def _rotor_name(ax: Axes, rotor: RotorDisk, u: float, v: float, r: float, sc: Sc
         t = ax.text(
             u,
             v + page_side * view.sy * (r + sc.pt(2)),
-            f"{rotor.name} ({spin})",
+            f"{plain_text(rotor.name)} ({spin})",
             fontsize=_NAME_FS,
             ha="center",
             va="bottom" if page_side > 0 else "top",

@@ -16,7 +16,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from hoverlta.analysis.layout import VehicleLayout
-from hoverlta.plotting.style import display_factor, new_figure, write_figure
+from hoverlta.plotting.style import display_factor, new_figure, plain_text, write_figure
 from hoverlta.plotting.vehicle.dimensions import dims_front, dims_side, dims_top
 from hoverlta.plotting.vehicle.labels import draw_points
 from hoverlta.plotting.vehicle.legend import legend_handles, notes_text
@@ -116,8 +116,8 @@ def layout_figure(
         fig.text(
             LEFT / width,
             (top - 0.08) / height,
-            f"{lay.vehicle.name}: {n_rot} rotor{'s' if n_rot != 1 else ''}; hull: "
-            f"{lay.hull.description}; lengths in {unit}",
+            f"{plain_text(lay.vehicle.name)}: {n_rot} rotor{'s' if n_rot != 1 else ''}; hull: "
+            f"{plain_text(lay.hull.description)}; lengths in {unit}",
             fontsize=11.5,
             fontweight="bold",
             va="top",
