@@ -115,7 +115,8 @@ def test_modes_of_a_vehicle_without_oscillations_are_refused_before_writing(tmp_
     assert sorted(p.name for p in tmp_path.iterdir()) == ["unstable.toml"]
     r = _run(f, "--out", tmp_path / "v.png")  # the views alone are fine
     assert r.exit_code == 0, r.output
-    assert "no pitch instant center" in " ".join(r.output.split())
+    note = "Pitch instant center undefined: no oscillatory longitudinal mode (the pitch spring"
+    assert note + " about the DC is negative" in " ".join(r.output.split())
 
 
 def test_an_unwritable_output_is_an_error_not_a_traceback(tmp_path, monkeypatch):

@@ -448,3 +448,63 @@ def test_in_plane_terms_change_only_the_coupled_model():
     assert a1[0, 0] < 0 and a0[0, 0] == 0  # X_u from flapping: speed damping
     surge = next(m.mode for m in in_plane.coupled_modes if m.mode.name == "surge")
     assert not surge.at_origin and surge.eigenvalue.real < 0
+
+
+def _null_paths(obj, path=""):
+    """The JSON paths of every null leaf (a list with a null counts as its own path)."""
+    if obj is None:
+        return [path]
+    if isinstance(obj, dict):
+        return [p for k, v in obj.items() for p in _null_paths(v, f"{path}.{k}" if path else k)]
+    if isinstance(obj, list):
+        return [path] if any(v is None for v in obj) else [
+            p for i, v in enumerate(obj) for p in _null_paths(v, f"{path}[{i}]")]  # fmt: skip
+    return []
+
+
+def _odd_vehicles():
+    """Legitimate but odd vehicles: the CB at the CG, the CB below it (unstable), 16 rotors."""
+    import re
+
+    from hoverlta.model.loader import bundled_text, read_vehicle_text
+
+    bi = bundled_text("birotor")
+    quad = bundled_text("quadrotor")
+    head = quad[: quad.index("[[rotors]]")].replace('"25.0 ft"', '"14 ft"')
+    head = head.replace('"625 hp"', '"200 hp"')
+    spin = ("cw", "ccw")
+    rotors = "".join(f'[[rotors]]\nname = "r{i}"\nx = "{-120 + (i // 2) * 240 / 7:.3f} ft"\n'
+                     f'y = "{-42.5 if i % 2 == 0 else 42.5} ft"\nz = "8.5 ft"\n'
+                     f'spin = "{spin[(i // 2 + i) % 2]}"\n' for i in range(16))  # fmt: skip
+    return {
+        "cb_at_cg": read_vehicle_text(re.sub(r"^Z_B = .*$", 'Z_B = "0 ft"', bi, flags=re.M)),
+        "cb_below": read_vehicle_text(re.sub(r"^Z_B = .*$", 'Z_B = "-5 ft"', bi, flags=re.M)),
+        "sixteen_rotors": read_vehicle_text(head + rotors),
+    }
+
+
+@pytest.mark.parametrize("name", ["birotor", "trirotor", "quadrotor", "cb_at_cg", "cb_below",
+                                  "sixteen_rotors"])  # fmt: skip
+def test_every_null_of_the_json_has_a_reason(name, recwarn):
+    """analyze and mass JSON: each null (outside the modes' period, damping ratio and time
+    constant, null by definition) is explained under "undefined", no reason is given for
+    a value that is there, and no floating-point warning is raised."""
+    from hoverlta.analysis.mass import analyze_mass
+    from hoverlta.analysis.rows import json_ready
+
+    v = load_vehicle(name) if name in CONFIGS.values() else _odd_vehicles()[name]
+    for d in (json_ready(analyze(v).to_dict()), json_ready(analyze_mass(v).to_dict())):
+        nulls = {p for p in _null_paths(d) if not p.startswith(("modes[", "coupled_modes["))}
+        assert nulls == set(d["undefined"]), (nulls ^ set(d["undefined"]))
+        assert all(isinstance(r, str) and r for r in d["undefined"].values())
+    assert not [w for w in recwarn if issubclass(w.category, RuntimeWarning)]
+
+
+def test_cb_at_the_cg_has_undefined_instant_centers_and_a_finite_answer():
+    v = _odd_vehicles()["cb_at_cg"]
+    d = analyze(v).to_dict()
+    assert d["instant_center"]["longitudinal"] is None
+    assert "the CB is at the CG" in d["undefined"]["instant_center.longitudinal"]
+    assert d["omega_theta"] == 0.0  # a zero spring: no restoring moment, frequency zero
+    more = analyze(_odd_vehicles()["sixteen_rotors"]).to_dict()["max_thrust"]
+    assert more["trimmed_independent"] == pytest.approx(more["untrimmed"], rel=1e-9)

@@ -15,7 +15,7 @@ from functools import cached_property
 import numpy as np
 
 from hoverlta.analysis.batch import BatchResult, evaluate, vehicle_arrays
-from hoverlta.analysis.mass import static_stability_warnings
+from hoverlta.analysis.mass import spring_cause, static_stability_warnings, undefined_frequencies
 from hoverlta.analysis.rows import finite_or_none
 from hoverlta.core.instant_center import InstantCenter
 from hoverlta.core.linear_model import (
@@ -294,7 +294,7 @@ class HoverAnalysis:
         ic_modes = self.instant_centers_from_modes()
 
         def above(pos, h):
-            return None if h is None else [pos[0], 0.0, pos[2] - h]
+            return None if h is None or not np.isfinite(h) else [pos[0], 0.0, pos[2] - h]
 
         state_space = {}
         for axis, states in (("longitudinal", LONGITUDINAL), ("lateral", LATERAL)):
@@ -348,7 +348,55 @@ class HoverAnalysis:
             "state_space": state_space,
             "max_thrust": self.max_thrust(),
             "warnings": self.warnings(),
+            "undefined": self.undefined(),
         }
+
+    def undefined(self) -> dict[str, str]:
+        """Why a figure of :meth:`to_dict` is null: JSON path -> reason.
+
+        The undamped frequencies and closed-form instant centers without a
+        positive attitude spring, the eigenvector instant centers without an
+        oscillatory mode, the trimmed maximum thrusts the rotors cannot trim and
+        the Table 2 mixings the layout cannot form. (Modes' period, damping ratio
+        and time constant are null by their definition: a real root has no
+        period, an oscillation no time constant, a root at the origin neither.)
+        """
+        p, v = self.batch.props, self.vehicle
+        out: dict[str, str] = {}
+        why = undefined_frequencies(p, v)
+        springs = {"pitch": float(p.pitch_stiffness[0]), "roll": float(p.roll_stiffness[0])}
+        closed = {"longitudinal": float(p.Z_IC[0]), "lateral": float(p.Z_IC_lateral[0])}
+        for axis, what, omega in (("longitudinal", "pitch", "omega_theta"),
+                                  ("lateral", "roll", "omega_phi")):  # fmt: skip
+            if what in why and not np.isfinite(float(getattr(p, omega)[0])):
+                out[omega] = why[what]
+            if not np.isfinite(closed[axis]):
+                out[f"instant_center.{axis}"] = why.get(what, f"no {what} frequency")
+        for axis, h in self.instant_centers_from_modes().items():
+            if h is not None:
+                continue
+            what = "pitch" if axis == "longitudinal" else "roll"
+            if self.oscillation_pivots()[axis] is None:
+                cause = spring_cause(what, springs[what], v)
+                out[f"instant_center.from_eigenvectors.{axis}"] = f"no oscillatory {axis} mode" + (
+                    "" if cause is None else f" ({cause})"
+                )
+            else:
+                out[f"instant_center.from_eigenvectors.{axis}"] = (
+                    f"the {axis} oscillation's eigenvector has no {what} rate"
+                )
+        thrust = self.max_thrust()
+        for key, model in (("trimmed", "shared"), ("trimmed_independent", "independent")):
+            if thrust[key] is None:
+                out[f"max_thrust.{key}"] = (
+                    f"no rotor thrusts within the installed power ({model} power) balance the "
+                    "moments about the CG"
+                )
+        for name, resp in self.control_sensitivity().items():
+            if resp is None:
+                out[f"control_sensitivity.{name}"] = "the rotor layout cannot form this mixing"
+                out[f"mixings.{name}"] = "the rotor layout cannot form this mixing"
+        return out
 
 
 def analyze(

@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 
 from hoverlta.analysis.hover import HoverAnalysis
 from hoverlta.analysis.hull_outline import HullOutline, hull_outline, strut_end
+from hoverlta.analysis.mass import spring_cause
 from hoverlta.model.display import to_display
 from hoverlta.model.vehicle import Vehicle
 
@@ -256,15 +257,6 @@ def _length(x: float, v: Vehicle) -> str:
     return f"{value:.3g} {unit}"
 
 
-def _no_spring(what: str, spring: float, v: Vehicle) -> str:
-    """Why an axis has no oscillation, when its attitude spring says so (else "")."""
-    if spring > 0:
-        return ""
-    where = "; the CB is at the CG" if v.Z_B == 0 and v.X_B == 0 else ""
-    sign = "zero" if spring == 0 else "negative"
-    return f" (the {what} spring about the DC is {sign}{where})"
-
-
 def _center_points(analysis: HoverAnalysis) -> tuple[tuple[CenterPoint, ...], list[str]]:
     v = analysis.vehicle
     dc = analysis.batch.props.dc
@@ -282,8 +274,9 @@ def _center_points(analysis: HoverAnalysis) -> tuple[tuple[CenterPoint, ...], li
     springs = {"pitch": float(props.pitch_stiffness[0]), "roll": float(props.roll_stiffness[0])}
     for axis, base, what in (("longitudinal", lon, "pitch"), ("lateral", lat, "roll")):
         if pivots[axis] is None:
+            cause = spring_cause(what, springs[what], v)
             notes.append(f"{what.capitalize()} instant center undefined: no oscillatory {axis} "
-                         f"mode{_no_spring(what, springs[what], v)}.")  # fmt: skip
+                         f"mode{'' if cause is None else f' ({cause})'}.")  # fmt: skip
             continue
         mode, ic = pivots[axis]
         h, ratio = float(ic.height), float(ic.imaginary_ratio)

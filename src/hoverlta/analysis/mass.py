@@ -70,6 +70,47 @@ def static_stability_warnings(props: MassProperties, index: int | None = None) -
     return out
 
 
+def spring_cause(axis: str, spring: float, vehicle: Vehicle) -> str | None:
+    """Why an attitude spring gives no frequency (then no closed-form instant center).
+
+    Parameters
+    ----------
+    axis : {"pitch", "roll"}
+    spring : float
+        The spring about the DC [N m/rad].
+    vehicle : Vehicle
+
+    Returns
+    -------
+    str or None
+        E.g. "the pitch spring about the DC is zero; the CB is at the CG"; None
+        for a positive spring.
+    """
+    if spring > 0:
+        return None
+    if spring == 0:
+        at_cg = vehicle.Z_B == 0 and vehicle.X_B == 0
+        return f"the {axis} spring about the DC is zero" + ("; the CB is at the CG" * at_cg)
+    return f"the {axis} spring about the DC is negative (statically unstable)"
+
+
+def undefined_frequencies(props: MassProperties, vehicle: Vehicle) -> dict[str, str]:
+    """Reasons for the undamped frequencies and instant centers that are undefined.
+
+    Returns
+    -------
+    dict of str to str
+        ``"pitch"`` / ``"roll"`` -> "no pitch frequency: <cause>", for the axes
+        without a frequency (no key for an axis that has one).
+    """
+    out = {}
+    for axis, spring in (("pitch", props.pitch_stiffness), ("roll", props.roll_stiffness)):
+        cause = spring_cause(axis, float(np.ravel(spring)[0]), vehicle)
+        if cause is not None:
+            out[axis] = f"no {axis} frequency: {cause}"
+    return out
+
+
 @dataclass(frozen=True)
 class MassResult:
     """Mass properties, added masses and dynamic centers of one vehicle.
@@ -183,13 +224,13 @@ class MassResult:
                 Row(
                     "pitch_period",
                     "Undamped pitch period 2 pi / omega_theta",
-                    float(2 * np.pi / p.omega_theta),
+                    _period(p.omega_theta),
                     "time",
                 ),
                 Row(
                     "roll_period",
                     "Undamped roll period 2 pi / omega_phi",
-                    float(2 * np.pi / p.omega_phi),
+                    _period(p.omega_phi),
                     "time",
                 ),
             ],
@@ -232,7 +273,24 @@ class MassResult:
         }
         out["mass_matrix"] = self.props.mass_matrix.tolist()
         out["warnings"] = self.warnings()
+        why = undefined_frequencies(self.props, self.vehicle)
+        keys = {"pitch": ("springs.omega_theta", "springs.pitch_period", "instant_centers.Z_IC",
+                          "instant_centers.Z_IC_above_envelope"),
+                "roll": ("springs.omega_phi", "springs.roll_period", "instant_centers.Z_IC_lateral",
+                         "instant_centers.Z_IC_lateral_below_axis")}  # fmt: skip
+        out["undefined"] = {  # JSON path -> why its value is null
+            path: why[axis]
+            for axis in why
+            for path in keys[axis]
+            if out[path.split(".")[0]][path.split(".")[1]] is None
+        }
         return out
+
+
+def _period(omega) -> float:
+    """Undamped period ``2 pi / omega`` [s]; NaN (undefined) for no frequency (omega 0 or NaN)."""
+    w = float(omega)
+    return 2 * np.pi / w if w > 0 else float("nan")
 
 
 def _added(key: str, label: str, v, kind: str) -> Row:
@@ -256,4 +314,11 @@ def analyze_mass(vehicle: Vehicle) -> MassResult:
     return MassResult(vehicle=vehicle, added=am, props=vehicle_mass_properties(vehicle, am))
 
 
-__all__ = ["MassResult", "analyze_mass", "static_stability_warnings", "vehicle_mass_properties"]
+__all__ = [
+    "MassResult",
+    "analyze_mass",
+    "spring_cause",
+    "static_stability_warnings",
+    "undefined_frequencies",
+    "vehicle_mass_properties",
+]
