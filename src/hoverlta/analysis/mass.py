@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from hoverlta.analysis.added_mass import AddedMasses, added_masses
-from hoverlta.analysis.rows import Row, rows_to_dict
+from hoverlta.analysis.rows import Row, finite_or_none, rows_to_dict
 from hoverlta.core.dynamic_center import transformed_mass_matrix
 from hoverlta.core.mass_properties import MassProperties, mass_properties
 from hoverlta.model.vehicle import Vehicle
@@ -149,7 +149,23 @@ class MassResult:
         return float(self.props.dc.Z_DC_lateral + self.props.Z_IC_lateral)
 
     def sections(self) -> dict[str, list[Row]]:
-        """The result as titled groups of rows (tables and JSON)."""
+        """The result as titled groups of rows (tables and JSON); a row without a value
+        carries the reason in its note."""
+        why = undefined_frequencies(self.props, self.vehicle)
+        axis = {"omega_theta": "pitch", "pitch_period": "pitch", "Z_IC": "pitch",
+                "Z_IC_above_envelope": "pitch", "omega_phi": "roll", "roll_period": "roll",
+                "Z_IC_lateral": "roll", "Z_IC_lateral_below_axis": "roll"}  # fmt: skip
+        return {
+            name: [
+                replace(r, note=why.get(axis.get(r.key, ""), r.note))
+                if finite_or_none(r.value) is None
+                else r
+                for r in rows
+            ]
+            for name, rows in self._sections().items()
+        }
+
+    def _sections(self) -> dict[str, list[Row]]:
         v, a, p = self.vehicle, self.added, self.props
         dc = p.dc
         hull_top = v.Z_B + v.hull.max_diameter / 2
@@ -273,16 +289,11 @@ class MassResult:
         }
         out["mass_matrix"] = self.props.mass_matrix.tolist()
         out["warnings"] = self.warnings()
-        why = undefined_frequencies(self.props, self.vehicle)
-        keys = {"pitch": ("springs.omega_theta", "springs.pitch_period", "instant_centers.Z_IC",
-                          "instant_centers.Z_IC_above_envelope"),
-                "roll": ("springs.omega_phi", "springs.roll_period", "instant_centers.Z_IC_lateral",
-                         "instant_centers.Z_IC_lateral_below_axis")}  # fmt: skip
         out["undefined"] = {  # JSON path -> why its value is null
-            path: why[axis]
-            for axis in why
-            for path in keys[axis]
-            if out[path.split(".")[0]][path.split(".")[1]] is None
+            f"{name}.{r.key}": r.note
+            for name, rows in self.sections().items()
+            for r in rows
+            if finite_or_none(r.value) is None
         }
         return out
 

@@ -114,10 +114,17 @@ def thrust_limits(a: HoverAnalysis, system: str) -> str:
         margin = None if t is None else t - load
         rows.append([esc(label), _q(t, "force", system), _q(margin, "force", system),
                      "&ndash;" if t is None or load <= 0 else num(t / load, 3)])  # fmt: skip
+    why = a.undefined()
+    notes = "".join(f'<p class="note">{esc(label)}: not defined: {esc(why[f"max_thrust.{key}"])}'
+                    "</p>" for label, key in (("trimmed, shared power", "trimmed"),
+                                              ("trimmed, independent engines",
+                                               "trimmed_independent"))
+                    if f"max_thrust.{key}" in why)  # fmt: skip
     return (
         "<h2>Thrust limits (Table 1 method)</h2>"
         f"<p>Trim load on the rotors M g - F_B = {_q(load, 'force', system)}.</p>"
         + table(["case", "maximum thrust", "margin over trim", "ratio"], rows)
+        + notes
     )
 
 
