@@ -21,13 +21,11 @@ from pydantic import ValidationError
 from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.model.loader import BUNDLED, load_vehicle, problems_from_validation
 from hoverlta.model.sweep_definition import Parameter, SweepSpec
-from hoverlta.model.sweep_schema import SweepFile
+from hoverlta.model.sweep_schema import MAX_VARIANTS, SweepFile
 from hoverlta.model.sweep_values import Problems, section_parameter
 from hoverlta.model.vehicle import Vehicle
 
 __all__ = ["MAX_VARIANTS", "SweepError", "load_sweep", "parse_sweep", "read_sweep_text"]
-
-MAX_VARIANTS = 10**12
 
 
 class SweepError(InputError):
@@ -44,11 +42,20 @@ def _vehicle_ref(name: str, base_dir: Path | None) -> str:
 
 
 def _load_base(name: str, where: str, base_dir, probs: Problems) -> Vehicle | None:
+    """Load a base vehicle; its problems are recorded at ``where``, each with the vehicle
+    file's own field path (``sweep.base: vehicle file 'v.toml': mass.I_yy: ...``)."""
+    ref = _vehicle_ref(name, base_dir)
+    shown = f"vehicle {name!r}" if ref == name else f"vehicle file {name!r}"
+    if ref != name and ref != str(Path(name)):
+        shown += f" ({ref})"
     try:
-        return load_vehicle(_vehicle_ref(name, base_dir))
+        return load_vehicle(ref)
     except InputError as exc:
-        probs.add(where, f"vehicle {name!r}: {exc.message}")
-        return None
+        for p in exc.problems:
+            probs.add(where, f"{shown}: {p}")
+    except (ArithmeticError, RecursionError, ValueError) as exc:  # a reader gave no field
+        probs.add(where, f"{shown}: cannot be read ({type(exc).__name__}: {exc})")
+    return None
 
 
 def parse_sweep(raw: dict, source: str | None = None, base_dir: Path | None = None) -> SweepSpec:

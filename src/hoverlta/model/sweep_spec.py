@@ -51,17 +51,20 @@ a module of its own reason and re-exported here:
 from hoverlta.model.sweep_apply import apply_parameters
 from hoverlta.model.sweep_definition import Parameter, SweepSpec
 from hoverlta.model.sweep_parameters import PARAMETERS, ROTOR_FIELDS, ParameterInfo, parameter_info
-from hoverlta.model.sweep_parse import (
+from hoverlta.model.sweep_parse import SweepError, load_sweep, parse_sweep, read_sweep_text
+from hoverlta.model.sweep_schema import (
+    DEFAULT_CHUNK,
+    MAX_CHUNK,
     MAX_VARIANTS,
-    SweepError,
-    load_sweep,
-    parse_sweep,
-    read_sweep_text,
+    ParameterSection,
+    SweepFile,
+    SweepSection,
+    check_chunk_size,
 )
-from hoverlta.model.sweep_schema import DEFAULT_CHUNK, ParameterSection, SweepFile, SweepSection
 
 __all__ = [
     "DEFAULT_CHUNK",
+    "MAX_CHUNK",
     "MAX_VARIANTS",
     "PARAMETERS",
     "ROTOR_FIELDS",
@@ -73,6 +76,7 @@ __all__ = [
     "SweepSection",
     "SweepSpec",
     "apply_parameters",
+    "check_chunk_size",
     "load_sweep",
     "parameter_info",
     "parse_sweep",
