@@ -70,7 +70,7 @@ def _print_tables(a: HoverAnalysis, system: str) -> None:
         thrust, tu = to_display(r["thrust"], "force", system)
         p, pu = to_display(r["shaft_power"], "power", system)
         t.add_row(
-            r["rotor"],
+            escape(r["rotor"]),
             f"{fmt(thrust)} {tu}",
             fmt(r["C_T"], 4),
             f"{fmt(to_display(r['collective'], 'angle', system)[0], 4)} deg",
@@ -120,9 +120,10 @@ def _print_tables(a: HoverAnalysis, system: str) -> None:
     )
     for name, resp in d["control_sensitivity"].items():
         if resp is None:
-            t.add_row(name, *(["n/a"] * len(_RESPONSES)))
+            t.add_row(escape(name), *(["n/a"] * len(_RESPONSES)))
             continue
-        t.add_row(name, *[fmt(to_display(resp[r], k, system)[0], 3) for r, k in _RESPONSES])
+        t.add_row(escape(name), *[fmt(to_display(resp[r], k, system)[0], 3)
+                                  for r, k in _RESPONSES])  # fmt: skip
     out.print(t)
     t = _table("Dynamic and instant centers (body axes from the CG)", "point", "x", "z", "unit")
     lu = to_display(1, "length", system)[1]

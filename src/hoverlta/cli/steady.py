@@ -83,7 +83,7 @@ def _steady(
     vc, g = curves.vertical, curves.gust
     su = to_display(1.0, "speed", system)[1]
     out.print(f"[bold]{escape(v.name)}[/]: steady translation with hull cross-flow drag (Fig. 4)")
-    out.print(f"drag: {curves.calibration_note}")
+    out.print(f"drag: {escape(curves.calibration_note)}")
     per_deg = to_display(vc.climb_per_radian * math.pi / 180.0, "speed", system)[0]
     out.print(
         f"climb per degree of collective on all rotors, no drag: {fmt(per_deg, 4)} {su}; "
@@ -125,7 +125,7 @@ def _steady(
         t.add_row(fmt(wf * float(m), 5), fmt(float(b), 4), *cells)
     out.print(t)
     for p in written:
-        out.print(f"wrote {p}")
+        out.print(f"wrote {escape(str(p))}")
     print_warnings(a.warnings())
 
 
