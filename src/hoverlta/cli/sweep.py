@@ -85,9 +85,50 @@ def _variant(spec, index: int, vehicle_file: str | None = None) -> None:
     )
 
 
+class _Ticker:
+    """Progress lines on a stderr that is not a terminal (a log file, a pipe): one every
+    :attr:`every` seconds, where a terminal shows the bar."""
+
+    every = 10.0
+
+    def __init__(self, console, total: int, done: int):
+        import time
+
+        self.console, self.total, self.done, self.clock = console, total, done, time.monotonic
+        self.t0 = self.last = self.clock()
+        self.computed = 0
+
+    def advance(self, rows: int) -> None:
+        self.done += rows
+        self.computed += rows
+        now = self.clock()
+        if now - self.last < self.every or self.done >= self.total:
+            return
+        from hoverlta.analysis.sweep.estimate import format_seconds
+
+        self.last = now
+        rate = self.computed / max(now - self.t0, 1e-9)
+        left = (self.total - self.done) / rate if rate > 0 else float("inf")
+        self.console.print(
+            f"{self.done:,} of {self.total:,} variants ({100 * self.done / self.total:.1f} %), "
+            f"{rate:,.0f} variants/s, about {format_seconds(left)} left",
+            soft_wrap=True,
+        )
+
+
+def _chunk_option(chunk_size: int) -> int:
+    """``--chunk-size`` within the same bounds as the file's ``chunk_size``."""
+    from hoverlta.model.sweep_spec import check_chunk_size
+
+    try:
+        return check_chunk_size(chunk_size)
+    except ValueError as exc:
+        raise InputError([FieldProblem("--chunk-size", str(exc))]) from None
+
+
 def _sweep(
     spec_path, out, scheduler, workers, restart, overwrite, chunk_size, progress, as_json, variant,
-    vehicle_file=None,
+    vehicle_file=None, force=False,
 ):  # fmt: skip
     from hoverlta.analysis.sweep.runner import run_sweep
     from hoverlta.model.sweep_spec import load_sweep
@@ -101,10 +142,9 @@ def _sweep(
     if out is None:
         raise InputError([FieldProblem("--out", "missing option: the results file (.parquet)")])
     if chunk_size is not None:
-        if chunk_size < 1:
-            raise InputError([FieldProblem("--chunk-size", "must be at least 1")])
-        spec = dataclasses.replace(spec, chunk_size=chunk_size)
+        spec = dataclasses.replace(spec, chunk_size=_chunk_option(chunk_size))
     err = err_console()
+    live = progress and err.is_terminal
     bar = Progress(
         TextColumn("[bold]{task.description}"),
         BarColumn(),
@@ -114,21 +154,31 @@ def _sweep(
         TextColumn("eta"),
         TimeRemainingColumn(),
         console=err,
-        disable=not progress,
+        disable=not live,
         transient=False,
     )
-    state = {"task": None, "done": 0, "total": spec.size}
+    state = {"task": None, "ticker": None, "started": False, "total": spec.size}
+
+    def on_estimate(estimate):
+        if force or not estimate.problems():
+            err.print(f"{estimate.variants:,} variants to compute: {estimate.text()}",
+                      soft_wrap=True)  # fmt: skip
 
     def on_start(total, done):
-        state["done"] = done
         if done:
             err.print(f"resuming: {done:,} of {total:,} variants already on disk")
-        bar.start()
-        state["task"] = bar.add_task(spec.name, total=total - done)
+        if live:
+            bar.start()
+            state["started"] = True
+            state["task"] = bar.add_task(escape(spec.name), total=total - done)
+        elif progress:
+            state["ticker"] = _Ticker(err, total, done)
 
     def on_chunk(rows):
-        state["done"] += rows
-        bar.update(state["task"], advance=rows)
+        if state["started"]:
+            bar.update(state["task"], advance=rows)
+        elif state["ticker"] is not None:
+            state["ticker"].advance(rows)
 
     try:
         run = run_sweep(
@@ -138,27 +188,31 @@ def _sweep(
             workers=workers,
             restart=restart,
             overwrite=overwrite,
+            force=force,
+            on_estimate=on_estimate,
             on_start=on_start,
             on_chunk=on_chunk,
         )
     except KeyboardInterrupt:
-        bar.stop()
+        if state["started"]:
+            bar.stop()
+            state["started"] = False
         from hoverlta.analysis.sweep.store import chunks_on_disk
 
         done = sum(spec.chunk(i)[1] - spec.chunk(i)[0] for i in chunks_on_disk(Path(out), spec))
-        err.print(
-            f"interrupted: {done:,} of {state['total']:,} variants are on disk in "
-            f"{out}.parts; run the same command again to resume"
-        )
+        where = f"are on disk in {escape(str(out))}.parts; run the same command again to resume"
+        err.print(f"interrupted: {done:,} of {state['total']:,} variants {where}", soft_wrap=True)
         raise typer.Exit(130) from None
     finally:
-        bar.stop()
+        if state["started"]:
+            bar.stop()
     summary = _summary(run, spec)
     if as_json:
         print_json(summary)
         return
     console().print(
-        f"{summary['variants']:,} variants, {summary['feasible']:,} feasible: {run.out}\n"
+        f"{summary['variants']:,} variants, {summary['feasible']:,} feasible: "
+        f"{escape(str(run.out))}\n"
         f"{summary['computed']:,} computed in {run.seconds:.2f} s "
         f"({summary['variants_per_s']:,.0f} variants/s)",
         soft_wrap=True,
@@ -166,22 +220,11 @@ def _sweep(
 
 
 def _summary(run, spec) -> dict:
-    import pyarrow.parquet as pq
-
-    feasible = None
-    if run.out.suffix.lower() in (".parquet", ".pq"):
-        col = pq.read_table(run.out, columns=["feasible"]).column("feasible")
-        feasible = int(col.to_numpy(zero_copy_only=False).sum())
-    else:
-        import pyarrow.csv as pacsv
-
-        table = pacsv.read_csv(run.out)
-        feasible = int(table.column("feasible").to_numpy(zero_copy_only=False).sum())
     return {
         "sweep": spec.name,
         "out": str(run.out),
         "variants": run.variants,
-        "feasible": feasible,
+        "feasible": run.feasible,
         "computed": run.computed,
         "seconds": run.seconds,
         "variants_per_s": run.rate if run.computed else 0.0,
@@ -206,8 +249,15 @@ def sweep(
         bool, typer.Option("--overwrite", help="Replace an existing output file.")
     ] = False,
     chunk_size: Annotated[
-        int | None, typer.Option("--chunk-size", help="Variants per chunk (default: the file's).")
+        int | None,
+        typer.Option("--chunk-size", help="Variants per chunk (default: the file's; 1 to 262144)."),
     ] = None,
+    force: Annotated[
+        bool,
+        typer.Option(
+            "--force", help="Run even above the limits (an hour of computing, the free disk)."
+        ),
+    ] = False,
     progress: Annotated[
         bool, typer.Option("--progress/--no-progress", help="Show the progress bar (stderr).")
     ] = True,
@@ -230,7 +280,8 @@ def sweep(
     """Evaluate every variant of a sweep (trim, derivatives, modes, control power) to a file.
 
     Interrupt with Ctrl-C at any time: finished chunks stay on disk and the same
-    command resumes.
+    command resumes. A run estimated at more than an hour of computing, or more
+    disk than is free, is refused unless --force.
     """
     run_guarded(
         _sweep,
@@ -245,6 +296,7 @@ def sweep(
         as_json,
         variant,
         vehicle_file,
+        force,
     )
 
 

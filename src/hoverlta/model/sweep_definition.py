@@ -1,21 +1,96 @@
 """The validated sweep definition: its parameters and the variant count and chunks.
 
 One reason: what a valid sweep *is* once read — :class:`Parameter` (one
-parameter's values or distribution, in SI units) and :class:`SweepSpec`
-(base vehicles, parameters, seed, samples; the grid shape, the number of
-variants and their split into chunks). Made by
+parameter's values or distribution, in SI units; a grid as a :class:`Grid`,
+its values computed by index, never all held), and :class:`SweepSpec` (base
+vehicles, parameters, seed, samples; the grid shape, the number of variants
+and their split into chunks). Made by
 :func:`hoverlta.model.sweep_parse.parse_sweep`.
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
+
+import numpy as np
 
 from hoverlta.model.sweep_parameters import ParameterInfo
 from hoverlta.model.vehicle import Vehicle
 
-__all__ = ["Parameter", "SweepSpec"]
+__all__ = ["Grid", "Parameter", "SweepSpec"]
+
+
+@dataclass(frozen=True)
+class Grid(Sequence):
+    """The values of a grid parameter, computed from their index (a sequence of floats).
+
+    A grid of 10^9 values takes no memory: :meth:`take` gives the values of
+    any indices, ``grid[i]`` one of them, exactly as :meth:`take` does.
+
+    Attributes
+    ----------
+    start, stop : float
+        First and last value [SI] (with ``step``, the last is at or below ``stop``).
+    num : int
+        Number of values [-].
+    spacing : {"linear", "log"}
+        Equal steps or equal ratios (``log``: ``start``, ``stop`` > 0).
+    step : float or None
+        The step [SI] of a grid given by ``step`` (then ``start + i * step``).
+    """
+
+    start: float
+    stop: float
+    num: int
+    spacing: str = "linear"
+    step: float | None = None
+
+    def __len__(self) -> int:
+        return self.num
+
+    def take(self, index) -> np.ndarray:
+        """The values at the indices ``index`` (``0 <= index < num``) [SI].
+
+        Linear: ``start + (stop - start) * i / (num - 1)`` (or ``start + i * step``);
+        logarithmic: ``exp(log start + (log stop - log start) i / (num - 1))`` with
+        the ends exact (the ratio ``stop / start`` may overflow a float).
+        """
+        i = np.asarray(index, dtype=np.int64)
+        if self.num == 1:
+            return np.full(i.shape, self.start)
+        f = i.astype(float)
+        if self.step is not None:
+            return self.start + f * self.step
+        if self.spacing == "log":
+            lo = math.log(self.start)
+            out = np.exp(lo + (math.log(self.stop) - lo) * (f / (self.num - 1)))
+            out[i == 0] = self.start
+            out[i == self.num - 1] = self.stop
+            return out
+        return self.start + (self.stop - self.start) * f / (self.num - 1)
+
+    def __getitem__(self, index):
+        if isinstance(index, slice):
+            return tuple(self.take(np.arange(self.num)[index]))
+        i = int(index)
+        if i < 0:
+            i += self.num
+        if not 0 <= i < self.num:
+            raise IndexError(f"grid index {index} out of range (0 to {self.num - 1})")
+        return float(self.take(np.array([i]))[0])
+
+    def __iter__(self) -> Iterator[float]:
+        for start in range(0, self.num, 65536):
+            yield from (float(x) for x in self.take(np.arange(start, min(start + 65536, self.num))))
+
+    def describe(self) -> dict:
+        """JSON-able: ``start``, ``stop``, ``num``, ``spacing`` (and ``step``)."""
+        out = {"start": self.start, "stop": self.stop, "num": self.num, "spacing": self.spacing}
+        if self.step is not None:
+            out["step"] = self.step
+        return out
 
 
 @dataclass(frozen=True)
@@ -28,8 +103,9 @@ class Parameter:
     info : ParameterInfo
     mode : str
         ``"grid"`` (values from start/stop), ``"list"`` or ``"random"``.
-    values : tuple
-        Grid or list values [SI] (vehicle names for ``vehicle``).
+    values : Grid or tuple
+        Grid values (a :class:`Grid`) or list values [SI] (vehicle names for
+        ``vehicle``).
     distribution : str or None
         ``"uniform"`` (``low``, ``high``), ``"normal"`` (``mean``, ``std``,
         optional truncation ``low``/``high``) or ``"lognormal"`` (``median``,
@@ -41,7 +117,7 @@ class Parameter:
     name: str
     info: ParameterInfo
     mode: str
-    values: tuple = ()
+    values: Grid | tuple = ()
     distribution: str | None = None
     args: dict = field(default_factory=dict)
 
@@ -49,6 +125,12 @@ class Parameter:
     def size(self) -> int:
         """Number of values of a grid or list parameter (1 for random)."""
         return len(self.values) if self.mode != "random" else 1
+
+    def take(self, index) -> np.ndarray:
+        """Values of a grid or list parameter (not ``vehicle``) at the indices ``index`` [SI]."""
+        if isinstance(self.values, Grid):
+            return self.values.take(index)
+        return np.asarray(self.values, dtype=float)[np.asarray(index, dtype=np.int64)]
 
 
 @dataclass(frozen=True)
@@ -148,7 +230,9 @@ class SweepSpec:
                     "mode": p.mode,
                     "unit": p.info.unit,
                     **(
-                        {"values": list(p.values)}
+                        p.values.describe()
+                        if isinstance(p.values, Grid)
+                        else {"values": list(p.values)}
                         if p.mode != "random"
                         else {"distribution": p.distribution, **p.args}
                     ),

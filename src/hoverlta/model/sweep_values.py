@@ -15,12 +15,16 @@ from pathlib import Path
 
 from hoverlta.core.constants import G0
 from hoverlta.model.errors import FieldProblem
-from hoverlta.model.sweep_definition import Parameter
+from hoverlta.model.sweep_definition import Grid, Parameter
 from hoverlta.model.sweep_parameters import ParameterInfo, parameter_info
-from hoverlta.model.sweep_schema import ParameterSection
-from hoverlta.model.units import UnitError, mass_or_weight_to_kg, to_si
+from hoverlta.model.sweep_schema import MAX_VARIANTS, ParameterSection
+from hoverlta.model.units import MAX_MAGNITUDE, UnitError, mass_or_weight_to_kg, to_si
 
-__all__ = ["Problems", "section_parameter"]
+__all__ = ["DRAW_Z", "Problems", "section_parameter"]
+
+DRAW_Z = 8.3
+"""Largest ``|z|`` of a standard normal draw of a sweep's random streams (uniform numbers
+in ``[2**-54, 1 - 2**-53]``: ``ndtri`` gives -8.29 to 8.21) [-]."""
 
 
 def _convert(value: object, info: ParameterInfo) -> float:
@@ -31,6 +35,8 @@ def _convert(value: object, info: ParameterInfo) -> float:
         x = float(value)
         if not math.isfinite(x):
             raise ValueError(f"value must be finite, got {value!r}")
+        if abs(x) > MAX_MAGNITUDE:
+            raise ValueError(f"value out of range: {value!r} is beyond {MAX_MAGNITUDE:.0e}")
         return x
     if info.kind == "mass_or_weight":
         return mass_or_weight_to_kg(value, G0)
@@ -83,6 +89,8 @@ class Problems:
         """
         try:
             x = _convert(raw, info)
+            if not math.isfinite(x):
+                raise ValueError(f"value must be finite, got {raw!r}")
             if signed:
                 _check_sign(x, info.sign)
             return x
@@ -91,43 +99,39 @@ class Problems:
             return None
 
 
-def _grid(p: ParameterSection, info: ParameterInfo, path: str, probs: Problems) -> tuple:
+def _grid(p: ParameterSection, info: ParameterInfo, path: str, probs: Problems) -> Grid | None:
     start = probs.value(f"{path}.start", p.start, info)
     stop = probs.value(f"{path}.stop", p.stop, info)
     if start is None or stop is None:
-        return ()
+        return None
     if (p.num is None) == (p.step is None):
         probs.add(path, "a grid needs exactly one of 'num' or 'step'")
-        return ()
+        return None
     if p.spacing == "log":
         if p.num is None:
             probs.add(f"{path}.spacing", "a logarithmic grid needs 'num', not 'step'")
-            return ()
+            return None
         if not (start > 0 and stop > 0):
             probs.add(f"{path}.spacing", "a logarithmic grid needs start and stop > 0")
-            return ()
-        if p.num == 1:
-            return (start,)
-        ratio = stop / start
-        return tuple(start * ratio ** (i / (p.num - 1)) for i in range(p.num))
+            return None
+        return Grid(start, stop, p.num, "log")
     if p.num is not None:
-        if p.num == 1:
-            return (start,)
-        return tuple(start + (stop - start) * i / (p.num - 1) for i in range(p.num))
+        return Grid(start, stop, p.num)
     step = probs.value(f"{path}.step", p.step, replace(info, sign=None))
     if step is None:
-        return ()
+        return None
     if not step > 0:
         probs.add(f"{path}.step", f"must be greater than zero, got {step:g} (SI)")
-        return ()
+        return None
     if stop < start:
         probs.add(f"{path}.stop", "must not be below start when a step is given")
-        return ()
+        return None
     count = math.floor((stop - start) / step * (1 + 1e-12)) + 1
-    if count > 10**8:
-        probs.add(f"{path}.step", f"gives {count} values (at most 1e8 per parameter)")
-        return ()
-    return tuple(start + i * step for i in range(count))
+    if count > MAX_VARIANTS:
+        probs.add(f"{path}.step", f"gives {count:.3g} values (at most {MAX_VARIANTS:.0e} "
+                  "per parameter)")  # fmt: skip
+        return None
+    return Grid(start, stop, count, "linear", step)
 
 
 _KIND_FIELDS = {
@@ -189,7 +193,7 @@ def section_parameter(
             probs.add(path, "a grid needs 'start' and 'stop'")
             return None
         values = _grid(p, info, path, probs)
-        return Parameter(p.name, info, "grid", values) if values else None
+        return Parameter(p.name, info, "grid", values) if values is not None else None
     if mode == "list":
         if info.kind == "vehicle":
             return Parameter(p.name, info, "list", tuple(str(v) for v in p.values))
@@ -231,4 +235,28 @@ def section_parameter(
     if p.distribution == "lognormal" and not args["median"] > 0:
         probs.add(f"{path}.median", "must be greater than zero")
         return None
+    if not _draws_in_range(p.distribution, args, f"{path}.", probs):
+        return None
     return Parameter(p.name, info, "random", (), p.distribution, args)
+
+
+def _draws_in_range(distribution: str, args: dict[str, float], path: str, probs: Problems) -> bool:
+    """Whether every draw (``|z| <= DRAW_Z``) stays within the values a file may give."""
+    if distribution == "normal":
+        lo = max(args.get("low", -math.inf), args["mean"] - DRAW_Z * args["std"])
+        hi = min(args.get("high", math.inf), args["mean"] + DRAW_Z * args["std"])
+        reach, field = max(abs(lo), abs(hi)), "std"
+    elif distribution == "lognormal":
+        log_reach = math.log(args["median"]) + DRAW_Z * args["sigma"]
+        reach = math.exp(min(log_reach, 700.0))
+        field = "sigma"
+    else:
+        return True
+    if reach <= MAX_MAGNITUDE:
+        return True
+    probs.add(
+        path + field,
+        f"the draws would reach {reach:.3g} (SI; {DRAW_Z} standard deviations), beyond "
+        f"{MAX_MAGNITUDE:.0e}: no quantity comes near it",
+    )
+    return False

@@ -1,24 +1,28 @@
 """Run a sweep: chunks in this process or on Dask, results streamed to disk, resumable.
 
-:func:`run_sweep` evaluates the chunks that are not on disk yet, one task per
-chunk, and writes each as it finishes (:class:`.store.PartStore`); at the end
-the parts are merged into the output file. With a Dask client (a scheduler
-address, a local cluster of ``workers`` processes, or a ``client`` object)
-the chunks run on the workers and come back as Arrow tables; the results do
-not depend on where a chunk ran.
+:func:`run_sweep` counts the variants still to compute, estimates a large run
+from a measured pilot (:mod:`.estimate`) and refuses one above the limits
+without ``force``, then evaluates the chunks that are not on disk yet, one
+task per chunk, generated as they are needed, and writes each as it finishes
+(:class:`.store.PartStore`); at the end the parts are merged into the output
+file. At most two chunks per process are in memory at a time. With a Dask
+client (a scheduler address, a local cluster of ``workers`` processes, or a
+``client`` object) the chunks run on the workers and come back as Arrow
+tables; the results do not depend on where a chunk ran.
 """
 
 from __future__ import annotations
 
-import os
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from contextlib import ExitStack
 from dataclasses import dataclass
 from pathlib import Path
 
+from hoverlta.analysis.sweep.estimate import ESTIMATE_FROM, SweepEstimate, estimate_sweep
 from hoverlta.analysis.sweep.store import PartStore, write_part
 from hoverlta.analysis.sweep.variants import chunk_table
+from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.model.sweep_spec import SweepSpec
 
 __all__ = ["SweepRun", "run_sweep"]
@@ -82,12 +86,18 @@ class SweepRun:
         Variants evaluated in this run (the rest were on disk already).
     seconds : float
         Wall time of this run [s].
+    feasible : int
+        Feasible variants in the output [-].
+    estimate : SweepEstimate or None
+        The estimate made before the run (None: too small to need one).
     """
 
     out: Path
     variants: int
     computed: int
     seconds: float
+    feasible: int = 0
+    estimate: SweepEstimate | None = None
 
     @property
     def rate(self) -> float:
@@ -104,7 +114,9 @@ def run_sweep(
     client=None,
     restart: bool = False,
     overwrite: bool = False,
+    force: bool = False,
     shared_filesystem: bool | None = None,
+    on_estimate: Callable[[SweepEstimate], None] | None = None,
     on_start: Callable[[int, int], None] | None = None,
     on_chunk: Callable[[int], None] | None = None,
 ) -> SweepRun:
@@ -125,10 +137,17 @@ def run_sweep(
         Discard partial results of an earlier interrupted run.
     overwrite : bool
         Replace an existing output file.
+    force : bool
+        Run even when the estimate is above the limits
+        (:meth:`.estimate.SweepEstimate.problems`: more than an hour of computing,
+        more disk than is free).
     shared_filesystem : bool, optional
         The Dask workers see the output directory and write their parts
         themselves (default: True for a local cluster, False otherwise, when
         the tables are sent back and written here).
+    on_estimate : callable, optional
+        ``on_estimate(estimate)`` before a run of at least
+        :data:`.estimate.ESTIMATE_FROM` variants starts (or is refused).
     on_start : callable, optional
         ``on_start(total_variants, variants_already_done)``.
     on_chunk : callable, optional
@@ -141,7 +160,8 @@ def run_sweep(
     Raises
     ------
     hoverlta.model.errors.InputError
-        Output in the way, partial results of another sweep, bad options.
+        Output in the way, partial results of another sweep, bad options, a run
+        above the limits without ``force``.
     KeyboardInterrupt
         Passed on; the finished chunks stay on disk for the next run.
     """
@@ -152,23 +172,59 @@ def run_sweep(
     _limit_blas()
     store = PartStore(Path(out), spec, restart=restart, overwrite=overwrite)
     done = store.done()
-    pending = [i for i in range(spec.n_chunks) if i not in done]
     already = sum(spec.chunk(i)[1] - spec.chunk(i)[0] for i in done)
-    if on_start is not None:
-        on_start(spec.size, already)
-    t0 = time.perf_counter()
+    pending = (i for i in range(spec.n_chunks) if i not in done)
+    estimate = None
     computed = 0
     with ExitStack() as stack:
-        if client is None and (scheduler is not None or workers is not None):
-            client = stack.enter_context(_Client(scheduler, workers))
+        if client is None and scheduler is not None:
+            client = stack.enter_context(_Client(scheduler, None))
+        processes = workers or (_n_workers(client) if client is not None else 1)
+        if spec.size - already >= ESTIMATE_FROM:
+            estimate = estimate_sweep(spec, spec.size - already, spec.n_chunks - len(done),
+                                      processes, store.out.parent)  # fmt: skip
+            if on_estimate is not None:
+                on_estimate(estimate)
+            if estimate.problems() and not force:
+                raise _refusal(spec, estimate)
+        if client is None and workers is not None:
+            client = stack.enter_context(_Client(None, workers))
+        store.open()
+        if on_start is not None:
+            on_start(spec.size, already)
+        t0 = time.perf_counter()
         if client is None:
             computed = _run_here(spec, pending, store, on_chunk)
         else:
             shared = workers is not None if shared_filesystem is None else shared_filesystem
             computed = _run_dask(client, spec, pending, store, on_chunk, shared)
-    seconds = time.perf_counter() - t0
-    store.finish()
-    return SweepRun(out=Path(out), variants=spec.size, computed=computed, seconds=seconds)
+        seconds = time.perf_counter() - t0
+    feasible = store.finish()
+    return SweepRun(out=Path(out), variants=spec.size, computed=computed, seconds=seconds,
+                    feasible=feasible, estimate=estimate)  # fmt: skip
+
+
+def _refusal(spec: SweepSpec, estimate: SweepEstimate) -> InputError:
+    """The error for a run above the limits: what it would take, and what to do."""
+    return InputError(
+        [
+            FieldProblem(
+                "",
+                f"{estimate.variants:,} variants to compute: {'; '.join(estimate.problems())}; "
+                f"at {estimate.speed()}. Run fewer variants, use --workers or "
+                "--scheduler, or add --force to run it anyway",
+            )
+        ],
+        spec.source,
+    )
+
+
+def _n_workers(client) -> int:
+    """Worker processes of a Dask client's cluster (at least 1)."""
+    try:
+        return max(1, len(client.scheduler_info().get("workers", {})))
+    except Exception:  # pragma: no cover - a client without scheduler information
+        return 1
 
 
 class _Client:
@@ -207,7 +263,7 @@ class _Client:
         return False
 
 
-def _run_here(spec: SweepSpec, pending: list[int], store: PartStore, on_chunk) -> int:
+def _run_here(spec: SweepSpec, pending: Iterator[int], store: PartStore, on_chunk) -> int:
     """Chunks in this process; each part is written by a background thread while the next
     chunk is computed (pyarrow releases the GIL while it encodes and writes)."""
     from concurrent.futures import ThreadPoolExecutor
@@ -234,7 +290,7 @@ def _finish_write(item, on_chunk) -> int:
 
 
 def _run_dask(
-    client, spec: SweepSpec, pending: list[int], store: PartStore, on_chunk, shared: bool
+    client, spec: SweepSpec, pending: Iterator[int], store: PartStore, on_chunk, shared: bool
 ) -> int:
     """One task per chunk, a bounded number in flight.
 
@@ -243,12 +299,12 @@ def _run_dask(
     """
     from distributed import as_completed
 
-    if not pending:
+    todo = iter(pending)
+    first = next(todo, None)
+    if first is None:
         return 0
-    nworkers = max(1, len(client.scheduler_info().get("workers", {})) or os.cpu_count() or 1)
-    window = 2 * nworkers
+    window = 2 * _n_workers(client)
     spec_f = client.scatter(spec, broadcast=True)
-    todo = list(pending)
     futures = {}
 
     def submit(i):
@@ -260,7 +316,8 @@ def _run_dask(
         futures[f] = i
         return f
 
-    ac = as_completed([submit(todo.pop(0)) for _ in range(min(window, len(todo)))])
+    start = [first, *(i for _, i in zip(range(window - 1), todo, strict=False))]
+    ac = as_completed([submit(i) for i in start])
     computed = 0
     try:
         for f in ac:
@@ -274,8 +331,9 @@ def _run_dask(
             computed += rows
             if on_chunk is not None:
                 on_chunk(rows)
-            if todo:
-                ac.add(submit(todo.pop(0)))
+            nxt = next(todo, None)
+            if nxt is not None:
+                ac.add(submit(nxt))
     except BaseException:
         for f in list(futures):
             f.cancel()

@@ -24,6 +24,7 @@ import shutil
 from pathlib import Path
 
 import pyarrow as pa
+import pyarrow.compute as pc
 import pyarrow.csv as pacsv
 import pyarrow.parquet as pq
 
@@ -107,6 +108,11 @@ def _atomic_json(path: Path, data: dict) -> None:
 class PartStore:
     """The part files of one sweep run (see the module docstring).
 
+    Made in two steps, so that a run refused before it starts leaves nothing
+    behind: the constructor only checks (nothing is created or removed), and
+    :meth:`open` creates the parts directory and its manifest (or, with
+    ``restart``, replaces an earlier run's).
+
     Parameters
     ----------
     out : pathlib.Path
@@ -128,6 +134,7 @@ class PartStore:
         self.out = Path(out)
         self.format = output_format(self.out)
         self.spec = spec
+        self.restart = restart
         if self.format == "csv" and spec.size > CSV_MAX_ROWS:
             raise InputError(
                 [
@@ -151,9 +158,8 @@ class PartStore:
             "chunk_size": spec.chunk_size,
             "chunks": spec.n_chunks,
         }
-        if self.dir.exists() and restart:
-            shutil.rmtree(self.dir)
-        if self.dir.exists():
+        self.opened = False
+        if self.dir.exists() and not restart:
             try:
                 old = json.loads((self.dir / "manifest.json").read_text(encoding="utf-8"))
             except (OSError, ValueError):
@@ -168,12 +174,20 @@ class PartStore:
                         )
                     ]
                 )
-        else:
+
+    def open(self) -> None:
+        """Create the parts directory and its manifest (after ``restart``: anew)."""
+        if self.dir.exists() and self.restart:
+            shutil.rmtree(self.dir)
+        if not self.dir.exists():
             self.dir.mkdir()
             _atomic_json(self.dir / "manifest.json", self.manifest)
+        self.opened = True
 
     def done(self) -> set[int]:
-        """Indices of the chunks already written."""
+        """Indices of the chunks already written (none before :meth:`open` with ``restart``)."""
+        if self.restart and not self.opened:
+            return set()
         return chunks_on_disk(self.out, self.spec)
 
     def part(self, index: int) -> Path:
@@ -194,25 +208,36 @@ class PartStore:
         """Write one finished chunk atomically."""
         write_part(self.dir, index, table)
 
-    def finish(self) -> Path:
-        """Merge the parts (in chunk order) into the output file, atomically; remove the parts."""
-        missing = sorted(set(range(self.spec.n_chunks)) - self.done())
+    def finish(self) -> int:
+        """Merge the parts (in chunk order) into the output file, atomically; remove the parts.
+
+        Returns
+        -------
+        int
+            Number of feasible variants [-] (counted while merging, one part at a time).
+        """
+        missing = [i for i in range(self.spec.n_chunks) if not self.part(i).exists()]
         if missing:
             raise RuntimeError(f"chunks not finished: {missing[:5]}")
         tmp = self.out.with_name(f".{self.out.name}.tmp-{os.getpid()}")
         schema = pq.read_schema(self.part(0))
+        feasible = 0
         try:
             if self.format == "parquet":
                 with pq.ParquetWriter(
                     tmp, schema, compression="zstd", use_dictionary=_string_columns(schema)
                 ) as w:
                     for i in range(self.spec.n_chunks):
-                        w.write_table(pq.read_table(self.part(i)))
+                        table = pq.read_table(self.part(i))
+                        feasible += _feasible(table)
+                        w.write_table(table)
             else:
                 plain = pa.schema([f.remove_metadata() for f in schema]).remove_metadata()
                 with pacsv.CSVWriter(tmp, plain) as w:
                     for i in range(self.spec.n_chunks):
-                        w.write_table(pq.read_table(self.part(i)).cast(plain))
+                        table = pq.read_table(self.part(i))
+                        feasible += _feasible(table)
+                        w.write_table(table.cast(plain))
                 # the units first: a CSV of this run is never without its sidecar
                 _atomic_json(units_sidecar(self.out), units_sidecar_data(schema))
             os.replace(tmp, self.out)
@@ -220,7 +245,11 @@ class PartStore:
             if tmp.exists():
                 tmp.unlink()
         shutil.rmtree(self.dir)
-        return self.out
+        return feasible
+
+
+def _feasible(table: pa.Table) -> int:
+    return int(pc.sum(table.column("feasible")).as_py() or 0)
 
 
 def chunks_on_disk(out: Path, spec: SweepSpec) -> set[int]:

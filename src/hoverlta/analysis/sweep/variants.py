@@ -45,6 +45,7 @@ __all__ = [
     "chunk_arrays",
     "chunk_table",
     "parameter_values",
+    "range_table",
     "schema",
     "variant_values",
     "variant_vehicle",
@@ -119,10 +120,7 @@ def parameter_values(spec: SweepSpec, start: int, stop: int) -> dict[str, np.nda
     strides = [int(np.prod(shape[i + 1 :], dtype=np.int64)) for i in range(len(shape))]
     for p, n, st in zip(spec.grid_parameters, shape, strides, strict=True):
         idx = (g // st) % n
-        if p.name == "vehicle":
-            out[p.name] = idx
-        else:
-            out[p.name] = np.asarray(p.values, dtype=float)[idx]
+        out[p.name] = idx if p.name == "vehicle" else p.take(idx)
     for p in spec.random_parameters:
         with np.errstate(all="ignore"):  # a draw that overflows makes an invalid variant
             out[p.name] = _draw(p, _uniforms(spec.seed, p.name, start, stop))
@@ -376,7 +374,11 @@ def _range_bad(p: Parameter, x: np.ndarray) -> np.ndarray:
 
 def chunk_table(spec: SweepSpec, index: int) -> pa.Table:
     """Evaluate chunk ``index`` of a sweep; the result as an Arrow table (see :func:`schema`)."""
-    start, stop = spec.chunk(index)
+    return range_table(spec, *spec.chunk(index))
+
+
+def range_table(spec: SweepSpec, start: int, stop: int) -> pa.Table:
+    """Evaluate the variants ``[start, stop)`` of a sweep; an Arrow table (:func:`schema`)."""
     n = stop - start
     vals = parameter_values(spec, start, stop)
     base_idx = vals.pop("vehicle", np.zeros(n, dtype=np.int64))
