@@ -292,6 +292,10 @@ class RotorSection(BaseModel):
         return self
 
 
+MAX_GEARING = 1000.0
+"""Largest mixing gearing accepted [-] (``"1 rad"`` per degree of mixing is 57.3)."""
+
+
 def _gearing(value: object) -> float:
     """A mixing weight: a plain gearing ratio, or the deflection per degree of mixing."""
     if isinstance(value, int | float) and not isinstance(value, bool):
@@ -299,9 +303,14 @@ def _gearing(value: object) -> float:
             raise ValueError(f"number too large: {shown(value)}")
         if not math.isfinite(value):
             raise ValueError(f"value must be finite, got {value!r}")
-        return float(value)
-    # "0.73 deg" is read as in the paper's Table 2: 0.73 deg of control per deg of mixing
-    return si_value(value, "angle") / (math.pi / 180.0)
+        gearing = float(value)
+    else:
+        # "0.73 deg" is read as in the paper's Table 2: 0.73 deg of control per deg of mixing
+        gearing = si_value(value, "angle") / (math.pi / 180.0)
+    if abs(gearing) > MAX_GEARING:
+        raise ValueError(f"a gearing (control per unit of mixing) of at most {MAX_GEARING:g} in "
+                         f"size; '1 rad' per degree is 57.3; got {gearing:.4g}")  # fmt: skip
+    return gearing
 
 
 ControlMap = dict[str, Annotated[float, BeforeValidator(_gearing)]]
