@@ -101,6 +101,7 @@ def test_failed_run_leaves_the_old_report(tmp_path, monkeypatch):
     out = tmp_path / "report"
     out.mkdir()
     (out / "index.html").write_text("old")
+    (out / ".hoverlta-report").write_text('{"written_by": "hoverlta", "files": ["index.html"]}')
 
     def boom(ctx, stem):
         raise RuntimeError("figure failed")

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Annotated
 
 import typer
@@ -23,18 +22,16 @@ from hoverlta.cli.common import (
     print_warnings,
     run_guarded,
 )
-from hoverlta.model.errors import problem
 
 
 def _run(vehicle, out, payload, output, units, limits) -> None:
-    v = load_checked(vehicle, payload)
-    out = out if out is not None else Path(f"{v.name}-report")
-    parent = out.parent if str(out.parent) else Path(".")
-    if not parent.is_dir():
-        raise problem("--out", f"{str(out)!r}: the directory {str(parent)!r} does not exist")
-    if out.exists() and not out.is_dir():
-        raise problem("--out", f"{str(out)!r} exists and is not a directory")
+    from hoverlta.model.files import safe_file_name
     from hoverlta.report.vehicle_report import build_vehicle_report
+
+    v = load_checked(vehicle, payload)
+    # the vehicle's name is text: the default directory is a safe file name in the current one;
+    # where the report may go (new, empty or a previous report) build_vehicle_report checks
+    out = out if out is not None else f"{safe_file_name(v.name)}-report"
 
     with Progress(TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn(),
                   console=err_console(), transient=True) as bar:  # fmt: skip
@@ -70,8 +67,12 @@ def _run(vehicle, out, payload, output, units, limits) -> None:
 def report_cmd(
     vehicle: VehicleArg,
     out: Annotated[
-        Path | None,
-        typer.Option("--out", "-o", help="Report directory (default NAME-report)."),
+        str | None,
+        typer.Option(
+            "--out",
+            "-o",
+            help="Report directory: new, empty or a previous report (default NAME-report).",
+        ),
     ] = None,
     payload: PayloadOpt = None,
     output: FormatOpt = OutputFormat.table,

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Annotated
 
 import typer
@@ -19,10 +18,13 @@ from hoverlta.cli.common import (
     run_guarded,
 )
 
-OutOpt = Annotated[Path, typer.Option("--out", "-o", help="Report directory to write.")]
+OutOpt = Annotated[
+    str,
+    typer.Option("--out", "-o", help="Report directory to write: new, empty or a previous report."),
+]
 
 
-def _run(out: Path, output: OutputFormat) -> None:
+def _run(out: str, output: OutputFormat) -> None:
     from hoverlta.report.build import build_report
 
     with Progress(
@@ -66,7 +68,7 @@ def _run(out: Path, output: OutputFormat) -> None:
 
 
 def reproduce(
-    out: OutOpt = Path("hoverlta-report"),
+    out: OutOpt = "hoverlta-report",
     output: FormatOpt = OutputFormat.table,
 ) -> None:
     """Regenerate the paper's tables and figures; write an HTML report with PNG/SVG figures."""

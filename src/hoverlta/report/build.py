@@ -3,13 +3,15 @@
 Runs every analysis on the bundled birotor, trirotor and quadrotor, draws the
 paper's figures, compares every published value with hoverlta's, and writes one
 self-contained HTML page (figures embedded) with the figures as PNG and SVG
-beside it, and the comparison as JSON, atomically.
+beside it, and the comparison as JSON, atomically and only where
+:func:`~hoverlta.report.atomic.output_directory` allows.
 """
 
 from __future__ import annotations
 
 import datetime as _dt
 import json
+import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -18,7 +20,7 @@ from pathlib import Path
 from hoverlta import __version__
 from hoverlta.analysis.reproduction import CONFIGS, Context, Reproduction, compare_with_paper
 from hoverlta.report import sections
-from hoverlta.report.atomic import write_directory_atomically
+from hoverlta.report.atomic import output_directory, write_directory_atomically
 from hoverlta.report.figures import FIGURES, FigureSpec
 from hoverlta.report.html import esc, figure, page
 from hoverlta.report.parallel import default_workers, draw_figures
@@ -64,14 +66,16 @@ def _draw_figures(
 
 
 def build_report(
-    out: Path, progress: Progress | None = None, workers: int | None = None
+    out: str | os.PathLike, progress: Progress | None = None, workers: int | None = None
 ) -> ReportResult:
     """Regenerate the paper's tables and figures and write the report directory.
 
     Parameters
     ----------
-    out : pathlib.Path
-        Report directory (replaced atomically when the run succeeds).
+    out : str or path-like
+        Report directory: new, empty or a previous hoverlta report, replaced
+        atomically when the run succeeds (:func:`~hoverlta.report.atomic.output_directory`;
+        anything else is refused before any work).
     progress : callable, optional
         ``progress(step, done, total)`` after each step.
     workers : int, optional
@@ -82,6 +86,7 @@ def build_report(
     ReportResult
     """
     t0 = time.perf_counter()
+    output_directory(out)
     workers = default_workers() if workers is None else int(workers)
     report = progress or (lambda *_: None)
     ctx = Context()
@@ -105,7 +110,7 @@ def build_report(
         (tmp / "index.html").write_text(_page(rep, ctx, html_figs), encoding="utf-8")
         report("writing the page", total, total)
 
-    path = write_directory_atomically(out, fill)
+    path = write_directory_atomically(out, fill, kind="reproduction")
     return ReportResult(path, rep, written, time.perf_counter() - t0)
 
 

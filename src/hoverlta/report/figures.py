@@ -18,6 +18,7 @@ from hoverlta.analysis.paper_figures import paper_figure_responses
 from hoverlta.analysis.reproduction import CONFIGS, KNOT, Context
 from hoverlta.analysis.rotor_curve import rotor_curve_for_vehicle
 from hoverlta.analysis.steady_states import figure4_steady_states
+from hoverlta.model.files import safe_file_name
 from hoverlta.plotting.mode_shapes import write_mode_shape_figure
 from hoverlta.plotting.modes import write_mode_figure
 from hoverlta.plotting.responses import write_response_figure
@@ -111,10 +112,11 @@ FIGURES: list[FigureSpec] = [
                "lateral cyclic; dotted: quadrotor equal lateral cyclic).", "responses",
                _response(9)),
     *(
-        FigureSpec(f"modeshapes_{name}", f"mode shapes, {name}", f"Mode shapes of the {name}: "
-                   "the free response in each oscillatory mode over one period (decay "
-                   "included), exaggerated to 10 deg at t = 0, about the instant center (IC) "
-                   "marked; the eigenvector table beside each strip.", "mode_shapes",
+        FigureSpec(safe_file_name(f"modeshapes_{name}"), f"mode shapes, {name}",
+                   f"Mode shapes of the {name}: the free response in each oscillatory mode "
+                   "over one period (decay included), exaggerated to 10 deg at t = 0, about "
+                   "the instant center (IC) marked; the eigenvector table beside each strip.",
+                   "mode_shapes",
                    _mode_shapes(cfg))
         for cfg, name in CONFIGS.items()
     ),

@@ -6,7 +6,10 @@ shapes), mass properties and dynamic centers, trim and thrust limits,
 stability derivatives, the modes of the paper's and the coupled models,
 control power of every mixing (Table 2 and the file's own) and the step
 responses to the principal mixings; beside it the figures as PNG and SVG and
-the numbers as JSON. The directory is written atomically.
+the numbers as JSON. The directory is written atomically, only where
+:func:`~hoverlta.report.atomic.output_directory` allows (new, empty or a
+previous report); a name from the file becomes a file name only through
+:func:`~hoverlta.model.files.safe_file_name`.
 """
 
 from __future__ import annotations
@@ -14,6 +17,7 @@ from __future__ import annotations
 import datetime as _dt
 import json
 import math
+import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -27,13 +31,14 @@ from hoverlta.analysis.mode_shapes import ModeShape, mode_shapes
 from hoverlta.analysis.requirements import Requirements, check_requirements
 from hoverlta.analysis.responses import step_responses
 from hoverlta.analysis.rows import json_ready
+from hoverlta.model.files import safe_file_name
 from hoverlta.model.vehicle import Vehicle
 from hoverlta.plotting.mode_shapes import write_mode_shape_figure
 from hoverlta.plotting.modes import write_mode_figure
 from hoverlta.plotting.responses import write_response_figure
 from hoverlta.plotting.vehicle import write_centers_figure, write_layout_figure
 from hoverlta.report import vehicle_sections as sec
-from hoverlta.report.atomic import write_directory_atomically
+from hoverlta.report.atomic import output_directory, write_directory_atomically
 from hoverlta.report.html import esc, figure, page
 from hoverlta.report.parallel import FigureSpec, default_workers, draw_figures, png_svg
 
@@ -110,14 +115,14 @@ def response_controls(a: HoverAnalysis) -> tuple[list[tuple[str, float]], list[s
     return out, skipped
 
 
-def _response_spec(name: str, duration: float) -> FigureSpec:
+def _response_spec(name: str, duration: float, stem: str) -> FigureSpec:
     def draw(ctx: _Context, stem: Path) -> tuple[Path, Path]:
         rs = step_responses(ctx.analysis, name, duration=duration, dt=0.5,
                             title=f"{ctx.analysis.vehicle.name}: response to a 1-deg step of "
                             f"{name.replace('_', ' ')} (paper's model, Eqs. 8-9)")  # fmt: skip
         return png_svg(write_response_figure(rs, stem, FORMATS, units=ctx.system))
 
-    return FigureSpec(f"response_{name}", f"response to {name}",
+    return FigureSpec(stem, f"response to {name}",
                  f"Step response to 1 deg of {name.replace('_', ' ')} from trim, "
                  f"{duration:g} s (exact zero-order-hold samples every 0.5 s).", "responses",
                  draw)  # fmt: skip
@@ -147,13 +152,16 @@ def _specs(ctx: _Context, controls: list[tuple[str, float]]) -> list[FigureSpec]
                            "instant center; the eigenvector tables beside.", "modes",
                            lambda c, s: png_svg(write_mode_shape_figure(
                                c.shapes, s, units=c.system, formats=FORMATS))))  # fmt: skip
-    specs += [_response_spec(n, d) for n, d in controls]
+    taken: set[str] = set()
+    for n, d in controls:  # a mixing's name is text: its figure's file name is a safe one
+        taken.add(slug := safe_file_name(n, taken))
+        specs.append(_response_spec(n, d, f"response_{slug}"))
     return specs
 
 
 def build_vehicle_report(
     vehicle: Vehicle,
-    out: Path,
+    out: str | os.PathLike,
     source: str = "",
     units: str | None = None,
     progress: Progress | None = None,
@@ -165,8 +173,10 @@ def build_vehicle_report(
     Parameters
     ----------
     vehicle : Vehicle
-    out : pathlib.Path
-        Report directory (replaced atomically when the run succeeds).
+    out : str or path-like
+        Report directory: new, empty or a previous hoverlta report, replaced
+        atomically when the run succeeds (:func:`~hoverlta.report.atomic.output_directory`;
+        anything else is refused before the analysis).
     source : str, optional
         Where the vehicle came from (printed on the page).
     units : {"si", "us"}, optional
@@ -187,6 +197,7 @@ def build_vehicle_report(
     report = progress or (lambda *_: None)
     system = units or vehicle.display_units
     workers = default_workers() if workers is None else int(workers)
+    output_directory(out)  # refuse a place the report may not go before any work
     report("analysing", 0, 1)
     reqs = check_requirements(vehicle, list(limits)) if limits else None
     a = analyze(vehicle)
@@ -196,7 +207,7 @@ def build_vehicle_report(
     controls, skipped = response_controls(a)
     specs = _specs(ctx, controls)
     total = len(specs) + 2
-    result = VehicleReport(out=out, skipped=skipped, requirements=reqs,
+    result = VehicleReport(out=Path(out), skipped=skipped, requirements=reqs,
                            warnings=a.warnings())  # fmt: skip
     html_figs: dict[str, str] = {}
 
@@ -218,7 +229,7 @@ def build_vehicle_report(
                                         encoding="utf-8")  # fmt: skip
         report("writing the page", total, total)
 
-    result.out = write_directory_atomically(out, fill)
+    result.out = write_directory_atomically(out, fill, kind="vehicle report")
     result.seconds = time.perf_counter() - t0
     return result
 
