@@ -85,7 +85,9 @@ def _draw(vehicle, out, modes, centers, amplitude, snapshots, no_decay, payload,
     if snapshots < 2 or snapshots > 12:
         raise problem("--snapshots", f"must be between 2 and 12, got {snapshots}")
     v = load_checked(vehicle, payload)
-    out = out if out is not None else Path(f"{v.name}-views.png")
+    from hoverlta.model.files import safe_file_name  # the name is text, never a path
+
+    out = out if out is not None else Path(f"{safe_file_name(v.name)}-views.png")
     for path, option in ((out, "--out"), (modes, "--modes"), (centers, "--centers")):
         if path is not None:
             check_figure_path(path, option)

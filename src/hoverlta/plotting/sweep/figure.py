@@ -8,6 +8,7 @@ from pathlib import Path
 from hoverlta.analysis.sweep.results import SweepResults, numeric_column
 from hoverlta.model.display import UNIT_SYSTEMS
 from hoverlta.model.errors import FieldProblem, InputError
+from hoverlta.model.files import safe_file_name
 from hoverlta.plotting.style import write_figure
 from hoverlta.plotting.sweep.column import column_figure
 from hoverlta.plotting.sweep.control import control_figure
@@ -21,8 +22,8 @@ PLOT_KINDS = ("modes", "control", "feasible")
 
 
 def _default_out(results: Path, kind: str, x: str, y: str | None, fmt: str) -> Path:
-    """``<results>-<kind>-<x>[-<y>].<fmt>`` next to the results."""
-    tag = "-".join(t.replace(".", "_") for t in (kind, x, y) if t)
+    """``<results>-<kind>-<x>[-<y>].<fmt>`` next to the results (column names made safe)."""
+    tag = "-".join(safe_file_name(t.replace(".", "_")) for t in (kind, x, y) if t)
     return results.with_name(f"{results.stem}-{tag}.{fmt}")
 
 
