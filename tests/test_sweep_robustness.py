@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 import pyarrow as pa
+import pyarrow.csv as pacsv
 import pyarrow.parquet as pq
 import pytest
 from scipy.stats import truncnorm
@@ -370,3 +371,115 @@ def test_memory_does_not_grow_with_the_number_of_chunks(tmp_path):
 _Z_SAMPLES = (
     '[[parameters]]\nname = "Z_B"\ndistribution = "uniform"\nlow = "20 ft"\nhigh = "28 ft"\n'
 )
+
+
+# --------------------------------------------------------------------------- 5. leftovers
+
+_SMALL = '[[parameters]]\nname = "payload"\nstart = "0 lbf"\nstop = "8000 lbf"\nnum = 60\n'
+
+
+def _free_port() -> int:
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_an_unreachable_scheduler_leaves_nothing(tmp_path, monkeypatch):
+    from hoverlta.analysis.sweep import runner
+
+    monkeypatch.setattr(runner, "CONNECT_TIMEOUT", "1s")
+    r = _run(tmp_path, _sweep_text(_SMALL), "--scheduler", f"tcp://127.0.0.1:{_free_port()}")
+    assert r.exit_code == 2 and "--scheduler" in r.output and "cannot connect" in r.output
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.toml"]
+
+
+def test_a_run_stopped_before_its_first_chunk_leaves_nothing(tmp_path):
+    from hoverlta.analysis.sweep.runner import run_sweep
+
+    spec = read_sweep_text(_sweep_text(_SMALL, "chunk_size = 10"))
+
+    def stop(*_):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run_sweep(spec, tmp_path / "r.parquet", on_start=stop)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_stale_temporaries_of_killed_runs_are_removed_on_resume(tmp_path):
+    """Ours (by their exact names) go on the next run of the same output; a user's files
+    with similar names, in the directory and inside the parts directory, stay."""
+    from hoverlta.analysis.sweep.runner import run_sweep
+
+    text = _sweep_text(_SMALL, "chunk_size = 10")
+    spec = read_sweep_text(text)
+    seen = []
+
+    def stop_after_two(rows):
+        seen.append(rows)
+        if len(seen) == 2:
+            raise KeyboardInterrupt
+
+    for name in ("r.parquet", "r.csv"):
+        out = tmp_path / name
+        with pytest.raises(KeyboardInterrupt):
+            run_sweep(spec, out, on_chunk=stop_after_two)
+        seen.clear()
+        parts = tmp_path / f"{name}.parts"
+        ours = [parts / ".part-0000004.tmp-4242-140001", tmp_path / f".{name}.tmp-4242",
+                tmp_path / f".{name}.units.json.ab12_x9z.tmp",
+                parts / ".manifest.json.q1w2e3r4.tmp"]  # fmt: skip
+        theirs = [parts / "notes.txt", tmp_path / f".{name}.tmp-mine", tmp_path / f"{name}.tmp-1"]
+        for f in ours + theirs:
+            f.write_text("x")
+        r = _run(tmp_path, text, out=name)
+        assert r.exit_code == 0 and "resuming: 20 of 60" in r.output, r.output
+        assert not any(f.exists() for f in ours)
+        assert all(f.exists() for f in theirs)
+        assert sorted(p.name for p in parts.iterdir()) == ["notes.txt"]  # ours gone, not theirs
+        (parts / "notes.txt").unlink()
+        parts.rmdir()
+    a = pq.read_table(tmp_path / "r.parquet")
+    b = pacsv.read_csv(tmp_path / "r.csv")
+    assert a.num_rows == b.num_rows == 60
+    np.testing.assert_array_equal(a.column("pitch_period"), b.column("pitch_period"))
+
+
+def test_parts_left_by_a_run_killed_after_its_final_rename_are_removed(tmp_path, monkeypatch):
+    from hoverlta.analysis.sweep.runner import run_sweep
+    from hoverlta.analysis.sweep.store import PartStore
+
+    text = _sweep_text(_SMALL, "chunk_size = 10")
+    spec = read_sweep_text(text)
+
+    def killed(self):
+        raise KeyboardInterrupt
+
+    with monkeypatch.context() as m:
+        m.setattr(PartStore, "_remove_ours", killed)
+        with pytest.raises(KeyboardInterrupt):
+            run_sweep(spec, tmp_path / "r.parquet")
+    assert (tmp_path / "r.parquet").exists() and (tmp_path / "r.parquet.parts").is_dir()
+    r = _run(tmp_path, text)
+    assert r.exit_code == 2 and "exists (use --overwrite)" in r.output
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["r.parquet", "s.toml"]
+    assert pq.read_table(tmp_path / "r.parquet").num_rows == 60
+
+
+def test_a_second_run_on_the_same_output_is_refused(tmp_path):
+    from hoverlta.analysis.sweep.store import PartStore
+
+    text = _sweep_text(_SMALL, "chunk_size = 10")
+    spec = read_sweep_text(text)
+    first = PartStore(tmp_path / "r.parquet", spec)
+    first.open()
+    try:
+        r = _run(tmp_path, text)
+        assert r.exit_code == 2 and "another hoverlta sweep is writing" in r.output, r.output
+        assert (tmp_path / "r.parquet.parts" / "manifest.json").exists()
+    finally:
+        first.close()
+    assert not (tmp_path / "r.parquet.parts").exists()
+    assert _run(tmp_path, text).exit_code == 0

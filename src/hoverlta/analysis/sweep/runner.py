@@ -176,9 +176,9 @@ def run_sweep(
     pending = (i for i in range(spec.n_chunks) if i not in done)
     estimate = None
     computed = 0
-    with ExitStack() as stack:
+    with ExitStack() as held, ExitStack() as dask:  # the store's lock outlives the client
         if client is None and scheduler is not None:
-            client = stack.enter_context(_Client(scheduler, None))
+            client = dask.enter_context(_Client(scheduler, None))
         processes = workers or (_n_workers(client) if client is not None else 1)
         if spec.size - already >= ESTIMATE_FROM:
             estimate = estimate_sweep(spec, spec.size - already, spec.n_chunks - len(done),
@@ -188,8 +188,9 @@ def run_sweep(
             if estimate.problems() and not force:
                 raise _refusal(spec, estimate)
         if client is None and workers is not None:
-            client = stack.enter_context(_Client(None, workers))
+            client = dask.enter_context(_Client(None, workers))
         store.open()
+        held.callback(store.close)  # the lock; the directory if no part was written
         if on_start is not None:
             on_start(spec.size, already)
         t0 = time.perf_counter()
@@ -199,7 +200,8 @@ def run_sweep(
             shared = workers is not None if shared_filesystem is None else shared_filesystem
             computed = _run_dask(client, spec, pending, store, on_chunk, shared)
         seconds = time.perf_counter() - t0
-    feasible = store.finish()
+        dask.close()  # the cluster is not needed for the merge
+        feasible = store.finish()
     return SweepRun(out=Path(out), variants=spec.size, computed=computed, seconds=seconds,
                     feasible=feasible, estimate=estimate)  # fmt: skip
 
@@ -227,6 +229,10 @@ def _n_workers(client) -> int:
         return 1
 
 
+CONNECT_TIMEOUT = "10s"
+"""How long to try to reach a ``--scheduler`` before giving up (a Dask time)."""
+
+
 class _Client:
     """A Dask client for a scheduler address or a local cluster (context manager)."""
 
@@ -239,7 +245,7 @@ class _Client:
 
         if self.scheduler is not None:
             try:
-                self.client = Client(self.scheduler, timeout="10s")
+                self.client = Client(self.scheduler, timeout=CONNECT_TIMEOUT)
             except (OSError, TimeoutError) as exc:
                 raise ValueError(f"--scheduler {self.scheduler}: cannot connect ({exc})") from None
         else:

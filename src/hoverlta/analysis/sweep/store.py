@@ -9,6 +9,14 @@ parts are merged, one at a time, into the output file (Parquet, or CSV for
 small sweeps), again through a temporary file and ``os.replace``, and the
 parts directory is removed.
 
+Nothing of ours is left behind, and nothing else is touched: a run holds a
+lock on its parts directory (a second run on the same output is refused); it
+removes the temporaries of earlier runs that were killed (``.part-*.tmp-*``
+in the parts directory, ``.<out>.tmp-*`` beside the output) when it opens the
+directory, the directory again when it stops before writing any part, and
+the parts left by a run killed between its final rename and their removal.
+Only files of those exact names are removed, never a directory tree.
+
 A Parquet output carries every column's SI unit, kind of quantity and
 description as field metadata. CSV has no place for them: they go to a
 sidecar ``<out>.units.json`` (:func:`units_sidecar`), written atomically
@@ -20,7 +28,6 @@ from __future__ import annotations
 import json
 import os
 import re
-import shutil
 from pathlib import Path
 
 import pyarrow as pa
@@ -35,6 +42,7 @@ from hoverlta.model.sweep_spec import SweepSpec
 __all__ = [
     "CSV_MAX_ROWS",
     "PartStore",
+    "output_digest",
     "output_format",
     "read_units_sidecar",
     "units_sidecar",
@@ -45,6 +53,9 @@ CSV_MAX_ROWS = 5_000_000
 """Largest sweep written as CSV [-] (Parquet has no limit)."""
 
 _PART = re.compile(r"^part-(\d{7})\.parquet$")
+_PART_TMP = re.compile(r"^\.part-\d{7}\.tmp-\d+-\d+$")
+_MANIFEST_TMP = re.compile(r"^\.manifest\.json\.\w+\.tmp$")  # write_text_atomically's
+_LOCK = "lock"
 _FORMAT = 1
 _SIDECAR_FORMAT = 1
 
@@ -68,6 +79,7 @@ def units_sidecar_data(schema: pa.Schema) -> dict:
         cols[f.name] = {k: m[k] for k in ("unit", "kind", "description") if k in m}
     return {
         "format": _SIDECAR_FORMAT,
+        "digest": meta.get(b"hoverlta.digest", b"").decode() or None,
         "display_units": meta.get(b"hoverlta.display_units", b"").decode() or None,
         "sweep": json.loads(meta.get(b"hoverlta.sweep", b"{}").decode() or "{}"),
         "columns": cols,
@@ -109,9 +121,11 @@ class PartStore:
     """The part files of one sweep run (see the module docstring).
 
     Made in two steps, so that a run refused before it starts leaves nothing
-    behind: the constructor only checks (nothing is created or removed), and
-    :meth:`open` creates the parts directory and its manifest (or, with
-    ``restart``, replaces an earlier run's).
+    behind: the constructor only checks (it removes nothing but the parts left
+    by a finished run of the same sweep), and :meth:`open` creates the parts
+    directory and its manifest (or, with ``restart``, empties an earlier run's),
+    takes the lock and removes stale temporaries. :meth:`close` releases the
+    lock and removes the directory if this run created it and wrote no part.
 
     Parameters
     ----------
@@ -135,6 +149,17 @@ class PartStore:
         self.format = output_format(self.out)
         self.spec = spec
         self.restart = restart
+        self.dir = self.out.with_name(self.out.name + ".parts")
+        self.manifest = {
+            "format": _FORMAT,
+            "sweep": spec.name,
+            "digest": spec.digest,
+            "variants": spec.size,
+            "chunk_size": spec.chunk_size,
+            "chunks": spec.n_chunks,
+        }
+        self.opened = self.created = False
+        self._lock = None
         if self.format == "csv" and spec.size > CSV_MAX_ROWS:
             raise InputError(
                 [
@@ -146,25 +171,13 @@ class PartStore:
                 ]
             )
         if self.out.exists() and not overwrite:
+            self._drop_parts_of_a_finished_run()
             raise InputError([FieldProblem("--out", f"{self.out} exists (use --overwrite)")])
         if not self.out.parent.is_dir():
             raise InputError([FieldProblem("--out", f"no such directory {self.out.parent}")])
-        self.dir = self.out.with_name(self.out.name + ".parts")
-        self.manifest = {
-            "format": _FORMAT,
-            "sweep": spec.name,
-            "digest": spec.digest,
-            "variants": spec.size,
-            "chunk_size": spec.chunk_size,
-            "chunks": spec.n_chunks,
-        }
-        self.opened = False
         if self.dir.exists() and not restart:
-            try:
-                old = json.loads((self.dir / "manifest.json").read_text(encoding="utf-8"))
-            except (OSError, ValueError):
-                old = None
-            if old != self.manifest:
+            old = self._old_manifest()
+            if old != self.manifest and not (old is None and not self._parts()):
                 raise InputError(
                     [
                         FieldProblem(
@@ -175,14 +188,102 @@ class PartStore:
                     ]
                 )
 
+    def _old_manifest(self) -> dict | None:
+        try:
+            return json.loads((self.dir / "manifest.json").read_text(encoding="utf-8"))
+        except (OSError, ValueError):
+            return None
+
+    def _parts(self) -> list[Path]:
+        if not self.dir.is_dir():
+            return []
+        return [p for p in self.dir.iterdir() if _PART.match(p.name)]
+
+    def _drop_parts_of_a_finished_run(self) -> None:
+        """Parts of this sweep beside an output merged from them (a run killed after its
+        final rename): ours, done with; removed."""
+        if not self.dir.is_dir() or self._old_manifest() != self.manifest:
+            return
+        if output_digest(self.out) != self.spec.digest or not self._lock_dir():
+            return
+        self._remove_ours()
+
     def open(self) -> None:
-        """Create the parts directory and its manifest (after ``restart``: anew)."""
-        if self.dir.exists() and self.restart:
-            shutil.rmtree(self.dir)
+        """Create the parts directory and its manifest (after ``restart``: anew), take its
+        lock and remove the temporaries of earlier runs that were killed.
+
+        Raises
+        ------
+        InputError
+            Another run is writing this output.
+        """
         if not self.dir.exists():
             self.dir.mkdir()
+            self.created = True
+        if not self._lock_dir():
+            raise InputError([FieldProblem("--out", f"another hoverlta sweep is writing "
+                                           f"{self.out} (its parts: {self.dir})")])  # fmt: skip
+        if self.restart:
+            for p in self._parts():
+                p.unlink()
+        self._remove_temporaries()
+        if self._old_manifest() != self.manifest:
             _atomic_json(self.dir / "manifest.json", self.manifest)
         self.opened = True
+
+    def _lock_dir(self) -> bool:
+        """Take the parts directory's lock (held until :meth:`close` or the process ends)."""
+        if self._lock is not None:
+            return True
+        try:
+            import fcntl
+        except ImportError:  # pragma: no cover - not POSIX: no lock
+            return True
+        fd = os.open(self.dir / _LOCK, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            os.close(fd)
+            return False
+        self._lock = fd
+        return True
+
+    def _remove_temporaries(self) -> None:
+        """Temporaries of killed runs: ours by their exact names (the lock is held)."""
+        for p in self.dir.iterdir():
+            if _PART_TMP.match(p.name) or _MANIFEST_TMP.match(p.name):
+                p.unlink(missing_ok=True)
+        ours = re.compile(rf"^\.{re.escape(self.out.name)}\.tmp-\d+$")
+        side = re.compile(rf"^\.{re.escape(units_sidecar(self.out).name)}\.\w+\.tmp$")
+        for p in self.out.parent.iterdir():
+            if ours.match(p.name) or side.match(p.name):
+                p.unlink(missing_ok=True)
+
+    def _remove_ours(self) -> None:
+        """Remove the parts, the manifest, temporaries and the lock; the directory if it is
+        then empty (a file someone else put there stays, and so does the directory)."""
+        for p in self.dir.iterdir():
+            if _PART.match(p.name) or _PART_TMP.match(p.name) or _MANIFEST_TMP.match(p.name):
+                p.unlink(missing_ok=True)
+        (self.dir / "manifest.json").unlink(missing_ok=True)
+        self._release()
+        (self.dir / _LOCK).unlink(missing_ok=True)
+        try:
+            self.dir.rmdir()
+        except OSError:
+            pass
+
+    def _release(self) -> None:
+        if self._lock is not None:
+            os.close(self._lock)
+            self._lock = None
+
+    def close(self) -> None:
+        """Release the lock; remove the parts directory if this run created it and it holds
+        no part (a run that stopped before its first chunk leaves nothing)."""
+        if self.created and self.dir.is_dir() and not self._parts():
+            self._remove_ours()
+        self._release()
 
     def done(self) -> set[int]:
         """Indices of the chunks already written (none before :meth:`open` with ``restart``)."""
@@ -244,8 +345,22 @@ class PartStore:
         finally:
             if tmp.exists():
                 tmp.unlink()
-        shutil.rmtree(self.dir)
+        self._remove_ours()
         return feasible
+
+
+def output_digest(out: Path) -> str | None:
+    """The sweep digest recorded in a results file (Parquet metadata, or a CSV's sidecar),
+    None if there is none (an older version's file, or not ours)."""
+    try:
+        if output_format(Path(out)) == "csv":
+            side = read_units_sidecar(Path(out))
+            return None if side is None else side.get("digest")
+        meta = pq.read_schema(out).metadata or {}
+    except (InputError, OSError, pa.ArrowException):
+        return None
+    value = meta.get(b"hoverlta.digest")
+    return value.decode() if value else None
 
 
 def _feasible(table: pa.Table) -> int:

@@ -333,8 +333,9 @@ def display_units(spec: SweepSpec) -> str:
 def schema(spec: SweepSpec) -> pa.Schema:
     """Arrow schema of the results, with the SI unit, kind of quantity
     (:mod:`.columns`) and description of every column as field metadata, the
-    sweep definition (``hoverlta.sweep``, JSON) and the base vehicle's display
-    units (``hoverlta.display_units``) as schema metadata."""
+    sweep definition (``hoverlta.sweep``, JSON), its digest (``hoverlta.digest``, as the
+    parts' manifest) and the base vehicle's display units (``hoverlta.display_units``)
+    as schema metadata."""
     import json
 
     out = []
@@ -343,6 +344,7 @@ def schema(spec: SweepSpec) -> pa.Schema:
         out.append(pa.field(c.name, _ARROW[c.dtype], nullable=c.name != "variant", metadata=meta))
     meta = {
         "hoverlta.sweep": json.dumps(spec.describe()),
+        "hoverlta.digest": spec.digest,
         "hoverlta.display_units": display_units(spec),
     }
     return pa.schema(out, metadata=meta)
