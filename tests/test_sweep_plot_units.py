@@ -214,7 +214,7 @@ def test_where_selects_the_right_rows(twist):
     [
         (["--where", "payload==5000 ft"], "--where: payload: cannot read '5000 ft'"),
         (["--where", "rotor.twist==3 kg"], "--where: rotor.twist: cannot read '3 kg'"),
-        (["--where", "payload==5000 lbf", "--kind", "feasible", "--limit", "pitch_period<=2 ft"],
+        (["--where", "payload==7000 lbf", "--kind", "feasible", "--limit", "pitch_period<=2 ft"],
          "--limit: pitch_period: cannot read '2 ft'"),
         (["--where", "payloads==5000 lbf"], "--where: no column 'payloads'"),
         (["--color", "twist"], "--color: no column 'twist'"),
@@ -295,7 +295,7 @@ def test_old_csv_without_sidecar(twist, tmp_path):
     assert fig._suptitle.get_text().startswith("old: ")  # no sweep name: the file's
     fig = sweep_figure(old, x="payload", color="rotor.twist", units="us")
     assert xlabels(fig) == {"payload [lbf]"}
-    fig = sweep_figure(old, x="payload", where=["payload==5000 lbf"], kind="rotor1_collective")
+    fig = sweep_figure(old, x="payload", where=["payload==7000 lbf"], kind="rotor1_collective")
     assert "rotor1_collective [deg]" in texts(fig)
 
 

@@ -483,3 +483,62 @@ def test_a_second_run_on_the_same_output_is_refused(tmp_path):
         first.close()
     assert not (tmp_path / "r.parquet.parts").exists()
     assert _run(tmp_path, text).exit_code == 0
+
+
+# --------------------------------------------------------------------------- 6. sweep-plot
+
+
+@pytest.fixture(scope="module")
+def z_grid(tmp_path_factory):
+    """Z_B on a 6-14 m grid (9 values) at two payloads."""
+    d = tmp_path_factory.mktemp("zgrid")
+    par = ('[[parameters]]\nname = "Z_B"\nstart = "6 m"\nstop = "14 m"\nnum = 9\n'
+           '[[parameters]]\nname = "payload"\nvalues = ["0 lbf", "5000 lbf"]\n')  # fmt: skip
+    r = _run(d, _sweep_text(par))
+    assert r.exit_code == 0, r.output
+    return d / "r.parquet"
+
+
+@pytest.mark.parametrize(
+    "where,words",
+    [
+        ("Z_B==10 ft", "below every value (Z_B takes 9 values from 19.69 ft to 45.93 ft)"),
+        ("Z_B==50 ft", "above every value"),
+        ("Z_B==7.5 m", "the nearest values are 22.97 ft and 26.25 ft"),
+        ("Z_B==6.5", "the nearest values are 19.69 ft and 22.97 ft"),
+    ],
+)
+def test_where_refuses_a_value_that_is_not_on_the_grid(z_grid, where, words, tmp_path):
+    out = tmp_path / "p.png"
+    r = CliRunner().invoke(app, ["sweep-plot", str(z_grid), "--x", "payload", "--where", where,
+                                 "--out", str(out)])  # fmt: skip
+    assert r.exit_code == 2, r.output
+    assert f"--where: {where}: no variant has Z_B" in r.output and words in r.output, r.output
+    assert not out.exists()
+
+
+def test_where_says_which_value_it_used_and_wrote_is_printed_either_way(z_grid, tmp_path):
+    """Within a tenth of the grid spacing the nearest value is used, said on stderr and in the
+    title; exact values silently. ``wrote PATH`` on stdout with --out and without."""
+    from hoverlta.plotting.sweep import sweep_figure
+
+    out = tmp_path / "p.png"
+    args = ["sweep-plot", str(z_grid), "--x", "payload", "--where", "Z_B==23 ft"]
+    r = CliRunner().invoke(app, [*args, "--out", str(out)])
+    assert r.exit_code == 0, r.output
+    assert "note: --where Z_B==23 ft: no variant has exactly that; using the nearest value, " \
+           "Z_B = 22.97 ft" in r.stderr  # fmt: skip
+    assert r.stdout == f"wrote {out}\n" and out.exists()
+    fig = sweep_figure(z_grid, x="payload", where=["Z_B==7 m"])
+    assert "(Z_B = 22.97 ft)" in fig._suptitle.get_text()
+    r = CliRunner().invoke(app, ["sweep-plot", str(z_grid), "--x", "payload", "--where",
+                                 "Z_B==7 m"])  # fmt: skip
+    default = z_grid.with_name("r-modes-payload.png")
+    assert r.exit_code == 0 and r.stdout == f"wrote {default}\n" and default.exists(), r.output
+    assert "note" not in r.stderr
+
+
+def test_an_existing_output_is_refused_without_a_blank_line_first(tmp_path):
+    _run(tmp_path, _sweep_text(_SMALL))
+    r = _run(tmp_path, _sweep_text(_SMALL))
+    assert r.exit_code == 2 and r.output.startswith("error: --out:"), repr(r.output)

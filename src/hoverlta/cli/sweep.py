@@ -304,8 +304,15 @@ def sweep(
 
 
 def _sweep_plot(results, x, y, color, limits, kind, modes, out, fmt, title, where, units):
+    from hoverlta.analysis.sweep.results import SweepResults
     from hoverlta.plotting.sweep import sweep_plot
 
+    system = units.value if units is not None else None
+    notes = []
+    if where:  # refused off the values present before drawing; say which value is used
+        d = SweepResults(Path(results), system)
+        d.select([d.limit(w, "--where") for w in where])
+        notes = d.notes
     paths = sweep_plot(
         results,
         x=x,
@@ -318,10 +325,12 @@ def _sweep_plot(results, x, y, color, limits, kind, modes, out, fmt, title, wher
         fmt=fmt,
         title=title,
         where=list(where or []),
-        units=units.value if units is not None else None,
+        units=system,
     )
+    for note in notes:
+        err_console().print(f"note: {escape(note)}", soft_wrap=True)
     for p in paths:
-        console().print(f"wrote {p}")
+        console().print(f"wrote {escape(str(p))}", soft_wrap=True)
 
 
 def sweep_plot(

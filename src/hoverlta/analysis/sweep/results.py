@@ -70,6 +70,8 @@ class SweepResults:
         Display units.
     rows, selection : numpy.ndarray of int or None, list of str
         Rows kept by :meth:`select` (None: all), and the selections as shown in titles.
+    notes : list of str
+        What :meth:`select` took for a value not present (the nearest value used).
 
     Raises
     ------
@@ -137,6 +139,7 @@ class SweepResults:
         self._cache: dict[str, np.ndarray] = {}
         self.rows = None
         self.selection: list[str] = []
+        self.notes: list[str] = []
 
     def limit(self, text: str, where: str) -> Limit:
         """A requirement on these results (:func:`~hoverlta.analysis.sweep.limits.parse_limit`).
@@ -185,7 +188,13 @@ class SweepResults:
         return arr if self.rows is None else arr[self.rows]
 
     def select(self, limits: list[Limit]) -> None:
-        """Keep the variants meeting every selection; ``==`` snaps to the nearest value.
+        """Keep the variants meeting every selection; ``==`` on a number takes a value present.
+
+        ``COLUMN==VALUE`` on a numeric column matches the value present that equals
+        ``VALUE`` to rounding (1e-9), or the nearest value present if it is within a
+        tenth of the spacing of the values around it (then :attr:`notes` says which
+        value was used, and so does the title); a value farther from every value
+        present is refused, naming the nearest values.
 
         Parameters
         ----------
@@ -195,22 +204,16 @@ class SweepResults:
         Raises
         ------
         InputError
-            No variant meets them, or a text value that no variant has.
+            No variant meets them, a number off the values present, or a text value
+            that no variant has.
         """
         keep = None
         self.selection = []
+        self.notes: list[str] = []
         for lim in limits:
             v = self.column(lim.column, "--where")
             if lim.op == "==" and v.dtype != object and not isinstance(lim.value, str):
-                values = np.unique(v[np.isfinite(v)])
-                if values.size:
-                    lim = Limit(
-                        lim.column,
-                        "==",
-                        float(values[np.argmin(np.abs(values - lim.value))]),
-                        lim.text,
-                        lim.kind,
-                    )
+                lim = self._on_the_values(lim, v)
             ok = lim.holds(v)
             if isinstance(lim.value, str) and lim.op == "==" and not ok.any():
                 present = sorted({str(x) for x in v if x is not None})
@@ -242,6 +245,50 @@ class SweepResults:
             self.rows = np.flatnonzero(keep)
             if self.rows.size == 0:
                 raise InputError([FieldProblem("--where", "no variant satisfies the selection")])
+
+    def _on_the_values(self, lim: Limit, v: np.ndarray) -> Limit:
+        """``lim`` (``==`` on a number) moved onto the value present it means, or refused."""
+        values = np.unique(v[np.isfinite(v)])
+        if values.size == 0:
+            return lim
+        x = float(lim.value)
+        k = int(np.searchsorted(values, x))
+        below = float(values[k - 1]) if k > 0 else None
+        above = float(values[k]) if k < values.size else None
+        nearest = min((c for c in (below, above) if c is not None), key=lambda c: abs(c - x))
+        off = abs(nearest - x)
+        moved = Limit(lim.column, "==", nearest, lim.text, lim.kind)
+        if off <= 1e-9 * max(abs(nearest), abs(x)) + 1e-12:
+            return moved
+        if values.size > 1:  # the spacing around x (beyond the ends: the end's spacing)
+            if below is not None and above is not None:
+                spacing = above - below
+            elif below is None:
+                spacing = float(values[1] - values[0])
+            else:
+                spacing = float(values[-1] - values[-2])
+            if off <= 0.1 * spacing:
+                self.notes.append(f"--where {lim.text}: no variant has exactly that; using the "
+                                  f"nearest value, {lim.column} = "
+                                  f"{self.value_text(lim.column, nearest)}")  # fmt: skip
+                return moved
+
+        def shown(value: float) -> str:
+            return self.value_text(lim.column, value)
+
+        span = f"{lim.column} takes {values.size:,} values from {shown(values[0])} to "
+        span += f"{shown(values[-1])}"
+        if values.size == 1:
+            where = f"its only value is {shown(values[0])}"
+        elif below is None:
+            where = f"it is below every value ({span})"
+        elif above is None:
+            where = f"it is above every value ({span})"
+        else:
+            where = f"the nearest values are {shown(below)} and {shown(above)} ({span})"
+        hint = "; for a range, use >= and <=" if values.size > 100 else ""
+        raise InputError([FieldProblem("--where", f"{lim.text}: no variant has {lim.column} = "
+                                       f"{shown(x)}: {where}{hint}")])  # fmt: skip
 
     def display(self, name: str) -> tuple[float, str]:
         """Factor from the stored SI value to the shown value, and the shown unit (pretty).
