@@ -542,3 +542,39 @@ def test_an_existing_output_is_refused_without_a_blank_line_first(tmp_path):
     _run(tmp_path, _sweep_text(_SMALL))
     r = _run(tmp_path, _sweep_text(_SMALL))
     assert r.exit_code == 2 and r.output.startswith("error: --out:"), repr(r.output)
+
+
+# --------------------------------------------------------------------------- 7. limits
+
+BAD_LIMITS = [
+    ("pitch_damping_ratio>=0.05>=1", "one comparison per requirement"),
+    ("pitch_damping_ratio>=0.05<=1", "one comparison per requirement"),
+    ("pitch_damping_ratio>=nan", "must be a finite number"),
+    ("pitch_damping_ratio<=inf", "must be a finite number"),
+    ("pitch_damping_ratio>=-inf", "must be a finite number"),
+    ("pitch_damping_ratio<=1e400", "must be a finite number"),
+]
+
+
+@pytest.mark.parametrize("limit,words", BAD_LIMITS)
+def test_a_limit_that_cannot_mean_what_it_says_is_refused(limit, words, z_grid):
+    """Was read as '>=0.05' (the rest dropped) or accepted as a limit nothing meets; refused by
+    sweep-plot (--limit and --where) and by check alike."""
+    for args in (
+        ["sweep-plot", str(z_grid), "--x", "payload", "--kind", "feasible", "--limit", limit],
+        ["sweep-plot", str(z_grid), "--x", "payload", "--where", limit],
+        ["check", "quadrotor", "--limit", limit],
+    ):
+        r = CliRunner().invoke(app, args)
+        assert r.exit_code == 2, (args, r.output)
+        option = "--where" if "--where" in args else "--limit"
+        assert r.output.startswith(f"error: {option}: ") and words in r.output, r.output
+
+
+def test_a_range_as_two_limits_is_read_as_two(z_grid):
+    from hoverlta.analysis.sweep.results import SweepResults
+
+    d = SweepResults(z_grid)
+    lo = d.limit("pitch_damping_ratio>=0.05", "--limit")
+    hi = d.limit("pitch_damping_ratio<=1", "--limit")
+    assert (lo.op, lo.value, hi.op, hi.value) == (">=", 0.05, "<=", 1.0)

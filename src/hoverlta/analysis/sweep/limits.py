@@ -8,6 +8,7 @@ variant misses first.
 from __future__ import annotations
 
 import difflib
+import math
 import re
 from typing import TYPE_CHECKING
 
@@ -55,13 +56,18 @@ def _units_hint(kind: str) -> str:
 
 def _value_si(text: str, kind: str | None, column: str, where: str) -> float:
     """A limit's value in the column's SI unit: a bare number is SI, else converted."""
-    try:
-        return float(text)
-    except ValueError:
-        pass
 
     def bad(reason: str) -> InputError:
         return InputError([FieldProblem(where, f"{column}: cannot read {text!r}: {reason}")])
+
+    try:
+        number = float(text)
+    except ValueError:
+        number = None
+    if number is not None:
+        if not math.isfinite(number):  # nan, inf, 1e400: no variant could meet it
+            raise bad("the value must be a finite number")
+        return number
 
     if kind is None:
         raise bad("the unit of this column is not known; give a bare number in SI units")
@@ -233,6 +239,10 @@ def parse_limit(
         if op not in ("==", "!="):
             raise InputError([FieldProblem(where, f"{col!r} is text: use == or !=")])
         return Limit(col, op, value.strip("\"'"), text.strip(), "text")
+    if any(c in value for c in "<>=!"):  # "x>=0.05>=1" is not a range: one comparison each
+        raise InputError([FieldProblem(where, f"cannot read {text!r}: one comparison per "
+                                       f"requirement; for a range give two: {where} "
+                                       f"'{col}>=LOW' {where} '{col}<=HIGH'")])  # fmt: skip
     if kinds is not None:
         kind = kinds.get(col)
     else:
