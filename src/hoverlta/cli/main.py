@@ -46,8 +46,16 @@ for _name, _function in (
 
 
 def main() -> None:
-    """Console-script entry point."""
-    app()
+    """Console-script entry point; Ctrl-C is one line (``interrupted``) and exit 130."""
+    try:
+        app()
+    except KeyboardInterrupt:
+        typer.echo("interrupted", err=True)
+        raise SystemExit(130) from None
+    except SystemExit as exc:  # typer makes Ctrl-C outside a command's body a silent exit 130
+        if isinstance(getattr(exc.__context__, "__cause__", None), KeyboardInterrupt):
+            typer.echo("interrupted", err=True)
+        raise
 
 
 if __name__ == "__main__":
