@@ -13,6 +13,7 @@ import pytest
 from hoverlta.analysis.batch import evaluate, vehicle_arrays
 from hoverlta.analysis.hover import analyze
 from hoverlta.model.loader import load_vehicle
+from json_nulls import unexplained_nulls
 from published import DEG, FT, G0, LBF, printed_tolerance, published
 
 CONFIGS = {"bi": "birotor", "tri": "trirotor", "quad": "quadrotor"}
@@ -450,18 +451,6 @@ def test_in_plane_terms_change_only_the_coupled_model():
     assert not surge.at_origin and surge.eigenvalue.real < 0
 
 
-def _null_paths(obj, path=""):
-    """The JSON paths of every null leaf (a list with a null counts as its own path)."""
-    if obj is None:
-        return [path]
-    if isinstance(obj, dict):
-        return [p for k, v in obj.items() for p in _null_paths(v, f"{path}.{k}" if path else k)]
-    if isinstance(obj, list):
-        return [path] if any(v is None for v in obj) else [
-            p for i, v in enumerate(obj) for p in _null_paths(v, f"{path}[{i}]")]  # fmt: skip
-    return []
-
-
 def _odd_vehicles():
     """Legitimate but odd vehicles: the CB at the CG, the CB below it (unstable), 16 rotors."""
     import re
@@ -494,8 +483,7 @@ def test_every_null_of_the_json_has_a_reason(name, recwarn):
 
     v = load_vehicle(name) if name in CONFIGS.values() else _odd_vehicles()[name]
     for d in (json_ready(analyze(v).to_dict()), json_ready(analyze_mass(v).to_dict())):
-        nulls = {p for p in _null_paths(d) if not p.startswith(("modes[", "coupled_modes["))}
-        assert nulls == set(d["undefined"]), (nulls ^ set(d["undefined"]))
+        assert not unexplained_nulls(d)
         assert all(isinstance(r, str) and r for r in d["undefined"].values())
     assert not [w for w in recwarn if issubclass(w.category, RuntimeWarning)]
 

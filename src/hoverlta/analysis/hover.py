@@ -29,6 +29,8 @@ from hoverlta.core.linear_model import (
 )
 from hoverlta.core.mixing import MIXINGS, mixing_sensitivity
 from hoverlta.core.modes import Mode, classify_modes, eigen_decomposition, instant_center_height
+from hoverlta.core.rotor.trim import TrimError
+from hoverlta.model.errors import problem
 from hoverlta.model.vehicle import Vehicle
 
 _FORCE = {"u": "X", "v": "Y", "w": "Z", "p": "L", "q": "M", "r": "N"}
@@ -419,9 +421,18 @@ def analyze(
     Raises
     ------
     ValueError
-        The vehicle cannot be trimmed.
+        The vehicle cannot be trimmed; a :class:`~hoverlta.model.errors.VehicleError`
+        naming ``rotors[i]`` when a rotor's blade cannot give its trim thrust.
     """
-    batch = evaluate(vehicle_arrays([vehicle], rotor_model), in_plane=in_plane)
+    try:
+        batch = evaluate(vehicle_arrays([vehicle], rotor_model), in_plane=in_plane)
+    except TrimError as exc:
+        i = int(exc.index[-1]) if exc.index else 0
+        name = vehicle.rotors[i].name if i < len(vehicle.rotors) else "?"
+        detail = re.sub(r" ?\(element \([^)]*\), ", " (", str(exc))
+        raise problem(f"rotors[{i}]", f"rotor {name!r} cannot give its trim thrust in hover: "
+                      f"{detail}; a larger rotor_speed, diameter or solidity gives more",
+                      vehicle.name) from None  # fmt: skip
     if not bool(batch.trim_feasible[0]):
         raise ValueError(
             f"{vehicle.name}: the rotors cannot trim the pitching moment about the CG "

@@ -94,6 +94,9 @@ def _cross_checks(f: VehicleFile, source: str | None) -> None:
         raise VehicleError(problems, source)
 
 
+MIN_FILL = 0.1
+"""Smallest hull volume accepted, as a fraction of the cylinder around the hull [-]."""
+
 MAX_TIP_SPEED = 400.0
 """Highest rotor tip speed ``Omega R`` accepted [m/s] (Mach 1.2 at sea level)."""
 
@@ -118,6 +121,10 @@ def _physical_bounds(f: VehicleFile) -> list[FieldProblem]:
         out.append(FieldProblem("hull.volume", f"{h.volume:.4g} m^3 exceeds the cylinder around "
                                 f"the hull (pi/4 D_m^2 L = {cylinder:.4g} m^3); no hull holds "
                                 "more"))  # fmt: skip
+    elif h.volume < MIN_FILL * cylinder:
+        out.append(FieldProblem("hull.volume", f"{h.volume:.4g} m^3 is less than a tenth of the "
+                                f"cylinder around the hull ({cylinder:.4g} m^3; a spheroid fills "
+                                "2/3 of it)"))  # fmt: skip
     a = f.atmosphere
     rho = a.density if a.density is not None else float(isa_density(a.altitude))
     b = f.buoyancy

@@ -27,6 +27,7 @@ __all__ = [
     "LINESTYLES",
     "MARKERS",
     "display_factor",
+    "ignore_missing_glyphs",
     "new_figure",
     "plain_text",
     "save_atomically",
@@ -40,6 +41,15 @@ MARKERS = {"birotor": "o", "trirotor": "s", "quadrotor": "^"}
 LINESTYLES = {"birotor": "-", "trirotor": "--", "quadrotor": "-."}
 _EXTRA_COLORS = ("#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf")
 DPI = 130
+
+
+def ignore_missing_glyphs() -> None:
+    """Draw a character the font lacks (in a user's name) as the box matplotlib shows,
+    without a warning and its source line on the terminal; set when plotting is imported."""
+    warnings.filterwarnings("ignore", r"Glyph \d+ .* missing from font", UserWarning)
+
+
+ignore_missing_glyphs()
 
 
 def plain_text(text: object) -> str:
@@ -186,9 +196,7 @@ def save_atomically(fig: Figure, target: Path, fmt: str, **savefig_kwargs: objec
     _literal_if_unparsable(fig)
     fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
     try:
-        with os.fdopen(fd, "wb") as fh, warnings.catch_warnings():
-            # a character of a user's name the font lacks is drawn as a box, not a warning
-            warnings.filterwarnings("ignore", r"Glyph \d+ .* missing from font", UserWarning)
+        with os.fdopen(fd, "wb") as fh:
             fig.savefig(fh, format=fmt, **savefig_kwargs)
         os.chmod(tmp, 0o666 & ~_umask())  # mkstemp creates 0600; use the usual mode
         os.replace(tmp, target)
