@@ -104,18 +104,18 @@ def _print(d: MixDesign, system: str) -> None:
 
     out = console()
     per_unit = d.direction is not None and d.limit is None
-    head = f"[bold]{d.vehicle}[/]: mix for "
+    head = f"[bold]{escape(d.vehicle)}[/]: mix for "
     head += f"pure {d.direction}" if d.direction else "the requested accelerations"
     head += f" ({d.model} model, {d.method}; exact: {'yes' if d.exact else 'no'}"
     head += f"; limit {math.degrees(d.limit):g} deg per variable)" if d.limit else ")"
     out.print(head)
     if d.note:
-        out.print(d.note)
+        out.print(escape(d.note))
     unit = "per unit (largest 1)" if per_unit else "deg"
     t = _table(f"Per-rotor controls [{unit}]", "rotor", "collective", "long. cyclic", "lat. cyclic")
     f = 1.0 if per_unit else math.degrees(1.0)
     for name, row in zip(d.rotor_names, d.mix, strict=True):
-        t.add_row(name, *[fmt(f * float(x), 4) for x in row])
+        t.add_row(escape(name), *[fmt(f * float(x), 4) for x in row])
     out.print(t)
     scale = math.radians(1.0) if per_unit else 1.0
     note = " per deg of the mix" if per_unit else ""

@@ -64,7 +64,9 @@ def _run(out: str, output: OutputFormat) -> None:
         f"{counts.get('input', 0)} inputs, {counts.get('not computed', 0)} not computed; "
         f"{len(result.figures)} figure files; {result.seconds:.1f} s"
     )
-    c.print(f"report: {result.index}")
+    from rich.markup import escape  # a path the user named is text
+
+    c.print(f"report: {escape(str(result.index))}")
 
 
 def reproduce(

@@ -112,12 +112,13 @@ def _print(r: VehicleResponse, system: str, duration: float) -> None:
     ci = r.input
     amp = to_display(ci.amplitude or 0.0, "angle", system)[0]
     out.print(
-        f"[bold]{r.vehicle}[/]: {fmt(amp, 4)}-deg step of {ci.description} at t = 0 from trim "
+        f"[bold]{escape(r.vehicle)}[/]: {fmt(amp, 4)}-deg step of {escape(ci.description)} at "
+        "t = 0 from trim "
         f"(beta = {r.beta:.4f}, {r.model} model, exact zero-order hold)"
     )
     w = _table("Per-rotor input per unit", "rotor", "collective", "long. cyclic", "lat. cyclic")
     for name, row in zip(ci.rotor_names, ci.weights, strict=True):
-        w.add_row(name, *[fmt(float(x), 4) for x in row])
+        w.add_row(escape(name), *[fmt(float(x), 4) for x in row])
     out.print(w)
     outs = _moving(r)
     units = [_disp(1.0, OUTPUT_KINDS[o], system)[1] for o in outs]
@@ -201,7 +202,7 @@ def _response(vehicle, payload, control, amplitude, duration, dt, plot, output, 
     else:
         _print(r, system, dur)
         for p in written:
-            console().print(f"wrote {p}")
+            console().print(f"wrote {escape(str(p))}")
     print_warnings(a.warnings())
 
 
