@@ -95,10 +95,12 @@ def _hidden(d: Path) -> set[str]:
 
 
 def _check_interrupt(rc: int, log: Path) -> None:
+    """Ctrl-C: one line and exit 130; or it had finished (0), or the signal came before Python
+    could handle it or while it was exiting (killed by SIGINT, nothing printed about it)."""
     err = log.with_suffix(".err").read_text()
     assert "Traceback" not in err, err
-    if rc != 0:  # 0: it had finished
-        assert rc == 130, (rc, err)
+    assert rc in (0, 130, -signal.SIGINT), (rc, err)
+    if rc == 130:
         assert err.strip().splitlines()[-1] == "interrupted", err
 
 
@@ -160,16 +162,21 @@ def test_a_killed_run_keeps_the_previous_report_and_leaves_no_process(
 
 
 def test_ctrl_c_at_any_moment_of_the_start_is_one_line(tmp_path):
-    """Ctrl-C in the first two seconds of a command (imports, loading, analysis): exit 130 and
-    the one line ``interrupted``, never a traceback."""
+    """Ctrl-C in the first two seconds of a command (imports, loading, analysis, drawing): exit
+    130 and the one line ``interrupted``, never a traceback."""
     rng = random.Random(SEED)
-    for k, args in enumerate([["vehicles"], ["analyze", "birotor"], ["mass", "trirotor"],
-                              ["report", "birotor", "--out", "r"], ["analyze", "quadrotor"]]):
+    codes = []
+    for k, (args, until) in enumerate([(["vehicles"], 0.3), (["analyze", "birotor"], 0.4),
+                                       (["mass", "trirotor"], 0.4), (["draw", "birotor"], 1.5),
+                                       (["report", "birotor", "--out", "r"], 2.0),
+                                       (["reproduce", "--out", "p"], 2.0)]):  # fmt: skip
         log = tmp_path / f"int{k}"
         proc = _start(args, tmp_path, log)
-        time.sleep(rng.uniform(0.05, 2.0))
+        time.sleep(rng.uniform(0.05, until))  # until: about when the command is done [s]
         _, rc = _kill(proc, signal.SIGINT)
         _check_interrupt(rc, log)
+        codes.append(rc)
+    assert codes.count(130) >= 4, codes  # most of them were interrupted while running
     assert _hidden(tmp_path) == set()
 
 

@@ -203,7 +203,12 @@ def _tidy(target: Path) -> None:
     left: list[Path] = []
     for name in os.listdir(target.parent):
         p = target.parent / name
-        if not pattern.match(name) or not stat.S_ISDIR(os.lstat(p).st_mode):
+        if not pattern.match(name):
+            continue
+        try:
+            if not stat.S_ISDIR(os.lstat(p).st_mode):  # a real directory, never a link
+                continue
+        except FileNotFoundError:  # removed meanwhile
             continue
         with _locked(p, wait=False) as free:
             if free:
