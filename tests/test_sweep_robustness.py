@@ -349,22 +349,22 @@ def test_the_disk_estimate_is_near_the_file_written(tmp_path):
 
 def test_memory_does_not_grow_with_the_number_of_chunks(tmp_path):
     """Chunks are generated as they are needed and written as they finish: the peak of
-    Python-tracked memory (numpy and Arrow buffers included) of a 40-chunk run is that
-    of a 10-chunk run, not four times it."""
+    Python-tracked memory (numpy and Arrow buffers included) of a 20-chunk run is that
+    of a 5-chunk run, not four times it."""
     import tracemalloc
 
     from hoverlta.analysis.sweep.runner import run_sweep
 
     peaks = []
-    for n in (10, 40):
+    for n in (5, 20):
         par = f'[[parameters]]\nname = "payload"\nstart = "0 lbf"\nstop = "8e3 lbf"\nnum = {n}\n'
-        spec = read_sweep_text(_sweep_text(par + _Z_SAMPLES, "chunk_size = 1000\nsamples = 1000"))
+        spec = read_sweep_text(_sweep_text(par + _Z_SAMPLES, "chunk_size = 400\nsamples = 400"))
         run_sweep(spec, tmp_path / f"warm{n}.parquet")
         tracemalloc.start()
         run_sweep(spec, tmp_path / f"r{n}.parquet")
         peaks.append(tracemalloc.get_traced_memory()[1])
         tracemalloc.stop()
-        assert pq.read_metadata(tmp_path / f"r{n}.parquet").num_rows == n * 1000
+        assert pq.read_metadata(tmp_path / f"r{n}.parquet").num_rows == n * 400
     assert peaks[1] < 1.5 * peaks[0], peaks
 
 

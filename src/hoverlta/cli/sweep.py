@@ -130,7 +130,7 @@ def _sweep(
     spec_path, out, scheduler, workers, restart, overwrite, chunk_size, progress, as_json, variant,
     vehicle_file=None, force=False,
 ):  # fmt: skip
-    from hoverlta.analysis.sweep.runner import run_sweep
+    from hoverlta.analysis.sweep.runner import DaskRunError, run_sweep
     from hoverlta.model.sweep_spec import load_sweep
 
     spec = load_sweep(spec_path)
@@ -193,7 +193,7 @@ def _sweep(
             on_start=on_start,
             on_chunk=on_chunk,
         )
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, DaskRunError) as exc:
         if state["started"]:
             bar.stop()
             state["started"] = False
@@ -201,6 +201,10 @@ def _sweep(
 
         done = sum(spec.chunk(i)[1] - spec.chunk(i)[0] for i in chunks_on_disk(Path(out), spec))
         where = f"are on disk in {escape(str(out))}.parts; run the same command again to resume"
+        if isinstance(exc, DaskRunError):
+            err.print(f"[bold red]error:[/] the Dask run failed ({escape(str(exc))}); {done:,} of "
+                      f"{state['total']:,} variants {where}", soft_wrap=True)  # fmt: skip
+            raise typer.Exit(1) from None
         err.print(f"interrupted: {done:,} of {state['total']:,} variants {where}", soft_wrap=True)
         raise typer.Exit(130) from None
     finally:

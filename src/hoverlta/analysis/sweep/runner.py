@@ -25,7 +25,13 @@ from hoverlta.analysis.sweep.variants import chunk_table
 from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.model.sweep_spec import SweepSpec
 
-__all__ = ["SweepRun", "run_sweep"]
+__all__ = ["DaskRunError", "SweepRun", "run_sweep"]
+
+
+class DaskRunError(RuntimeError):
+    """The Dask cluster could not finish a run (a worker died too often running a chunk,
+    the scheduler went away); the chunks on disk stay for the next run."""
+
 
 _LIMITED = False
 
@@ -340,8 +346,26 @@ def _run_dask(
             nxt = next(todo, None)
             if nxt is not None:
                 ac.add(submit(nxt))
-    except BaseException:
-        for f in list(futures):
-            f.cancel()
+    except (KeyboardInterrupt, SystemExit):
+        _cancel(futures)
+        raise
+    except Exception as exc:
+        _cancel(futures)
+        from concurrent.futures import CancelledError
+
+        from distributed import KilledWorker
+
+        # a worker died too often on a task, the scheduler went away (its futures cancelled)
+        if isinstance(exc, KilledWorker | CancelledError | OSError | TimeoutError):
+            reason = str(exc).splitlines()[0] if str(exc) else ""
+            raise DaskRunError(f"{type(exc).__name__}: {reason}".rstrip(": ")) from None
         raise
     return computed
+
+
+def _cancel(futures) -> None:
+    for f in list(futures):
+        try:
+            f.cancel()
+        except Exception:  # pragma: no cover - the client is already gone
+            pass
