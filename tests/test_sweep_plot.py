@@ -1,5 +1,7 @@
 """``hoverlta sweep-plot``: the common pictures of sweep results, PNG and SVG, and bad input."""
 
+import io
+
 import pytest
 from typer.testing import CliRunner
 
@@ -109,3 +111,21 @@ def test_bad_plot_requests_exit_2(results, args, words):
 def test_missing_results_file(tmp_path):
     r = CliRunner().invoke(app, ["sweep-plot", str(tmp_path / "none.parquet"), "--x", "payload"])
     assert r.exit_code == 2 and "no such file" in r.output
+
+
+@pytest.mark.parametrize("kind", ["modes", "control", "feasible", "thrust_margin"])
+def test_user_text_in_sweep_plots_is_literal(results, kind):
+    """A title (like sweep and column names, selections and text values) is the user's text:
+    '$x^' and '$\\alpha$' are drawn as typed, never as mathtext (which failed to parse)."""
+    from matplotlib.cbook import is_math_text
+    from matplotlib.text import Text
+
+    from hoverlta.plotting.sweep import sweep_figure
+
+    title = "$x^ $\\alpha$ [/] <b>"
+    limits = ["pitch_damping_ratio>=0.015"] if kind == "feasible" else None
+    fig = sweep_figure(results, x="payload", kind=kind, title=title, limits=limits)
+    texts = [t.get_text() for t in fig.findobj(Text) if t.get_text()]
+    assert any("\\$x^ \\$\\alpha\\$ [/] <b>" in t for t in texts)
+    assert not [t for t in texts if is_math_text(t)]
+    fig.savefig(io.BytesIO(), format="png")  # draws

@@ -28,6 +28,7 @@ __all__ = [
     "MARKERS",
     "display_factor",
     "ignore_missing_glyphs",
+    "literal_texts",
     "new_figure",
     "plain_text",
     "save_atomically",
@@ -71,6 +72,23 @@ def plain_text(text: object) -> str:
     """
     out = str(text).replace("$", r"\$")
     return out + " " if out.endswith("\\") else out
+
+
+def literal_texts(fig: Figure) -> Figure:
+    """Every text now in ``fig`` made literal with :func:`plain_text`, for a figure whose
+    texts are all the user's or plain (the sweep plots): no ``$`` starts mathtext. Tick
+    labels, set when the figure is drawn, keep their own formatting.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        ``fig``.
+    """
+    for t in fig.findobj(Text):
+        text = t.get_text()
+        if "$" in text:
+            t.set_text(plain_text(text))
+    return fig
 
 
 def _literal_if_unparsable(fig: Figure) -> None:

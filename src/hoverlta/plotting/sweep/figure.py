@@ -9,7 +9,7 @@ from hoverlta.analysis.sweep.results import SweepResults, numeric_column
 from hoverlta.model.display import UNIT_SYSTEMS
 from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.model.files import safe_file_name
-from hoverlta.plotting.style import write_figure
+from hoverlta.plotting.style import literal_texts, write_figure
 from hoverlta.plotting.sweep.column import column_figure
 from hoverlta.plotting.sweep.control import control_figure
 from hoverlta.plotting.sweep.curves import curve_groups
@@ -80,14 +80,15 @@ def sweep_figure(
             numeric_column(d, name, option)  # an unknown or text column is named by its option
     groups = curve_groups(d, color)
     if kind == "modes":
-        return (
-            modes_1d(d, x, modes, groups, title) if y is None else modes_2d(d, x, y, modes, title)
-        )
-    if kind == "control":
-        return control_figure(d, x, y, groups, title)
-    if kind == "feasible":
-        return feasible_figure(d, x, y, lims, groups, title)
-    return column_figure(d, x, y, kind, groups, title)
+        fig = modes_1d(d, x, modes, groups, title) if y is None else modes_2d(d, x, y, modes, title)
+    elif kind == "control":
+        fig = control_figure(d, x, y, groups, title)
+    elif kind == "feasible":
+        fig = feasible_figure(d, x, y, lims, groups, title)
+    else:
+        fig = column_figure(d, x, y, kind, groups, title)
+    # column and sweep names, titles, selections and text values are the user's: no mathtext
+    return literal_texts(fig)
 
 
 def sweep_plot(
