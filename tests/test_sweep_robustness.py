@@ -303,6 +303,12 @@ def test_chunk_size_has_the_same_cap_in_the_file_and_on_the_command_line(tmp_pat
         assert r.exit_code == 2 and "--chunk-size: must be at least 1" in r.output, r.output
     r = _run(tmp_path, _sweep_text(par), "--chunk-size", "262144")
     assert r.exit_code == 0, r.output
+    from hoverlta.analysis.sweep.runner import MAX_WORKERS
+
+    for bad in ("0", str(MAX_WORKERS + 1), "99999999999999999999"):
+        r = _run(tmp_path, _sweep_text(par), "--workers", bad, out="w.parquet")
+        assert r.exit_code == 2 and f"--workers must be 1 to {MAX_WORKERS}" in r.output, r.output
+    assert not (tmp_path / "w.parquet.parts").exists()
 
 
 def test_force_runs_what_the_limits_refuse_and_progress_is_shown_in_a_log(tmp_path, monkeypatch):
@@ -344,7 +350,7 @@ def test_the_disk_estimate_is_near_the_file_written(tmp_path):
     written = (tmp_path / "r.parquet").stat().st_size
     predicted = spec.size * est.output_bytes_per_variant + est.output_overhead
     assert 0.5 < predicted / written < 2.0, (predicted, written)
-    assert est.disk_bytes > written and est.seconds > 0 and est.measured == 1024
+    assert est.disk_bytes > written and est.seconds > 0 and est.measured == 8192
 
 
 def test_memory_does_not_grow_with_the_number_of_chunks(tmp_path):

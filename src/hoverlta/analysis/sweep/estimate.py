@@ -37,11 +37,11 @@ MAX_SECONDS = 3600.0
 
 ESTIMATE_FROM = 100_000
 """Runs of fewer variants are not estimated: even the slowest kind of sweep (random blade
-parameters and the coupled model, about 2000 variants/s) takes under a minute [-]."""
+parameters, every rotor trimmed directly, about 250 variants/s) takes minutes, within
+:data:`MAX_SECONDS` [-]."""
 
-_WARM = 256  # variants evaluated first, untimed: rotor tables, caches
-_PILOT = 1024  # the first timed slice
-_PILOT_LARGE = 8192  # the second, when the first does not settle it
+_WARM = 1024  # variants evaluated and written first, untimed: rotor tables, caches, codecs
+_PILOT = 8192  # variants timed: their cost per variant is within ~15 % of a whole chunk's
 
 
 @dataclass(frozen=True)
@@ -157,10 +157,11 @@ def estimate_sweep(
 ) -> SweepEstimate:
     """Estimate a run of ``variants`` variants of ``spec`` from a pilot evaluated here.
 
-    A few hundred variants are evaluated first (rotor tables, caches), then a
-    slice of 1024 in the middle of the sweep is timed; if the run is not clearly
-    within :data:`MAX_SECONDS` by it, a slice of 8192 (whose cost per variant is
-    within about 15 % of a whole chunk's) decides.
+    1024 variants are evaluated and written first (rotor tables, caches, the
+    Parquet codecs: costs of the first chunk only), then 8192 in the middle of
+    the sweep are timed, their part written (per variant within about 15 % of
+    a whole chunk's cost). For a run of at least :data:`ESTIMATE_FROM` variants
+    the pilot is at most 9 % of the run.
 
     Parameters
     ----------
@@ -179,16 +180,10 @@ def estimate_sweep(
     SweepEstimate
     """
     size = spec.size
-    range_table(spec, 0, min(_WARM, size))
+    _timed(spec, 0, min(_WARM, size))
     n = min(_PILOT, size)
-    start = max(0, min(size // 2, size - n))
-    per, table = _timed(spec, start, n)
+    per, table = _timed(spec, max(0, min(size // 2, size - n)), n)
     measured = n
-    if variants * per / max(processes, 1) > MAX_SECONDS / 3 and size > n:
-        n = min(_PILOT_LARGE, size)
-        start = max(0, min(size // 3, size - n))
-        per, table = _timed(spec, start, n)
-        measured = n
     one = table.slice(0, 1)
     part1, out1 = _parquet_bytes(one, "lz4"), _parquet_bytes(one, "zstd")
     part_n, out_n = _parquet_bytes(table, "lz4"), _parquet_bytes(table, "zstd")

@@ -13,6 +13,7 @@ tables; the results do not depend on where a chunk ran.
 
 from __future__ import annotations
 
+import os
 import time
 from collections.abc import Callable, Iterator
 from contextlib import ExitStack
@@ -32,6 +33,10 @@ class DaskRunError(RuntimeError):
     """The Dask cluster could not finish a run (a worker died too often running a chunk,
     the scheduler went away); the chunks on disk stay for the next run."""
 
+
+MAX_WORKERS = 4 * (os.cpu_count() or 1)
+"""Largest local cluster of ``--workers`` (more processes than that only slow a sweep down,
+and each takes a few hundred MB) [-]."""
 
 _LIMITED = False
 
@@ -173,8 +178,8 @@ def run_sweep(
     """
     if sum(x is not None for x in (scheduler, workers, client)) > 1:
         raise ValueError("give at most one of --scheduler, --workers and a client")
-    if workers is not None and workers < 1:
-        raise ValueError("--workers must be at least 1")
+    if workers is not None and not 1 <= workers <= MAX_WORKERS:
+        raise ValueError(f"--workers must be 1 to {MAX_WORKERS} (4 processes per core)")
     _limit_blas()
     store = PartStore(Path(out), spec, restart=restart, overwrite=overwrite)
     done = store.done()
