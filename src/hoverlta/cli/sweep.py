@@ -200,12 +200,15 @@ def _sweep(
         from hoverlta.analysis.sweep.store import chunks_on_disk
 
         done = sum(spec.chunk(i)[1] - spec.chunk(i)[0] for i in chunks_on_disk(Path(out), spec))
-        where = f"are on disk in {escape(str(out))}.parts; run the same command again to resume"
+        kept = "nothing was written"
+        if done:
+            kept = (f"{done:,} of {state['total']:,} variants are on disk in "
+                    f"{escape(str(out))}.parts; run the same command again to resume")  # fmt: skip
         if isinstance(exc, DaskRunError):
-            err.print(f"[bold red]error:[/] the Dask run failed ({escape(str(exc))}); {done:,} of "
-                      f"{state['total']:,} variants {where}", soft_wrap=True)  # fmt: skip
+            err.print(f"[bold red]error:[/] the Dask run failed ({escape(str(exc))}); {kept}",
+                      soft_wrap=True)  # fmt: skip
             raise typer.Exit(1) from None
-        err.print(f"interrupted: {done:,} of {state['total']:,} variants {where}", soft_wrap=True)
+        err.print(f"interrupted: {kept}", soft_wrap=True)
         raise typer.Exit(130) from None
     finally:
         if state["started"]:
