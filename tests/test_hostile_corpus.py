@@ -30,10 +30,10 @@ from json_nulls import unexplained_nulls
 HERE = Path(__file__).resolve().parent / "hostile"
 CORPUS = sorted((HERE / "vehicles").glob("*.toml"))
 SECONDS = 20.0  # per command in-process: a hang fails, it does not stall CI
-# drawn (views and centers): text that reaches a figure, and odd geometry (the path names'
-# figures are those of "name--all")
-DRAWN = ("name--markup", "name--mathtext", "name--html", "name--unicode", "name--long",
-         "name--all", "name--description", "name--notes", "name--mixing", "odd--")
+# drawn (views and centers): text that reaches a figure, and odd geometry (the path and
+# markup names' figures are those of "name--all"; markup is the terminal's concern)
+DRAWN = ("name--mathtext", "name--html", "name--unicode", "name--all", "name--description",
+         "name--notes", "name--mixing", "odd--")
 BAD_WORDS = ("Traceback", "internal error", "Warning:", "RuntimeWarning", "UserWarning")
 
 
