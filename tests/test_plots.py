@@ -74,3 +74,20 @@ def test_bad_paths_raise(an, tmp_path) -> None:
     with pytest.raises(ValueError, match="units"):
         write_response_figure(rs, tmp_path / "fig.png", units="imperial")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_coincident_roots_at_the_origin_share_one_label(tmp_path):
+    """The CB at the CG: surge and a double pitch root at the origin are one label, not
+    three printed over each other."""
+    import re
+
+    from matplotlib.text import Text
+
+    from hoverlta.analysis.hover import analyze
+    from hoverlta.model.loader import bundled_text, read_vehicle_text
+    from hoverlta.plotting.modes import mode_figure
+
+    text = re.sub(r"^Z_B = .*$", 'Z_B = "0 ft"', bundled_text("birotor"), flags=re.M)
+    fig = mode_figure({"birotor": analyze(read_vehicle_text(text))})
+    labels = [t.get_text() for t in fig.findobj(Text) if t.get_text().endswith("(origin)")]
+    assert labels == ["surge, pitch x2 (origin)", "sway (origin)"]

@@ -70,11 +70,17 @@ def _panel(fig, ax, analysis: HoverAnalysis, axis: str, title: str, color: str, 
     ins.set_yticks([])
     ins.axhline(0.0, color="0.55", lw=0.8)
     ins.axvline(0.0, color="0.55", lw=0.6, ls=":")
-    for m in sorted(real, key=lambda m: m.eigenvalue.real):
-        x = float(m.eigenvalue.real)
+    at_origin = [m.name for m in real if m.at_origin]  # one label for coincident roots
+    marks = [(float(m.eigenvalue.real), _label(m).replace("\n", " "))
+             for m in real if not m.at_origin]  # fmt: skip
+    if at_origin:
+        names = [n if at_origin.count(n) == 1 else f"{n} x{at_origin.count(n)}"
+                 for n in dict.fromkeys(at_origin)]  # fmt: skip
+        marks.append((0.0, f"{', '.join(names)} (origin)"))
+    for x, text in sorted(marks):
         ins.plot(x, 0.0, marker=marker, color=color, ms=6, ls="none")
         ins.annotate(
-            _label(m).replace("\n", " "),
+            text,
             xy=(x, 0.0),
             xytext=(0, 6),
             textcoords="offset points",
