@@ -62,15 +62,23 @@ def test_real_poles_and_origin():
     assert not mp0.at_origin[3] and mp0.time_constant[3] == pytest.approx(-1e12)
 
 
-def test_batched_shapes():
-    lam = eigvals4(lon_matrices(60).reshape(3, 20, 4, 4))
+def test_batched_shapes(rng):
+    lam = eigvals4(lon_matrices(60, rng).reshape(3, 20, 4, 4))
     mp = modal_properties(lam)
     assert mp.damping_ratio.shape == (3, 20, 4) and mp.at_origin.shape == (3, 20, 4)
     assert np.all(mp.at_origin.sum(axis=-1) == 1)
     assert np.all(mode_mask(lam).sum(axis=-1) == 3)
 
 
-@pytest.mark.parametrize("A", [a_lon(), a_lat(), *lon_matrices(3), *lat_matrices(3)])
+@pytest.mark.parametrize(
+    "A",
+    [
+        a_lon(),
+        a_lat(),
+        *lon_matrices(3, np.random.default_rng(3)),
+        *lat_matrices(3, np.random.default_rng(4)),
+    ],
+)
 def test_damp_agrees_with_python_control(A):
     sys = control.ss(A, np.zeros((4, 1)), np.eye(4), np.zeros((4, 1)))
     with np.errstate(invalid="ignore", divide="ignore"):  # its zeta at the origin is NaN
@@ -86,12 +94,12 @@ def test_damp_agrees_with_python_control(A):
     assert np.isnan(zeta).sum() == mp.at_origin.sum() == 1
 
 
-def test_eigen_decomposition():
+def test_eigen_decomposition(rng):
     A = np.concatenate(
         [
-            lon_matrices(200),
-            lat_matrices(200),
-            np.random.default_rng(1).standard_normal((200, 4, 4)),
+            lon_matrices(200, rng),
+            lat_matrices(200, rng),
+            rng.standard_normal((200, 4, 4)),
         ]
     )
     lam, V = eigen_decomposition(A)
@@ -148,12 +156,12 @@ def test_classify_hover_lateral():
     assert yaw.participation["r"] > 0.99 and sway.at_origin
 
 
-def test_mode_names_batched():
+def test_mode_names_batched(rng):
     for make, axis, expect in (
         (lon_matrices, "longitudinal", {"pitch oscillation", "heave", "surge"}),
         (lat_matrices, "lateral", {"roll-sway oscillation", "yaw", "sway"}),
     ):
-        A = make(2000)
+        A = make(2000, rng)
         lam, V = eigen_decomposition(A)
         names = mode_names(lam, V, axis=axis, A=A)
         assert names.shape == (2000, 4)
@@ -248,7 +256,7 @@ def test_instant_center_damped_close_to_closed_form():
     assert float(ic.imaginary_ratio) == pytest.approx(-2 * zeta, rel=0.01)
 
 
-def test_instant_center_lateral_and_batched():
+def test_instant_center_lateral_and_batched(rng):
     # v_DC' = -z_A phi, p = lambda phi: h = -Re(v_DC / p) = -Re(-z_A / lambda^2)
     mz, w2 = 0.5, 1.2
     A = a_lat(L_p=0, L_r=0, N_p=0, N_r=-1e-4, w2=w2, mz=mz)
@@ -256,7 +264,7 @@ def test_instant_center_lateral_and_batched():
     assert float(instant_center_height(V[:, 0], 0, 1, -1.0).height) == pytest.approx(
         mz / w2, rel=1e-13
     )
-    A = lat_matrices(500)
+    A = lat_matrices(500, rng)
     lam, V = eigen_decomposition(A)
     ic = instant_center_height(V[..., 0], 0, 1, -1.0)
     np.testing.assert_allclose(ic.height, -(A[:, 0, 3] / lam[:, 0] ** 2).real, rtol=1e-9)
