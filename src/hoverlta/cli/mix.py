@@ -199,7 +199,7 @@ def mix_cmd(
         list[str],
         typer.Option(
             "--controls",
-            help="Design variables: inputs, globs ('*.collective') or "
+            help="Design variables: inputs, globs ('*_collective') or "
             "mixings (tied); default every per-rotor input (repeatable).",
         ),
     ] = [],  # noqa: B006

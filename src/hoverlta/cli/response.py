@@ -44,7 +44,7 @@ InputOpt = Annotated[
         "--input",
         "-i",
         help="A mixing (collective, lateral_cyclic, differential_cyclic, ...; see "
-        "'hoverlta analyze') or one rotor's control, e.g. 'tail.lateral_cyclic'.",
+        "'hoverlta analyze') or one rotor's control, e.g. 'tail_lateral_cyclic'.",
     ),
 ]
 ModelOpt = Annotated[
