@@ -171,7 +171,7 @@ def _free_port() -> int:
 @pytest.mark.parametrize("allowed_failures", [3, 0])
 def test_a_dask_worker_killed_mid_run(reference, allowed_failures):
     """A scheduler and two workers on 127.0.0.1; one worker is killed (SIGKILL) once the run
-    has written its first chunks. With Dask's default of 3 allowed failures per task the
+    has written its first chunk. With Dask's default of 3 allowed failures per task the
     run completes with the uninterrupted run's results (the nanny restarts the worker, the
     scheduler reruns its tasks); with none allowed it stops with a clear message and exit 1,
     its chunks kept for the next run. Never a hang (every wait bounded) or a traceback."""
@@ -188,18 +188,25 @@ def test_a_dask_worker_killed_mid_run(reference, allowed_failures):
         assert cluster.scheduler_address.startswith("tcp://127.0.0.1:")
         pids = list(client.run(os.getpid).values())
         assert len(pids) == 2
-        proc = _start(d / "s.toml", out, "--scheduler", cluster.scheduler_address)
-        _wait_for(proc, out, 3)
-        assert proc.poll() is None, "the run ended before a worker could be killed"
+        for _ in range(3):  # on a loaded machine the run may end before the kill: again
+            proc = _start(d / "s.toml", out, "--scheduler", cluster.scheduler_address,
+                          "--overwrite")  # fmt: skip
+            _wait_for(proc, out, 1)
+            if proc.poll() is None:
+                break
+            code, text = _finish(proc)
+            assert code == 0 and pq.read_table(out).equals(ref), text
+        else:
+            pytest.fail("the run ended three times before a worker could be killed")
         os.kill(pids[0], signal.SIGKILL)
         code, text = _finish(proc)
     assert "Traceback" not in text and "internal error" not in text, text
     if allowed_failures:
         assert code == 0, text
-        assert pq.read_table(out).equals(ref)
-        assert _ours_left(d, out.name) == []
+        assert pq.read_table(out).equals(ref), text
+        assert _ours_left(d, out.name) == [], text
     else:
         assert code == 1, text
         assert "error: the Dask run failed (KilledWorker" in text, text
         assert "variants are on disk in" in text and "run the same command again" in text
-        assert _parts_on_disk(out) >= 3
+        assert _parts_on_disk(out) >= 1

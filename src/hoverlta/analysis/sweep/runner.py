@@ -173,6 +173,9 @@ def run_sweep(
     hoverlta.model.errors.InputError
         Output in the way, partial results of another sweep, bad options, a run
         above the limits without ``force``.
+    DaskRunError
+        The Dask cluster could not finish (a chunk's worker died more often than
+        Dask allows, the scheduler went away); the finished chunks stay on disk.
     KeyboardInterrupt
         Passed on; the finished chunks stay on disk for the next run.
     """
