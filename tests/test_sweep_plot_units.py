@@ -144,10 +144,11 @@ def test_control_power_per_degree_as_analyze(twist):
         "[lbf]",
     ]
     # w_dot per degree of collective in ft/s^2/deg: the SI value per rad converted
-    t = pq.read_table(twist / "t.parquet").to_pandas()
-    row = t[(np.isclose(t["rotor.twist"], math.radians(6.5))) & (t["payload"] > 0)].iloc[0]
+    t = pq.read_table(twist / "t.parquet").to_pydict()
+    twist_col, payload_col = np.array(t["rotor.twist"]), np.array(t["payload"])
+    k = np.flatnonzero(np.isclose(twist_col, math.radians(6.5)) & (payload_col > 0))[0]
     shown = fig.axes[0].get_lines()[1].get_ydata()[1]
-    assert shown == pytest.approx(to_display(row["collective_w_dot"], "accel_per_angle", "us")[0])
+    assert shown == pytest.approx(to_display(t["collective_w_dot"][k], "accel_per_angle", "us")[0])
     # the birotor cannot form the differential longitudinal collective: said, not left blank
     assert any("cannot form this mixing" in t.get_text() for t in fig.axes[1].texts)
     fig = sweep_figure(twist / "t.parquet", x="payload", kind="control", units="si")
