@@ -12,7 +12,7 @@ evaluates chunks: both give the same numbers.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, fields
 
 import numpy as np
 from numpy.typing import NDArray
@@ -34,74 +34,8 @@ from hoverlta.core.rotor.power import max_thrust_from_power
 from hoverlta.core.rotor.state import RotorHoverState, rotor_hover_state
 from hoverlta.core.rotor.trimmed_thrust import max_thrust_trimmed
 from hoverlta.core.trim import thrust_distribution, torque_trim_cyclic
+from hoverlta.core.vehicle_arrays import ROTOR_FIELDS, VehicleArrays
 from hoverlta.model.vehicle import Vehicle
-
-ROTOR_FIELDS = (
-    "x", "y", "z", "spin", "radius", "rotor_speed", "solidity", "lift_slope", "twist",
-    "figure_of_merit", "transmission_efficiency", "installed_power",
-    "profile_drag_coefficient",
-)  # fmt: skip
-
-
-@dataclass(frozen=True)
-class VehicleArrays:
-    """N vehicles as arrays (SI). Rotor arrays are ``(N, n)``, 3-vectors ``(N, 3)``.
-
-    ``active`` marks real rotors; ``twist_law`` is one law for the batch
-    (``"hyperbolic"`` or ``"linear"``; tabulated twist is evaluated one vehicle
-    at a time by :func:`evaluate_vehicle`).
-    """
-
-    mass: NDArray
-    empty_mass: NDArray
-    buoyancy: NDArray
-    X_B: NDArray
-    I_xx: NDArray
-    I_yy: NDArray
-    I_zz: NDArray
-    I_xz: NDArray
-    rho: NDArray
-    r_B: NDArray
-    r_T: NDArray
-    hull_added_mass: NDArray
-    hull_added_inertia: NDArray
-    tail_added_mass: NDArray
-    tail_added_inertia: NDArray
-    x: NDArray
-    y: NDArray
-    z: NDArray
-    spin: NDArray
-    radius: NDArray
-    rotor_speed: NDArray
-    solidity: NDArray
-    lift_slope: NDArray
-    twist: NDArray
-    figure_of_merit: NDArray
-    transmission_efficiency: NDArray
-    installed_power: NDArray
-    profile_drag_coefficient: NDArray
-    active: NDArray
-    twist_law: str = "hyperbolic"
-    twist_table_x: NDArray | None = None
-    twist_table: NDArray | None = None
-    rotor_model: str = "annular"
-    dc_convention: str = "consistent"
-    g: float = 9.80665
-
-    @property
-    def size(self) -> int:
-        """Number of vehicles (variants) in the batch [-]."""
-        return int(self.mass.shape[0])
-
-    def take(self, index) -> VehicleArrays:
-        """A sub-batch (index array or slice along the batch)."""
-        out = {}
-        for f in fields(self):
-            value = getattr(self, f.name)
-            if isinstance(value, np.ndarray) and f.name != "twist_table_x":
-                value = value[index]
-            out[f.name] = value
-        return replace(self, **out)
 
 
 def vehicle_arrays(vehicles: list[Vehicle], rotor_model: str | None = None) -> VehicleArrays:

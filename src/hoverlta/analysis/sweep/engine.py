@@ -1,6 +1,6 @@
 """The sweep engine: the paper's hover analysis of many variants in array passes.
 
-:func:`evaluate_sweep` takes :class:`hoverlta.analysis.batch.VehicleArrays`
+:func:`evaluate_sweep` takes :class:`hoverlta.core.vehicle_arrays.VehicleArrays`
 (N variants; fields may be broadcast views) and computes, without a Python loop
 per variant, what ``hoverlta analyze`` reports for the paper's decoupled models:
 mass properties and dynamic centers (Eqs. 3-6), the least-norm thrust trim, the
@@ -42,7 +42,6 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.analysis.batch import VehicleArrays
 from hoverlta.analysis.sweep.columns import result_columns, user_mixing_columns
 from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS, put_coupled
 from hoverlta.analysis.sweep.engine_fields import VariantBlock
@@ -76,6 +75,7 @@ from hoverlta.analysis.sweep.engine_status import (
 from hoverlta.analysis.sweep.engine_thrust import put_max_thrust
 from hoverlta.analysis.sweep.engine_trim import thrust_trim
 from hoverlta.analysis.sweep.rotor_table import BladeKey, rotor_table
+from hoverlta.core.vehicle_arrays import VehicleArrays
 
 __all__ = ["BLOCK", "REASONS", "EngineResult", "evaluate_sweep"]
 

@@ -1,6 +1,6 @@
 """Block access to a sweep's variants for the sweep engine.
 
-One reason: how the engine reads a block of :class:`hoverlta.analysis.batch.VehicleArrays`
+One reason: how the engine reads a block of :class:`hoverlta.core.vehicle_arrays.VehicleArrays`
 -- per-variant fields as ``(B,)``, 3-vectors as ``(3, B)``, per-rotor fields
 rotor-major as ``(n, B)`` -- without copying the fields that do not vary over
 the batch (broadcast views come back as ``(1,)``, ``(3, 1)`` or ``(n, 1)``), and
@@ -14,7 +14,7 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.analysis.batch import VehicleArrays
+from hoverlta.core.vehicle_arrays import VehicleArrays
 
 __all__ = ["FloatArray", "Put", "VariantBlock"]
 

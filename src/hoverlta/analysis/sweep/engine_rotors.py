@@ -20,7 +20,6 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.analysis.batch import VehicleArrays
 from hoverlta.analysis.sweep.engine_fields import FloatArray, VariantBlock
 from hoverlta.analysis.sweep.rotor_table import (
     COLLECTIVE_LIMITS,
@@ -32,6 +31,7 @@ from hoverlta.analysis.sweep.rotor_table import (
 )
 from hoverlta.core.rotor.models import rotor_coefficients
 from hoverlta.core.rotor.state import rotor_hover_state
+from hoverlta.core.vehicle_arrays import VehicleArrays
 
 __all__ = [
     "TABLE_MIN_ROTORS",

@@ -8,7 +8,7 @@ uniform number of block ``i // 65536`` of its own stream (seeded by the sweep
 seed, the parameter name and the block), pushed through the inverse CDF, so
 the values do not depend on the chunking or the scheduler.
 
-:func:`chunk_arrays` builds the :class:`hoverlta.analysis.batch.VehicleArrays`
+:func:`chunk_arrays` builds the :class:`hoverlta.core.vehicle_arrays.VehicleArrays`
 of a range of variants without a Python loop per variant (untouched fields are
 broadcast views of the base vehicle); :func:`variant_vehicle` builds the
 :class:`hoverlta.model.vehicle.Vehicle` of one variant for ``hoverlta analyze``.
@@ -25,7 +25,7 @@ import pyarrow as pa
 from scipy.special import log_ndtr, ndtri, ndtri_exp
 
 from hoverlta.analysis.added_mass import added_masses
-from hoverlta.analysis.batch import VehicleArrays, vehicle_arrays
+from hoverlta.analysis.batch import vehicle_arrays
 from hoverlta.analysis.sweep.columns import (
     IDENTITY,
     STATUS,
@@ -37,6 +37,7 @@ from hoverlta.analysis.sweep.columns import (
 from hoverlta.analysis.sweep.engine import REASONS, evaluate_sweep
 from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS
 from hoverlta.analysis.sweep.engine_status import TRIM_FAILURES
+from hoverlta.core.vehicle_arrays import VehicleArrays
 from hoverlta.model.sweep_spec import PARAMETERS, Parameter, SweepSpec, apply_parameters
 from hoverlta.model.vehicle import Vehicle
 
