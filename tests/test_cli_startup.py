@@ -61,6 +61,19 @@ def test_analyze_json_loads_neither_plots_nor_optimisers_nor_pint():
     assert sorted(m for m in modules if m.startswith(unneeded)) == []
 
 
+def test_vehicles_lists_without_the_analysis_stack():
+    code = (
+        "from hoverlta.cli.main import app\n"
+        "try:\n    app(['vehicles'])\n"
+        "except SystemExit as exc:\n    assert exc.code in (0, None), exc.code\n"
+    )
+    modules = _modules_after(code)
+    assert "hoverlta.model.catalogue" in modules  # it did list
+    # (typer itself imports pydantic when it parses a command's parameters)
+    assert _loaded(modules, HEAVY + ("numpy", "scipy", "pint")) == []
+    assert "hoverlta.model.loader" not in modules
+
+
 def test_help_lists_every_command():
     registered = set(typer.main.get_command(app).commands)
     assert registered == COMMANDS

@@ -6,8 +6,9 @@ import pytest
 from typer.testing import CliRunner
 
 from hoverlta.cli.main import app
+from hoverlta.model.catalogue import bundled_names, suggest_bundled
 from hoverlta.model.errors import VehicleError
-from hoverlta.model.loader import bundled_names, load_vehicle, suggest_bundled
+from hoverlta.model.loader import load_vehicle
 
 runner = CliRunner()
 
@@ -57,3 +58,12 @@ def test_suggestion_is_always_a_bundled_name_and_the_exact_name_loads(rng):
             if typo not in bundled_names():
                 with pytest.raises(VehicleError, match="did you mean"):
                     load_vehicle(typo)
+
+
+def test_catalogue_agrees_with_the_validated_vehicles():
+    """``hoverlta vehicles`` lists from the TOML alone; the full load gives the same."""
+    from hoverlta.model.catalogue import bundled_catalogue
+
+    for item in bundled_catalogue():
+        v = load_vehicle(item["name"])
+        assert item == {"name": v.name, "rotors": len(v.rotors), "description": v.description}

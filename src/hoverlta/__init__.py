@@ -41,7 +41,7 @@ _PUBLIC: dict[str, str] = {
     "Vehicle": "hoverlta.model.vehicle",
     "load_vehicle": "hoverlta.model.loader",
     "read_vehicle_text": "hoverlta.model.loader",
-    "bundled_names": "hoverlta.model.loader",
+    "bundled_names": "hoverlta.model.catalogue",
     "vehicle_to_toml": "hoverlta.model.writer",
     "InputError": "hoverlta.model.errors",
     # analyses of one vehicle
@@ -89,8 +89,9 @@ if TYPE_CHECKING:  # static type checkers and IDEs see the real objects
     from hoverlta.analysis.responses import forced_responses, step_responses
     from hoverlta.analysis.steady_states import figure4_steady_states
     from hoverlta.analysis.sweep.runner import run_sweep
+    from hoverlta.model.catalogue import bundled_names
     from hoverlta.model.errors import InputError
-    from hoverlta.model.loader import bundled_names, load_vehicle, read_vehicle_text
+    from hoverlta.model.loader import load_vehicle, read_vehicle_text
     from hoverlta.model.vehicle import Vehicle
     from hoverlta.model.writer import vehicle_to_toml
 

@@ -6,6 +6,7 @@ import sys
 from typing import Annotated
 
 import typer
+from rich.markup import escape
 from rich.table import Table
 
 from hoverlta.cli.common import FormatOpt, OutputFormat, console, print_json, run_guarded
@@ -19,12 +20,9 @@ app = typer.Typer(
 
 
 def _list(output: OutputFormat) -> None:
-    from hoverlta.model.loader import bundled_names, load_vehicle
+    from hoverlta.model.catalogue import bundled_catalogue
 
-    items = []
-    for name in bundled_names():
-        v = load_vehicle(name)
-        items.append({"name": name, "rotors": len(v.rotors), "description": v.description})
+    items = bundled_catalogue()
     if output is OutputFormat.json:
         print_json(items)
         return
@@ -33,7 +31,7 @@ def _list(output: OutputFormat) -> None:
     table.add_column("rotors", justify="right")
     table.add_column("description")
     for it in items:
-        table.add_row(it["name"], str(it["rotors"]), it["description"])
+        table.add_row(escape(str(it["name"])), str(it["rotors"]), escape(str(it["description"])))
     console().print(table)
     console().print("Export one with: hoverlta vehicles export NAME > my-vehicle.toml")
 
@@ -48,6 +46,6 @@ def vehicles(ctx: typer.Context, output: FormatOpt = OutputFormat.table) -> None
 @app.command("export", cls=HelpCommand)
 def export(name: Annotated[str, typer.Argument(help="Bundled vehicle name.")]) -> None:
     """Print a bundled vehicle as TOML (a starting point for your own file)."""
-    from hoverlta.model.loader import bundled_text
+    from hoverlta.model.catalogue import bundled_text
 
     run_guarded(lambda: sys.stdout.write(bundled_text(name)))

@@ -2,58 +2,19 @@
 
 from __future__ import annotations
 
-import difflib
 import re
 import tomllib
-from importlib import resources
 from pathlib import Path
 
 from pydantic import ValidationError
 
 from hoverlta.core.constants import G0
 from hoverlta.model.build import build_vehicle
+from hoverlta.model.catalogue import BUNDLED, bundled_text, not_bundled
 from hoverlta.model.errors import FieldProblem, VehicleError, problem
 from hoverlta.model.schema import RotorDefaults, VehicleFile
 from hoverlta.model.units import UnitError, mass_or_weight_to_kg
 from hoverlta.model.vehicle import Vehicle
-
-BUNDLED = ("birotor", "trirotor", "quadrotor")
-
-
-def bundled_names() -> tuple[str, ...]:
-    """Names of the vehicles that ship with hoverlta."""
-    return BUNDLED
-
-
-def suggest_bundled(name: str) -> str | None:
-    """The bundled vehicle a mistyped name most likely meant, or ``None``.
-
-    A name equal to one but for case (``"Quadrotor"``) first, then the closest by
-    :func:`difflib.get_close_matches` (``"quadrotr"``); ``"trirotor.toml"`` is read as
-    ``"trirotor"``. A name with a directory part is a path, never a vehicle's name.
-    """
-    if "/" in name or "\\" in name:
-        return None
-    word = name[: -len(".toml")] if name.lower().endswith(".toml") else name
-    for known in BUNDLED:
-        if word.casefold() == known.casefold():
-            return known
-    close = difflib.get_close_matches(word.casefold(), BUNDLED, n=1, cutoff=0.75)
-    return close[0] if close else None
-
-
-def _not_bundled(name: str) -> str:
-    """``"; did you mean 'quadrotor'? (bundled: ...)"`` for an unknown vehicle name."""
-    guess = suggest_bundled(name)
-    hint = f"; did you mean {guess!r}?" if guess is not None and guess != name else ""
-    return f"{hint} (bundled: {', '.join(BUNDLED)})"
-
-
-def bundled_text(name: str) -> str:
-    """The TOML text of a bundled vehicle."""
-    if name not in BUNDLED:
-        raise problem("", f"no bundled vehicle {name!r}{_not_bundled(name)}")
-    return resources.files("hoverlta.model").joinpath(f"bundled/{name}.toml").read_text("utf-8")
 
 
 def _path(loc: tuple) -> str:
@@ -240,7 +201,7 @@ def load_vehicle(name_or_path: str | Path, payload: str | None = None) -> Vehicl
     else:
         path = Path(key)
         if not path.exists():
-            raise problem("", f"no such file, and not a bundled vehicle{_not_bundled(key)}", key)
+            raise problem("", f"no such file, and not a bundled vehicle{not_bundled(key)}", key)
         if path.is_dir():
             raise problem("", "is a directory, not a vehicle file", key)
         try:

@@ -18,8 +18,9 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
+from hoverlta.model.catalogue import BUNDLED
 from hoverlta.model.errors import FieldProblem, InputError
-from hoverlta.model.loader import BUNDLED, load_vehicle, problems_from_validation
+from hoverlta.model.loader import load_vehicle, problems_from_validation
 from hoverlta.model.sweep_definition import Parameter, SweepSpec
 from hoverlta.model.sweep_schema import MAX_VARIANTS, SweepFile
 from hoverlta.model.sweep_values import Problems, section_parameter

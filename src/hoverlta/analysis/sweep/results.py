@@ -34,7 +34,8 @@ __all__ = ["SweepResults", "numeric_column"]
 
 def _bundled_display_units(sweep: dict) -> str | None:
     """Display units of a sweep's bundled base vehicles (files without the metadata)."""
-    from hoverlta.model.loader import BUNDLED, load_vehicle
+    from hoverlta.model.catalogue import BUNDLED
+    from hoverlta.model.loader import load_vehicle
 
     names = sweep.get("base") or []
     if not names or not all(isinstance(n, str) and n in BUNDLED for n in names):
