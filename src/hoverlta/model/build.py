@@ -7,6 +7,7 @@ import math
 
 from hoverlta.core.atmosphere import isa_density
 from hoverlta.core.constants import G0
+from hoverlta.model.bounds import vehicle_bounds
 from hoverlta.model.errors import FieldProblem, VehicleError
 from hoverlta.model.schema import VehicleFile
 from hoverlta.model.vehicle import (
@@ -54,7 +55,7 @@ def _rotors(f: VehicleFile) -> tuple[Rotor, ...]:
     return tuple(out)
 
 
-def _cross_checks(f: VehicleFile, source: str | None) -> None:
+def _cross_checks(f: VehicleFile, v: Vehicle, source: str | None) -> None:
     problems: list[FieldProblem] = []
     names = [r.name for r in f.rotors]
     for i, name in enumerate(names):
@@ -89,100 +90,26 @@ def _cross_checks(f: VehicleFile, source: str | None) -> None:
         problems.append(
             FieldProblem("added_mass", "hull shape 'custom' needs M_Ax, M_Ay, M_Az and I_A")
         )
-    problems += _physical_bounds(f)
+    problems += _gas_bounds(f, v)
+    # the bounds that relate fields, as every sweep variant is checked (hoverlta.model.bounds)
+    by_gas = f.buoyancy.buoyant_force is None
+    problems += [FieldProblem(c.path, c.message()) for c in
+                 vehicle_bounds(v, fields=False, archimedes=not by_gas)]  # fmt: skip
     if problems:
         raise VehicleError(problems, source)
 
 
-MIN_FILL = 0.1
-"""Smallest hull volume accepted, as a fraction of the cylinder around the hull [-]."""
-
-MAX_TIP_SPEED = 400.0
-"""Highest rotor tip speed ``Omega R`` accepted [m/s] (Mach 1.2 at sea level)."""
-
-
-def _m(x: float) -> str:
-    return f"{x:.4g} m"
-
-
-def _physical_bounds(f: VehicleFile) -> list[FieldProblem]:
-    """Values that can only be wrong, judged against the rest of the file (SI).
-
-    Every position lies within reach of the hull, the CB and a finned tail on
-    it, rotors no larger than the hull and with subsonic-ish tips, the hull's
-    volume inside its bounding cylinder, the buoyancy within Archimedes' limit
-    and radii of gyration within the hull's length (docs/vehicle-file.md, section 4).
-    """
+def _gas_bounds(f: VehicleFile, v: Vehicle) -> list[FieldProblem]:
+    """Bounds on the buoyancy given by gas volume and lift per volume (file fields only)."""
     out: list[FieldProblem] = []
-    h = f.hull
-    length, half = h.length, 0.5 * h.length
-    cylinder = 0.25 * math.pi * h.max_diameter**2 * h.length
-    if h.volume > cylinder * (1 + 1e-9):
-        out.append(FieldProblem("hull.volume", f"{h.volume:.4g} m^3 exceeds the cylinder around "
-                                f"the hull (pi/4 D_m^2 L = {cylinder:.4g} m^3); no hull holds "
-                                "more"))  # fmt: skip
-    elif h.volume < MIN_FILL * cylinder:
-        out.append(FieldProblem("hull.volume", f"{h.volume:.4g} m^3 is less than a tenth of the "
-                                f"cylinder around the hull ({cylinder:.4g} m^3; a spheroid fills "
-                                "2/3 of it)"))  # fmt: skip
-    a = f.atmosphere
-    rho = a.density if a.density is not None else float(isa_density(a.altitude))
-    b = f.buoyancy
-    if b.gas_volume is not None and b.gas_volume > h.volume * (1 + 1e-9):
+    b, volume, rho = f.buoyancy, v.hull.volume, v.rho
+    if b.gas_volume is not None and b.gas_volume > volume * (1 + 1e-9):
         out.append(FieldProblem("buoyancy.gas_volume", f"{b.gas_volume:.4g} m^3 exceeds the "
-                                f"volume of the hull holding it, {h.volume:.4g} m^3"))  # fmt: skip
+                                f"volume of the hull holding it, {volume:.4g} m^3"))  # fmt: skip
     if b.lift_per_volume is not None and b.lift_per_volume > rho * G0 * (1 + 1e-9):
         out.append(FieldProblem("buoyancy.lift_per_volume", f"{b.lift_per_volume:.4g} N/m^3 "
                                 f"exceeds the weight of the air per volume, rho g = "
                                 f"{rho * G0:.4g} N/m^3 (what a vacuum would lift)"))  # fmt: skip
-    force = b.buoyant_force if b.buoyant_force is not None else None
-    if force is not None and force > rho * G0 * h.volume * (1 + 1e-9):
-        out.append(FieldProblem("buoyancy.buoyant_force", f"{force:.4g} N exceeds the weight "
-                                f"of the air the hull displaces, rho g V = "
-                                f"{rho * G0 * h.volume:.4g} N (Archimedes)"))  # fmt: skip
-    if abs(b.Z_B) > length:
-        out.append(FieldProblem("buoyancy.Z_B", f"{_m(b.Z_B)}: the CB must lie within one hull "
-                                f"length ({_m(length)}) of the CG"))  # fmt: skip
-    if abs(b.X_B) > half:
-        out.append(FieldProblem("buoyancy.X_B", f"{_m(b.X_B)}: the CG must lie within the "
-                                f"hull's half length ({_m(half)}) of the CB, the hull's "
-                                "middle"))  # fmt: skip
-    t = f.tail
-    if t.fins is not None and abs(t.arm) > half:
-        out.append(FieldProblem("tail.arm", f"{_m(t.arm)} with [tail.fins]: the arm is measured "
-                                f"from the CB (the hull's middle) and the fins sit on the hull at "
-                                f"that station, so it must be at most the half length "
-                                f"{_m(half)}"))  # fmt: skip
-    elif abs(t.arm) > length:
-        out.append(FieldProblem("tail.arm", f"{_m(t.arm)}: the tail's added-mass centre must "
-                                f"lie within a hull length ({_m(length)}) of the CB"))  # fmt: skip
-    if t.fins is not None:
-        for name in ("root_chord", "tip_chord", "span"):
-            if getattr(t.fins, name) > length:
-                out.append(FieldProblem(f"tail.fins.{name}", f"{_m(getattr(t.fins, name))} "
-                                        f"exceeds the hull's length ({_m(length)})"))  # fmt: skip
-    mass = (f.mass.empty_mass if f.mass.empty_mass is not None else f.mass.empty_weight / G0)
-    mass += f.mass.payload
-    for name in ("I_xx", "I_yy", "I_zz"):
-        radius = math.sqrt(getattr(f.mass, name) / mass)
-        if radius > length:
-            out.append(FieldProblem(f"mass.{name}", f"radius of gyration sqrt(I/M) = "
-                                    f"{_m(radius)} exceeds the hull's length "
-                                    f"({_m(length)})"))  # fmt: skip
-    for i, r in enumerate(f.rotors):
-        for axis in ("x", "y", "z"):
-            if abs(getattr(r, axis)) > length:
-                out.append(FieldProblem(f"rotors[{i}].{axis}", f"{_m(getattr(r, axis))}: a hub "
-                                        f"must lie within one hull length ({_m(length)}) of the "
-                                        "CG"))  # fmt: skip
-        if r.diameter > length:
-            out.append(FieldProblem(f"rotors[{i}].diameter", f"{_m(r.diameter)} exceeds the "
-                                    f"hull's length ({_m(length)})"))  # fmt: skip
-        tip = r.rotor_speed * r.diameter / 2
-        if tip > MAX_TIP_SPEED:
-            out.append(FieldProblem(f"rotors[{i}].rotor_speed", f"tip speed Omega R = "
-                                    f"{tip:.4g} m/s exceeds {MAX_TIP_SPEED:g} m/s (Mach 1.2; "
-                                    "hover rotors run below 250 m/s)"))  # fmt: skip
     return out
 
 
@@ -202,7 +129,6 @@ def build_vehicle(f: VehicleFile, source: str | None = None) -> Vehicle:
         Cross-field problems (duplicate or overlapping rotors, mixings naming
         unknown rotors, a custom hull without added masses).
     """
-    _cross_checks(f, source)
     m = f.mass
     empty_mass = m.empty_mass if m.empty_mass is not None else m.empty_weight / G0
     b = f.buoyancy
@@ -219,7 +145,7 @@ def build_vehicle(f: VehicleFile, source: str | None = None) -> Vehicle:
         )
         for x in f.mixings
     )
-    return Vehicle(
+    vehicle = Vehicle(
         name=f.vehicle.name,
         description=f.vehicle.description,
         notes=tuple(f.vehicle.notes),
@@ -243,3 +169,5 @@ def build_vehicle(f: VehicleFile, source: str | None = None) -> Vehicle:
         display_units=f.vehicle.units,
         g=G0,
     )
+    _cross_checks(f, vehicle, source)
+    return vehicle

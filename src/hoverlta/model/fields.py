@@ -8,8 +8,11 @@ error names the field path and the reason.
 from __future__ import annotations
 
 import math
-from typing import Annotated
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Annotated, get_args
 
+import numpy as np
 from pydantic import BeforeValidator, ConfigDict
 
 from hoverlta.model.units import mass_or_weight_to_kg, to_si
@@ -58,14 +61,6 @@ def si_mass_or_weight(value: object, g: float) -> float:
         raise ValueError(f"cannot read {shown(value)} as a mass or a weight: too large") from None
 
 
-def _check_sign(x: float, sign: str | None) -> float:
-    if sign == "positive" and not x > 0:
-        raise ValueError(f"must be greater than zero, got {x:g} (SI)")
-    if sign == "nonnegative" and not x >= 0:
-        raise ValueError(f"must not be negative, got {x:g} (SI)")
-    return x
-
-
 _SI_UNIT = {"length": "m", "volume": "m^3", "mass": "kg", "force": "N", "inertia": "kg*m^2",
             "density": "kg/m^3", "angle": "deg", "angular_velocity": "rad/s", "power": "W",
             "per_angle": "1/rad", "specific_lift": "N/m^3"}  # fmt: skip
@@ -76,16 +71,103 @@ def _shown_si(x: float, kind: str) -> str:
     return f"{math.degrees(x) if kind == 'angle' else x:.4g} {_SI_UNIT.get(kind, '')}".strip()
 
 
-def _check_bounds(x: float, kind: str, lower: float | None, upper: float | None, why: str) -> float:
-    """Refuse a value beyond its physical bounds (SI), naming the bound and the reason."""
-    because = f" ({why})" if why else ""
-    if lower is not None and x < lower:
-        raise ValueError(f"must be at least {_shown_si(lower, kind)}{because}, got "
-                         f"{_shown_si(x, kind)}")  # fmt: skip
-    if upper is not None and x > upper:
-        raise ValueError(f"must be at most {_shown_si(upper, kind)}{because}, got "
-                         f"{_shown_si(x, kind)}")  # fmt: skip
-    return x
+@dataclass(frozen=True)
+class Limits:
+    """The sign and the physical bounds of a file field, checked on its SI value.
+
+    One rule for both uses: :meth:`check` refuses one value as the vehicle file
+    does (its message), :meth:`outside` flags the values of a batch (sweep
+    variants, :mod:`hoverlta.model.bounds`) with each rule's text: the message
+    without ``", got <value>"``. A field type made by :func:`quantity`
+    or :func:`number` carries its ``Limits`` as ``Annotated`` metadata.
+
+    Attributes
+    ----------
+    kind : str
+        A unit kind of :data:`hoverlta.model.units.KINDS`, or ``"number"`` (dimensionless).
+    sign : {None, "positive", "nonnegative"}
+    lower, upper : float or None
+        Physical bounds [SI unit of ``kind``]; beyond them a value can only be wrong.
+    why : str
+        The reason for the bounds, for the message.
+    """
+
+    kind: str
+    sign: str | None = None
+    lower: float | None = None
+    upper: float | None = None
+    why: str = ""
+
+    def _rules(self) -> list[tuple[str, Callable, Callable]]:
+        """(rule text, test of the values that break it, the value as the message shows
+        it), in the order they are checked."""
+        def plain(x):
+            return f"{x:g}"
+
+        def si(x):
+            return f"{x:g} (SI)"
+
+        def shown_si(x):
+            return _shown_si(x, self.kind)
+
+        out: list[tuple[str, Callable, Callable]] = []
+        if self.sign == "positive":
+            out.append(("must be greater than zero", lambda x: ~(x > 0), si))
+        if self.sign == "nonnegative":
+            out.append(("must not be negative", lambda x: ~(x >= 0), si))
+        lo, hi, because = self.lower, self.upper, f" ({self.why})" if self.why else ""
+        if self.kind == "number":
+            if hi is not None:
+                out.append((f"must not exceed {hi:g}{because}", lambda x: x > hi, plain))
+            return out
+        if lo is not None:
+            out.append((f"must be at least {_shown_si(lo, self.kind)}{because}",
+                        lambda x: x < lo, shown_si))  # fmt: skip
+        if hi is not None:
+            out.append((f"must be at most {_shown_si(hi, self.kind)}{because}",
+                        lambda x: x > hi, shown_si))  # fmt: skip
+        return out
+
+    def problem(self, x: float) -> str | None:
+        """Why the SI value ``x`` is refused (the vehicle file's message), or None."""
+        for text, broken, value in self._rules():
+            if broken(np.float64(x)):
+                return f"{text}, got {value(x)}"
+        return None
+
+    def check(self, x: float) -> float:
+        """``x`` if it is within the limits, else ValueError with :meth:`problem`."""
+        why = self.problem(x)
+        if why is not None:
+            raise ValueError(why)
+        return x
+
+    def outside(self, x: np.ndarray) -> list[tuple[str, np.ndarray]]:
+        """The rules a batch of SI values breaks: ``(rule, where)`` per rule, in order.
+
+        ``where`` is a bool array of the shape of ``x``, True where ``x`` breaks
+        that rule and no earlier one; rules nobody breaks are left out.
+        """
+        x = np.asarray(x, dtype=float)
+        out, seen = [], np.zeros(x.shape, dtype=bool)
+        for text, broken, _ in self._rules():
+            bad = np.asarray(broken(x)) & ~seen
+            if np.any(bad):
+                out.append((text, bad))
+                seen |= bad
+        return out
+
+
+def limits_of(annotation: object) -> Limits | None:
+    """The :class:`Limits` of a field type (``Annotated``, or ``Annotated | None``), or None."""
+    for m in getattr(annotation, "__metadata__", ()):
+        if isinstance(m, Limits):
+            return m
+    for arg in get_args(annotation):
+        found = limits_of(arg) if arg is not type(None) else None
+        if found is not None:
+            return found
+    return None
 
 
 def quantity(
@@ -108,18 +190,25 @@ def quantity(
         value can only be wrong.
     why : str
         The reason for the bounds, for the message.
+
+    Returns
+    -------
+    typing.Annotated
+        ``float`` with the converter and its :class:`Limits` as metadata.
     """
+    limits = Limits(kind, sign, lower, upper, why)
 
     def convert(value: object) -> float:
-        x = _check_sign(si_value(value, kind), sign)
-        return _check_bounds(x, kind, lower, upper, why)
+        return limits.check(si_value(value, kind))
 
-    return Annotated[float, BeforeValidator(convert)]
+    return Annotated[float, BeforeValidator(convert), limits]
 
 
 def number(sign: str | None = None, upper: float | None = None, why: str = ""):
     """An annotated plain number (dimensionless), finite, with a sign constraint and an
-    optional upper bound (``why``: its reason, for the message)."""
+    optional upper bound (``why``: its reason, for the message); its :class:`Limits` as
+    metadata."""
+    limits = Limits("number", sign, None, upper, why)
 
     def convert(value: object) -> float:
         if isinstance(value, bool) or not isinstance(value, int | float):
@@ -128,13 +217,9 @@ def number(sign: str | None = None, upper: float | None = None, why: str = ""):
         x = float(value)
         if not math.isfinite(x):
             raise ValueError(f"value must be finite, got {value!r}")
-        x = _check_sign(x, sign)
-        if upper is not None and x > upper:
-            because = f" ({why})" if why else ""
-            raise ValueError(f"must not exceed {upper:g}{because}, got {x:g}")
-        return x
+        return limits.check(x)
 
-    return Annotated[float, BeforeValidator(convert)]
+    return Annotated[float, BeforeValidator(convert), limits]
 
 
 def count(minimum: int = 1, maximum: int | None = None, why: str = ""):

@@ -26,6 +26,7 @@ from hoverlta.model.fields import (
     Inertia,
     Length,
     LiftSlope,
+    Limits,
     NonNegativeForce,
     NonNegativeInertia,
     NonNegativeLength,
@@ -60,14 +61,14 @@ def _altitude(value: object) -> float:
 Altitude = Annotated[float, BeforeValidator(_altitude)]
 
 
+_PAYLOAD = Limits("mass", "nonnegative")
+
+
 def _payload(value: object) -> float:
-    kg = si_mass_or_weight(value, G0)
-    if kg < 0:
-        raise ValueError("payload must not be negative")
-    return kg
+    return _PAYLOAD.check(si_mass_or_weight(value, G0))
 
 
-PayloadMass = Annotated[float, BeforeValidator(_payload)]
+PayloadMass = Annotated[float, BeforeValidator(_payload), _PAYLOAD]
 
 
 class VehicleSection(BaseModel):
