@@ -26,6 +26,7 @@ from hoverlta.core.linear_model import (
     rotor_controls,
     rotor_damping,
 )
+from hoverlta.core.mass_matrix import mass_matrix
 from hoverlta.core.mass_properties import MassProperties, mass_properties
 from hoverlta.core.mixing import mixing_sensitivity, standard_mixings
 from hoverlta.core.modes import ModalProperties, modal_properties
@@ -223,12 +224,18 @@ def evaluate(a: VehicleArrays, in_plane: bool = False) -> BatchResult:
         A rotor that cannot be trimmed (the message names the thrust). Use the
         sweep engine for batches where some variants may fail.
     """
-    props = mass_properties(
-        mass=a.mass, empty_mass=a.empty_mass, buoyancy=a.buoyancy, I_xx=a.I_xx, I_yy=a.I_yy,
-        I_zz=a.I_zz, I_xz=a.I_xz, r_B=a.r_B, hull_added_mass=a.hull_added_mass,
-        hull_added_inertia=a.hull_added_inertia, r_T=a.r_T, tail_added_mass=a.tail_added_mass,
-        tail_added_inertia=a.tail_added_inertia, g=a.g, dc_convention=a.dc_convention,
+    inputs = dict(
+        mass=a.mass, I_xx=a.I_xx, I_yy=a.I_yy, I_zz=a.I_zz, I_xz=a.I_xz, r_B=a.r_B,
+        hull_added_mass=a.hull_added_mass, hull_added_inertia=a.hull_added_inertia, r_T=a.r_T,
+        tail_added_mass=a.tail_added_mass, tail_added_inertia=a.tail_added_inertia,
     )  # fmt: skip
+    props = mass_properties(**inputs, empty_mass=a.empty_mass, buoyancy=a.buoyancy, g=a.g,
+                            dc_convention=a.dc_convention)  # fmt: skip
+    m6 = mass_matrix(**inputs)
+    transform = props.dc_transform
+    inertia_dc = np.zeros(props.I_xx_DC.shape + (3, 3))
+    inertia_dc[..., 0, 0], inertia_dc[..., 1, 1] = props.I_xx_DC, props.I_yy_DC
+    inertia_dc[..., 2, 2] = props.I_zz_DC
     load = a.mass * a.g - a.buoyancy
     x = np.where(a.active, a.x, 0.0)
     y = np.where(a.active, a.y, 0.0)
@@ -244,22 +251,14 @@ def evaluate(a: VehicleArrays, in_plane: bool = False) -> BatchResult:
     k_cg = restoring_stiffness(props.Z_A, props.buoyancy, a.r_B)
     g_cg = rotor_controls(terms)
     paper = hover_model(
-        props.mass_matrix,
-        props.dc.transform,
-        k_cg,
-        rotor_damping(terms),
-        g_cg,
-        paper=True,
-        inertia_dc=props.dc.inertia,
+        m6, transform, k_cg, rotor_damping(terms), g_cg, paper=True, inertia_dc=inertia_dc
     )
-    coupled = hover_model(
-        props.mass_matrix, props.dc.transform, k_cg, rotor_damping(terms, in_plane=in_plane), g_cg
-    )
+    coupled = hover_model(m6, transform, k_cg, rotor_damping(terms, in_plane=in_plane), g_cg)
     a_lon, _ = paper.longitudinal
     a_lat, _ = paper.lateral
     eig_lon = eigvals_batched(a_lon)
     eig_lat = eigvals_batched(a_lat)
-    xi = x + props.dc.X_DC[:, None]
+    xi = x + props.X_DC[:, None]
     weights, available = standard_mixings(paper.B, y, xi, a.active)
     sens = mixing_sensitivity(paper.B, weights)
     area = np.pi * a.radius**2

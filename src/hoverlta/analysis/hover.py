@@ -290,7 +290,7 @@ class HoverAnalysis:
     def to_dict(self) -> dict:
         """The JSON output contract of ``hoverlta analyze --format json`` (SI, rad)."""
         p = self.batch.props
-        dc = p.dc
+        dc = p
         lon_dc = dc.longitudinal_position[0].tolist()
         lat_dc = dc.lateral_position[0].tolist()
         ic_modes = self.instant_centers_from_modes()

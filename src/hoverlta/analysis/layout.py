@@ -259,7 +259,7 @@ def _length(x: float, v: Vehicle) -> str:
 
 def _center_points(analysis: HoverAnalysis) -> tuple[tuple[CenterPoint, ...], list[str]]:
     v = analysis.vehicle
-    dc = analysis.batch.props.dc
+    dc = analysis.batch.props
     lon = np.asarray(dc.longitudinal_position[0], dtype=float)
     lat = np.asarray(dc.lateral_position[0], dtype=float)
     pts = [

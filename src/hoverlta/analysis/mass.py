@@ -9,6 +9,7 @@ import numpy as np
 from hoverlta.analysis.added_mass import AddedMasses, added_masses
 from hoverlta.analysis.rows import Row, finite_or_none, rows_to_dict
 from hoverlta.core.dynamic_center import transformed_mass_matrix
+from hoverlta.core.mass_matrix import mass_matrix
 from hoverlta.core.mass_properties import MassProperties, mass_properties
 from hoverlta.model.vehicle import Vehicle
 
@@ -128,9 +129,22 @@ class MassResult:
     props: MassProperties
 
     @property
+    def mass_matrix(self) -> np.ndarray:
+        """The 6x6 rigid plus added mass matrix about the CG [kg, kg m, kg m^2]."""
+        v, a = self.vehicle, self.added
+        return mass_matrix(
+            mass=v.mass, I_xx=v.I_xx, I_yy=v.I_yy, I_zz=v.I_zz, I_xz=v.I_xz, r_B=v.r_B,
+            hull_added_mass=a.hull_translational, hull_added_inertia=a.hull_rotational,
+            r_T=v.r_T, tail_added_mass=a.tail_translational,
+            tail_added_inertia=a.tail_rotational,
+        )  # fmt: skip
+
+    @property
     def max_residual_coupling(self) -> float:
-        """Largest translation-rotation coupling left in DC coordinates [kg m]."""
-        dc_matrix = transformed_mass_matrix(self.props.mass_matrix, self.props.dc.transform)
+        """Largest translation-rotation coupling left in DC coordinates [kg m]: the
+        general 6x6 matrix transformed with the closed-form DCs (a check; 0 to rounding
+        for the consistent convention, the coupling the paper's placement leaves otherwise)."""
+        dc_matrix = transformed_mass_matrix(self.mass_matrix, self.props.dc_transform)
         return float(np.max(np.abs(dc_matrix[..., :3, 3:])))
 
     def warnings(self) -> list[str]:
@@ -141,12 +155,12 @@ class MassResult:
     @property
     def longitudinal_ic_height(self) -> float:
         """Longitudinal instant center above the CG [m]."""
-        return float(self.props.dc.Z_DC + self.props.Z_IC)
+        return float(self.props.Z_DC + self.props.Z_IC)
 
     @property
     def lateral_ic_height(self) -> float:
         """Lateral instant center above the CG [m]."""
-        return float(self.props.dc.Z_DC_lateral + self.props.Z_IC_lateral)
+        return float(self.props.Z_DC_lateral + self.props.Z_IC_lateral)
 
     def sections(self) -> dict[str, list[Row]]:
         """The result as titled groups of rows (tables and JSON); a row without a value
@@ -167,7 +181,7 @@ class MassResult:
 
     def _sections(self) -> dict[str, list[Row]]:
         v, a, p = self.vehicle, self.added, self.props
-        dc = p.dc
+        dc = p
         hull_top = v.Z_B + v.hull.max_diameter / 2
         return {
             "totals": [
@@ -281,13 +295,13 @@ class MassResult:
         out["given"] = {
             r.key: r.given for rows in self.sections().values() for r in rows if r.given is not None
         }
-        dc = self.props.dc
+        dc = self.props
         out["dynamic_center_position"] = {
             "longitudinal": dc.longitudinal_position.tolist(),
             "lateral": dc.lateral_position.tolist(),
             "frame": "body axes from the CG (x forward, y right, z down) [m]",
         }
-        out["mass_matrix"] = self.props.mass_matrix.tolist()
+        out["mass_matrix"] = self.mass_matrix.tolist()
         out["warnings"] = self.warnings()
         out["undefined"] = {  # JSON path -> why its value is null
             f"{name}.{r.key}": r.note

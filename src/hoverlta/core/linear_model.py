@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from hoverlta.core.dynamic_center import dc_coordinates
 from hoverlta.core.restoring import moments_about_dc
 
 #: 8-state coupled model (DC coordinates)
@@ -174,13 +175,6 @@ class HoverModel:
         return (self.A[..., LAT_IDX, :][..., :, LAT_IDX], self.B[..., LAT_IDX, :])
 
 
-def _p_inverse(transform: NDArray) -> NDArray:
-    batch = transform.shape[:-2]
-    p_inv = np.broadcast_to(np.eye(6), batch + (6, 6)).copy()
-    p_inv[..., :3, 3:] = -transform
-    return p_inv
-
-
 def hover_model(
     mass_matrix: NDArray,
     transform: NDArray,
@@ -197,7 +191,7 @@ def hover_model(
     mass_matrix : numpy.ndarray, shape (..., 6, 6)
         Mass matrix about the CG.
     transform : numpy.ndarray, shape (..., 3, 3)
-        DC transform ``T`` (:func:`hoverlta.core.dynamic_center.dynamic_center`).
+        DC transform ``T`` (:attr:`hoverlta.core.mass_properties.MassProperties.dc_transform`).
     stiffness_cg : numpy.ndarray, shape (..., 6, 3)
         ``d[F; G]/d[phi, theta, psi]`` about the CG.
     damping_cg : numpy.ndarray, shape (..., 6, 6)
@@ -210,16 +204,15 @@ def hover_model(
         longitudinal/lateral cross terms: use :attr:`HoverModel.longitudinal`
         and :attr:`HoverModel.lateral`, whose cross terms are then zeroed).
     inertia_dc : numpy.ndarray, shape (..., 3, 3), optional
-        Inertia about the DCs to use in the paper's model (the
-        :class:`~hoverlta.core.dynamic_center.DynamicCenter` ``inertia``, which
-        for a DC placed with the empty vehicle is the paper's
-        ``I' - M' Z_DC^2 - ...``); default: from the transformed mass matrix.
+        Inertia about the DCs to use in the paper's model (for a DC placed
+        with the empty vehicle the paper's ``I' - M' Z_DC^2 - ...``); default:
+        from the transformed mass matrix.
 
     Returns
     -------
     HoverModel
     """
-    p_inv = _p_inverse(transform)
+    p_inv = dc_coordinates(transform)
     p_inv_t = np.swapaxes(p_inv, -1, -2)
     m_dc = p_inv_t @ mass_matrix @ p_inv
     if paper:

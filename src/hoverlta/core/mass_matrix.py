@@ -110,3 +110,49 @@ def rigid_body_matrix(mass: ArrayLike, I_xx, I_yy, I_zz, I_xz) -> NDArray[np.flo
     out[..., 3, 3], out[..., 4, 4], out[..., 5, 5] = ixx, iyy, izz
     out[..., 3, 5] = out[..., 5, 3] = -ixz
     return out
+
+
+def mass_matrix(
+    *,
+    mass: ArrayLike,
+    I_xx: ArrayLike,
+    I_yy: ArrayLike,
+    I_zz: ArrayLike,
+    I_xz: ArrayLike,
+    r_B: ArrayLike,
+    hull_added_mass: ArrayLike,
+    hull_added_inertia: ArrayLike,
+    r_T: ArrayLike,
+    tail_added_mass: ArrayLike,
+    tail_added_inertia: ArrayLike,
+) -> NDArray[np.float64]:
+    """The 6x6 rigid plus added mass matrix about the CG (paper Eq. 3, general form).
+
+    The rigid body (:func:`rigid_body_matrix`) plus the hull's added masses at
+    ``r_B`` and the tail's at ``r_T`` (:func:`added_mass_at`). The coupled model
+    is built on it; :func:`hoverlta.core.mass_properties.mass_properties` gives its
+    entries (and the dynamic centers) in closed form.
+
+    Parameters
+    ----------
+    mass : array_like
+        Total mass with payload [kg].
+    I_xx, I_yy, I_zz, I_xz : array_like
+        Rigid-body inertias about the CG [kg m^2].
+    r_B, r_T : array_like, shape (..., 3)
+        CB and tail added-mass centre from the CG, body axes [m].
+    hull_added_mass, tail_added_mass : array_like, shape (..., 3)
+        Added masses along x, y, z [kg].
+    hull_added_inertia, tail_added_inertia : array_like, shape (..., 3)
+        Added inertias in roll, pitch, yaw about the element's centre [kg m^2].
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 6, 6)
+        [kg, kg m, kg m^2].
+    """
+    return (
+        rigid_body_matrix(mass, I_xx, I_yy, I_zz, I_xz)
+        + added_mass_at(r_B, hull_added_mass, hull_added_inertia)
+        + added_mass_at(r_T, tail_added_mass, tail_added_inertia)
+    )

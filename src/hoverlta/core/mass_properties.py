@@ -1,10 +1,30 @@
-"""Mass properties of a hovering airship: totals, primed masses, DC, springs.
+"""Mass properties of a hovering airship: primed masses, dynamic centers, springs.
 
-Assembles the 6x6 mass matrix from the rigid body, the hull's added mass at the
-centre of buoyancy and the tail's added mass at its centre (paper Eq. 3), places
-the dynamic centers (Eqs. 4-6), and derives the attitude spring constants, the
-undamped pitch and roll frequencies and the instant centers of the two
-oscillatory modes (text after Eq. 9; model-notes "Attitude springs").
+The one implementation of paper Eqs. 3-6 for any number of vehicles at once
+(``docs/mass-properties.md``). The rigid body carries the mass ``M`` and the
+inertias about the CG; the hull's added masses act at the CB ``r_B`` and the
+tail's at its centre ``r_T``, both in the plane of symmetry (``y = 0``). The
+6x6 mass matrix about the CG (:func:`hoverlta.core.mass_matrix.mass_matrix`)
+then has a diagonal translational block ``M'_x, M'_y, M'_z``, four
+translation-rotation couplings and one product of inertia, so the
+dynamic-center (DC) transform ``T = M_t^-1 C`` has four entries and the
+inertias about the DCs are closed forms:
+
+    M'_x = M + M_Ax (+ tail),   C_uq = sum m_x z,   C_vp = -sum m_y z,
+    C_vr = sum m_y x,           C_wq = -sum m_z x   (sums over hull and tail),
+    X_DC = C_wq / P_z,  Z_DC = -C_uq / P_x,  X*_DC = -C_vr / P_y,  Z*_DC = C_vp / P_y,
+    J_DC = J - T^T C - C^T T + T^T M_t T   (the parallel-axis transfer),
+
+with ``P = M'`` for the consistent convention and ``P = M_empty + M_A`` for the
+``"paper"`` one (the DC placed with the empty vehicle). The attitude springs
+about the DCs include the pendulum term of the resultant aerodynamic force
+``Z_A = F_B - M g`` (model-notes "Attitude springs"); the undamped pitch and
+roll frequencies and the closed-form instant centers follow.
+
+Arrays broadcast: per-vehicle inputs of any batch shape ``S``, 3-vectors
+``S + (3,)``; every result has shape ``S``. The general 6x6 formulation
+(:mod:`hoverlta.core.dynamic_center`) is what the coupled model uses and what
+the tests compare these closed forms with.
 """
 
 from __future__ import annotations
@@ -15,128 +35,95 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hoverlta.core.constants import G0
-from hoverlta.core.dynamic_center import DynamicCenter, dynamic_center
-from hoverlta.core.mass_matrix import added_mass_at, rigid_body_matrix
-from hoverlta.core.restoring import moments_about_dc, restoring_stiffness
+
+__all__ = ["DC_CONVENTIONS", "MassProperties", "mass_properties"]
 
 DC_CONVENTIONS = ("consistent", "paper")
+
+FloatArray = NDArray[np.float64]
 
 
 @dataclass(frozen=True)
 class MassProperties:
-    """Mass properties about the CG and the dynamic centers (SI).
+    """Mass properties about the CG and the dynamic centers (SI), batch shape ``S``.
 
     Attributes
     ----------
-    mass : numpy.ndarray
-        Total mass ``M`` with payload [kg].
-    buoyancy : numpy.ndarray
-        Buoyant force ``F_B`` [N].
     g : float
         Gravity [m/s^2].
-    mass_matrix : numpy.ndarray, shape (..., 6, 6)
-        Rigid plus added mass about the CG [kg, kg m, kg m^2].
-    dc : DynamicCenter
-        Dynamic-center transformation.
-    stiffness_dc : numpy.ndarray, shape (..., 6, 3)
-        ``d[X, Y, Z, L_DC, M_DC, N_DC]/d[phi, theta, psi]`` [N/rad, N m/rad].
+    mass, buoyancy : numpy.ndarray
+        Total mass ``M`` with payload [kg] and buoyant force ``F_B`` [N].
+    M_x, M_y, M_z : numpy.ndarray
+        ``M'_x = M + M_Ax``, ``M'_y = M + M_Ay + M_AT``, ``M'_z = M + M_Az + M_AT`` [kg].
+    I_xx, I_yy, I_zz, I_xz : numpy.ndarray
+        Inertias about the CG with the added inertias and the added masses'
+        transfer terms (``I'_yy = I_yy + I_A + M_Ax Z_B^2 + M_AT l_T^2 ...``) [kg m^2].
+    X_DC, Z_DC : numpy.ndarray
+        Longitudinal DC aft of and above the CG [m] (paper Eq. 4).
+    X_DC_lateral, Z_DC_lateral : numpy.ndarray
+        Lateral-directional DC aft of and above the CG, the paper's
+        ``X*_DC``, ``Z*_DC`` [m] (Eq. 5).
+    I_xx_DC, I_zz_DC, I_xz_DC : numpy.ndarray
+        Roll, yaw and product of inertia about the lateral DC [kg m^2].
+    I_yy_DC : numpy.ndarray
+        Pitch inertia about the longitudinal DC [kg m^2].
+    pitch_stiffness : numpy.ndarray
+        ``-dM/dtheta`` about the DC, ``F_B Z_B - Z_A Z_DC`` [N m/rad].
+    roll_stiffness : numpy.ndarray
+        ``-dL/dphi`` about the DC, ``F_B (Z_B - Z*_DC) + M g Z*_DC`` [N m/rad].
+    yaw_roll_stiffness : numpy.ndarray
+        ``-dN/dphi`` about the lateral DC, ``Z_A X*_DC - F_B X_B`` [N m/rad]: the
+        side force of the tilted resultant at the CG's station yaws a vehicle
+        whose DC is aft of the CG (the paper's Eq. 9 omits it).
     """
 
-    mass: NDArray[np.float64]
-    buoyancy: NDArray[np.float64]
     g: float
-    mass_matrix: NDArray[np.float64]
-    dc: DynamicCenter
-    stiffness_dc: NDArray[np.float64]
+    mass: FloatArray
+    buoyancy: FloatArray
+    M_x: FloatArray
+    M_y: FloatArray
+    M_z: FloatArray
+    I_xx: FloatArray
+    I_yy: FloatArray
+    I_zz: FloatArray
+    I_xz: FloatArray
+    X_DC: FloatArray
+    Z_DC: FloatArray
+    X_DC_lateral: FloatArray
+    Z_DC_lateral: FloatArray
+    I_xx_DC: FloatArray
+    I_yy_DC: FloatArray
+    I_zz_DC: FloatArray
+    I_xz_DC: FloatArray
+    pitch_stiffness: FloatArray
+    roll_stiffness: FloatArray
+    yaw_roll_stiffness: FloatArray
 
     @property
-    def weight(self) -> NDArray[np.float64]:
+    def weight(self) -> FloatArray:
         """``M g`` [N]."""
         return self.mass * self.g
 
     @property
-    def beta(self) -> NDArray[np.float64]:
+    def beta(self) -> FloatArray:
         """Buoyancy ratio ``F_B / (M g)`` [-]."""
         return self.buoyancy / self.weight
 
     @property
-    def Z_A(self) -> NDArray[np.float64]:
-        """Resultant aerodynamic force in trim, ``F_B - M g`` [N]."""
+    def Z_A(self) -> FloatArray:
+        """Resultant aerodynamic force in trim, ``F_B - M g`` [N] (minus the rotor load)."""
         return self.buoyancy - self.weight
 
     @property
-    def M_x(self) -> NDArray[np.float64]:
-        """``M'_x = M + M_Ax`` [kg]."""
-        return self.mass_matrix[..., 0, 0]
-
-    @property
-    def M_y(self) -> NDArray[np.float64]:
-        """``M'_y = M + M_Ay + M_AT`` [kg]."""
-        return self.mass_matrix[..., 1, 1]
-
-    @property
-    def M_z(self) -> NDArray[np.float64]:
-        """``M'_z = M + M_Az + M_AT`` [kg]."""
-        return self.mass_matrix[..., 2, 2]
-
-    @property
-    def I_xx(self) -> NDArray[np.float64]:
-        """``I'_xx`` about the CG, with added inertia [kg m^2]."""
-        return self.mass_matrix[..., 3, 3]
-
-    @property
-    def I_yy(self) -> NDArray[np.float64]:
-        """``I'_yy`` about the CG, with added inertia [kg m^2]."""
-        return self.mass_matrix[..., 4, 4]
-
-    @property
-    def I_zz(self) -> NDArray[np.float64]:
-        """``I'_zz`` about the CG, with added inertia [kg m^2]."""
-        return self.mass_matrix[..., 5, 5]
-
-    @property
-    def I_xz(self) -> NDArray[np.float64]:
-        """``I'_xz`` about the CG [kg m^2]."""
-        return -self.mass_matrix[..., 3, 5]
-
-    @property
-    def I_xx_DC(self) -> NDArray[np.float64]:
-        """``I'_xxDC`` [kg m^2]."""
-        return self.dc.inertia[..., 0, 0]
-
-    @property
-    def I_yy_DC(self) -> NDArray[np.float64]:
-        """``I'_yyDC`` [kg m^2]."""
-        return self.dc.inertia[..., 1, 1]
-
-    @property
-    def I_zz_DC(self) -> NDArray[np.float64]:
-        """``I'_zzDC`` [kg m^2]."""
-        return self.dc.inertia[..., 2, 2]
-
-    @property
-    def I_xz_DC(self) -> NDArray[np.float64]:
-        """``I'_xzDC`` [kg m^2]."""
-        return -self.dc.inertia[..., 0, 2]
-
-    @property
-    def pitch_stiffness(self) -> NDArray[np.float64]:
-        """``-dM/dtheta|DC = F_B Z_B - Z_A Z_DC`` [N m/rad]."""
-        return -self.stiffness_dc[..., 4, 1]
-
-    @property
-    def roll_stiffness(self) -> NDArray[np.float64]:
-        """``-dL/dphi|DC = F_B (Z_B - Z*_DC) + M g Z*_DC`` [N m/rad]."""
-        return -self.stiffness_dc[..., 3, 0]
-
-    @property
-    def omega_theta(self) -> NDArray[np.float64]:
-        """Undamped pitch frequency, ``sqrt(-dM/dtheta|DC / I'_yyDC)`` [rad/s]."""
+    def omega_theta(self) -> FloatArray:
+        """Undamped pitch frequency, ``sqrt(-dM/dtheta|DC / I'_yyDC)`` [rad/s]; NaN when
+        the spring is negative (statically unstable)."""
         return _sqrt_or_nan(self.pitch_stiffness / self.I_yy_DC)
 
     @property
-    def omega_phi(self) -> NDArray[np.float64]:
-        """Undamped roll frequency, ``sqrt(-dL/dphi|DC / I'_xxDC)`` [rad/s]."""
+    def omega_phi(self) -> FloatArray:
+        """Undamped roll frequency, ``sqrt(-dL/dphi|DC / I'_xxDC)`` [rad/s]; NaN when
+        the spring is negative."""
         return _sqrt_or_nan(self.roll_stiffness / self.I_xx_DC)
 
     @property
@@ -145,20 +132,45 @@ class MassProperties:
         return (self.pitch_stiffness > 0) & (self.roll_stiffness > 0)
 
     @property
-    def Z_IC(self) -> NDArray[np.float64]:
+    def Z_IC(self) -> FloatArray:
         """Longitudinal instant center above the longitudinal DC,
         ``-Z_A / (M'_x omega_theta^2)`` [m]; NaN (undefined) without a pitch
         frequency, e.g. the CB at the CG."""
         return _instant_center(self.Z_A, self.M_x, self.omega_theta)
 
     @property
-    def Z_IC_lateral(self) -> NDArray[np.float64]:
+    def Z_IC_lateral(self) -> FloatArray:
         """Lateral instant center above the lateral DC, ``-Z_A / (M'_y omega_phi^2)`` [m];
         NaN (undefined) without a roll frequency."""
         return _instant_center(self.Z_A, self.M_y, self.omega_phi)
 
+    @property
+    def longitudinal_position(self) -> FloatArray:
+        """Body-axis position of the longitudinal DC from the CG [m], shape ``S + (3,)``."""
+        return np.stack(np.broadcast_arrays(-self.X_DC, 0.0, -self.Z_DC), axis=-1)
 
-def _instant_center(Z_A: NDArray, mass: NDArray, omega: NDArray) -> NDArray[np.float64]:
+    @property
+    def lateral_position(self) -> FloatArray:
+        """Body-axis position of the lateral DC from the CG [m], shape ``S + (3,)``."""
+        return np.stack(np.broadcast_arrays(-self.X_DC_lateral, 0.0, -self.Z_DC_lateral), axis=-1)
+
+    @property
+    def dc_transform(self) -> FloatArray:
+        """The DC transform ``T`` of ``v_DC = v + T omega`` [m], shape ``S + (3, 3)``.
+
+        Rows u, v, w; columns p, q, r: ``T_uq = -Z_DC``, ``T_vp = Z*_DC``,
+        ``T_vr = -X*_DC``, ``T_wq = X_DC``, the others zero.
+        """
+        shape = np.broadcast_shapes(self.X_DC.shape, self.Z_DC_lateral.shape)
+        t = np.zeros(shape + (3, 3))
+        t[..., 0, 1] = -self.Z_DC
+        t[..., 1, 0] = self.Z_DC_lateral
+        t[..., 1, 2] = -self.X_DC_lateral
+        t[..., 2, 1] = self.X_DC
+        return t
+
+
+def _instant_center(Z_A: NDArray, mass: NDArray, omega: NDArray) -> FloatArray:
     """``-Z_A / (M' omega^2)`` [m], NaN where ``omega`` is zero or undefined (no warning).
 
     With no resultant force (``Z_A = 0``) and a frequency the IC is at the DC (0).
@@ -169,15 +181,18 @@ def _instant_center(Z_A: NDArray, mass: NDArray, omega: NDArray) -> NDArray[np.f
     return np.where(defined, -np.asarray(Z_A, dtype=float) / safe, np.nan)
 
 
-def _sqrt_or_nan(x: NDArray) -> NDArray[np.float64]:
+def _sqrt_or_nan(x: NDArray) -> FloatArray:
     """Square root of a spring over an inertia; NaN (no frequency) when the spring is
     negative (statically unstable), without a floating-point warning."""
     x = np.asarray(x, dtype=float)
     return np.sqrt(np.where(x >= 0, x, np.nan))
 
 
-def _added_matrix(hull_mass, hull_inertia, r_B, tail_mass, tail_inertia, r_T) -> NDArray:
-    return added_mass_at(r_B, hull_mass, hull_inertia) + added_mass_at(r_T, tail_mass, tail_inertia)
+def _components(name: str, v: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
+    v = np.asarray(v, dtype=float)
+    if v.shape[-1:] != (3,):
+        raise ValueError(f"{name} must have shape (..., 3), got {v.shape}")
+    return v[..., 0], v[..., 1], v[..., 2]
 
 
 def mass_properties(
@@ -198,7 +213,7 @@ def mass_properties(
     g: float = G0,
     dc_convention: str = "consistent",
 ) -> MassProperties:
-    """Mass properties about the CG and the dynamic centers.
+    """Mass properties about the CG and the dynamic centers (paper Eqs. 3-6).
 
     Parameters
     ----------
@@ -209,15 +224,15 @@ def mass_properties(
     buoyancy : array_like
         Buoyant force ``F_B`` [N].
     I_xx, I_yy, I_zz, I_xz : array_like
-        Rigid-body inertias about the CG [kg m^2].
+        Rigid-body inertias about the CG [kg m^2] (``I_xz = int x z dm``).
     r_B : array_like, shape (..., 3)
-        Centre of buoyancy (hull centre) from the CG, body axes [m].
+        Centre of buoyancy (hull centre) from the CG, body axes, ``y = 0`` [m].
     hull_added_mass : array_like, shape (..., 3)
         ``M_Ax, M_Ay, M_Az`` [kg], acting at ``r_B``.
     hull_added_inertia : array_like, shape (..., 3)
         Hull added inertia about its centre in roll, pitch, yaw [kg m^2].
     r_T : array_like, shape (..., 3)
-        Centre of the tail's added mass, body axes [m].
+        Centre of the tail's added mass, body axes, ``y = 0`` [m].
     tail_added_mass : array_like, shape (..., 3)
         Tail added mass along x, y, z (paper: ``0, M_AT, M_AT``) [kg].
     tail_added_inertia : array_like, shape (..., 3)
@@ -231,19 +246,70 @@ def mass_properties(
     Returns
     -------
     MassProperties
+
+    Raises
+    ------
+    ValueError
+        An unknown convention, or a CB or tail centre off the plane of symmetry.
     """
     if dc_convention not in DC_CONVENTIONS:
         raise ValueError(f"dc_convention must be one of {DC_CONVENTIONS}, not {dc_convention!r}")
-    added = _added_matrix(
-        hull_added_mass, hull_added_inertia, r_B, tail_added_mass, tail_added_inertia, r_T
+    xb, yb, zb = _components("r_B", r_B)
+    xt, yt, zt = _components("r_T", r_T)
+    if np.any(yb != 0.0) or np.any(yt != 0.0):
+        raise ValueError("r_B and r_T must lie in the plane of symmetry (y = 0)")
+    hm = _components("hull_added_mass", hull_added_mass)
+    hj = _components("hull_added_inertia", hull_added_inertia)
+    tm = _components("tail_added_mass", tail_added_mass)
+    tj = _components("tail_added_inertia", tail_added_inertia)
+    M = np.asarray(mass, dtype=float)
+    FB = np.asarray(buoyancy, dtype=float)
+    add = (hm[0] + tm[0], hm[1] + tm[1], hm[2] + tm[2])
+    Mx, My, Mz = M + add[0], M + add[1], M + add[2]
+    # translation-rotation couplings of the mass matrix about the CG
+    C_uq = hm[0] * zb + tm[0] * zt
+    C_vp = -(hm[1] * zb + tm[1] * zt)
+    C_vr = hm[1] * xb + tm[1] * xt
+    C_wq = -(hm[2] * xb + tm[2] * xt)
+    Jp = np.asarray(I_xx, dtype=float) + hj[0] + hm[1] * zb * zb + tj[0] + tm[1] * zt * zt
+    Jq = (
+        np.asarray(I_yy, dtype=float)
+        + hj[1]
+        + hm[0] * zb * zb
+        + hm[2] * xb * xb
+        + tj[1]
+        + tm[0] * zt * zt
+        + tm[2] * xt * xt
     )
-    m6 = rigid_body_matrix(mass, I_xx, I_yy, I_zz, I_xz) + added
-    position_matrix = None
+    Jr = np.asarray(I_zz, dtype=float) + hj[2] + hm[1] * xb * xb + tj[2] + tm[1] * xt * xt
+    Jpr = np.asarray(I_xz, dtype=float) + hm[1] * xb * zb + tm[1] * xt * zt  # I'_xz
     if dc_convention == "paper":
-        position_matrix = rigid_body_matrix(empty_mass, I_xx, I_yy, I_zz, I_xz) + added
-    dc = dynamic_center(m6, position_matrix)
-    m = np.asarray(mass, dtype=float)
-    fb = np.asarray(buoyancy, dtype=float)
-    k_cg = restoring_stiffness(fb - m * g, fb, r_B)
-    k_dc = moments_about_dc(k_cg, dc.transform)
-    return MassProperties(mass=m, buoyancy=fb, g=g, mass_matrix=m6, dc=dc, stiffness_dc=k_dc)
+        Me = np.asarray(empty_mass, dtype=float)
+        Px, Py, Pz = Me + add[0], Me + add[1], Me + add[2]
+    else:
+        Px, Py, Pz = Mx, My, Mz
+    T_uq, T_vp, T_vr, T_wq = C_uq / Px, C_vp / Py, C_vr / Py, C_wq / Pz
+    Z_A = FB - M * g
+    return MassProperties(
+        g=g,
+        mass=M,
+        buoyancy=FB,
+        M_x=Mx,
+        M_y=My,
+        M_z=Mz,
+        I_xx=Jp,
+        I_yy=Jq,
+        I_zz=Jr,
+        I_xz=Jpr,
+        X_DC=T_wq,
+        Z_DC=-T_uq,
+        X_DC_lateral=-T_vr,
+        Z_DC_lateral=T_vp,
+        I_xx_DC=Jp - 2.0 * T_vp * C_vp + T_vp * T_vp * My,
+        I_yy_DC=Jq - 2.0 * (T_uq * C_uq + T_wq * C_wq) + T_uq * T_uq * Mx + T_wq * T_wq * Mz,
+        I_zz_DC=Jr - 2.0 * T_vr * C_vr + T_vr * T_vr * My,
+        I_xz_DC=Jpr + T_vp * C_vr + C_vp * T_vr - T_vp * T_vr * My,
+        pitch_stiffness=-(FB * zb - Z_A * T_uq),
+        roll_stiffness=-(FB * zb + Z_A * T_vp),
+        yaw_roll_stiffness=-(-FB * xb + Z_A * T_vr),
+    )

@@ -236,7 +236,7 @@ def _block(
     x = np.where(act, f.r("x"), 0.0)
     y = np.where(act, f.r("y"), 0.0)
     load = np.broadcast_to(-dc.Z_A, (nb,))
-    T, trim_ok = thrust_trim(x, y, actf, load, f.s("X_B") * dc.FB)
+    T, trim_ok = thrust_trim(x, y, actf, load, f.s("X_B") * dc.buoyancy)
     T = T * actf
     st[(st == OK) & ~trim_ok] = NO_TRIM
     # ---- power available (as the boundary check)
@@ -256,7 +256,7 @@ def _block(
     spin = f.r("spin")
     put_rotor_columns(put, hover, C_T, coef["theta0"], spin, ok, act)
     # ---- the paper's models (Eqs. 8-9) about the DCs, and the control sensitivities
-    xi = x + dc.T_wq
+    xi = x + dc.X_DC
     put_stability_derivatives(put, dc, hover, xi, y, spin, ok)
     put_control_sensitivities(put, dc, hover, x, xi, y, f.r("z"), spin, act, ok, mixings)
     # ---- overflow: no mode, maximum thrust or coupled model from numbers that are not finite

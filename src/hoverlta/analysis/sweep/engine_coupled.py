@@ -25,7 +25,8 @@ from hoverlta.analysis.sweep.columns import Column
 from hoverlta.analysis.sweep.engine_fields import FloatArray, Put, VariantBlock
 from hoverlta.analysis.sweep.engine_hover import RotorHover
 from hoverlta.core.linear_model import RotorTerms, hover_model, rotor_controls, rotor_damping
-from hoverlta.core.mass_properties import mass_properties
+from hoverlta.core.mass_matrix import mass_matrix
+from hoverlta.core.mass_properties import MassProperties, mass_properties
 from hoverlta.core.restoring import restoring_stiffness
 
 __all__ = ["COUPLED_COLUMNS", "put_coupled"]
@@ -61,13 +62,16 @@ def _models(f: VariantBlock, h: RotorHover, x, y, spin, idx: NDArray[np.intp]):
     def rotor(v) -> FloatArray:  # rotor-major (n, B) -> batch-major (k, n)
         return np.broadcast_to(v, (n, nb)).T[idx]
 
-    props = mass_properties(
-        mass=s("mass"), empty_mass=s("empty_mass"), buoyancy=s("buoyancy"), I_xx=s("I_xx"),
-        I_yy=s("I_yy"), I_zz=s("I_zz"), I_xz=s("I_xz"), r_B=v3("r_B"),
-        hull_added_mass=v3("hull_added_mass"), hull_added_inertia=v3("hull_added_inertia"),
-        r_T=v3("r_T"), tail_added_mass=v3("tail_added_mass"),
-        tail_added_inertia=v3("tail_added_inertia"), g=a.g, dc_convention=a.dc_convention,
+    inputs = dict(
+        mass=s("mass"), I_xx=s("I_xx"), I_yy=s("I_yy"), I_zz=s("I_zz"), I_xz=s("I_xz"),
+        r_B=v3("r_B"), hull_added_mass=v3("hull_added_mass"),
+        hull_added_inertia=v3("hull_added_inertia"), r_T=v3("r_T"),
+        tail_added_mass=v3("tail_added_mass"), tail_added_inertia=v3("tail_added_inertia"),
     )  # fmt: skip
+    props = mass_properties(**inputs, empty_mass=s("empty_mass"), buoyancy=s("buoyancy"),
+                            g=a.g, dc_convention=a.dc_convention)  # fmt: skip
+    m6 = mass_matrix(**inputs)
+    transform = props.dc_transform
     terms = RotorTerms(
         x=rotor(x), y=rotor(y), z=rotor(f.r("z")), spin=rotor(spin), thrust=rotor(h.T),
         T_w=rotor(h.T_w), T_theta0=rotor(h.T_th), T_Omega=rotor(h.T_Om), Q_w=rotor(h.Q_w),
@@ -75,10 +79,18 @@ def _models(f: VariantBlock, h: RotorHover, x, y, spin, idx: NDArray[np.intp]):
     )  # fmt: skip
     k_cg = restoring_stiffness(props.Z_A, props.buoyancy, v3("r_B"))
     d_cg, g_cg = rotor_damping(terms), rotor_controls(terms)
-    coupled = hover_model(props.mass_matrix, props.dc.transform, k_cg, d_cg, g_cg)
-    paper = hover_model(props.mass_matrix, props.dc.transform, k_cg, d_cg, g_cg, paper=True,
-                        inertia_dc=props.dc.inertia)  # fmt: skip
+    coupled = hover_model(m6, transform, k_cg, d_cg, g_cg)
+    paper = hover_model(m6, transform, k_cg, d_cg, g_cg, paper=True,
+                        inertia_dc=_dc_inertia(props))  # fmt: skip
     return coupled.A, paper.A
+
+
+def _dc_inertia(p: MassProperties) -> FloatArray:
+    """The inertia about the DCs as a matrix (roll, pitch, yaw) [kg m^2], shape ``S + (3, 3)``."""
+    j = np.zeros(np.shape(p.I_xx_DC) + (3, 3))
+    j[..., 0, 0], j[..., 1, 1], j[..., 2, 2] = p.I_xx_DC, p.I_yy_DC, p.I_zz_DC
+    j[..., 0, 2] = j[..., 2, 0] = -p.I_xz_DC
+    return j
 
 
 def _solvable_models(f: VariantBlock, h: RotorHover, x, y, spin, idx: NDArray[np.intp]):

@@ -13,58 +13,17 @@ instantaneous centers).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
-from hoverlta.analysis.sweep.engine_fields import FloatArray, Put, VariantBlock
+from hoverlta.analysis.sweep.engine_fields import Put, VariantBlock
+from hoverlta.core.mass_properties import MassProperties, mass_properties
 
-__all__ = ["DynamicCenters", "dynamic_centers", "put_mass_columns"]
-
-
-@dataclass(frozen=True)
-class DynamicCenters:
-    """Mass properties of a block about the CG and the DCs; arrays ``(B,)`` or ``(1,)``.
-
-    Attributes
-    ----------
-    g : float
-        Gravity [m/s^2].
-    M, FB : numpy.ndarray
-        Total mass [kg] and buoyancy [N].
-    Mx, My, Mz : numpy.ndarray
-        Mass with added mass along x, y, z [kg].
-    T_uq, T_vp, T_vr, T_wq : numpy.ndarray
-        Entries of the DC transform [m].
-    Jdp, Jdq, Jdr : numpy.ndarray
-        Roll, pitch and yaw inertias about the DCs [kg m^2].
-    Z_A : numpy.ndarray
-        Net aerostatic force along z, ``FB - M g`` [N] (minus the rotor load).
-    k_theta, k_phi, k_phi_n : numpy.ndarray
-        ``dM/dtheta``, ``dL/dphi``, ``dN/dphi`` about the DCs [N m/rad].
-    """
-
-    g: float
-    M: FloatArray
-    FB: FloatArray
-    Mx: FloatArray
-    My: FloatArray
-    Mz: FloatArray
-    T_uq: FloatArray
-    T_vp: FloatArray
-    T_vr: FloatArray
-    T_wq: FloatArray
-    Jdp: FloatArray
-    Jdq: FloatArray
-    Jdr: FloatArray
-    Z_A: FloatArray
-    k_theta: FloatArray
-    k_phi: FloatArray
-    k_phi_n: FloatArray
+__all__ = ["dynamic_centers", "put_mass_columns"]
 
 
-def dynamic_centers(f: VariantBlock) -> DynamicCenters:
-    """Mass properties and dynamic centers of a block (Eqs. 3-6).
+def dynamic_centers(f: VariantBlock) -> MassProperties:
+    """Mass properties and dynamic centers of a block (Eqs. 3-6), by
+    :func:`hoverlta.core.mass_properties.mass_properties`.
 
     Parameters
     ----------
@@ -76,70 +35,28 @@ def dynamic_centers(f: VariantBlock) -> DynamicCenters:
 
     Returns
     -------
-    DynamicCenters
+    MassProperties
+        Arrays ``(B,)`` or ``(1,)``.
     """
     a = f.a
-    g = a.g
-    M, Me, FB = f.s("mass"), f.s("empty_mass"), f.s("buoyancy")
-    rB, rT = f.v3("r_B"), f.v3("r_T")
-    hm, hj = f.v3("hull_added_mass"), f.v3("hull_added_inertia")
-    tm, tj = f.v3("tail_added_mass"), f.v3("tail_added_inertia")
-    xb, zb, xt, zt = rB[0], rB[2], rT[0], rT[2]
-    add = hm + tm
-    Mx, My, Mz = M + add[0], M + add[1], M + add[2]
-    C_uq = hm[0] * zb + tm[0] * zt
-    C_vp = -(hm[1] * zb + tm[1] * zt)
-    C_vr = hm[1] * xb + tm[1] * xt
-    C_wq = -(hm[2] * xb + tm[2] * xt)
-    Jp = f.s("I_xx") + hj[0] + hm[1] * zb * zb + tj[0] + tm[1] * zt * zt
-    Jq = (
-        f.s("I_yy")
-        + hj[1]
-        + hm[0] * zb * zb
-        + hm[2] * xb * xb
-        + tj[1]
-        + tm[0] * zt * zt
-        + tm[2] * xt * xt
-    )
-    Jr = f.s("I_zz") + hj[2] + hm[1] * xb * xb + tj[2] + tm[1] * xt * xt
-    if a.dc_convention == "paper":
-        Px, Py, Pz = Me + add[0], Me + add[1], Me + add[2]
-    else:
-        Px, Py, Pz = Mx, My, Mz
-    T_uq, T_vp, T_vr, T_wq = C_uq / Px, C_vp / Py, C_vr / Py, C_wq / Pz
-    Jdp = Jp - 2.0 * T_vp * C_vp + T_vp * T_vp * My
-    Jdq = Jq - 2.0 * (T_uq * C_uq + T_wq * C_wq) + T_uq * T_uq * Mx + T_wq * T_wq * Mz
-    Jdr = Jr - 2.0 * T_vr * C_vr + T_vr * T_vr * My
-    Z_A = FB - M * g
-    return DynamicCenters(
-        g=g,
-        M=M,
-        FB=FB,
-        Mx=Mx,
-        My=My,
-        Mz=Mz,
-        T_uq=T_uq,
-        T_vp=T_vp,
-        T_vr=T_vr,
-        T_wq=T_wq,
-        Jdp=Jdp,
-        Jdq=Jdq,
-        Jdr=Jdr,
-        Z_A=Z_A,
-        k_theta=FB * zb - Z_A * T_uq,  # dM/dtheta about the DC
-        k_phi=FB * zb + Z_A * T_vp,  # dL/dphi
-        k_phi_n=-FB * xb + Z_A * T_vr,  # dN/dphi
-    )
+    return mass_properties(
+        mass=f.s("mass"), empty_mass=f.s("empty_mass"), buoyancy=f.s("buoyancy"),
+        I_xx=f.s("I_xx"), I_yy=f.s("I_yy"), I_zz=f.s("I_zz"), I_xz=f.s("I_xz"),
+        r_B=f.v3("r_B").T, hull_added_mass=f.v3("hull_added_mass").T,
+        hull_added_inertia=f.v3("hull_added_inertia").T, r_T=f.v3("r_T").T,
+        tail_added_mass=f.v3("tail_added_mass").T,
+        tail_added_inertia=f.v3("tail_added_inertia").T, g=a.g, dc_convention=a.dc_convention,
+    )  # fmt: skip
 
 
-def put_mass_columns(put: Put, d: DynamicCenters, valid_in: np.ndarray) -> None:
+def put_mass_columns(put: Put, d: MassProperties, valid_in: np.ndarray) -> None:
     """Write the mass and dynamic-center columns of a block.
 
     Parameters
     ----------
     put : Put
         Column writer of the block.
-    d : DynamicCenters
+    d : MassProperties
         The block's mass properties.
     valid_in : numpy.ndarray of bool, shape (B,)
         Variants with valid inputs.
@@ -152,16 +69,16 @@ def put_mass_columns(put: Put, d: DynamicCenters, valid_in: np.ndarray) -> None:
     ``Z_IC_lateral`` [m].
     """
     Z_A = d.Z_A
-    put("mass", d.M, valid_in)
+    put("mass", d.mass, valid_in)
     put("rotor_load", -Z_A, valid_in)
-    put("beta", d.FB / (d.M * d.g), valid_in)
-    put("X_DC", d.T_wq, valid_in)
-    put("Z_DC", -d.T_uq, valid_in)
-    put("X_DC_lateral", -d.T_vr, valid_in)
-    put("Z_DC_lateral", d.T_vp, valid_in)
-    w2t, w2p = -d.k_theta / d.Jdq, -d.k_phi / d.Jdp
+    put("beta", d.beta, valid_in)
+    put("X_DC", d.X_DC, valid_in)
+    put("Z_DC", d.Z_DC, valid_in)
+    put("X_DC_lateral", d.X_DC_lateral, valid_in)
+    put("Z_DC_lateral", d.Z_DC_lateral, valid_in)
+    w2t, w2p = d.pitch_stiffness / d.I_yy_DC, d.roll_stiffness / d.I_xx_DC
     put("omega_theta", np.sqrt(w2t), valid_in & (w2t >= 0))
     put("omega_phi", np.sqrt(w2p), valid_in & (w2p >= 0))
     wt, wp = np.sqrt(w2t), np.sqrt(w2p)
-    put("Z_IC", -Z_A / (d.Mx * wt * wt), valid_in & (w2t > 0))
-    put("Z_IC_lateral", -Z_A / (d.My * wp * wp), valid_in & (w2p > 0))
+    put("Z_IC", -Z_A / (d.M_x * wt * wt), valid_in & (w2t > 0))
+    put("Z_IC_lateral", -Z_A / (d.M_y * wp * wp), valid_in & (w2p > 0))

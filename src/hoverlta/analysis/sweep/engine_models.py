@@ -26,7 +26,7 @@ from hoverlta.analysis.sweep.control_power import (
 )
 from hoverlta.analysis.sweep.engine_fields import FloatArray, Put
 from hoverlta.analysis.sweep.engine_hover import RotorHover
-from hoverlta.analysis.sweep.engine_mass import DynamicCenters
+from hoverlta.core.mass_properties import MassProperties
 
 __all__ = ["CENTRE_TOL", "put_control_sensitivities", "put_stability_derivatives"]
 
@@ -36,7 +36,7 @@ CENTRE_TOL = 1e-6
 
 def put_stability_derivatives(
     put: Put,
-    d: DynamicCenters,
+    d: MassProperties,
     h: RotorHover,
     xi: FloatArray,
     y: FloatArray,
@@ -49,7 +49,7 @@ def put_stability_derivatives(
     ----------
     put : Put
         Column writer of the block.
-    d : DynamicCenters
+    d : MassProperties
         The block's mass properties.
     h : RotorHover
         The rotors' hover state.
@@ -69,27 +69,27 @@ def put_stability_derivatives(
     ``M_theta``, ``L_phi``, ``N_phi`` [1/s^2].
     """
     nb = ok.size
-    T_w, Mz, Jdq, Jdp, Jdr = h.T_w, d.Mz, d.Jdq, d.Jdp, d.Jdr
+    T_w, Mz, Jdq, Jdp, Jdr = h.T_w, d.M_z, d.I_yy_DC, d.I_xx_DC, d.I_zz_DC
     Twx = T_w * xi
     a_ww = -T_w.sum(axis=0) / Mz
     a_wq = Twx.sum(axis=0) / Mz
     a_qw = Twx.sum(axis=0) / Jdq
     a_qq = -(Twx * xi).sum(axis=0) / Jdq
-    a_qt = np.broadcast_to(d.k_theta / Jdq, (nb,))
+    a_qt = np.broadcast_to(-d.pitch_stiffness / Jdq, (nb,))
     a_pp = -(T_w * y * y).sum(axis=0) / Jdp
     a_pr = (h.T_Om * spin * y).sum(axis=0) / Jdp
-    a_pf = np.broadcast_to(d.k_phi / Jdp, (nb,))
+    a_pf = np.broadcast_to(-d.roll_stiffness / Jdp, (nb,))
     a_rp = (spin * h.Q_w * y).sum(axis=0) / Jdr
     a_rr = -(spin * spin * h.Q_Om).sum(axis=0) / Jdr
-    a_rf = d.k_phi_n / Jdr
+    a_rf = -d.yaw_roll_stiffness / Jdr
     for name, val in (
-        ("X_theta", d.Z_A / d.Mx),
+        ("X_theta", d.Z_A / d.M_x),
         ("Z_w", a_ww),
         ("Z_q", a_wq),
         ("M_w", a_qw),
         ("M_q", a_qq),
         ("M_theta", a_qt),
-        ("Y_phi", -d.Z_A / d.My),
+        ("Y_phi", -d.Z_A / d.M_y),
         ("L_p", a_pp),
         ("L_r", a_pr),
         ("L_phi", a_pf),
@@ -102,7 +102,7 @@ def put_stability_derivatives(
 
 def put_control_sensitivities(
     put: Put,
-    d: DynamicCenters,
+    d: MassProperties,
     h: RotorHover,
     x: FloatArray,
     xi: FloatArray,
@@ -119,7 +119,7 @@ def put_control_sensitivities(
     ----------
     put : Put
         Column writer of the block.
-    d : DynamicCenters
+    d : MassProperties
         The block's mass properties.
     h : RotorHover
         The rotors' hover state.
@@ -145,17 +145,17 @@ def put_control_sensitivities(
     """
     nb = ok.size
     T, T_th = h.T, h.T_th
-    inv_p, inv_q, inv_r = 1.0 / d.Jdp, 1.0 / d.Jdq, 1.0 / d.Jdr
+    inv_p, inv_q, inv_r = 1.0 / d.I_xx_DC, 1.0 / d.I_yy_DC, 1.0 / d.I_zz_DC
     cc = ControlColumns(
         collective=np.stack(np.broadcast_arrays(
-            -T_th / d.Mz, -T_th * y * inv_p, T_th * xi * inv_q, spin * h.Q_th * inv_r)),
+            -T_th / d.M_z, -T_th * y * inv_p, T_th * xi * inv_q, spin * h.Q_th * inv_r)),
         thrust=T,
-        lon_q=T * (z - d.T_uq) * inv_q,
+        lon_q=T * (z + d.Z_DC) * inv_q,
         lon_r=-T * y * inv_r,
-        lat_p=-T * (z + d.T_vp) * inv_p,
-        lat_r=T * (x - d.T_vr) * inv_r,
-        inv_mx=1.0 / d.Mx,
-        inv_my=1.0 / d.My,
+        lat_p=-T * (z + d.Z_DC_lateral) * inv_p,
+        lat_r=T * (x + d.X_DC_lateral) * inv_r,
+        inv_mx=1.0 / d.M_x,
+        inv_my=1.0 / d.M_y,
     )  # fmt: skip
     rows = table2_rows(cc, y, xi, act, CENTRE_TOL)
     for mixing, responses in SENSITIVITY_RESPONSES.items():
