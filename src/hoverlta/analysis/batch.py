@@ -38,9 +38,42 @@ from hoverlta.core.trim import thrust_distribution, torque_trim_cyclic
 from hoverlta.core.vehicle_arrays import ROTOR_FIELDS, VehicleArrays
 from hoverlta.model.vehicle import Vehicle
 
+_PER_VEHICLE = ("mass", "empty_mass", "buoyancy", "X_B", "I_xx", "I_yy", "I_zz", "I_xz", "rho")
+
+
+def _fields(v: Vehicle, n: int) -> dict[str, NDArray]:
+    """The :class:`VehicleArrays` fields of one vehicle or batch of variants, ``n`` rotors.
+
+    Every field has a leading dimension of 1 (the same for all variants) or the
+    batch size; the added masses are computed from each variant's own geometry
+    and density (:func:`hoverlta.analysis.added_mass.added_masses`).
+    """
+    am = added_masses(v)
+    out = {k: np.atleast_1d(np.asarray(getattr(v, k), dtype=float)) for k in _PER_VEHICLE}
+    for key, value in (("r_B", v.r_B), ("r_T", v.r_T), ("hull_added_mass", am.hull_translational),
+                       ("hull_added_inertia", am.hull_rotational),
+                       ("tail_added_mass", am.tail_translational),
+                       ("tail_added_inertia", am.tail_rotational)):  # fmt: skip
+        out[key] = np.atleast_2d(value)
+    # rotors beyond the vehicle's own pad the batch: copies of its first, inactive
+    rotors = [v.rotors[j] if j < len(v.rotors) else v.rotors[0] for j in range(n)]
+    for k in ROTOR_FIELDS:
+        values = np.broadcast_arrays(*(np.asarray(getattr(r, k), dtype=float) for r in rotors))
+        out[k] = np.atleast_2d(np.stack(values, axis=-1))
+    out["active"] = (np.arange(n) < len(v.rotors))[None, :]
+    if rotors[0].twist_law == "tabulated":
+        out["twist_table"] = np.array([[[p[1] for p in r.twist_table] for r in rotors]])
+    return out
+
 
 def vehicle_arrays(vehicles: list[Vehicle], rotor_model: str | None = None) -> VehicleArrays:
     """Stack vehicles into :class:`VehicleArrays` (pads rotors to the largest count).
+
+    A vehicle may be a batch of variants of one layout (numeric fields arrays
+    of shape ``(m,)``, :func:`hoverlta.model.sweep_apply.apply_parameters`): it
+    gives ``m`` rows, and the fields that do not vary over it stay broadcast
+    views (no memory per variant). Everything computed from geometry (the
+    added masses) is computed for each row from its own values.
 
     Parameters
     ----------
@@ -59,70 +92,26 @@ def vehicle_arrays(vehicles: list[Vehicle], rotor_model: str | None = None) -> V
     conventions = {v.dc_convention for v in vehicles}
     if len(models) != 1 or len(conventions) != 1:
         raise ValueError("one rotor model and one DC convention per batch")
-    n = max(len(v.rotors) for v in vehicles)
-    rot = {k: np.zeros((len(vehicles), n)) for k in ROTOR_FIELDS}
-    active = np.zeros((len(vehicles), n), dtype=bool)
-    table_x = table = None
+    table_x = None
     if law == "tabulated":
         xs = {tuple(p[0] for p in r.twist_table) for v in vehicles for r in v.rotors}
         if len(xs) != 1:
             raise ValueError("tabulated twist: one table of stations per batch")
         table_x = np.array(xs.pop())
-        table = np.zeros((len(vehicles), n, table_x.size))
-    scal: dict[str, list] = {
-        k: []
-        for k in (
-            "mass",
-            "empty_mass",
-            "buoyancy",
-            "X_B",
-            "I_xx",
-            "I_yy",
-            "I_zz",
-            "I_xz",
-            "rho",
-            "r_B",
-            "r_T",
-            "hull_added_mass",
-            "hull_added_inertia",
-            "tail_added_mass",
-            "tail_added_inertia",
-        )
-    }
-    for i, v in enumerate(vehicles):
-        am = added_masses(v)
-        for key, value in (
-            ("mass", v.mass),
-            ("empty_mass", v.empty_mass),
-            ("buoyancy", v.buoyancy),
-            ("X_B", v.X_B),
-            ("I_xx", v.I_xx),
-            ("I_yy", v.I_yy),
-            ("I_zz", v.I_zz),
-            ("I_xz", v.I_xz),
-            ("rho", v.rho),
-            ("r_B", v.r_B),
-            ("r_T", v.r_T),
-            ("hull_added_mass", am.hull_translational),
-            ("hull_added_inertia", am.hull_rotational),
-            ("tail_added_mass", am.tail_translational),
-            ("tail_added_inertia", am.tail_rotational),
-        ):
-            scal[key].append(value)
-        for j in range(n):
-            r = v.rotors[j] if j < len(v.rotors) else v.rotors[0]
-            for k in ROTOR_FIELDS:
-                rot[k][i, j] = getattr(r, k)
-            active[i, j] = j < len(v.rotors)
-            if table is not None:
-                table[i, j] = [p[1] for p in r.twist_table]
+    n = max(len(v.rotors) for v in vehicles)
+    parts = []
+    for v in vehicles:
+        f = _fields(v, n)
+        rows = max(x.shape[0] for x in f.values())
+        parts.append({k: x if x.shape[0] == rows else np.broadcast_to(x, (rows,) + x.shape[1:])
+                      for k, x in f.items()})  # fmt: skip
+    data = parts[0] if len(parts) == 1 else {
+        k: np.concatenate([p[k] for p in parts]) for k in parts[0]
+    }  # fmt: skip
     return VehicleArrays(
-        **{k: np.asarray(val, dtype=float) for k, val in scal.items()},
-        **rot,
-        active=active,
+        **data,
         twist_law=law,
         twist_table_x=table_x,
-        twist_table=table,
         rotor_model=models.pop(),
         dc_convention=conventions.pop(),
         g=vehicles[0].g,

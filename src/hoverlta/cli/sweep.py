@@ -66,11 +66,17 @@ def _variant(spec, index: int, vehicle_file: str | None = None) -> None:
     """
     from hoverlta.analysis.hover import analyze
     from hoverlta.analysis.sweep.variants import variant_values, variant_vehicle
+    from hoverlta.model.bounds import vehicle_bounds
     from hoverlta.model.feasibility import check_trimmable
 
     if not 0 <= index < spec.size:
         raise InputError([FieldProblem("--variant", f"must be in 0 .. {spec.size - 1}")])
     vehicle = variant_vehicle(spec, index)
+    # its vehicle file would be refused: say why (the sweep gives it no figures either)
+    beyond = [FieldProblem(f"variant {index}: {c.path}", c.message())
+              for c in vehicle_bounds(vehicle)]  # fmt: skip
+    if beyond:
+        raise InputError(beyond, spec.source)
     if vehicle_file is not None:
         _write_variant(spec, index, vehicle, vehicle_file)
         err_console().print(f"wrote {escape(vehicle_file)} (variant {index})")

@@ -92,12 +92,15 @@ def lamb_coefficients(fineness_ratio: ArrayLike) -> LambCoefficients:
         raise ValueError("fineness ratio must be finite and >= 1 (prolate spheroid)")
     e = np.sqrt(1.0 - 1.0 / f**2)
     e2 = e * e
-    small = e < _SERIES_BELOW
-    a_s, b_s, d_s = _series(np.where(small, e2, 0.0))
-    a_c, b_c, d_c = _closed(np.where(small, 0.5, e))
-    alpha0 = np.where(small, a_s, a_c)
-    beta0 = np.where(small, b_s, b_c)
-    d_over_e2 = np.where(small, d_s, d_c)
+    # each form only where it is used (a batch of slender hulls never sums the series)
+    small = np.atleast_1d(e < _SERIES_BELOW)
+    e1, e21 = np.atleast_1d(e), np.atleast_1d(e2)
+    alpha0, beta0, d_over_e2 = (np.empty(e1.shape) for _ in range(3))
+    if np.any(small):
+        alpha0[small], beta0[small], d_over_e2[small] = _series(e21[small])
+    if not np.all(small):
+        alpha0[~small], beta0[~small], d_over_e2[~small] = _closed(e1[~small])
+    alpha0, beta0, d_over_e2 = (x.reshape(e.shape) for x in (alpha0, beta0, d_over_e2))
     k1 = alpha0 / (2.0 - alpha0)
     k2 = beta0 / (2.0 - beta0)
     k_prime = e2 * e2 * d_over_e2 / ((2.0 - e2) * (2.0 - (2.0 - e2) * d_over_e2))

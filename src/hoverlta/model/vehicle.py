@@ -5,6 +5,13 @@ floats in SI units, body-axis positions from the CG (x forward, y right, z
 down; see docs/conventions.md). The paper's magnitudes ``Z_B`` (CB above CG) and
 ``X_B`` (CB aft of CG) are kept as given, with the body-axis position of the CB
 available as :attr:`Vehicle.r_B`.
+
+The same classes describe a batch of variants of one layout (a sweep chunk,
+:func:`hoverlta.model.sweep_apply.apply_parameters` with arrays): there, any
+numeric field may be a numpy array of shape ``(n,)`` over the variants, the
+others are floats shared by all (the derived quantities broadcast:
+:attr:`Vehicle.mass`, :attr:`Vehicle.r_B` of shape ``(n, 3)``, ...). Names,
+counts, laws, shapes and mixings are the layout's and never vary in a batch.
 """
 
 from __future__ import annotations
@@ -14,6 +21,11 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 ROTOR_MODELS = ("annular", "uniform")
+
+
+def _vector(x, y, z) -> np.ndarray:
+    """A 3-vector ``(3,)`` of floats, or ``(n, 3)`` when a component is an array over a batch."""
+    return np.stack(np.broadcast_arrays(x, y, z), axis=-1).astype(float)
 TWIST_LAWS = ("hyperbolic", "linear", "tabulated")
 
 
@@ -268,13 +280,15 @@ class Vehicle:
 
     @property
     def r_B(self) -> np.ndarray:
-        """Centre of buoyancy in body axes from the CG [m]."""
-        return np.array([-self.X_B, 0.0, -self.Z_B])
+        """Centre of buoyancy in body axes from the CG [m], ``(3,)`` (a batch: ``(n, 3)``)."""
+        return _vector(-np.asarray(self.X_B, dtype=float), 0.0, -np.asarray(self.Z_B, dtype=float))
 
     @property
     def r_T(self) -> np.ndarray:
-        """Centre of the tail's added mass in body axes from the CG [m]."""
-        return np.array([-self.X_B - self.tail.arm, 0.0, -self.Z_B])
+        """Centre of the tail's added mass in body axes from the CG [m], ``(3,)`` (a batch:
+        ``(n, 3)``)."""
+        x = -np.asarray(self.X_B, dtype=float) - self.tail.arm
+        return _vector(x, 0.0, -np.asarray(self.Z_B, dtype=float))
 
     @property
     def rotor_names(self) -> tuple[str, ...]:

@@ -8,23 +8,28 @@ uniform number of block ``i // 65536`` of its own stream (seeded by the sweep
 seed, the parameter name and the block), pushed through the inverse CDF, so
 the values do not depend on the chunking or the scheduler.
 
-:func:`chunk_arrays` builds the :class:`hoverlta.core.vehicle_arrays.VehicleArrays`
-of a range of variants without a Python loop per variant (untouched fields are
-broadcast views of the base vehicle); :func:`variant_vehicle` builds the
-:class:`hoverlta.model.vehicle.Vehicle` of one variant for ``hoverlta analyze``.
+One set of variant rules, :func:`hoverlta.model.sweep_apply.apply_parameters`:
+:func:`variant_vehicle` applies it to one variant (the vehicle ``hoverlta
+analyze`` is given, and ``--vehicle-file`` writes), :func:`chunk_arrays` /
+:func:`variant_batch` to a range of variants at once (the values as arrays, no
+Python loop per variant) and builds their
+:class:`hoverlta.core.vehicle_arrays.VehicleArrays` with the code that builds
+them for a vehicle read from its file (:func:`hoverlta.analysis.batch.vehicle_arrays`):
+the added masses of every variant are computed from its own geometry and
+density, fields no parameter touches stay broadcast views of the base. A
+variant beyond the vehicle file's bounds (:mod:`hoverlta.model.bounds`) is an
+invalid variant whose reason is the bound (:func:`bound_reasons`).
 """
 
 from __future__ import annotations
 
 import zlib
-from dataclasses import dataclass, fields
-from functools import lru_cache
+from dataclasses import fields, replace
 
 import numpy as np
 import pyarrow as pa
 from scipy.special import log_ndtr, ndtri, ndtri_exp
 
-from hoverlta.analysis.added_mass import added_masses
 from hoverlta.analysis.batch import vehicle_arrays
 from hoverlta.analysis.sweep.columns import (
     IDENTITY,
@@ -38,7 +43,8 @@ from hoverlta.analysis.sweep.engine import REASONS, evaluate_sweep
 from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS
 from hoverlta.analysis.sweep.engine_status import TRIM_FAILURES
 from hoverlta.core.vehicle_arrays import VehicleArrays
-from hoverlta.model.sweep_spec import PARAMETERS, Parameter, SweepSpec, apply_parameters
+from hoverlta.model.bounds import vehicle_bounds
+from hoverlta.model.sweep_spec import Parameter, SweepSpec, apply_parameters
 from hoverlta.model.vehicle import Vehicle
 
 __all__ = [
@@ -140,7 +146,13 @@ def variant_values(spec: SweepSpec, index: int) -> dict[str, float | str]:
 
 
 def variant_vehicle(spec: SweepSpec, index: int) -> Vehicle:
-    """The vehicle of variant ``index`` (what ``hoverlta analyze`` would be given)."""
+    """The vehicle of variant ``index`` (what ``hoverlta analyze`` would be given).
+
+    The same rules as the sweep's chunks (:func:`chunk_arrays`): the parameter
+    values of the variant set on its base by
+    :func:`hoverlta.model.sweep_apply.apply_parameters`. Whether it is within
+    the vehicle file's bounds: :func:`hoverlta.model.bounds.vehicle_bounds`.
+    """
     vals = parameter_values(spec, index, index + 1)
     base = spec.bases[int(vals.pop("vehicle", np.zeros(1, dtype=int))[0])]
     return apply_parameters(base, {k: float(v[0]) for k, v in vals.items()})
@@ -149,39 +161,21 @@ def variant_vehicle(spec: SweepSpec, index: int) -> Vehicle:
 # --------------------------------------------------------------------------- arrays
 
 
-@dataclass(frozen=True)
-class _Base:
-    """A base vehicle as a batch of one, with what the parameters need to know."""
-
-    arrays: VehicleArrays
-    vehicle: Vehicle
-    hull_computed: np.ndarray  # (3,) translational, (3,) rotational: scales with density
-    hull_inertia_computed: np.ndarray
-    tail_computed: bool
-    tail_inertia_computed: np.ndarray
-
-
-@lru_cache(maxsize=32)
-def _base(vehicle: Vehicle) -> _Base:
-    am = added_masses(vehicle)
-    return _Base(
-        arrays=vehicle_arrays([vehicle]),
-        vehicle=vehicle,
-        hull_computed=np.array(
-            [am.M_Ax.given is None, am.M_Ay.given is None, am.M_Az.given is None]
-        ),
-        hull_inertia_computed=np.array([True, am.I_A.given is None, am.I_A.given is None]),
-        tail_computed=am.M_AT.given is None,
-        tail_inertia_computed=np.array([i.given is None for i in am.I_T]),
-    )
+def _broadcast(a: VehicleArrays, n: int) -> VehicleArrays:
+    """A batch of one as ``n`` equal variants (broadcast views, no memory per variant)."""
+    out = {}
+    for f in fields(a):
+        value = getattr(a, f.name)
+        if isinstance(value, np.ndarray) and f.name != "twist_table_x":
+            value = np.broadcast_to(value[0], (n,) + value.shape[1:])
+        out[f.name] = value
+    return replace(a, **out)
 
 
-def _view(value: np.ndarray, n: int) -> np.ndarray:
-    return np.broadcast_to(value[0], (n,) + value.shape[1:])
-
-
-def chunk_arrays(base: Vehicle, values: dict[str, np.ndarray], n: int) -> VehicleArrays:
-    """VehicleArrays of ``n`` variants of one base vehicle with the given parameter values.
+def variant_batch(
+    base: Vehicle, values: dict[str, np.ndarray], n: int
+) -> tuple[Vehicle, VehicleArrays]:
+    """``n`` variants of one base vehicle: the batch vehicle and its :class:`VehicleArrays`.
 
     Parameters
     ----------
@@ -191,98 +185,50 @@ def chunk_arrays(base: Vehicle, values: dict[str, np.ndarray], n: int) -> Vehicl
     n : int
         Number of variants.
 
-    Notes
-    -----
-    The same rules as :func:`hoverlta.model.sweep_spec.apply_parameters`.
-    Fields no parameter touches stay broadcast views (no memory per variant).
+    Returns
+    -------
+    vehicle : Vehicle
+        The batch (:func:`hoverlta.model.sweep_apply.apply_parameters` with
+        arrays): what the bounds are checked on.
+    arrays : VehicleArrays
+        Built by :func:`hoverlta.analysis.batch.vehicle_arrays`, as for a vehicle
+        read from its file: the added masses of every variant from its own
+        geometry and density. Fields no parameter touches stay broadcast views.
     """
-    info = _base(base)
-    a1 = info.arrays
-    f = {fl.name: getattr(a1, fl.name) for fl in fields(a1)}
-    out = {
-        k: (_view(v, n) if isinstance(v, np.ndarray) and k != "twist_table_x" else v)
-        for k, v in f.items()
-    }
-    v = values
-    veh = info.vehicle
+    vehicle = apply_parameters(base, values)
+    arrays = vehicle_arrays([vehicle])
+    return vehicle, arrays if arrays.size == n else _broadcast(arrays, n)
 
-    def col(name, default):
-        return v[name] if name in v else np.broadcast_to(float(default), (n,))
 
-    if "payload" in v or "empty_mass" in v:
-        out["mass"] = col("empty_mass", veh.empty_mass) + col("payload", veh.payload_mass)
-    if "empty_mass" in v:
-        out["empty_mass"] = v["empty_mass"]
-    if "buoyant_force" in v:
-        out["buoyancy"] = v["buoyant_force"]
-    for k in ("I_xx", "I_yy", "I_zz", "I_xz"):
-        if k in v:
-            out[k] = v[k]
-    if "density" in v:
-        out["rho"] = v["density"]
-    s = v.get("hull_scale")
-    if {"Z_B", "X_B", "tail_arm", "hull_scale"} & v.keys():
-        xb = col("X_B", veh.X_B)
-        zb = col("Z_B", veh.Z_B)
-        arm = col("tail_arm", veh.tail.arm) * (1.0 if s is None else s)
-        zero = np.zeros(n)
-        if "X_B" in v:
-            out["X_B"] = xb
-        out["r_B"] = np.stack([-xb, zero, -zb], axis=-1)
-        out["r_T"] = np.stack([-xb - arm, zero, -zb], axis=-1)
-    # added masses: computed ones scale with density, all with the hull scale
-    hull_m, hull_j = a1.hull_added_mass[0], a1.hull_added_inertia[0]
-    tail_m, tail_j = a1.tail_added_mass[0], a1.tail_added_inertia[0]
-    touch = {"density", "hull_scale", "M_Ax", "M_Ay", "M_Az", "I_A", "tail_added_mass"} & v.keys()
-    if touch:
-        ratio = v["density"] / veh.rho if "density" in v else np.ones(n)
-        hm = np.where(info.hull_computed, ratio[:, None] * hull_m, hull_m)
-        hj = np.where(info.hull_inertia_computed, ratio[:, None] * hull_j, hull_j)
-        tm = np.where(info.tail_computed, ratio[:, None] * tail_m, np.broadcast_to(tail_m, (n, 3)))
-        tj = np.where(info.tail_inertia_computed, ratio[:, None] * tail_j, tail_j)
-        for j, k in enumerate(("M_Ax", "M_Ay", "M_Az")):
-            if k in v:
-                hm[:, j] = v[k]
-        if "I_A" in v:
-            hj[:, 1] = hj[:, 2] = v["I_A"]
-        if "tail_added_mass" in v:
-            tm = np.stack([np.zeros(n), v["tail_added_mass"], v["tail_added_mass"]], axis=-1)
-        if s is not None:
-            hm, tm = hm * (s**3)[:, None], tm * (s**3)[:, None]
-            hj, tj = hj * (s**5)[:, None], tj * (s**5)[:, None]
-        out.update(
-            hull_added_mass=hm, hull_added_inertia=hj, tail_added_mass=tm, tail_added_inertia=tj
-        )
-    # rotors
-    names = base.rotor_names
-    nr = a1.active.shape[-1]
-    rotor_cols: dict[str, np.ndarray] = {}
+def chunk_arrays(base: Vehicle, values: dict[str, np.ndarray], n: int) -> VehicleArrays:
+    """VehicleArrays of ``n`` variants of one base vehicle with the given parameter values.
 
-    def rotor_field(name):
-        key = "radius" if name == "diameter" else name
-        if key not in rotor_cols:
-            rotor_cols[key] = np.array(np.broadcast_to(getattr(a1, key)[0], (n, nr)))
-        return rotor_cols[key]
+    The arrays of :func:`variant_batch`: the variants are built by the rules and
+    the code that build one vehicle (:func:`variant_vehicle`), with arrays.
+    """
+    return variant_batch(base, values, n)[1]
 
-    for name, val in v.items():
-        parts = name.split(".")
-        if parts[0] != "rotor" or name in PARAMETERS:
-            continue
-        fld = parts[-1]
-        arr = rotor_field(fld)
-        value = val / 2.0 if fld == "diameter" else val
-        if len(parts) == 2:
-            arr[:, :] = value[:, None]
-        else:
-            arr[:, names.index(parts[1])] = value
-    if {"rotor.x_shift", "rotor.x_scale"} & v.keys():
-        x = rotor_field("x")
-        x *= col("rotor.x_scale", 1.0)[:, None]
-        x += col("rotor.x_shift", 0.0)[:, None]
-    if "rotor.y_scale" in v:
-        rotor_field("y")[:] *= v["rotor.y_scale"][:, None]
-    out.update(rotor_cols)
-    return VehicleArrays(**out)
+
+def bound_reasons(vehicle: Vehicle, n: int) -> np.ndarray:
+    """The first vehicle-file bound each variant of a batch breaks, as its reason.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        A batch of ``n`` variants (:func:`variant_batch`).
+    n : int
+
+    Returns
+    -------
+    numpy.ndarray of object, shape (n,)
+        ``"<field path>: <bound>"`` (the message reading the variant's vehicle
+        file gives, without its numbers), None within every bound.
+    """
+    out = np.full(n, None, dtype=object)
+    for check in vehicle_bounds(vehicle):
+        bad = np.broadcast_to(check.failed, (n,)) & (out == None)  # noqa: E711 (object array)
+        out[bad] = f"{check.path}: {check.rule}"
+    return out
 
 
 # --------------------------------------------------------------------------- chunk
@@ -393,6 +339,7 @@ def range_table(spec: SweepSpec, start: int, stop: int) -> pa.Table:
     data["lat_modes"] = np.empty(n, dtype=object)
     valid = {c.name: np.zeros(n, dtype=bool) for c in res_cols}
     reason = np.empty(n, dtype=object)
+    bounds = np.full(n, None, dtype=object)
     status = np.zeros(n, dtype=np.int8)
     for b, base in enumerate(spec.bases):
         rows = np.flatnonzero(base_idx == b)
@@ -400,7 +347,8 @@ def range_table(spec: SweepSpec, start: int, stop: int) -> pa.Table:
             continue
         sub = {k: v[rows] for k, v in vals.items()} if rows.size != n else vals
         with np.errstate(all="ignore"):  # overflow is a reason code, not a warning
-            arrays = chunk_arrays(base, sub, rows.size)
+            vehicle, arrays = variant_batch(base, sub, rows.size)
+            bounds[rows] = bound_reasons(vehicle, rows.size)
             res = evaluate_sweep(arrays, max_thrust=spec.max_thrust,
                                  rotor_tables=rotor_tables(spec), mixings=base.mixing_weights(),
                                  coupled=spec.coupled)  # fmt: skip
@@ -418,9 +366,13 @@ def range_table(spec: SweepSpec, start: int, stop: int) -> pa.Table:
             reason[bad] = f"parameter {p.name} outside its range ({rule})"
             reason[bad & ~np.isfinite(vals[p.name])] = f"parameter {p.name} overflows (not finite)"
             param_bad |= bad
-    feasible = (status == 0) & ~param_bad
+    # then the vehicle file's bounds: the variant's file would be refused
+    out_of_bounds = (bounds != None) & ~param_bad  # noqa: E711 (object array)
+    reason[out_of_bounds] = bounds[out_of_bounds]
+    invalid = param_bad | out_of_bounds  # no figures at all
+    feasible = (status == 0) & ~invalid
     for name in valid:
-        valid[name] &= feasible | (_keeps_value(name, status) & ~param_bad)
+        valid[name] &= feasible | (_keeps_value(name, status) & ~invalid)
     arrays_out = {"variant": pa.array(np.arange(start, stop, dtype=np.int64))}
     for p in spec.parameters:
         if p.name == "vehicle":
