@@ -228,8 +228,8 @@ def evaluate(a: VehicleArrays, in_plane: bool = False) -> BatchResult:
     load = a.mass * a.g - a.buoyancy
     x = np.where(a.active, a.x, 0.0)
     y = np.where(a.active, a.y, 0.0)
-    trim = thrust_distribution(x, y, load, a.X_B * a.buoyancy, active=a.active)
-    thrust = trim.thrust
+    trim = thrust_distribution(x.T, y.T, load, a.X_B * a.buoyancy, active=a.active.T)
+    thrust = trim.thrust.T
     state = _masked(_rotor_state(a, thrust), a.active)
     b1_trim = torque_trim_cyclic(x, y, a.z, thrust, a.spin * state.torque)
     terms = RotorTerms(

@@ -32,22 +32,19 @@ from numpy.typing import ArrayLike, NDArray
 ROUNDING_RTOL = 1e-12
 
 
-class TrimError(ValueError):
-    """No trim exists for the request."""
-
-
 @dataclass(frozen=True)
 class ThrustTrim:
     """Rotor thrust distribution in hover.
 
     Attributes
     ----------
-    thrust : numpy.ndarray, shape (..., n)
-        Rotor thrusts [N] (positive up).
+    thrust : numpy.ndarray, shape (n, ...)
+        Rotor thrusts [N] (positive up), rotor-major.
     residual : numpy.ndarray, shape (...)
-        Largest violation of the force and moment equations [N or N m, scaled].
+        Largest violation of the three equations (rows scaled by the rotor span)
+        relative to the largest right-hand side [-].
     feasible : numpy.ndarray of bool, shape (...)
-        Whether the equations are satisfied (to 1e-9 relative).
+        Whether the equations are satisfied (residual below 1e-9).
     """
 
     thrust: NDArray[np.float64]
@@ -64,57 +61,73 @@ def thrust_distribution(
 ) -> ThrustTrim:
     """Least-norm thrust distribution with zero moment about the CG.
 
+    ``sum T = rotor_load``, ``sum x T = pitch_moment``, ``sum y T = 0`` with the
+    least ``sum T^2``: modified Gram-Schmidt (twice, for orthogonality to
+    rounding) on the rows ``[1, x / s, y / s]``, ``s`` the largest hub distance
+    (so that the rank decision does not depend on units); a row dependent on the
+    earlier ones to 1e-10 (rotors in a line) is dropped, which is the
+    pseudo-inverse's least-norm solution. The scaled residual decides feasibility.
+
     Parameters
     ----------
-    x, y : array_like, shape (..., n)
-        Hub positions, body axes from the CG [m].
+    x, y : array_like, shape (n, ...)
+        Hub positions, body axes from the CG [m], rotor-major (the batch after
+        the rotor axis); 0 for rotors that do not exist.
     rotor_load : array_like, shape (...)
         Thrust the rotors must carry, ``M g - F_B`` [N].
     pitch_moment : array_like, shape (...)
         Required ``sum x_i T_i`` [N m] (``X_B F_B``; zero when the CB is above
         the CG).
-    active : array_like of bool, shape (..., n), optional
+    active : array_like of bool, shape (n, ...), optional
         Rotors that exist; others (padding in batches of mixed rotor counts)
-        carry no thrust.
+        carry no thrust. Default: all.
 
     Returns
     -------
     ThrustTrim
-        Check ``feasible`` (or use :func:`require_trim`): an inconsistent moment
-        equation (e.g. a CB off the CG of a birotor abeam the CG) is infeasible.
+        An inconsistent moment equation (e.g. a CB off the CG of a birotor
+        abeam the CG) is infeasible.
     """
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
-    x, y = np.broadcast_arrays(x, y)
     load = np.asarray(rotor_load, dtype=float)
-    mom = np.asarray(pitch_moment, dtype=float)
-    batch = np.broadcast_shapes(x.shape[:-1], load.shape, mom.shape)
-    x = np.broadcast_to(x, batch + x.shape[-1:])
-    y = np.broadcast_to(y, batch + y.shape[-1:])
-    a = np.stack([np.ones_like(x), x, y], axis=-2)  # (..., 3, n)
-    if active is not None:
-        a = a * np.broadcast_to(np.asarray(active, dtype=float), x.shape)[..., None, :]
-    b = np.stack(np.broadcast_arrays(load, mom, np.zeros(batch)), axis=-1)  # (..., 3)
-    # scale rows so that the rank decision does not depend on units
-    span = np.maximum(np.max(np.abs(np.concatenate([x, y], axis=-1)), axis=-1), 1e-12)
-    scale = np.stack([np.ones(batch), 1 / span, 1 / span], axis=-1)
-    a_s = a * scale[..., :, None]
-    b_s = b * scale
-    t = np.einsum("...ij,...j->...i", np.linalg.pinv(a_s, rcond=1e-10), b_s)
-    res = np.einsum("...ij,...j->...i", a_s, t) - b_s
-    ref = np.maximum(np.max(np.abs(b_s), axis=-1), 1e-300)
-    residual = np.max(np.abs(res), axis=-1) / ref
+    moment = np.asarray(pitch_moment, dtype=float)
+    actf = np.ones_like(x) if active is None else np.asarray(active, dtype=float)
+    batch = np.broadcast_shapes(x.shape[1:], y.shape[1:], actf.shape[1:], load.shape, moment.shape)
+    span = np.maximum(np.maximum(np.abs(x).max(axis=0), np.abs(y).max(axis=0)), 1e-12)
+    inv = 1.0 / span
+    rows = [actf, x * inv, y * inv]
+    rhs = [load, np.broadcast_to(moment * inv, batch), np.zeros(batch)]
+    q, lmat, keep = [], [], []
+    for i, r in enumerate(rows):
+        v = np.array(r)
+        coef = []
+        for qj in q:
+            c = (v * qj).sum(axis=0)
+            v -= c * qj
+            coef.append(c)
+        for j, qj in enumerate(q):  # reorthogonalise
+            c = (v * qj).sum(axis=0)
+            v -= c * qj
+            coef[j] = coef[j] + c
+        norm = np.sqrt((v * v).sum(axis=0))
+        ref = np.sqrt((r * r).sum(axis=0))
+        kept = norm > 1e-10 * np.maximum(ref, 1e-300) if i else norm > 0
+        q.append(np.where(kept, v / np.where(kept, norm, 1.0), 0.0))
+        lmat.append((coef, norm))
+        keep.append(kept)
+    ysol = []
+    for i in range(3):
+        coef, diag = lmat[i]
+        acc = np.array(np.broadcast_to(rhs[i], batch), dtype=float)
+        for j, c in enumerate(coef):
+            acc -= c * ysol[j]
+        ysol.append(np.where(keep[i], acc / np.where(keep[i], diag, 1.0), 0.0))
+    t = ysol[0] * q[0] + ysol[1] * q[1] + ysol[2] * q[2]  # (n, ...) even for a fixed layout
+    res = [np.abs((r * t).sum(axis=0) - b) for r, b in zip(rows, rhs, strict=True)]
+    ref = np.maximum(np.maximum(np.abs(rhs[0]), np.abs(rhs[1])), 1e-300)
+    residual = np.maximum(np.maximum(res[0], res[1]), res[2]) / ref
     return ThrustTrim(thrust=t, residual=residual, feasible=residual < 1e-9)
-
-
-def require_trim(trim: ThrustTrim) -> NDArray[np.float64]:
-    """The thrusts of a :class:`ThrustTrim`, or :class:`TrimError` if infeasible."""
-    if not np.all(trim.feasible):
-        raise TrimError(
-            "the rotors cannot trim the pitching moment about the CG (their positions give "
-            "no pitch control, or the CB is off the CG)"
-        )
-    return trim.thrust
 
 
 def torque_trim_cyclic(

@@ -17,7 +17,7 @@ variants, and collects their columns and status codes. One module per step:
 * :mod:`.engine_fields` -- block access to the variants' fields;
 * :mod:`.engine_mass` -- mass properties and dynamic centers (diagonal
   translational mass, four DC-transform entries, scalar DC inertias);
-* :mod:`.engine_trim` -- the least-norm thrust trim;
+* :func:`hoverlta.core.trim.thrust_distribution` -- the least-norm thrust trim;
 * :mod:`.engine_rotors` -- the rotors' collective and hover coefficients (annular
   rotor through a per-blade table of :mod:`.rotor_table`, uniform in closed form);
 * :mod:`.engine_hover` -- power check and dimensional rotor hover state;
@@ -73,8 +73,8 @@ from hoverlta.analysis.sweep.engine_status import (
     validity,
 )
 from hoverlta.analysis.sweep.engine_thrust import put_max_thrust
-from hoverlta.analysis.sweep.engine_trim import thrust_trim
 from hoverlta.analysis.sweep.rotor_table import BladeKey, rotor_table
+from hoverlta.core.trim import thrust_distribution
 from hoverlta.core.vehicle_arrays import VehicleArrays
 
 __all__ = ["BLOCK", "REASONS", "EngineResult", "evaluate_sweep"]
@@ -236,7 +236,8 @@ def _block(
     x = np.where(act, f.r("x"), 0.0)
     y = np.where(act, f.r("y"), 0.0)
     load = np.broadcast_to(-dc.Z_A, (nb,))
-    T, trim_ok = thrust_trim(x, y, actf, load, f.s("X_B") * dc.buoyancy)
+    trim = thrust_distribution(x, y, load, f.s("X_B") * dc.buoyancy, active=actf)
+    T, trim_ok = trim.thrust, trim.feasible
     T = T * actf
     st[(st == OK) & ~trim_ok] = NO_TRIM
     # ---- power available (as the boundary check)
