@@ -1,4 +1,4 @@
-"""The sweep engine against ``hoverlta analyze``, and the rotor tables against the direct trim.
+"""The sweep engine against ``hoverlta analyze`` (the rotor tables: tests/test_rotor_hover.py).
 
 "To rounding" here is a stated tolerance: the annular rotor is trimmed in the
 sweep through a table whose verified error (below) is at most 1e-10 of each
@@ -15,79 +15,14 @@ from hoverlta.analysis.batch import vehicle_arrays
 from hoverlta.analysis.hover import analyze
 from hoverlta.analysis.sweep import engine
 from hoverlta.analysis.sweep.engine import REASONS, evaluate_sweep
-from hoverlta.analysis.sweep.rotor_table import (
-    QUANTITIES,
-    BladeKey,
-    RotorTable,
-    _coefficients_at,
-    direct_coefficients,
-    rotor_table,
-    uniform_coefficients,
-)
 from hoverlta.analysis.sweep.variants import chunk_table, variant_vehicle
-from hoverlta.core.rotor.uniform import uniform_rotor_trimmed
+from hoverlta.core.rotor import table as rt
+from hoverlta.core.rotor.table import BladeKey, rotor_table
 from hoverlta.model.loader import load_vehicle
 from hoverlta.model.sweep_spec import read_sweep_text
 
 RTOL = 1e-9
 DEG = np.pi / 180.0
-
-BLADES = [
-    BladeKey(0.089, 5.73, "hyperbolic", 6.5 * DEG),  # the paper's XV-15 equivalent
-    BladeKey(0.05, 6.0, "hyperbolic", 0.0),  # untwisted: sqrt branch at zero thrust
-    BladeKey(0.12, 5.73, "hyperbolic", -3.0 * DEG),  # wash-in
-    BladeKey(0.089, 5.73, "linear", -10.0 * DEG),  # two kinks
-]
-
-
-@pytest.mark.parametrize("key", BLADES, ids=lambda k: f"{k.twist_law}{k.twist / DEG:+.1f}")
-def test_rotor_table_error_bound_against_direct_trim(key):
-    table = RotorTable(key)
-    rng = np.random.default_rng(7)
-    c = rng.uniform(table.c_min, table.c_max, 3000)
-    c = np.concatenate([c, [table.c_min, table.c_max, 0.0], np.linspace(-2e-5, 2e-5, 41)])
-    c = c[table.in_range(c)]
-    est = table.coefficients(c)
-    truth = direct_coefficients(c, key)
-    # one Newton step on the direct trim (its own tolerance is 1e-12 rad)
-    f = _coefficients_at(truth["theta0"], key)
-    ok = f["C_T_theta0"] > 0
-    theta = truth["theta0"] - np.divide(
-        f["C_T"] - c, f["C_T_theta0"], out=np.zeros_like(c), where=ok
-    )
-    truth = _coefficients_at(theta, key)
-    assert table.bad_fraction < 0.01
-    for q in QUANTITIES:
-        scale = np.max(np.abs(truth[q]))
-        err = np.abs(est[q] - truth[q])
-        assert np.all(err <= 1e-10 * np.abs(truth[q]) + 1e-12 * scale), (q, np.max(err) / scale)
-        assert table.max_error[q] <= 1e-11  # the verified bound of the build
-
-
-def test_uniform_closed_form_equals_trimmed_uniform_model():
-    rng = np.random.default_rng(3)
-    c = rng.uniform(-0.01, 0.02, 500)
-    sig, lift = 0.089, 5.73
-    for law, tw in (("hyperbolic", 6.5 * DEG), ("linear", -8 * DEG)):
-        got = uniform_coefficients(c, sig, lift, law, np.full(c.size, tw))
-        ref = uniform_rotor_trimmed(
-            c,
-            got["theta0"],
-            solidity=sig,
-            lift_slope=lift,
-            twist_law=law,
-            twist=tw,
-            profile_drag_coefficient=0.0,
-        )
-        for q, r in (
-            ("C_T_theta0", ref.C_T_theta0),
-            ("C_T_wbar", ref.C_T_wbar),
-            ("C_Qi", ref.C_Q),
-            ("C_Q_theta0", ref.C_Q_theta0),
-            ("C_Q_wbar", ref.C_Q_wbar),
-        ):
-            np.testing.assert_allclose(got[q], r, rtol=1e-13, atol=1e-17)
-
 
 def _close(a, b, scale, what):
     assert b is not None, what
@@ -218,7 +153,7 @@ def test_every_variant_equals_analyze_of_its_vehicle(extra, monkeypatch):
         for tw in twists:
             rotor_table(BladeKey(0.089, 5.73, "hyperbolic", tw))
 
-        def no_direct(*args):
+        def no_direct(*args, **kwargs):
             raise AssertionError("the direct trim was used instead of the table")
 
         monkeypatch.setattr(engine, "_direct_annular", no_direct)
@@ -464,7 +399,6 @@ low = "2 deg"
 high = "10 deg"
 """
     spec = read_sweep_text(text, "rt.toml")
-    from hoverlta.analysis.sweep import rotor_table as rt
 
     def no_table(key):
         raise AssertionError("a table was built for a random blade")

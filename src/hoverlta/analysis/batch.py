@@ -12,7 +12,7 @@ evaluates chunks: both give the same numbers.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
@@ -31,8 +31,11 @@ from hoverlta.core.mass_properties import MassProperties, mass_properties
 from hoverlta.core.mixing import mixing_sensitivity, standard_mixings
 from hoverlta.core.modes import ModalProperties, modal_properties
 from hoverlta.core.restoring import restoring_stiffness
+from hoverlta.core.rotor.coefficients import COLLECTIVE_LIMITS, reachable_thrust_coefficients
+from hoverlta.core.rotor.hover import hover_coefficients
 from hoverlta.core.rotor.power import max_thrust_from_power
-from hoverlta.core.rotor.state import RotorHoverState, rotor_hover_state
+from hoverlta.core.rotor.state import RotorHoverState, hover_state, rotor_disks
+from hoverlta.core.rotor.trim import TrimError
 from hoverlta.core.rotor.trimmed_thrust import max_thrust_trimmed
 from hoverlta.core.trim import thrust_distribution, torque_trim_cyclic
 from hoverlta.core.vehicle_arrays import ROTOR_FIELDS, VehicleArrays
@@ -170,28 +173,36 @@ class BatchResult:
 
 
 def _rotor_state(a: VehicleArrays, thrust: NDArray) -> RotorHoverState:
-    return rotor_hover_state(
-        thrust,
-        model=a.rotor_model,
-        rho=a.rho[:, None],
-        radius=a.radius,
-        rotor_speed=a.rotor_speed,
-        solidity=a.solidity,
-        lift_slope=a.lift_slope,
-        twist_law=a.twist_law,
-        twist=None if a.twist_law == "tabulated" else a.twist,
-        twist_table_x=a.twist_table_x,
-        twist_table=a.twist_table,
+    """Hover state of every rotor (direct trim); :class:`TrimError` for a thrust no
+    collective within the limits gives."""
+    disks = rotor_disks(a.rho[:, None], a.radius, a.rotor_speed)
+    C_T = thrust / disks.force
+    blade = dict(solidity=a.solidity, lift_slope=a.lift_slope, twist_law=a.twist_law,
+                 twist=None if a.twist_law == "tabulated" else a.twist,
+                 twist_table_x=a.twist_table_x, twist_table=a.twist_table)  # fmt: skip
+    coef, ok = hover_coefficients(C_T, a.active, model=a.rotor_model, **blade)
+    bad = a.active & ~ok
+    if np.any(bad):
+        i = tuple(int(j) for j in np.argwhere(bad)[0])
+        lo, hi = reachable_thrust_coefficients(
+            model=a.rotor_model, **{k: (v[i] if k in _PER_ROTOR and v is not None else v)
+                                     for k, v in blade.items()})  # fmt: skip
+        raise TrimError(
+            f"rotor trim failed for thrust T = {float(thrust[i]):.6g} N: no collective within "
+            f"limits [{COLLECTIVE_LIMITS[0]:g}, {COLLECTIVE_LIMITS[1]:g}] rad gives C_T = "
+            f"{float(C_T[i]):.6g} ({a.rotor_model} inflow): the reachable range there is "
+            f"[{float(lo):.6g}, {float(hi):.6g}]",
+            i,
+        )
+    return hover_state(
+        disks, thrust, C_T, coef, solidity=a.solidity,
         profile_drag_coefficient=a.profile_drag_coefficient,
-        figure_of_merit=a.figure_of_merit,
-        transmission_efficiency=a.transmission_efficiency,
-    )
+        figure_of_merit=a.figure_of_merit, transmission_efficiency=a.transmission_efficiency,
+        active=a.active,
+    )  # fmt: skip
 
 
-def _masked(state: RotorHoverState, active: NDArray) -> RotorHoverState:
-    return RotorHoverState(
-        **{f.name: np.where(active, getattr(state, f.name), 0.0) for f in fields(state)}
-    )
+_PER_ROTOR = ("solidity", "lift_slope", "twist", "twist_table")
 
 
 def evaluate(a: VehicleArrays, in_plane: bool = False) -> BatchResult:
@@ -230,7 +241,7 @@ def evaluate(a: VehicleArrays, in_plane: bool = False) -> BatchResult:
     y = np.where(a.active, a.y, 0.0)
     trim = thrust_distribution(x.T, y.T, load, a.X_B * a.buoyancy, active=a.active.T)
     thrust = trim.thrust.T
-    state = _masked(_rotor_state(a, thrust), a.active)
+    state = _rotor_state(a, thrust)
     b1_trim = torque_trim_cyclic(x, y, a.z, thrust, a.spin * state.torque)
     terms = RotorTerms(
         x=x, y=y, z=a.z, spin=a.spin, thrust=thrust, T_w=state.T_w, T_theta0=state.T_theta0,

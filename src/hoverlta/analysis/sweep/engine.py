@@ -18,9 +18,10 @@ variants, and collects their columns and status codes. One module per step:
 * :mod:`.engine_mass` -- mass properties and dynamic centers (diagonal
   translational mass, four DC-transform entries, scalar DC inertias);
 * :func:`hoverlta.core.trim.thrust_distribution` -- the least-norm thrust trim;
-* :mod:`.engine_rotors` -- the rotors' collective and hover coefficients (annular
-  rotor through a per-blade table of :mod:`.rotor_table`, uniform in closed form);
-* :mod:`.engine_hover` -- power check and dimensional rotor hover state;
+* :mod:`hoverlta.core.rotor.hover` -- the rotors' collective and hover coefficients
+  (annular rotor through a per-blade table of :mod:`hoverlta.core.rotor.table`,
+  uniform in closed form), :mod:`hoverlta.core.rotor.state` -- the dimensional
+  rotor hover state, :mod:`hoverlta.core.rotor.power` -- the power check;
 * :mod:`.engine_models` -- the paper's 4-state models about the DCs (stability
   derivatives, control columns; control power in :mod:`.control_power`);
 * :mod:`.engine_modes` -- eigenvalues (:func:`hoverlta.core.eig4.eigvals3` on the
@@ -44,25 +45,13 @@ from numpy.typing import NDArray
 
 from hoverlta.analysis.sweep.columns import result_columns, user_mixing_columns
 from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS, put_coupled
-from hoverlta.analysis.sweep.engine_fields import VariantBlock
-from hoverlta.analysis.sweep.engine_hover import (
-    hover_thrust_limit,
-    put_rotor_columns,
-    rotor_disks,
-    rotor_hover,
-)
+from hoverlta.analysis.sweep.engine_fields import FloatArray, Put, VariantBlock
 from hoverlta.analysis.sweep.engine_mass import dynamic_centers, put_mass_columns
 from hoverlta.analysis.sweep.engine_models import (
     put_control_sensitivities,
     put_stability_derivatives,
 )
 from hoverlta.analysis.sweep.engine_modes import put_modes
-from hoverlta.analysis.sweep.engine_rotors import (
-    BladeView,
-    blade_coefficients,
-    direct_annular,
-    prepare_tables,
-)
 from hoverlta.analysis.sweep.engine_status import (
     COLLECTIVE,
     NO_TRIM,
@@ -73,7 +62,11 @@ from hoverlta.analysis.sweep.engine_status import (
     validity,
 )
 from hoverlta.analysis.sweep.engine_thrust import put_max_thrust
-from hoverlta.analysis.sweep.rotor_table import BladeKey, rotor_table
+from hoverlta.core.rotor.coefficients import direct_trim
+from hoverlta.core.rotor.hover import hover_coefficients, prepare_tables
+from hoverlta.core.rotor.power import hover_thrust_limit
+from hoverlta.core.rotor.state import RotorHoverState, hover_state, rotor_disks
+from hoverlta.core.rotor.table import BladeKey, rotor_table
 from hoverlta.core.trim import thrust_distribution
 from hoverlta.core.vehicle_arrays import VehicleArrays
 
@@ -82,8 +75,8 @@ __all__ = ["BLOCK", "REASONS", "EngineResult", "evaluate_sweep"]
 BLOCK = 8192
 """Variants per inner block [-] (temporaries stay in the L2 cache)."""
 
-_direct_annular = direct_annular
-"""The direct annular trim the engine uses; looked up here at each call, as is
+_direct_annular = direct_trim
+"""The direct trim the engine uses; looked up here at each call, as is
 ``rotor_table`` (the table builder), so that tests can replace either on this module."""
 
 
@@ -171,7 +164,11 @@ def evaluate_sweep(
     out = {c: np.empty(N) for c in cols if c not in ("lon_modes", "lat_modes")}
     valid = {c: np.zeros(N, dtype=bool) for c in cols}
     status = np.zeros(N, dtype=np.int8)
-    tables = prepare_tables(a, rotor_tables, table_of=rotor_table)
+    tables = prepare_tables(
+        model=a.rotor_model, solidity=a.solidity, lift_slope=a.lift_slope, twist=a.twist,
+        twist_law=a.twist_law, active=np.broadcast_to(a.active, (N, n)),
+        rotor_tables=rotor_tables, table_of=rotor_table,
+    )  # fmt: skip
     for start in range(0, N, BLOCK):
         B = slice(start, min(start + BLOCK, N))
         with np.errstate(all="ignore"):
@@ -215,7 +212,7 @@ def _block(
     coupled: bool = False,
 ) -> None:
     """Every per-block step: checks, mass and DCs, trim, rotors, the paper's models."""
-    B, n = f.B, f.n
+    B, n, a = f.B, f.n, f.a
     act = f.r("active", dtype=bool)
     actf = act.astype(float)
     st = validity(f, np.broadcast_to(act, (n, B.stop - B.start)))
@@ -241,21 +238,29 @@ def _block(
     T = T * actf
     st[(st == OK) & ~trim_ok] = NO_TRIM
     # ---- power available (as the boundary check)
-    disks = rotor_disks(f)
-    t_max = hover_thrust_limit(disks, f.r("installed_power"), act)
+    disks = rotor_disks(f.s("rho"), f.r("radius"), f.r("rotor_speed"))
+    fm, eta = f.r("figure_of_merit"), f.r("transmission_efficiency")
+    installed = np.where(act, f.r("installed_power"), 0.0)
+    t_max = np.where(act, hover_thrust_limit(installed, disks.rho, disks.area, fm, eta), 0.0)
     put("max_thrust_untrimmed", t_max.sum(axis=0), valid_in)
     st[(st == OK) & np.any(act & (np.abs(T) > t_max), axis=0)] = POWER
     # ---- rotor hover state (the table builder and direct trim looked up here)
     sel = act & (st == OK)
     C_T = T / np.where(sel, disks.force, 1.0)
-    coef, in_range = blade_coefficients(
-        BladeView(f), C_T, sel, tables, table_of=rotor_table, direct=_direct_annular
-    )
+    coef, in_range = hover_coefficients(
+        C_T, sel, model=a.rotor_model, solidity=f.r("solidity"), lift_slope=f.r("lift_slope"),
+        twist_law=a.twist_law, twist=f.r("twist"), twist_table_x=a.twist_table_x,
+        twist_table=f.twist_table(), tables=tables, table_of=rotor_table, direct=_direct_annular,
+    )  # fmt: skip
     st[(st == OK) & np.any(sel & ~in_range, axis=0)] = COLLECTIVE
     ok = st == OK
-    hover = rotor_hover(disks, T, coef, f.r("solidity"), f.r("profile_drag_coefficient"), actf)
+    hover = hover_state(
+        disks, T, C_T, coef, solidity=f.r("solidity"),
+        profile_drag_coefficient=f.r("profile_drag_coefficient"), figure_of_merit=fm,
+        transmission_efficiency=eta, active=actf,
+    )  # fmt: skip
     spin = f.r("spin")
-    put_rotor_columns(put, hover, C_T, coef["theta0"], spin, ok, act)
+    put_rotor_columns(put, hover, spin, ok, act)
     # ---- the paper's models (Eqs. 8-9) about the DCs, and the control sensitivities
     xi = x + dc.X_DC
     put_stability_derivatives(put, dc, hover, xi, y, spin, ok)
@@ -267,3 +272,38 @@ def _block(
     if coupled:  # ---- the coupled 8-state model (opt-in)
         st[put_coupled(put, f, hover, x, y, spin, st == OK)] = NOT_FINITE
     status[B] = st
+
+
+def put_rotor_columns(
+    put: Put, h: RotorHoverState, spin: FloatArray, ok: np.ndarray, act: np.ndarray
+) -> None:
+    """Write the per-rotor and total rotor columns of a block.
+
+    Parameters
+    ----------
+    put : Put
+        Column writer of the block.
+    h : RotorHoverState
+        The rotors' hover state, rotor-major ``(n, B)``.
+    spin : numpy.ndarray, shape (n, B) or (n, 1)
+        Spin directions (+1 or -1) [-].
+    ok : numpy.ndarray of bool, shape (B,)
+        Feasible variants.
+    act : numpy.ndarray of bool, shape (n, B) or (n, 1)
+        Which rotors are active.
+
+    Notes
+    -----
+    Columns: ``rotor<i>_thrust`` [N], ``rotor<i>_collective`` [rad],
+    ``rotor<i>_C_T`` [-], ``rotor<i>_shaft_power`` [W], ``shaft_power`` [W],
+    ``yaw_torque`` [N m].
+    """
+    okr = ok & act
+    for i in range(h.thrust.shape[0]):
+        m_i = okr[i]
+        put(f"rotor{i + 1}_thrust", h.thrust[i], m_i)
+        put(f"rotor{i + 1}_collective", h.theta0[i], m_i)
+        put(f"rotor{i + 1}_C_T", h.C_T[i], m_i)
+        put(f"rotor{i + 1}_shaft_power", h.shaft_power[i], m_i)
+    put("shaft_power", h.shaft_power.sum(axis=0), ok)
+    put("yaw_torque", (spin * h.torque).sum(axis=0), ok)

@@ -23,11 +23,11 @@ from numpy.typing import NDArray
 
 from hoverlta.analysis.sweep.columns import Column
 from hoverlta.analysis.sweep.engine_fields import FloatArray, Put, VariantBlock
-from hoverlta.analysis.sweep.engine_hover import RotorHover
 from hoverlta.core.linear_model import RotorTerms, hover_model, rotor_controls, rotor_damping
 from hoverlta.core.mass_matrix import mass_matrix
 from hoverlta.core.mass_properties import MassProperties, mass_properties
 from hoverlta.core.restoring import restoring_stiffness
+from hoverlta.core.rotor.state import RotorHoverState
 
 __all__ = ["COUPLED_COLUMNS", "put_coupled"]
 
@@ -49,7 +49,7 @@ _LON3 = [2, 4, 7]  # w, q, theta
 _LAT3 = [3, 5, 6]  # p, r, phi
 
 
-def _models(f: VariantBlock, h: RotorHover, x, y, spin, idx: NDArray[np.intp]):
+def _models(f: VariantBlock, h: RotorHoverState, x, y, spin, idx: NDArray[np.intp]):
     """The coupled and the paper's 8x8 state matrices of the variants ``idx`` of the block."""
     a, nb, n = f.a, f.B.stop - f.B.start, f.n
 
@@ -73,9 +73,9 @@ def _models(f: VariantBlock, h: RotorHover, x, y, spin, idx: NDArray[np.intp]):
     m6 = mass_matrix(**inputs)
     transform = props.dc_transform
     terms = RotorTerms(
-        x=rotor(x), y=rotor(y), z=rotor(f.r("z")), spin=rotor(spin), thrust=rotor(h.T),
-        T_w=rotor(h.T_w), T_theta0=rotor(h.T_th), T_Omega=rotor(h.T_Om), Q_w=rotor(h.Q_w),
-        Q_theta0=rotor(h.Q_th), Q_Omega=rotor(h.Q_Om),
+        x=rotor(x), y=rotor(y), z=rotor(f.r("z")), spin=rotor(spin), thrust=rotor(h.thrust),
+        T_w=rotor(h.T_w), T_theta0=rotor(h.T_theta0), T_Omega=rotor(h.T_Omega), Q_w=rotor(h.Q_w),
+        Q_theta0=rotor(h.Q_theta0), Q_Omega=rotor(h.Q_Omega),
     )  # fmt: skip
     k_cg = restoring_stiffness(props.Z_A, props.buoyancy, v3("r_B"))
     d_cg, g_cg = rotor_damping(terms), rotor_controls(terms)
@@ -93,7 +93,7 @@ def _dc_inertia(p: MassProperties) -> FloatArray:
     return j
 
 
-def _solvable_models(f: VariantBlock, h: RotorHover, x, y, spin, idx: NDArray[np.intp]):
+def _solvable_models(f: VariantBlock, h: RotorHoverState, x, y, spin, idx: NDArray[np.intp]):
     """:func:`_models`; variants whose mass matrix cannot be inverted (numbers far out of
     range) get NaN matrices, found by bisection."""
     try:
@@ -127,7 +127,7 @@ def _oscillation(roots: NDArray) -> NDArray:
 def put_coupled(
     put: Put,
     f: VariantBlock,
-    h: RotorHover,
+    h: RotorHoverState,
     x: FloatArray,
     y: FloatArray,
     spin: FloatArray,
@@ -140,7 +140,7 @@ def put_coupled(
     put : Put
         Column writer of the block.
     f : VariantBlock
-    h : RotorHover
+    h : RotorHoverState
         The rotors' hover state (trim thrust and derivatives, rotor-major).
     x, y : numpy.ndarray, shape (n, B) or (n, 1)
         Hub positions from the CG [m], 0 for inactive rotors.

@@ -55,6 +55,14 @@ class VariantBlock:
         v = np.broadcast_to(np.asarray(getattr(self.a, name), dtype=float), (self.N, 3))
         return v[:1].T.copy() if self._constant(v) else v[self.B].T.copy()
 
+    def twist_table(self) -> FloatArray | None:
+        """The tabulated twist of the block's rotors, ``(n, B, m)`` [rad] (None: no table)."""
+        a = self.a
+        if a.twist_table is None:
+            return None
+        tab = np.broadcast_to(a.twist_table, (self.N, self.n, a.twist_table.shape[-1]))
+        return np.swapaxes(tab[self.B], 0, 1)
+
     def r(self, name: str, dtype=float) -> np.ndarray:
         """A per-rotor field, rotor-major, as ``(n, B)`` or ``(n, 1)`` (units of the field)."""
         v = np.broadcast_to(np.asarray(getattr(self.a, name), dtype=dtype), (self.N, self.n))

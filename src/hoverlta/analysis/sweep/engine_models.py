@@ -25,8 +25,8 @@ from hoverlta.analysis.sweep.control_power import (
     user_mixing_rows,
 )
 from hoverlta.analysis.sweep.engine_fields import FloatArray, Put
-from hoverlta.analysis.sweep.engine_hover import RotorHover
 from hoverlta.core.mass_properties import MassProperties
+from hoverlta.core.rotor.state import RotorHoverState
 
 __all__ = ["CENTRE_TOL", "put_control_sensitivities", "put_stability_derivatives"]
 
@@ -37,7 +37,7 @@ CENTRE_TOL = 1e-6
 def put_stability_derivatives(
     put: Put,
     d: MassProperties,
-    h: RotorHover,
+    h: RotorHoverState,
     xi: FloatArray,
     y: FloatArray,
     spin: FloatArray,
@@ -51,7 +51,7 @@ def put_stability_derivatives(
         Column writer of the block.
     d : MassProperties
         The block's mass properties.
-    h : RotorHover
+    h : RotorHoverState
         The rotors' hover state.
     xi : numpy.ndarray, shape (n, B)
         Hub x from the longitudinal DC, ``x + X_DC`` [m].
@@ -77,10 +77,10 @@ def put_stability_derivatives(
     a_qq = -(Twx * xi).sum(axis=0) / Jdq
     a_qt = np.broadcast_to(-d.pitch_stiffness / Jdq, (nb,))
     a_pp = -(T_w * y * y).sum(axis=0) / Jdp
-    a_pr = (h.T_Om * spin * y).sum(axis=0) / Jdp
+    a_pr = (h.T_Omega * spin * y).sum(axis=0) / Jdp
     a_pf = np.broadcast_to(-d.roll_stiffness / Jdp, (nb,))
     a_rp = (spin * h.Q_w * y).sum(axis=0) / Jdr
-    a_rr = -(spin * spin * h.Q_Om).sum(axis=0) / Jdr
+    a_rr = -(spin * spin * h.Q_Omega).sum(axis=0) / Jdr
     a_rf = -d.yaw_roll_stiffness / Jdr
     for name, val in (
         ("X_theta", d.Z_A / d.M_x),
@@ -103,7 +103,7 @@ def put_stability_derivatives(
 def put_control_sensitivities(
     put: Put,
     d: MassProperties,
-    h: RotorHover,
+    h: RotorHoverState,
     x: FloatArray,
     xi: FloatArray,
     y: FloatArray,
@@ -121,7 +121,7 @@ def put_control_sensitivities(
         Column writer of the block.
     d : MassProperties
         The block's mass properties.
-    h : RotorHover
+    h : RotorHoverState
         The rotors' hover state.
     x, y, z : numpy.ndarray, shape (n, B) or (n, 1)
         Hub positions from the CG [m] (``x``, ``y``: 0 for inactive rotors).
@@ -144,11 +144,11 @@ def put_control_sensitivities(
     [m/s^2 or rad/s^2 per unit].
     """
     nb = ok.size
-    T, T_th = h.T, h.T_th
+    T, T_th = h.thrust, h.T_theta0
     inv_p, inv_q, inv_r = 1.0 / d.I_xx_DC, 1.0 / d.I_yy_DC, 1.0 / d.I_zz_DC
     cc = ControlColumns(
         collective=np.stack(np.broadcast_arrays(
-            -T_th / d.M_z, -T_th * y * inv_p, T_th * xi * inv_q, spin * h.Q_th * inv_r)),
+            -T_th / d.M_z, -T_th * y * inv_p, T_th * xi * inv_q, spin * h.Q_theta0 * inv_r)),
         thrust=T,
         lon_q=T * (z + d.Z_DC) * inv_q,
         lon_r=-T * y * inv_r,

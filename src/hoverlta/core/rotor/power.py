@@ -14,6 +14,7 @@ from .checks import as_float, check_positive
 
 __all__ = [
     "check_efficiency",
+    "hover_thrust_limit",
     "installed_power_required",
     "max_thrust_from_power",
     "power_coefficient",
@@ -84,6 +85,31 @@ def installed_power_required(
     return c * np.abs(as_float(thrust)) ** 1.5
 
 
+def hover_thrust_limit(
+    installed_power: ArrayLike,
+    rho: ArrayLike,
+    disk_area: ArrayLike,
+    figure_of_merit: ArrayLike,
+    transmission_efficiency: ArrayLike,
+) -> FloatArray:
+    """``T_max = (P sqrt(2 rho A) FM eta)^(2/3)`` [N], unchecked (batches whose invalid
+    rows are flagged elsewhere); :func:`max_thrust_from_power` checks its arguments.
+
+    Parameters
+    ----------
+    installed_power : array_like
+        Installed power available to the rotor [W], >= 0.
+    rho, disk_area, figure_of_merit, transmission_efficiency : array_like
+        [kg/m^3], [m^2], [-], [-].
+    """
+    return (
+        as_float(installed_power)
+        * np.sqrt(2.0 * as_float(rho) * as_float(disk_area))
+        * as_float(figure_of_merit)
+        * as_float(transmission_efficiency)
+    ) ** (2.0 / 3.0)
+
+
 def max_thrust_from_power(
     installed_power: ArrayLike,
     *,
@@ -104,13 +130,13 @@ def max_thrust_from_power(
     power = as_float(installed_power)
     if np.any(power < 0.0):
         raise ValueError("installed_power must be >= 0 W")
-    c = power_coefficient(
-        rho=rho,
-        disk_area=disk_area,
-        figure_of_merit=figure_of_merit,
-        transmission_efficiency=transmission_efficiency,
+    return hover_thrust_limit(
+        power,
+        check_positive("rho", rho, " kg/m^3"),
+        check_positive("disk_area", disk_area, " m^2"),
+        check_efficiency("figure_of_merit", figure_of_merit),
+        check_efficiency("transmission_efficiency", transmission_efficiency),
     )
-    return (power / c) ** (2.0 / 3.0)
 
 
 def untrimmed_max_thrust(thrust_max: ArrayLike) -> FloatArray:

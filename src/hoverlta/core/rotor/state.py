@@ -1,14 +1,26 @@
-"""Dimensional hover state of one rotor (or a batch): trim collective, torque, power, derivatives.
+"""Dimensional hover state of rotors: trim collective, torque, power, derivatives.
 
-The one entry point used by the rest of hoverlta. Given the thrust each rotor must
-produce, it trims the collective with the chosen inflow model and returns thrust,
-torque and power with the six derivatives of paper Eqs. 8-9 (dT/dtheta0, dT/dw_s,
-dT/dOmega, dQ/dtheta0, dQ/dw_s, dQ/dOmega). Derivations: ``docs/rotor.md``.
+:func:`hover_state` is the one dimensional assembly: from the rotor disks
+(:class:`RotorDisks`: density, radius, rotor speed), the trim thrusts and the
+non-dimensional hover coefficients (:mod:`.coefficients`, :mod:`.hover`) it
+gives thrust, torque and power with the six derivatives of paper Eqs. 8-9
+(dT/dtheta0, dT/dw_s, dT/dOmega, dQ/dtheta0, dQ/dw_s, dQ/dOmega).
+:func:`rotor_hover_state` is the general entry for a batch of rotors at given
+thrusts (any shaft velocity and root cut-out): it trims the collective with the
+root finder and assembles the state the same way. Derivations: ``docs/rotor.md``.
+
+Power: ``shaft_power`` is the power drawn from the installed power, momentum
+theory with the file's figure of merit and transmission efficiency,
+``T v_i / (FM eta)``: it sets the thrust limits (Table 1) and the power check.
+``aerodynamic_power`` is the blade-element rotor's own, torque times rotor
+speed ``Q Omega`` (induced plus profile), and ``blade_element_figure_of_merit``
+the figure of merit it implies, ``T v_i / (Q Omega)``; both are shown beside the
+first (``docs/rotor.md``, "Rotor power").
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -18,7 +30,7 @@ from .models import trimmed_coefficients
 from .power import check_efficiency
 from .trim import TrimError, collective_for_thrust_coefficient
 
-__all__ = ["RotorHoverState", "rotor_hover_state"]
+__all__ = ["RotorDisks", "RotorHoverState", "hover_state", "rotor_disks", "rotor_hover_state"]
 
 FloatArray = NDArray[np.float64]
 
@@ -45,7 +57,8 @@ class RotorHoverState:
     induced_power : ndarray
         Ideal induced power T v_i, >= 0 [W].
     shaft_power : ndarray
-        Installed power drawn, T v_i / (figure of merit * transmission efficiency) [W].
+        Installed power drawn, T v_i / (figure of merit * transmission efficiency) [W]:
+        what the thrust limits and the power check use.
     T_theta0 : ndarray
         dT/dtheta0 at constant w_s and Omega [N/rad].
     T_w : ndarray
@@ -75,6 +88,131 @@ class RotorHoverState:
     Q_theta0: FloatArray
     Q_w: FloatArray
     Q_Omega: FloatArray
+    rotor_speed: FloatArray
+
+    @property
+    def aerodynamic_power(self) -> FloatArray:
+        """Rotor power of the blade-element model, torque times rotor speed ``Q Omega``
+        (induced plus profile) [W]."""
+        return self.torque * self.rotor_speed
+
+    @property
+    def blade_element_figure_of_merit(self) -> FloatArray:
+        """Figure of merit the blade-element torque implies, ``T v_i / (Q Omega)`` [-]
+        (0 at zero thrust; compare with the file's, which sets the power limits)."""
+        p = self.aerodynamic_power
+        return np.divide(self.induced_power, p, out=np.zeros_like(p), where=p != 0)
+
+
+@dataclass(frozen=True)
+class RotorDisks:
+    """The rotor disks; arrays of a common (broadcast) shape.
+
+    Attributes
+    ----------
+    rho : numpy.ndarray
+        Air density [kg/m^3].
+    radius, area : numpy.ndarray
+        Radius [m] and disk area ``pi R^2`` [m^2].
+    rotor_speed, tip_speed : numpy.ndarray
+        ``Omega`` [rad/s] and ``Omega R`` [m/s].
+    force : numpy.ndarray
+        ``rho A (Omega R)^2`` [N], the thrust per unit ``C_T``.
+    """
+
+    rho: FloatArray
+    radius: FloatArray
+    area: FloatArray
+    rotor_speed: FloatArray
+    tip_speed: FloatArray
+    force: FloatArray
+
+
+def rotor_disks(rho: ArrayLike, radius: ArrayLike, rotor_speed: ArrayLike) -> RotorDisks:
+    """The disks of rotors of radius ``R`` [m] at ``Omega`` [rad/s] in air of ``rho`` [kg/m^3]."""
+    rho, radius, omega = as_float(rho), as_float(radius), as_float(rotor_speed)
+    area = np.pi * radius * radius
+    tip = omega * radius
+    return RotorDisks(rho, radius, area, omega, tip, rho * area * tip * tip)
+
+
+def hover_state(
+    disks: RotorDisks,
+    thrust: ArrayLike,
+    C_T: ArrayLike,
+    coefficients: dict[str, FloatArray],
+    *,
+    solidity: ArrayLike,
+    profile_drag_coefficient: ArrayLike,
+    figure_of_merit: ArrayLike,
+    transmission_efficiency: ArrayLike,
+    active: ArrayLike | None = None,
+    shaft_velocity: ArrayLike | None = None,
+    root_cutout: ArrayLike | None = None,
+) -> RotorHoverState:
+    """The dimensional hover state from the non-dimensional coefficients.
+
+    Parameters
+    ----------
+    disks : RotorDisks
+    thrust : array_like
+        Trim thrusts [N].
+    C_T : array_like
+        Their thrust coefficients ``T / disks.force`` [-].
+    coefficients : dict of str to numpy.ndarray
+        :data:`.coefficients.QUANTITIES` (0 for rotors not trimmed) [rad, 1/rad, -].
+    solidity, profile_drag_coefficient : array_like
+        ``sigma``, ``Cd0`` [-]: the profile torque ``sigma Cd0 (1 - x0^4) / 8``.
+    figure_of_merit, transmission_efficiency : array_like
+        ``FM``, ``eta`` [-], for ``shaft_power``.
+    active : array_like of bool, optional
+        Rotors that exist (the others get no torque).
+    shaft_velocity : array_like, optional
+        Trim hub velocity along the shaft ``w_s`` [m/s] (None: hover).
+    root_cutout : array_like, optional
+        ``x0`` [-] (None: 0).
+
+    Returns
+    -------
+    RotorHoverState
+    """
+    d, c = disks, coefficients
+    thrust = as_float(thrust)
+    R, rho, area, tip, force, omega = d.radius, d.rho, d.area, d.tip_speed, d.force, d.rotor_speed
+    profile = as_float(solidity) * as_float(profile_drag_coefficient) / 8.0
+    if root_cutout is not None:
+        profile = profile * (1.0 - as_float(root_cutout) ** 4)
+    C_Q = c["C_Qi"] + profile
+    torque = force * R * C_Q
+    if active is not None:  # the coefficients are 0 where not trimmed; no profile torque there
+        torque = torque * as_float(active)
+    rat = rho * area * tip
+    T_w = rat * c["C_T_wbar"]
+    Q_w = rat * R * c["C_Q_wbar"]
+    v_i = np.sign(thrust) * np.sqrt(np.abs(thrust) / (2.0 * rho * area))
+    p_i = thrust * v_i
+    if shaft_velocity is None:
+        T_Omega, Q_Omega = 2.0 * thrust / omega, 2.0 * torque / omega
+    else:
+        w_s = as_float(shaft_velocity)
+        T_Omega, Q_Omega = (2.0 * thrust - T_w * w_s) / omega, (2.0 * torque - Q_w * w_s) / omega
+    return RotorHoverState(
+        thrust=thrust,
+        C_T=as_float(C_T),
+        theta0=c["theta0"],
+        induced_velocity=v_i,
+        C_Q=C_Q,
+        torque=torque,
+        induced_power=p_i,
+        shaft_power=p_i / (as_float(figure_of_merit) * as_float(transmission_efficiency)),
+        T_theta0=force * c["C_T_theta0"],
+        T_w=T_w,
+        T_Omega=T_Omega,
+        Q_theta0=force * R * c["C_Q_theta0"],
+        Q_w=Q_w,
+        Q_Omega=Q_Omega,
+        rotor_speed=omega,
+    )
 
 
 def rotor_hover_state(
@@ -153,14 +291,11 @@ def rotor_hover_state(
     rho = check_positive("rho", rho, " kg/m^3")
     radius = check_positive("radius", radius, " m")
     omega = check_positive("rotor_speed", rotor_speed, " rad/s")
-    fm_eta = check_efficiency("figure_of_merit", figure_of_merit) * check_efficiency(
-        "transmission_efficiency", transmission_efficiency
-    )
+    fm = check_efficiency("figure_of_merit", figure_of_merit)
+    eta = check_efficiency("transmission_efficiency", transmission_efficiency)
     w_s = as_float(shaft_velocity)
-    area = np.pi * radius**2
-    tip_speed = omega * radius
-    force_scale = rho * area * tip_speed**2
-    C_T = thrust / force_scale
+    disks = rotor_disks(rho, radius, omega)
+    C_T = thrust / disks.force
     blade = dict(
         solidity=solidity,
         lift_slope=lift_slope,
@@ -168,7 +303,7 @@ def rotor_hover_state(
         twist=twist,
         twist_table_x=twist_table_x,
         twist_table=twist_table,
-        wbar=w_s / tip_speed,
+        wbar=w_s / disks.tip_speed,
         root_cutout=root_cutout,
     )
     try:
@@ -184,29 +319,15 @@ def rotor_hover_state(
         raise TrimError(
             f"rotor trim failed for thrust T = {float(T[err.index]):.6g} N: {err}", err.index
         ) from None
-    c = trimmed_coefficients(
-        C_T, theta0, model=model, profile_drag_coefficient=profile_drag_coefficient, **blade
+    c = trimmed_coefficients(C_T, theta0, model=model, profile_drag_coefficient=0.0, **blade)
+    coef = {"theta0": theta0, "C_T_theta0": c.C_T_theta0, "C_T_wbar": c.C_T_wbar,
+            "C_Qi": c.C_Q, "C_Q_theta0": c.C_Q_theta0, "C_Q_wbar": c.C_Q_wbar}  # fmt: skip
+    state = hover_state(
+        disks, thrust, C_T, coef, solidity=solidity,
+        profile_drag_coefficient=profile_drag_coefficient, figure_of_merit=fm,
+        transmission_efficiency=eta, shaft_velocity=w_s, root_cutout=root_cutout,
+    )  # fmt: skip
+    arrays = np.broadcast_arrays(*(getattr(state, f.name) for f in fields(state)))
+    return RotorHoverState(
+        **{f.name: np.array(v) for f, v in zip(fields(state), arrays, strict=True)}
     )
-    torque = force_scale * radius * c.C_Q
-    T_w = rho * area * tip_speed * c.C_T_wbar
-    Q_w = rho * area * tip_speed * radius * c.C_Q_wbar
-    v_i = np.sign(thrust) * np.sqrt(np.abs(thrust) / (2.0 * rho * area))
-    p_i = thrust * v_i
-    fields = dict(
-        thrust=thrust,
-        C_T=C_T,
-        theta0=theta0,
-        induced_velocity=v_i,
-        C_Q=c.C_Q,
-        torque=torque,
-        induced_power=p_i,
-        shaft_power=p_i / fm_eta,
-        T_theta0=force_scale * c.C_T_theta0,
-        T_w=T_w,
-        T_Omega=(2.0 * thrust - T_w * w_s) / omega,
-        Q_theta0=force_scale * radius * c.C_Q_theta0,
-        Q_w=Q_w,
-        Q_Omega=(2.0 * torque - Q_w * w_s) / omega,
-    )
-    arrays = np.broadcast_arrays(*fields.values())
-    return RotorHoverState(**{k: np.array(v) for k, v in zip(fields, arrays, strict=True)})

@@ -1,4 +1,4 @@
-"""Hover rotor state as a function of C_T only: precomputed tables for sweeps.
+"""The annular rotor's hover state as a function of C_T: precomputed tables for sweeps.
 
 In hover (no shaft inflow, no root cut-out) the trimmed state of an annular
 (Eq. 11 model) rotor depends on its blade (solidity ``sigma``, lift slope
@@ -26,7 +26,7 @@ square-root singularity at zero thrust. The table therefore
   from the interpolated ``theta0`` on the quadrature model, then all
   coefficients there) and marks a cell *bad* when any quantity misses
   ``|error| <= rtol |f| + atol_scale max|f|``. Queries in bad cells (and only
-  those) are computed directly (:func:`direct_coefficients`).
+  those) are computed directly (:func:`.coefficients.direct_coefficients`).
 
 The verified bound is returned in :attr:`RotorTable.max_error`; the tests check
 the interpolant against the direct path at random thrusts.
@@ -40,25 +40,10 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.core.rotor.bemt import annular_rotor
-from hoverlta.core.rotor.trim import collective_for_thrust_coefficient
+from .coefficients import COLLECTIVE_LIMITS, QUANTITIES, coefficients_at, direct_coefficients
+from .trim import collective_for_thrust_coefficient
 
-__all__ = [
-    "QUANTITIES",
-    "BladeKey",
-    "RotorTable",
-    "direct_coefficients",
-    "rotor_table",
-    "uniform_coefficients",
-]
-
-QUANTITIES = ("theta0", "C_T_theta0", "C_T_wbar", "C_Qi", "C_Q_theta0", "C_Q_wbar")
-"""Tabulated quantities: collective [rad], dC_T/dtheta0 [1/rad], dC_T/dwbar [-],
-induced torque coefficient C_Q - sigma Cd0 / 8 [-], dC_Q/dtheta0 [1/rad],
-dC_Q/dwbar [-]."""
-
-COLLECTIVE_LIMITS = (-0.5, 0.5)
-"""Collective range searched by the trim [rad] (that of ``rotor_hover_state``)."""
+__all__ = ["BladeKey", "RotorTable", "rotor_table"]
 
 FloatArray = NDArray[np.float64]
 
@@ -85,7 +70,7 @@ class BladeKey:
     twist: float
 
     def blade(self) -> dict:
-        """Keyword arguments of :func:`hoverlta.core.rotor.bemt.annular_rotor`."""
+        """Blade keyword arguments of :func:`hoverlta.core.rotor.bemt.annular_rotor`."""
         return {
             "solidity": self.solidity,
             "lift_slope": self.lift_slope,
@@ -95,43 +80,8 @@ class BladeKey:
 
 
 def _coefficients_at(theta0: FloatArray, key: BladeKey) -> dict[str, FloatArray]:
-    """All tabulated quantities (and C_T) from the quadrature model at ``theta0`` [rad]."""
-    c = annular_rotor(theta0, **key.blade(), profile_drag_coefficient=0.0)
-    return {
-        "C_T": c.C_T,
-        "theta0": np.asarray(theta0, dtype=float),
-        "C_T_theta0": c.C_T_theta0,
-        "C_T_wbar": c.C_T_wbar,
-        "C_Qi": c.C_Q,
-        "C_Q_theta0": c.C_Q_theta0,
-        "C_Q_wbar": c.C_Q_wbar,
-    }
-
-
-def direct_coefficients(C_T: FloatArray, key: BladeKey) -> dict[str, FloatArray]:
-    """The tabulated quantities computed directly, as ``rotor_hover_state`` does.
-
-    Trim by the bracketed root finder (tolerance 1e-12 rad within
-    :data:`COLLECTIVE_LIMITS`), then the quadrature model at that collective.
-
-    Parameters
-    ----------
-    C_T : numpy.ndarray
-        Thrust coefficients inside the reachable range [-].
-    key : BladeKey
-
-    Returns
-    -------
-    dict of str to numpy.ndarray
-        :data:`QUANTITIES` (and ``"C_T"``).
-    """
-    c = np.asarray(C_T, dtype=float)
-    if c.size == 0:
-        return {q: np.zeros(0) for q in ("C_T", *QUANTITIES)}
-    theta = collective_for_thrust_coefficient(
-        c, model="annular", collective_limits=COLLECTIVE_LIMITS, **key.blade()
-    )
-    return _coefficients_at(theta, key)
+    """The tabulated quantities (and C_T) of the annular model at ``theta0`` [rad]."""
+    return coefficients_at(theta0, model="annular", **key.blade())
 
 
 def _kinks(key: BladeKey, lo: float, hi: float) -> list[float]:
@@ -342,7 +292,7 @@ class RotorTable:
         out, idx = self._interpolate(c)
         bad = np.flatnonzero(self._bad.take(idx))
         if bad.size:
-            direct = direct_coefficients(c[bad], self.key)
+            direct = direct_coefficients(c[bad], model="annular", **self.key.blade())
             for q in QUANTITIES:
                 out[q][bad] = direct[q]
         return out
@@ -363,56 +313,3 @@ def rotor_table(key: BladeKey) -> RotorTable:
     else:
         _CACHE.move_to_end(key)
     return table
-
-
-def uniform_coefficients(
-    C_T: FloatArray, solidity: FloatArray, lift_slope: FloatArray, twist_law: str, twist: FloatArray
-) -> dict[str, FloatArray]:
-    """Uniform-inflow (Eq. 10 model) hover state in closed form from ``C_T``.
-
-    With ``lambda = sign(C_T) sqrt(|C_T| / 2)`` (momentum, as
-    ``uniform_rotor_trimmed``) the disc-mean balance ``k (phi - lambda) =
-    |lambda| lambda``, ``k = sigma a / 8``, gives ``phi``, and the pitch moment
-    ``phi / 2 = theta0 / 3 + (theta_tw / 4 | theta_h / 2)`` the collective.
-
-    Parameters
-    ----------
-    C_T : numpy.ndarray
-        Thrust coefficients [-].
-    solidity, lift_slope : numpy.ndarray
-        ``sigma`` [-], ``a`` [1/rad].
-    twist_law : {"hyperbolic", "linear"}
-    twist : numpy.ndarray
-        ``theta_h`` or ``theta_tw`` [rad].
-
-    Returns
-    -------
-    dict of str to numpy.ndarray
-        :data:`QUANTITIES`.
-    """
-    k = solidity * lift_slope / 8.0
-    lam = np.sign(C_T) * np.sqrt(0.5 * np.abs(C_T))
-    alam = np.abs(lam)
-    phi = lam + alam * lam / k
-    if twist_law == "hyperbolic":
-        tw = 0.5 * twist
-    elif twist_law == "linear":
-        tw = 0.25 * twist
-    else:
-        raise ValueError(
-            f"closed-form uniform rotor needs hyperbolic or linear twist, not {twist_law!r}"
-        )
-    theta0 = 3.0 * (0.5 * phi - tw)
-    phi_theta = 2.0 / 3.0
-    D = k + 2.0 * alam
-    ct = 2.0 * alam * lam
-    ct_theta = 2.0 * k * phi_theta * (2.0 * alam) / D
-    ct_w = 2.0 * k * (alam / D)
-    return {
-        "theta0": theta0,
-        "C_T_theta0": ct_theta,
-        "C_T_wbar": ct_w,
-        "C_Qi": lam * ct,
-        "C_Q_theta0": (k / D) * phi_theta * ct + lam * ct_theta,
-        "C_Q_wbar": -(alam / D) * ct + lam * ct_w,
-    }
