@@ -209,7 +209,7 @@ def chunk_arrays(base: Vehicle, values: dict[str, np.ndarray], n: int) -> Vehicl
     return variant_batch(base, values, n)[1]
 
 
-def bound_reasons(vehicle: Vehicle, n: int) -> np.ndarray:
+def bound_reasons(vehicle: Vehicle, n: int) -> list[tuple[str, np.ndarray]]:
     """The first vehicle-file bound each variant of a batch breaks, as its reason.
 
     Parameters
@@ -220,14 +220,19 @@ def bound_reasons(vehicle: Vehicle, n: int) -> np.ndarray:
 
     Returns
     -------
-    numpy.ndarray of object, shape (n,)
-        ``"<field path>: <bound>"`` (the message reading the variant's vehicle
-        file gives, without its numbers), None within every bound.
+    list of (str, numpy.ndarray of bool)
+        ``("<field path>: <bound>", where)`` per bound broken, ``where`` (n,)
+        the variants whose first broken bound it is; the text is the message
+        reading the variant's vehicle file gives, without its numbers. Empty
+        when every variant is within the bounds (the usual case: no work per
+        variant).
     """
-    out = np.full(n, None, dtype=object)
+    out, seen = [], np.zeros(n, dtype=bool)
     for check in vehicle_bounds(vehicle):
-        bad = np.broadcast_to(check.failed, (n,)) & (out == None)  # noqa: E711 (object array)
-        out[bad] = f"{check.path}: {check.rule}"
+        bad = np.broadcast_to(check.failed, (n,)) & ~seen
+        if np.any(bad):
+            out.append((f"{check.path}: {check.rule}", bad))
+            seen |= bad
     return out
 
 
@@ -339,7 +344,7 @@ def range_table(spec: SweepSpec, start: int, stop: int) -> pa.Table:
     data["lat_modes"] = np.empty(n, dtype=object)
     valid = {c.name: np.zeros(n, dtype=bool) for c in res_cols}
     reason = np.empty(n, dtype=object)
-    bounds = np.full(n, None, dtype=object)
+    bounds: list[tuple[str, np.ndarray]] = []  # (reason, rows) of variants beyond the bounds
     status = np.zeros(n, dtype=np.int8)
     for b, base in enumerate(spec.bases):
         rows = np.flatnonzero(base_idx == b)
@@ -348,7 +353,7 @@ def range_table(spec: SweepSpec, start: int, stop: int) -> pa.Table:
         sub = {k: v[rows] for k, v in vals.items()} if rows.size != n else vals
         with np.errstate(all="ignore"):  # overflow is a reason code, not a warning
             vehicle, arrays = variant_batch(base, sub, rows.size)
-            bounds[rows] = bound_reasons(vehicle, rows.size)
+            bounds += [(text, rows[where]) for text, where in bound_reasons(vehicle, rows.size)]
             res = evaluate_sweep(arrays, max_thrust=spec.max_thrust,
                                  rotor_tables=rotor_tables(spec), mixings=base.mixing_weights(),
                                  coupled=spec.coupled)  # fmt: skip
@@ -367,9 +372,11 @@ def range_table(spec: SweepSpec, start: int, stop: int) -> pa.Table:
             reason[bad & ~np.isfinite(vals[p.name])] = f"parameter {p.name} overflows (not finite)"
             param_bad |= bad
     # then the vehicle file's bounds: the variant's file would be refused
-    out_of_bounds = (bounds != None) & ~param_bad  # noqa: E711 (object array)
-    reason[out_of_bounds] = bounds[out_of_bounds]
-    invalid = param_bad | out_of_bounds  # no figures at all
+    invalid = param_bad.copy()  # no figures at all
+    for text, where in bounds:
+        where = where[~param_bad[where]]
+        reason[where] = text
+        invalid[where] = True
     feasible = (status == 0) & ~invalid
     for name in valid:
         valid[name] &= feasible | (_keeps_value(name, status) & ~invalid)
