@@ -173,11 +173,16 @@ def _field_checks(v: Vehicle, rotors: dict[str, np.ndarray], checks: _Checks) ->
         limits = _limits(model, name)
         if limits is not None:
             checks.add_field(path, limits, value)
-    for name in ROTOR_NUMBERS:
+    for name in ROTOR_NUMBERS:  # every rotor at once, then the rotors that break a rule
         limits = _limits(RotorSection, name)
-        if limits is not None:
-            for j in range(rotors[name].shape[-1]):
-                checks.add_field(f"rotors[{j}].{name}", limits, rotors[name][..., j])
+        if limits is None:
+            continue
+        x = rotors[name]
+        for rule, bad in limits.outside(x):
+            for j in np.flatnonzero(np.any(bad.reshape(-1, bad.shape[-1]), axis=0)):
+                checks.items.append(BoundCheck(
+                    f"rotors[{j}].{name}", rule, bad[..., j],
+                    lambda i, x=x[..., j], lim=limits: lim.problem(_at(x, i))))  # fmt: skip
 
 
 # --------------------------------------------------------------------------- fields together
