@@ -25,7 +25,7 @@ ROTOR_MODELS = ("annular", "uniform")
 
 def _vector(x, y, z) -> np.ndarray:
     """A 3-vector ``(3,)`` of floats, or ``(n, 3)`` when a component is an array over a batch."""
-    return np.stack(np.broadcast_arrays(x, y, z), axis=-1).astype(float)
+    return np.stack(np.broadcast_arrays(*(np.asarray(c, dtype=float) for c in (x, y, z))), axis=-1)
 TWIST_LAWS = ("hyperbolic", "linear", "tabulated")
 
 
