@@ -14,7 +14,8 @@ from functools import lru_cache
 import numpy as np
 
 from hoverlta.analysis.hover import analyze
-from hoverlta.model.loader import bundled_names, load_vehicle
+from hoverlta.model.catalogue import bundled_names
+from hoverlta.model.loader import load_vehicle
 from hoverlta.model.vehicle import Vehicle
 
 __all__ = ["TrimPoint", "trim_points"]
