@@ -51,7 +51,6 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from hoverlta.analysis.batch import evaluate  # noqa: E402
 from hoverlta.analysis.hover import analyze  # noqa: E402
 from hoverlta.analysis.sweep.engine import evaluate_sweep  # noqa: E402
 from hoverlta.analysis.sweep.runner import _limit_blas  # noqa: E402
@@ -118,10 +117,12 @@ def api_loop(spec, idx: np.ndarray) -> float:
 def models(spec, idx: np.ndarray):
     """(A, B) of the paper's longitudinal and lateral models of the variants ``idx``."""
     from hoverlta.analysis.batch import vehicle_arrays
+    from hoverlta.core.hover import evaluate
+    from hoverlta.core.vehicle_arrays import VariantBlock
 
     vehicles = [variant_vehicle(spec, int(i)) for i in idx]
-    r = evaluate(vehicle_arrays(vehicles))
-    return r.paper.longitudinal, r.paper.lateral
+    r = evaluate(VariantBlock(vehicle_arrays(vehicles), slice(0, len(vehicles))))
+    return r.model.longitudinal, r.model.lateral
 
 
 def control_loop(lon, lat) -> float:

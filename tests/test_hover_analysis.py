@@ -10,8 +10,12 @@ checked separately against the same numbers with a stated agreement.
 import numpy as np
 import pytest
 
-from hoverlta.analysis.batch import evaluate, vehicle_arrays
+from hoverlta.analysis.batch import vehicle_arrays
 from hoverlta.analysis.hover import analyze
+from hoverlta.core.eig4 import eigvals_batched
+from hoverlta.core.hover import evaluate
+from hoverlta.core.mixing import accelerations, clean_accelerations
+from hoverlta.core.vehicle_arrays import VariantBlock
 from hoverlta.model.loader import load_vehicle
 from json_nulls import unexplained_nulls
 from published import DEG, FT, G0, LBF, printed_tolerance, published
@@ -271,7 +275,7 @@ def test_eigenvalues_equal_python_control(default):
             for lam in theirs:
                 assert np.min(np.abs(ours - lam)) < 1e-10
         # the batched closed-form kernel agrees too
-        lam_batch = np.concatenate([r.batch.eig_lon[0], r.batch.eig_lat[0]])
+        lam_batch = _split_roots(r)
         lam_pc = np.concatenate(
             [
                 control.ss(*r.state_space(ax), np.eye(4), np.zeros((4, 3 * r.n))).poles()
@@ -345,8 +349,8 @@ def test_mirror_symmetry(default):
         a_lon_m, _ = m.state_space("longitudinal")
         np.testing.assert_allclose(a_lon_m, a_lon, rtol=1e-12, atol=1e-15)
         np.testing.assert_allclose(
-            np.sort_complex(m.batch.eig_lat[0]),
-            np.sort_complex(r.batch.eig_lat[0]),
+            np.sort_complex(eigvals_batched(m.state_space("lateral")[0])),
+            np.sort_complex(eigvals_batched(r.state_space("lateral")[0])),
             rtol=1e-9,
             atol=1e-15,
         )
@@ -360,7 +364,7 @@ def test_coupled_equals_decoupled_where_coupling_vanishes():
     tail = v.tail.__class__(arm=v.tail.arm, added_mass=0.0, added_inertia=(0.0, 0.0, 0.0))
     r = analyze(v.with_options(tail=tail))
     coupled = np.linalg.eigvals(r.state_space("coupled", "coupled")[0])
-    split = np.concatenate([r.batch.eig_lon[0], r.batch.eig_lat[0]])
+    split = _split_roots(r)
     for lam in coupled:  # every coupled eigenvalue is one of the split models'
         assert np.min(np.abs(split - lam)) < 1e-10
     for lam in split:
@@ -380,17 +384,32 @@ def test_trirotor_coupling_is_small_but_present(default):
 
 
 def test_batch_equals_single_vehicle(default):
+    """The three vehicles as one batch (padded rotors) give each vehicle's models and
+    control sensitivities, as a batch of one does."""
     vs = [r.vehicle for r in default.values()]
-    batch = evaluate(vehicle_arrays(vs))
+    batch = evaluate(VariantBlock(vehicle_arrays(vs), slice(0, len(vs))))
     for i, r in enumerate(default.values()):
         n = r.n
-        np.testing.assert_allclose(batch.paper.A[i], r.batch.paper.A[0], rtol=1e-12, atol=1e-16)
-        np.testing.assert_allclose(
-            batch.paper.B[i, :, : 3 * n], r.batch.paper.B[0, :, : 3 * n], rtol=1e-12, atol=1e-16
-        )
-        np.testing.assert_allclose(
-            batch.sensitivity[i], r.batch.sensitivity[0], rtol=1e-12, atol=1e-15
-        )
+        for axis in ("longitudinal", "lateral"):
+            a, b = getattr(batch.model, axis)
+            a1, b1 = r.state_space(axis)
+            np.testing.assert_allclose(a[i], a1, rtol=1e-12, atol=1e-16)
+            np.testing.assert_allclose(b[i, :, : 3 * n], b1, rtol=1e-12, atol=1e-16)
+        for name, m in batch.mixings.items():
+            if not m.available[i]:
+                assert r.control_sensitivity()[name] is None
+                continue
+            acc = clean_accelerations(accelerations(batch.model.controls, m))
+            for k, v in r.control_sensitivity()[name].items():
+                got = float(acc[k][i]) if k in acc else 0.0
+                assert got == pytest.approx(v, rel=1e-12, abs=1e-15), (name, k)
+
+
+def _split_roots(r):
+    """Eigenvalues of the paper's longitudinal and lateral models by the closed-form kernel."""
+    return np.concatenate(
+        [eigvals_batched(r.state_space(axis)[0]) for axis in ("longitudinal", "lateral")]
+    )
 
 
 def test_json_contract(default):
@@ -435,7 +454,7 @@ def test_export_to_python_control(default):
         lon = r.to_control("longitudinal")
         assert lon.state_labels == ["u_DC", "w_DC", "q", "theta"]
         assert lon.input_labels[0] == f"{r.vehicle.rotors[0].name}_collective"
-        ours = np.concatenate([r.batch.eig_lon[0]])
+        ours = eigvals_batched(r.state_space("longitudinal")[0])
         for lam in lon.poles():
             assert np.min(np.abs(ours - lam)) < 1e-9
 
@@ -443,7 +462,8 @@ def test_export_to_python_control(default):
 def test_in_plane_terms_change_only_the_coupled_model():
     v = load_vehicle("birotor")
     plain, in_plane = analyze(v), analyze(v, in_plane=True)
-    np.testing.assert_array_equal(plain.batch.paper.A, in_plane.batch.paper.A)
+    for axis in ("longitudinal", "lateral", "coupled"):
+        np.testing.assert_array_equal(plain.state_space(axis)[0], in_plane.state_space(axis)[0])
     a0 = plain.state_space("coupled", "coupled")[0]
     a1 = in_plane.state_space("coupled", "coupled")[0]
     assert a1[0, 0] < 0 and a0[0, 0] == 0  # X_u from flapping: speed damping

@@ -42,7 +42,7 @@ def test_climb_per_degree_without_drag_about_14_ft_s(an, name) -> None:
 
 def test_vertical_with_drag_matches_brentq(an, fig4) -> None:
     a = an["quadrotor"]
-    s = a.batch.rotor
+    s = a.rotors
     t_theta, t_w = float(np.sum(s.T_theta0)), float(np.sum(s.T_w))
     k = 0.5 * a.vehicle.rho * fig4.vertical.drag.drag_area
     for col, climb in zip(fig4.vertical.collective, fig4.vertical.climb_with_drag, strict=True):

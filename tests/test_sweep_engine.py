@@ -14,8 +14,9 @@ import pytest
 from hoverlta.analysis.batch import vehicle_arrays
 from hoverlta.analysis.hover import analyze
 from hoverlta.analysis.sweep import engine
-from hoverlta.analysis.sweep.engine import REASONS, evaluate_sweep
+from hoverlta.analysis.sweep.engine import evaluate_sweep
 from hoverlta.analysis.sweep.variants import chunk_table, variant_vehicle
+from hoverlta.core.hover import REASONS
 from hoverlta.core.rotor import table as rt
 from hoverlta.core.rotor.table import BladeKey, rotor_table
 from hoverlta.model.loader import load_vehicle
@@ -23,6 +24,7 @@ from hoverlta.model.sweep_spec import read_sweep_text
 
 RTOL = 1e-9
 DEG = np.pi / 180.0
+
 
 def _close(a, b, scale, what):
     assert b is not None, what

@@ -8,9 +8,9 @@ import pytest
 from hoverlta.analysis.batch import vehicle_arrays
 from hoverlta.analysis.hover import analyze
 from hoverlta.analysis.sweep.columns import user_mixing_column
-from hoverlta.analysis.sweep.control_power import ACCELERATIONS
 from hoverlta.analysis.sweep.engine import evaluate_sweep
 from hoverlta.analysis.sweep.variants import chunk_table, columns, variant_vehicle
+from hoverlta.core.linear_model import ACCELERATIONS
 from hoverlta.model.loader import bundled_text, load_vehicle
 from hoverlta.model.sweep_spec import read_sweep_text
 

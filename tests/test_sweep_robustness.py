@@ -16,10 +16,10 @@ import pytest
 from scipy.stats import truncnorm
 from typer.testing import CliRunner
 
-from hoverlta.analysis.sweep.engine import REASONS, evaluate_sweep
-from hoverlta.analysis.sweep.engine_status import NOT_FINITE
+from hoverlta.analysis.sweep.engine import evaluate_sweep
 from hoverlta.analysis.sweep.variants import _uniforms, chunk_arrays, parameter_values
 from hoverlta.cli.main import app
+from hoverlta.core.hover import NOT_FINITE, REASONS
 from hoverlta.model.loader import load_vehicle
 from hoverlta.model.sweep_spec import read_sweep_text
 

@@ -30,10 +30,9 @@ from hoverlta.analysis.added_mass import added_masses
 from hoverlta.analysis.hover import analyze
 from hoverlta.analysis.mass import analyze_mass
 from hoverlta.analysis.sweep.columns import SENSITIVITY_RESPONSES
-from hoverlta.analysis.sweep.engine import REASONS
-from hoverlta.analysis.sweep.engine_status import TRIM_FAILURES
 from hoverlta.analysis.sweep.variants import chunk_table, variant_vehicle
 from hoverlta.cli.main import app
+from hoverlta.core.hover import REASONS, TRIM_FAILURES
 from hoverlta.model.errors import VehicleError
 from hoverlta.model.feasibility import check_trimmable
 from hoverlta.model.loader import bundled_text, load_vehicle, read_vehicle_text

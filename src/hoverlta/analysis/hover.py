@@ -1,9 +1,11 @@
 """``hoverlta analyze``: trim, derivatives, models, modes and control power of one vehicle.
 
-A :class:`HoverAnalysis` is a batch-of-one :func:`hoverlta.analysis.batch.evaluate`
-plus what only one vehicle needs: names of states, inputs and rotors, mode
-shapes with physical names, instant centers from the eigenvectors, and the
-vehicle file's own mixings.
+A :class:`HoverAnalysis` is the one hover analysis, :func:`hoverlta.core.hover.evaluate`,
+on a batch of one vehicle (what a sweep runs on its variants), plus what only
+one vehicle needs, each computed on first use: names of states, inputs and
+rotors, the torque-trim cyclic, mode shapes with physical names, instant
+centers from the eigenvectors, the maximum thrusts, the coupled 8-state model
+and the vehicle file's own mixings.
 """
 
 from __future__ import annotations
@@ -14,9 +16,11 @@ from functools import cached_property
 
 import numpy as np
 
-from hoverlta.analysis.batch import BatchResult, evaluate, vehicle_arrays
+from hoverlta.analysis.batch import vehicle_arrays
 from hoverlta.analysis.mass import spring_cause, static_stability_warnings, undefined_frequencies
 from hoverlta.analysis.rows import finite_or_none
+from hoverlta.core.hover import COLLECTIVE, NO_TRIM, OK, POWER, REASONS, HoverBatch, evaluate
+from hoverlta.core.hover import coupled_model as _coupled_model
 from hoverlta.core.instant_center import InstantCenter
 from hoverlta.core.linear_model import (
     ACCELERATIONS,
@@ -26,10 +30,20 @@ from hoverlta.core.linear_model import (
     LON_IDX,
     LONGITUDINAL,
     STATES,
+    HoverModel,
 )
-from hoverlta.core.mixing import MIXINGS, mixing_sensitivity
+from hoverlta.core.mixing import (
+    MIXINGS,
+    accelerations,
+    clean_accelerations,
+    weights_mixing,
+)
 from hoverlta.core.modes import Mode, classify_modes, eigen_decomposition, instant_center_height
-from hoverlta.core.rotor.trim import TrimError
+from hoverlta.core.rotor.coefficients import COLLECTIVE_LIMITS, reachable_thrust_coefficients
+from hoverlta.core.rotor.state import RotorHoverState
+from hoverlta.core.rotor.trimmed_thrust import max_thrust_trimmed
+from hoverlta.core.trim import torque_trim_cyclic
+from hoverlta.core.vehicle_arrays import VariantBlock
 from hoverlta.model.errors import problem
 from hoverlta.model.vehicle import Vehicle
 
@@ -73,12 +87,6 @@ class ModeResult:
         }
 
 
-def _clean_row(s: np.ndarray) -> dict[str, float]:
-    """Accelerations by name, with rounding noise (< 1e-12 of the row's largest) as 0."""
-    tiny = 1e-12 * float(np.max(np.abs(s[:6])))
-    return {key: (0.0 if abs(s[i]) <= tiny else float(s[i])) for key, i in ACCELERATIONS.items()}
-
-
 def _axis_states(axis: str) -> tuple[str, ...]:
     return {"longitudinal": LONGITUDINAL, "lateral": LATERAL, "coupled": STATES}[axis]
 
@@ -90,12 +98,16 @@ class HoverAnalysis:
     Attributes
     ----------
     vehicle : Vehicle
-    batch : BatchResult
-        The batch-of-one result; index ``[0]`` and rotors ``[:n]``.
+    batch : HoverBatch
+        The hover analysis as a batch of one: per-vehicle arrays ``(1,)``,
+        per-rotor arrays rotor-major ``(n, 1)``.
+    in_plane : bool
+        Whether the coupled model has the rotors' in-plane terms.
     """
 
     vehicle: Vehicle
-    batch: BatchResult
+    batch: HoverBatch
+    in_plane: bool = False
 
     @property
     def n(self) -> int:
@@ -103,13 +115,43 @@ class HoverAnalysis:
         return len(self.vehicle.rotors)
 
     @property
+    def props(self):
+        """Mass properties and dynamic centers (:class:`~hoverlta.core.mass_properties.
+        MassProperties`, arrays of shape (1,))."""
+        return self.batch.props
+
+    @property
+    def rotor_model(self) -> str:
+        """The rotor inflow model used, ``"annular"`` or ``"uniform"``."""
+        return self.batch.block.a.rotor_model
+
+    @cached_property
+    def rotors(self) -> RotorHoverState:
+        """The rotors at their trim thrusts, one entry per rotor (arrays of shape (n,))."""
+        r = self.batch.rotor
+        return RotorHoverState(**{k: np.asarray(v)[:, 0] for k, v in vars(r).items()})
+
+    @property
     def input_names(self) -> list[str]:
         """Per-rotor inputs, ``"<rotor>_collective"`` etc.: one naming for the JSON, the
         python-control export (which allows no dots), mixing design and responses."""
         return [f"{r}_{c}" for r in self.vehicle.rotor_names for c in CONTROLS]
 
+    @cached_property
+    def _paper(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        m = self.batch.model
+        out = {"longitudinal": m.longitudinal, "lateral": m.lateral, "coupled": m.full}
+        return {k: (a[0], b[0][:, : 3 * self.n]) for k, (a, b) in out.items()}
+
+    @cached_property
+    def coupled_model(self) -> HoverModel:
+        """The coupled 8-state model (:func:`hoverlta.core.hover.coupled_model`), batch of one."""
+        return _coupled_model(self.batch, in_plane=self.in_plane)
+
     def _ab(self, model: str, axis: str):
-        m = getattr(self.batch, model)
+        if model == "paper":
+            return self._paper[axis]
+        m = self.coupled_model
         a, b = (
             (m.longitudinal if axis == "longitudinal" else m.lateral)
             if axis != "coupled"
@@ -217,19 +259,23 @@ class HoverAnalysis:
                         out[derivative_name(si, sj)] = float(a[i, j])
         return out
 
+    def _accelerations(self, mixing) -> dict[str, float]:
+        acc = clean_accelerations(accelerations(self.batch.model.controls, mixing))
+        return {k: float(np.ravel(acc[k])[0]) if k in acc else 0.0 for k in ACCELERATIONS}
+
     def control_sensitivity(self) -> dict[str, dict[str, float] | None]:
-        """Initial accelerations per unit mixing [m/s^2/rad, rad/s^2/rad] (Table 2)."""
-        b = self.batch
+        """Initial accelerations per unit mixing [m/s^2/rad, rad/s^2/rad] (Table 2), of
+        the Table 2 mixings (None where the layout cannot form one) and the file's own."""
+        return self._control_sensitivity
+
+    @cached_property
+    def _control_sensitivity(self) -> dict[str, dict[str, float] | None]:
         out: dict[str, dict[str, float] | None] = {}
-        for k, name in enumerate(MIXINGS):
-            if not b.mixing_available[0, k]:
-                out[name] = None
-                continue
-            out[name] = _clean_row(b.sensitivity[0, k])
+        for name in MIXINGS:
+            m = self.batch.mixings[name]
+            out[name] = self._accelerations(m) if bool(np.ravel(m.available)[0]) else None
         for name, vec in self.user_mixings().items():
-            w = np.zeros((1, 1, b.mixing_weights.shape[2], 3))
-            w[0, 0, : self.n] = vec
-            out[name] = _clean_row(mixing_sensitivity(b.paper.B, w)[0, 0])
+            out[name] = self._accelerations(weights_mixing(vec))
         return out
 
     def user_mixings(self) -> dict[str, np.ndarray]:
@@ -238,58 +284,86 @@ class HoverAnalysis:
 
     def mixing_weights(self) -> dict[str, np.ndarray | None]:
         """Per-rotor weights of every named mixing (n, 3) [rad per unit]."""
-        b = self.batch
         out: dict[str, np.ndarray | None] = {}
-        for k, name in enumerate(MIXINGS):
-            out[name] = b.mixing_weights[0, k, : self.n] if b.mixing_available[0, k] else None
+        for name in MIXINGS:
+            m = self.batch.mixings[name]
+            w = m.per_rotor(self.batch.active)[: self.n, :, 0]
+            out[name] = w if bool(np.ravel(m.available)[0]) else None
         out.update(self.user_mixings())
         return out
 
+    @cached_property
+    def torque_trim_cyclic(self) -> np.ndarray:
+        """Longitudinal cyclic per rotor that cancels the unbalanced rotor torque [rad]."""
+        b, r = self.batch, self.rotors
+        return torque_trim_cyclic(b.x[:, 0], b.y[:, 0], b.z[:, 0], r.thrust,
+                                  b.spin[:, 0] * r.torque)  # fmt: skip
+
     def trim(self) -> list[dict]:
         """Per-rotor trim: thrust [N], collective [rad], torque-trim cyclic [rad]."""
-        b, n = self.batch, self.n
+        r, b1 = self.rotors, self.torque_trim_cyclic
         return [
             {
-                "rotor": r.name,
-                "thrust": float(b.thrust[0, i]),
-                "collective": float(b.rotor.theta0[0, i]),
-                "longitudinal_cyclic": float(b.torque_trim_cyclic[0, i]),
-                "C_T": float(b.rotor.C_T[0, i]),
-                "torque": float(b.rotor.torque[0, i]),
-                "shaft_power": float(b.rotor.shaft_power[0, i]),
+                "rotor": rotor.name,
+                "thrust": float(r.thrust[i]),
+                "collective": float(r.theta0[i]),
+                "longitudinal_cyclic": float(b1[i]),
+                "C_T": float(r.C_T[i]),
+                "torque": float(r.torque[i]),
+                "shaft_power": float(r.shaft_power[i]),
             }
-            for i, r in zip(range(n), self.vehicle.rotors, strict=True)
+            for i, rotor in enumerate(self.vehicle.rotors)
         ]
 
     def rotor_derivatives(self) -> list[dict]:
         """Per-rotor hover state and the six derivatives (SI)."""
-        s = self.batch.rotor
+        s = self.rotors
         keys = ("thrust", "C_T", "theta0", "induced_velocity", "C_Q", "torque",
                 "induced_power", "shaft_power", "T_theta0", "T_w", "T_Omega", "Q_theta0",
                 "Q_w", "Q_Omega")  # fmt: skip
         return [
-            {"rotor": r.name, **{k: float(getattr(s, k)[0, i]) for k in keys}}
+            {"rotor": r.name, **{k: float(getattr(s, k)[i]) for k in keys}}
             for i, r in enumerate(self.vehicle.rotors)
         ]
 
     def max_thrust(self) -> dict[str, float | None]:
         """Maximum total rotor thrust from installed power (Table 1) [N]."""
-        b = self.batch
+        return self._max_thrust
+
+    @cached_property
+    def _max_thrust(self) -> dict[str, float | None]:
+        v, b = self.vehicle, self.batch
+        rotors = v.rotors
+        kw = dict(
+            rho=v.rho,
+            disk_area=np.array([np.pi * r.radius**2 for r in rotors]),
+            figure_of_merit=np.array([r.figure_of_merit for r in rotors]),
+            transmission_efficiency=np.array([r.transmission_efficiency for r in rotors]),
+            installed_power=np.array([r.installed_power for r in rotors]),
+            pitching_moment=v.X_B * v.buoyancy,
+        )
+        trimmed = {}
+        for model in ("independent", "shared"):
+            try:
+                t = max_thrust_trimmed(b.x[:, 0], b.y[:, 0], power_model=model, **kw).total
+                trimmed[model] = finite_or_none(float(t))
+            except ValueError:
+                trimmed[model] = None
         return {
             "untrimmed": float(b.max_thrust_untrimmed[0]),
-            "trimmed": finite_or_none(float(b.max_thrust_trimmed["shared"][0])),
-            "trimmed_independent": finite_or_none(float(b.max_thrust_trimmed["independent"][0])),
+            "trimmed": trimmed["shared"],
+            "trimmed_independent": trimmed["independent"],
             "trimmed_model": "shared (cross-shafted power pool); see trimmed_independent",
         }
 
     def warnings(self) -> list[str]:
         """Physical warnings about the vehicle (not input errors), as ``hoverlta mass``
         gives them: static instability in pitch or roll."""
-        return static_stability_warnings(self.batch.props, 0)
+        return static_stability_warnings(self.props, 0)
 
     def to_dict(self) -> dict:
         """The JSON output contract of ``hoverlta analyze --format json`` (SI, rad)."""
-        p = self.batch.props
+        p = self.props
         dc = p
         lon_dc = dc.longitudinal_position[0].tolist()
         lat_dc = dc.lateral_position[0].tolist()
@@ -317,8 +391,8 @@ class HoverAnalysis:
         return {
             "vehicle": self.vehicle.name,
             "units": "SI; angles and controls in radians",
-            "rotor_model": self.batch.arrays.rotor_model,
-            "dc_convention": self.batch.arrays.dc_convention,
+            "rotor_model": self.rotor_model,
+            "dc_convention": self.batch.block.a.dc_convention,
             "payload_mass": self.vehicle.payload_mass,
             "beta": float(p.beta[0]),
             "Z_A": float(p.Z_A[0]),
@@ -363,7 +437,7 @@ class HoverAnalysis:
         and time constant are null by their definition: a real root has no
         period, an oscillation no time constant, a root at the origin neither.)
         """
-        p, v = self.batch.props, self.vehicle
+        p, v = self.props, self.vehicle
         out: dict[str, str] = {}
         why = undefined_frequencies(p, v)
         springs = {"pitch": float(p.pitch_stiffness[0]), "roll": float(p.roll_stiffness[0])}
@@ -421,24 +495,46 @@ def analyze(
     Raises
     ------
     ValueError
-        The vehicle cannot be trimmed; a :class:`~hoverlta.model.errors.VehicleError`
-        naming ``rotors[i]`` when a rotor's blade cannot give its trim thrust.
+        The vehicle cannot be trimmed (or its numbers are not physical); a
+        :class:`~hoverlta.model.errors.VehicleError` naming ``rotors[i]`` when a
+        rotor's blade cannot give its trim thrust.
     """
-    try:
-        batch = evaluate(vehicle_arrays([vehicle], rotor_model), in_plane=in_plane)
-    except TrimError as exc:
-        i = int(exc.index[-1]) if exc.index else 0
-        name = vehicle.rotors[i].name if i < len(vehicle.rotors) else "?"
-        detail = re.sub(r" ?\(element \([^)]*\), ", " (", str(exc))
-        raise problem(f"rotors[{i}]", f"rotor {name!r} cannot give its trim thrust in hover: "
-                      f"{detail}; a larger rotor_speed, diameter or solidity gives more",
-                      vehicle.name) from None  # fmt: skip
-    if not bool(batch.trim_feasible[0]):
+    a = vehicle_arrays([vehicle], rotor_model)
+    with np.errstate(all="ignore"):
+        batch = evaluate(VariantBlock(a, slice(0, 1)))
+    status = int(batch.status[0])
+    if status == NO_TRIM:
         raise ValueError(
             f"{vehicle.name}: the rotors cannot trim the pitching moment about the CG "
             "(their positions give no pitch control, or the CB is off the CG)"
         )
-    return HoverAnalysis(vehicle=vehicle, batch=batch)
+    if status == COLLECTIVE:
+        raise _unreachable_thrust(vehicle, batch)
+    if status not in (OK, POWER):
+        raise ValueError(f"{vehicle.name}: {REASONS[status]}")
+    return HoverAnalysis(vehicle=vehicle, batch=batch, in_plane=in_plane)
+
+
+def _unreachable_thrust(vehicle: Vehicle, batch: HoverBatch) -> Exception:
+    """The error for the first rotor no collective within the limits trims (``rotors[i]``)."""
+    i = int(np.flatnonzero(batch.active[:, 0] & ~batch.trimmed[:, 0])[0])
+    r, a = vehicle.rotors[i], batch.block.a
+    law = a.twist_law
+    blade = dict(solidity=r.solidity, lift_slope=r.lift_slope, twist_law=law,
+                 twist=None if law == "tabulated" else r.twist,
+                 twist_table_x=a.twist_table_x,
+                 twist_table=None if a.twist_table is None else a.twist_table[0, i])  # fmt: skip
+    lo, hi = reachable_thrust_coefficients(model=a.rotor_model, **blade)
+    c, thrust = float(batch.rotor.C_T[i, 0]), float(batch.rotor.thrust[i, 0])
+    return problem(
+        f"rotors[{i}]",
+        f"rotor {r.name!r} cannot give its trim thrust in hover: rotor trim failed for "
+        f"thrust T = {thrust:.6g} N: no collective within limits [{COLLECTIVE_LIMITS[0]:g}, "
+        f"{COLLECTIVE_LIMITS[1]:g}] rad gives C_T = {c:.6g} ({a.rotor_model} inflow): the "
+        f"reachable range there is [{float(lo):.6g}, {float(hi):.6g}]; a larger "
+        "rotor_speed, diameter or solidity gives more",
+        vehicle.name,
+    )
 
 
 __all__ = ["HoverAnalysis", "ModeResult", "analyze", "derivative_name", "LON_IDX", "LAT_IDX"]

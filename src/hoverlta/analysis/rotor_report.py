@@ -81,7 +81,7 @@ def rotor_report(analysis: HoverAnalysis) -> RotorReport:
         )
     return RotorReport(
         vehicle=v.name,
-        rotor_model=analysis.batch.arrays.rotor_model,
+        rotor_model=analysis.rotor_model,
         payload_mass=float(v.payload_mass),
         g=float(v.g),
         rotors=tuple(rows),

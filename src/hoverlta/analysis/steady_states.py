@@ -72,9 +72,8 @@ def climb_rate_per_radian(analysis: HoverAnalysis) -> float:
     ``sum T_theta0 / sum T_w`` (upward positive): the paper's "about 14
     ft/s" per degree (Fig. 6 text).
     """
-    s = analysis.batch.rotor
-    act = analysis.batch.arrays.active[0]
-    return float(np.sum(s.T_theta0[0][act]) / np.sum(s.T_w[0][act]))
+    s = analysis.rotors
+    return float(np.sum(s.T_theta0) / np.sum(s.T_w))
 
 
 @dataclass(frozen=True)
@@ -130,10 +129,9 @@ def vertical_steady_curve(
         From :func:`calibrate_drag_area` or :func:`given_drag`.
     """
     col = np.asarray(collective, dtype=float).reshape(-1)
-    s = analysis.batch.rotor
-    act = analysis.batch.arrays.active[0]
-    t_theta = float(np.sum(s.T_theta0[0][act]))
-    t_w = float(np.sum(s.T_w[0][act]))
+    s = analysis.rotors
+    t_theta = float(np.sum(s.T_theta0))
+    t_w = float(np.sum(s.T_w))
     rho = analysis.vehicle.rho
     w0 = steady_vertical_velocity(t_theta, t_w, col, rho, 0.0, 0.0)
     w1 = steady_vertical_velocity(t_theta, t_w, col, rho, drag.drag_coefficient,

@@ -1,5 +1,17 @@
 """Linear hover dynamics about the dynamic centers (paper Eqs. 7-9).
 
+Two formulations, each the one implementation of its model:
+
+* :func:`paper_model` -- the paper's decoupled 4-state models (Eqs. 8-9), written
+  out: the stability derivatives as per-rotor sums about the DCs and the
+  per-rotor control columns of ``B`` (:class:`ControlColumns`), for many
+  vehicles at once (per-vehicle arrays ``(B,)``, per-rotor arrays rotor-major
+  ``(n, B)``); :class:`PaperModel` assembles the ``A`` and ``B`` matrices.
+* :func:`hover_model` -- the coupled 8-state model in the general 6x6 form
+  below (product of inertia, residual coupling of a DC placed with the empty
+  vehicle, longitudinal-lateral cross terms, optional in-plane rotor terms). With
+  ``paper=True`` it reduces to the paper's model: the tests compare the two.
+
 About the CG, with generalised velocities ``nu = [u, v, w, p, q, r]`` and the
 attitudes ``(phi, theta)``:
 
@@ -37,7 +49,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hoverlta.core.dynamic_center import dc_coordinates
+from hoverlta.core.mass_properties import MassProperties
 from hoverlta.core.restoring import moments_about_dc
+from hoverlta.core.rotor.state import RotorHoverState
 
 #: 8-state coupled model (DC coordinates)
 STATES = ("u_DC", "v_DC", "w_DC", "p", "q", "r", "phi", "theta")
@@ -46,8 +60,216 @@ LATERAL = ("v_DC", "p", "r", "phi")
 CONTROLS = ("collective", "longitudinal_cyclic", "lateral_cyclic")
 LON_IDX = [STATES.index(s) for s in LONGITUDINAL]
 LAT_IDX = [STATES.index(s) for s in LATERAL]
-#: acceleration rows of the control sensitivity table, in the 8-state model
-ACCELERATIONS = {"u_dot": 0, "v_dot": 1, "w_dot": 2, "p_dot": 3, "q_dot": 4, "r_dot": 5}
+ACCELERATIONS = ("u_dot", "v_dot", "w_dot", "p_dot", "q_dot", "r_dot")
+"""The accelerations of a control sensitivity (the first six rows of the 8-state model)."""
+LONGITUDINAL_DERIVATIVES = ("X_theta", "Z_w", "Z_q", "M_w", "M_q", "M_theta")
+LATERAL_DERIVATIVES = ("Y_phi", "L_p", "L_r", "L_phi", "N_p", "N_r", "N_phi")
+_LON_ENTRIES = {"X_theta": (0, 3), "Z_w": (1, 1), "Z_q": (1, 2), "M_w": (2, 1), "M_q": (2, 2),
+                "M_theta": (2, 3)}  # fmt: skip
+_LAT_ENTRIES = {"Y_phi": (0, 3), "L_p": (1, 1), "L_r": (1, 2), "L_phi": (1, 3), "N_p": (2, 1),
+                "N_r": (2, 2), "N_phi": (2, 3)}  # fmt: skip
+
+
+@dataclass(frozen=True)
+class ControlColumns:
+    """Per-rotor control columns of the paper's ``B`` (about the DCs), rotor-major.
+
+    Per unit control of rotor ``i`` (``xi = x + X_DC`` its arm ahead of the DC):
+    collective ``(w_dot, p_dot, q_dot, r_dot) = (-T_theta0 / M'_z, -T_theta0 y /
+    I'_xx,DC, T_theta0 xi / I'_yy,DC, spin Q_theta0 / I'_zz,DC)``; longitudinal
+    cyclic ``u_dot = T / M'_x``, ``q_dot = T (z + Z_DC) / I'_yy,DC``, ``r_dot =
+    -T y / I'_zz,DC``; lateral cyclic ``v_dot = T / M'_y``, ``p_dot = -T (z +
+    Z*_DC) / I'_xx,DC``, ``r_dot = T (x + X*_DC) / I'_zz,DC`` (Table 2 footnote a:
+    the tilted trim thrust).
+
+    Attributes
+    ----------
+    collective : numpy.ndarray, shape (4, n, B)
+        ``(w_dot, p_dot, q_dot, r_dot)`` per unit collective [m/s^2/rad, 1/s^2].
+    thrust : numpy.ndarray, shape (n, B)
+        Trim thrust ``T`` [N] (0 for inactive rotors).
+    lon_q, lon_r : numpy.ndarray, shape (n, B)
+        ``q_dot``, ``r_dot`` per unit longitudinal cyclic [1/s^2].
+    lat_p, lat_r : numpy.ndarray, shape (n, B)
+        ``p_dot``, ``r_dot`` per unit lateral cyclic [1/s^2].
+    inv_mx, inv_my : numpy.ndarray, shape (B,)
+        ``1 / M'_x``, ``1 / M'_y`` [1/kg].
+    """
+
+    collective: NDArray
+    thrust: NDArray
+    lon_q: NDArray
+    lon_r: NDArray
+    lat_p: NDArray
+    lat_r: NDArray
+    inv_mx: NDArray
+    inv_my: NDArray
+
+
+@dataclass(frozen=True)
+class PaperModel:
+    """The paper's decoupled hover models (Eqs. 8-9) of a batch.
+
+    Attributes
+    ----------
+    X_theta, Y_phi : numpy.ndarray, shape (B,)
+        ``Z_A / M'_x``, ``-Z_A / M'_y`` [m/s^2/rad].
+    Z_w : numpy.ndarray
+        ``-sum T_w / M'_z`` [1/s].
+    Z_q : numpy.ndarray
+        ``sum T_w xi / M'_z`` [m/s/rad].
+    M_w : numpy.ndarray
+        ``sum T_w xi / I'_yy,DC`` [rad/(s m)].
+    M_q : numpy.ndarray
+        ``-sum T_w xi^2 / I'_yy,DC`` [1/s].
+    M_theta : numpy.ndarray
+        ``-(F_B Z_B - Z_A Z_DC) / I'_yy,DC = -omega_theta^2`` [1/s^2].
+    L_p, L_r : numpy.ndarray
+        ``-sum T_w y^2 / I'_xx,DC``, ``sum spin y T_Omega / I'_xx,DC`` [1/s].
+    L_phi : numpy.ndarray
+        ``-omega_phi^2`` [1/s^2].
+    N_p, N_r : numpy.ndarray
+        ``sum spin y Q_w / I'_zz,DC``, ``-sum Q_Omega / I'_zz,DC`` [1/s].
+    N_phi : numpy.ndarray
+        ``dN/dphi / I'_zz,DC`` about the lateral DC [1/s^2] (the paper's Eq. 9 omits it).
+    controls : ControlColumns
+        The per-rotor columns of ``B``.
+    xi : numpy.ndarray, shape (n, B)
+        Hub positions ahead of the longitudinal DC, ``x + X_DC`` [m].
+    """
+
+    X_theta: NDArray
+    Z_w: NDArray
+    Z_q: NDArray
+    M_w: NDArray
+    M_q: NDArray
+    M_theta: NDArray
+    Y_phi: NDArray
+    L_p: NDArray
+    L_r: NDArray
+    L_phi: NDArray
+    N_p: NDArray
+    N_r: NDArray
+    N_phi: NDArray
+    controls: ControlColumns
+    xi: NDArray
+
+    def derivatives(self) -> dict[str, NDArray]:
+        """The stability derivatives by name, longitudinal then lateral."""
+        return {k: getattr(self, k) for k in LONGITUDINAL_DERIVATIVES + LATERAL_DERIVATIVES}
+
+    def _matrices(self, entries: dict, kinematic: tuple[int, int], rows) -> tuple[NDArray, NDArray]:
+        shape = np.broadcast_shapes(*(np.shape(getattr(self, k)) for k in entries))
+        c = self.controls
+        n = c.thrust.shape[0]
+        shape = np.broadcast_shapes(shape, c.thrust.shape[1:])
+        a = np.zeros(shape + (4, 4))
+        for k, (i, j) in entries.items():
+            a[..., i, j] = getattr(self, k)
+        a[..., kinematic[0], kinematic[1]] = 1.0
+        b = np.zeros(shape + (4, n, 3))
+        for row, col, value in rows(c):
+            b[..., row, :, col] = np.moveaxis(np.broadcast_to(value, (n,) + shape), 0, -1)
+        return a, b.reshape(shape + (4, 3 * n))
+
+    @property
+    def longitudinal(self) -> tuple[NDArray, NDArray]:
+        """``(A, B)`` of the states :data:`LONGITUDINAL` (Eq. 8): shapes ``(B, 4, 4)``,
+        ``(B, 4, 3 n)`` (inputs rotor by rotor: collective, B1, A1) [SI, rad]."""
+
+        def rows(c):
+            return ((0, 1, c.thrust * c.inv_mx), (1, 0, c.collective[0]),
+                    (2, 0, c.collective[2]), (2, 1, c.lon_q))  # fmt: skip
+
+        return self._matrices(_LON_ENTRIES, (3, 2), rows)
+
+    @property
+    def lateral(self) -> tuple[NDArray, NDArray]:
+        """``(A, B)`` of the states :data:`LATERAL` (Eq. 9), as :attr:`longitudinal`."""
+
+        def rows(c):
+            return ((0, 2, c.thrust * c.inv_my), (1, 0, c.collective[1]), (1, 2, c.lat_p),
+                    (2, 0, c.collective[3]), (2, 1, c.lon_r), (2, 2, c.lat_r))  # fmt: skip
+
+        return self._matrices(_LAT_ENTRIES, (3, 1), rows)
+
+    @property
+    def full(self) -> tuple[NDArray, NDArray]:
+        """``(A, B)`` of both models as one 8-state system (states :data:`STATES`, no
+        cross terms): shapes ``(B, 8, 8)``, ``(B, 8, 3 n)``."""
+        (al, bl), (at, bt) = self.longitudinal, self.lateral
+        shape = al.shape[:-2]
+        a = np.zeros(shape + (8, 8))
+        b = np.zeros(shape + (8, bl.shape[-1]))
+        for idx, am, bm in ((LON_IDX, al, bl), (LAT_IDX, at, bt)):
+            a[..., np.ix_(idx, idx)[0], np.ix_(idx, idx)[1]] = am
+            b[..., idx, :] = bm
+        return a, b
+
+
+def paper_model(
+    props: MassProperties,
+    rotor: RotorHoverState,
+    x: NDArray,
+    y: NDArray,
+    z: NDArray,
+    spin: NDArray,
+) -> PaperModel:
+    """The paper's decoupled models (Eqs. 8-9) about the dynamic centers.
+
+    The entries of ``M_DC^-1 D_DC`` with the diagonal of ``M_DC`` and the cross
+    terms dropped, as sums over the rotors with the hub positions measured from
+    the longitudinal DC, ``xi = x + X_DC`` (``docs/linear-model.md`` section 3).
+
+    Parameters
+    ----------
+    props : MassProperties
+        Mass properties, arrays ``(B,)`` or ``(1,)``.
+    rotor : RotorHoverState
+        Trim thrusts and derivatives, rotor-major ``(n, B)`` (0 for inactive rotors).
+    x, y, z : numpy.ndarray, shape (n, B) or (n, 1)
+        Hub positions from the CG [m] (``x``, ``y`` 0 for inactive rotors).
+    spin : numpy.ndarray, shape (n, B) or (n, 1)
+        +1 counter-clockwise seen from above [-].
+
+    Returns
+    -------
+    PaperModel
+    """
+    d, h = props, rotor
+    T_w, Mz, Jdq, Jdp, Jdr = h.T_w, d.M_z, d.I_yy_DC, d.I_xx_DC, d.I_zz_DC
+    xi = x + d.X_DC
+    Twx = T_w * xi
+    inv_p, inv_q, inv_r = 1.0 / Jdp, 1.0 / Jdq, 1.0 / Jdr
+    T, T_th = h.thrust, h.T_theta0
+    controls = ControlColumns(
+        collective=np.stack(np.broadcast_arrays(
+            -T_th / Mz, -T_th * y * inv_p, T_th * xi * inv_q, spin * h.Q_theta0 * inv_r)),
+        thrust=T,
+        lon_q=T * (z + d.Z_DC) * inv_q,
+        lon_r=-T * y * inv_r,
+        lat_p=-T * (z + d.Z_DC_lateral) * inv_p,
+        lat_r=T * (x + d.X_DC_lateral) * inv_r,
+        inv_mx=1.0 / d.M_x,
+        inv_my=1.0 / d.M_y,
+    )  # fmt: skip
+    return PaperModel(
+        X_theta=d.Z_A / d.M_x,
+        Z_w=-T_w.sum(axis=0) / Mz,
+        Z_q=Twx.sum(axis=0) / Mz,
+        M_w=Twx.sum(axis=0) / Jdq,
+        M_q=-(Twx * xi).sum(axis=0) / Jdq,
+        M_theta=-d.pitch_stiffness / Jdq,
+        Y_phi=-d.Z_A / d.M_y,
+        L_p=-(T_w * y * y).sum(axis=0) / Jdp,
+        L_r=(h.T_Omega * spin * y).sum(axis=0) / Jdp,
+        L_phi=-d.roll_stiffness / Jdp,
+        N_p=(spin * h.Q_w * y).sum(axis=0) / Jdr,
+        N_r=-(spin * spin * h.Q_Omega).sum(axis=0) / Jdr,
+        N_phi=-d.yaw_roll_stiffness / Jdr,
+        controls=controls,
+        xi=xi,
+    )
 
 
 @dataclass(frozen=True)

@@ -98,9 +98,20 @@ def _dominant(
     for k in range(n):  # sum participation over the states of each group
         G[..., groups[k], :] += P[..., k, :]
     has = assigned >= 0
-    group = np.where(has, groups[np.maximum(assigned, 0)], np.argmax(G, axis=-2))
-    state = np.where(has, assigned, np.argmax(P, axis=-2))
+    group = np.where(has, groups[np.maximum(assigned, 0)], _first_max(G))
+    state = np.where(has, assigned, _first_max(P))
     return group, state, assigned, P
+
+
+TIE_TOL = 1e-12
+"""Participations within this of the largest count as equal [-]: the first such state
+(group) in order dominates, so that rounding does not decide an exact tie (a roll
+oscillation shared equally by ``p`` and ``phi``)."""
+
+
+def _first_max(P: NDArray[np.float64]) -> NDArray[np.intp]:
+    """Per column (axis -2), the first row within :data:`TIE_TOL` of the largest."""
+    return np.argmax(P >= np.max(P, axis=-2, keepdims=True) - TIE_TOL, axis=-2)
 
 
 def mode_names(

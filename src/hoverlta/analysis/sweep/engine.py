@@ -1,76 +1,57 @@
-"""The sweep engine: the paper's hover analysis of many variants in array passes.
+"""The sweep engine: the hover analysis of many variants, written to result columns.
 
 :func:`evaluate_sweep` takes :class:`hoverlta.core.vehicle_arrays.VehicleArrays`
-(N variants; fields may be broadcast views) and computes, without a Python loop
-per variant, what ``hoverlta analyze`` reports for the paper's decoupled models:
-mass properties and dynamic centers (Eqs. 3-6), the least-norm thrust trim, the
-rotor hover state and its derivatives, the stability derivatives of Eqs. 8-9,
-the eigenvalues and named modes of the 4-state longitudinal and lateral models,
-the Table 2 control sensitivities and the maximum thrusts of Table 1.
-
-It is the same physics as :func:`hoverlta.analysis.batch.evaluate`, written out
-for the structure of the paper's model instead of through 6x6 and 8x8 matrices.
-This module is the orchestrator: it runs the steps, in blocks of :data:`BLOCK`
-variants, and collects their columns and status codes. One module per step:
-
-* :mod:`.engine_status` -- status codes (:data:`REASONS`) and the input checks;
-* :mod:`.engine_fields` -- block access to the variants' fields;
-* :mod:`.engine_mass` -- mass properties and dynamic centers (diagonal
-  translational mass, four DC-transform entries, scalar DC inertias);
-* :func:`hoverlta.core.trim.thrust_distribution` -- the least-norm thrust trim;
-* :mod:`hoverlta.core.rotor.hover` -- the rotors' collective and hover coefficients
-  (annular rotor through a per-blade table of :mod:`hoverlta.core.rotor.table`,
-  uniform in closed form), :mod:`hoverlta.core.rotor.state` -- the dimensional
-  rotor hover state, :mod:`hoverlta.core.rotor.power` -- the power check;
-* :mod:`.engine_models` -- the paper's 4-state models about the DCs (stability
-  derivatives, control columns; control power in :mod:`.control_power`);
-* :mod:`.engine_modes` -- eigenvalues (:func:`hoverlta.core.eig4.eigvals3` on the
-  3x3 blocks) and named modes from participations, without eigenvectors;
-* :mod:`.engine_thrust` -- trimmed maximum thrusts per distinct layout.
+(N variants; fields may be broadcast views) and runs the one hover analysis,
+:func:`hoverlta.core.hover.evaluate` -- the same code ``hoverlta analyze`` runs on
+one vehicle -- in blocks of :data:`BLOCK` variants, writing its figures into the
+columns of :func:`hoverlta.analysis.sweep.columns.result_columns` with the
+status codes of :data:`hoverlta.core.hover.REASONS`; then the modes (:mod:`.engine_modes`),
+the trimmed maximum thrusts (:mod:`.engine_thrust`) and, on request, the coupled
+model's roots (:mod:`.engine_coupled`).
 
 Variants that are physically invalid or cannot be trimmed get a reason code
 and no figures (nulls); so do variants whose numbers overflow (a figure would
-be infinite or NaN: :data:`.engine_status.NOT_FINITE`), so that no result is
-ever inf or NaN where it is marked valid. The agreement with ``hoverlta analyze`` is a test
-(``tests/test_sweep_engine.py``).
+be infinite or NaN: :data:`hoverlta.core.hover.NOT_FINITE`), so that no result
+is ever inf or NaN where it is marked valid. ``tests/test_sweep_engine.py``
+checks the columns against ``hoverlta analyze`` of each variant's vehicle.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.analysis.sweep.columns import result_columns, user_mixing_columns
-from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS, put_coupled
-from hoverlta.analysis.sweep.engine_fields import FloatArray, Put, VariantBlock
-from hoverlta.analysis.sweep.engine_mass import dynamic_centers, put_mass_columns
-from hoverlta.analysis.sweep.engine_models import (
-    put_control_sensitivities,
-    put_stability_derivatives,
+from hoverlta.analysis.sweep.columns import (
+    SENSITIVITY_RESPONSES,
+    result_columns,
+    user_mixing_column,
+    user_mixing_columns,
 )
+from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS, put_coupled
 from hoverlta.analysis.sweep.engine_modes import put_modes
-from hoverlta.analysis.sweep.engine_status import (
-    COLLECTIVE,
-    NO_TRIM,
+from hoverlta.analysis.sweep.engine_thrust import put_max_thrust
+from hoverlta.core.hover import (
+    BAD_AIR,
+    BAD_MASS,
+    BAD_ROTOR,
     NOT_FINITE,
     OK,
-    POWER,
+    OVERLAP,
     REASONS,
-    validity,
+    HoverBatch,
+    evaluate,
 )
-from hoverlta.analysis.sweep.engine_thrust import put_max_thrust
+from hoverlta.core.linear_model import ACCELERATIONS
+from hoverlta.core.mixing import accelerations, clean_accelerations, weights_mixing
 from hoverlta.core.rotor.coefficients import direct_trim
-from hoverlta.core.rotor.hover import hover_coefficients, prepare_tables
-from hoverlta.core.rotor.power import hover_thrust_limit
-from hoverlta.core.rotor.state import RotorHoverState, hover_state, rotor_disks
+from hoverlta.core.rotor.hover import prepare_tables
 from hoverlta.core.rotor.table import BladeKey, rotor_table
-from hoverlta.core.trim import thrust_distribution
-from hoverlta.core.vehicle_arrays import VehicleArrays
+from hoverlta.core.vehicle_arrays import VariantBlock, VehicleArrays
 
-__all__ = ["BLOCK", "REASONS", "EngineResult", "evaluate_sweep"]
+__all__ = ["BLOCK", "EngineResult", "evaluate_sweep"]
 
 BLOCK = 8192
 """Variants per inner block [-] (temporaries stay in the L2 cache)."""
@@ -78,6 +59,9 @@ BLOCK = 8192
 _direct_annular = direct_trim
 """The direct trim the engine uses; looked up here at each call, as is
 ``rotor_table`` (the table builder), so that tests can replace either on this module."""
+
+Put = Callable[[str, np.ndarray, np.ndarray], None]
+"""``put(column, values, mask)``: a block's values of a result column and where they are valid."""
 
 
 @dataclass(frozen=True)
@@ -130,7 +114,7 @@ def evaluate_sweep(
     rotor_tables : bool, optional
         Trim annular rotors through per-blade tables (True), directly (False),
         or through a table only for blades with at least
-        :data:`.engine_rotors.TABLE_MIN_ROTORS` rotors in ``a`` (None). A sweep
+        :data:`hoverlta.core.rotor.hover.TABLE_MIN_ROTORS` rotors in ``a`` (None). A sweep
         fixes this per sweep so that results do not depend on the chunking.
     mixings : mapping of str to numpy.ndarray, optional
         Vehicle-file mixings: name -> per-rotor weights ``(n, 3)`` (collective,
@@ -149,10 +133,6 @@ def evaluate_sweep(
         raise ValueError(f"unknown rotor model {a.rotor_model!r}")
     if a.dc_convention not in ("consistent", "paper"):
         raise ValueError(f"unknown DC convention {a.dc_convention!r}")
-    for name in ("r_B", "r_T"):
-        v = np.asarray(getattr(a, name))
-        if np.any(v[..., 1] != 0.0):
-            raise ValueError(f"{name} must lie in the plane of symmetry (y = 0)")
     N = a.size
     n = a.active.shape[-1]
     mixings = {k: np.asarray(w, dtype=float) for k, w in (mixings or {}).items()}
@@ -211,13 +191,8 @@ def _block(
     mixings: Mapping[str, NDArray[np.float64]],
     coupled: bool = False,
 ) -> None:
-    """Every per-block step: checks, mass and DCs, trim, rotors, the paper's models."""
-    B, n, a = f.B, f.n, f.a
-    act = f.r("active", dtype=bool)
-    actf = act.astype(float)
-    st = validity(f, np.broadcast_to(act, (n, B.stop - B.start)))
-    nb = st.size
-
+    """One block: the hover analysis (:func:`hoverlta.core.hover.evaluate`), its columns."""
+    B = f.B
     written: list[str] = []
 
     def put(name, value, mask):
@@ -225,85 +200,89 @@ def _block(
         valid[name][B] = mask
         written.append(name)
 
-    valid_in = st == OK
-    # ---- mass properties and dynamic centers (Eqs. 3-6)
-    dc = dynamic_centers(f)
-    put_mass_columns(put, dc, valid_in)
-    # ---- thrust trim (rotor-major arrays (n, B))
-    x = np.where(act, f.r("x"), 0.0)
-    y = np.where(act, f.r("y"), 0.0)
-    load = np.broadcast_to(-dc.Z_A, (nb,))
-    trim = thrust_distribution(x, y, load, f.s("X_B") * dc.buoyancy, active=actf)
-    T, trim_ok = trim.thrust, trim.feasible
-    T = T * actf
-    st[(st == OK) & ~trim_ok] = NO_TRIM
-    # ---- power available (as the boundary check)
-    disks = rotor_disks(f.s("rho"), f.r("radius"), f.r("rotor_speed"))
-    fm, eta = f.r("figure_of_merit"), f.r("transmission_efficiency")
-    installed = np.where(act, f.r("installed_power"), 0.0)
-    t_max = np.where(act, hover_thrust_limit(installed, disks.rho, disks.area, fm, eta), 0.0)
-    put("max_thrust_untrimmed", t_max.sum(axis=0), valid_in)
-    st[(st == OK) & np.any(act & (np.abs(T) > t_max), axis=0)] = POWER
-    # ---- rotor hover state (the table builder and direct trim looked up here)
-    sel = act & (st == OK)
-    C_T = T / np.where(sel, disks.force, 1.0)
-    coef, in_range = hover_coefficients(
-        C_T, sel, model=a.rotor_model, solidity=f.r("solidity"), lift_slope=f.r("lift_slope"),
-        twist_law=a.twist_law, twist=f.r("twist"), twist_table_x=a.twist_table_x,
-        twist_table=f.twist_table(), tables=tables, table_of=rotor_table, direct=_direct_annular,
-    )  # fmt: skip
-    st[(st == OK) & np.any(sel & ~in_range, axis=0)] = COLLECTIVE
+    h = evaluate(f, tables, table_of=rotor_table, direct=_direct_annular)
+    st = h.status
+    valid_in = ~np.isin(st, _BAD_INPUT)
+    put_mass_columns(put, h, valid_in)
+    put("max_thrust_untrimmed", h.max_thrust_untrimmed, valid_in)
     ok = st == OK
-    hover = hover_state(
-        disks, T, C_T, coef, solidity=f.r("solidity"),
-        profile_drag_coefficient=f.r("profile_drag_coefficient"), figure_of_merit=fm,
-        transmission_efficiency=eta, active=actf,
-    )  # fmt: skip
-    spin = f.r("spin")
-    put_rotor_columns(put, hover, spin, ok, act)
-    # ---- the paper's models (Eqs. 8-9) about the DCs, and the control sensitivities
-    xi = x + dc.X_DC
-    put_stability_derivatives(put, dc, hover, xi, y, spin, ok)
-    put_control_sensitivities(put, dc, hover, x, xi, y, f.r("z"), spin, act, ok, mixings)
+    put_rotor_columns(put, h, ok)
+    for name, value in h.model.derivatives().items():
+        put(name, value, ok)
+    put_control_sensitivities(put, h, ok, mixings)
     # ---- overflow: no mode, maximum thrust or coupled model from numbers that are not finite
     bad = _not_finite(out, valid, written, B)
     if bad is not None:
         st[bad] = NOT_FINITE
     if coupled:  # ---- the coupled 8-state model (opt-in)
-        st[put_coupled(put, f, hover, x, y, spin, st == OK)] = NOT_FINITE
+        st[put_coupled(put, h, st == OK)] = NOT_FINITE
     status[B] = st
 
 
-def put_rotor_columns(
-    put: Put, h: RotorHoverState, spin: FloatArray, ok: np.ndarray, act: np.ndarray
-) -> None:
-    """Write the per-rotor and total rotor columns of a block.
+_BAD_INPUT = (BAD_MASS, BAD_AIR, BAD_ROTOR, OVERLAP)
+"""Status codes of invalid inputs (no figures at all)."""
 
-    Parameters
-    ----------
-    put : Put
-        Column writer of the block.
-    h : RotorHoverState
-        The rotors' hover state, rotor-major ``(n, B)``.
-    spin : numpy.ndarray, shape (n, B) or (n, 1)
-        Spin directions (+1 or -1) [-].
-    ok : numpy.ndarray of bool, shape (B,)
-        Feasible variants.
-    act : numpy.ndarray of bool, shape (n, B) or (n, 1)
-        Which rotors are active.
 
-    Notes
-    -----
+def put_mass_columns(put: Put, h: HoverBatch, valid_in: np.ndarray) -> None:
+    """Write the mass and dynamic-center columns of a block.
+
+    Columns: ``mass`` [kg], ``rotor_load`` [N], ``beta`` [-], ``X_DC``, ``Z_DC``,
+    ``X_DC_lateral``, ``Z_DC_lateral`` [m], ``omega_theta``, ``omega_phi`` [rad/s]
+    (where the pendulum is stable), ``Z_IC``, ``Z_IC_lateral`` [m]; where
+    ``valid_in`` (the variants with valid inputs).
+    """
+    d = h.props
+    Z_A = d.Z_A
+    put("mass", d.mass, valid_in)
+    put("rotor_load", -Z_A, valid_in)
+    put("beta", d.beta, valid_in)
+    put("X_DC", d.X_DC, valid_in)
+    put("Z_DC", d.Z_DC, valid_in)
+    put("X_DC_lateral", d.X_DC_lateral, valid_in)
+    put("Z_DC_lateral", d.Z_DC_lateral, valid_in)
+    w2t, w2p = d.pitch_stiffness / d.I_yy_DC, d.roll_stiffness / d.I_xx_DC
+    put("omega_theta", np.sqrt(w2t), valid_in & (w2t >= 0))
+    put("omega_phi", np.sqrt(w2p), valid_in & (w2p >= 0))
+    wt, wp = np.sqrt(w2t), np.sqrt(w2p)
+    put("Z_IC", -Z_A / (d.M_x * wt * wt), valid_in & (w2t > 0))
+    put("Z_IC_lateral", -Z_A / (d.M_y * wp * wp), valid_in & (w2p > 0))
+
+
+def put_rotor_columns(put: Put, h: HoverBatch, ok: np.ndarray) -> None:
+    """Write the per-rotor and total rotor columns of a block (feasible variants ``ok``).
+
     Columns: ``rotor<i>_thrust`` [N], ``rotor<i>_collective`` [rad],
     ``rotor<i>_C_T`` [-], ``rotor<i>_shaft_power`` [W], ``shaft_power`` [W],
     ``yaw_torque`` [N m].
     """
-    okr = ok & act
-    for i in range(h.thrust.shape[0]):
+    r = h.rotor
+    okr = ok & h.active
+    for i in range(r.thrust.shape[0]):
         m_i = okr[i]
-        put(f"rotor{i + 1}_thrust", h.thrust[i], m_i)
-        put(f"rotor{i + 1}_collective", h.theta0[i], m_i)
-        put(f"rotor{i + 1}_C_T", h.C_T[i], m_i)
-        put(f"rotor{i + 1}_shaft_power", h.shaft_power[i], m_i)
-    put("shaft_power", h.shaft_power.sum(axis=0), ok)
-    put("yaw_torque", (spin * h.torque).sum(axis=0), ok)
+        put(f"rotor{i + 1}_thrust", r.thrust[i], m_i)
+        put(f"rotor{i + 1}_collective", r.theta0[i], m_i)
+        put(f"rotor{i + 1}_C_T", r.C_T[i], m_i)
+        put(f"rotor{i + 1}_shaft_power", r.shaft_power[i], m_i)
+    put("shaft_power", r.shaft_power.sum(axis=0), ok)
+    put("yaw_torque", (h.spin * r.torque).sum(axis=0), ok)
+
+
+def put_control_sensitivities(
+    put: Put, h: HoverBatch, ok: np.ndarray, mixings: Mapping[str, NDArray[np.float64]]
+) -> None:
+    """Write the Table 2 and the vehicle file's mixings' accelerations of a block.
+
+    Columns: ``<mixing>_<response>`` of
+    :data:`~hoverlta.analysis.sweep.columns.SENSITIVITY_RESPONSES` (where the
+    layout can form the mixing) and
+    :func:`~hoverlta.analysis.sweep.columns.user_mixing_column` [m/s^2 or rad/s^2 per unit].
+    """
+    c = h.model.controls
+    for name, mixing in h.mixings.items():
+        acc = clean_accelerations(accelerations(c, mixing))
+        for k in SENSITIVITY_RESPONSES[name]:
+            put(f"{name}_{k}", acc[k], ok & mixing.available)
+    for name, weights in mixings.items():
+        acc = clean_accelerations(accelerations(c, weights_mixing(weights)))
+        for k in ACCELERATIONS:
+            put(user_mixing_column(name, k), acc[k], ok)

@@ -22,12 +22,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hoverlta.analysis.sweep.columns import Column
-from hoverlta.analysis.sweep.engine_fields import FloatArray, Put, VariantBlock
+from hoverlta.core.hover import HoverBatch
 from hoverlta.core.linear_model import RotorTerms, hover_model, rotor_controls, rotor_damping
 from hoverlta.core.mass_matrix import mass_matrix
 from hoverlta.core.mass_properties import MassProperties, mass_properties
 from hoverlta.core.restoring import restoring_stiffness
 from hoverlta.core.rotor.state import RotorHoverState
+from hoverlta.core.vehicle_arrays import FloatArray, VariantBlock
 
 __all__ = ["COUPLED_COLUMNS", "put_coupled"]
 
@@ -124,28 +125,15 @@ def _oscillation(roots: NDArray) -> NDArray:
     return np.where(has, up[np.arange(roots.shape[0]), first], np.nan)
 
 
-def put_coupled(
-    put: Put,
-    f: VariantBlock,
-    h: RotorHoverState,
-    x: FloatArray,
-    y: FloatArray,
-    spin: FloatArray,
-    ok: NDArray[np.bool_],
-) -> NDArray[np.bool_]:
+def put_coupled(put, hb: HoverBatch, ok: NDArray[np.bool_]) -> NDArray[np.bool_]:
     """Write the :data:`COUPLED_COLUMNS` of a block (feasible variants only).
 
     Parameters
     ----------
-    put : Put
-        Column writer of the block.
-    f : VariantBlock
-    h : RotorHoverState
-        The rotors' hover state (trim thrust and derivatives, rotor-major).
-    x, y : numpy.ndarray, shape (n, B) or (n, 1)
-        Hub positions from the CG [m], 0 for inactive rotors.
-    spin : numpy.ndarray, shape (n, B) or (n, 1)
-        +1 counter-clockwise seen from above [-].
+    put : callable
+        Column writer of the block, ``put(column, values, mask)``.
+    hb : HoverBatch
+        The block's hover analysis.
     ok : numpy.ndarray of bool, shape (B,)
         Feasible variants; the others stay null.
 
@@ -155,6 +143,7 @@ def put_coupled(
         Feasible variants whose model matrices overflow (entries not finite, or
         no eigenvalues): their coupled figures are null, the caller marks them.
     """
+    f, h, x, y, spin = hb.block, hb.rotor, hb.x, hb.y, hb.spin
     nb = ok.size
     overflow = np.zeros(nb, dtype=bool)
     idx = np.flatnonzero(ok)

@@ -16,9 +16,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.analysis.sweep.engine_fields import FloatArray
-from hoverlta.analysis.sweep.engine_status import OK
 from hoverlta.core.eig4 import eigvals3
+from hoverlta.core.hover import OK
+from hoverlta.core.vehicle_arrays import FloatArray
 
 __all__ = ["LAT_NAMES", "LON_NAMES", "MODES_BLOCK", "ORIGIN_TOL", "put_modes"]
 
@@ -47,7 +47,7 @@ def put_modes(out: dict[str, np.ndarray], valid: dict[str, np.ndarray], status: 
         ``lat_max_real`` [1/s] and the mode names ``lon_modes``, ``lat_modes``
         (object arrays of str).
     status : numpy.ndarray of int8, shape (N,)
-        Status codes; modes only where 0 (:data:`.engine_status.OK`).
+        Status codes; modes only where 0 (:data:`hoverlta.core.hover.OK`).
     """
     N = status.size
     codes = {"lon": np.zeros(N, dtype=np.int64), "lat": np.zeros(N, dtype=np.int64)}

@@ -12,10 +12,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from hoverlta.analysis.sweep.engine_fields import FloatArray
-from hoverlta.analysis.sweep.engine_status import COLLECTIVE, OK, POWER
+from hoverlta.core.hover import COLLECTIVE, OK, POWER
 from hoverlta.core.rotor.trimmed_thrust import max_thrust_trimmed
-from hoverlta.core.vehicle_arrays import VehicleArrays
+from hoverlta.core.vehicle_arrays import FloatArray, VehicleArrays
 
 __all__ = ["put_max_thrust"]
 

@@ -39,9 +39,9 @@ from hoverlta.analysis.sweep.columns import (
     result_columns,
     user_mixing_columns,
 )
-from hoverlta.analysis.sweep.engine import REASONS, evaluate_sweep
+from hoverlta.analysis.sweep.engine import evaluate_sweep
 from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS
-from hoverlta.analysis.sweep.engine_status import TRIM_FAILURES
+from hoverlta.core.hover import REASONS, TRIM_FAILURES
 from hoverlta.core.vehicle_arrays import VehicleArrays
 from hoverlta.model.bounds import vehicle_bounds
 from hoverlta.model.sweep_spec import Parameter, SweepSpec, apply_parameters

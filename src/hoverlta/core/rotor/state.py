@@ -30,7 +30,14 @@ from .models import trimmed_coefficients
 from .power import check_efficiency
 from .trim import TrimError, collective_for_thrust_coefficient
 
-__all__ = ["RotorDisks", "RotorHoverState", "hover_state", "rotor_disks", "rotor_hover_state"]
+__all__ = [
+    "RotorDisks",
+    "RotorHoverState",
+    "flapping_per_advance_ratio",
+    "hover_state",
+    "rotor_disks",
+    "rotor_hover_state",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -213,6 +220,43 @@ def hover_state(
         Q_Omega=Q_Omega,
         rotor_speed=omega,
     )
+
+
+def flapping_per_advance_ratio(
+    theta0: ArrayLike,
+    inflow_ratio: ArrayLike,
+    twist_law: str,
+    twist: ArrayLike | None,
+    twist_table_x: ArrayLike | None = None,
+    twist_table: ArrayLike | None = None,
+) -> FloatArray:
+    """Hover flapping per advance ratio, ``d a1 / d mu = 2 (4/3 theta_75 - lambda)`` [rad].
+
+    Parameters
+    ----------
+    theta0 : array_like
+        Trim collective [rad].
+    inflow_ratio : array_like
+        ``lambda = v_i / (Omega R)`` [-].
+    twist_law : str
+    twist : array_like or None
+        ``theta_h`` or ``theta_tw`` [rad] (None: tabulated).
+    twist_table_x, twist_table : array_like, optional
+        A tabulated twist: stations ``(m,)`` [-], twist ``(..., m)`` [rad].
+    """
+    x75 = 0.75
+    theta0 = as_float(theta0)
+    if twist_law == "hyperbolic":
+        theta75 = theta0 + as_float(twist) / x75
+    elif twist_law == "linear":
+        theta75 = theta0 + as_float(twist) * x75
+    else:
+        xs = as_float(twist_table_x)
+        k = int(np.clip(np.searchsorted(xs, x75) - 1, 0, xs.size - 2))
+        frac = (x75 - xs[k]) / (xs[k + 1] - xs[k])
+        table = as_float(twist_table)
+        theta75 = theta0 + table[..., k] + frac * (table[..., k + 1] - table[..., k])
+    return 2.0 * (4.0 / 3.0 * theta75 - as_float(inflow_ratio))
 
 
 def rotor_hover_state(

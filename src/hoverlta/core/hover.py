@@ -1,0 +1,356 @@
+"""The hover analysis of many vehicles at once: the one path of every figure.
+
+:func:`evaluate` runs the paper's chain on a block of a
+:class:`~hoverlta.core.vehicle_arrays.VehicleArrays` (``hoverlta analyze`` a
+block of one vehicle, a sweep blocks of its variants), without a Python loop
+per vehicle:
+
+1. the input checks (:func:`validity`: why a variant gets no figures,
+   :data:`REASONS`);
+2. mass properties and dynamic centers
+   (:func:`hoverlta.core.mass_properties.mass_properties`);
+3. the least-norm thrust trim (:func:`hoverlta.core.trim.thrust_distribution`) and
+   the thrust each rotor's installed power gives
+   (:func:`hoverlta.core.rotor.power.hover_thrust_limit`);
+4. the rotors' hover coefficients and state
+   (:func:`hoverlta.core.rotor.hover.hover_coefficients`,
+   :func:`hoverlta.core.rotor.state.hover_state`);
+5. the paper's models, Eqs. 8-9 (:func:`hoverlta.core.linear_model.paper_model`),
+   and the Table 2 mixings (:func:`hoverlta.core.mixing.standard_mixings`).
+
+Per-vehicle results have shape ``(B,)`` (or ``(1,)`` where nothing varies over
+the block), per-rotor results rotor-major ``(n, B)``. What only some callers
+need is computed from a :class:`HoverBatch` on request: the modes
+(:mod:`hoverlta.core.modes`), the maximum thrusts (:mod:`hoverlta.core.max_thrust`),
+the coupled model (:func:`hoverlta.core.linear_model.hover_model`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hoverlta.core.linear_model import (
+    HoverModel,
+    PaperModel,
+    RotorTerms,
+    hover_model,
+    paper_model,
+    rotor_controls,
+    rotor_damping,
+)
+from hoverlta.core.mass_matrix import mass_matrix
+from hoverlta.core.mass_properties import MassProperties, mass_properties
+from hoverlta.core.mixing import Mixing, standard_mixings
+from hoverlta.core.restoring import restoring_stiffness
+from hoverlta.core.rotor.coefficients import direct_trim
+from hoverlta.core.rotor.hover import DirectTrim, TableBuilder, hover_coefficients
+from hoverlta.core.rotor.power import hover_thrust_limit
+from hoverlta.core.rotor.state import (
+    RotorHoverState,
+    flapping_per_advance_ratio,
+    hover_state,
+    rotor_disks,
+)
+from hoverlta.core.rotor.table import BladeKey, rotor_table
+from hoverlta.core.trim import thrust_distribution
+from hoverlta.core.vehicle_arrays import VariantBlock
+
+__all__ = [
+    "BAD_AIR",
+    "BAD_MASS",
+    "BAD_ROTOR",
+    "COLLECTIVE",
+    "NOT_FINITE",
+    "NO_TRIM",
+    "OK",
+    "OVERLAP",
+    "POWER",
+    "REASONS",
+    "TRIM_FAILURES",
+    "HoverBatch",
+    "coupled_model",
+    "evaluate",
+    "validity",
+]
+
+REASONS = (
+    "",
+    "invalid mass or inertia (must be positive)",
+    "invalid buoyancy, density or added mass (must not be negative; density positive)",
+    "invalid rotor (radius, speed, lift slope positive; solidity, figure of merit and "
+    "transmission efficiency in (0, 1]; drag and power not negative)",
+    "rotors overlap",
+    "the rotors cannot balance the pitching moment about the CG",
+    "a rotor needs more thrust than its installed power gives in hover",
+    "no collective within the limits gives a rotor's thrust",
+    "the numbers overflow: a figure is not finite for these inputs",
+)
+"""Reason of each status code (0: feasible)."""
+
+(OK, BAD_MASS, BAD_AIR, BAD_ROTOR, OVERLAP, NO_TRIM, POWER, COLLECTIVE, NOT_FINITE) = range(
+    len(REASONS)
+)
+TRIM_FAILURES = (NO_TRIM, POWER, COLLECTIVE)
+"""Codes of variants whose inputs are valid but which cannot be trimmed (their mass
+properties, dynamic centers and untrimmed maximum thrust are kept)."""
+
+
+def validity(f: VariantBlock, act: NDArray[np.bool_]) -> NDArray[np.int8]:
+    """Status codes of a block for physically invalid inputs.
+
+    Parameters
+    ----------
+    f : VariantBlock
+        The block's variants (SI: masses [kg], inertias [kg m^2], buoyancy [N],
+        density [kg/m^3], lengths [m], rotor speeds [rad/s], powers [W]).
+    act : numpy.ndarray of bool, shape (n, B)
+        Which rotors are active.
+
+    Returns
+    -------
+    numpy.ndarray of int8, shape (B,)
+        0 where valid, else the first failing code among :data:`BAD_MASS`,
+        :data:`BAD_AIR`, :data:`BAD_ROTOR`, :data:`OVERLAP`.
+    """
+    nb = act.shape[1]
+    status = np.zeros(nb, dtype=np.int8)
+
+    def flag(bad, code):
+        bad = np.broadcast_to(bad, (nb,))
+        status[(status == 0) & bad] = code
+
+    mass_bad = ~(f.s("mass") > 0) | ~(f.s("empty_mass") > 0)
+    for name in ("I_xx", "I_yy", "I_zz"):
+        mass_bad = mass_bad | ~(f.s(name) > 0)
+    flag(mass_bad, BAD_MASS)
+    air_bad = ~(f.s("buoyancy") >= 0) | ~(f.s("rho") > 0)
+    for name in ("hull_added_mass", "hull_added_inertia", "tail_added_mass", "tail_added_inertia"):
+        air_bad = air_bad | ~np.all(f.v3(name) >= 0, axis=0)
+    flag(air_bad, BAD_AIR)
+
+    def frac(v):
+        return (v > 0) & (v <= 1)
+
+    good = (f.r("radius") > 0) & (f.r("rotor_speed") > 0) & (f.r("lift_slope") > 0)
+    good = good & frac(f.r("solidity")) & frac(f.r("figure_of_merit"))
+    good = good & frac(f.r("transmission_efficiency")) & np.isfinite(f.r("twist"))
+    good = good & (f.r("profile_drag_coefficient") >= 0) & (f.r("installed_power") >= 0)
+    x, y, z, rad = f.r("x"), f.r("y"), f.r("z"), f.r("radius")
+    good = good & np.isfinite(x) & np.isfinite(y) & np.isfinite(z)
+    flag(np.any(act & ~good, axis=0), BAD_ROTOR)
+    over = np.zeros(1, dtype=bool)
+    for i in range(f.n):  # overlapping disks, as the vehicle-file check
+        for j in range(i + 1, f.n):
+            gap = np.hypot(x[i] - x[j], y[i] - y[j])
+            need = rad[i] + rad[j]
+            close = act[i] & act[j] & (gap < need)
+            if np.any(close):  # only then the heights matter
+                over = over | (close & (np.abs(z[i] - z[j]) < need))
+    flag(over, OVERLAP)
+    return status
+
+
+@dataclass(frozen=True)
+class HoverBatch:
+    """The hover analysis of a block of B vehicles (SI, radians).
+
+    Attributes
+    ----------
+    block : VariantBlock
+        The inputs.
+    status : numpy.ndarray of int8, shape (B,)
+        0 where the analysis holds, else the index into :data:`REASONS`. The
+        figures are computed for every vehicle whose inputs are valid and whose
+        thrusts trim (:data:`POWER` and :data:`COLLECTIVE` vehicles too, as far as
+        they go); a caller uses them where it accepts the status.
+    props : MassProperties
+        Mass properties and dynamic centers, ``(B,)`` or ``(1,)``.
+    x, y, z, spin : numpy.ndarray, shape (n, B) or (n, 1)
+        Hub positions from the CG [m] (``x``, ``y`` 0 for inactive rotors) and
+        spin senses (+1 counter-clockwise from above) [-].
+    active : numpy.ndarray of bool, shape (n, B) or (n, 1)
+    trimmed : numpy.ndarray of bool, shape (n, B)
+        Rotors whose thrust a collective within the limits gives (False for a
+        :data:`COLLECTIVE` vehicle's failing rotors).
+    trim_feasible : numpy.ndarray of bool, shape (B,)
+        Whether the rotor thrusts balance the moments about the CG.
+    thrust_limit : numpy.ndarray, shape (n, B)
+        The hover thrust each rotor's installed power gives [N] (0 if inactive).
+    rotor : RotorHoverState
+        The rotors at their trim thrusts, ``(n, B)`` (0 where not trimmed).
+    model : PaperModel
+        The paper's models (Eqs. 8-9).
+    mixings : dict of str to Mixing
+        The Table 2 mixings (:data:`hoverlta.core.mixing.MIXINGS`).
+    """
+
+    block: VariantBlock
+    status: NDArray[np.int8]
+    props: MassProperties
+    x: NDArray[np.float64]
+    y: NDArray[np.float64]
+    z: NDArray[np.float64]
+    spin: NDArray[np.float64]
+    active: NDArray[np.bool_]
+    trimmed: NDArray[np.bool_]
+    trim_feasible: NDArray[np.bool_]
+    thrust_limit: NDArray[np.float64]
+    rotor: RotorHoverState
+    model: PaperModel
+    mixings: dict[str, Mixing]
+
+    @property
+    def size(self) -> int:
+        """Number of vehicles B [-]."""
+        return int(self.status.size)
+
+    @property
+    def max_thrust_untrimmed(self) -> NDArray[np.float64]:
+        """Sum of the rotors' hover thrust limits, Table 1's first column [N]."""
+        return self.thrust_limit.sum(axis=0)
+
+
+def evaluate(
+    f: VariantBlock,
+    tables: set[BladeKey] | None = frozenset(),
+    *,
+    table_of: TableBuilder = rotor_table,
+    direct: DirectTrim = direct_trim,
+) -> HoverBatch:
+    """The hover analysis of a block of vehicles.
+
+    Parameters
+    ----------
+    f : VariantBlock
+        The block (SI inputs, :class:`~hoverlta.core.vehicle_arrays.VehicleArrays`).
+    tables : set of BladeKey or None
+        Annular blades trimmed through a table (:func:`hoverlta.core.rotor.hover.prepare_tables`;
+        None: all); default none: every rotor trimmed directly.
+    table_of, direct : callable
+        The table builder and the direct trim (see
+        :func:`hoverlta.core.rotor.hover.hover_coefficients`).
+
+    Returns
+    -------
+    HoverBatch
+        Call in ``numpy.errstate(all="ignore")`` for blocks that may hold
+        invalid vehicles (their numbers are not used).
+    """
+    a, n = f.a, f.n
+    act = f.r("active", dtype=bool)
+    actf = act.astype(float)
+    st = validity(f, np.broadcast_to(act, (n, f.B.stop - f.B.start)))
+    nb = st.size
+    props = mass_properties(
+        mass=f.s("mass"), empty_mass=f.s("empty_mass"), buoyancy=f.s("buoyancy"),
+        I_xx=f.s("I_xx"), I_yy=f.s("I_yy"), I_zz=f.s("I_zz"), I_xz=f.s("I_xz"),
+        r_B=f.v3("r_B").T, hull_added_mass=f.v3("hull_added_mass").T,
+        hull_added_inertia=f.v3("hull_added_inertia").T, r_T=f.v3("r_T").T,
+        tail_added_mass=f.v3("tail_added_mass").T,
+        tail_added_inertia=f.v3("tail_added_inertia").T, g=a.g, dc_convention=a.dc_convention,
+    )  # fmt: skip
+    # ---- thrust trim (rotor-major arrays (n, B))
+    x = np.where(act, f.r("x"), 0.0)
+    y = np.where(act, f.r("y"), 0.0)
+    load = np.broadcast_to(-props.Z_A, (nb,))
+    trim = thrust_distribution(x, y, load, f.s("X_B") * props.buoyancy, active=actf)
+    T = trim.thrust
+    st[(st == OK) & ~trim.feasible] = NO_TRIM
+    # ---- power available (as the boundary check)
+    disks = rotor_disks(f.s("rho"), f.r("radius"), f.r("rotor_speed"))
+    fm, eta = f.r("figure_of_merit"), f.r("transmission_efficiency")
+    installed = np.where(act, f.r("installed_power"), 0.0)
+    t_max = np.where(act, hover_thrust_limit(installed, disks.rho, disks.area, fm, eta), 0.0)
+    st[(st == OK) & np.any(act & (np.abs(T) > t_max), axis=0)] = POWER
+    # ---- rotor hover state
+    sel = act & ((st == OK) | (st == POWER))
+    C_T = T / np.where(sel, disks.force, 1.0)
+    coef, in_range = hover_coefficients(
+        C_T, sel, model=a.rotor_model, solidity=f.r("solidity"), lift_slope=f.r("lift_slope"),
+        twist_law=a.twist_law, twist=f.r("twist"), twist_table_x=a.twist_table_x,
+        twist_table=f.twist_table(), tables=tables, table_of=table_of, direct=direct,
+    )  # fmt: skip
+    st[(st == OK) & np.any(sel & ~in_range, axis=0)] = COLLECTIVE
+    rotor = hover_state(
+        disks, T, C_T, coef, solidity=f.r("solidity"),
+        profile_drag_coefficient=f.r("profile_drag_coefficient"), figure_of_merit=fm,
+        transmission_efficiency=eta, active=actf,
+    )  # fmt: skip
+    # ---- the paper's models (Eqs. 8-9) about the DCs and the Table 2 mixings
+    spin, z = f.r("spin"), f.r("z")
+    model = paper_model(props, rotor, x, y, z, spin)
+    return HoverBatch(
+        block=f, status=st, props=props, x=x, y=y, z=z, spin=spin, active=act,
+        trimmed=~sel | in_range, trim_feasible=trim.feasible, thrust_limit=t_max, rotor=rotor,
+        model=model, mixings=standard_mixings(model.controls, y, model.xi, act),
+    )  # fmt: skip
+
+
+def coupled_model(
+    h: HoverBatch, index: NDArray[np.intp] | None = None, in_plane: bool = False
+) -> HoverModel:
+    """The coupled 8-state model (no simplifications) of the vehicles ``index`` of a batch.
+
+    Built with the general 6x6 and 8x8 formulation, which is its physics: the 6x6
+    mass matrix (:func:`hoverlta.core.mass_matrix.mass_matrix`) transformed with the
+    batch's dynamic centers, the buoyancy and gravity stiffness, the rotor damping
+    and controls of every rotor (:func:`hoverlta.core.linear_model.hover_model`):
+    product of inertia, residual coupling and the longitudinal-lateral cross terms
+    that the paper's Eqs. 8-9 drop.
+
+    Parameters
+    ----------
+    h : HoverBatch
+    index : numpy.ndarray of int, optional
+        The vehicles (default: all of the batch).
+    in_plane : bool
+        Add the rotors' in-plane (flapping) terms: speed stability, dihedral.
+
+    Returns
+    -------
+    HoverModel
+        ``A`` ``(k, 8, 8)``, ``B`` ``(k, 8, 3 n)``, batch-major.
+    """
+    f, n, nb = h.block, h.block.n, h.size
+    idx = np.arange(nb) if index is None else np.asarray(index)
+
+    def s(name: str):
+        return np.broadcast_to(f.s(name), (nb,))[idx]
+
+    def v3(name: str):
+        return np.broadcast_to(f.v3(name).T, (nb, 3))[idx]
+
+    def rotor(v):  # rotor-major (n, B) -> batch-major (k, n)
+        return np.broadcast_to(v, (n, nb)).T[idx]
+
+    m6 = mass_matrix(
+        mass=s("mass"), I_xx=s("I_xx"), I_yy=s("I_yy"), I_zz=s("I_zz"), I_xz=s("I_xz"),
+        r_B=v3("r_B"), hull_added_mass=v3("hull_added_mass"),
+        hull_added_inertia=v3("hull_added_inertia"), r_T=v3("r_T"),
+        tail_added_mass=v3("tail_added_mass"), tail_added_inertia=v3("tail_added_inertia"),
+    )  # fmt: skip
+    p, r = h.props, h.rotor
+    transform = np.broadcast_to(p.dc_transform, (nb, 3, 3))[idx]
+    k_cg = restoring_stiffness(
+        np.broadcast_to(p.Z_A, (nb,))[idx], np.broadcast_to(p.buoyancy, (nb,))[idx], v3("r_B")
+    )
+    extra = {}
+    if in_plane:
+        a = f.a
+        tip = f.r("rotor_speed") * f.r("radius")
+        a1_mu = flapping_per_advance_ratio(
+            r.theta0, r.induced_velocity / tip, a.twist_law, f.r("twist"), a.twist_table_x,
+            f.twist_table(),
+        )  # fmt: skip
+        extra = dict(a1_mu=rotor(a1_mu), tip_speed=rotor(tip))
+    terms = RotorTerms(
+        x=rotor(h.x), y=rotor(h.y), z=rotor(h.z), spin=rotor(h.spin), thrust=rotor(r.thrust),
+        T_w=rotor(r.T_w), T_theta0=rotor(r.T_theta0), T_Omega=rotor(r.T_Omega), Q_w=rotor(r.Q_w),
+        Q_theta0=rotor(r.Q_theta0), Q_Omega=rotor(r.Q_Omega), **extra,
+    )  # fmt: skip
+    return hover_model(
+        m6, transform, k_cg, rotor_damping(terms, in_plane=in_plane), rotor_controls(terms)
+    )
