@@ -125,3 +125,23 @@ def test_unreachable_thrust_is_flagged_not_raised():
     vals, inside = direct_trim(c, model="annular", **key.blade())
     assert inside.tolist() == [True, False, False]
     assert np.all(vals["theta0"][~inside] == 0.0) and vals["C_T_theta0"][0] > 0
+
+
+@pytest.mark.parametrize("key", BLADES, ids=lambda k: f"{k.twist_law}{k.twist / DEG:+.1f}")
+def test_newton_trim_equals_the_bracketed_root_finder(key):
+    """Two methods: the Newton trim of direct_trim against Chandrupatla's bracketed root
+    finder (1e-12 rad) on the same quadrature model, over the reachable range (zero
+    thrust and the untwisted blade's square-root branch included) and beyond it."""
+    from hoverlta.core.rotor.trim import collective_for_thrust_coefficient
+
+    lo, hi = RotorTable(key).c_min, RotorTable(key).c_max
+    rng = np.random.default_rng(11)
+    c = np.concatenate([rng.uniform(lo, hi, 400), [lo, hi, 0.0, 1e-9, -1e-9, hi * 1.01, lo * 2]])
+    vals, inside = direct_trim(c, model="annular", **key.blade())
+    reach = (c >= lo) & (c <= hi)
+    np.testing.assert_array_equal(inside, reach)
+    theta = collective_for_thrust_coefficient(c[reach], model="annular", **key.blade())
+    np.testing.assert_allclose(vals["theta0"][reach], theta, rtol=0, atol=2e-12)
+    ref = coefficients_at(vals["theta0"][reach], model="annular", **key.blade())
+    np.testing.assert_allclose(ref["C_T"], c[reach], rtol=1e-13, atol=1e-17)  # at its root
+    assert np.all(vals["theta0"][~reach] == 0.0)

@@ -193,12 +193,10 @@ def _block(
 ) -> None:
     """One block: the hover analysis (:func:`hoverlta.core.hover.evaluate`), its columns."""
     B = f.B
-    written: list[str] = []
 
     def put(name, value, mask):
         out[name][B] = value
         valid[name][B] = mask
-        written.append(name)
 
     h = evaluate(f, tables, table_of=rotor_table, direct=_direct_annular)
     st = h.status
@@ -207,11 +205,13 @@ def _block(
     put("max_thrust_untrimmed", h.max_thrust_untrimmed, valid_in)
     ok = st == OK
     put_rotor_columns(put, h, ok)
-    for name, value in h.model.derivatives().items():
+    derivatives = h.model.derivatives()
+    for name, value in derivatives.items():
         put(name, value, ok)
     put_control_sensitivities(put, h, ok, mixings)
-    # ---- overflow: no mode, maximum thrust or coupled model from numbers that are not finite
-    bad = _not_finite(out, valid, written, B)
+    # ---- overflow: no modes or coupled model from derivatives that are not finite (the
+    # other columns are checked once at the end, :func:`_overflow`)
+    bad = _not_finite(out, valid, derivatives, B)
     if bad is not None:
         st[bad] = NOT_FINITE
     if coupled:  # ---- the coupled 8-state model (opt-in)
@@ -280,8 +280,9 @@ def put_control_sensitivities(
     c = h.model.controls
     for name, mixing in h.mixings.items():
         acc = clean_accelerations(accelerations(c, mixing))
+        mask = ok & mixing.available
         for k in SENSITIVITY_RESPONSES[name]:
-            put(f"{name}_{k}", acc[k], ok & mixing.available)
+            put(f"{name}_{k}", acc[k], mask)
     for name, weights in mixings.items():
         acc = clean_accelerations(accelerations(c, weights_mixing(weights)))
         for k in ACCELERATIONS:

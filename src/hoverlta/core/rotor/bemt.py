@@ -26,7 +26,7 @@ from .checks import as_float, check_positive, check_root_cutout
 from .inflow import RotorCoefficients, check_climb_inflow, solve_inflow
 from .twist import make_twist
 
-__all__ = ["DEFAULT_NODES", "annular_rotor"]
+__all__ = ["DEFAULT_NODES", "AnnularBlade", "annular_rotor"]
 
 DEFAULT_NODES = 32
 FloatArray = NDArray[np.float64]
@@ -89,53 +89,124 @@ def annular_rotor(
         C_T, C_Q and their theta0 and wbar derivatives; ``lambda_mean`` is the
         thrust-weighted mean inflow ratio.
     """
-    if int(nodes) < 2:
-        raise ValueError(f"nodes must be >= 2, got {nodes}")
-    tw = make_twist(twist_law, twist, twist_table_x, twist_table)
-    sigma = check_positive("solidity", solidity)
-    a = check_positive("lift_slope", lift_slope)
-    x0 = check_root_cutout(root_cutout)
-    theta0, sigma, a, lambda_c, x0, cd0 = (
-        as_float(v) for v in (theta0, sigma, a, -as_float(wbar), x0, profile_drag_coefficient)
-    )
-    shape = np.broadcast_shapes(*(v.shape for v in (theta0, sigma, a, lambda_c, x0, cd0)))
-    shape = np.broadcast_shapes(shape, tw.batch_shape)
-    theta0, sigma, a, lambda_c, x0, cd0 = (
-        np.broadcast_to(v, shape) for v in (theta0, sigma, a, lambda_c, x0, cd0)
-    )
-    tw = tw.broadcast_to(shape)
-    k = sigma * a / 8.0
-    check_climb_inflow(lambda_c, k)
+    blade = AnnularBlade(
+        solidity=solidity, lift_slope=lift_slope, twist_law=twist_law, twist=twist,
+        twist_table_x=twist_table_x, twist_table=twist_table, wbar=wbar,
+        root_cutout=root_cutout, profile_drag_coefficient=profile_drag_coefficient,
+        nodes=nodes, theta0=theta0,
+    )  # fmt: skip
+    return blade.coefficients(theta0)
 
-    edges = tw.breakpoints(theta0, x0)
-    start = edges[..., :-1, None]
-    length = (edges[..., 1:] - edges[..., :-1])[..., None]
-    s, w = _unit_rule(int(nodes))
-    x = start + length * s
-    wx = length * w
 
-    e = (..., None, None)
-    lc, half_sa = lambda_c[e], 0.5 * (sigma * a)[e]
-    lam, lam_phi, lam_lc = solve_inflow(tw.phi(theta0, x), lc, k[e])
-    g = 4.0 * x * np.abs(lam) * (lam - lc)  # dC_T/dx
-    g_theta = half_sa * x * x * (1.0 - lam_phi)  # d/dtheta0 (dphi/dtheta0 = x)
-    g_lc = -half_sa * x * lam_lc  # d/dlambda_c
-    q_theta = lam_phi * x * g + lam * g_theta
-    q_lc = lam_lc * g + lam * g_lc
+class AnnularBlade:
+    """A batch of annular-momentum rotor blades, checked and broadcast once.
 
-    def integral(f: FloatArray) -> FloatArray:
-        return np.sum(wx * f, axis=(-2, -1))
+    :func:`annular_rotor` evaluates one at a collective; a trim evaluates
+    :meth:`thrust` at many collectives (:func:`hoverlta.core.rotor.trim.newton_collective`).
 
-    C_T = integral(g)
-    C_Qi = integral(lam * g)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        lam_mean = np.where(C_T != 0.0, C_Qi / C_T, 0.0)
-    return RotorCoefficients(
-        C_T=C_T,
-        C_Q=C_Qi + sigma * cd0 * (1.0 - x0**4) / 8.0,
-        C_T_theta0=integral(g_theta),
-        C_T_wbar=-integral(g_lc),
-        C_Q_theta0=integral(q_theta),
-        C_Q_wbar=-integral(q_lc),
-        lambda_mean=lam_mean,
-    )
+    Parameters
+    ----------
+    solidity, lift_slope, twist_law, twist, twist_table_x, twist_table, wbar, root_cutout,
+    profile_drag_coefficient, nodes
+        As :func:`annular_rotor`.
+    theta0 : array_like, optional
+        A collective whose shape joins the batch shape [rad].
+    """
+
+    def __init__(
+        self,
+        *,
+        solidity: ArrayLike,
+        lift_slope: ArrayLike,
+        twist_law: str = "linear",
+        twist: ArrayLike | None = 0.0,
+        twist_table_x: ArrayLike | None = None,
+        twist_table: ArrayLike | None = None,
+        wbar: ArrayLike = 0.0,
+        root_cutout: ArrayLike = 0.0,
+        profile_drag_coefficient: ArrayLike = 0.01,
+        nodes: int = DEFAULT_NODES,
+        theta0: ArrayLike = 0.0,
+    ) -> None:
+        if int(nodes) < 2:
+            raise ValueError(f"nodes must be >= 2, got {nodes}")
+        tw = make_twist(twist_law, twist, twist_table_x, twist_table)
+        sigma = check_positive("solidity", solidity)
+        a = check_positive("lift_slope", lift_slope)
+        x0 = check_root_cutout(root_cutout)
+        sigma, a, lambda_c, x0, cd0 = (
+            as_float(v) for v in (sigma, a, -as_float(wbar), x0, profile_drag_coefficient)
+        )
+        shape = np.broadcast_shapes(
+            *(np.shape(v) for v in (theta0, sigma, a, lambda_c, x0, cd0)), tw.batch_shape
+        )
+        self.shape = shape
+        self.sigma, self.a, self.lambda_c, self.x0, self.cd0 = (
+            np.broadcast_to(v, shape) for v in (sigma, a, lambda_c, x0, cd0)
+        )
+        self.tw = tw.broadcast_to(shape)
+        self.k = self.sigma * self.a / 8.0
+        check_climb_inflow(self.lambda_c, self.k)
+        self.rule = _unit_rule(int(nodes))
+        e = (..., None, None)
+        self._lc, self._half_sa, self._k = (
+            self.lambda_c[e],
+            0.5 * (self.sigma * self.a)[e],
+            self.k[e],
+        )
+
+    def take(self, index: NDArray[np.intp]) -> AnnularBlade:
+        """The blades ``index`` of a 1-D batch (flat indices)."""
+        out = object.__new__(AnnularBlade)
+        out.shape = (len(index),)
+        for name in ("sigma", "a", "lambda_c", "x0", "cd0", "k", "_lc", "_half_sa", "_k"):
+            setattr(out, name, getattr(self, name)[index])
+        tw = self.tw
+        out.tw = type(tw)(tw.law, tw.twist[index] if tw.law != "tabulated" else tw.twist,
+                          tw.table_x, None if tw.table is None else tw.table[index])  # fmt: skip
+        out.rule = self.rule
+        return out
+
+    def _annuli(self, theta0: FloatArray):
+        theta0 = np.broadcast_to(as_float(theta0), self.shape)
+        edges = self.tw.breakpoints(theta0, self.x0)
+        start = edges[..., :-1, None]
+        length = (edges[..., 1:] - edges[..., :-1])[..., None]
+        s, w = self.rule
+        x = start + length * s
+        lam, lam_phi, lam_lc = solve_inflow(self.tw.phi(theta0, x), self._lc, self._k)
+        return x, length * w, lam, lam_phi, lam_lc
+
+    def thrust(self, theta0: ArrayLike) -> tuple[FloatArray, FloatArray]:
+        """``C_T`` and ``dC_T/dtheta0`` [1/rad] at the collective ``theta0`` [rad]."""
+        x, wx, lam, lam_phi, _ = self._annuli(theta0)
+        g = 4.0 * x * np.abs(lam) * (lam - self._lc)
+        g_theta = self._half_sa * x * x * (1.0 - lam_phi)
+        return np.sum(wx * g, axis=(-2, -1)), np.sum(wx * g_theta, axis=(-2, -1))
+
+    def coefficients(self, theta0: ArrayLike) -> RotorCoefficients:
+        """:class:`~.inflow.RotorCoefficients` at the collective ``theta0`` [rad]."""
+        x, wx, lam, lam_phi, lam_lc = self._annuli(theta0)
+        lc, half_sa = self._lc, self._half_sa
+        g = 4.0 * x * np.abs(lam) * (lam - lc)  # dC_T/dx
+        g_theta = half_sa * x * x * (1.0 - lam_phi)  # d/dtheta0 (dphi/dtheta0 = x)
+        g_lc = -half_sa * x * lam_lc  # d/dlambda_c
+        q_theta = lam_phi * x * g + lam * g_theta
+        q_lc = lam_lc * g + lam * g_lc
+
+        def integral(f: FloatArray) -> FloatArray:
+            return np.sum(wx * f, axis=(-2, -1))
+
+        C_T = integral(g)
+        C_Qi = integral(lam * g)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            lam_mean = np.where(C_T != 0.0, C_Qi / C_T, 0.0)
+        return RotorCoefficients(
+            C_T=C_T,
+            C_Q=C_Qi + self.sigma * self.cd0 * (1.0 - self.x0**4) / 8.0,
+            C_T_theta0=integral(g_theta),
+            C_T_wbar=-integral(g_lc),
+            C_Q_theta0=integral(q_theta),
+            C_Q_wbar=-integral(q_lc),
+            lambda_mean=lam_mean,
+        )

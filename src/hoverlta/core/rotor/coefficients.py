@@ -20,8 +20,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from .bemt import AnnularBlade
 from .models import rotor_coefficients, trimmed_coefficients
-from .trim import collective_for_thrust_coefficient
+from .trim import collective_for_thrust_coefficient, newton_collective
 from .twist import make_twist
 
 __all__ = [
@@ -76,9 +77,7 @@ def coefficients_at(theta0: FloatArray, *, model: str, **blade: object) -> Coeff
 def direct_coefficients(C_T: FloatArray, *, model: str, **blade: object) -> Coefficients:
     """:data:`QUANTITIES` (and ``"C_T"``) at thrust coefficients the blade can reach.
 
-    The collective by the bracketed root finder (tolerance 1e-12 rad within
-    :data:`COLLECTIVE_LIMITS`), then the model at it (the uniform model with its
-    inflow exact from ``C_T``: :func:`.models.trimmed_coefficients`).
+    As :func:`direct_trim`, for targets known to be reachable.
 
     Parameters
     ----------
@@ -91,11 +90,51 @@ def direct_coefficients(C_T: FloatArray, *, model: str, **blade: object) -> Coef
     c = np.asarray(C_T, dtype=float)
     if c.size == 0:
         return {q: np.zeros(c.shape) for q in ("C_T", *QUANTITIES)}
+    if model == "annular" and c.ndim == 1 and not {"wbar", "root_cutout"} & set(blade):
+        vals, inside = _newton_annular(c, blade, check=False)
+        return vals
     theta = collective_for_thrust_coefficient(
         c, model=model, collective_limits=COLLECTIVE_LIMITS, **blade
     )
     coef = trimmed_coefficients(c, theta, model=model, profile_drag_coefficient=0.0, **blade)
     return _quantities(theta, coef)
+
+
+def _newton_annular(c: FloatArray, blade: dict, check: bool) -> tuple[Coefficients, NDArray]:
+    """The annular rotor's trim by Newton (1-D ``c``); with ``check``, the targets Newton
+    does not settle are checked against the reachable range first (outside: 0)."""
+    rotor = AnnularBlade(profile_drag_coefficient=0.0, theta0=c, **blade)
+
+    def thrust(theta0, idx):
+        part = rotor if idx.size == c.size else rotor.take(idx)
+        return part.thrust(theta0)
+
+    guess = uniform_hover_coefficients(c, rotor.sigma, rotor.a, **_twist(blade))["theta0"]
+    theta, done = newton_collective(thrust, c, guess, COLLECTIVE_LIMITS)
+    inside = np.ones(c.shape, dtype=bool)
+    if not np.all(done):
+        rest = np.flatnonzero(~done)
+        sub = {k: _take(k, v, rest) for k, v in blade.items()}
+        if check:
+            c_lo, c_hi = reachable_thrust_coefficients(model="annular", **sub)
+            reach = (c[rest] >= c_lo) & (c[rest] <= c_hi)
+            inside[rest[~reach]] = False
+            theta[rest[~reach]] = 0.0
+            rest, sub = rest[reach], {k: _take(k, v, reach) for k, v in sub.items()}
+        if rest.size:
+            theta[rest] = collective_for_thrust_coefficient(
+                c[rest], model="annular", collective_limits=COLLECTIVE_LIMITS, **sub
+            )
+    vals = _quantities(theta, rotor.coefficients(theta))
+    if not np.all(inside):
+        for q in QUANTITIES:
+            vals[q] = np.where(inside, vals[q], 0.0)
+    return vals, inside
+
+
+def _twist(blade: dict) -> dict:
+    keys = ("twist_law", "twist", "twist_table_x", "twist_table")
+    return {k: blade.get(k) for k in keys}
 
 
 def reachable_thrust_coefficients(*, model: str, **blade: object) -> tuple[FloatArray, FloatArray]:
@@ -115,7 +154,15 @@ def reachable_thrust_coefficients(*, model: str, **blade: object) -> tuple[Float
 
 
 def direct_trim(C_T: FloatArray, *, model: str, **blade: object) -> tuple[Coefficients, NDArray]:
-    """:func:`direct_coefficients` where a collective within the limits gives ``C_T``.
+    """The hover state of rotors at their thrust coefficients, computed directly.
+
+    The annular model: safeguarded Newton iterations on the quadrature model from
+    the uniform-inflow collective (:func:`.trim.newton_collective`, converged to
+    rounding), then the model at the collective; a target Newton does not settle
+    is checked against the reachable range and, inside it, solved by the
+    bracketed root finder (:func:`.trim.collective_for_thrust_coefficient`,
+    tolerance 1e-12 rad). The uniform model (and a tabulated twist with it): the
+    root finder, with the inflow exact from ``C_T`` (:func:`.models.trimmed_coefficients`).
 
     Parameters
     ----------
@@ -134,6 +181,8 @@ def direct_trim(C_T: FloatArray, *, model: str, **blade: object) -> tuple[Coeffi
         Where a collective within :data:`COLLECTIVE_LIMITS` gives ``C_T``.
     """
     c = np.asarray(C_T, dtype=float)
+    if model == "annular" and c.size:
+        return _newton_annular(c, blade, check=True)
     c_lo, c_hi = reachable_thrust_coefficients(model=model, **blade)
     inside = (c >= c_lo) & (c <= c_hi)
     vals = {q: np.zeros(c.shape) for q in QUANTITIES}
