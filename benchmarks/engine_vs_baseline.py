@@ -18,7 +18,11 @@ rotor height) in chunks of 65536, after a warm-up that builds the rotor table:
     :func:`~hoverlta.analysis.sweep.variants.chunk_arrays` and the engine per chunk
     (what a sweep does, Parquet writing aside);
 ``2 processes``
-    arrays + engine with the chunks split between worker processes (fork).
+    arrays + engine with the chunks split between worker processes (fork);
+``analyze() loop``
+    per variant of 200 spread over the grid, ``analyze(variant_vehicle(spec, i))``
+    with its named modes and control sensitivities (the loop of
+    ``benchmarks/sweep_throughput.py``), after 20 untimed calls.
 
 The two trees alternate, ``--repeats`` times, and the medians are printed with
 the ratio new / baseline (> 1: the current tree is faster). The last line is
@@ -66,7 +70,18 @@ def run(b):
     return int(np.count_nonzero(evaluate_sweep(arrays(b)).status == 0))
 
 run((0, 8192))  # warm-up: rotor table, caches
-if mode == "engine":
+if mode == "analyze":
+    from hoverlta.analysis.hover import analyze
+    from hoverlta.analysis.sweep.variants import variant_vehicle
+    idx = np.linspace(0, spec.size - 1, 200).astype(int)
+    vehicles = [variant_vehicle(spec, int(i)) for i in idx]
+    for v in vehicles[:20]:
+        a = analyze(v); a.modes; a.control_sensitivity()
+    t = time.perf_counter()
+    for v in vehicles:
+        a = analyze(v); a.modes; a.control_sensitivity()
+    n, feasible = len(vehicles), len(vehicles)
+elif mode == "engine":
     pre = [arrays(b) for b in chunks]
     t = time.perf_counter()
     feasible = sum(int(np.count_nonzero(evaluate_sweep(a).status == 0)) for a in pre)
@@ -105,13 +120,15 @@ def main() -> None:
     ap.add_argument("--variants", type=int, default=262_144)
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--processes", type=int, default=os.cpu_count() or 1)
+    ap.add_argument("--modes", default="engine,arrays,processes,analyze",
+                    help="comma-separated subset of engine, arrays, processes, analyze")
     args = ap.parse_args()
     head = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
                           check=True, capture_output=True, text=True).stdout.strip()  # fmt: skip
     print(f"baseline {args.baseline} against this tree (HEAD {head} + work tree), "
           f"{args.variants:,} variants of payload-height-grid.toml, "
           f"{os.cpu_count()} cores")  # fmt: skip
-    modes = ("engine", "arrays", "processes")
+    modes = tuple(args.modes.split(","))
     rates = {(m, t): [] for m in modes for t in ("baseline", "new")}
     with tempfile.TemporaryDirectory(prefix="hoverlta-baseline-") as tmp:
         trees = {"baseline": _export(args.baseline, Path(tmp)), "new": ROOT / "src"}
@@ -124,11 +141,12 @@ def main() -> None:
                     feasible.setdefault(tree, r["feasible"])
     med = {k: statistics.median(v) for k, v in rates.items()}
     labels = {"engine": "engine (arrays given)", "arrays": "arrays + engine",
-              "processes": f"arrays + engine, {args.processes} processes"}  # fmt: skip
+              "processes": f"arrays + engine, {args.processes} processes",
+              "analyze": "analyze() loop (200 variants)"}  # fmt: skip
     result = {"baseline": args.baseline, "variants": args.variants, "repeats": args.repeats}
     for mode in modes:
         b, n = med[(mode, "baseline")], med[(mode, "new")]
-        print(f"  {labels[mode]:34s} baseline {b:12,.0f}  new {n:12,.0f} variants/s"
+        print(f"  {labels[mode]:34s} baseline {b:12,.1f}  new {n:12,.1f} variants/s"
               f"   new / baseline = {n / b:.3f}")  # fmt: skip
         result[f"{mode}_baseline"], result[f"{mode}_new"], result[f"{mode}_ratio"] = b, n, n / b
     if feasible["baseline"] != feasible["new"]:

@@ -39,6 +39,7 @@ from hoverlta.core.mixing import (
     weights_mixing,
 )
 from hoverlta.core.modes import Mode, classify_modes, eigen_decomposition, instant_center_height
+from hoverlta.core.paper_modes import AxisModes, axis_mode_list, paper_modes
 from hoverlta.core.rotor.coefficients import COLLECTIVE_LIMITS, reachable_thrust_coefficients
 from hoverlta.core.rotor.state import RotorHoverState
 from hoverlta.core.rotor.trimmed_thrust import max_thrust_trimmed
@@ -139,9 +140,13 @@ class HoverAnalysis:
 
     @cached_property
     def _paper(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-        m = self.batch.model
-        out = {"longitudinal": m.longitudinal, "lateral": m.lateral, "coupled": m.full}
-        return {k: (a[0], b[0][:, : 3 * self.n]) for k, (a, b) in out.items()}
+        return {}
+
+    def _paper_ab(self, axis: str) -> tuple[np.ndarray, np.ndarray]:
+        if axis not in self._paper:
+            a, b = getattr(self.batch.model, "full" if axis == "coupled" else axis)
+            self._paper[axis] = (a[0], b[0][:, : 3 * self.n])
+        return self._paper[axis]
 
     @cached_property
     def coupled_model(self) -> HoverModel:
@@ -150,7 +155,7 @@ class HoverAnalysis:
 
     def _ab(self, model: str, axis: str):
         if model == "paper":
-            return self._paper[axis]
+            return self._paper_ab(axis)
         m = self.coupled_model
         a, b = (
             (m.longitudinal if axis == "longitudinal" else m.lateral)
@@ -205,13 +210,17 @@ class HoverAnalysis:
         return f"{vehicle}_{model}_{'8state' if axis == 'coupled' else axis}"
 
     @cached_property
+    def paper_modes(self) -> dict[str, AxisModes]:
+        """The paper's models' modes as a sweep has them (roots, slots, names), per axis."""
+        return paper_modes(self.batch.model, np.ones(1, dtype=bool))
+
+    @cached_property
     def modes(self) -> list[ModeResult]:
         """Named modes of the paper's longitudinal and lateral models."""
         out = []
-        for axis in ("longitudinal", "lateral"):
+        for axis, am in self.paper_modes.items():
             a, _ = self._ab("paper", axis)
-            lam, vec = eigen_decomposition(a)
-            out += [ModeResult(axis, m) for m in classify_modes(lam, vec, axis=axis, A=a)]
+            out += [ModeResult(axis, m) for m in axis_mode_list(am, a)]
         return out
 
     @cached_property

@@ -169,7 +169,7 @@ class PaperModel:
         a[..., kinematic[0], kinematic[1]] = 1.0
         b = np.zeros(shape + (4, n, 3))
         for row, col, value in rows(c):
-            b[..., row, :, col] = np.moveaxis(np.broadcast_to(value, (n,) + shape), 0, -1)
+            b[..., row, :, col] = np.broadcast_to(value, (n,) + shape).T
         return a, b.reshape(shape + (4, 3 * n))
 
     @property

@@ -20,8 +20,10 @@ from hoverlta.core.participation import participation_factors
 __all__ = [
     "AXIS_STATES",
     "GROUPS",
+    "OSCILLATION_NAMES",
     "Mode",
     "classify_modes",
+    "first_max",
     "mode_names",
     "state_groups",
 ]
@@ -40,7 +42,7 @@ _STATE_GROUP = {
     "u": 0, "x": 0, "v": 1, "y": 1, "w": 2, "z": 2, "h": 2,
     "p": 3, "phi": 3, "q": 4, "theta": 4, "r": 5, "psi": 5,
 }  # fmt: skip
-_OSCILLATION = np.array(
+OSCILLATION_NAMES = np.array(
     [f"{g} oscillation" for g in GROUPS[:3]]
     + ["roll-sway oscillation", "pitch oscillation", "yaw oscillation"]
 )
@@ -98,8 +100,8 @@ def _dominant(
     for k in range(n):  # sum participation over the states of each group
         G[..., groups[k], :] += P[..., k, :]
     has = assigned >= 0
-    group = np.where(has, groups[np.maximum(assigned, 0)], _first_max(G))
-    state = np.where(has, assigned, _first_max(P))
+    group = np.where(has, groups[np.maximum(assigned, 0)], first_max(G))
+    state = np.where(has, assigned, first_max(P))
     return group, state, assigned, P
 
 
@@ -109,7 +111,7 @@ TIE_TOL = 1e-12
 oscillation shared equally by ``p`` and ``phi``)."""
 
 
-def _first_max(P: NDArray[np.float64]) -> NDArray[np.intp]:
+def first_max(P: NDArray[np.float64]) -> NDArray[np.intp]:
     """Per column (axis -2), the first row within :data:`TIE_TOL` of the largest."""
     return np.argmax(P >= np.max(P, axis=-2, keepdims=True) - TIE_TOL, axis=-2)
 
@@ -161,7 +163,7 @@ def mode_names(
     names = _states(lam.shape[-1], state_names, axis)
     group, _, _, _ = _dominant(lam, np.asarray(eigenvectors), names, A, origin_tol)
     osc = modal_properties(lam, origin_tol).is_oscillatory
-    return np.where(osc, _OSCILLATION[group], _APERIODIC[group])
+    return np.where(osc, OSCILLATION_NAMES[group], _APERIODIC[group])
 
 
 @dataclass(frozen=True)
@@ -240,7 +242,7 @@ def classify_modes(
     for k in np.flatnonzero(mode_mask(lam, origin_tol)):  # the modes of one system
         j = assigned[k]
         v = np.eye(lam.size, dtype=complex)[:, j] if j >= 0 and integ[j] else vec[:, k]
-        label = _OSCILLATION[group[k]] if pr.is_oscillatory[k] else _APERIODIC[group[k]]
+        label = OSCILLATION_NAMES[group[k]] if pr.is_oscillatory[k] else _APERIODIC[group[k]]
         modes.append(
             Mode(
                 name=str(label),

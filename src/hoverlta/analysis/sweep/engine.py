@@ -5,9 +5,10 @@
 :func:`hoverlta.core.hover.evaluate` -- the same code ``hoverlta analyze`` runs on
 one vehicle -- in blocks of :data:`BLOCK` variants, writing its figures into the
 columns of :func:`hoverlta.analysis.sweep.columns.result_columns` with the
-status codes of :data:`hoverlta.core.hover.REASONS`; then the modes (:mod:`.engine_modes`),
-the trimmed maximum thrusts (:mod:`.engine_thrust`) and, on request, the coupled
-model's roots (:mod:`.engine_coupled`).
+status codes of :data:`hoverlta.core.hover.REASONS`, the modes of the paper's
+models (:func:`hoverlta.core.paper_modes.paper_modes`) and, on request, the coupled
+model's roots (:mod:`.engine_coupled`); then the trimmed maximum thrusts
+(:mod:`.engine_thrust`).
 
 Variants that are physically invalid or cannot be trimmed get a reason code
 and no figures (nulls); so do variants whose numbers overflow (a figure would
@@ -31,7 +32,6 @@ from hoverlta.analysis.sweep.columns import (
     user_mixing_columns,
 )
 from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS, put_coupled
-from hoverlta.analysis.sweep.engine_modes import put_modes
 from hoverlta.analysis.sweep.engine_thrust import put_max_thrust
 from hoverlta.core.hover import (
     BAD_AIR,
@@ -46,6 +46,7 @@ from hoverlta.core.hover import (
 )
 from hoverlta.core.linear_model import ACCELERATIONS
 from hoverlta.core.mixing import accelerations, clean_accelerations, weights_mixing
+from hoverlta.core.paper_modes import AxisModes, mode_names_of_codes, paper_modes
 from hoverlta.core.rotor.coefficients import direct_trim
 from hoverlta.core.rotor.hover import prepare_tables
 from hoverlta.core.rotor.table import BladeKey, rotor_table
@@ -149,11 +150,14 @@ def evaluate_sweep(
         twist_law=a.twist_law, active=np.broadcast_to(a.active, (N, n)),
         rotor_tables=rotor_tables, table_of=rotor_table,
     )  # fmt: skip
+    codes = {"lon": np.zeros(N, dtype=np.int64), "lat": np.zeros(N, dtype=np.int64)}
     for start in range(0, N, BLOCK):
         B = slice(start, min(start + BLOCK, N))
         with np.errstate(all="ignore"):
-            _block(VariantBlock(a, B), out, valid, status, tables, mixings, coupled)
-    put_modes(out, valid, status)
+            _block(VariantBlock(a, B), out, valid, status, tables, mixings, coupled, codes)
+    for key, axis in (("lon", "longitudinal"), ("lat", "lateral")):
+        out[f"{key}_modes"] = mode_names_of_codes(codes[key], axis)
+        valid[f"{key}_modes"] = status == OK
     with np.errstate(all="ignore"):
         put_max_thrust(a, out, valid, status, max_thrust)
     _overflow(out, valid, status)
@@ -189,7 +193,8 @@ def _block(
     status: NDArray[np.int8],
     tables: set[BladeKey] | None,
     mixings: Mapping[str, NDArray[np.float64]],
-    coupled: bool = False,
+    coupled: bool,
+    codes: dict[str, NDArray[np.int64]],
 ) -> None:
     """One block: the hover analysis (:func:`hoverlta.core.hover.evaluate`), its columns."""
     B = f.B
@@ -214,6 +219,12 @@ def _block(
     bad = _not_finite(out, valid, derivatives, B)
     if bad is not None:
         st[bad] = NOT_FINITE
+    ok = st == OK
+    modes = paper_modes(h.model, ok)
+    for key, slots, m in (("lon", ("pitch", "heave"), modes["longitudinal"]),
+                          ("lat", ("roll", "yaw"), modes["lateral"])):  # fmt: skip
+        put_mode_columns(put, key, slots, m, ok)
+        codes[key][B] = m.codes
     if coupled:  # ---- the coupled 8-state model (opt-in)
         st[put_coupled(put, h, st == OK)] = NOT_FINITE
     status[B] = st
@@ -221,6 +232,29 @@ def _block(
 
 _BAD_INPUT = (BAD_MASS, BAD_AIR, BAD_ROTOR, OVERLAP)
 """Status codes of invalid inputs (no figures at all)."""
+
+
+def put_mode_columns(
+    put: Put, key: str, slots: tuple[str, str], m: AxisModes, ok: np.ndarray
+) -> None:
+    """Write the mode-slot columns of one axis of a block (feasible variants ``ok``).
+
+    Columns: ``<osc>_natural_frequency`` [rad/s], ``<osc>_damping_ratio`` [-] (a
+    quadratic factor with a positive product of roots), ``<osc>_eigenvalue_real``,
+    ``<osc>_eigenvalue_imag`` [1/s], ``<osc>_period`` [s] (a conjugate pair),
+    ``<real>_eigenvalue`` [1/s], ``<real>_time_constant`` [s] (away from the
+    origin), ``<key>_max_real`` [1/s].
+    """
+    osc, real = slots
+    has_w, osc_ok = ok & m.has_frequency, ok & m.oscillatory
+    put(f"{osc}_natural_frequency", m.natural_frequency, has_w)
+    put(f"{osc}_damping_ratio", m.damping_ratio, has_w)
+    put(f"{osc}_eigenvalue_real", m.eigenvalue_real, osc_ok)
+    put(f"{osc}_eigenvalue_imag", m.eigenvalue_imag, osc_ok)
+    put(f"{osc}_period", m.period, osc_ok)
+    put(f"{real}_eigenvalue", m.real_eigenvalue, ok)
+    put(f"{real}_time_constant", m.real_time_constant, ok & m.has_time_constant)
+    put(f"{key}_max_real", m.max_real, ok)
 
 
 def put_mass_columns(put: Put, h: HoverBatch, valid_in: np.ndarray) -> None:

@@ -1,0 +1,375 @@
+"""Modes of the paper's 4-state models (Eqs. 8-9): eigenvalues, names and mode slots.
+
+One implementation for a batch of any size (``hoverlta analyze`` one vehicle,
+a sweep its variants). Each 4-state model has a zero first column (the DC
+velocity is a pure integrator), so its eigenvalues are 0 and those of the 3x3
+block of the other states, ``[w, q, theta]`` and ``[p, r, phi]``, computed by
+the closed-form kernel :func:`hoverlta.core.eig4.eigvals3`. The participation
+of state ``i`` in the mode of a simple eigenvalue ``l`` of a 3x3 block ``A`` is
+the residue ``det(l I - A_ii) / p'(l)`` (``A_ii``: ``A`` without row and column
+``i``); normalised, it equals the ``|V W|`` participation of
+:func:`hoverlta.core.participation.participation_factors` without
+eigenvectors (tested). A mode is named after the motion group with the larger
+participation (a tie within :data:`hoverlta.core.mode_names.TIE_TOL`: the first
+in :data:`hoverlta.core.mode_names.GROUPS`), the integrator is surge (sway).
+
+Per axis, :class:`AxisModes` has the roots, the names (a code of four octal
+digits per vehicle, in the mode order of :func:`hoverlta.core.eig4.sort_eigenvalues`)
+and the two mode slots: the oscillation (``pitch``, ``roll``) as the quadratic
+factor ``s^2 + 2 zeta omega s + omega^2`` of the conjugate pair -- or, without
+one, of the two real roots other than the one with the most heave (yaw)
+participation -- and the real root with the most heave (yaw) participation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hoverlta.core.eig4 import eigenvalue_order, eigvals3
+from hoverlta.core.eigen_decomposition import eigen_decomposition
+from hoverlta.core.linear_model import LATERAL, LONGITUDINAL, PaperModel
+from hoverlta.core.modal_properties import modal_properties, mode_mask
+from hoverlta.core.mode_names import (
+    GROUPS,
+    OSCILLATION_NAMES,
+    Mode,
+    classify_modes,
+    first_max,
+    state_groups,
+)
+
+__all__ = [
+    "AXES",
+    "LAT_NAMES",
+    "LON_NAMES",
+    "ORIGIN_TOL",
+    "AxisModes",
+    "axis_mode_list",
+    "block_matrix",
+    "mode_digits",
+    "mode_names_of_codes",
+    "paper_modes",
+    "root_participation",
+]
+
+ORIGIN_TOL = 1e-9
+"""As :func:`hoverlta.core.modes.modal_properties`: ``|lambda|`` at or below is the origin [1/s]."""
+
+LON_NAMES = ("heave", "pitch", "heave oscillation", "pitch oscillation", "surge")
+"""Longitudinal mode names by digit of the mode code."""
+LAT_NAMES = ("yaw", "roll", "yaw oscillation", "roll-sway oscillation", "sway")
+"""Lateral mode names by digit of the mode code."""
+
+AXES = {
+    "longitudinal": dict(states=("w_DC", "q", "theta"), group=0, names=LON_NAMES, lateral=False,
+                         entries={"Z_w": (0, 0), "Z_q": (0, 1), "M_w": (1, 0), "M_q": (1, 1),
+                                  "M_theta": (1, 2)}, kinematic=(2, 1)),
+    "lateral": dict(states=("p", "r", "phi"), group=1, names=LAT_NAMES, lateral=True,
+                    entries={"L_p": (0, 0), "L_r": (0, 1), "L_phi": (0, 2), "N_p": (1, 0),
+                             "N_r": (1, 1), "N_phi": (1, 2)}, kinematic=(2, 0)),
+}  # fmt: skip
+"""Per axis: the 3x3 block's states, the state of the digit-0 group (heave: ``w``;
+yaw: ``r``), the names and the derivatives' places in the block."""
+
+_HALF_TIE = 0.5e-12  # a group share within this of 1/2 is a tie (participations 1e-12 apart)
+FloatArray = NDArray[np.float64]
+
+
+def block_matrix(model: PaperModel, axis: str, ok: NDArray[np.bool_] | None = None) -> FloatArray:
+    """The 3x3 block ``[w, q, theta]`` or ``[p, r, phi]`` of an axis, ``(B, 3, 3)`` [SI].
+
+    Rows not ``ok`` are zero (their inputs may be anything).
+    """
+    spec = AXES[axis]
+    shape = np.broadcast_shapes(*(np.shape(getattr(model, k)) for k in spec["entries"]))
+    if ok is not None:
+        shape = np.broadcast_shapes(shape, ok.shape)
+    m = np.zeros(shape + (3, 3))
+    okf = None if ok is None else ok.astype(float)
+    for name, (i, j) in spec["entries"].items():
+        v = getattr(model, name)
+        if okf is None:
+            m[..., i, j] = v
+        else:
+            np.multiply(np.where(ok, v, 0.0), okf, out=m[..., i, j])
+    i, j = spec["kinematic"]
+    m[..., i, j] = 1.0
+    return m
+
+
+def _quads(m: FloatArray, lateral: bool, zero: FloatArray):
+    """``(p_i, q_i)`` with ``det(l I - A_ii) = l^2 + p_i l + q_i`` for the three states."""
+    a00, a01, a10, a11 = m[:, 0, 0], m[:, 0, 1], m[:, 1, 0], m[:, 1, 1]
+    last = (-(a00 + a11), a00 * a11 - a01 * a10)
+    if lateral:  # [p, r, phi]: without p, without r, without phi
+        return [(-a11, zero), (-a00, -m[:, 0, 2]), last]
+    return [(-a11, -m[:, 1, 2]), (-a00, zero), last]  # [w, q, theta]
+
+
+def root_participation(m: FloatArray, roots: NDArray, lateral: bool) -> FloatArray:
+    """Participation of the three states in each root of the 3x3 blocks, ``(B, 3, 3)``.
+
+    ``[k, root, state] = |det(l I - A_ii)| / sum_j |det(l I - A_jj)|`` [-] (0 where
+    every numerator vanishes: a root of higher multiplicity).
+    """
+    zero = np.zeros(m.shape[0])
+    quads = _quads(m, lateral, zero)
+    mags = np.stack([np.abs((roots + p[:, None]) * roots + q[:, None]) for p, q in quads], -1)
+    tot = mags.sum(axis=-1, keepdims=True)
+    return np.divide(mags, tot, out=np.zeros_like(mags), where=tot > 0)
+
+
+def _aperiodic_share(quads, group: int, x: FloatArray) -> FloatArray:
+    """Participation of state ``group`` in the real eigenvalue ``x`` (residue rule)."""
+    mags = [np.abs((x + p) * x + q) for p, q in quads]
+    tot = mags[0] + mags[1] + mags[2]
+    return np.divide(mags[group], tot, out=np.zeros_like(tot), where=tot > 0)
+
+
+@dataclass(frozen=True)
+class AxisModes:
+    """The modes of one axis of the paper's model for a batch; arrays ``(B,)``.
+
+    Attributes
+    ----------
+    axis : str
+        ``"longitudinal"`` or ``"lateral"``.
+    matrix : numpy.ndarray, shape (B, 3, 3)
+        The 3x3 block (rows not computed are zero).
+    roots : numpy.ndarray of complex, shape (B, 3)
+        Its eigenvalues in the order of :func:`hoverlta.core.eig4.sort_eigenvalues`
+        (a pair ``[l+, real, l-]`` or three real ``r0 <= r1 <= r2``) [1/s].
+    codes : numpy.ndarray of int64
+        Mode names: four octal digits in mode order (index into :data:`LON_NAMES`
+        or :data:`LAT_NAMES`; 7: none).
+    oscillatory : numpy.ndarray of bool
+        A conjugate pair (``Im > ORIGIN_TOL``).
+    natural_frequency, damping_ratio : numpy.ndarray
+        Of the oscillation slot's quadratic factor [rad/s], [-]; defined where
+        ``has_frequency`` (a product of the two roots > 0).
+    has_frequency : numpy.ndarray of bool
+    eigenvalue_real, eigenvalue_imag, period : numpy.ndarray
+        Of the pair [1/s], [1/s], [s]; defined where ``oscillatory``.
+    real_eigenvalue : numpy.ndarray
+        The real slot's root [1/s].
+    max_real : numpy.ndarray
+        The largest real part of the axis' eigenvalues (the integrator's 0 included) [1/s].
+    """
+
+    axis: str
+    matrix: FloatArray
+    roots: NDArray[np.complex128]
+    codes: NDArray[np.int64]
+    oscillatory: NDArray[np.bool_]
+    natural_frequency: FloatArray
+    damping_ratio: FloatArray
+    has_frequency: NDArray[np.bool_]
+    eigenvalue_real: FloatArray
+    eigenvalue_imag: FloatArray
+    period: FloatArray
+    real_eigenvalue: FloatArray
+    max_real: FloatArray
+
+    @property
+    def real_time_constant(self) -> FloatArray:
+        """``-1 / lambda`` of the real slot [s]; defined where :attr:`has_time_constant`."""
+        with np.errstate(divide="ignore"):
+            return -1.0 / self.real_eigenvalue
+
+    @property
+    def has_time_constant(self) -> NDArray[np.bool_]:
+        """Where the real slot is away from the origin."""
+        return np.abs(self.real_eigenvalue) > ORIGIN_TOL
+
+    def names(self) -> np.ndarray:
+        """The mode names of each vehicle, ``"pitch oscillation, heave, surge"`` (object array)."""
+        return mode_names_of_codes(self.codes, self.axis)
+
+
+def mode_digits(code: int) -> list[int]:
+    """The four digits of a mode code, in mode order (7: none)."""
+    return [(int(code) >> (3 * (3 - i))) & 7 for i in range(4)]
+
+
+def mode_names_of_codes(codes: NDArray[np.int64], axis: str) -> np.ndarray:
+    """Mode names of mode codes, ``"pitch oscillation, heave, surge"`` (object array of str)."""
+    names = AXES[axis]["names"]
+    uniq, inv = np.unique(codes, return_inverse=True)
+    text = [", ".join(names[d] for d in mode_digits(c) if d != 7) for c in uniq]
+    return np.array(text, dtype=object)[inv.ravel()]
+
+
+def paper_modes(model: PaperModel, ok: NDArray[np.bool_]) -> dict[str, AxisModes]:
+    """The modes of the paper's longitudinal and lateral models of a batch.
+
+    Parameters
+    ----------
+    model : PaperModel
+    ok : numpy.ndarray of bool, shape (B,)
+        The vehicles to compute (the others get zero matrices, no meaning).
+
+    Returns
+    -------
+    dict of str to AxisModes
+        ``"longitudinal"`` and ``"lateral"``.
+    """
+    blocks = [block_matrix(model, axis, ok) for axis in AXES]
+    nb = blocks[0].shape[0]
+    z = eigvals3(np.concatenate(blocks))  # one kernel call for both axes
+    with np.errstate(invalid="ignore", divide="ignore"):  # no frequency: NaN, masked
+        return {
+            axis: _axis_modes(axis, m, z[i * nb : (i + 1) * nb], ok)
+            for i, (axis, m) in enumerate(zip(AXES, blocks, strict=True))
+        }
+
+
+def _share_is_group(share: FloatArray, lateral: bool) -> NDArray[np.bool_]:
+    """Whether a root belongs to the digit-0 group (heave, yaw) by its share of it: the
+    larger group, at a tie the first in GROUPS order (heave before pitch, roll before yaw)."""
+    return share > 0.5 + _HALF_TIE if lateral else share >= 0.5 - _HALF_TIE
+
+
+def _axis_modes(axis: str, m: FloatArray, z: NDArray, ok: NDArray[np.bool_]) -> AxisModes:
+    """Mode slots, properties and names of one axis from the sorted 3x3 eigenvalues.
+
+    The roots are in the order of :func:`hoverlta.core.eig4.sort_eigenvalues`: a
+    conjugate pair gives ``[l+, real, l-]`` (the usual case: the real root is then
+    the heave or yaw mode), three real roots ``[r0 <= r1 <= r2]`` (the real-root
+    slot is then the one with the most heave or yaw participation).
+    """
+    spec = AXES[axis]
+    group, lateral = spec["group"], spec["lateral"]
+    nb = m.shape[0]
+    zero = np.zeros(nb)
+    quads = _quads(m, lateral, zero)
+    re, im = z.real, z.imag
+    x0, y0, x1 = re[:, 0], im[:, 0], re[:, 1]
+    osc = y0 > ORIGIN_TOL
+    lam = x1.copy()
+    ssum = 2.0 * x0
+    prod = x0 * x0 + y0 * y0
+    c_real1 = np.where(_share_is_group(_aperiodic_share(quads, group, x1), lateral), 0, 1)
+    # the pair's group from the complex residues at x0 + i y0
+    y2 = y0 * y0
+    cm = []
+    for p, q in quads:
+        real = x0 * x0 - y2 + p * x0 + q
+        imag = y0 * (2.0 * x0 + p)
+        cm.append(np.sqrt(real * real + imag * imag))
+    tot = cm[0] + cm[1] + cm[2]
+    pair_share = np.divide(cm[group], tot, out=np.zeros_like(tot), where=tot > 0)
+    c_pair = np.where(_share_is_group(pair_share, lateral), 2, 3)
+    neg1 = x1 < 0  # digits: 0/1 aperiodic/other group, +2 oscillatory, 4 integrator, 7 none
+    d = [c_pair, np.where(neg1, c_real1, 4), np.where(neg1, 4, c_real1), np.full(nb, 7)]
+    top = np.maximum(x0, x1)
+    real_rows = np.flatnonzero(~osc)
+    if real_rows.size:  # three real roots (overdamped): pick the real-root slot
+        r = re[real_rows]
+        qs = [(p[real_rows], q[real_rows]) for p, q in quads]
+        part = np.stack([_aperiodic_share(qs, group, r[:, j]) for j in range(3)], axis=1)
+        k = np.argmax(part, axis=1)
+        ar = np.arange(real_rows.size)
+        lam[real_rows] = r[ar, k]
+        r1, r2 = r[ar, np.where(k == 0, 1, 0)], r[ar, np.where(k == 2, 1, 2)]
+        ssum[real_rows] = r1 + r2
+        prod[real_rows] = r1 * r2
+        top[real_rows] = r[:, 2]
+        cr = np.where(_share_is_group(part, lateral), 0, 1)
+        n_neg = (r < 0).sum(axis=1)  # where the integrator's 0 goes among the roots
+        for j in range(4):
+            d[j][real_rows] = np.where(
+                j < n_neg, cr[:, min(j, 2)], np.where(j == n_neg, 4, cr[:, max(j - 1, 0)])
+            )
+    w_n = np.sqrt(prod)
+    zeta = -ssum / (2.0 * w_n)
+    period = 2.0 * np.pi / y0
+    return AxisModes(
+        axis=axis, matrix=m, roots=z, codes=((d[0] * 8 + d[1]) * 8 + d[2]) * 8 + d[3],
+        oscillatory=osc, natural_frequency=w_n, damping_ratio=zeta, has_frequency=prod > 0,
+        eigenvalue_real=x0, eigenvalue_imag=y0, period=period, real_eigenvalue=lam,
+        max_real=top,
+    )  # fmt: skip
+
+
+def _null_vectors(a: FloatArray, lam: NDArray[np.complex128]) -> NDArray[np.complex128]:
+    """Unit vectors spanning the null space of ``A - lambda I`` (columns), one per eigenvalue,
+    phase as :func:`hoverlta.core.eigen_decomposition.eigen_decomposition`."""
+    n = a.shape[-1]
+    shifted = a[None, :, :] - lam[:, None, None] * np.eye(n)
+    _, _, vh = np.linalg.svd(shifted)
+    vec = np.conj(vh[:, -1, :]).T  # (n, k): the right singular vector of the least value
+    big = np.argmax(np.abs(vec), axis=0)
+    phase = vec[big, np.arange(vec.shape[1])]
+    return vec * (np.abs(phase) / phase) / np.linalg.norm(vec, axis=0)
+
+
+def axis_mode_list(am: AxisModes, a4: FloatArray, index: int = 0) -> list[Mode]:
+    """The named modes of one vehicle's axis, as :func:`hoverlta.core.mode_names.classify_modes`.
+
+    The eigenvalues are the integrator's 0 and the roots of :class:`AxisModes`,
+    named and ranked by their residue participation; the eigenvectors are the
+    null vectors of ``A - lambda I``. Where the residues are not defined -- an
+    eigenvalue at the origin besides the integrator, or a repeated root (the CB
+    at the CG: no attitude spring) -- the axis is classified by the general
+    method from LAPACK eigenvectors and the origin cluster's invariant subspace
+    (:func:`~hoverlta.core.mode_names.classify_modes`).
+
+    Parameters
+    ----------
+    am : AxisModes
+    a4 : numpy.ndarray, shape (4, 4)
+        The vehicle's 4-state matrix of the axis (states :data:`LONGITUDINAL` or
+        :data:`LATERAL`) [SI].
+    index : int
+        The vehicle in the batch.
+
+    Returns
+    -------
+    list of Mode
+        In eigenvalue order (a conjugate pair once, ``Im > 0``).
+    """
+    states = LONGITUDINAL if am.axis == "longitudinal" else LATERAL
+    roots = am.roots[index]
+    m3 = am.matrix[index]
+    share = root_participation(m3[None], roots[None], AXES[am.axis]["lateral"])[0]  # (3, 3)
+    lam = np.concatenate([[0.0 + 0.0j], roots])
+    degenerate = np.any(np.abs(roots) <= ORIGIN_TOL) or np.any(share.sum(axis=-1) == 0)
+    if degenerate or np.unique(roots).size < 3:
+        lam_g, vec = eigen_decomposition(a4)
+        return classify_modes(lam_g, vec, state_names=states, axis=am.axis, A=a4)
+    part = np.zeros((4, 4))  # [eigenvalue, state]
+    part[0, 0] = 1.0  # the integrator: the DC velocity alone
+    part[1:, 1:] = share
+    groups = state_groups(states)
+    g = np.zeros((4, len(GROUPS)))
+    for k in range(4):
+        np.add.at(g[k], groups, part[k])
+    order = eigenvalue_order(lam)
+    lam, part, g = lam[order], part[order], g[order]
+    pr = modal_properties(lam, ORIGIN_TOL)
+    keep = np.flatnonzero(mode_mask(lam, ORIGIN_TOL))
+    vec = _null_vectors(a4, lam[keep])
+    group = first_max(g.T)
+    state = first_max(part.T)
+    modes = []
+    for col, k in enumerate(keep):
+        label = OSCILLATION_NAMES[group[k]] if pr.is_oscillatory[k] else GROUPS[group[k]]
+        modes.append(
+            Mode(
+                name=str(label),
+                eigenvalue=complex(lam[k]),
+                natural_frequency=float(pr.natural_frequency[k]),
+                damping_ratio=float(pr.damping_ratio[k]),
+                period=float(pr.period[k]),
+                time_constant=float(pr.time_constant[k]),
+                is_oscillatory=bool(pr.is_oscillatory[k]),
+                at_origin=bool(pr.at_origin[k]),
+                dominant_state=states[state[k]],
+                participation={st: float(part[k, i]) for i, st in enumerate(states)},
+                eigenvector=vec[:, col],
+            )
+        )
+    return modes

@@ -1,0 +1,42 @@
+"""The paper's models' modes (core.paper_modes) against the general eigenvector method."""
+
+import numpy as np
+import pytest
+
+from hoverlta.analysis.hover import analyze
+from hoverlta.core.eigen_decomposition import eigen_decomposition
+from hoverlta.core.mode_names import classify_modes
+from hoverlta.core.paper_modes import axis_mode_list
+from hoverlta.model.loader import load_vehicle
+
+
+def _vehicles():
+    rng = np.random.default_rng(9)
+    out = []
+    for name in ("birotor", "trirotor", "quadrotor"):
+        v = load_vehicle(name)
+        out += [v, v.with_options(Z_B=0.05), v.with_options(Z_B=-0.5)]  # overdamped, unstable
+        for _ in range(4):
+            out.append(v.with_options(Z_B=v.Z_B * rng.uniform(0.2, 2.0),
+                                      payload_mass=rng.uniform(0.0, 4500.0)))  # fmt: skip
+    return out
+
+
+@pytest.mark.parametrize("index", range(21))
+def test_residue_modes_equal_the_eigenvector_method(index):
+    """Two methods: names, dominant states, participations, eigenvalues and eigenvectors
+    of the residue kernel against LAPACK eigenvectors and |V W| participation."""
+    a = analyze(_vehicles()[index])
+    for axis, am in a.paper_modes.items():
+        a4, _ = a.state_space(axis)
+        ours = axis_mode_list(am, a4)
+        lam, vec = eigen_decomposition(a4)
+        ref = classify_modes(lam, vec, axis=axis, A=a4)
+        assert [m.name for m in ours] == [m.name for m in ref]
+        assert [m.dominant_state for m in ours] == [m.dominant_state for m in ref]
+        scale = max(abs(m.eigenvalue) for m in ref)
+        for m, r in zip(ours, ref, strict=True):
+            assert abs(m.eigenvalue - r.eigenvalue) <= 1e-12 * scale
+            for k, p in r.participation.items():
+                assert m.participation[k] == pytest.approx(p, abs=1e-9)
+            np.testing.assert_allclose(m.eigenvector, r.eigenvector, atol=1e-8)
