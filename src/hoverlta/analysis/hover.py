@@ -32,6 +32,7 @@ from hoverlta.core.linear_model import (
     STATES,
     HoverModel,
 )
+from hoverlta.core.max_thrust import trimmed_max_thrusts
 from hoverlta.core.mixing import (
     MIXINGS,
     accelerations,
@@ -42,7 +43,6 @@ from hoverlta.core.modes import Mode, classify_modes, eigen_decomposition, insta
 from hoverlta.core.paper_modes import AxisModes, axis_mode_list, paper_modes
 from hoverlta.core.rotor.coefficients import COLLECTIVE_LIMITS, reachable_thrust_coefficients
 from hoverlta.core.rotor.state import RotorHoverState
-from hoverlta.core.rotor.trimmed_thrust import max_thrust_trimmed
 from hoverlta.core.trim import torque_trim_cyclic
 from hoverlta.core.vehicle_arrays import VariantBlock
 from hoverlta.model.errors import problem
@@ -341,27 +341,12 @@ class HoverAnalysis:
 
     @cached_property
     def _max_thrust(self) -> dict[str, float | None]:
-        v, b = self.vehicle, self.batch
-        rotors = v.rotors
-        kw = dict(
-            rho=v.rho,
-            disk_area=np.array([np.pi * r.radius**2 for r in rotors]),
-            figure_of_merit=np.array([r.figure_of_merit for r in rotors]),
-            transmission_efficiency=np.array([r.transmission_efficiency for r in rotors]),
-            installed_power=np.array([r.installed_power for r in rotors]),
-            pitching_moment=v.X_B * v.buoyancy,
-        )
-        trimmed = {}
-        for model in ("independent", "shared"):
-            try:
-                t = max_thrust_trimmed(b.x[:, 0], b.y[:, 0], power_model=model, **kw).total
-                trimmed[model] = finite_or_none(float(t))
-            except ValueError:
-                trimmed[model] = None
+        b = self.batch
+        trimmed = trimmed_max_thrusts(b.block.a, np.zeros(1, dtype=np.intp))
         return {
             "untrimmed": float(b.max_thrust_untrimmed[0]),
-            "trimmed": trimmed["shared"],
-            "trimmed_independent": trimmed["independent"],
+            "trimmed": finite_or_none(float(trimmed["shared"][0])),
+            "trimmed_independent": finite_or_none(float(trimmed["independent"][0])),
             "trimmed_model": "shared (cross-shafted power pool); see trimmed_independent",
         }
 
