@@ -226,7 +226,7 @@ def _block(
         put_mode_columns(put, key, slots, m, ok)
         codes[key][B] = m.codes
     if coupled:  # ---- the coupled 8-state model (opt-in)
-        st[put_coupled(put, h, st == OK)] = NOT_FINITE
+        st[put_coupled(put, h, modes, st == OK)] = NOT_FINITE
     status[B] = st
 
 

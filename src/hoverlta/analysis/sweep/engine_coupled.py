@@ -1,12 +1,10 @@
 """The coupled 8-state hover model of a block of variants, and what coupling changes.
 
-One reason: for sweeps that ask for it (``[sweep] coupled = true``), assemble
-the full model about the dynamic centers with the core's batched builders
-(:func:`hoverlta.core.mass_properties.mass_properties`,
-:func:`hoverlta.core.linear_model.hover_model`: product of inertia, residual
-mass coupling and the longitudinal-lateral cross terms that the paper's
-Eqs. 8-9 drop) from the engine's own trim and rotor derivatives, and compare
-its roots with those of the paper's decoupled models.
+One reason: for sweeps that ask for it (``[sweep] coupled = true``), the coupled
+model of each variant (:func:`hoverlta.core.hover.coupled_model`, as ``hoverlta
+analyze`` builds it: product of inertia, residual mass coupling and the
+longitudinal-lateral cross terms that the paper's Eqs. 8-9 drop) and its roots
+against those of the paper's decoupled models (:mod:`hoverlta.core.paper_modes`).
 
 The coupled model has no rotor force from ``u_DC`` or ``v_DC`` (no in-plane
 terms), so those two columns of ``A`` vanish: two roots are exactly 0 (surge
@@ -22,13 +20,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hoverlta.analysis.sweep.columns import Column
-from hoverlta.core.hover import HoverBatch
-from hoverlta.core.linear_model import RotorTerms, hover_model, rotor_controls, rotor_damping
-from hoverlta.core.mass_matrix import mass_matrix
-from hoverlta.core.mass_properties import MassProperties, mass_properties
-from hoverlta.core.restoring import restoring_stiffness
-from hoverlta.core.rotor.state import RotorHoverState
-from hoverlta.core.vehicle_arrays import FloatArray, VariantBlock
+from hoverlta.core.hover import HoverBatch, coupled_model
+from hoverlta.core.paper_modes import AxisModes
 
 __all__ = ["COUPLED_COLUMNS", "put_coupled"]
 
@@ -46,66 +39,19 @@ COUPLED_COLUMNS = [
 ]  # fmt: skip
 
 _REDUCED = [2, 3, 4, 5, 6, 7]  # w, p, q, r, phi, theta (the u, v columns of A are zero)
-_LON3 = [2, 4, 7]  # w, q, theta
-_LAT3 = [3, 5, 6]  # p, r, phi
 
 
-def _models(f: VariantBlock, h: RotorHoverState, x, y, spin, idx: NDArray[np.intp]):
-    """The coupled and the paper's 8x8 state matrices of the variants ``idx`` of the block."""
-    a, nb, n = f.a, f.B.stop - f.B.start, f.n
-
-    def s(name: str) -> FloatArray:
-        return np.broadcast_to(f.s(name), (nb,))[idx]
-
-    def v3(name: str) -> FloatArray:
-        return np.broadcast_to(f.v3(name).T, (nb, 3))[idx]
-
-    def rotor(v) -> FloatArray:  # rotor-major (n, B) -> batch-major (k, n)
-        return np.broadcast_to(v, (n, nb)).T[idx]
-
-    inputs = dict(
-        mass=s("mass"), I_xx=s("I_xx"), I_yy=s("I_yy"), I_zz=s("I_zz"), I_xz=s("I_xz"),
-        r_B=v3("r_B"), hull_added_mass=v3("hull_added_mass"),
-        hull_added_inertia=v3("hull_added_inertia"), r_T=v3("r_T"),
-        tail_added_mass=v3("tail_added_mass"), tail_added_inertia=v3("tail_added_inertia"),
-    )  # fmt: skip
-    props = mass_properties(**inputs, empty_mass=s("empty_mass"), buoyancy=s("buoyancy"),
-                            g=a.g, dc_convention=a.dc_convention)  # fmt: skip
-    m6 = mass_matrix(**inputs)
-    transform = props.dc_transform
-    terms = RotorTerms(
-        x=rotor(x), y=rotor(y), z=rotor(f.r("z")), spin=rotor(spin), thrust=rotor(h.thrust),
-        T_w=rotor(h.T_w), T_theta0=rotor(h.T_theta0), T_Omega=rotor(h.T_Omega), Q_w=rotor(h.Q_w),
-        Q_theta0=rotor(h.Q_theta0), Q_Omega=rotor(h.Q_Omega),
-    )  # fmt: skip
-    k_cg = restoring_stiffness(props.Z_A, props.buoyancy, v3("r_B"))
-    d_cg, g_cg = rotor_damping(terms), rotor_controls(terms)
-    coupled = hover_model(m6, transform, k_cg, d_cg, g_cg)
-    paper = hover_model(m6, transform, k_cg, d_cg, g_cg, paper=True,
-                        inertia_dc=_dc_inertia(props))  # fmt: skip
-    return coupled.A, paper.A
-
-
-def _dc_inertia(p: MassProperties) -> FloatArray:
-    """The inertia about the DCs as a matrix (roll, pitch, yaw) [kg m^2], shape ``S + (3, 3)``."""
-    j = np.zeros(np.shape(p.I_xx_DC) + (3, 3))
-    j[..., 0, 0], j[..., 1, 1], j[..., 2, 2] = p.I_xx_DC, p.I_yy_DC, p.I_zz_DC
-    j[..., 0, 2] = j[..., 2, 0] = -p.I_xz_DC
-    return j
-
-
-def _solvable_models(f: VariantBlock, h: RotorHoverState, x, y, spin, idx: NDArray[np.intp]):
-    """:func:`_models`; variants whose mass matrix cannot be inverted (numbers far out of
-    range) get NaN matrices, found by bisection."""
+def _solvable_models(hb: HoverBatch, idx: NDArray[np.intp]) -> NDArray:
+    """The coupled 8x8 state matrices of the variants ``idx`` of the block
+    (:func:`hoverlta.core.hover.coupled_model`); variants whose mass matrix cannot be
+    inverted (numbers far out of range) get NaN matrices, found by bisection."""
     try:
-        return _models(f, h, x, y, spin, idx)
+        return coupled_model(hb, idx).A
     except np.linalg.LinAlgError:
         if idx.size == 1:
-            nan = np.full((1, 8, 8), np.nan)
-            return nan, nan.copy()
+            return np.full((1, 8, 8), np.nan)
     half = idx.size // 2
-    lo, hi = (_solvable_models(f, h, x, y, spin, part) for part in (idx[:half], idx[half:]))
-    return np.concatenate([lo[0], hi[0]]), np.concatenate([lo[1], hi[1]])
+    return np.concatenate([_solvable_models(hb, part) for part in (idx[:half], idx[half:])])
 
 
 def _nearest_oscillation(roots: NDArray, target: NDArray) -> NDArray:
@@ -125,7 +71,9 @@ def _oscillation(roots: NDArray) -> NDArray:
     return np.where(has, up[np.arange(roots.shape[0]), first], np.nan)
 
 
-def put_coupled(put, hb: HoverBatch, ok: NDArray[np.bool_]) -> NDArray[np.bool_]:
+def put_coupled(
+    put, hb: HoverBatch, modes: dict[str, AxisModes], ok: NDArray[np.bool_]
+) -> NDArray[np.bool_]:
     """Write the :data:`COUPLED_COLUMNS` of a block (feasible variants only).
 
     Parameters
@@ -134,6 +82,9 @@ def put_coupled(put, hb: HoverBatch, ok: NDArray[np.bool_]) -> NDArray[np.bool_]
         Column writer of the block, ``put(column, values, mask)``.
     hb : HoverBatch
         The block's hover analysis.
+    modes : dict of str to AxisModes
+        The paper's models' modes of the block (:func:`hoverlta.core.paper_modes.paper_modes`):
+        their roots are the decoupled roots the coupled ones are compared with.
     ok : numpy.ndarray of bool, shape (B,)
         Feasible variants; the others stay null.
 
@@ -143,18 +94,17 @@ def put_coupled(put, hb: HoverBatch, ok: NDArray[np.bool_]) -> NDArray[np.bool_]
         Feasible variants whose model matrices overflow (entries not finite, or
         no eigenvalues): their coupled figures are null, the caller marks them.
     """
-    f, h, x, y, spin = hb.block, hb.rotor, hb.x, hb.y, hb.spin
     nb = ok.size
     overflow = np.zeros(nb, dtype=bool)
     idx = np.flatnonzero(ok)
     cols = {c.name: np.full(nb, np.nan) for c in COUPLED_COLUMNS}
     if idx.size:
         with np.errstate(all="ignore"):
-            a_c, a_p = _solvable_models(f, h, x, y, spin, idx)
-        finite = np.all(np.isfinite(a_c), axis=(1, 2)) & np.all(np.isfinite(a_p), axis=(1, 2))
+            a_c = _solvable_models(hb, idx)
+        finite = np.all(np.isfinite(a_c), axis=(1, 2))
         roots = _eigvals(a_c[:, _REDUCED][:, :, _REDUCED], finite)
-        lon = _eigvals(a_p[:, _LON3][:, :, _LON3], finite)
-        lat = _eigvals(a_p[:, _LAT3][:, :, _LAT3], finite)
+        lon, lat = modes["longitudinal"].roots[idx], modes["lateral"].roots[idx]
+        finite &= np.all(np.isfinite(lon), axis=1) & np.all(np.isfinite(lat), axis=1)
         overflow[idx[~finite]] = True
         keep = idx[finite]
         roots, lon, lat = roots[finite], lon[finite], lat[finite]
