@@ -104,3 +104,29 @@ def test_report_with_requirements(tmp_path):
     bad = runner.invoke(app, ["report", "birotor", "--out", str(tmp_path / "x"), "--limit",
                               "nope>1"])  # fmt: skip
     assert bad.exit_code == 2 and not (tmp_path / "x").exists()
+
+
+def test_an_analysis_is_not_evaluated_again(tri, monkeypatch):
+    """report --limit checks the analysis it made: the hover analysis runs once, and the
+    figures equal those of the vehicle evaluated on its own."""
+    import hoverlta.analysis.hover as hover
+    import hoverlta.analysis.requirements as req
+
+    calls = []
+
+    def counted(f, *args, **kwargs):
+        calls.append(f)
+        return real(f, *args, **kwargs)
+
+    real = hover.evaluate
+    monkeypatch.setattr(hover, "evaluate", counted)
+    monkeypatch.setattr(req, "evaluate", counted)
+    a = analyze(tri)
+    from_analysis, reason = vehicle_figures(a)
+    check_requirements(a, ["pitch_damping_ratio>=0.05"])
+    assert len(calls) == 1 and reason is None
+    from_vehicle, _ = vehicle_figures(tri)
+    assert len(calls) == 2
+    assert from_analysis.keys() == from_vehicle.keys()
+    for k, v in from_vehicle.items():
+        assert from_analysis[k] == v, k

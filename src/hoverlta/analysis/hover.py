@@ -340,9 +340,15 @@ class HoverAnalysis:
         return self._max_thrust
 
     @cached_property
+    def trimmed_max_thrusts(self) -> dict[str, np.ndarray]:
+        """Trimmed maximum thrusts, ``"shared"`` and ``"independent"`` power, shape (1,) [N]
+        (NaN: no trim; :func:`hoverlta.core.max_thrust.trimmed_max_thrusts`)."""
+        return trimmed_max_thrusts(self.batch.block.a, np.zeros(1, dtype=np.intp))
+
+    @cached_property
     def _max_thrust(self) -> dict[str, float | None]:
         b = self.batch
-        trimmed = trimmed_max_thrusts(b.block.a, np.zeros(1, dtype=np.intp))
+        trimmed = self.trimmed_max_thrusts
         return {
             "untrimmed": float(b.max_thrust_untrimmed[0]),
             "trimmed": finite_or_none(float(trimmed["shared"][0])),

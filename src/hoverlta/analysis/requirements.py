@@ -3,9 +3,9 @@
 One reason: test a vehicle against the requirements a design review sets
 (``"pitch_damping_ratio>=0.05"``, ``"thrust_margin>=2000 lbf"``,
 ``"mixing.yaw.r_dot>=0.02 deg/s^2/deg"``) in the same language and on the same
-figures as a sweep's ``--limit`` (docs/sweeps.md section 4): the vehicle is
-evaluated as a one-variant sweep (with its own mixings and the coupled model),
-whose figures equal ``hoverlta analyze`` to 1e-9 (tested).
+figures as a sweep's ``--limit`` (docs/sweeps.md section 4): the sweep's columns
+of the vehicle (with its own mixings and the coupled model) written from the one
+hover analysis -- an analysis already made (``report``) is not evaluated again.
 """
 
 from __future__ import annotations
@@ -16,11 +16,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from hoverlta.analysis.batch import vehicle_arrays
+from hoverlta.analysis.hover import HoverAnalysis
 from hoverlta.analysis.sweep.columns import Column, result_columns, user_mixing_columns
 from hoverlta.analysis.sweep.display_units import display_unit_of, format_value
-from hoverlta.analysis.sweep.engine import evaluate_sweep
+from hoverlta.analysis.sweep.engine import batch_columns
 from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS
 from hoverlta.analysis.sweep.limits import Limit, parse_limit
+from hoverlta.core.hover import evaluate
+from hoverlta.core.vehicle_arrays import VariantBlock
 from hoverlta.model.vehicle import Vehicle
 
 __all__ = ["RequirementCheck", "Requirements", "check_requirements", "vehicle_figures"]
@@ -95,21 +98,34 @@ def _columns(v: Vehicle) -> list[Column]:
             + COUPLED_COLUMNS)  # fmt: skip
 
 
-def vehicle_figures(v: Vehicle) -> tuple[dict[str, float | None], str | None]:
+def vehicle_figures(v: Vehicle | HoverAnalysis) -> tuple[dict[str, float | None], str | None]:
     """Every sweep figure of one vehicle (SI) and the reason it is infeasible, if it is.
 
     Parameters
     ----------
-    v : Vehicle
+    v : Vehicle or HoverAnalysis
+        A vehicle (evaluated here once) or its analysis (its batch, modes, coupled
+        model and maximum thrusts are used as they are).
 
     Returns
     -------
     tuple of (dict of str to float or None, str or None)
         Column -> value (None where undefined); the infeasibility reason or None.
     """
-    res = evaluate_sweep(vehicle_arrays([v]), mixings=v.mixing_weights(), coupled=True)
+    if isinstance(v, HoverAnalysis):
+        a, vehicle = v, v.vehicle
+        res = batch_columns(
+            a.batch, vehicle.mixing_weights(), coupled=True, modes=a.paper_modes,
+            coupled_matrix=None if a.in_plane else a.coupled_model.A,
+            trimmed=a.trimmed_max_thrusts,
+        )  # fmt: skip
+    else:
+        vehicle = v
+        with np.errstate(all="ignore"):
+            h = evaluate(VariantBlock(vehicle_arrays([v]), slice(0, 1)))
+        res = batch_columns(h, v.mixing_weights(), coupled=True)
     out: dict[str, float | None] = {}
-    for c in _columns(v):
+    for c in _columns(vehicle):
         if c.dtype != "float64":
             continue
         x = float(res.columns[c.name][0])
@@ -117,12 +133,15 @@ def vehicle_figures(v: Vehicle) -> tuple[dict[str, float | None], str | None]:
     return out, None if res.feasible[0] else str(res.reason[0])
 
 
-def check_requirements(v: Vehicle, texts: list[str], where: str = "--limit") -> Requirements:
+def check_requirements(
+    v: Vehicle | HoverAnalysis, texts: list[str], where: str = "--limit"
+) -> Requirements:
     """Check ``v`` against requirements ``COLUMN OP VALUE``.
 
     Parameters
     ----------
-    v : Vehicle
+    v : Vehicle or HoverAnalysis
+        The vehicle, or its analysis (not evaluated again).
     texts : list of str
         Requirements as written (a unit may follow the value; a bare number is SI).
     where : str, optional
@@ -137,7 +156,8 @@ def check_requirements(v: Vehicle, texts: list[str], where: str = "--limit") -> 
     InputError
         Bad syntax, an unknown column (with close names), a value in the wrong unit.
     """
-    cols = [c for c in _columns(v) if c.dtype == "float64"]
+    vehicle = v.vehicle if isinstance(v, HoverAnalysis) else v
+    cols = [c for c in _columns(vehicle) if c.dtype == "float64"]
     units = {c.name: c.unit for c in cols}
     kinds = {c.name: c.kind for c in cols}
     limits = [parse_limit(t, units, where=where, kinds=kinds) for t in texts]
@@ -147,4 +167,4 @@ def check_requirements(v: Vehicle, texts: list[str], where: str = "--limit") -> 
         x = values.get(lim.column)
         ok = x is not None and bool(lim.holds(np.array([x]))[0])
         checks.append(RequirementCheck(lim, x, ok))
-    return Requirements(v.name, tuple(checks), reason)
+    return Requirements(vehicle.name, tuple(checks), reason)

@@ -199,8 +199,8 @@ def build_vehicle_report(
     workers = default_workers() if workers is None else int(workers)
     output_directory(out)  # refuse a place the report may not go before any work
     report("analysing", 0, 1)
-    reqs = check_requirements(vehicle, list(limits)) if limits else None
     a = analyze(vehicle)
+    reqs = check_requirements(a, list(limits)) if limits else None
     mass = analyze_mass(vehicle)
     lay = vehicle_layout(a)
     ctx = _Context(a, lay, mode_shapes(a, amplitude=math.radians(10.0), layout=lay), system)

@@ -49,10 +49,10 @@ from hoverlta.core.mixing import accelerations, clean_accelerations, weights_mix
 from hoverlta.core.paper_modes import AxisModes, mode_names_of_codes, paper_modes
 from hoverlta.core.rotor.coefficients import direct_trim
 from hoverlta.core.rotor.hover import prepare_tables
-from hoverlta.core.rotor.table import BladeKey, rotor_table
+from hoverlta.core.rotor.table import rotor_table
 from hoverlta.core.vehicle_arrays import VariantBlock, VehicleArrays
 
-__all__ = ["BLOCK", "EngineResult", "evaluate_sweep"]
+__all__ = ["BLOCK", "EngineResult", "batch_columns", "evaluate_sweep"]
 
 BLOCK = 8192
 """Variants per inner block [-] (temporaries stay in the L2 cache)."""
@@ -140,26 +140,74 @@ def evaluate_sweep(
     for k, w in mixings.items():
         if w.shape != (n, 3):
             raise ValueError(f"mixing {k!r}: weights must have shape ({n}, 3), got {w.shape}")
-    cols = [c.name for c in result_columns(n) + user_mixing_columns(list(mixings))]
-    cols += [c.name for c in COUPLED_COLUMNS] if coupled else []
-    out = {c: np.empty(N) for c in cols if c not in ("lon_modes", "lat_modes")}
-    valid = {c: np.zeros(N, dtype=bool) for c in cols}
-    status = np.zeros(N, dtype=np.int8)
+    out, valid, status, codes = _allocate(N, n, mixings, coupled)
     tables = prepare_tables(
         model=a.rotor_model, solidity=a.solidity, lift_slope=a.lift_slope, twist=a.twist,
         twist_law=a.twist_law, active=np.broadcast_to(a.active, (N, n)),
         rotor_tables=rotor_tables, table_of=rotor_table,
     )  # fmt: skip
-    codes = {"lon": np.zeros(N, dtype=np.int64), "lat": np.zeros(N, dtype=np.int64)}
     for start in range(0, N, BLOCK):
         B = slice(start, min(start + BLOCK, N))
         with np.errstate(all="ignore"):
-            _block(VariantBlock(a, B), out, valid, status, tables, mixings, coupled, codes)
+            h = evaluate(VariantBlock(a, B), tables, table_of=rotor_table, direct=_direct_annular)
+            _write_block(h, out, valid, status, mixings, coupled, codes)
+    return _finish(a, out, valid, status, codes, max_thrust)
+
+
+def batch_columns(
+    h: HoverBatch,
+    mixings: Mapping[str, NDArray[np.float64]] | None = None,
+    coupled: bool = False,
+    *,
+    modes: dict[str, AxisModes] | None = None,
+    coupled_matrix: NDArray[np.float64] | None = None,
+    trimmed: dict[str, NDArray[np.float64]] | None = None,
+) -> EngineResult:
+    """The result columns of an evaluated batch, as :func:`evaluate_sweep` writes them.
+
+    For a vehicle analysed already (``hoverlta check``, ``report --limit``): its
+    figures as a sweep has them, from its :class:`~hoverlta.core.hover.HoverBatch`
+    and, if given, the parts it computed (nothing is evaluated twice).
+
+    Parameters
+    ----------
+    h : HoverBatch
+        A batch evaluated from the start of its arrays (:func:`hoverlta.core.hover.evaluate`).
+    mixings, coupled
+        As :func:`evaluate_sweep`.
+    modes : dict of str to AxisModes, optional
+        The batch's :func:`hoverlta.core.paper_modes.paper_modes`.
+    coupled_matrix : numpy.ndarray, shape (B, 8, 8), optional
+        The coupled models' ``A`` (:func:`hoverlta.core.hover.coupled_model`).
+    trimmed : dict of str to numpy.ndarray, optional
+        The trimmed maximum thrusts of every vehicle
+        (:func:`hoverlta.core.max_thrust.trimmed_max_thrusts`).
+    """
+    a, n = h.block.a, h.block.n
+    if h.block.B != slice(0, a.size):
+        raise ValueError("batch_columns needs a batch evaluated over all of its arrays")
+    mixings = {k: np.asarray(w, dtype=float) for k, w in (mixings or {}).items()}
+    out, valid, status, codes = _allocate(a.size, n, mixings, coupled)
+    with np.errstate(all="ignore"):
+        _write_block(h, out, valid, status, mixings, coupled, codes, modes, coupled_matrix)
+    return _finish(a, out, valid, status, codes, True, trimmed)
+
+
+def _allocate(N: int, n: int, mixings, coupled: bool):
+    cols = [c.name for c in result_columns(n) + user_mixing_columns(list(mixings))]
+    cols += [c.name for c in COUPLED_COLUMNS] if coupled else []
+    out = {c: np.empty(N) for c in cols if c not in ("lon_modes", "lat_modes")}
+    valid = {c: np.zeros(N, dtype=bool) for c in cols}
+    codes = {"lon": np.zeros(N, dtype=np.int64), "lat": np.zeros(N, dtype=np.int64)}
+    return out, valid, np.zeros(N, dtype=np.int8), codes
+
+
+def _finish(a, out, valid, status, codes, max_thrust: bool, trimmed=None) -> EngineResult:
     for key, axis in (("lon", "longitudinal"), ("lat", "lateral")):
         out[f"{key}_modes"] = mode_names_of_codes(codes[key], axis)
         valid[f"{key}_modes"] = status == OK
     with np.errstate(all="ignore"):
-        put_max_thrust(a, out, valid, status, max_thrust)
+        put_max_thrust(a, out, valid, status, max_thrust, trimmed)
     _overflow(out, valid, status)
     return EngineResult(columns=out, valid=valid, status=status)
 
@@ -186,25 +234,25 @@ def _overflow(out, valid, status: NDArray[np.int8]) -> None:
             valid[name][gone] = False
 
 
-def _block(
-    f: VariantBlock,
+def _write_block(
+    h: HoverBatch,
     out: dict[str, np.ndarray],
     valid: dict[str, np.ndarray],
     status: NDArray[np.int8],
-    tables: set[BladeKey] | None,
     mixings: Mapping[str, NDArray[np.float64]],
     coupled: bool,
     codes: dict[str, NDArray[np.int64]],
+    modes: dict[str, AxisModes] | None = None,
+    coupled_matrix: NDArray[np.float64] | None = None,
 ) -> None:
-    """One block: the hover analysis (:func:`hoverlta.core.hover.evaluate`), its columns."""
-    B = f.B
+    """The columns of one evaluated block (and its modes and coupled model)."""
+    B = h.block.B
 
     def put(name, value, mask):
         out[name][B] = value
         valid[name][B] = mask
 
-    h = evaluate(f, tables, table_of=rotor_table, direct=_direct_annular)
-    st = h.status
+    st = h.status.copy()
     valid_in = ~np.isin(st, _BAD_INPUT)
     put_mass_columns(put, h, valid_in)
     put("max_thrust_untrimmed", h.max_thrust_untrimmed, valid_in)
@@ -220,13 +268,14 @@ def _block(
     if bad is not None:
         st[bad] = NOT_FINITE
     ok = st == OK
-    modes = paper_modes(h.model, ok)
+    if modes is None:
+        modes = paper_modes(h.model, ok)
     for key, slots, m in (("lon", ("pitch", "heave"), modes["longitudinal"]),
                           ("lat", ("roll", "yaw"), modes["lateral"])):  # fmt: skip
         put_mode_columns(put, key, slots, m, ok)
         codes[key][B] = m.codes
     if coupled:  # ---- the coupled 8-state model (opt-in)
-        st[put_coupled(put, h, modes, st == OK)] = NOT_FINITE
+        st[put_coupled(put, h, modes, st == OK, coupled_matrix)] = NOT_FINITE
     status[B] = st
 
 

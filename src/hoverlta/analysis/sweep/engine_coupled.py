@@ -72,7 +72,11 @@ def _oscillation(roots: NDArray) -> NDArray:
 
 
 def put_coupled(
-    put, hb: HoverBatch, modes: dict[str, AxisModes], ok: NDArray[np.bool_]
+    put,
+    hb: HoverBatch,
+    modes: dict[str, AxisModes],
+    ok: NDArray[np.bool_],
+    coupled_matrix: NDArray[np.float64] | None = None,
 ) -> NDArray[np.bool_]:
     """Write the :data:`COUPLED_COLUMNS` of a block (feasible variants only).
 
@@ -87,6 +91,8 @@ def put_coupled(
         their roots are the decoupled roots the coupled ones are compared with.
     ok : numpy.ndarray of bool, shape (B,)
         Feasible variants; the others stay null.
+    coupled_matrix : numpy.ndarray, shape (B, 8, 8), optional
+        The block's coupled ``A`` if computed already (else built here).
 
     Returns
     -------
@@ -100,7 +106,7 @@ def put_coupled(
     cols = {c.name: np.full(nb, np.nan) for c in COUPLED_COLUMNS}
     if idx.size:
         with np.errstate(all="ignore"):
-            a_c = _solvable_models(hb, idx)
+            a_c = _solvable_models(hb, idx) if coupled_matrix is None else coupled_matrix[idx]
         finite = np.all(np.isfinite(a_c), axis=(1, 2))
         roots = _eigvals(a_c[:, _REDUCED][:, :, _REDUCED], finite)
         lon, lat = modes["longitudinal"].roots[idx], modes["lateral"].roots[idx]

@@ -22,6 +22,7 @@ def put_max_thrust(
     valid: dict[str, np.ndarray],
     status: np.ndarray,
     enabled: bool,
+    trimmed: dict[str, np.ndarray] | None = None,
 ) -> None:
     """Write the trimmed maximum thrusts (Table 1) and the thrust margin of all variants.
 
@@ -38,6 +39,9 @@ def put_max_thrust(
         feasible or failed only for power or collective; the margin where feasible.
     enabled : bool
         False: leave the three columns null.
+    trimmed : dict of str to numpy.ndarray, optional
+        The trimmed maxima of every variant if computed already (``"shared"``,
+        ``"independent"``, shape (N,)).
     """
     for name in ("max_thrust_trimmed", "max_thrust_trimmed_independent", "thrust_margin"):
         valid[name][:] = False
@@ -45,7 +49,11 @@ def put_max_thrust(
     if not enabled or not np.any(usable):
         return
     idx = np.flatnonzero(usable)
-    trimmed = trimmed_max_thrusts(a, idx)
+    trimmed = (
+        trimmed_max_thrusts(a, idx)
+        if trimmed is None
+        else {k: np.asarray(v)[idx] for k, v in trimmed.items()}
+    )
     for name, model in (
         ("max_thrust_trimmed", "shared"),
         ("max_thrust_trimmed_independent", "independent"),
