@@ -33,6 +33,7 @@ from hoverlta.analysis.sweep.columns import SENSITIVITY_RESPONSES
 from hoverlta.analysis.sweep.variants import chunk_table, variant_vehicle
 from hoverlta.cli.main import app
 from hoverlta.core.hover import REASONS, TRIM_FAILURES
+from hoverlta.core.linear_model import ACCELERATIONS
 from hoverlta.model.errors import VehicleError
 from hoverlta.model.feasibility import check_trimmable
 from hoverlta.model.loader import bundled_text, load_vehicle, read_vehicle_text
@@ -42,7 +43,6 @@ from hoverlta.model.writer import vehicle_to_toml
 RTOL = 1e-9
 ROOT = Path(__file__).resolve().parents[1]
 METRIC = ROOT / "examples" / "metric-quadrotor.toml"
-ACCELERATIONS = ("u_dot", "v_dot", "w_dot", "p_dot", "q_dot", "r_dot")
 
 FINS = """[tail]
 arm = "136.0 ft"                  # the bundled quadrotor's arm, within L/2 = 162 ft

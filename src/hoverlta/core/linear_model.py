@@ -237,14 +237,15 @@ def paper_model(
     PaperModel
     """
     d, h = props, rotor
-    T_w, Mz, Jdq, Jdp, Jdr = h.T_w, d.M_z, d.I_yy_DC, d.I_xx_DC, d.I_zz_DC
+    T_w, M_z, I_yy, I_xx, I_zz = h.T_w, d.M_z, d.I_yy_DC, d.I_xx_DC, d.I_zz_DC
     xi = x + d.X_DC
     Twx = T_w * xi
-    inv_p, inv_q, inv_r = 1.0 / Jdp, 1.0 / Jdq, 1.0 / Jdr
-    T, T_th = h.thrust, h.T_theta0
+    inv_p, inv_q, inv_r = 1.0 / I_xx, 1.0 / I_yy, 1.0 / I_zz
+    T, T_theta0 = h.thrust, h.T_theta0
     controls = ControlColumns(
         collective=np.stack(np.broadcast_arrays(
-            -T_th / Mz, -T_th * y * inv_p, T_th * xi * inv_q, spin * h.Q_theta0 * inv_r)),
+            -T_theta0 / M_z, -T_theta0 * y * inv_p, T_theta0 * xi * inv_q,
+            spin * h.Q_theta0 * inv_r)),
         thrust=T,
         lon_q=T * (z + d.Z_DC) * inv_q,
         lon_r=-T * y * inv_r,
@@ -255,18 +256,18 @@ def paper_model(
     )  # fmt: skip
     return PaperModel(
         X_theta=d.Z_A / d.M_x,
-        Z_w=-T_w.sum(axis=0) / Mz,
-        Z_q=Twx.sum(axis=0) / Mz,
-        M_w=Twx.sum(axis=0) / Jdq,
-        M_q=-(Twx * xi).sum(axis=0) / Jdq,
-        M_theta=-d.pitch_stiffness / Jdq,
+        Z_w=-T_w.sum(axis=0) / M_z,
+        Z_q=Twx.sum(axis=0) / M_z,
+        M_w=Twx.sum(axis=0) / I_yy,
+        M_q=-(Twx * xi).sum(axis=0) / I_yy,
+        M_theta=-d.pitch_stiffness / I_yy,
         Y_phi=-d.Z_A / d.M_y,
-        L_p=-(T_w * y * y).sum(axis=0) / Jdp,
-        L_r=(h.T_Omega * spin * y).sum(axis=0) / Jdp,
-        L_phi=-d.roll_stiffness / Jdp,
-        N_p=(spin * h.Q_w * y).sum(axis=0) / Jdr,
-        N_r=-(spin * spin * h.Q_Omega).sum(axis=0) / Jdr,
-        N_phi=-d.yaw_roll_stiffness / Jdr,
+        L_p=-(T_w * y * y).sum(axis=0) / I_xx,
+        L_r=(h.T_Omega * spin * y).sum(axis=0) / I_xx,
+        L_phi=-d.roll_stiffness / I_xx,
+        N_p=(spin * h.Q_w * y).sum(axis=0) / I_zz,
+        N_r=-(spin * spin * h.Q_Omega).sum(axis=0) / I_zz,
+        N_phi=-d.yaw_roll_stiffness / I_zz,
         controls=controls,
         xi=xi,
     )

@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hoverlta.analysis.hover import HoverAnalysis
-from hoverlta.core.linear_model import CONTROLS
+from hoverlta.core.linear_model import ACCELERATIONS, CONTROLS
 
 __all__ = [
     "ACCELERATIONS",
@@ -26,8 +26,6 @@ __all__ = [
     "rotation_point",
 ]
 
-#: The six initial accelerations about the DCs, rows 0-5 of the 8-state B.
-ACCELERATIONS = ("u_dot", "v_dot", "w_dot", "p_dot", "q_dot", "r_dot")
 _ANGULAR = np.array([False, False, False, True, True, True])
 
 #: Named pure accelerations: direction -> (row, sign). "vertical" is upward
