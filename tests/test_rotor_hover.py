@@ -111,11 +111,11 @@ def test_batched_state_equals_rotor_hover_state_one_by_one(model):
         a, r = getattr(s, name), getattr(ref, name)
         atol = 2e-12 if name == "theta0" else 1e-12 * np.abs(r).max()
         np.testing.assert_allclose(a, r, rtol=1e-11, atol=atol, err_msg=name)
-    p = s.aerodynamic_power
+    p = s.torque_power
     np.testing.assert_allclose(p, s.torque * omega, rtol=0)
     # momentum theory's ideal power is a lower bound of the blade-element power (profile
     # drag, and the annular model's non-uniform inflow): 0 < FM < 1 for any thrust
-    fom = s.blade_element_figure_of_merit
+    fom = s.torque_figure_of_merit
     assert np.all((fom[thrust != 0] > 0) & (fom[thrust != 0] < 1.0))
 
 
@@ -145,3 +145,35 @@ def test_newton_trim_equals_the_bracketed_root_finder(key):
     ref = coefficients_at(vals["theta0"][reach], model="annular", **key.blade())
     np.testing.assert_allclose(ref["C_T"], c[reach], rtol=1e-13, atol=1e-17)  # at its root
     assert np.all(vals["theta0"][~reach] == 0.0)
+
+
+def test_the_thrust_limits_use_the_shaft_power_model():
+    """Rotor power: the thrust a rotor's installed power gives (Table 1's limit) is the
+    thrust whose shaft_power (momentum theory with the file's FM) equals that power; the
+    torque power is Q Omega and implies the figure of merit the JSON reports."""
+    from hoverlta.analysis.hover import analyze
+    from hoverlta.core.rotor.power import hover_thrust_limit
+    from hoverlta.model.loader import load_vehicle
+
+    v = load_vehicle("birotor")
+    a = analyze(v)
+    r = v.rotors[0]
+    area = np.pi * r.radius**2
+    t_max = hover_thrust_limit(r.installed_power, v.rho, area, r.figure_of_merit,
+                               r.transmission_efficiency)  # fmt: skip
+    disks = rotor_disks(v.rho, r.radius, r.rotor_speed)
+    coef, _ = hover_coefficients(np.array([t_max / disks.force]), np.ones(1, bool),
+                                 model="annular", solidity=r.solidity, lift_slope=r.lift_slope,
+                                 twist_law=r.twist_law, twist=r.twist)  # fmt: skip
+    s = hover_state(disks, np.array([t_max]), np.array([t_max / disks.force]), coef,
+                    solidity=r.solidity, profile_drag_coefficient=r.profile_drag_coefficient,
+                    figure_of_merit=r.figure_of_merit,
+                    transmission_efficiency=r.transmission_efficiency)  # fmt: skip
+    assert s.shaft_power[0] == pytest.approx(r.installed_power, rel=1e-12)
+    assert a.max_thrust()["untrimmed"] == pytest.approx(2 * t_max, rel=1e-12)
+    p = a.power()
+    assert p["limits_from"] == "shaft_power" and p["figure_of_merit"] == r.figure_of_merit
+    assert p["torque_power"] == pytest.approx(float(np.sum(a.rotors.torque)) * r.rotor_speed)
+    assert p["torque_figure_of_merit"] == pytest.approx(0.885, abs=5e-4)  # the issue's figure
+    assert all(t["torque_figure_of_merit"] == pytest.approx(p["torque_figure_of_merit"])
+               for t in a.trim())  # fmt: skip

@@ -320,6 +320,8 @@ class HoverAnalysis:
                 "C_T": float(r.C_T[i]),
                 "torque": float(r.torque[i]),
                 "shaft_power": float(r.shaft_power[i]),
+                "torque_power": float(r.torque_power[i]),
+                "torque_figure_of_merit": float(r.torque_figure_of_merit[i]),
             }
             for i, rotor in enumerate(self.vehicle.rotors)
         ]
@@ -328,12 +330,43 @@ class HoverAnalysis:
         """Per-rotor hover state and the six derivatives (SI)."""
         s = self.rotors
         keys = ("thrust", "C_T", "theta0", "induced_velocity", "C_Q", "torque",
-                "induced_power", "shaft_power", "T_theta0", "T_w", "T_Omega", "Q_theta0",
-                "Q_w", "Q_Omega")  # fmt: skip
+                "induced_power", "shaft_power", "torque_power", "torque_figure_of_merit",
+                "T_theta0", "T_w", "T_Omega", "Q_theta0", "Q_w", "Q_Omega")  # fmt: skip
         return [
             {"rotor": r.name, **{k: float(getattr(s, k)[i]) for k in keys}}
             for i, r in enumerate(self.vehicle.rotors)
         ]
+
+    def power(self) -> dict:
+        """The rotors' power in hover, both estimates and which one sets the limits [W].
+
+        ``shaft_power``: installed power drawn, momentum theory with the file's
+        figure of merit and transmission efficiency (``T v_i / (FM eta)``), the power
+        behind the thrust limits (:meth:`max_thrust`, Table 1) and the installed-power
+        check. ``torque_power``: the blade-element torque times the rotor speed
+        (``Q Omega``, induced plus profile drag), which the yaw trim and the torque
+        derivatives use; ``torque_figure_of_merit`` = ``sum T v_i / sum Q Omega``, the
+        figure of merit that torque implies, beside the file's ``figure_of_merit``.
+        """
+        r, v = self.rotors, self.vehicle
+        induced, torque_p = float(np.sum(r.induced_power)), float(np.sum(r.torque_power))
+        fm = sorted({rotor.figure_of_merit for rotor in v.rotors})
+        fm_t = induced / torque_p if torque_p else 0.0
+        given = f"{fm[0]:.3g}" if len(fm) == 1 else ", ".join(f"{f:.3g}" for f in fm)
+        return {
+            "shaft_power": float(np.sum(r.shaft_power)),
+            "torque_power": torque_p,
+            "torque_figure_of_merit": fm_t,
+            "figure_of_merit": fm[0] if len(fm) == 1 else fm,
+            "note": f"thrust limits and the power check use the shaft power (figure of merit "
+            f"{given} from the file); the blade-element torque implies a figure of merit of "
+            f"{fm_t:.3f}",
+            "limits_from": "shaft_power",
+            "model": "the installed power drawn (shaft_power, momentum theory with the "
+            "file's figure of merit and transmission efficiency) sets the thrust limits and "
+            "the power check; torque_power is the blade-element torque times the rotor "
+            "speed (induced + profile), used for the yaw trim and the torque derivatives",
+        }
 
     def max_thrust(self) -> dict[str, float | None]:
         """Maximum total rotor thrust from installed power (Table 1) [N]."""
@@ -423,6 +456,7 @@ class HoverAnalysis:
             },
             "state_space": state_space,
             "max_thrust": self.max_thrust(),
+            "power": self.power(),
             "warnings": self.warnings(),
             "undefined": self.undefined(),
         }

@@ -33,8 +33,8 @@ class RotorReport:
         [N], C_T, theta0 [rad], induced_velocity [m/s], C_Q, torque [N m],
         induced_power and shaft_power [W], T_theta0 [N/rad], T_w [N s/m],
         T_Omega [N s/rad], Q_theta0 [N m/rad], Q_w [N s], Q_Omega [N m s/rad])
-        and rotor_speed [rad/s], figure_of_merit, transmission_efficiency [-],
-        torque_power = torque * Omega [W].
+        (with torque_power = torque * Omega [W] and torque_figure_of_merit [-])
+        and rotor_speed [rad/s], figure_of_merit, transmission_efficiency [-].
     """
 
     vehicle: str
@@ -76,7 +76,6 @@ def rotor_report(analysis: HoverAnalysis) -> RotorReport:
                 "rotor_speed": float(r.rotor_speed),
                 "figure_of_merit": float(r.figure_of_merit),
                 "transmission_efficiency": float(r.transmission_efficiency),
-                "torque_power": d["torque"] * float(r.rotor_speed),
             }
         )
     return RotorReport(

@@ -78,6 +78,15 @@ def _print_tables(a: HoverAnalysis, system: str) -> None:
             f"{fmt(p, 4)} {pu}",
         )
     out.print(t)
+    t = _table("Rotor power: two estimates", "rotor", "shaft power",
+               "torque power Q Omega", "FM of the torque")  # fmt: skip
+    for r in d["trim"]:
+        p, pu = to_display(r["shaft_power"], "power", system)
+        q = to_display(r["torque_power"], "power", system)[0]
+        t.add_row(escape(r["rotor"]), f"{fmt(p, 4)} {pu}", f"{fmt(q, 4)} {pu}",
+                  fmt(r["torque_figure_of_merit"], 3))  # fmt: skip
+    out.print(t)
+    out.print(f"Power: {escape(d['power']['note'])}.")
     t = _table(
         "Stability derivatives (paper's Eqs. 8-9, normalised by mass and inertia)",
         "derivative",

@@ -42,6 +42,7 @@ _STATE_ROWS = (
     ("shaft_power", "shaft power T v_i / (FM eta)", "power"),
     ("torque", "torque Q (blade element, Cd0)", "moment"),
     ("torque_power", "torque power Q Omega", "power"),
+    ("torque_figure_of_merit", "FM implied by the torque, T v_i / (Q Omega)", "dimensionless"),
     ("C_Q", "torque coefficient C_Q", "dimensionless"),
 )
 _DERIVATIVE_ROWS = (
@@ -130,6 +131,7 @@ def _rotor(vehicle, payload, output, units, rotor_model) -> None:
         print_json(report.to_dict())
     else:
         _print_report(report, units.value if units is not None else v.display_units)
+        console().print(f"Power: {escape(a.power()['note'])}.")
     print_warnings(a.warnings())
 
 

@@ -94,12 +94,14 @@ def trim(a: HoverAnalysis, system: str) -> str:
     rows = [
         [esc(r["rotor"]), _q(r["thrust"], "force", system), num(r["C_T"], 4),
          _q(r["collective"], "angle", system, 4), _q(r["longitudinal_cyclic"], "angle", system, 3),
-         _q(r["shaft_power"], "power", system, 4)]
+         _q(r["shaft_power"], "power", system, 4), _q(r["torque_power"], "power", system, 4),
+         num(r["torque_figure_of_merit"], 3)]
         for r in a.trim()
     ]  # fmt: skip
     return "<h2>Trim in hover</h2>" + table(
-        ["rotor", "thrust", "C_T", "collective", "trim cyclic B1", "shaft power"], rows
-    )
+        ["rotor", "thrust", "C_T", "collective", "trim cyclic B1", "shaft power",
+         "torque power Q&Omega;", "FM of the torque"], rows,
+    ) + f'<p class="note">Power: {esc(a.power()["note"])}.</p>'  # fmt: skip
 
 
 def thrust_limits(a: HoverAnalysis, system: str) -> str:

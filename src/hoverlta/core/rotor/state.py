@@ -9,13 +9,14 @@ gives thrust, torque and power with the six derivatives of paper Eqs. 8-9
 thrusts (any shaft velocity and root cut-out): it trims the collective with the
 root finder and assembles the state the same way. Derivations: ``docs/rotor.md``.
 
-Power: ``shaft_power`` is the power drawn from the installed power, momentum
-theory with the file's figure of merit and transmission efficiency,
-``T v_i / (FM eta)``: it sets the thrust limits (Table 1) and the power check.
-``aerodynamic_power`` is the blade-element rotor's own, torque times rotor
-speed ``Q Omega`` (induced plus profile), and ``blade_element_figure_of_merit``
-the figure of merit it implies, ``T v_i / (Q Omega)``; both are shown beside the
-first (``docs/rotor.md``, "Rotor power").
+Power, two estimates (``docs/rotor.md`` section 6.3): ``shaft_power`` is the power
+drawn from the installed power, momentum theory with the file's figure of merit
+and transmission efficiency, ``T v_i / (FM eta)``; it is the one that sets the
+thrust limits (Table 1) and the installed-power check, as in the paper.
+``torque_power`` is the blade-element rotor's own, torque times rotor speed
+``Q Omega`` (induced plus profile drag), the torque that trims the yaw and gives
+the Q derivatives; ``torque_figure_of_merit``, ``T v_i / (Q Omega)``, is the figure
+of merit it implies.
 """
 
 from __future__ import annotations
@@ -98,16 +99,16 @@ class RotorHoverState:
     rotor_speed: FloatArray
 
     @property
-    def aerodynamic_power(self) -> FloatArray:
+    def torque_power(self) -> FloatArray:
         """Rotor power of the blade-element model, torque times rotor speed ``Q Omega``
-        (induced plus profile) [W]."""
+        (induced plus profile drag, no transmission loss) [W]."""
         return self.torque * self.rotor_speed
 
     @property
-    def blade_element_figure_of_merit(self) -> FloatArray:
+    def torque_figure_of_merit(self) -> FloatArray:
         """Figure of merit the blade-element torque implies, ``T v_i / (Q Omega)`` [-]
-        (0 at zero thrust; compare with the file's, which sets the power limits)."""
-        p = self.aerodynamic_power
+        (0 at zero thrust; the file's figure of merit sets the power limits)."""
+        p = self.torque_power
         return np.divide(self.induced_power, p, out=np.zeros_like(p), where=p != 0)
 
 
