@@ -13,7 +13,7 @@ rotor height) in chunks of 65536, after a warm-up that builds the rotor table:
 
 ``engine``
     :func:`hoverlta.analysis.sweep.engine.evaluate_sweep` on chunks whose arrays
-    were built beforehand (the physics only);
+    were built beforehand (the physics only), the median of three passes;
 ``arrays + engine``
     :func:`~hoverlta.analysis.sweep.variants.chunk_arrays` and the engine per chunk
     (what a sweep does, Parquet writing aside);
@@ -24,8 +24,9 @@ rotor height) in chunks of 65536, after a warm-up that builds the rotor table:
     with its named modes and control sensitivities (the loop of
     ``benchmarks/sweep_throughput.py``), after 20 untimed calls.
 
-The two trees alternate, ``--repeats`` times, and the medians are printed with
-the ratio new / baseline (> 1: the current tree is faster). The last line is
+The two trees alternate, ``--repeats`` times (which goes first alternates too), and
+the medians are printed with the ratio new / baseline (> 1: the current tree is
+faster). The last line is
 one JSON object with the figures.
 """
 
@@ -83,8 +84,12 @@ if mode == "analyze":
     n, feasible = len(vehicles), len(vehicles)
 elif mode == "engine":
     pre = [arrays(b) for b in chunks]
-    t = time.perf_counter()
-    feasible = sum(int(np.count_nonzero(evaluate_sweep(a).status == 0)) for a in pre)
+    passes = []
+    for _ in range(3):  # three passes in this process: the median pass
+        t = time.perf_counter()
+        feasible = sum(int(np.count_nonzero(evaluate_sweep(a).status == 0)) for a in pre)
+        passes.append(time.perf_counter() - t)
+    t = time.perf_counter() - sorted(passes)[1]
 elif mode == "arrays":
     t = time.perf_counter()
     feasible = sum(run(b) for b in chunks)
@@ -133,9 +138,10 @@ def main() -> None:
     with tempfile.TemporaryDirectory(prefix="hoverlta-baseline-") as tmp:
         trees = {"baseline": _export(args.baseline, Path(tmp)), "new": ROOT / "src"}
         feasible = {}
-        for _ in range(args.repeats):  # interleaved: the machine is shared and noisy
+        for k in range(args.repeats):  # interleaved: the machine is shared and noisy
+            order = ("baseline", "new") if k % 2 == 0 else ("new", "baseline")  # no order bias
             for mode in modes:
-                for tree in ("baseline", "new"):
+                for tree in order:
                     r = _measure(trees[tree], mode, args.variants, args.processes)
                     rates[(mode, tree)].append(r["rate"])
                     feasible.setdefault(tree, r["feasible"])

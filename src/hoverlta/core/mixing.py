@@ -256,7 +256,10 @@ def clean_accelerations(acc: dict[str, FloatArray]) -> dict[str, FloatArray]:
         contributions leave ~1e-17, not a control power.
     """
     keys = list(acc)
-    stacked = np.stack(np.broadcast_arrays(*(acc[k] for k in keys)))
+    values = [acc[k] for k in keys]
+    if len({np.shape(v) for v in values}) > 1:
+        values = np.broadcast_arrays(*values)
+    stacked = np.stack(values)
     mag = np.abs(stacked)
     stacked[mag <= ROUNDING_RTOL * mag.max(axis=0)] = 0.0
     return dict(zip(keys, stacked, strict=True))

@@ -23,6 +23,7 @@ participation -- and the real root with the most heave (yaw) participation.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -78,23 +79,23 @@ _HALF_TIE = 0.5e-12  # a group share within this of 1/2 is a tie (participations
 FloatArray = NDArray[np.float64]
 
 
-def block_matrix(model: PaperModel, axis: str, ok: NDArray[np.bool_] | None = None) -> FloatArray:
+def block_matrix(
+    derivatives: Mapping[str, FloatArray], axis: str, ok: NDArray[np.bool_] | None = None
+) -> FloatArray:
     """The 3x3 block ``[w, q, theta]`` or ``[p, r, phi]`` of an axis, ``(B, 3, 3)`` [SI].
 
-    Rows not ``ok`` are zero (their inputs may be anything).
+    ``derivatives`` maps the derivative names (``Z_w`` .. ``N_phi``) to arrays of the
+    batch (:meth:`hoverlta.core.linear_model.PaperModel.derivatives`, or a sweep's
+    columns). Rows not ``ok`` are zero (their inputs may be anything).
     """
     spec = AXES[axis]
-    shape = np.broadcast_shapes(*(np.shape(getattr(model, k)) for k in spec["entries"]))
+    shape = np.broadcast_shapes(*(np.shape(derivatives[k]) for k in spec["entries"]))
     if ok is not None:
         shape = np.broadcast_shapes(shape, ok.shape)
     m = np.zeros(shape + (3, 3))
-    okf = None if ok is None else ok.astype(float)
     for name, (i, j) in spec["entries"].items():
-        v = getattr(model, name)
-        if okf is None:
-            m[..., i, j] = v
-        else:
-            np.multiply(np.where(ok, v, 0.0), okf, out=m[..., i, j])
+        v = derivatives[name]
+        m[..., i, j] = v if ok is None else np.where(ok, v, 0.0)
     i, j = spec["kinematic"]
     m[..., i, j] = 1.0
     return m
@@ -197,17 +198,22 @@ def mode_digits(code: int) -> list[int]:
 def mode_names_of_codes(codes: NDArray[np.int64], axis: str) -> np.ndarray:
     """Mode names of mode codes, ``"pitch oscillation, heave, surge"`` (object array of str)."""
     names = AXES[axis]["names"]
-    uniq, inv = np.unique(codes, return_inverse=True)
-    text = [", ".join(names[d] for d in mode_digits(c) if d != 7) for c in uniq]
-    return np.array(text, dtype=object)[inv.ravel()]
+    codes = np.asarray(codes, dtype=np.int64)
+    lut = np.empty(8**4, dtype=object)  # every code is four octal digits
+    for c in np.flatnonzero(np.bincount(codes.ravel(), minlength=lut.size)):
+        lut[c] = ", ".join(names[d] for d in mode_digits(c) if d != 7)
+    return lut[codes]
 
 
-def paper_modes(model: PaperModel, ok: NDArray[np.bool_]) -> dict[str, AxisModes]:
+def paper_modes(
+    model: PaperModel | Mapping[str, FloatArray], ok: NDArray[np.bool_]
+) -> dict[str, AxisModes]:
     """The modes of the paper's longitudinal and lateral models of a batch.
 
     Parameters
     ----------
-    model : PaperModel
+    model : PaperModel or mapping of str to numpy.ndarray
+        The models, or their derivatives by name (``Z_w`` .. ``N_phi``, arrays ``(B,)``).
     ok : numpy.ndarray of bool, shape (B,)
         The vehicles to compute (the others get zero matrices, no meaning).
 
@@ -216,13 +222,18 @@ def paper_modes(model: PaperModel, ok: NDArray[np.bool_]) -> dict[str, AxisModes
     dict of str to AxisModes
         ``"longitudinal"`` and ``"lateral"``.
     """
-    blocks = [block_matrix(model, axis, ok) for axis in AXES]
+    derivatives = model.derivatives() if isinstance(model, PaperModel) else model
+    blocks = [block_matrix(derivatives, axis, ok) for axis in AXES]
     nb = blocks[0].shape[0]
-    z = eigvals3(np.concatenate(blocks))  # one kernel call for both axes
+    if nb <= 64:  # few vehicles: one kernel call for both axes (the same roots either way)
+        z = eigvals3(np.concatenate(blocks))
+        roots = [z[:nb], z[nb:]]
+    else:
+        roots = [eigvals3(m) for m in blocks]
     with np.errstate(invalid="ignore", divide="ignore"):  # no frequency: NaN, masked
         return {
-            axis: _axis_modes(axis, m, z[i * nb : (i + 1) * nb], ok)
-            for i, (axis, m) in enumerate(zip(AXES, blocks, strict=True))
+            axis: _axis_modes(axis, m, z, ok)
+            for axis, m, z in zip(AXES, blocks, roots, strict=True)
         }
 
 

@@ -124,19 +124,42 @@ class VariantBlock:
     def __init__(self, a: VehicleArrays, B: slice):
         self.a, self.B, self.N = a, B, a.size
         self.n = a.active.shape[-1]
+        self._cache: dict = {}
 
     def _constant(self, v: np.ndarray) -> bool:
         return v.shape[0] == 1 or v.strides[0] == 0
 
+    def _rows(self, v: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
+        """The block's rows of a field of batch ``shape`` (one row if it is constant), a view."""
+        if v.shape != shape:
+            v = np.broadcast_to(v, shape)
+        return v[:1] if self._constant(v) else v[self.B]
+
+    def _read(self, key, make):
+        """A field of the block, made once and read-only (callers share it)."""
+        v = self._cache.get(key)
+        if v is None:
+            v = make()
+            v.flags.writeable = False
+            self._cache[key] = v
+        return v
+
     def s(self, name: str) -> FloatArray:
-        """A per-variant field as ``(B,)`` or ``(1,)`` (units of the field)."""
-        v = np.broadcast_to(np.asarray(getattr(self.a, name), dtype=float), (self.N,))
-        return v[:1].copy() if self._constant(v) else v[self.B].copy()
+        """A per-variant field as ``(B,)`` or ``(1,)`` (units of the field), read-only."""
+
+        def make():
+            return self._rows(np.asarray(getattr(self.a, name), dtype=float), (self.N,)).copy()
+
+        return self._read(("s", name), make)
 
     def v3(self, name: str) -> FloatArray:
-        """A 3-vector field as ``(3, B)`` or ``(3, 1)`` (units of the field)."""
-        v = np.broadcast_to(np.asarray(getattr(self.a, name), dtype=float), (self.N, 3))
-        return v[:1].T.copy() if self._constant(v) else v[self.B].T.copy()
+        """A 3-vector field as ``(3, B)`` or ``(3, 1)`` (units of the field), read-only."""
+
+        def make():
+            v = np.asarray(getattr(self.a, name), dtype=float)
+            return self._rows(v, (self.N, 3)).T.copy()
+
+        return self._read(("v3", name), make)
 
     def twist_table(self) -> FloatArray | None:
         """The tabulated twist of the block's rotors, ``(n, B, m)`` [rad] (None: no table)."""
@@ -147,6 +170,11 @@ class VariantBlock:
         return np.swapaxes(tab[self.B], 0, 1)
 
     def r(self, name: str, dtype=float) -> np.ndarray:
-        """A per-rotor field, rotor-major, as ``(n, B)`` or ``(n, 1)`` (units of the field)."""
-        v = np.broadcast_to(np.asarray(getattr(self.a, name), dtype=dtype), (self.N, self.n))
-        return v[:1].T.copy() if self._constant(v) else v[self.B].T.copy()
+        """A per-rotor field, rotor-major, as ``(n, B)`` or ``(n, 1)`` (units of the field),
+        read-only."""
+
+        def make():
+            v = np.asarray(getattr(self.a, name), dtype=dtype)
+            return self._rows(v, (self.N, self.n)).T.copy()
+
+        return self._read(("r", name, np.dtype(dtype).str), make)

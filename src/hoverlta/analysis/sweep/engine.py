@@ -34,9 +34,6 @@ from hoverlta.analysis.sweep.columns import (
 from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS, put_coupled
 from hoverlta.analysis.sweep.engine_thrust import put_max_thrust
 from hoverlta.core.hover import (
-    BAD_AIR,
-    BAD_MASS,
-    BAD_ROTOR,
     NOT_FINITE,
     OK,
     OVERLAP,
@@ -44,7 +41,11 @@ from hoverlta.core.hover import (
     HoverBatch,
     evaluate,
 )
-from hoverlta.core.linear_model import ACCELERATIONS
+from hoverlta.core.linear_model import (
+    ACCELERATIONS,
+    LATERAL_DERIVATIVES,
+    LONGITUDINAL_DERIVATIVES,
+)
 from hoverlta.core.mixing import accelerations, clean_accelerations, weights_mixing
 from hoverlta.core.paper_modes import AxisModes, mode_names_of_codes, paper_modes
 from hoverlta.core.rotor.coefficients import direct_trim
@@ -56,6 +57,12 @@ __all__ = ["BLOCK", "EngineResult", "batch_columns", "evaluate_sweep"]
 
 BLOCK = 8192
 """Variants per inner block [-] (temporaries stay in the L2 cache)."""
+
+MODES_BLOCK = 32768
+"""Variants per block of the modes, computed after the other figures [-] (arrays of 3 per
+variant: bigger blocks, fewer calls)."""
+
+DERIVATIVES = LONGITUDINAL_DERIVATIVES + LATERAL_DERIVATIVES
 
 _direct_annular = direct_trim
 """The direct trim the engine uses; looked up here at each call, as is
@@ -150,7 +157,13 @@ def evaluate_sweep(
         B = slice(start, min(start + BLOCK, N))
         with np.errstate(all="ignore"):
             h = evaluate(VariantBlock(a, B), tables, table_of=rotor_table, direct=_direct_annular)
-            _write_block(h, out, valid, status, mixings, coupled, codes)
+            _write_block(h, out, valid, status, mixings, coupled, codes, block_modes=coupled)
+    if not coupled:  # the modes of all variants from their derivative columns, in big blocks
+        for start in range(0, N, MODES_BLOCK):
+            B = slice(start, min(start + MODES_BLOCK, N))
+            derivatives = {k: out[k][B] for k in DERIVATIVES}
+            put_modes(_put(out, valid, B), paper_modes(derivatives, status[B] == OK),
+                      status[B] == OK, codes, B)  # fmt: skip
     return _finish(a, out, valid, status, codes, max_thrust)
 
 
@@ -212,7 +225,7 @@ def _finish(a, out, valid, status, codes, max_thrust: bool, trimmed=None) -> Eng
     return EngineResult(columns=out, valid=valid, status=status)
 
 
-def _not_finite(out, valid, names, rows=slice(None)) -> NDArray[np.bool_]:
+def _not_finite(out, valid, names, rows=slice(None)) -> NDArray[np.bool_] | None:
     """Where a value marked valid in one of the columns ``names`` is inf or NaN."""
     bad = None
     for name in names:
@@ -244,16 +257,15 @@ def _write_block(
     codes: dict[str, NDArray[np.int64]],
     modes: dict[str, AxisModes] | None = None,
     coupled_matrix: NDArray[np.float64] | None = None,
+    block_modes: bool = True,
 ) -> None:
-    """The columns of one evaluated block (and its modes and coupled model)."""
+    """The columns of one evaluated block (and, with ``block_modes``, its modes and
+    coupled model; else the caller computes the modes of many blocks at once)."""
     B = h.block.B
-
-    def put(name, value, mask):
-        out[name][B] = value
-        valid[name][B] = mask
+    put = _put(out, valid, B)
 
     st = h.status.copy()
-    valid_in = ~np.isin(st, _BAD_INPUT)
+    valid_in = (st == OK) | (st > OVERLAP)  # not an invalid input (codes 1 to OVERLAP)
     put_mass_columns(put, h, valid_in)
     put("max_thrust_untrimmed", h.max_thrust_untrimmed, valid_in)
     ok = st == OK
@@ -268,19 +280,31 @@ def _write_block(
     if bad is not None:
         st[bad] = NOT_FINITE
     ok = st == OK
-    if modes is None:
-        modes = paper_modes(h.model, ok)
-    for key, slots, m in (("lon", ("pitch", "heave"), modes["longitudinal"]),
-                          ("lat", ("roll", "yaw"), modes["lateral"])):  # fmt: skip
-        put_mode_columns(put, key, slots, m, ok)
-        codes[key][B] = m.codes
+    if block_modes:
+        if modes is None:
+            modes = paper_modes(h.model, ok)
+        put_modes(put, modes, ok, codes, B)
     if coupled:  # ---- the coupled 8-state model (opt-in)
         st[put_coupled(put, h, modes, st == OK, coupled_matrix)] = NOT_FINITE
     status[B] = st
 
 
-_BAD_INPUT = (BAD_MASS, BAD_AIR, BAD_ROTOR, OVERLAP)
-"""Status codes of invalid inputs (no figures at all)."""
+def _put(out, valid, B) -> Put:
+    """The column writer of the variants ``B``."""
+
+    def put(name, value, mask):
+        out[name][B] = value
+        valid[name][B] = mask
+
+    return put
+
+
+def put_modes(put: Put, modes: dict[str, AxisModes], ok, codes, B) -> None:
+    """Write the mode columns of both axes and keep their name codes."""
+    for key, slots, m in (("lon", ("pitch", "heave"), modes["longitudinal"]),
+                          ("lat", ("roll", "yaw"), modes["lateral"])):  # fmt: skip
+        put_mode_columns(put, key, slots, m, ok)
+        codes[key][B] = m.codes
 
 
 def put_mode_columns(
