@@ -172,9 +172,11 @@ class HoverBatch:
         Hub positions from the CG [m] (``x``, ``y`` 0 for inactive rotors) and
         spin senses (+1 counter-clockwise from above) [-].
     active : numpy.ndarray of bool, shape (n, B) or (n, 1)
-    trimmed : numpy.ndarray of bool, shape (n, B)
-        Rotors whose thrust a collective within the limits gives (False for a
-        :data:`COLLECTIVE` vehicle's failing rotors).
+    reachable : numpy.ndarray of bool, shape (n, B)
+        Where the rotor's thrust coefficient is within reach of a collective in the
+        limits (meaningful for the rotors trimmed: see :attr:`trimmed`).
+    selected : numpy.ndarray of bool, shape (n, B)
+        The rotors trimmed (those of vehicles whose inputs are valid and that trim).
     trim_feasible : numpy.ndarray of bool, shape (B,)
         Whether the rotor thrusts balance the moments about the CG.
     thrust_limit : numpy.ndarray, shape (n, B)
@@ -195,7 +197,8 @@ class HoverBatch:
     z: NDArray[np.float64]
     spin: NDArray[np.float64]
     active: NDArray[np.bool_]
-    trimmed: NDArray[np.bool_]
+    reachable: NDArray[np.bool_]
+    selected: NDArray[np.bool_]
     trim_feasible: NDArray[np.bool_]
     thrust_limit: NDArray[np.float64]
     rotor: RotorHoverState
@@ -206,6 +209,12 @@ class HoverBatch:
     def size(self) -> int:
         """Number of vehicles B [-]."""
         return int(self.status.size)
+
+    @property
+    def trimmed(self) -> NDArray[np.bool_]:
+        """Rotors not failing their trim, ``(n, B)``: False for a :data:`COLLECTIVE`
+        vehicle's rotors whose thrust no collective within the limits gives."""
+        return ~self.selected | self.reachable
 
     @property
     def max_thrust_untrimmed(self) -> NDArray[np.float64]:
@@ -267,7 +276,7 @@ def evaluate(
     st[(st == OK) & np.any(act & (np.abs(T) > t_max), axis=0)] = POWER
     # ---- rotor hover state
     sel = act & ((st == OK) | (st == POWER))
-    C_T = T / np.where(sel, disks.force, 1.0)
+    C_T = T / (disks.force if np.all(sel) else np.where(sel, disks.force, 1.0))
     coef, in_range = hover_coefficients(
         C_T, sel, model=a.rotor_model, solidity=f.r("solidity"), lift_slope=f.r("lift_slope"),
         twist_law=a.twist_law, twist=f.r("twist"), twist_table_x=a.twist_table_x,
@@ -284,8 +293,8 @@ def evaluate(
     model = paper_model(props, rotor, x, y, z, spin)
     return HoverBatch(
         block=f, status=st, props=props, x=x, y=y, z=z, spin=spin, active=act,
-        trimmed=~sel | in_range, trim_feasible=trim.feasible, thrust_limit=t_max, rotor=rotor,
-        model=model, mixings=standard_mixings(model.controls, y, model.xi, act),
+        reachable=in_range, selected=sel, trim_feasible=trim.feasible, thrust_limit=t_max,
+        rotor=rotor, model=model, mixings=standard_mixings(model.controls, y, model.xi, act),
     )  # fmt: skip
 
 
