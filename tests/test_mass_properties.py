@@ -264,3 +264,18 @@ def test_payload_changes_mass_and_dc():
     assert float(empty.props.beta) == pytest.approx(1.0, abs=1e-12)
     assert float(empty.props.Z_A) == pytest.approx(0.0, abs=1e-6)
     assert float(empty.props.Z_DC) > float(full.props.Z_DC)
+
+
+def test_mass_result_of_an_analysis_equals_analyze_mass():
+    """report builds its mass tables from the hover analysis' mass properties: the same
+    JSON as hoverlta mass to rounding."""
+    from hoverlta.analysis.hover import analyze
+    from hoverlta.analysis.mass import mass_result
+
+    for name in ("birotor", "trirotor"):
+        v = load_vehicle(name)
+        a, b = mass_result(v, analyze(v).props).to_dict(), analyze_mass(v).to_dict()
+        assert a.keys() == b.keys()
+        for section in ("totals", "primed", "dynamic_center", "springs", "instant_centers"):
+            for key, value in b[section].items():
+                assert a[section][key] == pytest.approx(value, rel=1e-12, abs=1e-9), key

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -324,6 +324,25 @@ def _added(key: str, label: str, v, kind: str) -> Row:
     return Row(key, label, v.used, kind, v.given, source, v.computed)
 
 
+def mass_result(vehicle: Vehicle, props: MassProperties, index: int = 0) -> MassResult:
+    """The :class:`MassResult` of one vehicle of a batch's mass properties (e.g. of its
+    hover analysis, ``HoverAnalysis.props``), without computing them again.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    props : MassProperties
+        Mass properties of a batch that holds ``vehicle`` at ``index``.
+    index : int
+    """
+    one = {
+        f.name: (np.asarray(v)[index] if isinstance(v, np.ndarray) and np.ndim(v) else v)
+        for f in fields(props)
+        for v in [getattr(props, f.name)]
+    }
+    return MassResult(vehicle=vehicle, added=added_masses(vehicle), props=MassProperties(**one))
+
+
 def analyze_mass(vehicle: Vehicle) -> MassResult:
     """Mass properties, added masses, dynamic centers and instant centers.
 
@@ -342,6 +361,7 @@ def analyze_mass(vehicle: Vehicle) -> MassResult:
 __all__ = [
     "MassResult",
     "analyze_mass",
+    "mass_result",
     "spring_cause",
     "static_stability_warnings",
     "undefined_frequencies",

@@ -26,7 +26,7 @@ from pathlib import Path
 from hoverlta import __version__
 from hoverlta.analysis.hover import HoverAnalysis, analyze
 from hoverlta.analysis.layout import VehicleLayout, vehicle_layout
-from hoverlta.analysis.mass import MassResult, analyze_mass
+from hoverlta.analysis.mass import MassResult, mass_result
 from hoverlta.analysis.mode_shapes import ModeShape, mode_shapes
 from hoverlta.analysis.requirements import Requirements, check_requirements
 from hoverlta.analysis.responses import step_responses
@@ -201,7 +201,7 @@ def build_vehicle_report(
     report("analysing", 0, 1)
     a = analyze(vehicle)
     reqs = check_requirements(a, list(limits)) if limits else None
-    mass = analyze_mass(vehicle)
+    mass = mass_result(vehicle, a.props)  # the analysis' mass properties, not again
     lay = vehicle_layout(a)
     ctx = _Context(a, lay, mode_shapes(a, amplitude=math.radians(10.0), layout=lay), system)
     controls, skipped = response_controls(a)
