@@ -165,6 +165,11 @@ def test_ctrl_c_at_any_moment_of_the_start_is_one_line(tmp_path):
     """Ctrl-C in the first two seconds of a command (imports, loading, analysis, drawing): exit
     130 and the one line ``interrupted``, never a traceback."""
     rng = random.Random(SEED)
+    # Before the interpreter runs any code of ours nothing can catch SIGINT; the moments
+    # start once a bare interpreter would have started on this machine, measured now.
+    t0 = time.perf_counter()
+    subprocess.run([sys.executable, "-c", "pass"], check=True)
+    started = time.perf_counter() - t0
     codes = []
     for k, (args, until) in enumerate([(["vehicles"], 0.3), (["analyze", "birotor"], 0.4),
                                        (["mass", "trirotor"], 0.4), (["draw", "birotor"], 1.5),
@@ -172,7 +177,7 @@ def test_ctrl_c_at_any_moment_of_the_start_is_one_line(tmp_path):
                                        (["reproduce", "--out", "p"], 2.0)]):  # fmt: skip
         log = tmp_path / f"int{k}"
         proc = _start(args, tmp_path, log)
-        time.sleep(rng.uniform(0.05, until))  # until: about when the command is done [s]
+        time.sleep(started + rng.uniform(0.0, until))  # until: about when it is done [s]
         _, rc = _kill(proc, signal.SIGINT)
         _check_interrupt(rc, log)
         codes.append(rc)

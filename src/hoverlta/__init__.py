@@ -30,8 +30,10 @@ Layers (imports point one way, enforced by import-linter):
 
 from __future__ import annotations
 
-import importlib
-from typing import TYPE_CHECKING, Any
+# No imports at run time: the entry point (hoverlta.cli.main) imports this package before it
+# can catch Ctrl-C, so this module must not open a window for it. Type checkers treat a name
+# TYPE_CHECKING as true (mypy, pyright) and see the real objects below.
+TYPE_CHECKING = False
 
 __version__ = "0.1.0"
 
@@ -96,10 +98,12 @@ if TYPE_CHECKING:  # static type checkers and IDEs see the real objects
     from hoverlta.model.writer import vehicle_to_toml
 
 
-def __getattr__(name: str) -> Any:
+def __getattr__(name: str) -> object:
     module = _PUBLIC.get(name)
     if module is None:
         raise AttributeError(f"module 'hoverlta' has no attribute {name!r}")
+    import importlib
+
     value = getattr(importlib.import_module(module), name)
     globals()[name] = value  # later look-ups skip this function
     return value
