@@ -8,7 +8,8 @@ one run:
 
 ``engine``
     :func:`hoverlta.analysis.sweep.engine.evaluate_sweep` on chunks of 65536
-    variants: trim, rotor derivatives (annular model through the rotor table),
+    variants (the one hover analysis, :func:`hoverlta.core.hover.evaluate`, over
+    blocks): trim, rotor derivatives (annular model through the rotor table),
     dynamic centers, the paper's 4-state models (Eqs. 8-9), their eigenvalues,
     named modes, Table 2 sensitivities and the maximum thrusts. Once in this
     process (one core) and once with one worker process per core (the chunks
@@ -18,8 +19,9 @@ one run:
     the end-to-end command).
 ``api loop``
     per variant, ``analyze(variant_vehicle(spec, i))`` with its named modes and
-    control sensitivities (hoverlta's single-vehicle API: root-finding trim,
-    6x6/8x8 models, LAPACK eigenvectors), on a sample of the variants.
+    control sensitivities (hoverlta's single-vehicle API: the same core as the
+    engine on a batch of one, with the annular trim by Newton instead of the
+    table and the modes' eigenvectors), on a sample of the variants.
 ``python-control loop``
     per variant, ``control.ss(A, B, C, D)`` of the longitudinal and lateral
     models, ``poles()`` and ``damp()``. The matrices are given (built by
