@@ -52,22 +52,6 @@ __all__ = [
     "time_vector",
 ]
 
-#: Names that moved to :mod:`hoverlta.analysis.paper_figures`, still importable from here.
-_PAPER_FIGURE_NAMES = ("PAPER_CONFIGURATIONS", "PAPER_FIGURES", "paper_figure_responses")
-
-
-def __getattr__(name: str):
-    """Compatibility: ``from hoverlta.analysis.responses import paper_figure_responses``.
-
-    Resolved lazily because :mod:`hoverlta.analysis.paper_figures` imports this module.
-    """
-    if name in _PAPER_FIGURE_NAMES:
-        from hoverlta.analysis import paper_figures
-
-        return getattr(paper_figures, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-
-
 def augmented_model(
     analysis: HoverAnalysis, model: str = "paper"
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
