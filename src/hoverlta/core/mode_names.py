@@ -203,6 +203,31 @@ class Mode:
     participation: dict[str, float]
     eigenvector: NDArray[np.complex128]
 
+    @classmethod
+    def of_root(
+        cls,
+        properties,
+        k: int,
+        name: str,
+        dominant_state: str,
+        participation: dict[str, float],
+        eigenvector: NDArray[np.complex128],
+    ) -> Mode:
+        """The mode of root ``k`` of one system's :class:`ModalProperties` ``properties``."""
+        return cls(
+            name=str(name),
+            eigenvalue=complex(properties.eigenvalue[k]),
+            natural_frequency=float(properties.natural_frequency[k]),
+            damping_ratio=float(properties.damping_ratio[k]),
+            period=float(properties.period[k]),
+            time_constant=float(properties.time_constant[k]),
+            is_oscillatory=bool(properties.is_oscillatory[k]),
+            at_origin=bool(properties.at_origin[k]),
+            dominant_state=dominant_state,
+            participation=participation,
+            eigenvector=eigenvector,
+        )
+
 
 def classify_modes(
     eigenvalues: ArrayLike,
@@ -244,18 +269,8 @@ def classify_modes(
         v = np.eye(lam.size, dtype=complex)[:, j] if j >= 0 and integ[j] else vec[:, k]
         label = OSCILLATION_NAMES[group[k]] if pr.is_oscillatory[k] else _APERIODIC[group[k]]
         modes.append(
-            Mode(
-                name=str(label),
-                eigenvalue=complex(lam[k]),
-                natural_frequency=float(pr.natural_frequency[k]),
-                damping_ratio=float(pr.damping_ratio[k]),
-                period=float(pr.period[k]),
-                time_constant=float(pr.time_constant[k]),
-                is_oscillatory=bool(pr.is_oscillatory[k]),
-                at_origin=bool(pr.at_origin[k]),
-                dominant_state=names[state[k]],
-                participation={s: float(P[i, k]) for i, s in enumerate(names)},
-                eigenvector=v,
+            Mode.of_root(
+                pr, k, label, names[state[k]], {s: float(P[i, k]) for i, s in enumerate(names)}, v
             )
         )
     return modes

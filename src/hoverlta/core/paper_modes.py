@@ -368,19 +368,6 @@ def axis_mode_list(am: AxisModes, a4: FloatArray, index: int = 0) -> list[Mode]:
     modes = []
     for col, k in enumerate(keep):
         label = OSCILLATION_NAMES[group[k]] if pr.is_oscillatory[k] else GROUPS[group[k]]
-        modes.append(
-            Mode(
-                name=str(label),
-                eigenvalue=complex(lam[k]),
-                natural_frequency=float(pr.natural_frequency[k]),
-                damping_ratio=float(pr.damping_ratio[k]),
-                period=float(pr.period[k]),
-                time_constant=float(pr.time_constant[k]),
-                is_oscillatory=bool(pr.is_oscillatory[k]),
-                at_origin=bool(pr.at_origin[k]),
-                dominant_state=states[state[k]],
-                participation={st: float(part[k, i]) for i, st in enumerate(states)},
-                eigenvector=vec[:, col],
-            )
-        )
+        participation = {st: float(part[k, i]) for i, st in enumerate(states)}
+        modes.append(Mode.of_root(pr, k, label, states[state[k]], participation, vec[:, col]))
     return modes
