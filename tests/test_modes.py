@@ -1,4 +1,4 @@
-"""Modal properties, mode names and instant centers (core.modes)."""
+"""Modal properties, mode names (core.modes) and instant centers (core.mode_motion)."""
 
 import control
 import numpy as np
@@ -6,10 +6,10 @@ import pytest
 from scipy.linalg import block_diag
 
 from hoverlta.core.eig4 import eigvals4, sort_eigenvalues
+from hoverlta.core.mode_motion import instant_center_height
 from hoverlta.core.modes import (
     classify_modes,
     eigen_decomposition,
-    instant_center_height,
     modal_properties,
     mode_mask,
     mode_names,

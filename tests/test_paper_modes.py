@@ -4,8 +4,7 @@ import numpy as np
 import pytest
 
 from hoverlta.analysis.hover import analyze
-from hoverlta.core.eigen_decomposition import eigen_decomposition
-from hoverlta.core.mode_names import classify_modes
+from hoverlta.core.modes import classify_modes, eigen_decomposition
 from hoverlta.core.paper_modes import axis_mode_list
 from hoverlta.model.loader import load_vehicle
 

@@ -21,7 +21,6 @@ from hoverlta.analysis.mass import spring_cause, static_stability_warnings, unde
 from hoverlta.analysis.rows import finite_or_none
 from hoverlta.core.hover import COLLECTIVE, NO_TRIM, OK, POWER, REASONS, HoverBatch, evaluate
 from hoverlta.core.hover import coupled_model as _coupled_model
-from hoverlta.core.instant_center import InstantCenter
 from hoverlta.core.linear_model import (
     ACCELERATIONS,
     CONTROLS,
@@ -39,7 +38,8 @@ from hoverlta.core.mixing import (
     clean_accelerations,
     weights_mixing,
 )
-from hoverlta.core.modes import Mode, classify_modes, eigen_decomposition, instant_center_height
+from hoverlta.core.mode_motion import InstantCenter, instant_center_height
+from hoverlta.core.modes import Mode, classify_modes, eigen_decomposition
 from hoverlta.core.paper_modes import AxisModes, axis_mode_list, paper_modes
 from hoverlta.core.rotor.coefficients import COLLECTIVE_LIMITS, reachable_thrust_coefficients
 from hoverlta.core.rotor.state import RotorHoverState

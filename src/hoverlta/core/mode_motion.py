@@ -1,8 +1,10 @@
-"""Rigid-body motion of an oscillatory mode: displacements from the eigenvector.
+"""What an oscillatory mode's eigenvector means as rigid-body motion.
 
-One reason: turn an eigenvector of velocities, rates and one attitude angle
-into the displacement history of the dynamic center and the attitude, and move
-body points with it (docs/drawings.md).
+The instant centre (:func:`instant_center_height`: the height above the dynamic
+center of the point without horizontal velocity, ``docs/modes.md`` section 9), and
+the displacement history of the dynamic center and the attitude in a free response
+in one mode, with body points moved by it (:func:`modal_motion`,
+:func:`move_points`; docs/drawings.md).
 
 In a free response started in one mode, ``x(t) = Re(v e^(lambda t))``. The
 paper's states are the DC velocities, the body rates and the attitude angle; a
@@ -11,8 +13,7 @@ velocity ``v_k`` integrates to the displacement phasor ``v_k / lambda``
 ``Re(v_u / lambda e^(lambda t))`` and the vehicle turns by
 ``Re(v_theta e^(lambda t))`` about the DC. A point at height ``h`` above the
 DC has no horizontal motion when ``v_u / lambda = h v_theta``, i.e.
-``h = Re(v_u / v_q)`` since ``v_q = lambda v_theta``: the instant center of
-:mod:`hoverlta.core.instant_center`.
+``h = Re(v_u / v_q)`` since ``v_q = lambda v_theta``: the instant center.
 """
 
 from __future__ import annotations
@@ -22,7 +23,69 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["ModalMotion", "modal_motion", "move_points", "rotation_matrix"]
+__all__ = [
+    "InstantCenter",
+    "ModalMotion",
+    "instant_center_height",
+    "modal_motion",
+    "move_points",
+    "rotation_matrix",
+]
+
+
+@dataclass(frozen=True)
+class InstantCenter:
+    """Instant center of an oscillatory mode.
+
+    Attributes
+    ----------
+    height : numpy.ndarray
+        Height of the point about which the mode rotates, above the dynamic
+        center [m] (negative: below).
+    imaginary_ratio : numpy.ndarray
+        ``Im(r) / Re(r)`` of the component ratio ``r`` [-]: 0 for a rotation
+        about a fixed point, growing with damping (about ``-2 zeta`` for the
+        hover models) or with translation out of phase with the rotation.
+    """
+
+    height: NDArray[np.float64]
+    imaginary_ratio: NDArray[np.float64]
+
+
+def instant_center_height(
+    eigenvector: ArrayLike, translational_index: int, rate_index: int, sign: float
+) -> InstantCenter:
+    """Height above the DC of the point that has no horizontal velocity in a mode.
+
+    Longitudinal (states ``u_DC, w_DC, q, theta``): with z down, a point at
+    height h above the DC moves forward at ``u_DC - h q``, so
+    ``h = Re(u_DC / q)``: ``instant_center_height(v, 0, 2, +1.0)``. Lateral
+    (``v_DC, p, r, phi``): sideways velocity ``v_DC + h p``, so
+    ``h = -Re(v_DC / p)``: ``instant_center_height(v, 0, 1, -1.0)``.
+
+    Parameters
+    ----------
+    eigenvector : array_like of complex, shape (..., n)
+        Right eigenvector(s) of the oscillatory mode [state units].
+    translational_index : int
+        Index of the DC velocity [m/s].
+    rate_index : int
+        Index of the body rate [rad/s].
+    sign : float
+        ``+1.0`` when the velocity at height h is ``v_t - h omega``, ``-1.0``
+        when it is ``v_t + h omega``.
+
+    Returns
+    -------
+    InstantCenter
+        ``height = sign Re(v_t / omega)`` [m] and the purity measure.
+    """
+    v = np.asarray(eigenvector, dtype=np.complex128)
+    rate = v[..., rate_index]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        r = v[..., translational_index] / rate
+        imag_ratio = r.imag / r.real
+    return InstantCenter(sign * r.real, imag_ratio)
 
 
 @dataclass(frozen=True)

@@ -8,10 +8,10 @@ the closed-form kernel :func:`hoverlta.core.eig4.eigvals3`. The participation
 of state ``i`` in the mode of a simple eigenvalue ``l`` of a 3x3 block ``A`` is
 the residue ``det(l I - A_ii) / p'(l)`` (``A_ii``: ``A`` without row and column
 ``i``); normalised, it equals the ``|V W|`` participation of
-:func:`hoverlta.core.participation.participation_factors` without
+:func:`hoverlta.core.modes.participation_factors` without
 eigenvectors (tested). A mode is named after the motion group with the larger
-participation (a tie within :data:`hoverlta.core.mode_names.TIE_TOL`: the first
-in :data:`hoverlta.core.mode_names.GROUPS`), the integrator is surge (sway).
+participation (a tie within :data:`hoverlta.core.modes.TIE_TOL`: the first
+in :data:`hoverlta.core.modes.GROUPS`), the integrator is surge (sway).
 
 Per axis, :class:`AxisModes` has the roots, the names (a code of four octal
 digits per vehicle, in the mode order of :func:`hoverlta.core.eig4.sort_eigenvalues`)
@@ -30,15 +30,16 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hoverlta.core.eig4 import eigenvalue_order, eigvals3
-from hoverlta.core.eigen_decomposition import eigen_decomposition
 from hoverlta.core.linear_model import LATERAL, LONGITUDINAL, PaperModel
-from hoverlta.core.modal_properties import modal_properties, mode_mask
-from hoverlta.core.mode_names import (
+from hoverlta.core.modes import (
     GROUPS,
     OSCILLATION_NAMES,
     Mode,
     classify_modes,
+    eigen_decomposition,
     first_max,
+    modal_properties,
+    mode_mask,
     state_groups,
 )
 
@@ -307,7 +308,7 @@ def _axis_modes(axis: str, m: FloatArray, z: NDArray, ok: NDArray[np.bool_]) -> 
 
 def _null_vectors(a: FloatArray, lam: NDArray[np.complex128]) -> NDArray[np.complex128]:
     """Unit vectors spanning the null space of ``A - lambda I`` (columns), one per eigenvalue,
-    phase as :func:`hoverlta.core.eigen_decomposition.eigen_decomposition`."""
+    phase as :func:`hoverlta.core.modes.eigen_decomposition`."""
     n = a.shape[-1]
     shifted = a[None, :, :] - lam[:, None, None] * np.eye(n)
     _, _, vh = np.linalg.svd(shifted)
@@ -318,7 +319,7 @@ def _null_vectors(a: FloatArray, lam: NDArray[np.complex128]) -> NDArray[np.comp
 
 
 def axis_mode_list(am: AxisModes, a4: FloatArray, index: int = 0) -> list[Mode]:
-    """The named modes of one vehicle's axis, as :func:`hoverlta.core.mode_names.classify_modes`.
+    """The named modes of one vehicle's axis, as :func:`hoverlta.core.modes.classify_modes`.
 
     The eigenvalues are the integrator's 0 and the roots of :class:`AxisModes`,
     named and ranked by their residue participation; the eigenvectors are the
@@ -326,7 +327,7 @@ def axis_mode_list(am: AxisModes, a4: FloatArray, index: int = 0) -> list[Mode]:
     eigenvalue at the origin besides the integrator, or a repeated root (the CB
     at the CG: no attitude spring) -- the axis is classified by the general
     method from LAPACK eigenvectors and the origin cluster's invariant subspace
-    (:func:`~hoverlta.core.mode_names.classify_modes`).
+    (:func:`~hoverlta.core.modes.classify_modes`).
 
     Parameters
     ----------
