@@ -80,15 +80,15 @@ def test_axes_follow_the_mean_wind():
     assert np.abs(x[0, :, 1]).max() < 1e-12 and np.abs(x[0, :, 0]).max() > 0.5  # v: south/north
 
 
-def test_seeds_reproducible_and_independent(monkeypatch):
+def test_seeds_reproducible_and_independent():
     p = wind.dryden_low_altitude(50.0, wind.TURBULENCE_LEVELS["moderate"])
     batch = wind.dryden_turbulence(p, 8.0, 0.4, 0.05, 3000, [5, 6, 7])
     alone = wind.dryden_turbulence(p, 8.0, 0.4, 0.05, 3000, [6])
     np.testing.assert_array_equal(alone[0], batch[1])  # a run depends on its own seed only
-    # drawn in small chunks: the same numbers
-    monkeypatch.setattr(wind, "_CHUNK", 160)
-    chunked = wind.dryden_turbulence(p, 8.0, 0.4, 0.05, 3000, [5, 6, 7])
-    np.testing.assert_array_equal(chunked, batch)
+    # drawn in pieces of 7 samples: the same numbers
+    pieces = list(wind.dryden_chunks(p, 8.0, 0.4, 0.05, 3000, [5, 6, 7], rows=7))
+    assert {x.shape[1] for x in pieces[:-1]} == {7}
+    np.testing.assert_array_equal(np.concatenate(pieces, axis=1), batch)
     # different seeds: uncorrelated (|r| well below the ~0.1 of 3000 correlated samples)
     a, b = batch[0, :, 2], batch[2, :, 2]
     assert abs(np.corrcoef(a, b)[0, 1]) < 0.25

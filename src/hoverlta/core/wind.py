@@ -66,6 +66,7 @@ Seeds
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -80,6 +81,7 @@ __all__ = [
     "TURBULENCE_LEVELS",
     "DrydenParameters",
     "dryden_autocorrelation",
+    "dryden_chunks",
     "dryden_low_altitude",
     "dryden_psd",
     "dryden_turbulence",
@@ -363,6 +365,28 @@ def dryden_turbulence(params: DrydenParameters, convection_speed: ArrayLike,
     ValueError
         Bad shapes, a step or count that is not positive, or negative intensities.
     """
+    return np.concatenate(list(dryden_chunks(params, convection_speed, wind_heading, dt, n_t,
+                                             seeds)), axis=1)  # fmt: skip
+
+
+def dryden_chunks(params: DrydenParameters, convection_speed: ArrayLike, wind_heading: ArrayLike,
+                  dt: float, n_t: int, seeds: ArrayLike,
+                  rows: int | None = None) -> Iterator[FloatArray]:  # fmt: skip
+    """:func:`dryden_turbulence` in consecutive pieces of ``rows`` samples (bounded memory).
+
+    Parameters
+    ----------
+    params, convection_speed, wind_heading, dt, n_t, seeds
+        As :func:`dryden_turbulence` (checked here, before the first piece).
+    rows : int, optional
+        Samples per piece (default: about 2 million normals per piece).
+
+    Returns
+    -------
+    iterator of numpy.ndarray, shape (B, rows, 3)
+        The pieces in time order, the last one shorter; concatenated along axis 1
+        they are :func:`dryden_turbulence`'s result, to the bit.
+    """
     seeds = np.atleast_1d(np.asarray(seeds))
     if seeds.ndim != 1 or not np.issubdtype(seeds.dtype, np.integer):
         raise ValueError("seeds must be a 1-D array of integers")
@@ -397,31 +421,36 @@ def dryden_turbulence(params: DrydenParameters, convection_speed: ArrayLike,
     first_g[:, 0, 0] = 1.0
     first_g[:, 1:3, 1:3] = first_g[:, 3:5, 3:5] = np.linalg.cholesky(_P2)
 
-    out = np.empty((B, n_t, 3))
-    rows = max(16, _CHUNK // (5 * B))
-    s = np.zeros((B, 5))
-    for k0 in range(0, n_t, rows):
-        m = min(rows, n_t - k0)
-        noise = np.stack([g.standard_normal((m, 5)) for g in gens])  # (B, m, 5)
-        drive = _lower_times(step_g, noise)
-        if k0 == 0:
-            drive[:, :1] = _lower_times(first_g, noise[:, :1])
-        states = np.empty((B, m, 5))
-        for k in range(m):
-            if k0 + k == 0:
-                s = drive[:, 0]
-            else:
-                s = diag * s + sub * np.roll(s, 1, axis=1) + drive[:, k]
-            states[:, k] = s
-        # elementwise (no matrix products): a run's numbers do not depend on the batch
-        out[:, k0 : k0 + m, 0] = states[..., 0]
-        out[:, k0 : k0 + m, 1] = _C2[0] * states[..., 1] + _C2[1] * states[..., 2]
-        out[:, k0 : k0 + m, 2] = _C2[0] * states[..., 3] + _C2[1] * states[..., 4]
-    # scale to the intensities; from the mean-wind axes to NED
-    out *= np.stack(sig, axis=1)[:, None, :]
-    c, s_ = np.cos(heading)[:, None], np.sin(heading)[:, None]
-    u, v, w = out[..., 0], out[..., 1], out[..., 2]
-    return np.stack([u * c - v * s_, u * s_ + v * c, w], axis=-1)
+    if rows is None:
+        rows = max(16, _CHUNK // (5 * B))
+    if int(rows) < 1:
+        raise ValueError("rows must be at least 1")
+    c_h, s_h = np.cos(heading)[:, None], np.sin(heading)[:, None]
+    scale = np.stack(sig, axis=1)[:, None, :]
+
+    def pieces() -> Iterator[FloatArray]:
+        s = np.zeros((B, 5))
+        for k0 in range(0, n_t, int(rows)):
+            m = min(int(rows), n_t - k0)
+            noise = np.stack([g.standard_normal((m, 5)) for g in gens])  # (B, m, 5)
+            drive = _lower_times(step_g, noise)
+            if k0 == 0:
+                drive[:, :1] = _lower_times(first_g, noise[:, :1])
+            states = np.empty((B, m, 5))
+            for k in range(m):
+                if k0 + k == 0:
+                    s = drive[:, 0]
+                else:
+                    s = diag * s + sub * np.roll(s, 1, axis=1) + drive[:, k]
+                states[:, k] = s
+            # elementwise (no matrix products): a run's numbers do not depend on the batch;
+            # scaled to the intensities, then from the mean-wind axes to NED
+            u = scale[..., 0] * states[..., 0]
+            v = scale[..., 1] * (_C2[0] * states[..., 1] + _C2[1] * states[..., 2])
+            w = scale[..., 2] * (_C2[0] * states[..., 3] + _C2[1] * states[..., 4])
+            yield np.stack([u * c_h - v * s_h, u * s_h + v * c_h, w], axis=-1)
+
+    return pieces()
 
 
 def _lower_times(g: FloatArray, n: FloatArray) -> FloatArray:
