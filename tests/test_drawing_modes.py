@@ -13,7 +13,7 @@ import pytest
 from matplotlib.text import Text
 
 from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.mode_shapes import mode_shapes
+from hoverlta.drawing.mode_shapes import mode_shapes
 from hoverlta.model.loader import bundled_text, load_vehicle, read_vehicle_text
 from hoverlta.plotting.mode_shapes import mode_shape_figure, write_mode_shape_figure
 

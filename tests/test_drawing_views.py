@@ -21,7 +21,7 @@ from matplotlib.patches import Circle, Polygon
 from matplotlib.text import Text
 
 from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.layout import VehicleLayout, vehicle_layout
+from hoverlta.drawing.layout import VehicleLayout, vehicle_layout
 from hoverlta.model.loader import bundled_text, load_vehicle
 from hoverlta.plotting.vehicle import (
     CENTERS_TITLE,
@@ -310,7 +310,7 @@ def test_user_text_in_drawings_is_literal(tmp_path) -> None:
 
     from matplotlib.cbook import is_math_text
 
-    from hoverlta.analysis.mode_shapes import mode_shapes
+    from hoverlta.drawing.mode_shapes import mode_shapes
     from hoverlta.plotting.mode_shapes import mode_shape_figure
 
     name = "$\\alpha$ [/] <b>x</b> $x^"

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.layout import VehicleLayout, strut_end, vehicle_layout
+from hoverlta.drawing.hull_outline import strut_end
+from hoverlta.drawing.layout import VehicleLayout, vehicle_layout
 from hoverlta.model.loader import bundled_text, load_vehicle, read_vehicle_text
 from hoverlta.plotting.vehicle import lateral_spacings
 

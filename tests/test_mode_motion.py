@@ -8,8 +8,8 @@ from scipy.integrate import quad
 from scipy.linalg import expm
 
 from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.mode_shapes import mode_shapes
 from hoverlta.core.mode_motion import modal_motion, move_points, rotation_matrix
+from hoverlta.drawing.mode_shapes import mode_shapes
 from hoverlta.model.loader import load_vehicle
 
 LON = ({0: 0, 2: 1}, {4: 3}, {})

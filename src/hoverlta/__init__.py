@@ -24,6 +24,8 @@ Layers (imports point one way, enforced by import-linter):
     Vehicle files (TOML with units), validation, the bundled example vehicles.
 ``hoverlta.analysis``
     Result objects built from a vehicle by calling the core.
+``hoverlta.drawing``
+    The numeric geometry of the drawings (outline, layout, mode shapes).
 ``hoverlta.plotting``, ``hoverlta.report``, ``hoverlta.cli``
     Figures (the only matplotlib importer), the HTML report, the command line.
 """

@@ -28,8 +28,8 @@ from hoverlta.cli.response import parse_quantity
 from hoverlta.model.errors import problem
 
 if TYPE_CHECKING:
-    from hoverlta.analysis.layout import VehicleLayout
-    from hoverlta.analysis.mode_shapes import ModeShape
+    from hoverlta.drawing.layout import VehicleLayout
+    from hoverlta.drawing.mode_shapes import ModeShape
 
 
 def _print(lay: VehicleLayout, shapes: list[ModeShape], system: str, files: list[Path]) -> None:
@@ -76,8 +76,8 @@ def _print(lay: VehicleLayout, shapes: list[ModeShape], system: str, files: list
 def _draw(vehicle, out, modes, centers, amplitude, snapshots, no_decay, payload, output,
           units) -> None:  # fmt: skip
     from hoverlta.analysis.hover import analyze
-    from hoverlta.analysis.layout import vehicle_layout
-    from hoverlta.analysis.mode_shapes import mode_shapes
+    from hoverlta.drawing.layout import vehicle_layout
+    from hoverlta.drawing.mode_shapes import mode_shapes
 
     amp = parse_quantity(amplitude, "angle", "--amplitude")
     if not 0.0 < amp < 0.5 * math.pi:

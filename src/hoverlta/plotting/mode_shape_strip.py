@@ -6,7 +6,7 @@ the dynamic center moving with the hull and the instant center as a fixed
 marker with the "rod" from it to the DC; and one panel overlaying all
 snapshots with the paths of the hull's extreme points, the rotor hubs and
 the DC over the period. Points come from
-:mod:`hoverlta.plotting.mode_shape_geometry`; lengths in the display unit.
+:mod:`hoverlta.drawing.mode_shape_geometry`; lengths in the display unit.
 """
 
 from __future__ import annotations
@@ -14,8 +14,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.analysis.mode_shapes import ModeShape
-from hoverlta.plotting.mode_shape_geometry import PATH_SAMPLES, moved_at, pieces, project, tracked
+from hoverlta.drawing.mode_shape_geometry import PATH_SAMPLES, moved_at, pieces, project, tracked
+from hoverlta.drawing.mode_shapes import ModeShape
 from hoverlta.plotting.mode_shape_table import time_label
 from hoverlta.plotting.style import display_factor
 
@@ -38,7 +38,7 @@ def style_axes(ax, shape: ModeShape, lims, units: str, ylabel: bool) -> None:
         top: inverted vertical axis).
     lims : tuple
         ``((h0, h1), (v0, v1))`` from
-        :func:`~hoverlta.plotting.mode_shape_geometry.limits` [display unit].
+        :func:`~hoverlta.drawing.mode_shape_geometry.limits` [display unit].
     units : {"si", "us"}
         Length unit of the axis labels [m or ft].
     ylabel : bool

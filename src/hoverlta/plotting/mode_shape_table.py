@@ -14,8 +14,8 @@ from fractions import Fraction
 
 import numpy as np
 
-from hoverlta.analysis.mode_shapes import ModeShape, ModeShapeRow
-from hoverlta.plotting.mode_shape_geometry import PATH_SAMPLES, hidden, moved_at, project
+from hoverlta.drawing.mode_shape_geometry import PATH_SAMPLES, hidden, moved_at, project
+from hoverlta.drawing.mode_shapes import ModeShape, ModeShapeRow
 from hoverlta.plotting.style import display_factor, plain_text
 
 __all__ = ["draw_table", "header", "snapshot_title", "table_rows", "time_label"]

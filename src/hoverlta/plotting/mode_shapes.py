@@ -1,6 +1,6 @@
 """Mode-shape drawings: the oscillatory modes as strips of snapshots over one period.
 
-One reason: draw the :class:`hoverlta.analysis.mode_shapes.ModeShape` of each
+One reason: draw the :class:`hoverlta.drawing.mode_shapes.ModeShape` of each
 oscillatory mode so that a reader sees where the vehicle pivots. Each mode is
 one block of the figure: a strip of snapshot panels at the snapshot times
 (the trim outline grey and dashed, the displaced hull, fins, struts and rotors
@@ -19,7 +19,7 @@ vehicle (ft or m) or of ``units``.
 
 This module lays the blocks out on the page; the parts, one reason each:
 
-- :mod:`hoverlta.plotting.mode_shape_geometry`: body points of hull, fins,
+- :mod:`hoverlta.drawing.mode_shape_geometry`: body points of hull, fins,
   struts and rotors per view, hidden rotors, projection, motion, limits;
 - :mod:`hoverlta.plotting.mode_shape_strip`: the snapshot panels and the overlay;
 - :mod:`hoverlta.plotting.mode_shape_table`: the eigenvector table, the block
@@ -34,8 +34,8 @@ from pathlib import Path
 
 from matplotlib.figure import Figure
 
-from hoverlta.analysis.mode_shapes import ModeShape
-from hoverlta.plotting.mode_shape_geometry import limits
+from hoverlta.drawing.mode_shape_geometry import limits
+from hoverlta.drawing.mode_shapes import ModeShape
 from hoverlta.plotting.mode_shape_strip import draw_overlay, draw_snapshot, style_axes
 from hoverlta.plotting.mode_shape_table import draw_table, header, snapshot_title, table_rows
 from hoverlta.plotting.style import (
@@ -72,7 +72,7 @@ def mode_shape_figure(
     Parameters
     ----------
     shapes : sequence of ModeShape
-        From :func:`hoverlta.analysis.mode_shapes.mode_shapes`; one block per
+        From :func:`hoverlta.drawing.mode_shapes.mode_shapes`; one block per
         shape, in order.
     units : {"si", "us"}, optional
         Display units of lengths [m or ft] and speeds [m/s or ft/s]; angles in

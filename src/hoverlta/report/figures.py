@@ -12,12 +12,12 @@ import math
 from collections.abc import Callable
 from pathlib import Path
 
-from hoverlta.analysis.layout import vehicle_layout
-from hoverlta.analysis.mode_shapes import mode_shapes
 from hoverlta.analysis.paper_figures import paper_figure_responses
 from hoverlta.analysis.reproduction import CONFIGS, KNOT, Context
 from hoverlta.analysis.rotor_curve import rotor_curve_for_vehicle
 from hoverlta.analysis.steady_states import figure4_steady_states
+from hoverlta.drawing.layout import vehicle_layout
+from hoverlta.drawing.mode_shapes import mode_shapes
 from hoverlta.model.files import safe_file_name
 from hoverlta.plotting.mode_shapes import write_mode_shape_figure
 from hoverlta.plotting.modes import write_mode_figure

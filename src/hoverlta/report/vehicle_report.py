@@ -25,12 +25,12 @@ from pathlib import Path
 
 from hoverlta import __version__
 from hoverlta.analysis.hover import HoverAnalysis, analyze
-from hoverlta.analysis.layout import VehicleLayout, vehicle_layout
 from hoverlta.analysis.mass import MassResult, mass_result
-from hoverlta.analysis.mode_shapes import ModeShape, mode_shapes
 from hoverlta.analysis.requirements import Requirements, check_requirements
 from hoverlta.analysis.responses import step_responses
 from hoverlta.analysis.rows import json_ready
+from hoverlta.drawing.layout import VehicleLayout, vehicle_layout
+from hoverlta.drawing.mode_shapes import ModeShape, mode_shapes
 from hoverlta.model.files import safe_file_name
 from hoverlta.model.vehicle import Vehicle
 from hoverlta.plotting.mode_shapes import write_mode_shape_figure

@@ -1,8 +1,8 @@
 """Drawings of vehicles to scale: the three views (Fig. 1) and the centers (Fig. 2).
 
 One reason: the public face of the vehicle drawings of a
-:class:`~hoverlta.analysis.layout.VehicleLayout` (the geometry, strut ends
-and rotor pairs included, is computed in :mod:`hoverlta.analysis.layout`,
+:class:`~hoverlta.drawing.layout.VehicleLayout` (the geometry, strut ends
+and rotor pairs included, is computed in :mod:`hoverlta.drawing.layout`,
 never here). Every panel has equal aspect and all panels of a figure share
 one scale [inch per metre]; ticks and dimensions are in the display unit
 (ft or m). The modules, one reason each:

@@ -17,7 +17,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from hoverlta.analysis.layout import CenterPoint, VehicleLayout
+from hoverlta.drawing.layout import CenterPoint, VehicleLayout
 from hoverlta.plotting.style import display_factor, new_figure, plain_text, write_figure
 from hoverlta.plotting.vehicle.dimensions import DIM_FS, dimension, fmt_length, stations
 from hoverlta.plotting.vehicle.labels import draw_points, label_text

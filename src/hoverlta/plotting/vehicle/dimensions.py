@@ -15,7 +15,7 @@ from collections.abc import Sequence
 import numpy as np
 from matplotlib.axes import Axes
 
-from hoverlta.analysis.layout import VehicleLayout
+from hoverlta.drawing.layout import VehicleLayout
 from hoverlta.plotting.vehicle.views import Scale
 
 __all__ = [
@@ -85,7 +85,7 @@ def lateral_spacings(layout: VehicleLayout) -> list[tuple[str, str, float]]:
     -------
     list of (str, str, float)
         Left rotor's name, right rotor's name and their y distance [m]
-        (:meth:`~hoverlta.analysis.layout.VehicleLayout.lateral_pairs`).
+        (:meth:`~hoverlta.drawing.layout.VehicleLayout.lateral_pairs`).
     """
     return list(layout.lateral_pairs())
 

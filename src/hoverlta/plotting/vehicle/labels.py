@@ -1,7 +1,7 @@
 """The named points of the vehicle drawings: markers and label placement.
 
 One reason: mark the CG, CB, dynamic centers, instant centers and the tail's
-added-mass centre of a :class:`~hoverlta.analysis.layout.VehicleLayout` and
+added-mass centre of a :class:`~hoverlta.drawing.layout.VehicleLayout` and
 place their labels so that none overlap: points whose projections coincide
 share one label, labels of the points near the CG are stacked in a column
 beside them with leader lines, points farther away get their own label.
@@ -14,7 +14,7 @@ from collections.abc import Sequence
 import numpy as np
 from matplotlib.axes import Axes
 
-from hoverlta.analysis.layout import CenterPoint, VehicleLayout
+from hoverlta.drawing.layout import CenterPoint, VehicleLayout
 from hoverlta.plotting.vehicle.views import Scale, View
 
 __all__ = ["POINT_STYLE", "draw_points", "label_text"]

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
-from hoverlta.analysis.layout import VehicleLayout
+from hoverlta.drawing.layout import VehicleLayout
 from hoverlta.plotting.style import plain_text
 from hoverlta.plotting.vehicle.labels import POINT_STYLE
 from hoverlta.plotting.vehicle.parts import (

@@ -1,8 +1,8 @@
 """The vehicle's parts in a view: hull, fins, rotor disks with spin arrows, struts.
 
 One reason: draw the physical parts of a
-:class:`~hoverlta.analysis.layout.VehicleLayout` (the geometry, including
-the strut ends, comes from :mod:`hoverlta.analysis.layout`). Fins are
+:class:`~hoverlta.drawing.layout.VehicleLayout` (the geometry, including
+the strut ends, comes from :mod:`hoverlta.drawing.layout`). Fins are
 trapezoids where seen flat and thick lines edge-on; rotors are disks with a
 spin arrow and their name from above and thick lines edge-on (dashed where
 the hull hides them in the front view).
@@ -14,7 +14,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.patches import Circle, Polygon
 
-from hoverlta.analysis.layout import FinShape, RotorDisk, VehicleLayout
+from hoverlta.drawing.layout import FinShape, RotorDisk, VehicleLayout
 from hoverlta.plotting.style import plain_text
 from hoverlta.plotting.vehicle.views import Scale, View
 

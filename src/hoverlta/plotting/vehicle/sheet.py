@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hoverlta.analysis.layout import VehicleLayout
+from hoverlta.drawing.layout import VehicleLayout
 from hoverlta.plotting.vehicle.dimensions import stations
 from hoverlta.plotting.vehicle.parts import fin_corners
 from hoverlta.plotting.vehicle.views import GAP, LEFT, RIGHT, View, views

@@ -15,7 +15,7 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
-from hoverlta.analysis.layout import VehicleLayout
+from hoverlta.drawing.layout import VehicleLayout
 from hoverlta.plotting.style import display_factor, new_figure, plain_text, write_figure
 from hoverlta.plotting.vehicle.dimensions import dims_front, dims_side, dims_top
 from hoverlta.plotting.vehicle.labels import draw_points

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from matplotlib.axes import Axes
 
-from hoverlta.analysis.layout import VehicleLayout
+from hoverlta.drawing.layout import VehicleLayout
 
 __all__ = ["GAP", "LEFT", "RIGHT", "Scale", "View", "resolve_units", "side_marks", "views"]
 

@@ -2,7 +2,7 @@
 
 One reason: the geometry of a mode-shape panel — the hull outline, hull
 axis, fins, struts and rotor disks of a
-:class:`~hoverlta.analysis.layout.VehicleLayout` as body points per view,
+:class:`~hoverlta.drawing.layout.VehicleLayout` as body points per view,
 which rotors the hull hides, their projection to plot coordinates, the
 points carried by the mode's motion over time and the panels' common
 limits. Views (body axes from the CG, x forward, y right, z down): side
@@ -17,9 +17,9 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.analysis.layout import VehicleLayout
-from hoverlta.analysis.mode_shapes import ModeShape
 from hoverlta.core.mode_motion import move_points
+from hoverlta.drawing.layout import VehicleLayout
+from hoverlta.drawing.mode_shapes import ModeShape
 
 __all__ = ["PATH_SAMPLES", "hidden", "limits", "moved_at", "pieces", "project", "tracked"]
 
@@ -106,7 +106,7 @@ def _rotor_points(rotor, view: str) -> NDArray:
 def _strut_points(layout: VehicleLayout, rotor) -> NDArray | None:
     """Strut from the hull surface to a rotor hub, body points (2, 3) [m], or None.
 
-    The layout's strut end (:func:`hoverlta.analysis.layout.strut_end`, the
+    The layout's strut end (:func:`hoverlta.drawing.layout.strut_end`, the
     same as in the three views); a hub inside the hull has none.
     """
     if rotor.strut_end is None:

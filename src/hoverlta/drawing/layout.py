@@ -18,19 +18,16 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hoverlta.analysis.hover import HoverAnalysis
-from hoverlta.analysis.hull_outline import HullOutline, hull_outline, strut_end
 from hoverlta.analysis.mass import spring_cause
+from hoverlta.drawing.hull_outline import HullOutline, hull_outline, strut_end
 from hoverlta.model.display import to_display
 from hoverlta.model.vehicle import Vehicle
 
 __all__ = [
     "CenterPoint",
     "FinShape",
-    "HullOutline",
     "RotorDisk",
     "VehicleLayout",
-    "hull_outline",
-    "strut_end",
     "vehicle_layout",
 ]
 

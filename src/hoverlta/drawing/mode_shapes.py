@@ -16,9 +16,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hoverlta.analysis.hover import HoverAnalysis
-from hoverlta.analysis.layout import VehicleLayout, vehicle_layout
 from hoverlta.core.linear_model import LATERAL, LONGITUDINAL
 from hoverlta.core.mode_motion import ModalMotion, modal_motion, move_points
+from hoverlta.drawing.layout import VehicleLayout, vehicle_layout
 
 __all__ = ["ModeShape", "ModeShapeRow", "mode_shapes"]
 
