@@ -123,6 +123,19 @@ def _ring_kernels(x, r, xq, rq, nxq, nrq):
     return s0, d0, s1, d1
 
 
+def _volume_centroid(x: NDArray, r: NDArray) -> tuple[float, float]:
+    """Volume of revolution of a polyline ``r(x)`` and the ``x`` of its centroid [m^3, m].
+
+    Exact for straight segments: ``pi int r^2 dx`` and ``pi int x r^2 dx``, with ``dx``
+    signed (a meridian run tail to nose gives the same); vertical segments add nothing.
+    """
+    x0, dx, r0, r1 = x[:-1], np.diff(x), r[:-1], r[1:]
+    area = dx * (r0**2 + r0 * r1 + r1**2) / 3.0
+    mom = dx * (x0 * (r0**2 + r0 * r1 + r1**2) / 3.0
+                + dx * (r0**2 / 12.0 + r0 * r1 / 6.0 + r1**2 / 4.0))  # fmt: skip
+    return float(np.pi * abs(area.sum())), float(mom.sum() / area.sum())
+
+
 @dataclass(frozen=True)
 class _Rule:
     t: NDArray[np.float64]
@@ -135,7 +148,7 @@ def _gauss(n: int) -> _Rule:
 
 
 def _graded_self(n: int) -> _Rule:
-    """Points on [0, 1] graded toward the midpoint (a log singularity there): ``t = 1/2 +- u^3 / 2``."""
+    """Points on [0, 1] graded toward the midpoint, a log singularity: ``t = 1/2 +- u^3 / 2``."""
     u = _gauss(n)
     half_t = 0.5 * u.t**3
     half_w = 1.5 * u.t**2 * u.w
@@ -274,11 +287,7 @@ def panel_added_mass(x_nodes: ArrayLike, r_nodes: ArrayLike) -> PanelAddedMass:
         mat[diag, diag] = part
     S0, _, _, D0, S1, Sx1, Sr1, D1 = mats
     # volume and centroid of the panelled body (exact for straight panels)
-    a2 = dxp * (ra**2 + ra * (ra + drp) + (ra + drp) ** 2) / 3.0
-    mom = dxp * (xa * (ra**2 + ra * (ra + drp) + (ra + drp) ** 2) / 3.0
-                 + dxp * (ra**2 / 12.0 + ra * (ra + drp) / 6.0 + (ra + drp) ** 2 / 4.0))  # fmt: skip
-    volume = sign * np.pi * a2.sum()
-    centroid = float(mom.sum() / a2.sum())
+    volume, centroid = _volume_centroid(xn, rn)
     # panel integrals of r, x r and r^2 over ds (exact)
     int_r = lp * rc
     int_xr = lp * (xa * ra + 0.5 * (xa * drp + dxp * ra) + dxp * drp / 3.0)
@@ -296,7 +305,7 @@ def panel_added_mass(x_nodes: ArrayLike, r_nodes: ArrayLike) -> PanelAddedMass:
     coupling = -np.pi * float(phi[:, 0] @ b_rot)
     rotation_c = -np.pi * float(phi[:, 1] @ b_rot)
     coupling_t = -np.pi * float(phi[:, 1] @ (nr * int_r))
-    return PanelAddedMass(volume=float(volume), centroid=centroid, axial=axial,
+    return PanelAddedMass(volume=volume, centroid=centroid, axial=axial,
                           lateral=lateral, coupling=coupling, rotation_centroid=rotation_c,
                           coupling_transpose=coupling_t, panels=n)  # fmt: skip
 
@@ -368,12 +377,7 @@ def profile_volume_centroid(profile: Sequence[Sequence[float]]) -> tuple[float, 
         Volume centroid from the nose over ``L`` [-].
     """
     p = np.asarray(profile, dtype=float)
-    x, r = p[:, 0], p[:, 1]
-    x0, dx, r0, r1 = x[:-1], np.diff(x), r[:-1], r[1:]
-    area = dx * (r0**2 + r0 * r1 + r1**2) / 3.0  # int r^2 dx, exact per segment
-    mom = dx * (x0 * (r0**2 + r0 * r1 + r1**2) / 3.0
-                + dx * (r0**2 / 12.0 + r0 * r1 / 6.0 + r1**2 / 4.0))  # fmt: skip
-    return float(np.pi * area.sum()), float(mom.sum() / area.sum())
+    return _volume_centroid(p[:, 0], p[:, 1])
 
 
 def profile_radius_at(profile: Sequence[Sequence[float]], x_over_length: ArrayLike) -> NDArray:
