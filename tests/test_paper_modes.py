@@ -39,3 +39,34 @@ def test_residue_modes_equal_the_eigenvector_method(index):
             for k, p in r.participation.items():
                 assert m.participation[k] == pytest.approx(p, abs=1e-9)
             np.testing.assert_allclose(m.eigenvector, r.eigenvector, atol=1e-8)
+
+
+def test_batch_names_use_the_general_method_where_residues_are_undefined():
+    """CB at the CG (no attitude spring: a second root at the origin) in a batch with
+    regular vehicles: the batch's codes from the derivative columns, as a sweep computes
+    them, name each vehicle's modes as the general eigenvector method and analyze do
+    (the birotor's longitudinal axis: 'heave, surge, pitch, pitch', where the residue
+    rule alone gave 'heave, pitch, surge, pitch')."""
+    from hoverlta.analysis.batch import vehicle_arrays
+    from hoverlta.core.hover import evaluate
+    from hoverlta.core.paper_modes import mode_names_of_codes, paper_modes
+    from hoverlta.core.vehicle_arrays import VariantBlock
+
+    vehicles = []
+    for name in ("birotor", "trirotor", "quadrotor"):
+        v = load_vehicle(name)
+        vehicles += [v, v.with_options(Z_B=0.0, X_B=0.0)]
+    batch = evaluate(VariantBlock(vehicle_arrays(vehicles), slice(0, len(vehicles))))
+    ok = np.ones(len(vehicles), dtype=bool)
+    columns = {k: np.array(x, dtype=float) for k, x in batch.model.derivatives().items()}
+    modes = paper_modes(columns, ok)
+    for axis, am in modes.items():
+        names = mode_names_of_codes(am.codes, axis)
+        # longitudinal: no pitch spring, a second root at 0; lateral: roots away from 0
+        assert list(am.general) == [False, axis == "longitudinal"] * 3
+        for i, v in enumerate(vehicles):
+            a4, _ = analyze(v).state_space(axis)
+            lam, vec = eigen_decomposition(a4)
+            ref = [m.name for m in classify_modes(lam, vec, axis=axis, A=a4)]
+            assert names[i] == ", ".join(ref), (v.name, axis)
+            assert [m.mode.name for m in analyze(v).modes if m.axis == axis] == ref

@@ -11,7 +11,10 @@ the residue ``det(l I - A_ii) / p'(l)`` (``A_ii``: ``A`` without row and column
 :func:`hoverlta.core.modes.participation_factors` without
 eigenvectors (tested). A mode is named after the motion group with the larger
 participation (a tie within :data:`hoverlta.core.modes.TIE_TOL`: the first
-in :data:`hoverlta.core.modes.GROUPS`), the integrator is surge (sway).
+in :data:`hoverlta.core.modes.GROUPS`), the integrator is surge (sway). Where the
+residues are not defined (a second root at the origin or a repeated root: the CB
+at the CG), the vehicle's axis is named by the general method of
+:func:`hoverlta.core.modes.mode_names` instead, for a sweep as for ``analyze``.
 
 Per axis, :class:`AxisModes` has the roots, the names (a code of four octal
 digits per vehicle, in the mode order of :func:`hoverlta.core.eig4.sort_eigenvalues`)
@@ -32,15 +35,13 @@ from numpy.typing import NDArray
 from hoverlta.core.eig4 import eigenvalue_order, eigvals3
 from hoverlta.core.linear_model import LATERAL, LONGITUDINAL, PaperModel
 from hoverlta.core.modes import (
-    GROUPS,
-    OSCILLATION_NAMES,
     Mode,
     classify_modes,
     eigen_decomposition,
     first_max,
     modal_properties,
     mode_mask,
-    state_groups,
+    mode_names,
 )
 
 __all__ = [
@@ -60,21 +61,27 @@ __all__ = [
 ORIGIN_TOL = 1e-9
 """As :func:`hoverlta.core.modes.modal_properties`: ``|lambda|`` at or below is the origin [1/s]."""
 
-LON_NAMES = ("heave", "pitch", "heave oscillation", "pitch oscillation", "surge")
-"""Longitudinal mode names by digit of the mode code."""
-LAT_NAMES = ("yaw", "roll", "yaw oscillation", "roll-sway oscillation", "sway")
-"""Lateral mode names by digit of the mode code."""
+LON_NAMES = ("heave", "pitch", "heave oscillation", "pitch oscillation", "surge",
+             "surge oscillation")  # fmt: skip
+"""Longitudinal mode names by digit of the mode code (every name
+:func:`hoverlta.core.modes.mode_names` can give the states ``u_DC, w_DC, q, theta``)."""
+LAT_NAMES = ("yaw", "roll", "yaw oscillation", "roll-sway oscillation", "sway",
+             "sway oscillation")  # fmt: skip
+"""Lateral mode names by digit of the mode code (states ``v_DC, p, r, phi``)."""
 
 AXES = {
     "longitudinal": dict(states=("w_DC", "q", "theta"), group=0, names=LON_NAMES, lateral=False,
                          entries={"Z_w": (0, 0), "Z_q": (0, 1), "M_w": (1, 0), "M_q": (1, 1),
-                                  "M_theta": (1, 2)}, kinematic=(2, 1)),
+                                  "M_theta": (1, 2)}, kinematic=(2, 1), integrator="X_theta",
+                         model_states=LONGITUDINAL),
     "lateral": dict(states=("p", "r", "phi"), group=1, names=LAT_NAMES, lateral=True,
                     entries={"L_p": (0, 0), "L_r": (0, 1), "L_phi": (0, 2), "N_p": (1, 0),
-                             "N_r": (1, 1), "N_phi": (1, 2)}, kinematic=(2, 0)),
+                             "N_r": (1, 1), "N_phi": (1, 2)}, kinematic=(2, 0),
+                    integrator="Y_phi", model_states=LATERAL),
 }  # fmt: skip
 """Per axis: the 3x3 block's states, the state of the digit-0 group (heave: ``w``;
-yaw: ``r``), the names and the derivatives' places in the block."""
+yaw: ``r``), the names, the derivatives' places in the block, the derivative in the
+DC velocity's row (place (0, 3) of the 4-state matrix) and the 4-state model's states."""
 
 _HALF_TIE = 0.5e-12  # a group share within this of 1/2 is a tie (participations 1e-12 apart)
 FloatArray = NDArray[np.float64]
@@ -124,11 +131,12 @@ def root_participation(m: FloatArray, roots: NDArray, lateral: bool) -> FloatArr
     return np.divide(mags, tot, out=np.zeros_like(mags), where=tot > 0)
 
 
-def _aperiodic_share(quads, group: int, x: FloatArray) -> FloatArray:
-    """Participation of state ``group`` in the real eigenvalue ``x`` (residue rule)."""
+def _aperiodic_share(quads, group: int, x: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Participation of state ``group`` in the real eigenvalue ``x`` (residue rule), and
+    the sum of the residues' magnitudes (0: the residues are not defined)."""
     mags = [np.abs((x + p) * x + q) for p, q in quads]
     tot = mags[0] + mags[1] + mags[2]
-    return np.divide(mags[group], tot, out=np.zeros_like(tot), where=tot > 0)
+    return np.divide(mags[group], tot, out=np.zeros_like(tot), where=tot > 0), tot
 
 
 @dataclass(frozen=True)
@@ -147,6 +155,11 @@ class AxisModes:
     codes : numpy.ndarray of int64
         Mode names: four octal digits in mode order (index into :data:`LON_NAMES`
         or :data:`LAT_NAMES`; 7: none).
+    general : numpy.ndarray of bool
+        Vehicles whose residues are not defined (a root at the origin besides the
+        integrator's, or a repeated root: the CB at the CG), named by the general
+        method (:func:`hoverlta.core.modes.mode_names` from LAPACK eigenvectors and
+        the origin cluster's invariant subspace) -- as :func:`axis_mode_list` names them.
     oscillatory : numpy.ndarray of bool
         A conjugate pair (``Im > ORIGIN_TOL``).
     natural_frequency, damping_ratio : numpy.ndarray
@@ -165,6 +178,7 @@ class AxisModes:
     matrix: FloatArray
     roots: NDArray[np.complex128]
     codes: NDArray[np.int64]
+    general: NDArray[np.bool_]
     oscillatory: NDArray[np.bool_]
     natural_frequency: FloatArray
     damping_ratio: FloatArray
@@ -214,7 +228,8 @@ def paper_modes(
     Parameters
     ----------
     model : PaperModel or mapping of str to numpy.ndarray
-        The models, or their derivatives by name (``Z_w`` .. ``N_phi``, arrays ``(B,)``).
+        The models, or their derivatives by name (``X_theta`` .. ``N_phi`` of
+        :meth:`hoverlta.core.linear_model.PaperModel.derivatives`, arrays ``(B,)``).
     ok : numpy.ndarray of bool, shape (B,)
         The vehicles to compute (the others get zero matrices, no meaning).
 
@@ -233,7 +248,7 @@ def paper_modes(
         roots = [eigvals3(m) for m in blocks]
     with np.errstate(invalid="ignore", divide="ignore"):  # no frequency: NaN, masked
         return {
-            axis: _axis_modes(axis, m, z, ok)
+            axis: _axis_modes(axis, m, z, ok, derivatives)
             for axis, m, z in zip(AXES, blocks, roots, strict=True)
         }
 
@@ -244,7 +259,9 @@ def _share_is_group(share: FloatArray, lateral: bool) -> NDArray[np.bool_]:
     return share > 0.5 + _HALF_TIE if lateral else share >= 0.5 - _HALF_TIE
 
 
-def _axis_modes(axis: str, m: FloatArray, z: NDArray, ok: NDArray[np.bool_]) -> AxisModes:
+def _axis_modes(
+    axis: str, m: FloatArray, z: NDArray, ok: NDArray[np.bool_], derivatives
+) -> AxisModes:
     """Mode slots, properties and names of one axis from the sorted 3x3 eigenvalues.
 
     The roots are in the order of :func:`hoverlta.core.eig4.sort_eigenvalues`: a
@@ -263,7 +280,8 @@ def _axis_modes(axis: str, m: FloatArray, z: NDArray, ok: NDArray[np.bool_]) -> 
     lam = x1.copy()
     ssum = 2.0 * x0
     prod = x0 * x0 + y0 * y0
-    c_real1 = np.where(_share_is_group(_aperiodic_share(quads, group, x1), lateral), 0, 1)
+    share1, tot1 = _aperiodic_share(quads, group, x1)
+    c_real1 = np.where(_share_is_group(share1, lateral), 0, 1)
     # the pair's group from the complex residues at x0 + i y0
     y2 = y0 * y0
     cm = []
@@ -273,6 +291,9 @@ def _axis_modes(axis: str, m: FloatArray, z: NDArray, ok: NDArray[np.bool_]) -> 
         cm.append(np.sqrt(real * real + imag * imag))
     tot = cm[0] + cm[1] + cm[2]
     pair_share = np.divide(cm[group], tot, out=np.zeros_like(tot), where=tot > 0)
+    # where the residues are not defined (general method below): a root at the origin
+    # besides the integrator's, or a multiple root (a pair is simple: only real roots)
+    undefined = (tot1 == 0) | (np.abs(x1) <= ORIGIN_TOL) | (osc & (tot == 0))
     c_pair = np.where(_share_is_group(pair_share, lateral), 2, 3)
     neg1 = x1 < 0  # digits: 0/1 aperiodic/other group, +2 oscillatory, 4 integrator, 7 none
     d = [c_pair, np.where(neg1, c_real1, 4), np.where(neg1, 4, c_real1), np.full(nb, 7)]
@@ -281,7 +302,12 @@ def _axis_modes(axis: str, m: FloatArray, z: NDArray, ok: NDArray[np.bool_]) -> 
     if real_rows.size:  # three real roots (overdamped): pick the real-root slot
         r = re[real_rows]
         qs = [(p[real_rows], q[real_rows]) for p, q in quads]
-        part = np.stack([_aperiodic_share(qs, group, r[:, j]) for j in range(3)], axis=1)
+        shares = [_aperiodic_share(qs, group, r[:, j]) for j in range(3)]
+        part = np.stack([sh for sh, _ in shares], axis=1)
+        undefined[real_rows] |= (
+            (shares[0][1] == 0) | (shares[2][1] == 0) | (r[:, 0] == r[:, 1]) | (r[:, 1] == r[:, 2])
+            | np.any(np.abs(r) <= ORIGIN_TOL, axis=1)
+        )
         k = np.argmax(part, axis=1)
         ar = np.arange(real_rows.size)
         lam[real_rows] = r[ar, k]
@@ -298,12 +324,55 @@ def _axis_modes(axis: str, m: FloatArray, z: NDArray, ok: NDArray[np.bool_]) -> 
     w_n = np.sqrt(prod)
     zeta = -ssum / (2.0 * w_n)
     period = 2.0 * np.pi / y0
+    codes = ((d[0] * 8 + d[1]) * 8 + d[2]) * 8 + d[3]
+    # the general method where the residues are not defined, as axis_mode_list names them
+    general = undefined & ok
+    rows = np.flatnonzero(general)
+    if rows.size:
+        a4 = axis_matrix(derivatives, axis, m, rows)
+        finite = np.all(np.isfinite(a4), axis=(1, 2))
+        rows, a4 = rows[finite], a4[finite]
+        general[:] = False
+        general[rows] = True
+        codes[rows] = _general_codes(axis, a4)
     return AxisModes(
-        axis=axis, matrix=m, roots=z, codes=((d[0] * 8 + d[1]) * 8 + d[2]) * 8 + d[3],
-        oscillatory=osc, natural_frequency=w_n, damping_ratio=zeta, has_frequency=prod > 0,
+        axis=axis, matrix=m, roots=z, codes=codes, general=general, oscillatory=osc,
+        natural_frequency=w_n, damping_ratio=zeta, has_frequency=prod > 0,
         eigenvalue_real=x0, eigenvalue_imag=y0, period=period, real_eigenvalue=lam,
         max_real=top,
     )  # fmt: skip
+
+
+def axis_matrix(
+    derivatives: Mapping[str, FloatArray], axis: str, block: FloatArray, rows: NDArray[np.intp]
+) -> FloatArray:
+    """The 4-state matrices of an axis (states :data:`LONGITUDINAL` or :data:`LATERAL`) of
+    the vehicles ``rows``, ``(k, 4, 4)`` [SI]: the 3x3 ``block`` (:func:`block_matrix`) with
+    the DC velocity's row and zero column (as
+    :attr:`hoverlta.core.linear_model.PaperModel.longitudinal`)."""
+    a4 = np.zeros((rows.size, 4, 4))
+    a4[:, 1:, 1:] = block[rows]
+    first = np.asarray(derivatives[AXES[axis]["integrator"]], dtype=float)
+    a4[:, 0, 3] = np.broadcast_to(first, (block.shape[0],))[rows]
+    return a4
+
+
+def _general_codes(axis: str, a4: FloatArray) -> NDArray[np.int64]:
+    """Mode codes of 4-state matrices ``(k, 4, 4)`` named by the general method
+    (:func:`hoverlta.core.modes.mode_names`, the names of
+    :func:`hoverlta.core.modes.classify_modes`), in mode order."""
+    spec = AXES[axis]
+    lam, vec = eigen_decomposition(a4)
+    names = mode_names(lam, vec, state_names=spec["model_states"], axis=axis, A=a4)
+    digits = np.full(names.shape, 7, dtype=np.int64)
+    for i, name in enumerate(spec["names"]):
+        digits[names == name] = i
+    keep = mode_mask(lam, ORIGIN_TOL)
+    # the modes first, in eigenvalue order (a conjugate pair once), then 7 (none)
+    order = np.argsort(~keep, axis=1, kind="stable")
+    d = np.where(np.take_along_axis(keep, order, axis=1),
+                 np.take_along_axis(digits, order, axis=1), 7)  # fmt: skip
+    return ((d[:, 0] * 8 + d[:, 1]) * 8 + d[:, 2]) * 8 + d[:, 3]
 
 
 def _null_vectors(a: FloatArray, lam: NDArray[np.complex128]) -> NDArray[np.complex128]:
@@ -321,13 +390,14 @@ def _null_vectors(a: FloatArray, lam: NDArray[np.complex128]) -> NDArray[np.comp
 def axis_mode_list(am: AxisModes, a4: FloatArray, index: int = 0) -> list[Mode]:
     """The named modes of one vehicle's axis, as :func:`hoverlta.core.modes.classify_modes`.
 
-    The eigenvalues are the integrator's 0 and the roots of :class:`AxisModes`,
-    named and ranked by their residue participation; the eigenvectors are the
-    null vectors of ``A - lambda I``. Where the residues are not defined -- an
-    eigenvalue at the origin besides the integrator, or a repeated root (the CB
-    at the CG: no attitude spring) -- the axis is classified by the general
-    method from LAPACK eigenvectors and the origin cluster's invariant subspace
-    (:func:`~hoverlta.core.modes.classify_modes`).
+    The eigenvalues are the integrator's 0 and the roots of :class:`AxisModes`, named
+    by its mode codes (the names a sweep gives) and ranked by their residue
+    participation; the eigenvectors are the null vectors of ``A - lambda I``. Where
+    the residues are not defined (:attr:`AxisModes.general`: an eigenvalue at the
+    origin besides the integrator, or a repeated root -- the CB at the CG: no attitude
+    spring) the axis is classified by the general method from LAPACK eigenvectors
+    and the origin cluster's invariant subspace
+    (:func:`~hoverlta.core.modes.classify_modes`, whose names the codes hold there).
 
     Parameters
     ----------
@@ -344,31 +414,27 @@ def axis_mode_list(am: AxisModes, a4: FloatArray, index: int = 0) -> list[Mode]:
         In eigenvalue order (a conjugate pair once, ``Im > 0``).
     """
     states = LONGITUDINAL if am.axis == "longitudinal" else LATERAL
-    roots = am.roots[index]
-    m3 = am.matrix[index]
-    share = root_participation(m3[None], roots[None], AXES[am.axis]["lateral"])[0]  # (3, 3)
-    lam = np.concatenate([[0.0 + 0.0j], roots])
-    degenerate = np.any(np.abs(roots) <= ORIGIN_TOL) or np.any(share.sum(axis=-1) == 0)
-    if degenerate or np.unique(roots).size < 3:
+    if am.general[index]:
         lam_g, vec = eigen_decomposition(a4)
         return classify_modes(lam_g, vec, state_names=states, axis=am.axis, A=a4)
+    roots = am.roots[index]
+    share = root_participation(am.matrix[index][None], roots[None], AXES[am.axis]["lateral"])
+    lam = np.concatenate([[0.0 + 0.0j], roots])
     part = np.zeros((4, 4))  # [eigenvalue, state]
     part[0, 0] = 1.0  # the integrator: the DC velocity alone
-    part[1:, 1:] = share
-    groups = state_groups(states)
-    g = np.zeros((4, len(GROUPS)))
-    for k in range(4):
-        np.add.at(g[k], groups, part[k])
+    part[1:, 1:] = share[0]
     order = eigenvalue_order(lam)
-    lam, part, g = lam[order], part[order], g[order]
+    lam, part = lam[order], part[order]
     pr = modal_properties(lam, ORIGIN_TOL)
     keep = np.flatnonzero(mode_mask(lam, ORIGIN_TOL))
     vec = _null_vectors(a4, lam[keep])
-    group = first_max(g.T)
     state = first_max(part.T)
+    names = AXES[am.axis]["names"]
+    labels = [names[d] for d in mode_digits(am.codes[index]) if d != 7]
     modes = []
     for col, k in enumerate(keep):
-        label = OSCILLATION_NAMES[group[k]] if pr.is_oscillatory[k] else GROUPS[group[k]]
         participation = {st: float(part[k, i]) for i, st in enumerate(states)}
-        modes.append(Mode.of_root(pr, k, label, states[state[k]], participation, vec[:, col]))
+        modes.append(
+            Mode.of_root(pr, k, labels[col], states[state[k]], participation, vec[:, col])
+        )
     return modes
