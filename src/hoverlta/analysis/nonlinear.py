@@ -1,0 +1,215 @@
+"""The nonlinear model of a vehicle file: built, trimmed in hover, ready to simulate.
+
+:func:`build_nonlinear` runs the hover analysis (:func:`hoverlta.analysis.hover.analyze`,
+the one path of the linear models), builds
+:class:`hoverlta.core.nonlinear.vehicle.NonlinearVehicle` from it (a batch of one)
+and trims it (:func:`hoverlta.core.nonlinear.trim.hover_trim`). The hull's cross-flow
+drag area is the Fig. 4 calibration (:func:`hoverlta.analysis.drag_calibration.
+calibrate_drag_area`: 10 deg of lateral cyclic balances a 6.5-knot gust at the
+calibration vehicle's payload) unless a ``C_D`` is given; the axial drag coefficient
+defaults to :data:`AXIAL_DRAG_COEFFICIENT` on ``V^(2/3)``. ``docs/nonlinear.md``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hoverlta.analysis.drag_calibration import (
+    DragCalibration,
+    calibrate_drag_area,
+    given_drag,
+    total_rotor_thrust,
+)
+from hoverlta.analysis.hover import HoverAnalysis, analyze
+from hoverlta.core.nonlinear.linearize import NonlinearLinearization, linearize
+from hoverlta.core.nonlinear.trim import HoverTrim, hover_trim
+from hoverlta.core.nonlinear.vehicle import CYCLIC_LIMIT, NonlinearVehicle, nonlinear_vehicles
+from hoverlta.core.rotor.coefficients import COLLECTIVE_LIMITS
+from hoverlta.model.vehicle import Vehicle
+
+__all__ = [
+    "AXIAL_DRAG_COEFFICIENT",
+    "LINEAR_MODEL_OPTIONS",
+    "NonlinearSetup",
+    "build_nonlinear",
+]
+
+AXIAL_DRAG_COEFFICIENT = 0.025
+"""Default axial drag coefficient of the hull on ``V^(2/3)`` [-] (a typical figure for
+streamlined airship hulls; the paper gives none)."""
+
+LINEAR_MODEL_OPTIONS = dict(
+    drag=False, inflow_dynamics=False, actuator_time_constant=None, slung_load=None,
+    thrust_limits=False, cyclic_force="trim_thrust", collective_limits=(-np.inf, np.inf),
+    cyclic_limit=np.inf, balance_yaw=False,
+)  # fmt: skip
+"""The options that make the nonlinear model's linearization the linear model's: what
+the linear model does not have switched off (drag has zero slope in hover anyway, the
+limits do not act at trim), cyclic forces on the trim thrust (Table 2 footnote a), and
+the linear model's trim, which leaves an unbalanced rotor torque where the cyclic
+cannot cancel it (the trirotor at zero payload)."""
+
+
+@dataclass(frozen=True)
+class NonlinearSetup:
+    """A vehicle's nonlinear model, trimmed in hover.
+
+    Attributes
+    ----------
+    vehicle : NonlinearVehicle
+        A batch of one.
+    trim : HoverTrim
+        ``trim.state`` ``(1, n_x)``, ``trim.inputs`` ``(1, 3 n)``.
+    analysis : HoverAnalysis
+        The linear hover analysis it was built from.
+    drag : DragCalibration or None
+        The hull's cross-flow drag (None: drag off).
+    options : dict
+        The options it was built with.
+    """
+
+    vehicle: NonlinearVehicle
+    trim: HoverTrim
+    analysis: HoverAnalysis
+    drag: DragCalibration | None
+    options: dict
+
+    @property
+    def x0(self) -> NDArray[np.float64]:
+        """Trim state ``(1, n_x)``."""
+        return self.trim.state
+
+    @property
+    def u0(self) -> NDArray[np.float64]:
+        """Trim inputs ``(1, 3 n)`` [rad]."""
+        return self.trim.inputs
+
+    @property
+    def state_names(self) -> tuple[str, ...]:
+        """Names of the states."""
+        return self.vehicle.state_names
+
+    @property
+    def input_names(self) -> tuple[str, ...]:
+        """``"<rotor>_collective"`` ... as ``hoverlta analyze`` names them."""
+        return self.vehicle.input_names
+
+    def linearize(self) -> NonlinearLinearization:
+        """The model linearized numerically about the trim."""
+        return linearize(self.vehicle, self.trim.state, self.trim.inputs)
+
+
+def _drag(vehicle: Vehicle, calibration_vehicle: Vehicle | None,
+          drag_coefficient: float | None) -> DragCalibration | None:  # fmt: skip
+    if drag_coefficient is not None:
+        return given_drag(vehicle, drag_coefficient)
+    cv = vehicle if calibration_vehicle is None else calibration_vehicle
+    if float(total_rotor_thrust(cv)) <= 0.0:
+        raise ValueError(
+            f"{cv.name}: no rotor thrust at this payload, so the Fig. 4 calibration of the "
+            "hull drag has no side force; give a drag coefficient or a calibration vehicle"
+        )
+    return calibrate_drag_area(cv)
+
+
+def build_nonlinear(
+    vehicle: Vehicle,
+    *,
+    drag: bool = True,
+    drag_coefficient: float | None = None,
+    calibration_vehicle: Vehicle | None = None,
+    axial_drag_coefficient: float = AXIAL_DRAG_COEFFICIENT,
+    payload_offset: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    slung_load: dict | None = None,
+    inflow_dynamics: bool = False,
+    actuator_time_constant: float | None = None,
+    actuator_rate_limit: float = np.inf,
+    collective_limits: tuple[float, float] = COLLECTIVE_LIMITS,
+    cyclic_limit: float = CYCLIC_LIMIT,
+    thrust_limits: bool = True,
+    cyclic_force: str = "tilt",
+    rotor_nodes: int = 32,
+    rotor_model: str | None = None,
+    balance_yaw: bool = True,
+) -> NonlinearSetup:
+    """Build and trim the nonlinear model of one vehicle.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        At the payload to fly.
+    drag : bool
+        Hull drag on.
+    drag_coefficient : float, optional
+        Cross-flow ``C_D`` on the planform [-] (default: the Fig. 4 calibration).
+    calibration_vehicle : Vehicle, optional
+        The vehicle at the payload of the calibration claim (default: ``vehicle``;
+        the bundled files' own payload is the paper's full payload).
+    axial_drag_coefficient : float
+        On ``V^(2/3)`` [-].
+    payload_offset : tuple of float
+        Payload position from the CG of the file, body axes [m].
+    slung_load : dict, optional
+        See :func:`hoverlta.core.nonlinear.vehicle.nonlinear_vehicles` (the payload
+        hangs on the cable unless ``mass`` is given).
+    inflow_dynamics : bool
+    actuator_time_constant : float, optional
+        [s]; None: no actuator dynamics.
+    actuator_rate_limit : float
+        [rad/s].
+    collective_limits : tuple of float
+        [rad].
+    cyclic_limit : float
+        [rad].
+    thrust_limits : bool
+    cyclic_force : {"tilt", "trim_thrust"}
+    rotor_nodes : int
+        Quadrature nodes per piece of the annular rotor [-].
+    rotor_model : {"annular", "uniform"}, optional
+        Override of the file's rotor model.
+    balance_yaw : bool
+        Trim the yaw moment too (:func:`hoverlta.core.nonlinear.trim.hover_trim`).
+
+    Returns
+    -------
+    NonlinearSetup
+
+    Raises
+    ------
+    ValueError
+        The vehicle cannot be trimmed, or the options are not physical.
+    """
+    options = dict(
+        drag=drag, drag_coefficient=drag_coefficient, axial_drag_coefficient=axial_drag_coefficient,
+        payload_offset=tuple(float(c) for c in payload_offset), slung_load=slung_load,
+        inflow_dynamics=inflow_dynamics, actuator_time_constant=actuator_time_constant,
+        actuator_rate_limit=actuator_rate_limit, collective_limits=tuple(collective_limits),
+        cyclic_limit=cyclic_limit, thrust_limits=thrust_limits, cyclic_force=cyclic_force,
+        rotor_nodes=rotor_nodes, balance_yaw=balance_yaw,
+    )  # fmt: skip
+    analysis = analyze(vehicle, rotor_model)
+    v = analysis.vehicle
+    calibration = _drag(v, calibration_vehicle, drag_coefficient) if drag else None
+    hull = v.hull
+    nl, guess = nonlinear_vehicles(
+        analysis.batch, rotor_names=tuple(v.rotor_names), hull_length=hull.length,
+        hull_diameter=hull.max_diameter,
+        cross_flow_drag_area=0.0 if calibration is None else calibration.drag_area,
+        axial_drag_area=axial_drag_coefficient * hull.volume ** (2.0 / 3.0) if drag else 0.0,
+        payload_mass=v.payload_mass, payload_offset=payload_offset, slung_load=slung_load,
+        inflow_dynamics=inflow_dynamics, actuator_time_constant=actuator_time_constant,
+        actuator_rate_limit=actuator_rate_limit, collective_limits=collective_limits,
+        cyclic_limit=cyclic_limit, thrust_limits=thrust_limits, cyclic_force=cyclic_force,
+        rotor_nodes=rotor_nodes,
+    )  # fmt: skip
+    trim = hover_trim(nl, guess, balance_yaw=balance_yaw)
+    if not bool(trim.converged[0]):
+        raise ValueError(
+            f"{v.name}: the nonlinear model does not trim in hover (largest acceleration left "
+            f"{float(trim.residual[0]):.3g} after {trim.iterations} Newton steps)"
+        )
+    return NonlinearSetup(vehicle=nl, trim=trim, analysis=analysis, drag=calibration,
+                          options=options)  # fmt: skip

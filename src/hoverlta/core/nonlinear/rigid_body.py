@@ -1,0 +1,179 @@
+"""Rigid body with added mass: quaternion kinematics and Kirchhoff's equations.
+
+Attitude is the unit quaternion ``q = (q0, q1, q2, q3)`` (scalar first) of the
+rotation from body axes (x forward, y right, z down) to earth axes (north, east,
+down): ``v_earth = R(q) v_body``. It has no singularity at any attitude; the
+Euler angles are derived for output only.
+
+The hull and the vehicle share one body frame whose origin is the reference point
+of the vehicle file (its CG with the payload at its nominal place). With the
+generalised velocity ``nu = [v; omega]`` and the velocity relative to the air
+``nu_r = [v - w_b; omega]`` (``w_b`` the wind in body axes), the kinetic energy of
+body plus air is ``nu^T M_RB nu / 2 + nu_r^T M_A nu_r / 2``, and Kirchhoff's
+equations give (``docs/nonlinear.md`` section 2)
+
+    M_RB nu' + M_A nu_r' = tau - [omega x p_RB; v x p_RB + omega x h_RB]
+                                - [omega x p_A; v_r x p_A + omega x h_A],
+
+``[p_RB; h_RB] = M_RB nu``, ``[p_A; h_A] = M_A nu_r``. The last bracket holds the
+Munk moment ``v_r x p_A`` of a hull moving through the air. All arrays have a
+leading batch dimension ``B``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = [
+    "euler_from_quaternion",
+    "kirchhoff_forces",
+    "kinetic_energy",
+    "quaternion_derivative",
+    "quaternion_from_euler",
+    "quaternion_multiply",
+    "quaternion_from_rotation_vector",
+    "rotation_matrix",
+]
+
+FloatArray = NDArray[np.float64]
+
+
+def rotation_matrix(q: FloatArray) -> FloatArray:
+    """Body-to-earth rotation ``R(q)`` of unit quaternions.
+
+    Parameters
+    ----------
+    q : numpy.ndarray, shape (..., 4)
+        ``(q0, q1, q2, q3)``, scalar first [-].
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3, 3)
+        ``v_earth = R v_body`` [-].
+    """
+    q0, q1, q2, q3 = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    r = np.empty(q.shape[:-1] + (3, 3))
+    r[..., 0, 0] = q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3
+    r[..., 0, 1] = 2.0 * (q1 * q2 - q0 * q3)
+    r[..., 0, 2] = 2.0 * (q1 * q3 + q0 * q2)
+    r[..., 1, 0] = 2.0 * (q1 * q2 + q0 * q3)
+    r[..., 1, 1] = q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3
+    r[..., 1, 2] = 2.0 * (q2 * q3 - q0 * q1)
+    r[..., 2, 0] = 2.0 * (q1 * q3 - q0 * q2)
+    r[..., 2, 1] = 2.0 * (q2 * q3 + q0 * q1)
+    r[..., 2, 2] = q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3
+    return r
+
+
+def quaternion_derivative(q: FloatArray, omega: FloatArray) -> FloatArray:
+    """``q' = q (x) (0, omega) / 2`` for body rates ``omega`` [rad/s]; shapes (..., 4), (..., 3)."""
+    q0, q1, q2, q3 = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    p, qq, r = omega[..., 0], omega[..., 1], omega[..., 2]
+    return 0.5 * np.stack(
+        [
+            -q1 * p - q2 * qq - q3 * r,
+            q0 * p + q2 * r - q3 * qq,
+            q0 * qq + q3 * p - q1 * r,
+            q0 * r + q1 * qq - q2 * p,
+        ],
+        axis=-1,
+    )
+
+
+def quaternion_multiply(a: FloatArray, b: FloatArray) -> FloatArray:
+    """Hamilton product ``a (x) b`` of quaternions, shapes (..., 4)."""
+    a0, a1, a2, a3 = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
+    b0, b1, b2, b3 = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
+    return np.stack(
+        [
+            a0 * b0 - a1 * b1 - a2 * b2 - a3 * b3,
+            a0 * b1 + a1 * b0 + a2 * b3 - a3 * b2,
+            a0 * b2 - a1 * b3 + a2 * b0 + a3 * b1,
+            a0 * b3 + a1 * b2 - a2 * b1 + a3 * b0,
+        ],
+        axis=-1,
+    )
+
+
+def quaternion_from_rotation_vector(v: FloatArray) -> FloatArray:
+    """``exp(v / 2)``: the rotation by ``|v|`` [rad] about ``v``, shape (..., 3) -> (..., 4)."""
+    v = np.asarray(v, dtype=float)
+    angle = np.sqrt(np.sum(v * v, axis=-1))
+    half = 0.5 * angle
+    # sin(half) / angle without 0/0: its series below 1e-4 rad
+    small = angle < 1e-4
+    safe = np.where(small, 1.0, angle)
+    k = np.where(small, 0.5 - angle * angle / 48.0, np.sin(half) / safe)
+    return np.concatenate([np.cos(half)[..., None], k[..., None] * v], axis=-1)
+
+
+def quaternion_from_euler(phi, theta, psi) -> FloatArray:
+    """Quaternion of the 3-2-1 Euler angles roll ``phi``, pitch ``theta``, heading ``psi`` [rad]."""
+    phi, theta, psi = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (phi, theta, psi)))
+    cr, sr = np.cos(0.5 * phi), np.sin(0.5 * phi)
+    cp, sp = np.cos(0.5 * theta), np.sin(0.5 * theta)
+    cy, sy = np.cos(0.5 * psi), np.sin(0.5 * psi)
+    return np.stack(
+        [
+            cr * cp * cy + sr * sp * sy,
+            sr * cp * cy - cr * sp * sy,
+            cr * sp * cy + sr * cp * sy,
+            cr * cp * sy - sr * sp * cy,
+        ],
+        axis=-1,
+    )
+
+
+def euler_from_quaternion(q: FloatArray) -> FloatArray:
+    """3-2-1 Euler angles ``(phi, theta, psi)`` [rad] of quaternions, shape (..., 4) -> (..., 3)."""
+    q0, q1, q2, q3 = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    phi = np.arctan2(2.0 * (q0 * q1 + q2 * q3), 1.0 - 2.0 * (q1 * q1 + q2 * q2))
+    theta = np.arcsin(np.clip(2.0 * (q0 * q2 - q3 * q1), -1.0, 1.0))
+    psi = np.arctan2(2.0 * (q0 * q3 + q1 * q2), 1.0 - 2.0 * (q2 * q2 + q3 * q3))
+    return np.stack([phi, theta, psi], axis=-1)
+
+
+def _matvec(m: FloatArray, v: FloatArray) -> FloatArray:
+    return np.einsum("...ij,...j->...i", m, v)
+
+
+def kirchhoff_forces(
+    rigid_mass: FloatArray, added_mass: FloatArray, nu: FloatArray, nu_r: FloatArray
+) -> FloatArray:
+    """The velocity-dependent terms of Kirchhoff's equations, on the right-hand side.
+
+    Parameters
+    ----------
+    rigid_mass, added_mass : numpy.ndarray, shape (B, 6, 6)
+        ``M_RB`` and ``M_A`` about the body origin [kg, kg m, kg m^2].
+    nu, nu_r : numpy.ndarray, shape (B, 6)
+        Velocity and velocity relative to the air ``[u, v, w, p, q, r]`` [m/s, rad/s].
+
+    Returns
+    -------
+    numpy.ndarray, shape (B, 6)
+        ``-[omega x p_RB; v x p_RB + omega x h_RB] - [omega x p_A; v_r x p_A + omega x h_A]``
+        [N, N m]: centripetal and Coriolis forces, and the Munk moment.
+    """
+    m_rb = _matvec(rigid_mass, nu)
+    m_a = _matvec(added_mass, nu_r)
+    v, w, vr = nu[..., :3], nu[..., 3:], nu_r[..., :3]
+    p = m_rb[..., :3] + m_a[..., :3]
+    force = -np.cross(w, p)
+    moment = -(
+        np.cross(v, m_rb[..., :3])
+        + np.cross(vr, m_a[..., :3])
+        + np.cross(w, m_rb[..., 3:] + m_a[..., 3:])
+    )
+    return np.concatenate([force, moment], axis=-1)
+
+
+def kinetic_energy(
+    rigid_mass: FloatArray, added_mass: FloatArray, nu: FloatArray, nu_r: FloatArray
+) -> FloatArray:
+    """Kinetic energy of the body and the air it moves, ``(nu M_RB nu + nu_r M_A nu_r) / 2`` [J]."""
+    return 0.5 * (
+        np.einsum("...i,...i->...", nu, _matvec(rigid_mass, nu))
+        + np.einsum("...i,...i->...", nu_r, _matvec(added_mass, nu_r))
+    )

@@ -1,0 +1,228 @@
+"""Rotor thrust, torque and power at any shaft inflow, from the linear model's rotor model.
+
+Each rotor's thrust and torque come from
+:func:`hoverlta.core.rotor.models.rotor_coefficients`, the function whose analytic
+derivatives are the linear model's ``T_theta0``, ``T_w``, ``Q_theta0``, ``Q_w``
+(annular momentum with twist, zero and negative thrust; or uniform inflow):
+
+    T = rho A (Omega_r R)^2 C_T(theta0, wbar),    Q = rho A (Omega_r R)^2 R C_Q(theta0, wbar),
+
+with ``wbar = w_s / (Omega_r R)``, ``w_s`` the hub's velocity relative to the air
+along the shaft (body z, positive down) and ``Omega_r = Omega - spin r`` the rotor
+speed relative to the air (the rotor speed is governed relative to the body). So
+``dT/dOmega = 2 T / Omega - T_w w_s / Omega`` is the linear model's ``T_Omega`` too.
+
+Cyclic tilts the thrust: longitudinal ``B1`` forward, lateral ``A1`` to the right.
+``cyclic_force = "tilt"`` turns the thrust vector, ``T (sin B1, cos B1 sin A1,
+-cos B1 cos A1)``; ``"trim_thrust"`` is the linear model's form (Table 2 footnote
+a): in-plane forces ``T_trim (B1, A1)`` of the trim thrust and ``T`` along the shaft.
+The thrust acts at the hub; the torque reaction ``spin Q`` acts about body z.
+
+Limits: ``|T|`` at most the hover thrust the installed power gives (the limit of
+Table 1, :func:`hoverlta.core.rotor.power.hover_thrust_limit`), the torque scaled
+with it as induced power (``(T_lim / |T|)^(3/2)``); the shaft inflow ratio is kept
+within 0.9 of ``sigma a / 8``, where annular momentum has a unique solution (beyond
+it, in fast climb or descent near the vortex ring, the model does not hold) and
+flagged. A failed rotor gives no thrust and no torque.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hoverlta.core.rotor.models import rotor_coefficients
+
+__all__ = ["CYCLIC_FORCES", "RotorLoads", "Rotors", "rotor_loads"]
+
+CYCLIC_FORCES = ("tilt", "trim_thrust")
+"""How cyclic makes an in-plane force (module docstring)."""
+
+INFLOW_MARGIN = 0.9
+"""Largest |wbar| used, as a fraction of ``sigma a / 8`` [-]."""
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class Rotors:
+    """The rotors of a batch of vehicles, arrays ``(B, n)`` unless noted (SI, radians).
+
+    Attributes
+    ----------
+    position : numpy.ndarray, shape (B, n, 3)
+        Hubs from the body origin, body axes [m].
+    spin : numpy.ndarray
+        +1 counter-clockwise seen from above [-].
+    radius, area : numpy.ndarray
+        ``R`` [m], ``pi R^2`` [m^2].
+    rotor_speed : numpy.ndarray
+        ``Omega`` relative to the body [rad/s].
+    solidity, lift_slope, twist, profile_drag_coefficient : numpy.ndarray
+        Blade: ``sigma`` [-], ``a`` [1/rad], ``theta_h`` or ``theta_tw`` [rad], ``Cd0`` [-].
+    transmission_efficiency : numpy.ndarray
+        ``eta`` [-]: shaft power ``Q Omega_r / eta``.
+    thrust_limit : numpy.ndarray
+        Largest ``|T|`` [N] (``inf``: none).
+    trim_thrust : numpy.ndarray
+        Thrust in hover trim [N] (the ``"trim_thrust"`` cyclic force).
+    active : numpy.ndarray of bool
+        Real rotors (padding is not).
+    model : str
+        ``"annular"`` or ``"uniform"``.
+    twist_law : str
+    twist_table_x : numpy.ndarray or None, shape (m,)
+    twist_table : numpy.ndarray or None, shape (B, n, m)
+    nodes : int
+        Quadrature nodes per smooth piece of the annular model.
+    cyclic_force : str
+        One of :data:`CYCLIC_FORCES`.
+    """
+
+    position: FloatArray
+    spin: FloatArray
+    radius: FloatArray
+    area: FloatArray
+    rotor_speed: FloatArray
+    solidity: FloatArray
+    lift_slope: FloatArray
+    twist: FloatArray
+    profile_drag_coefficient: FloatArray
+    transmission_efficiency: FloatArray
+    thrust_limit: FloatArray
+    trim_thrust: FloatArray
+    active: NDArray[np.bool_]
+    model: str = "annular"
+    twist_law: str = "hyperbolic"
+    twist_table_x: FloatArray | None = None
+    twist_table: FloatArray | None = None
+    nodes: int = 32
+    cyclic_force: str = "tilt"
+
+    @property
+    def count(self) -> int:
+        """Rotors per vehicle n [-]."""
+        return int(self.spin.shape[1])
+
+    def coefficients(self, theta0: FloatArray, wbar: FloatArray):
+        """:class:`~hoverlta.core.rotor.inflow.RotorCoefficients` at ``theta0``, ``wbar``
+        (both ``(B, n)``) [rad], [-], flattened to ``(B n,)``."""
+        blade = dict(
+            solidity=self.solidity.ravel(), lift_slope=self.lift_slope.ravel(),
+            twist_law=self.twist_law,
+            twist=None if self.twist_law == "tabulated" else self.twist.ravel(),
+            twist_table_x=self.twist_table_x,
+            twist_table=None if self.twist_table is None
+            else self.twist_table.reshape(-1, self.twist_table.shape[-1]),
+            wbar=wbar.ravel(), profile_drag_coefficient=self.profile_drag_coefficient.ravel(),
+        )  # fmt: skip
+        if self.model == "annular":
+            blade["nodes"] = self.nodes
+        return rotor_coefficients(theta0.ravel(), model=self.model, **blade)
+
+
+@dataclass(frozen=True)
+class RotorLoads:
+    """Rotor loads of a batch at one instant.
+
+    Attributes
+    ----------
+    thrust, torque, power : numpy.ndarray, shape (B, n)
+        ``T`` [N] (up along the shaft), aerodynamic torque ``Q`` [N m], shaft power
+        ``Q Omega_r / eta`` [W].
+    force, moment : numpy.ndarray, shape (B, 3)
+        Their resultant in body axes [N] and moment about the body origin [N m].
+    C_T, C_Q : numpy.ndarray, shape (B, n)
+        Quasi-steady coefficients (the targets of the inflow lag) [-].
+    thrust_limited, inflow_clipped : numpy.ndarray of bool, shape (B, n)
+        Where the thrust limit or the inflow-ratio margin acted.
+    """
+
+    thrust: FloatArray
+    torque: FloatArray
+    power: FloatArray
+    force: FloatArray
+    moment: FloatArray
+    C_T: FloatArray
+    C_Q: FloatArray
+    thrust_limited: NDArray[np.bool_]
+    inflow_clipped: NDArray[np.bool_]
+
+
+def rotor_loads(
+    rotors: Rotors,
+    rho: FloatArray,
+    theta0: FloatArray,
+    b1: FloatArray,
+    a1: FloatArray,
+    hub_velocity: FloatArray,
+    yaw_rate: FloatArray,
+    working: NDArray[np.bool_] | None = None,
+    lagged: tuple[FloatArray, FloatArray] | None = None,
+    limits: bool = True,
+) -> RotorLoads:
+    """Thrust, torque, power and their resultant for a batch of vehicles.
+
+    Parameters
+    ----------
+    rotors : Rotors
+    rho : numpy.ndarray, shape (B,)
+        Air density [kg/m^3].
+    theta0, b1, a1 : numpy.ndarray, shape (B, n)
+        Collective, longitudinal and lateral cyclic as applied [rad].
+    hub_velocity : numpy.ndarray, shape (B, n, 3)
+        Hub velocities relative to the air, body axes [m/s].
+    yaw_rate : numpy.ndarray, shape (B,)
+        Body rate ``r`` [rad/s].
+    working : numpy.ndarray of bool, shape (B, n), optional
+        False for failed rotors (default: all work).
+    lagged : tuple of numpy.ndarray, optional
+        Lagged ``(C_T, C_Q)`` (the inflow-dynamics states) used instead of the
+        quasi-steady coefficients.
+    limits : bool
+        Apply the thrust limit.
+
+    Returns
+    -------
+    RotorLoads
+    """
+    r = rotors
+    shape = theta0.shape
+    omega_r = np.maximum(r.rotor_speed - r.spin * yaw_rate[:, None], 1e-3 * r.rotor_speed)
+    tip = omega_r * r.radius
+    k = r.solidity * r.lift_slope / 8.0
+    wbar = hub_velocity[..., 2] / tip
+    bound = INFLOW_MARGIN * k
+    clipped = np.abs(wbar) > bound
+    wbar = np.clip(wbar, -bound, bound)
+    c = r.coefficients(theta0, wbar)
+    C_T, C_Q = c.C_T.reshape(shape), c.C_Q.reshape(shape)
+    ct, cq = (C_T, C_Q) if lagged is None else lagged
+    scale = rho[:, None] * r.area * tip * tip
+    on = r.active if working is None else (r.active & working)
+    thrust = np.where(on, scale * ct, 0.0)
+    torque = np.where(on, scale * r.radius * cq, 0.0)
+    limited = np.zeros(shape, dtype=bool)
+    if limits:
+        mag = np.abs(thrust)
+        limited = mag > r.thrust_limit
+        if np.any(limited):
+            f = np.where(limited, r.thrust_limit / np.where(limited, mag, 1.0), 1.0)
+            thrust = thrust * f
+            torque = torque * f * np.sqrt(f)
+    if r.cyclic_force == "tilt":
+        cb = np.cos(b1)
+        d = np.stack([np.sin(b1), cb * np.sin(a1), -cb * np.cos(a1)], axis=-1)
+        f_hub = thrust[..., None] * d
+    else:
+        t_in = np.where(on, r.trim_thrust, 0.0)
+        f_hub = np.stack([t_in * b1, t_in * a1, -thrust], axis=-1)
+    moment = np.sum(np.cross(r.position, f_hub), axis=1)
+    moment[:, 2] += np.sum(r.spin * torque, axis=1)
+    return RotorLoads(
+        thrust=thrust, torque=torque, power=torque * omega_r / r.transmission_efficiency,
+        force=np.sum(f_hub, axis=1), moment=moment, C_T=C_T, C_Q=C_Q,
+        thrust_limited=limited, inflow_clipped=clipped & on,
+    )  # fmt: skip

@@ -1,0 +1,174 @@
+"""Fixed-step simulation of B vehicles at once (classical fourth-order Runge-Kutta).
+
+Inputs are held over each step (zero-order hold, as a flight computer applies
+them); the wind is linear between its samples, so its rate over a step is
+``(W_{k+1} - W_k) / dt``. After each step the attitude quaternion is normalised
+(the projection keeps ``|q| = 1`` to rounding). A rotor fails at the first stage
+time at or after its failure time. One Python iteration per time step, none per
+vehicle.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hoverlta.core.nonlinear.equations import evaluate
+from hoverlta.core.nonlinear.vehicle import NonlinearVehicle
+
+__all__ = ["SimulationHistory", "simulate"]
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class SimulationHistory:
+    """Time histories of a batched simulation (SI, radians).
+
+    Attributes
+    ----------
+    time : numpy.ndarray, shape (n_t,)
+        ``k dt`` [s].
+    state : numpy.ndarray, shape (B, n_t, n_x)
+        States at the samples (``state_names``).
+    controls : numpy.ndarray, shape (B, n_t, 3 n)
+        Inputs as applied (after the position limits or the actuators) [rad].
+    thrust, torque, power : numpy.ndarray, shape (B, n_t, n)
+        Rotor thrust [N], aerodynamic torque [N m], shaft power [W].
+    saturated : numpy.ndarray of bool, shape (B, n_t, 3 n)
+        Input at a position or rate limit, or (collective) rotor at its thrust limit.
+    inflow_clipped : numpy.ndarray of bool, shape (B, n_t, n)
+        Shaft inflow beyond the rotor model's range (held at its margin).
+    tension : numpy.ndarray, shape (B, n_t)
+        Slung-load cable tension [N] (0 without a load).
+    state_names, input_names : tuple of str
+    """
+
+    time: FloatArray
+    state: FloatArray
+    controls: FloatArray
+    thrust: FloatArray
+    torque: FloatArray
+    power: FloatArray
+    saturated: NDArray[np.bool_]
+    inflow_clipped: NDArray[np.bool_]
+    tension: FloatArray
+    state_names: tuple[str, ...]
+    input_names: tuple[str, ...]
+
+    def series(self, name: str) -> FloatArray:
+        """One state's history ``(B, n_t)`` by name."""
+        return self.state[:, :, self.state_names.index(name)]
+
+
+def _check(veh: NonlinearVehicle, x0, controls, wind, dt, failure):
+    nb = veh.size
+    x0 = np.asarray(x0, dtype=float)
+    controls = np.asarray(controls, dtype=float)
+    if x0.shape != (nb, veh.n_states):
+        raise ValueError(f"x0 must have shape ({nb}, {veh.n_states}), got {x0.shape}")
+    if controls.ndim != 3 or controls.shape[0] != nb or controls.shape[2] != veh.n_inputs:
+        raise ValueError(
+            f"controls must have shape ({nb}, n_t, {veh.n_inputs}), got {controls.shape}"
+        )
+    nt = controls.shape[1]
+    if nt < 1:
+        raise ValueError("controls need at least one time step")
+    if wind is not None:
+        wind = np.asarray(wind, dtype=float)
+        if wind.shape != (nb, nt, 3):
+            raise ValueError(f"wind must have shape ({nb}, {nt}, 3), got {wind.shape}")
+    if not (np.isfinite(dt) and dt > 0.0):
+        raise ValueError(f"dt must be positive and finite, got {dt}")
+    if failure is not None:
+        failure = np.asarray(failure, dtype=float)
+        if failure.shape != (nb, veh.n_rotors):
+            raise ValueError(
+                f"rotor_failure_time must have shape ({nb}, {veh.n_rotors}), got {failure.shape}"
+            )
+    for name, v in (("x0", x0), ("controls", controls), ("wind", wind)):
+        if v is not None and not np.all(np.isfinite(v)):
+            raise ValueError(f"{name} must be finite")
+    return x0, controls, wind, failure
+
+
+def simulate(
+    vehicle: NonlinearVehicle,
+    x0: FloatArray,
+    controls: FloatArray,
+    wind: FloatArray | None,
+    dt: float,
+    *,
+    rotor_failure_time: FloatArray | None = None,
+) -> SimulationHistory:
+    """Simulate B vehicles with RK4 at a fixed step.
+
+    Parameters
+    ----------
+    vehicle : NonlinearVehicle
+    x0 : numpy.ndarray, shape (B, n_x)
+        Initial states (e.g. the trim, :func:`hoverlta.core.nonlinear.trim.hover_trim`).
+    controls : numpy.ndarray, shape (B, n_t, 3 n)
+        Commanded absolute inputs at each sample, rotor-major: collective,
+        longitudinal cyclic, lateral cyclic [rad]; held over each step.
+    wind : numpy.ndarray, shape (B, n_t, 3), or None
+        Wind velocity, earth axes (north, east, down) [m/s], at each sample (None: calm).
+    dt : float
+        Step [s].
+    rotor_failure_time : numpy.ndarray, shape (B, n), optional
+        When each rotor fails [s] (``inf``: never).
+
+    Returns
+    -------
+    SimulationHistory
+        ``n_t`` samples from ``t = 0``.
+    """
+    veh = vehicle
+    x0, controls, wind, failure = _check(veh, x0, controls, wind, dt, rotor_failure_time)
+    nb, nt, n = veh.size, controls.shape[1], veh.n_rotors
+    state = np.empty((nb, nt, veh.n_states))
+    applied = np.empty((nb, nt, veh.n_inputs))
+    saturated = np.empty((nb, nt, veh.n_inputs), dtype=bool)
+    thrust, torque, power = (np.empty((nb, nt, n)) for _ in range(3))
+    clipped = np.empty((nb, nt, n), dtype=bool)
+    tension = np.empty((nb, nt))
+    time = np.arange(nt) * dt
+    x = x0.copy()
+
+    def working(t):
+        return None if failure is None else failure > t
+
+    def record(k, ev):
+        applied[:, k], saturated[:, k] = ev.applied, ev.saturated
+        r = ev.rotors
+        thrust[:, k], torque[:, k], power[:, k] = r.thrust, r.torque, r.power
+        clipped[:, k], tension[:, k] = ev.rotors.inflow_clipped, ev.tension
+
+    for k in range(nt):
+        t = time[k]
+        u = controls[:, k]
+        if wind is None:
+            w0 = wm = w1 = rate = None
+        else:
+            w0 = wind[:, k]
+            w1 = wind[:, k + 1] if k + 1 < nt else w0
+            wm, rate = 0.5 * (w0 + w1), (w1 - w0) / dt
+        e1 = evaluate(veh, x, u, w0, rate, working(t))
+        state[:, k] = x
+        record(k, e1)
+        if k + 1 == nt:
+            break
+        k1 = e1.derivative
+        k2 = evaluate(veh, x + 0.5 * dt * k1, u, wm, rate, working(t + 0.5 * dt)).derivative
+        k3 = evaluate(veh, x + 0.5 * dt * k2, u, wm, rate, working(t + 0.5 * dt)).derivative
+        k4 = evaluate(veh, x + dt * k3, u, w1, rate, working(t + dt)).derivative
+        x = x + (dt / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
+        q = x[:, 3:7]
+        x[:, 3:7] = q / np.sqrt(np.sum(q * q, axis=1, keepdims=True))
+    return SimulationHistory(
+        time=time, state=state, controls=applied, thrust=thrust, torque=torque, power=power,
+        saturated=saturated, inflow_clipped=clipped, tension=tension,
+        state_names=veh.state_names, input_names=veh.input_names,
+    )  # fmt: skip
