@@ -1,0 +1,695 @@
+"""``hoverlta control``: station-keeping LQR with integral action, margins and gust hold.
+
+One design (:func:`design_station_keeping`) of one vehicle at one payload:
+
+1. the design model (:func:`hoverlta.core.control_design.station_keeping_model`): the
+   hover model about the DCs (coupled, or the paper's Eqs. 8-9) with the CG position,
+   height and heading, wind velocity and acceleration and a hull force as disturbances;
+2. the inputs: mixings acting about the DC (each gives one acceleration, solved with
+   :func:`hoverlta.analysis.mixing_design.design_mix`), the paper's Table 2 mixings, the
+   per-rotor controls, or named ones; each with its deflection limit;
+3. the LQR with integral action on position and heading, weights by Bryson's rule from
+   the limits of :class:`~hoverlta.model.control_spec.ControlSpec`;
+4. closed-loop modes, loop-at-a-time margins at each input, the steady gust each axis
+   holds within the deflection and installed-power limits (hull drag quadratic in the
+   gust, :mod:`hoverlta.analysis.drag_calibration`), and the closed loop in a 1-cosine
+   build-up of the checked gust (the *linear* model with the hull drag of the gust; the
+   nonlinear simulation is issue 14's).
+
+:func:`compare_input_sets` runs the same requirements over the DC mixings, the
+Table 2 mixings and the per-rotor inputs, side by side. SI units and radians; the
+derivations are in ``docs/control.md``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hoverlta.analysis.drag_calibration import DragCalibration, calibrate_drag_area, given_drag
+from hoverlta.analysis.hover import HoverAnalysis
+from hoverlta.analysis.rows import finite_or_none
+from hoverlta.core.control_design import (
+    DESIGN_STATES,
+    DISTURBANCES,
+    INTEGRATED,
+    ControlDesignError,
+    LoopMargins,
+    StationKeepingModel,
+    closed_loop,
+    first_limit,
+    hull_force_columns,
+    integral_augment,
+    loop_margins,
+    lqr,
+    simulate,
+    stabilizability,
+    station_keeping_model,
+    steady_state,
+    wind_acceleration_columns,
+)
+from hoverlta.core.dynamic_center import transformed_mass_matrix
+from hoverlta.core.mass_matrix import cross_matrix, mass_matrix, rigid_body_matrix
+from hoverlta.model.control_spec import DEFAULTS, INPUT_SETS, ControlSpec
+from hoverlta.model.vehicle import Vehicle
+
+__all__ = [
+    "AXES",
+    "ControlInputs",
+    "StationKeepingDesign",
+    "compare_input_sets",
+    "control_inputs",
+    "design_model",
+    "design_station_keeping",
+    "hull_drag",
+]
+
+AXES = ("x", "y", "z")
+"""Gust axes: north (along the hull), east (lateral), down."""
+STATES = DESIGN_STATES + tuple(f"int_{s}" for s in INTEGRATED)
+"""States of the augmented design: the 12 design states and the integrals of x, y, h, psi
+[m s, rad s]."""
+_DC_DIRECTIONS = ("longitudinal", "side", "vertical", "roll", "pitch", "yaw")
+_TABLE2 = (
+    "longitudinal_cyclic", "geared_collective", "differential_longitudinal_collective",
+    "lateral_cyclic", "differential_lateral_collective", "differential_cyclic",
+)  # fmt: skip
+_KNOT = 1852.0 / 3600.0
+
+
+@dataclass(frozen=True)
+class ControlInputs:
+    """The inputs of a design: per-rotor weights and limits.
+
+    Attributes
+    ----------
+    names : tuple of str
+        Input names (mixings, ``dc_<direction>`` or ``<rotor>_<control>``).
+    weights : numpy.ndarray, shape (3 n, m)
+        Per-rotor deflection per unit input, rotor by rotor (collective, B1, A1)
+        [rad per unit]; every column's largest entry is 1.
+    limits : numpy.ndarray, shape (m,)
+        Largest input magnitude keeping every rotor within its deflection limits [unit].
+    rotor_limits : numpy.ndarray, shape (3 n,)
+        Each rotor control's limit [rad]: the collective's also within the installed
+        power (see :func:`control_inputs`).
+    notes : tuple of str
+        What could not be formed or is not exact.
+    """
+
+    names: tuple[str, ...]
+    weights: NDArray[np.float64]
+    limits: NDArray[np.float64]
+    rotor_limits: NDArray[np.float64]
+    notes: tuple[str, ...] = ()
+
+
+def _rotor_limits(analysis: HoverAnalysis, spec: ControlSpec) -> NDArray[np.float64]:
+    """Per-rotor limits (3 n,): collective min(spec, the installed-power margin), cyclic."""
+    r, b = analysis.rotors, analysis.batch
+    t_max = np.asarray(b.thrust_limit)[: analysis.n, 0]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        power = np.where(r.T_theta0 > 0.0, (t_max - r.thrust) / r.T_theta0, np.inf)
+    col = np.minimum(spec.limit("collective"), np.where(power > 0.0, power, np.inf))
+    out = np.empty((analysis.n, 3))
+    out[:, 0] = col
+    out[:, 1:] = spec.limit("cyclic")
+    return out.reshape(-1)
+
+
+def _normalised(vec: NDArray) -> NDArray:
+    peak = float(np.max(np.abs(vec)))
+    return vec / peak if peak > 0.0 else vec
+
+
+def control_inputs(analysis: HoverAnalysis, spec: ControlSpec = DEFAULTS) -> ControlInputs:
+    """The inputs of ``spec.inputs`` for a vehicle.
+
+    ``"dc_mixings"``: for each of the six directions (surge, sway, heave, roll, pitch,
+    yaw about the DC) the minimum-norm per-rotor mix giving that acceleration alone
+    (:func:`~hoverlta.analysis.mixing_design.design_mix`); a direction no mix gives
+    alone (the birotor's pitch) is left out and noted. ``"table2_mixings"``: the
+    paper's six (the plain collective where the geared one cannot be formed; those
+    the layout cannot form left out). ``"rotors"``: every rotor's three controls.
+    A name list: mixings (Table 2's, the file's) and per-rotor inputs.
+
+    The collective's limit is also the installed-power margin, ``(T_max - T) /
+    T_theta0`` (the thrust the rotor's power gives in hover); an input's limit is the
+    largest magnitude keeping every rotor it moves within its limits.
+    """
+    from hoverlta.analysis.mixing_design import (
+        ACCELERATIONS,
+        DIRECTIONS,
+        design_mix,
+        named_control_vector,
+    )
+
+    n3 = 3 * analysis.n
+    rot = _rotor_limits(analysis, spec)
+    names: list[str] = []
+    cols: list[NDArray] = []
+    notes: list[str] = []
+    which = spec.inputs
+    if which == "rotors":
+        names, cols = list(analysis.input_names), list(np.eye(n3))
+    elif which == "dc_mixings":
+        for d in _DC_DIRECTIONS:
+            try:
+                mix = design_mix(analysis, d, model=spec.model)
+                if not mix.exact:  # free the accelerations the layout ties to this one
+                    ach = np.abs(np.asarray(mix.achieved, dtype=float))
+                    tied = [ACCELERATIONS[i] for i in np.flatnonzero(ach > 1e-6 * ach.max())
+                            if ACCELERATIONS[i] != DIRECTIONS[d][0]]  # fmt: skip
+                    mix = design_mix(analysis, d, model=spec.model, free=tied)
+                    if mix.exact:
+                        notes.append(f"dc_{d}: also gives {', '.join(tied)} (the layout "
+                                     "cannot separate them)")  # fmt: skip
+            except ValueError as exc:
+                notes.append(f"dc_{d}: {exc}")
+                continue
+            vec = _normalised(np.asarray(mix.mix, dtype=float).reshape(-1))
+            if not mix.exact or any(abs(abs(vec @ c) - (vec @ vec) ** 0.5 * (c @ c) ** 0.5)
+                                    <= 1e-9 * (vec @ vec) for c in cols):  # fmt: skip
+                notes.append(f"dc_{d}: no mix gives it apart from the others (left out)")
+                continue
+            names.append(f"dc_{d}")
+            cols.append(vec)
+    else:
+        wanted = _TABLE2 if which == "table2_mixings" else tuple(which)
+        weights = analysis.mixing_weights()
+        for name in wanted:
+            use = name
+            if which == "table2_mixings" and weights.get(name) is None:
+                if name == "geared_collective":
+                    use = "collective"
+                else:
+                    notes.append(f"{name}: the rotor layout cannot form it (left out)")
+                    continue
+            cols.append(_normalised(named_control_vector(analysis, use)))
+            names.append(use)
+    if not cols:
+        raise ControlDesignError("no inputs: " + "; ".join(notes))
+    w = np.stack(cols, axis=1)
+    with np.errstate(divide="ignore"):
+        lim = np.array([np.min(np.where(np.abs(c) > 0, rot / np.abs(c), np.inf)) for c in w.T])
+    return ControlInputs(tuple(names), w, lim, rot, tuple(notes))
+
+
+def hull_drag(
+    analysis: HoverAnalysis, spec: ControlSpec, calibration_vehicle: Vehicle | None = None
+) -> tuple[DragCalibration, NDArray[np.float64], str]:
+    """Hull drag areas ``C_D S`` along x, y, z [m^2] and where they came from.
+
+    Cross flow (y and z, the hull planform): ``spec.cross_flow_drag_coefficient``, or
+    calibrated from the paper's claim (10 deg of lateral cyclic balances 6.5 knots at
+    the file's full payload, ``calibration_vehicle``) as ``hoverlta steady`` does.
+    Axial (x): ``spec.axial_drag_coefficient`` on ``Vol^(2/3)``.
+    """
+    v = analysis.vehicle
+    if spec.cross_flow_drag_coefficient is None:
+        cal = calibrate_drag_area(calibration_vehicle or v)
+    else:
+        cal = given_drag(v, spec.cross_flow_drag_coefficient)
+    axial = spec.axial_drag_coefficient * v.hull.volume ** (2.0 / 3.0)
+    note = (
+        f"{cal.calibration_note}; axial C_D = {spec.axial_drag_coefficient:g} on "
+        f"Vol^(2/3) = {v.hull.volume ** (2.0 / 3.0):.4g} m^2"
+    )
+    return cal, np.array([axial, cal.drag_area, cal.drag_area]), note
+
+
+def design_model(analysis: HoverAnalysis, model: str = "coupled") -> StationKeepingModel:
+    """The 12-state design model with per-rotor inputs (:data:`DESIGN_STATES`)."""
+    b = analysis.batch
+    f = b.block
+    p = b.props
+
+    def s(name):
+        return np.ravel(f.s(name))[0]
+
+    def v3(name):
+        return np.asarray(f.v3(name)).reshape(3, -1)[:, 0]
+
+    m6 = mass_matrix(
+        mass=s("mass"), I_xx=s("I_xx"), I_yy=s("I_yy"), I_zz=s("I_zz"), I_xz=s("I_xz"),
+        r_B=v3("r_B"), hull_added_mass=v3("hull_added_mass"),
+        hull_added_inertia=v3("hull_added_inertia"), r_T=v3("r_T"),
+        tail_added_mass=v3("tail_added_mass"), tail_added_inertia=v3("tail_added_inertia"),
+    )  # fmt: skip
+    added = m6 - rigid_body_matrix(s("mass"), s("I_xx"), s("I_yy"), s("I_zz"), s("I_xz"))
+    transform = np.asarray(p.dc_transform).reshape(-1, 3, 3)[0]
+    if model == "paper":
+        m_dc = np.diag([float(np.ravel(getattr(p, k))[0]) for k in
+                        ("M_x", "M_y", "M_z", "I_xx_DC", "I_yy_DC", "I_zz_DC")])  # fmt: skip
+    else:
+        m_dc = transformed_mass_matrix(m6, transform)
+    r_b = v3("r_B")
+    v = analysis.vehicle
+    acc = wind_acceleration_columns(transform, m_dc, added, v.rho * v.hull.volume, r_b)
+    force = hull_force_columns(transform, m_dc, r_b)
+    a8, b8 = analysis.state_space("coupled", model)
+    return station_keeping_model(a8, b8, transform, acc, force, decoupled=model == "paper")
+
+
+def _bryson(spec: ControlSpec, inputs: ControlInputs) -> tuple[NDArray, NDArray]:
+    lim = {
+        "u_DC": ("speed",), "v_DC": ("speed",), "w_DC": ("speed",),
+        "p": ("rate",), "q": ("rate",), "r": ("rate",),
+        "phi": ("attitude",), "theta": ("attitude",),
+        "x": ("position",), "y": ("position",), "h": ("height",), "psi": ("heading",),
+    }  # fmt: skip
+    q = []
+    for st in STATES:
+        if st.startswith("int_"):
+            base = lim[st[4:]][0]
+            mx = spec.limit(base) * spec.limit("integral_time")
+            q.append(spec.weight("integral") * spec.weight(base) / mx**2)
+        else:
+            name = lim[st][0]
+            q.append(spec.weight(name) / spec.limit(name) ** 2)
+    r = []
+    for j in range(len(inputs.names)):
+        col = inputs.weights[:, j].reshape(-1, 3)
+        kind = "collective" if np.max(np.abs(col[:, 0])) >= np.max(np.abs(col[:, 1:])) else "cyclic"
+        r.append(spec.weight(kind) / inputs.limits[j] ** 2)
+    return np.diag(q), np.diag(r)
+
+
+@dataclass(frozen=True)
+class StationKeepingDesign:
+    """A station-keeping design of one vehicle (SI, rad).
+
+    Attributes
+    ----------
+    analysis : HoverAnalysis
+    spec : ControlSpec
+    inputs : ControlInputs
+    model : StationKeepingModel
+        The 12-state design model with per-rotor inputs.
+    A, B, E : numpy.ndarray
+        The augmented model (states :data:`STATES`), inputs ``inputs.names``,
+        disturbances :data:`~hoverlta.core.control_design.DISTURBANCES`.
+    Q, R, K : numpy.ndarray
+        Weights and the gain ``u = -K z``.
+    drag_area : numpy.ndarray, shape (3,)
+        Hull ``C_D S`` along x, y, z [m^2].
+    drag_note : str
+    calibration : DragCalibration
+    """
+
+    analysis: HoverAnalysis
+    spec: ControlSpec
+    inputs: ControlInputs
+    model: StationKeepingModel
+    A: NDArray[np.float64]
+    B: NDArray[np.float64]
+    E: NDArray[np.float64]
+    Q: NDArray[np.float64]
+    R: NDArray[np.float64]
+    K: NDArray[np.float64]
+    drag_area: NDArray[np.float64]
+    drag_note: str
+    calibration: DragCalibration
+
+    @property
+    def A_cl(self) -> NDArray[np.float64]:
+        """``A - B K``."""
+        return closed_loop(self.A, self.B, self.K)
+
+    @cached_property
+    def poles(self) -> NDArray[np.complex128]:
+        """Closed-loop eigenvalues, sorted by real part then imaginary part [1/s]."""
+        lam = np.linalg.eigvals(self.A_cl)
+        return lam[np.lexsort((lam.imag, lam.real))]
+
+    def modes(self) -> list[dict]:
+        """One entry per real pole or conjugate pair: frequency, damping, dominant state.
+
+        The dominant state is the largest entry of the eigenvector scaled by each state's
+        Bryson limit (so metres and radians compare as fractions of their limits).
+        """
+        lam, vec = np.linalg.eig(self.A_cl)
+        scale = 1.0 / np.sqrt(np.diag(self.Q))
+        out = []
+        for i in np.lexsort((lam.imag, lam.real)):
+            ev = lam[i]
+            if ev.imag < -1e-12 * max(abs(ev), 1e-300):
+                continue
+            wn = float(abs(ev))
+            shape = np.abs(vec[:, i]) / scale
+            out.append({
+                "eigenvalue": [float(ev.real), float(ev.imag)],
+                "natural_frequency": wn,
+                "damping_ratio": float(-ev.real / wn) if wn > 0 else None,
+                "period": float(2 * np.pi / ev.imag) if ev.imag > 0 else None,
+                "dominant_state": STATES[int(np.argmax(shape))],
+            })  # fmt: skip
+        return out
+
+    @cached_property
+    def margins(self) -> list[LoopMargins]:
+        """Each input's loop broken with the others closed (:func:`loop_margins`)."""
+        return loop_margins(self.A, self.B, self.K)
+
+    def _steady(self, d: NDArray) -> tuple[NDArray, NDArray, NDArray]:
+        """Steady (states, inputs, per-rotor deflections) under constant disturbances
+        ``d`` (9, k)."""
+        z = steady_state(self.A_cl, self.E, d)
+        u = -self.K @ z
+        return z, u, self.inputs.weights @ u
+
+    def _thrust_change(self, delta: NDArray, wind_z: NDArray) -> NDArray:
+        """Rotor thrust change (n, k) [N]: collective and the relative shaft velocity
+        ``-wind_z`` (station held: the hull's own velocity is zero)."""
+        r = self.analysis.rotors
+        col = delta.reshape(self.analysis.n, 3, -1)[:, 0]
+        return r.T_theta0[:, None] * col - r.T_w[:, None] * wind_z[None, :]
+
+    def _axis_disturbance(self, axis: int, speed: float) -> NDArray:
+        d = np.zeros(9)
+        d[axis] = speed
+        d[6 + axis] = 0.5 * self.analysis.vehicle.rho * self.drag_area[axis] * speed * abs(speed)
+        return d
+
+    @cached_property
+    def gust_hold(self) -> dict:
+        """The steady gust each axis holds (position and heading held by the integrators).
+
+        Per axis and sense the smallest speed at which a rotor control reaches its
+        deflection limit or a rotor's thrust the installed-power limit; each steady
+        quantity is ``a V + b V |V|`` (wind through the rotors, hull drag).
+        """
+        a_v = self.analysis
+        n = a_v.n
+        t_lim = np.asarray(a_v.batch.thrust_limit)[:n, 0] - a_v.rotors.thrust
+        rot_lim = self.inputs.rotor_limits
+        labels = [f"{nm} deflection" for nm in a_v.input_names] + [
+            f"{r} thrust (installed power)" for r in a_v.vehicle.rotor_names
+        ]
+        out = {}
+        for k, axis in enumerate(AXES):
+            d = np.zeros((9, 2))
+            d[k, 0] = 1.0  # unit wind velocity
+            d[6 + k, 1] = 0.5 * a_v.vehicle.rho * self.drag_area[k]  # per V |V|
+            _, _, delta = self._steady(d)
+            wz = np.array([1.0, 0.0]) if k == 2 else np.zeros(2)
+            thrust = self._thrust_change(delta, wz)
+            lin = np.concatenate([delta[:, 0], thrust[:, 0]])
+            quad = np.concatenate([delta[:, 1], thrust[:, 1]])
+            up = np.concatenate([rot_lim, t_lim])
+            low = np.concatenate([-rot_lim, np.full(n, -np.inf)])
+            senses = {}
+            for sense, sign in (("positive", 1.0), ("negative", -1.0)):
+                v, i = first_limit(sign * lin, sign * quad, up, low)
+                senses[sense] = {"speed": finite_or_none(v),
+                                 "limited_by": labels[i] if i >= 0 else None}  # fmt: skip
+            worst = min(senses.values(), key=lambda e: np.inf if e["speed"] is None else e["speed"])
+            out[axis] = {"speed": worst["speed"], "limited_by": worst["limited_by"], **senses}
+        return out
+
+    def steady_gust(self, axis: int, speed: float) -> dict:
+        """Steady state in a gust ``speed`` along ``axis``: inputs, rotor deflections, thrust
+        and attitude, with the largest fraction of a limit used."""
+        a_v = self.analysis
+        n = a_v.n
+        d = self._axis_disturbance(axis, speed)[:, None]
+        z, u, delta = self._steady(d)
+        thrust = self._thrust_change(delta, np.array([speed if axis == 2 else 0.0]))[:, 0]
+        t_lim = np.asarray(a_v.batch.thrust_limit)[:n, 0] - a_v.rotors.thrust
+        frac_d = np.abs(delta[:, 0]) / self.inputs.rotor_limits
+        with np.errstate(divide="ignore", invalid="ignore"):
+            frac_t = np.where(t_lim > 0, np.maximum(thrust, 0.0) / t_lim,
+                              np.where(thrust > 0, np.inf, 0.0))  # fmt: skip
+        return {
+            "speed": float(speed),
+            "inputs": dict(zip(self.inputs.names, u[:, 0].tolist(), strict=True)),
+            "deflections": dict(zip(a_v.input_names, delta[:, 0].tolist(), strict=True)),
+            "thrust_change": dict(zip(a_v.vehicle.rotor_names, thrust.tolist(), strict=True)),
+            "phi": float(z[DESIGN_STATES.index("phi"), 0]),
+            "theta": float(z[DESIGN_STATES.index("theta"), 0]),
+            "largest_limit_fraction": finite_or_none(float(max(frac_d.max(), frac_t.max()))),
+        }
+
+    def _cb_velocity(self) -> NDArray[np.float64]:
+        """(3, n_z): the CB's velocity ``v_DC - T omega + omega x r_B`` from the state."""
+        a_v = self.analysis
+        transform = np.asarray(a_v.props.dc_transform).reshape(-1, 3, 3)[0]
+        r_b = np.asarray(a_v.batch.block.v3("r_B"))
+        r_b = r_b.reshape(3, -1)[:, 0]
+        out = np.zeros((3, self.A.shape[0]))
+        out[:, :3] = np.eye(3)
+        out[:, 3:6] = -transform - cross_matrix(r_b)
+        return out
+
+    def gust_response(self, axis: int, speed: float | None = None) -> dict:
+        """The closed loop in a 1-cosine build-up of a gust along ``axis`` (linear model).
+
+        ``V(t) = V/2 (1 - cos(pi t / t_rise))`` up to ``t_rise``, then ``V``; the wind
+        acceleration input is ``V'``, the hull force ``0.5 rho C_D S V_r |V_r|`` with
+        ``V_r`` the air's velocity relative to the CB. Peaks over ``spec.duration``.
+        """
+        sp = self.spec
+        v0 = sp.gust_speed if speed is None else speed
+        lam = np.abs(self.poles)
+        dt = float(min(0.5, 0.2 / max(float(lam.max()), 1e-9), sp.rise_time / 20.0))
+        t = np.arange(0.0, sp.duration + 0.5 * dt, dt)
+        ramp = np.clip(t / sp.rise_time, 0.0, 1.0)
+        v = 0.5 * v0 * (1.0 - np.cos(np.pi * ramp))
+        vdot = np.where(t < sp.rise_time, 0.5 * v0 * np.pi / sp.rise_time
+                        * np.sin(np.pi * ramp), 0.0)  # fmt: skip
+        d = np.zeros((t.size, 9))
+        d[:, axis] = v
+        d[:, 3 + axis] = vdot
+        half_rho_cds = 0.5 * self.analysis.vehicle.rho * self.drag_area
+        cb = self._cb_velocity()
+
+        def drag(z, i):  # hull drag on the air's velocity relative to the CB
+            rel = d[i, :3] + 0.5 * (d[i + 1, :3] - d[i, :3]) - cb @ z
+            out = np.zeros(9)
+            out[6:] = half_rho_cds * rel * np.abs(rel)
+            return out
+
+        z = simulate(self.A_cl, self.E, d, dt, drag)
+        u = -(z @ self.K.T)
+        delta = u @ self.inputs.weights.T
+        a_v = self.analysis
+        n = a_v.n
+        wz = v if axis == 2 else np.zeros_like(v)
+        thrust = self._thrust_change(delta.T, wz).T
+        t_lim = np.asarray(a_v.batch.thrust_limit)[:n, 0] - a_v.rotors.thrust
+        frac = np.abs(delta) / self.inputs.rotor_limits
+        with np.errstate(divide="ignore", invalid="ignore"):
+            frac_t = np.where(t_lim > 0, np.maximum(thrust, 0.0) / t_lim,
+                              np.where(thrust > 0, np.inf, 0.0))  # fmt: skip
+        peak = {s: float(np.max(np.abs(z[:, DESIGN_STATES.index(s)])))
+                for s in ("x", "y", "h", "phi", "theta", "psi")}  # fmt: skip
+        return {
+            "model": "linear closed loop, hull drag quadratic in the air's velocity relative "
+            "to the CB (not the nonlinear simulation)",
+            "axis": AXES[axis],
+            "speed": float(v0),
+            "rise_time": sp.rise_time,
+            "duration": sp.duration,
+            "time_step": dt,
+            "peak": peak,
+            "peak_deflection": float(np.max(np.abs(delta))),
+            "peak_limit_fraction": finite_or_none(float(max(frac.max(), frac_t.max()))),
+            "rms_deflection": float(np.sqrt(np.mean(delta**2))),
+            "saturated_fraction": float(np.mean(np.any(frac > 1.0, axis=1)
+                                                | np.any(frac_t > 1.0, axis=1))),
+            "within_limits": bool(frac.max() <= 1.0 and frac_t.max() <= 1.0),
+        }  # fmt: skip
+
+    def coupling(self) -> dict[str, float]:
+        """Per input, the share of its initial acceleration off its main axis [-].
+
+        ``1 - max_k a_k^2 / sum_k a_k^2`` of the six accelerations about the DC per unit
+        input, the angular ones times half the hull length (tangential acceleration at
+        the hull's ends): 0 for an input that moves one axis only.
+        """
+        b6 = self.model.B[:6] @ self.inputs.weights
+        scale = np.array([1, 1, 1] + [0.5 * self.analysis.vehicle.hull.length] * 3)[:, None]
+        a = (b6 * scale) ** 2
+        tot = a.sum(axis=0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            share = np.where(tot > 0, 1.0 - a.max(axis=0) / tot, 0.0)
+        return dict(zip(self.inputs.names, share.tolist(), strict=True))
+
+    def to_control(self, closed: bool = False):
+        """The augmented model as a python-control ``StateSpace`` with signal names.
+
+        Inputs: the design's inputs then :data:`DISTURBANCES` (open loop), or the
+        disturbances alone (``closed=True``, ``u = -K z`` closed); outputs: the states.
+        """
+        import control
+
+        n = self.A.shape[0]
+        if closed:
+            a, b, ins = self.A_cl, self.E, list(DISTURBANCES)
+        else:
+            a, b = self.A, np.hstack([self.B, self.E])
+            ins = list(self.inputs.names) + list(DISTURBANCES)
+        tag = "closed" if closed else "open"
+        name = f"{self.analysis.model_name('coupled', self.spec.model)}_station_keeping_{tag}"
+        return control.ss(a, b, np.eye(n), np.zeros((n, b.shape[1])), states=list(STATES),
+                          inputs=ins, outputs=list(STATES), name=name)  # fmt: skip
+
+    def margins_dict(self) -> list[dict]:
+        """JSON-ready margins per input (gain factors [-] and dB, phase [deg])."""
+        out = []
+        for name, m in zip(self.inputs.names, self.margins, strict=True):
+            out.append({
+                "input": name,
+                "gain_margin_lower": m.gain_margin_lower,
+                "gain_margin_lower_db": finite_or_none(20 * np.log10(m.gain_margin_lower))
+                if m.gain_margin_lower > 0 else None,
+                "gain_margin_upper": finite_or_none(m.gain_margin_upper),
+                "phase_margin_deg": finite_or_none(np.degrees(m.phase_margin)),
+                "crossover_frequency": finite_or_none(m.crossover_frequency),
+                "phase_crossovers": m.phase_crossovers.tolist(),
+            })  # fmt: skip
+        return out
+
+    def to_dict(self, responses: bool = True) -> dict:
+        """The JSON output of ``hoverlta control --format json`` (SI, rad)."""
+        a = self.analysis
+        sp = self.spec
+        gust_k = 1  # the paper's lateral gust
+        out = {
+            "vehicle": a.vehicle.name,
+            "payload_mass": a.vehicle.payload_mass,
+            "units": "SI; angles and controls in radians",
+            "model": sp.model,
+            "input_set": sp.inputs if isinstance(sp.inputs, str) else list(sp.inputs),
+            "states": list(STATES),
+            "inputs": list(self.inputs.names),
+            "disturbances": list(DISTURBANCES),
+            "input_weights": {
+                "rotor_inputs": a.input_names,
+                "W": self.inputs.weights.tolist(),
+            },  # fmt: skip
+            "input_limits": dict(
+                zip(self.inputs.names, self.inputs.limits.tolist(), strict=True)
+            ),  # fmt: skip
+            "rotor_limits": dict(
+                zip(a.input_names, self.inputs.rotor_limits.tolist(), strict=True)
+            ),  # fmt: skip
+            "notes": list(self.inputs.notes),
+            "A": self.A.tolist(),
+            "B": self.B.tolist(),
+            "E": self.E.tolist(),
+            "Q": np.diag(self.Q).tolist(),
+            "R": np.diag(self.R).tolist(),
+            "K": self.K.tolist(),
+            "closed_loop_poles": [[float(p.real), float(p.imag)] for p in self.poles],
+            "modes": self.modes(),
+            "margins": self.margins_dict(),
+            "coupling": self.coupling(),
+            "hull_drag": {"drag_area": self.drag_area.tolist(), "note": self.drag_note},
+            "gust_hold": self.gust_hold,
+            "gust_check": self.steady_gust(gust_k, sp.gust_speed),
+            "turbulence": None,
+            "undefined": {
+                "turbulence": "needs the nonlinear simulation with Dryden turbulence (issue 14), "
+                "not in this build"
+            },
+        }
+        if responses:
+            out["gust_response"] = [self.gust_response(k) for k in range(3)]
+        return out
+
+
+def design_station_keeping(
+    analysis: HoverAnalysis,
+    spec: ControlSpec = DEFAULTS,
+    calibration_vehicle: Vehicle | None = None,
+) -> StationKeepingDesign:
+    """Design the station-keeping LQR with integral action for one vehicle.
+
+    Parameters
+    ----------
+    analysis : HoverAnalysis
+    spec : ControlSpec
+    calibration_vehicle : Vehicle, optional
+        The vehicle at the payload the drag calibration refers to (default: the
+        analysed one; the CLI passes the file's, full payload).
+
+    Returns
+    -------
+    StationKeepingDesign
+
+    Raises
+    ------
+    ControlDesignError
+        A mode no input can move (e.g. position at zero rotor thrust).
+    """
+    inputs = control_inputs(analysis, spec)
+    model = design_model(analysis, spec.model)
+    b = model.B @ inputs.weights
+    c = np.zeros((len(INTEGRATED), len(DESIGN_STATES)))
+    for i, s in enumerate(INTEGRATED):
+        c[i, DESIGN_STATES.index(s)] = 1.0
+    aa, ba = integral_augment(model.A, b, c)
+    ea = np.vstack([model.E, np.zeros((len(INTEGRATED), model.E.shape[1]))])
+    bad = stabilizability(aa, ba)
+    if bad:
+        names = []
+        for _, w in bad:
+            for i in np.flatnonzero(w > 0.3 * w.max()):
+                if STATES[i] not in names:
+                    names.append(STATES[i])
+        hint = ""
+        if float(np.sum(analysis.rotors.thrust)) <= 0.0:
+            hint = " (the rotors carry no thrust at this payload, so cyclic gives no force)"
+        raise ControlDesignError(
+            f"{analysis.vehicle.name}: no input of {spec.inputs!r} can stabilise "
+            f"{', '.join(names)}{hint}"
+        )
+    q, r = _bryson(spec, inputs)
+    k, _ = lqr(aa, ba, q, r)
+    cal, area, note = hull_drag(analysis, spec, calibration_vehicle)
+    return StationKeepingDesign(
+        analysis=analysis, spec=spec, inputs=inputs, model=model, A=aa, B=ba, E=ea, Q=q,
+        R=r, K=k, drag_area=area, drag_note=note, calibration=cal,
+    )  # fmt: skip
+
+
+def compare_input_sets(
+    analysis: HoverAnalysis,
+    spec: ControlSpec = DEFAULTS,
+    calibration_vehicle: Vehicle | None = None,
+    sets: tuple[str, ...] = INPUT_SETS,
+) -> list[dict]:
+    """The same requirements over several input sets, side by side.
+
+    Per set: the number of inputs, the lateral gust held, the control used and the
+    errors in the checked lateral gust (linear closed loop), the mean coupling share of
+    its inputs and the smallest phase margin; or why no design exists.
+    """
+    rows = []
+    for name in sets:
+        try:
+            d = design_station_keeping(analysis, spec.with_inputs(name), calibration_vehicle)
+        except ControlDesignError as exc:
+            rows.append({"inputs": name, "design": None, "reason": str(exc)})
+            continue
+        resp = d.gust_response(1)
+        pm = [m.phase_margin for m in d.margins if np.isfinite(m.phase_margin)]
+        coupling = d.coupling()
+        rows.append({
+            "inputs": name,
+            "n_inputs": len(d.inputs.names),
+            "lateral_gust_hold": d.gust_hold["y"]["speed"],
+            "limited_by": d.gust_hold["y"]["limited_by"],
+            "peak_limit_fraction": resp["peak_limit_fraction"],
+            "rms_deflection": resp["rms_deflection"],
+            "peak": resp["peak"],
+            "mean_coupling": float(np.mean(list(coupling.values()))),
+            "min_phase_margin_deg": float(np.degrees(min(pm))) if pm else None,
+            "slowest_pole": float(np.max(d.poles.real)),
+            "notes": list(d.inputs.notes),
+        })  # fmt: skip
+    return rows

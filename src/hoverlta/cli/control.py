@@ -1,0 +1,211 @@
+"""``hoverlta control``: station-keeping LQR, closed-loop modes, margins and gust hold."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+from rich.markup import escape
+from rich.table import Table
+
+from hoverlta.cli.common import (
+    FormatOpt,
+    OutputFormat,
+    PayloadOpt,
+    UnitsOpt,
+    VehicleArg,
+    console,
+    fmt,
+    load_checked,
+    print_json,
+    print_warnings,
+    run_guarded,
+)
+
+
+def _table(title: str, *columns: str) -> Table:
+    t = Table(title=escape(title), title_justify="left", show_edge=False, pad_edge=False)
+    for i, c in enumerate(columns):
+        t.add_column(escape(c), justify="left" if i == 0 else "right")
+    return t
+
+
+def _control(vehicle, payload, spec_path, inputs, model, output, units) -> None:
+    import math
+
+    from hoverlta.analysis.control import (
+        AXES,
+        STATES,
+        compare_input_sets,
+        design_station_keeping,
+    )
+    from hoverlta.analysis.hover import analyze
+    from hoverlta.core.control_design import ControlDesignError
+    from hoverlta.model.control_spec import DEFAULTS, INPUT_SETS, load_control_spec
+    from hoverlta.model.display import to_display
+    from hoverlta.model.errors import problem
+
+    spec = DEFAULTS if spec_path is None else load_control_spec(spec_path)
+    if inputs is not None:
+        if inputs not in INPUT_SETS:
+            raise problem("--inputs", f"must be one of {', '.join(INPUT_SETS)}")
+        spec = spec.with_inputs(inputs)
+    if model is not None:
+        if model not in ("coupled", "paper"):
+            raise problem("--model", "must be 'coupled' or 'paper'")
+        from dataclasses import replace
+
+        spec = replace(spec, model=model)
+    v = load_checked(vehicle, payload)
+    full = load_checked(vehicle, None) if payload is not None else v
+    a = analyze(v)
+    try:
+        design = design_station_keeping(a, spec, full)
+    except ControlDesignError as exc:
+        raise ValueError(str(exc)) from None
+    comparison = compare_input_sets(a, spec, full)
+    if output is OutputFormat.json:
+        data = design.to_dict()
+        data["comparison"] = comparison
+        print_json(data)
+        print_warnings(a.warnings())
+        return
+    system = units.value if units is not None else v.display_units
+    su = "knot" if system == "us" else "m/s"
+
+    def speed(x):
+        if x is None:
+            return "-"
+        return fmt(x / (1852.0 / 3600.0) if system == "us" else x, 4)
+
+    def length(x):
+        return to_display(x, "length", system)
+
+    out = console()
+    lu = length(1.0)[1]
+    out.print(
+        f"[bold]{escape(v.name)}[/]: station keeping, LQR with integral action on position "
+        f"and heading ({escape(spec.model)} model, inputs {escape(str(spec.inputs))})"
+    )
+    for note in design.inputs.notes:
+        out.print(f"note: {escape(note)}")
+    out.print(f"hull drag: {escape(design.drag_note)}")
+    t = _table("Closed-loop modes", "eigenvalue [1/s]", "frequency [rad/s]", "damping",
+               "period [s]", "dominant state")  # fmt: skip
+    for m in design.modes():
+        re_, im = m["eigenvalue"]
+        ev = f"{re_:.4g}" + (f" ± {im:.4g}j" if im > 0 else "")
+        t.add_row(ev, fmt(m["natural_frequency"], 4), fmt(m["damping_ratio"], 3),
+                  fmt(m["period"], 4), m["dominant_state"])  # fmt: skip
+    out.print(t)
+    t = _table(
+        "Loop margins (each input's loop broken, the others closed)",
+        "input",
+        "gain reduction",
+        "gain increase",
+        "phase margin [deg]",
+        "crossover [rad/s]",
+    )
+    for m in design.margins_dict():
+        low = m["gain_margin_lower"]
+        t.add_row(escape(m["input"]),
+                  "any" if low == 0 else f"{fmt(low, 3)} ({fmt(m['gain_margin_lower_db'], 3)} dB)",
+                  "inf" if m["gain_margin_upper"] is None else fmt(m["gain_margin_upper"], 3),
+                  fmt(m["phase_margin_deg"], 3), fmt(m["crossover_frequency"], 3))  # fmt: skip
+    out.print(t)
+    ins = list(design.inputs.names)
+    t = _table("Gains K (u = -K z) [rad per SI unit of the state]", "state", *ins)
+    for i, s in enumerate(STATES):
+        t.add_row(s, *[fmt(float(design.K[j, i]), 3) for j in range(len(ins))])
+    out.print(t)
+    t = _table(f"Steady gust held within the limits [{su}]", "axis", "held", "limited by",
+               "+ sense", "- sense")  # fmt: skip
+    names = {"x": "x (north, along the hull)", "y": "y (east, lateral)", "z": "z (down)"}
+    for ax in AXES:
+        g = design.gust_hold[ax]
+        t.add_row(names[ax], speed(g["speed"]), escape(str(g["limited_by"])),
+                  speed(g["positive"]["speed"]), speed(g["negative"]["speed"]))  # fmt: skip
+    out.print(t)
+    sg = design.steady_gust(1, spec.gust_speed)
+    out.print(
+        f"steady lateral gust {speed(spec.gust_speed)} {su}: largest share of a limit "
+        f"{fmt(sg['largest_limit_fraction'], 3)}, roll {fmt(math.degrees(sg['phi']), 3)} deg"
+    )
+    t = _table(
+        f"Gust build-up (1-cosine over {fmt(spec.rise_time, 3)} s to "
+        f"{speed(spec.gust_speed)} {su}), linear closed loop",
+        "axis",
+        f"peak x [{lu}]",
+        f"peak y [{lu}]",
+        f"peak h [{lu}]",
+        "peak roll [deg]",
+        "peak pitch [deg]",
+        "peak heading [deg]",
+        "share of limit",
+        "time beyond",
+    )
+    for k in range(3):
+        r = design.gust_response(k)
+        p = r["peak"]
+        t.add_row(
+            names[AXES[k]],
+            *[fmt(length(p[s])[0], 3) for s in ("x", "y", "h")],
+            *[fmt(math.degrees(p[s]), 3) for s in ("phi", "theta", "psi")],
+            fmt(r["peak_limit_fraction"], 3),
+            f"{100 * r['saturated_fraction']:.0f} %",
+        )
+    out.print(t)
+    t = _table(
+        f"Input sets side by side (lateral gust {speed(spec.gust_speed)} {su})",
+        "inputs",
+        "n",
+        f"gust held [{su}]",
+        "coupling",
+        "peak share of limit",
+        "rms deflection [deg]",
+        f"peak y [{lu}]",
+        "peak roll [deg]",
+        "min PM [deg]",
+    )
+    for row in comparison:
+        if row.get("design", True) is None:
+            t.add_row(escape(row["inputs"]), "-", "-", "-", "-", "-", "-", "-", "-")
+            continue
+        t.add_row(
+            escape(row["inputs"]),
+            str(row["n_inputs"]),
+            speed(row["lateral_gust_hold"]),
+            fmt(row["mean_coupling"], 2),
+            fmt(row["peak_limit_fraction"], 3),
+            fmt(math.degrees(row["rms_deflection"]), 3),
+            fmt(length(row["peak"]["y"])[0], 3),
+            fmt(math.degrees(row["peak"]["phi"]), 3),
+            fmt(row["min_phase_margin_deg"], 3),
+        )
+    out.print(t)
+    for row in comparison:
+        if row.get("design", True) is None:
+            out.print(f"{escape(row['inputs'])}: {escape(row['reason'])}")
+    out.print("turbulence: needs the nonlinear simulation (issue 14), not in this build")
+    print_warnings(a.warnings())
+
+
+def control_cmd(
+    vehicle: VehicleArg,
+    spec: Annotated[
+        str | None,
+        typer.Option("--spec", help="Control specification (TOML: limits, weights, inputs)."),
+    ] = None,
+    inputs: Annotated[
+        str | None,
+        typer.Option("--inputs", help="dc_mixings, table2_mixings or rotors (overrides --spec)."),
+    ] = None,
+    model: Annotated[
+        str | None, typer.Option("--model", help="coupled (default) or paper (Eqs. 8-9).")
+    ] = None,
+    payload: PayloadOpt = None,
+    output: FormatOpt = OutputFormat.table,
+    units: UnitsOpt = None,
+) -> None:
+    """Station keeping: LQR with integral action, closed-loop modes, margins, gust hold."""
+    run_guarded(_control, vehicle, payload, spec, inputs, model, output, units)
