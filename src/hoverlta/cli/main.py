@@ -6,6 +6,7 @@ import typer
 
 from hoverlta.cli import analyze as analyze_cmd
 from hoverlta.cli import check as check_cmd
+from hoverlta.cli import control as control_cmd
 from hoverlta.cli import draw as draw_cmd
 from hoverlta.cli import help as help_cls
 from hoverlta.cli import mass as mass_cmd
@@ -37,6 +38,7 @@ for _name, _function in (
     ("response", response_cmd.response_cmd),
     ("steady", steady_cmd.steady_cmd),
     ("mix", mix_cmd.mix_cmd),
+    ("control", control_cmd.control_cmd),
     ("rotor", rotor_cmd.rotor),
     ("rotor-curve", rotor_cmd.rotor_curve),
     ("sweep", sweep_cmd.sweep),
