@@ -340,6 +340,9 @@ def test_si_and_us_files_give_the_same_results():
         for key, value in us[section].items():
             if key == "residual_coupling":
                 continue
+            if isinstance(value, str):  # added_mass.method
+                assert si[section][key] == value, key
+                continue
             assert si[section][key] == pytest.approx(value, rel=1e-12, abs=1e-12), key
 
 

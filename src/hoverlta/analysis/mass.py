@@ -33,6 +33,7 @@ def vehicle_mass_properties(vehicle: Vehicle, am: AddedMasses | None = None) -> 
         tail_added_inertia=am.tail_rotational,
         g=vehicle.g,
         dc_convention=vehicle.dc_convention,
+        r_A=am.hull_centre(vehicle.r_B),
     )
 
 
@@ -133,7 +134,8 @@ class MassResult:
         """The 6x6 rigid plus added mass matrix about the CG [kg, kg m, kg m^2]."""
         v, a = self.vehicle, self.added
         return mass_matrix(
-            mass=v.mass, I_xx=v.I_xx, I_yy=v.I_yy, I_zz=v.I_zz, I_xz=v.I_xz, r_B=v.r_B,
+            mass=v.mass, I_xx=v.I_xx, I_yy=v.I_yy, I_zz=v.I_zz, I_xz=v.I_xz,
+            r_B=a.hull_centre(v.r_B),
             hull_added_mass=a.hull_translational, hull_added_inertia=a.hull_rotational,
             r_T=v.r_T, tail_added_mass=a.tail_translational,
             tail_added_inertia=a.tail_rotational,
@@ -195,13 +197,12 @@ class MassResult:
             ],
             "added_mass": [
                 Row("fineness_ratio", "Hull fineness ratio L / D", v.hull.fineness_ratio),
-                Row("k1", "Lamb k1 (axial)", a.k1),
-                Row("k2", "Lamb k2 (transverse)", a.k2),
-                Row("k_prime", "Lamb k' (rotation)", a.k_prime),
+                *self._hull_rows(),
                 _added("M_Ax", "Hull added mass M_Ax", a.M_Ax, "mass"),
                 _added("M_Ay", "Hull added mass M_Ay", a.M_Ay, "mass"),
                 _added("M_Az", "Hull added mass M_Az", a.M_Az, "mass"),
-                _added("I_A", "Hull added inertia I_A (pitch, yaw)", a.I_A, "inertia"),
+                _added("I_A", "Hull added inertia I_A (pitch, yaw)" + " about X_A"
+                       * (a.method == "panel"), a.I_A, "inertia"),  # fmt: skip
                 _added("M_AT", "Tail added mass M_AT (y, z)", a.M_AT, "mass"),
                 _added("I_T_roll", "Tail added inertia, roll", a.I_T[0], "inertia"),
                 _added("I_T_pitch", "Tail added inertia, pitch", a.I_T[1], "inertia"),
@@ -287,11 +288,28 @@ class MassResult:
             ],
         }
 
+    def _hull_rows(self) -> list[Row]:
+        """The hull's coefficients (Lamb's, or the panel method's with its centre)."""
+        a = self.added
+        if a.method != "panel":
+            return [Row("k1", "Lamb k1 (axial)", a.k1),
+                    Row("k2", "Lamb k2 (transverse)", a.k2),
+                    Row("k_prime", "Lamb k' (rotation)", a.k_prime)]  # fmt: skip
+        return [
+            Row("k1", "k1 = M_Ax / rho V (panel method)", a.k1),
+            Row("k2", "k2 = M_Ay / rho V (panel method)", a.k2),
+            Row("k_prime", "k' about the centroid (panel method)", a.k_prime),
+            Row("profile_volume", "Volume of the profile", a.profile_volume, "volume",
+                note="the added masses are scaled to the file's volume"),
+            Row("X_A", "X_A: hull lateral added-mass centre aft of CB", a.X_A, "length"),
+        ]  # fmt: skip
+
     def to_dict(self) -> dict:
         """JSON-ready dict: SI values, keys naming quantities, plus given values."""
         out: dict = {"vehicle": self.vehicle.name, "units": "SI"}
         for name, rows in self.sections().items():
             out[name] = rows_to_dict(rows)
+        out["added_mass"]["method"] = self.added.method
         out["given"] = {
             r.key: r.given for rows in self.sections().values() for r in rows if r.given is not None
         }

@@ -20,12 +20,18 @@ from hoverlta.cli.common import (
 
 TITLES = {
     "totals": "Mass and buoyancy",
-    "added_mass": "Added masses (hull: Lamb's spheroid coefficients; given values override)",
     "primed": "Masses and inertias with added mass, about the CG",
     "dynamic_center": "Dynamic centers (Eqs. 4-6) and inertias about them",
     "springs": "Attitude springs and undamped frequencies",
     "instant_centers": "Instant centers of the oscillatory modes",
 }
+
+
+def added_mass_title(method: str) -> str:
+    """The added-mass table's title, naming the hull's method (``AddedMasses.method``)."""
+    from hoverlta.analysis.added_mass import HULL_METHODS
+
+    return f"Added masses (hull: {HULL_METHODS[method]}; given values override)"
 
 
 def _mass(vehicle: str, payload: str | None, output: OutputFormat, units) -> None:
@@ -39,9 +45,10 @@ def _mass(vehicle: str, payload: str | None, output: OutputFormat, units) -> Non
         system = units.value if units is not None else v.display_units
         out = console()
         out.print(f"[bold]{escape(v.name)}[/]: {escape(v.description)}")
+        titles = TITLES | {"added_mass": added_mass_title(result.added.method)}
         for key, rows in result.sections().items():
             out.print()
-            out.print(rows_table(TITLES[key], rows, system, show_given=(key == "added_mass")))
+            out.print(rows_table(titles[key], rows, system, show_given=(key == "added_mass")))
     print_warnings(result.warnings())
 
 

@@ -140,7 +140,9 @@ def mass_matrix(
     I_xx, I_yy, I_zz, I_xz : array_like
         Rigid-body inertias about the CG [kg m^2].
     r_B, r_T : array_like, shape (..., 3)
-        CB and tail added-mass centre from the CG, body axes [m].
+        Centres of the hull's and the tail's added masses from the CG, body axes [m]:
+        the CB, or the hull's lateral added-mass centre ``r_A`` where that is
+        elsewhere (:attr:`hoverlta.core.vehicle_arrays.VehicleArrays.hull_added_mass_centre`).
     hull_added_mass, tail_added_mass : array_like, shape (..., 3)
         Added masses along x, y, z [kg].
     hull_added_inertia, tail_added_inertia : array_like, shape (..., 3)

@@ -212,6 +212,7 @@ def mass_properties(
     tail_added_inertia: ArrayLike,
     g: float = G0,
     dc_convention: str = "consistent",
+    r_A: ArrayLike | None = None,
 ) -> MassProperties:
     """Mass properties about the CG and the dynamic centers (paper Eqs. 3-6).
 
@@ -228,9 +229,9 @@ def mass_properties(
     r_B : array_like, shape (..., 3)
         Centre of buoyancy (hull centre) from the CG, body axes, ``y = 0`` [m].
     hull_added_mass : array_like, shape (..., 3)
-        ``M_Ax, M_Ay, M_Az`` [kg], acting at ``r_B``.
+        ``M_Ax, M_Ay, M_Az`` [kg], acting at ``r_A``.
     hull_added_inertia : array_like, shape (..., 3)
-        Hull added inertia about its centre in roll, pitch, yaw [kg m^2].
+        Hull added inertia about ``r_A`` in roll, pitch, yaw [kg m^2].
     r_T : array_like, shape (..., 3)
         Centre of the tail's added mass, body axes, ``y = 0`` [m].
     tail_added_mass : array_like, shape (..., 3)
@@ -242,6 +243,10 @@ def mass_properties(
     dc_convention : {"consistent", "paper"}
         ``"consistent"`` places the DC with the loaded vehicle (default);
         ``"paper"`` with the empty vehicle (the paper's apparent convention).
+    r_A : array_like, shape (..., 3), optional
+        Centre of the hull's added mass from the CG, on the hull axis, ``y = 0`` [m]:
+        the lateral added-mass centre of a hull that is not fore-aft symmetric
+        (:mod:`hoverlta.core.hull_panel`); default ``r_B`` (a spheroid's centre).
 
     Returns
     -------
@@ -250,14 +255,15 @@ def mass_properties(
     Raises
     ------
     ValueError
-        An unknown convention, or a CB or tail centre off the plane of symmetry.
+        An unknown convention, or a CB, hull or tail centre off the plane of symmetry.
     """
     if dc_convention not in DC_CONVENTIONS:
         raise ValueError(f"dc_convention must be one of {DC_CONVENTIONS}, not {dc_convention!r}")
     xb, yb, zb = _components("r_B", r_B)
     xt, yt, zt = _components("r_T", r_T)
-    if np.any(yb != 0.0) or np.any(yt != 0.0):
-        raise ValueError("r_B and r_T must lie in the plane of symmetry (y = 0)")
+    xa, ya, za = (xb, yb, zb) if r_A is None else _components("r_A", r_A)
+    if np.any(yb != 0.0) or np.any(yt != 0.0) or np.any(ya != 0.0):
+        raise ValueError("r_B, r_A and r_T must lie in the plane of symmetry (y = 0)")
     hm = _components("hull_added_mass", hull_added_mass)
     hj = _components("hull_added_inertia", hull_added_inertia)
     tm = _components("tail_added_mass", tail_added_mass)
@@ -267,22 +273,22 @@ def mass_properties(
     add = (hm[0] + tm[0], hm[1] + tm[1], hm[2] + tm[2])
     Mx, My, Mz = M + add[0], M + add[1], M + add[2]
     # translation-rotation couplings of the mass matrix about the CG
-    C_uq = hm[0] * zb + tm[0] * zt
-    C_vp = -(hm[1] * zb + tm[1] * zt)
-    C_vr = hm[1] * xb + tm[1] * xt
-    C_wq = -(hm[2] * xb + tm[2] * xt)
-    Jp = np.asarray(I_xx, dtype=float) + hj[0] + hm[1] * zb * zb + tj[0] + tm[1] * zt * zt
+    C_uq = hm[0] * za + tm[0] * zt
+    C_vp = -(hm[1] * za + tm[1] * zt)
+    C_vr = hm[1] * xa + tm[1] * xt
+    C_wq = -(hm[2] * xa + tm[2] * xt)
+    Jp = np.asarray(I_xx, dtype=float) + hj[0] + hm[1] * za * za + tj[0] + tm[1] * zt * zt
     Jq = (
         np.asarray(I_yy, dtype=float)
         + hj[1]
-        + hm[0] * zb * zb
-        + hm[2] * xb * xb
+        + hm[0] * za * za
+        + hm[2] * xa * xa
         + tj[1]
         + tm[0] * zt * zt
         + tm[2] * xt * xt
     )
-    Jr = np.asarray(I_zz, dtype=float) + hj[2] + hm[1] * xb * xb + tj[2] + tm[1] * xt * xt
-    Jpr = np.asarray(I_xz, dtype=float) + hm[1] * xb * zb + tm[1] * xt * zt  # I'_xz
+    Jr = np.asarray(I_zz, dtype=float) + hj[2] + hm[1] * xa * xa + tj[2] + tm[1] * xt * xt
+    Jpr = np.asarray(I_xz, dtype=float) + hm[1] * xa * za + tm[1] * xt * zt  # I'_xz
     if dc_convention == "paper":
         Me = np.asarray(empty_mass, dtype=float)
         Px, Py, Pz = Me + add[0], Me + add[1], Me + add[2]

@@ -52,7 +52,10 @@ class VehicleArrays:
     model (``"annular"``, ``"uniform"``) and DC convention (``"consistent"``,
     ``"paper"``) per batch; a tabulated twist has its stations ``twist_table_x``
     ``(m,)`` [-] shared and the twist ``twist_table`` ``(N, n, m)`` [rad].
-    ``g`` is gravity [m/s^2].
+    ``g`` is gravity [m/s^2]. ``r_A`` ``(N, 3)`` [m] is the centre of the hull's
+    added mass where it is not the CB (a hull that is not fore-aft symmetric:
+    its lateral added-mass centre on the hull axis, :mod:`hoverlta.core.hull_panel`);
+    ``None`` puts it at ``r_B``. Use :attr:`hull_added_mass_centre`.
     """
 
     mass: NDArray
@@ -90,6 +93,13 @@ class VehicleArrays:
     rotor_model: str = "annular"
     dc_convention: str = "consistent"
     g: float = 9.80665
+    r_A: NDArray | None = None
+
+    @property
+    def hull_added_mass_centre(self) -> NDArray:
+        """Where the hull's added mass acts, from the CG [m], ``(N, 3)``: ``r_A``, or the CB
+        ``r_B`` when it is not given (a fore-aft symmetric hull)."""
+        return self.r_B if self.r_A is None else self.r_A
 
     @property
     def size(self) -> int:

@@ -86,10 +86,12 @@ def _cross_checks(f: VehicleFile, v: Vehicle, source: str | None) -> None:
                         )
                     )
     am = f.added_mass
-    if f.hull.shape == "custom" and None in (am.M_Ax, am.M_Ay, am.M_Az, am.I_A):
+    no_profile = f.hull.shape == "custom" and f.hull.profile is None
+    if no_profile and None in (am.M_Ax, am.M_Ay, am.M_Az, am.I_A):
         problems.append(
-            FieldProblem("added_mass", "hull shape 'custom' needs M_Ax, M_Ay, M_Az and I_A")
-        )
+            FieldProblem("added_mass", "hull shape 'custom' without a 'profile' needs M_Ax, "
+                         "M_Ay, M_Az and I_A (with hull.profile they are computed)")
+        )  # fmt: skip
     problems += _gas_bounds(f, v)
     # the bounds that relate fields, as every sweep variant is checked (hoverlta.model.bounds)
     by_gas = f.buoyancy.buoyant_force is None
@@ -127,7 +129,7 @@ def build_vehicle(f: VehicleFile, source: str | None = None) -> Vehicle:
     ------
     VehicleError
         Cross-field problems (duplicate or overlapping rotors, mixings naming
-        unknown rotors, a custom hull without added masses).
+        unknown rotors, a custom hull with neither profile nor added masses).
     """
     m = f.mass
     empty_mass = m.empty_mass if m.empty_mass is not None else m.empty_weight / G0

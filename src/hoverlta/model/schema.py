@@ -139,6 +139,11 @@ def _check_profile(profile: list[tuple[float, float]]) -> None:
     if min(rs) < 0.0 or abs(max(rs) - 1.0) > 1e-6:
         raise ValueError("'profile' r/R must lie in [0, 1] with largest value 1 (R = "
                          "max_diameter / 2)")  # fmt: skip
+    pinched = [i for i, r in enumerate(rs[1:-1], start=1) if r == 0.0]
+    if pinched:
+        raise ValueError(f"'profile' point {pinched[0]} has r/R = 0 between the ends: the "
+                         "outline would touch the axis and cut the hull in two (only the "
+                         "nose and tail points may be on the axis)")  # fmt: skip
 
 
 class MassSection(BaseModel):
