@@ -27,7 +27,8 @@ def _fields(v: Vehicle, n: int) -> dict[str, NDArray]:
     """
     am = added_masses(v)
     out = {k: np.atleast_1d(np.asarray(getattr(v, k), dtype=float)) for k in _PER_VEHICLE}
-    for key, value in (("r_B", v.r_B), ("r_T", v.r_T), ("hull_added_mass", am.hull_translational),
+    for key, value in (("r_B", v.r_B), ("r_A", am.hull_centre(v.r_B)), ("r_T", v.r_T),
+                       ("hull_added_mass", am.hull_translational),
                        ("hull_added_inertia", am.hull_rotational),
                        ("tail_added_mass", am.tail_translational),
                        ("tail_added_inertia", am.tail_rotational)):  # fmt: skip

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 
+from hoverlta.analysis.added_mass import HULL_METHODS
 from hoverlta.analysis.hover import HoverAnalysis
 from hoverlta.analysis.mass import MassResult
 from hoverlta.analysis.requirements import Requirements
@@ -28,7 +29,6 @@ __all__ = [
 
 _MASS_TITLES = {
     "totals": "Masses and forces",
-    "added_mass": "Added masses (Lamb's coefficients beside the file's values)",
     "primed": "Masses and inertias with added mass",
     "dynamic_center": "Dynamic centers (Eqs. 4-6) and inertias about them",
     "springs": "Attitude springs and pendulum frequencies",
@@ -84,7 +84,10 @@ def mass_properties(mass: MassResult, system: str) -> str:
             if noted:
                 cells.append(f'<span class="reason">{esc(r.note)}</span>')
             body.append(cells)
-        parts.append(f"<h3>{esc(_MASS_TITLES.get(key, key.replace('_', ' ')))}</h3>")
+        title = _MASS_TITLES.get(key, key.replace("_", " "))
+        if key == "added_mass":
+            title = f"Added masses (hull: {HULL_METHODS[mass.added.method]}; file values beside)"
+        parts.append(f"<h3>{esc(title)}</h3>")
         parts.append(table(head, body))
     return "".join(parts)
 
