@@ -12,10 +12,10 @@ current tree from ``src/``. Each measurement runs in its own subprocess with
 rotor height) in chunks of 65536, after a warm-up that builds the rotor table:
 
 ``engine``
-    :func:`hoverlta.analysis.sweep.engine.evaluate_sweep` on chunks whose arrays
+    :func:`hoverlta.sweeps.engine.evaluate_sweep` on chunks whose arrays
     were built beforehand (the physics only), the median of three passes;
 ``arrays + engine``
-    :func:`~hoverlta.analysis.sweep.variants.chunk_arrays` and the engine per chunk
+    :func:`~hoverlta.sweeps.variants.chunk_arrays` and the engine per chunk
     (what a sweep does, Parquet writing aside);
 ``2 processes``
     arrays + engine with the chunks split between worker processes (fork);
@@ -54,10 +54,16 @@ import multiprocessing as mp
 import numpy as np
 import hoverlta
 assert hoverlta.__file__.startswith(sys.argv[1]), hoverlta.__file__
-from hoverlta.analysis.sweep.engine import evaluate_sweep
-from hoverlta.analysis.sweep.runner import _limit_blas
-from hoverlta.analysis.sweep.variants import chunk_arrays, parameter_values
-from hoverlta.model.sweep_spec import load_sweep
+try:  # the sweep package of this tree, or where a baseline before the layout of issue 13 had it
+    from hoverlta.sweeps.engine import evaluate_sweep
+    from hoverlta.sweeps.parse import load_sweep
+    from hoverlta.sweeps.runner import _limit_blas
+    from hoverlta.sweeps.variants import chunk_arrays, parameter_values, variant_vehicle
+except ModuleNotFoundError:
+    from hoverlta.analysis.sweep.engine import evaluate_sweep
+    from hoverlta.analysis.sweep.runner import _limit_blas
+    from hoverlta.analysis.sweep.variants import chunk_arrays, parameter_values, variant_vehicle
+    from hoverlta.model.sweep_spec import load_sweep
 
 _limit_blas()
 spec = load_sweep(sys.argv[5])
@@ -73,7 +79,6 @@ def run(b):
 run((0, 8192))  # warm-up: rotor table, caches
 if mode == "analyze":
     from hoverlta.analysis.hover import analyze
-    from hoverlta.analysis.sweep.variants import variant_vehicle
     idx = np.linspace(0, spec.size - 1, 200).astype(int)
     vehicles = [variant_vehicle(spec, int(i)) for i in idx]
     for v in vehicles[:20]:

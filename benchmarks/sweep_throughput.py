@@ -7,7 +7,7 @@ quadrotor over payload x CB height x rotor height, 1e6 variants). Timed, in
 one run:
 
 ``engine``
-    :func:`hoverlta.analysis.sweep.engine.evaluate_sweep` on chunks of 65536
+    :func:`hoverlta.sweeps.engine.evaluate_sweep` on chunks of 65536
     variants (the one hover analysis, :func:`hoverlta.core.hover.evaluate`, over
     blocks): trim, rotor derivatives (annular model through the rotor table),
     dynamic centers, the paper's 4-state models (Eqs. 8-9), their eigenvalues,
@@ -54,14 +54,14 @@ from pathlib import Path  # noqa: E402
 import numpy as np  # noqa: E402
 
 from hoverlta.analysis.hover import analyze  # noqa: E402
-from hoverlta.analysis.sweep.engine import evaluate_sweep  # noqa: E402
-from hoverlta.analysis.sweep.runner import _limit_blas  # noqa: E402
-from hoverlta.analysis.sweep.variants import (  # noqa: E402
+from hoverlta.sweeps.engine import evaluate_sweep  # noqa: E402
+from hoverlta.sweeps.parse import load_sweep  # noqa: E402
+from hoverlta.sweeps.runner import _limit_blas  # noqa: E402
+from hoverlta.sweeps.variants import (  # noqa: E402
     chunk_arrays,
     parameter_values,
     variant_vehicle,
 )
-from hoverlta.model.sweep_spec import load_sweep  # noqa: E402
 
 SPEC = Path(__file__).resolve().parents[1] / "examples" / "sweeps" / "payload-height-grid.toml"
 CHUNK = 65536

@@ -11,12 +11,12 @@ Every worker times, on one process, with BLAS limited to one thread:
 
 ``arrays``
     building the variants of a chunk (parameter values and
-    :func:`hoverlta.analysis.sweep.variants.chunk_arrays`), 65536 variants of
+    :func:`hoverlta.sweeps.variants.chunk_arrays`), 65536 variants of
     ``examples/sweeps/payload-height-grid.toml`` (quadrotor: payload x Z_B x
     rotor height; nothing computed from geometry varies);
 ``chunk``
     the whole evaluation of such a chunk as ``hoverlta sweep`` runs it
-    (:func:`hoverlta.analysis.sweep.variants.range_table`: variants, bounds,
+    (:func:`hoverlta.sweeps.variants.range_table`: variants, bounds,
     engine, Arrow table);
 ``geometry``
     ``range_table`` of 16384 variants of the metric example over tail arm,
@@ -84,9 +84,14 @@ def _best(f, repeats: int = 3) -> float:
 
 def worker() -> None:
     """Time the three cases with the hoverlta on ``sys.path``; print one JSON line."""
-    from hoverlta.analysis.sweep.runner import _limit_blas
-    from hoverlta.analysis.sweep.variants import chunk_arrays, parameter_values, range_table
-    from hoverlta.model.sweep_spec import load_sweep, read_sweep_text
+    try:  # the sweep package of this tree, or where a baseline before the layout of issue 13 had it
+        from hoverlta.sweeps.parse import load_sweep, read_sweep_text
+        from hoverlta.sweeps.runner import _limit_blas
+        from hoverlta.sweeps.variants import chunk_arrays, parameter_values, range_table
+    except ModuleNotFoundError:
+        from hoverlta.analysis.sweep.runner import _limit_blas
+        from hoverlta.analysis.sweep.variants import chunk_arrays, parameter_values, range_table
+        from hoverlta.model.sweep_spec import load_sweep, read_sweep_text
 
     _limit_blas()
     grid = load_sweep(GRID)

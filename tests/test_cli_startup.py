@@ -57,7 +57,7 @@ def test_analyze_json_loads_neither_plots_nor_optimisers_nor_pint():
     assert "hoverlta.analysis.hover" in modules  # it did analyse
     assert _loaded(modules, HEAVY + ("scipy", "pint")) == []
     unneeded = ("hoverlta.plotting", "hoverlta.report", "hoverlta.analysis.mixing_design",
-                "hoverlta.analysis.sweep")  # fmt: skip
+                "hoverlta.sweeps")  # fmt: skip
     assert sorted(m for m in modules if m.startswith(unneeded)) == []
 
 

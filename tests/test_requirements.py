@@ -6,10 +6,10 @@ import pytest
 from typer.testing import CliRunner
 
 from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.requirements import check_requirements, vehicle_figures
 from hoverlta.cli.main import app
 from hoverlta.model.errors import InputError
 from hoverlta.model.loader import load_vehicle
+from hoverlta.sweeps.requirements import check_requirements, vehicle_figures
 
 runner = CliRunner()
 LBF = 4.4482216152605
@@ -110,7 +110,7 @@ def test_an_analysis_is_not_evaluated_again(tri, monkeypatch):
     """report --limit checks the analysis it made: the hover analysis runs once, and the
     figures equal those of the vehicle evaluated on its own."""
     import hoverlta.analysis.hover as hover
-    import hoverlta.analysis.requirements as req
+    import hoverlta.sweeps.requirements as req
 
     calls = []
 

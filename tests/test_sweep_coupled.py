@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS
-from hoverlta.analysis.sweep.variants import chunk_table, columns, variant_vehicle
-from hoverlta.model.sweep_spec import read_sweep_text
+from hoverlta.sweeps.engine_coupled import COUPLED_COLUMNS
+from hoverlta.sweeps.parse import read_sweep_text
+from hoverlta.sweeps.variants import chunk_table, columns, variant_vehicle
 
 SPEC = """
 [sweep]

@@ -13,14 +13,14 @@ import pytest
 
 from hoverlta.analysis.batch import vehicle_arrays
 from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.sweep import engine
-from hoverlta.analysis.sweep.engine import evaluate_sweep
-from hoverlta.analysis.sweep.variants import chunk_table, variant_vehicle
 from hoverlta.core.hover import REASONS
 from hoverlta.core.rotor import table as rt
 from hoverlta.core.rotor.table import BladeKey, rotor_table
 from hoverlta.model.loader import load_vehicle
-from hoverlta.model.sweep_spec import read_sweep_text
+from hoverlta.sweeps import engine
+from hoverlta.sweeps.engine import evaluate_sweep
+from hoverlta.sweeps.parse import read_sweep_text
+from hoverlta.sweeps.variants import chunk_table, variant_vehicle
 
 RTOL = 1e-9
 DEG = np.pi / 180.0
@@ -94,7 +94,7 @@ def check_against_analyze(row: dict, vehicle) -> None:
 
 
 def row_mixings():
-    from hoverlta.analysis.sweep.columns import SENSITIVITY_RESPONSES
+    from hoverlta.sweeps.columns import SENSITIVITY_RESPONSES
 
     return SENSITIVITY_RESPONSES
 

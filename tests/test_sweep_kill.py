@@ -23,8 +23,8 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 
-from hoverlta.analysis.sweep.runner import run_sweep
-from hoverlta.model.sweep_spec import read_sweep_text
+from hoverlta.sweeps.parse import read_sweep_text
+from hoverlta.sweeps.runner import run_sweep
 
 # random twist: every rotor trimmed directly, about 250 variants/s: a 600-variant sweep of
 # 30 chunks runs for about 2.5 s, long enough to be killed in the middle of anything

@@ -7,12 +7,12 @@ import pytest
 
 from hoverlta.analysis.batch import vehicle_arrays
 from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.sweep.columns import user_mixing_column
-from hoverlta.analysis.sweep.engine import evaluate_sweep
-from hoverlta.analysis.sweep.variants import chunk_table, columns, variant_vehicle
 from hoverlta.core.linear_model import ACCELERATIONS
 from hoverlta.model.loader import bundled_text, load_vehicle
-from hoverlta.model.sweep_spec import read_sweep_text
+from hoverlta.sweeps.columns import user_mixing_column
+from hoverlta.sweeps.engine import evaluate_sweep
+from hoverlta.sweeps.parse import read_sweep_text
+from hoverlta.sweeps.variants import chunk_table, columns, variant_vehicle
 
 RTOL = 1e-9
 MIXINGS = """
@@ -130,9 +130,9 @@ def test_evaluate_sweep_checks_the_weights_shape():
 def test_the_control_picture_shows_the_files_mixings(tmp_path):
     from typer.testing import CliRunner
 
-    from hoverlta.analysis.sweep.results import SweepResults
     from hoverlta.cli.main import app
     from hoverlta.plotting.sweep.control import CONTROL_PANELS, control_panels
+    from hoverlta.sweeps.results import SweepResults
 
     (tmp_path / "q.toml").write_text(bundled_text("quadrotor") + MIXINGS)
     spec = '[sweep]\nname = "m"\nbase = "q.toml"\n\n[[parameters]]\nname = "payload"\n'

@@ -5,10 +5,10 @@ import io
 import pytest
 from typer.testing import CliRunner
 
-from hoverlta.analysis.sweep.runner import run_sweep
 from hoverlta.cli.main import app
-from hoverlta.model.sweep_spec import read_sweep_text
 from hoverlta.plotting.sweep import parse_limit
+from hoverlta.sweeps.parse import read_sweep_text
+from hoverlta.sweeps.runner import run_sweep
 
 SPEC = """
 [sweep]

@@ -11,14 +11,14 @@ import pyarrow.parquet as pq
 import pytest
 from typer.testing import CliRunner
 
-from hoverlta.analysis.sweep.columns import EXTRA_KINDS, column_kind
-from hoverlta.analysis.sweep.runner import run_sweep
-from hoverlta.analysis.sweep.store import units_sidecar
-from hoverlta.analysis.sweep.variants import columns
 from hoverlta.cli.main import app
 from hoverlta.model.display import SI_UNIT, to_display
-from hoverlta.model.sweep_spec import read_sweep_text
 from hoverlta.plotting.sweep import display_unit_of, format_value, sweep_figure
+from hoverlta.sweeps.columns import EXTRA_KINDS, column_kind
+from hoverlta.sweeps.parse import read_sweep_text
+from hoverlta.sweeps.runner import run_sweep
+from hoverlta.sweeps.store import units_sidecar
+from hoverlta.sweeps.variants import columns
 
 TWIST = """
 [sweep]

@@ -16,12 +16,12 @@ import pytest
 from scipy.stats import truncnorm
 from typer.testing import CliRunner
 
-from hoverlta.analysis.sweep.engine import evaluate_sweep
-from hoverlta.analysis.sweep.variants import _uniforms, chunk_arrays, parameter_values
 from hoverlta.cli.main import app
 from hoverlta.core.hover import NOT_FINITE, REASONS
 from hoverlta.model.loader import load_vehicle
-from hoverlta.model.sweep_spec import read_sweep_text
+from hoverlta.sweeps.engine import evaluate_sweep
+from hoverlta.sweeps.parse import read_sweep_text
+from hoverlta.sweeps.variants import _uniforms, chunk_arrays, parameter_values
 
 FT = 0.3048
 
@@ -268,8 +268,8 @@ def test_a_huge_sweep_is_counted_estimated_and_refused_without_force(sweep, par,
 def test_a_grid_of_a_trillion_values_takes_no_memory():
     """num = 10^12 (was a MemoryError at 10^9): the values are computed by index, exactly as
     the formula gives them one by one, and the sweep's metadata does not list them."""
-    from hoverlta.analysis.sweep.variants import variant_values
-    from hoverlta.model.sweep_definition import Grid
+    from hoverlta.sweeps.definition import Grid
+    from hoverlta.sweeps.variants import variant_values
 
     par = '[[parameters]]\nname = "Z_B"\nstart = "6 m"\nstop = "14 m"\nnum = 1000000000000\n'
     spec = read_sweep_text(_sweep_text(par))
@@ -303,7 +303,7 @@ def test_chunk_size_has_the_same_cap_in_the_file_and_on_the_command_line(tmp_pat
         assert r.exit_code == 2 and "--chunk-size: must be at least 1" in r.output, r.output
     r = _run(tmp_path, _sweep_text(par), "--chunk-size", "262144")
     assert r.exit_code == 0, r.output
-    from hoverlta.analysis.sweep.runner import MAX_WORKERS
+    from hoverlta.sweeps.runner import MAX_WORKERS
 
     for bad in ("0", str(MAX_WORKERS + 1), "99999999999999999999"):
         r = _run(tmp_path, _sweep_text(par), "--workers", bad, out="w.parquet")
@@ -314,8 +314,8 @@ def test_chunk_size_has_the_same_cap_in_the_file_and_on_the_command_line(tmp_pat
 def test_force_runs_what_the_limits_refuse_and_progress_is_shown_in_a_log(tmp_path, monkeypatch):
     """With the limits made tiny: refused without --force (nothing written), run with it,
     the estimate printed first; a stderr that is not a terminal gets progress lines."""
-    from hoverlta.analysis.sweep import estimate, runner
     from hoverlta.cli import sweep as cli_sweep
+    from hoverlta.sweeps import estimate, runner
 
     monkeypatch.setattr(runner, "ESTIMATE_FROM", 100)
     monkeypatch.setattr(estimate, "MAX_SECONDS", 1e-9)
@@ -338,8 +338,8 @@ def test_force_runs_what_the_limits_refuse_and_progress_is_shown_in_a_log(tmp_pa
 def test_the_disk_estimate_is_near_the_file_written(tmp_path):
     """The estimated output (pilot rows compressed as the merge compresses them) against the
     file the run writes: within a factor of two."""
-    from hoverlta.analysis.sweep.estimate import estimate_sweep
-    from hoverlta.analysis.sweep.runner import run_sweep
+    from hoverlta.sweeps.estimate import estimate_sweep
+    from hoverlta.sweeps.runner import run_sweep
 
     par = ('[[parameters]]\nname = "payload"\nstart = "0 lbf"\nstop = "8000 lbf"\nnum = 200\n'
            '[[parameters]]\nname = "rotor.z"\nstart = "6 ft"\nstop = "11 ft"\n'
@@ -359,7 +359,7 @@ def test_memory_does_not_grow_with_the_number_of_chunks(tmp_path):
     of a 5-chunk run, not four times it."""
     import tracemalloc
 
-    from hoverlta.analysis.sweep.runner import run_sweep
+    from hoverlta.sweeps.runner import run_sweep
 
     peaks = []
     for n in (5, 20):
@@ -393,7 +393,7 @@ def _free_port() -> int:
 
 
 def test_an_unreachable_scheduler_leaves_nothing(tmp_path, monkeypatch):
-    from hoverlta.analysis.sweep import runner
+    from hoverlta.sweeps import runner
 
     monkeypatch.setattr(runner, "CONNECT_TIMEOUT", "1s")
     r = _run(tmp_path, _sweep_text(_SMALL), "--scheduler", f"tcp://127.0.0.1:{_free_port()}")
@@ -402,7 +402,7 @@ def test_an_unreachable_scheduler_leaves_nothing(tmp_path, monkeypatch):
 
 
 def test_a_run_stopped_before_its_first_chunk_leaves_nothing(tmp_path):
-    from hoverlta.analysis.sweep.runner import run_sweep
+    from hoverlta.sweeps.runner import run_sweep
 
     spec = read_sweep_text(_sweep_text(_SMALL, "chunk_size = 10"))
 
@@ -417,7 +417,7 @@ def test_a_run_stopped_before_its_first_chunk_leaves_nothing(tmp_path):
 def test_stale_temporaries_of_killed_runs_are_removed_on_resume(tmp_path):
     """Ours (by their exact names) go on the next run of the same output; a user's files
     with similar names, in the directory and inside the parts directory, stay."""
-    from hoverlta.analysis.sweep.runner import run_sweep
+    from hoverlta.sweeps.runner import run_sweep
 
     text = _sweep_text(_SMALL, "chunk_size = 10")
     spec = read_sweep_text(text)
@@ -454,8 +454,8 @@ def test_stale_temporaries_of_killed_runs_are_removed_on_resume(tmp_path):
 
 
 def test_parts_left_by_a_run_killed_after_its_final_rename_are_removed(tmp_path, monkeypatch):
-    from hoverlta.analysis.sweep.runner import run_sweep
-    from hoverlta.analysis.sweep.store import PartStore
+    from hoverlta.sweeps.runner import run_sweep
+    from hoverlta.sweeps.store import PartStore
 
     text = _sweep_text(_SMALL, "chunk_size = 10")
     spec = read_sweep_text(text)
@@ -475,7 +475,7 @@ def test_parts_left_by_a_run_killed_after_its_final_rename_are_removed(tmp_path,
 
 
 def test_a_second_run_on_the_same_output_is_refused(tmp_path):
-    from hoverlta.analysis.sweep.store import PartStore
+    from hoverlta.sweeps.store import PartStore
 
     text = _sweep_text(_SMALL, "chunk_size = 10")
     spec = read_sweep_text(text)
@@ -578,7 +578,7 @@ def test_a_limit_that_cannot_mean_what_it_says_is_refused(limit, words, z_grid):
 
 
 def test_a_range_as_two_limits_is_read_as_two(z_grid):
-    from hoverlta.analysis.sweep.results import SweepResults
+    from hoverlta.sweeps.results import SweepResults
 
     d = SweepResults(z_grid)
     lo = d.limit("pitch_damping_ratio>=0.05", "--limit")

@@ -9,10 +9,10 @@ import pyarrow.parquet as pq
 import pytest
 from typer.testing import CliRunner
 
-from hoverlta.analysis.sweep.runner import run_sweep
 from hoverlta.cli.main import app
 from hoverlta.model.errors import InputError
-from hoverlta.model.sweep_spec import load_sweep
+from hoverlta.sweeps.parse import load_sweep
+from hoverlta.sweeps.runner import run_sweep
 
 SPEC = """
 [sweep]

@@ -10,10 +10,10 @@ import numpy as np
 import pytest
 from typer.testing import CliRunner
 
-from hoverlta.analysis.sweep.variants import parameter_values, variant_values, variant_vehicle
 from hoverlta.cli.main import app
 from hoverlta.model.loader import bundled_text, load_vehicle
-from hoverlta.model.sweep_spec import SweepError, load_sweep, read_sweep_text
+from hoverlta.sweeps.parse import SweepError, load_sweep, read_sweep_text
+from hoverlta.sweeps.variants import parameter_values, variant_values, variant_vehicle
 
 FT, LBF, DEG = 0.3048, 4.4482216152605, math.pi / 180
 

@@ -29,16 +29,17 @@ from typer.testing import CliRunner
 from hoverlta.analysis.added_mass import added_masses
 from hoverlta.analysis.hover import analyze
 from hoverlta.analysis.mass import analyze_mass
-from hoverlta.analysis.sweep.columns import SENSITIVITY_RESPONSES
-from hoverlta.analysis.sweep.variants import chunk_table, variant_vehicle
 from hoverlta.cli.main import app
 from hoverlta.core.hover import REASONS, TRIM_FAILURES
 from hoverlta.core.linear_model import ACCELERATIONS
 from hoverlta.model.errors import VehicleError
 from hoverlta.model.feasibility import check_trimmable
 from hoverlta.model.loader import bundled_text, load_vehicle, read_vehicle_text
-from hoverlta.model.sweep_spec import PARAMETERS, ROTOR_FIELDS, load_sweep, parameter_info
+from hoverlta.model.parameters import PARAMETERS, ROTOR_FIELDS, parameter_info
 from hoverlta.model.writer import vehicle_to_toml
+from hoverlta.sweeps.columns import SENSITIVITY_RESPONSES
+from hoverlta.sweeps.parse import load_sweep
+from hoverlta.sweeps.variants import chunk_table, variant_vehicle
 
 RTOL = 1e-9
 ROOT = Path(__file__).resolve().parents[1]

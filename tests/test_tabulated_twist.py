@@ -13,9 +13,9 @@ import re
 import pytest
 
 from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.sweep.variants import chunk_table, variant_vehicle
 from hoverlta.model.loader import bundled_text, read_vehicle_text
-from hoverlta.model.sweep_spec import read_sweep_text
+from hoverlta.sweeps.parse import read_sweep_text
+from hoverlta.sweeps.variants import chunk_table, variant_vehicle
 from test_sweep_engine import _row, check_against_analyze
 
 TWIST_LINE = r'^twist = "6\.5 deg".*$'

@@ -161,7 +161,7 @@ def test_bundled_and_example_vehicles_load_without_pint():
 import sys
 from pathlib import Path
 from hoverlta.model.loader import BUNDLED, load_vehicle
-from hoverlta.model.sweep_spec import load_sweep
+from hoverlta.sweeps.parse import load_sweep
 for name in BUNDLED:
     load_vehicle(name)
     load_vehicle(name, payload="10000 lbf")

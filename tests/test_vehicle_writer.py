@@ -9,11 +9,11 @@ import pytest
 from typer.testing import CliRunner
 
 from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.sweep.variants import variant_vehicle
 from hoverlta.cli.main import app
 from hoverlta.model.loader import bundled_text, load_vehicle, read_vehicle_text
-from hoverlta.model.sweep_spec import read_sweep_text
 from hoverlta.model.writer import vehicle_to_toml
+from hoverlta.sweeps.parse import read_sweep_text
+from hoverlta.sweeps.variants import variant_vehicle
 
 ROOT = Path(__file__).resolve().parents[1]
 FINS_PROFILE = (
@@ -64,7 +64,7 @@ def test_sweep_variants_round_trip_and_analyze_alike(tmp_path):
     assert r.exit_code == 0, r.output
     assert out.read_text().startswith("# Variant 214 of the sweep")
     mine = json.loads(CliRunner().invoke(app, ["analyze", str(out), "-f", "json"]).stdout)
-    from hoverlta.model.sweep_spec import load_sweep
+    from hoverlta.sweeps.parse import load_sweep
 
     ref = analyze(variant_vehicle(load_sweep(ROOT / "examples" / "sweeps" / "rotor-count.toml"),
                                   214)).to_dict()  # fmt: skip

@@ -24,8 +24,9 @@ Layers (imports point one way, enforced by import-linter):
     Vehicle files (TOML with units), validation, the bundled example vehicles.
 ``hoverlta.analysis``
     Result objects built from a vehicle by calling the core.
-``hoverlta.drawing``
-    The numeric geometry of the drawings (outline, layout, mode shapes).
+``hoverlta.sweeps``, ``hoverlta.drawing``
+    Design sweeps (sweep files, variants, runs, results) and the numeric
+    geometry of the drawings (outline, layout, mode shapes), side by side.
 ``hoverlta.plotting``, ``hoverlta.report``, ``hoverlta.cli``
     Figures (the only matplotlib importer), the HTML report, the command line.
 """
@@ -61,7 +62,7 @@ _PUBLIC: dict[str, str] = {
     # the paper
     "compare_with_paper": "hoverlta.analysis.reproduction",
     # design sweeps
-    "run_sweep": "hoverlta.analysis.sweep.runner",
+    "run_sweep": "hoverlta.sweeps.runner",
 }
 
 __all__ = [
@@ -92,12 +93,12 @@ if TYPE_CHECKING:  # static type checkers and IDEs see the real objects
     from hoverlta.analysis.reproduction import compare_with_paper
     from hoverlta.analysis.responses import forced_responses, step_responses
     from hoverlta.analysis.steady_states import figure4_steady_states
-    from hoverlta.analysis.sweep.runner import run_sweep
     from hoverlta.model.catalogue import bundled_names
     from hoverlta.model.errors import InputError
     from hoverlta.model.loader import load_vehicle, read_vehicle_text
     from hoverlta.model.vehicle import Vehicle
     from hoverlta.model.writer import vehicle_to_toml
+    from hoverlta.sweeps.runner import run_sweep
 
 
 def __getattr__(name: str) -> object:

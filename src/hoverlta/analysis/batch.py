@@ -3,7 +3,7 @@
 :func:`vehicle_arrays` stacks vehicles (or batches of variants of one layout)
 into the arrays the one hover analysis (:func:`hoverlta.core.hover.evaluate`)
 reads: ``hoverlta analyze`` stacks one vehicle, a sweep builds its variants
-through :func:`hoverlta.analysis.sweep.variants.chunk_arrays`.
+through :func:`hoverlta.sweeps.variants.chunk_arrays`.
 """
 
 from __future__ import annotations
@@ -48,7 +48,7 @@ def vehicle_arrays(vehicles: list[Vehicle], rotor_model: str | None = None) -> V
     """Stack vehicles into :class:`VehicleArrays` (pads rotors to the largest count).
 
     A vehicle may be a batch of variants of one layout (numeric fields arrays
-    of shape ``(m,)``, :func:`hoverlta.model.sweep_apply.apply_parameters`): it
+    of shape ``(m,)``, :func:`hoverlta.model.parameters.apply_parameters`): it
     gives ``m`` rows, and the fields that do not vary over it stay broadcast
     views (no memory per variant). Everything computed from geometry (the
     added masses) is computed for each row from its own values.

@@ -35,7 +35,7 @@ def _check(vehicle, limits, payload, output, units) -> bool:
         raise problem("--limit", 'give at least one requirement, e.g. "pitch_damping_ratio>=0.05"')
     v = load_checked(vehicle, payload)
     system = units.value if units is not None else v.display_units
-    from hoverlta.analysis.requirements import check_requirements
+    from hoverlta.sweeps.requirements import check_requirements
 
     r = check_requirements(v, list(limits))
     if output is OutputFormat.json:

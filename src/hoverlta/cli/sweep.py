@@ -42,9 +42,9 @@ class _Rate(ProgressColumn):
 
 def _write_variant(spec, index: int, vehicle, path: str) -> None:
     """Write variant ``index``'s vehicle file atomically (SI units, reads back exactly)."""
-    from hoverlta.analysis.sweep.variants import variant_values
     from hoverlta.model.files import write_text_atomically
     from hoverlta.model.writer import vehicle_to_toml
+    from hoverlta.sweeps.variants import variant_values
 
     target = Path(path)
     if target.suffix.lower() != ".toml":
@@ -65,9 +65,9 @@ def _variant(spec, index: int, vehicle_file: str | None = None) -> None:
     With ``vehicle_file``, also write the variant as a vehicle file.
     """
     from hoverlta.analysis.hover import analyze
-    from hoverlta.analysis.sweep.variants import variant_values, variant_vehicle
     from hoverlta.model.bounds import vehicle_bounds
     from hoverlta.model.feasibility import check_trimmable
+    from hoverlta.sweeps.variants import variant_values, variant_vehicle
 
     if not 0 <= index < spec.size:
         raise InputError([FieldProblem("--variant", f"must be in 0 .. {spec.size - 1}")])
@@ -110,7 +110,7 @@ class _Ticker:
         now = self.clock()
         if now - self.last < self.every or self.done >= self.total:
             return
-        from hoverlta.analysis.sweep.estimate import format_seconds
+        from hoverlta.sweeps.estimate import format_seconds
 
         self.last = now
         rate = self.computed / max(now - self.t0, 1e-9)
@@ -124,7 +124,7 @@ class _Ticker:
 
 def _chunk_option(chunk_size: int) -> int:
     """``--chunk-size`` within the same bounds as the file's ``chunk_size``."""
-    from hoverlta.model.sweep_spec import check_chunk_size
+    from hoverlta.sweeps.schema import check_chunk_size
 
     try:
         return check_chunk_size(chunk_size)
@@ -136,8 +136,8 @@ def _sweep(
     spec_path, out, scheduler, workers, restart, overwrite, chunk_size, progress, as_json, variant,
     vehicle_file=None, force=False,
 ):  # fmt: skip
-    from hoverlta.analysis.sweep.runner import DaskRunError, run_sweep
-    from hoverlta.model.sweep_spec import load_sweep
+    from hoverlta.sweeps.parse import load_sweep
+    from hoverlta.sweeps.runner import DaskRunError, run_sweep
 
     spec = load_sweep(spec_path)
     if vehicle_file is not None and variant is None:
@@ -203,7 +203,7 @@ def _sweep(
         if state["started"]:
             bar.stop()
             state["started"] = False
-        from hoverlta.analysis.sweep.store import chunks_on_disk
+        from hoverlta.sweeps.store import chunks_on_disk
 
         done = sum(spec.chunk(i)[1] - spec.chunk(i)[0] for i in chunks_on_disk(Path(out), spec))
         kept = "nothing was written"
@@ -317,8 +317,8 @@ def sweep(
 
 
 def _sweep_plot(results, x, y, color, limits, kind, modes, out, fmt, title, where, units):
-    from hoverlta.analysis.sweep.results import SweepResults
     from hoverlta.plotting.sweep import sweep_plot
+    from hoverlta.sweeps.results import SweepResults
 
     system = units.value if units is not None else None
     notes = []

@@ -4,7 +4,7 @@ One reason: say where a :class:`~hoverlta.model.vehicle.Vehicle` breaks the
 bounds a vehicle file must keep (docs/vehicle-file.md, "Physical bounds"). The
 vehicle may be one vehicle (floats) or a batch of variants of one layout, whose
 numeric fields are arrays with a leading batch dimension
-(:func:`hoverlta.model.sweep_apply.apply_parameters` with arrays): every check
+(:func:`hoverlta.model.parameters.apply_parameters` with arrays): every check
 is written once, with numpy, for both.
 
 :func:`vehicle_bounds` gives the checks a vehicle or some variants of a batch

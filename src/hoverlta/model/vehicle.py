@@ -7,7 +7,7 @@ down; see docs/conventions.md). The paper's magnitudes ``Z_B`` (CB above CG) and
 available as :attr:`Vehicle.r_B`.
 
 The same classes describe a batch of variants of one layout (a sweep chunk,
-:func:`hoverlta.model.sweep_apply.apply_parameters` with arrays): there, any
+:func:`hoverlta.model.parameters.apply_parameters` with arrays): there, any
 numeric field may be a numpy array of shape ``(n,)`` over the variants, the
 others are floats shared by all (the derived quantities broadcast:
 :attr:`Vehicle.mass`, :attr:`Vehicle.r_B` of shape ``(n, 3)``, ...). Names,

@@ -26,7 +26,6 @@ from pathlib import Path
 from hoverlta import __version__
 from hoverlta.analysis.hover import HoverAnalysis, analyze
 from hoverlta.analysis.mass import MassResult, mass_result
-from hoverlta.analysis.requirements import Requirements, check_requirements
 from hoverlta.analysis.responses import step_responses
 from hoverlta.analysis.rows import json_ready
 from hoverlta.drawing.layout import VehicleLayout, vehicle_layout
@@ -41,6 +40,7 @@ from hoverlta.report import vehicle_sections as sec
 from hoverlta.report.atomic import output_directory, write_directory_atomically
 from hoverlta.report.html import esc, figure, page
 from hoverlta.report.parallel import FigureSpec, default_workers, draw_figures, png_svg
+from hoverlta.sweeps.requirements import Requirements, check_requirements
 
 __all__ = ["VehicleReport", "build_vehicle_report", "response_controls"]
 
@@ -186,7 +186,7 @@ def build_vehicle_report(
     workers : int, optional
         Processes drawing the figures (default: one per core, at most 4).
     limits : list of str, optional
-        Design requirements ``COLUMN OP VALUE`` (:mod:`hoverlta.analysis.requirements`),
+        Design requirements ``COLUMN OP VALUE`` (:mod:`hoverlta.sweeps.requirements`),
         checked and tabulated first on the page; bad ones raise before anything is drawn.
 
     Returns

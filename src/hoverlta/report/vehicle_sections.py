@@ -12,9 +12,9 @@ import math
 from hoverlta.analysis.added_mass import HULL_METHODS
 from hoverlta.analysis.hover import HoverAnalysis
 from hoverlta.analysis.mass import MassResult
-from hoverlta.analysis.requirements import Requirements
 from hoverlta.model.display import derivative_display, to_display
 from hoverlta.report.html import esc, num, table
+from hoverlta.sweeps.requirements import Requirements
 
 __all__ = [
     "control_power",

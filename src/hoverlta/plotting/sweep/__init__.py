@@ -35,16 +35,16 @@ and :mod:`~hoverlta.plotting.sweep.column` (one picture each),
 (values against one or two parameters), :mod:`~hoverlta.plotting.sweep.layout`
 (figure, ticks, notes, titles); reading the results, their units and the
 ``--where``/``--limit`` requirements are in the analysis layer
-(:mod:`hoverlta.analysis.sweep.results`, :mod:`hoverlta.analysis.sweep.limits`,
-:mod:`hoverlta.analysis.sweep.display_units`). ``from hoverlta.plotting.sweep
+(:mod:`hoverlta.sweeps.results`, :mod:`hoverlta.sweeps.limits`,
+:mod:`hoverlta.sweeps.display_units`). ``from hoverlta.plotting.sweep
 import X`` keeps working for every public name.
 """
 
-from hoverlta.analysis.sweep.display_units import display_unit_of, format_value, pretty_unit
-from hoverlta.analysis.sweep.limits import Limit, parse_limit
 from hoverlta.plotting.sweep.control import CONTROL_PANELS
 from hoverlta.plotting.sweep.figure import PLOT_KINDS, sweep_figure, sweep_plot
 from hoverlta.plotting.sweep.layout import new_figure
+from hoverlta.sweeps.display_units import display_unit_of, format_value, pretty_unit
+from hoverlta.sweeps.limits import Limit, parse_limit
 
 __all__ = [
     "CONTROL_PANELS",

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-from hoverlta.analysis.sweep.results import SweepResults, numeric_column
 from hoverlta.plotting.sweep.curves import draw_groups
 from hoverlta.plotting.sweep.layout import figure_title, new_figure, tidy_ticks
 from hoverlta.plotting.sweep.maps import draw_map
+from hoverlta.sweeps.results import SweepResults, numeric_column
 
 __all__ = ["column_figure"]
 

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from hoverlta.analysis.sweep.results import SweepResults
 from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.plotting.style import COLORS as CONFIG_COLORS
 from hoverlta.plotting.sweep.layout import note_missing, tidy_ticks
+from hoverlta.sweeps.results import SweepResults
 
 __all__ = ["PALETTE", "curve", "curve_groups", "draw_groups"]
 

@@ -6,12 +6,12 @@ import numpy as np
 from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.patches import Patch
 
-from hoverlta.analysis.sweep.limits import Limit, limit_status
-from hoverlta.analysis.sweep.results import SweepResults, numeric_column
 from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.plotting.sweep.curves import PALETTE
 from hoverlta.plotting.sweep.layout import figure_title, new_figure, tidy_colorbar, tidy_ticks
 from hoverlta.plotting.sweep.maps import grid_mean, on_grid
+from hoverlta.sweeps.limits import Limit, limit_status
+from hoverlta.sweeps.results import SweepResults, numeric_column
 
 __all__ = ["feasible_figure"]
 

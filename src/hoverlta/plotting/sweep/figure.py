@@ -5,7 +5,6 @@ from __future__ import annotations
 import difflib
 from pathlib import Path
 
-from hoverlta.analysis.sweep.results import SweepResults, numeric_column
 from hoverlta.model.display import UNIT_SYSTEMS
 from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.model.files import safe_file_name
@@ -15,6 +14,7 @@ from hoverlta.plotting.sweep.control import control_figure
 from hoverlta.plotting.sweep.curves import curve_groups
 from hoverlta.plotting.sweep.feasible import feasible_figure
 from hoverlta.plotting.sweep.modes import modes_1d, modes_2d
+from hoverlta.sweeps.results import SweepResults, numeric_column
 
 __all__ = ["PLOT_KINDS", "sweep_figure", "sweep_plot"]
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import textwrap
 
-from hoverlta.analysis.sweep.results import SweepResults
 from hoverlta.plotting.style import new_figure as _new_figure
+from hoverlta.sweeps.results import SweepResults
 
 __all__ = ["figure_title", "new_figure", "note_missing", "tidy_colorbar", "tidy_ticks"]
 

@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from hoverlta.analysis.sweep.results import SweepResults, numeric_column
 from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.plotting.sweep.curves import draw_groups
 from hoverlta.plotting.sweep.layout import figure_title, new_figure, tidy_ticks
 from hoverlta.plotting.sweep.maps import draw_map
+from hoverlta.sweeps.results import SweepResults, numeric_column
 
 __all__ = ["modes_1d", "modes_2d"]
 

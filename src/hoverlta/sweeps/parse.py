@@ -1,8 +1,8 @@
 """Reading a sweep definition file: TOML to a validated :class:`SweepSpec`, or every problem.
 
 One reason: read and validate a whole sweep file — TOML syntax, the schema
-(:mod:`hoverlta.model.sweep_schema`), each parameter
-(:mod:`hoverlta.model.sweep_values`), the base vehicles (bundled names or
+(:mod:`hoverlta.sweeps.schema`), each parameter
+(:mod:`hoverlta.sweeps.values`), the base vehicles (bundled names or
 paths relative to the sweep file) and the rules across them — and refuse an
 invalid file like a vehicle file: a :class:`SweepError` naming every problem
 with its field path (``parameters[1].stop``), exit code 2.
@@ -21,12 +21,12 @@ from pydantic import ValidationError
 from hoverlta.model.catalogue import BUNDLED
 from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.model.loader import load_vehicle, problems_from_validation
-from hoverlta.model.sweep_definition import Parameter, SweepSpec
-from hoverlta.model.sweep_schema import MAX_VARIANTS, SweepFile
-from hoverlta.model.sweep_values import Problems, section_parameter
 from hoverlta.model.vehicle import Vehicle
+from hoverlta.sweeps.definition import Parameter, SweepSpec
+from hoverlta.sweeps.schema import MAX_VARIANTS, SweepFile
+from hoverlta.sweeps.values import Problems, section_parameter
 
-__all__ = ["MAX_VARIANTS", "SweepError", "load_sweep", "parse_sweep", "read_sweep_text"]
+__all__ = ["SweepError", "load_sweep", "parse_sweep", "read_sweep_text"]
 
 
 class SweepError(InputError):

@@ -5,7 +5,7 @@ parameter's values or distribution, in SI units; a grid as a :class:`Grid`,
 its values computed by index, never all held), and :class:`SweepSpec` (base
 vehicles, parameters, seed, samples; the grid shape, the number of variants
 and their split into chunks). Made by
-:func:`hoverlta.model.sweep_parse.parse_sweep`.
+:func:`hoverlta.sweeps.parse.parse_sweep`.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from hoverlta.model.sweep_parameters import ParameterInfo
+from hoverlta.model.parameters import ParameterInfo
 from hoverlta.model.vehicle import Vehicle
 
 __all__ = ["Grid", "Parameter", "SweepSpec"]

@@ -20,7 +20,7 @@ from functools import lru_cache
 
 from hoverlta.core.mixing import MIXINGS
 from hoverlta.model.display import SI_UNIT
-from hoverlta.model.sweep_spec import ParameterInfo, parameter_info
+from hoverlta.model.parameters import ParameterInfo, parameter_info
 
 EXTRA_KINDS: dict[str, str] = {
     "weight": "kg",

@@ -8,7 +8,7 @@ uniform number of block ``i // 65536`` of its own stream (seeded by the sweep
 seed, the parameter name and the block), pushed through the inverse CDF, so
 the values do not depend on the chunking or the scheduler.
 
-One set of variant rules, :func:`hoverlta.model.sweep_apply.apply_parameters`:
+One set of variant rules, :func:`hoverlta.model.parameters.apply_parameters`:
 :func:`variant_vehicle` applies it to one variant (the vehicle ``hoverlta
 analyze`` is given, and ``--vehicle-file`` writes), :func:`chunk_arrays` /
 :func:`variant_batch` to a range of variants at once (the values as arrays, no
@@ -31,7 +31,12 @@ import pyarrow as pa
 from scipy.special import log_ndtr, ndtri, ndtri_exp
 
 from hoverlta.analysis.batch import vehicle_arrays
-from hoverlta.analysis.sweep.columns import (
+from hoverlta.core.hover import REASONS, TRIM_FAILURES
+from hoverlta.core.vehicle_arrays import VehicleArrays
+from hoverlta.model.bounds import vehicle_bounds
+from hoverlta.model.parameters import apply_parameters
+from hoverlta.model.vehicle import Vehicle
+from hoverlta.sweeps.columns import (
     IDENTITY,
     STATUS,
     Column,
@@ -39,13 +44,9 @@ from hoverlta.analysis.sweep.columns import (
     result_columns,
     user_mixing_columns,
 )
-from hoverlta.analysis.sweep.engine import evaluate_sweep
-from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS
-from hoverlta.core.hover import REASONS, TRIM_FAILURES
-from hoverlta.core.vehicle_arrays import VehicleArrays
-from hoverlta.model.bounds import vehicle_bounds
-from hoverlta.model.sweep_spec import Parameter, SweepSpec, apply_parameters
-from hoverlta.model.vehicle import Vehicle
+from hoverlta.sweeps.definition import Parameter, SweepSpec
+from hoverlta.sweeps.engine import evaluate_sweep
+from hoverlta.sweeps.engine_coupled import COUPLED_COLUMNS
 
 __all__ = [
     "RANDOM_BLOCK",
@@ -150,7 +151,7 @@ def variant_vehicle(spec: SweepSpec, index: int) -> Vehicle:
 
     The same rules as the sweep's chunks (:func:`chunk_arrays`): the parameter
     values of the variant set on its base by
-    :func:`hoverlta.model.sweep_apply.apply_parameters`. Whether it is within
+    :func:`hoverlta.model.parameters.apply_parameters`. Whether it is within
     the vehicle file's bounds: :func:`hoverlta.model.bounds.vehicle_bounds`.
     """
     vals = parameter_values(spec, index, index + 1)
@@ -188,7 +189,7 @@ def variant_batch(
     Returns
     -------
     vehicle : Vehicle
-        The batch (:func:`hoverlta.model.sweep_apply.apply_parameters` with
+        The batch (:func:`hoverlta.model.parameters.apply_parameters` with
         arrays): what the bounds are checked on.
     arrays : VehicleArrays
         Built by :func:`hoverlta.analysis.batch.vehicle_arrays`, as for a vehicle

@@ -20,11 +20,11 @@ from contextlib import ExitStack
 from dataclasses import dataclass
 from pathlib import Path
 
-from hoverlta.analysis.sweep.estimate import ESTIMATE_FROM, SweepEstimate, estimate_sweep
-from hoverlta.analysis.sweep.store import PartStore, write_part
-from hoverlta.analysis.sweep.variants import chunk_table
 from hoverlta.model.errors import FieldProblem, InputError
-from hoverlta.model.sweep_spec import SweepSpec
+from hoverlta.sweeps.definition import SweepSpec
+from hoverlta.sweeps.estimate import ESTIMATE_FROM, SweepEstimate, estimate_sweep
+from hoverlta.sweeps.store import PartStore, write_part
+from hoverlta.sweeps.variants import chunk_table
 
 __all__ = ["DaskRunError", "SweepRun", "run_sweep"]
 

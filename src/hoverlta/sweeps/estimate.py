@@ -20,8 +20,8 @@ from pathlib import Path
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from hoverlta.analysis.sweep.variants import range_table
-from hoverlta.model.sweep_spec import SweepSpec
+from hoverlta.sweeps.definition import SweepSpec
+from hoverlta.sweeps.variants import range_table
 
 __all__ = [
     "ESTIMATE_FROM",

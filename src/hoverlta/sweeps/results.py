@@ -17,17 +17,17 @@ import pyarrow as pa
 import pyarrow.csv as pacsv
 import pyarrow.parquet as pq
 
-from hoverlta.analysis.sweep.columns import UNIT_KIND, column_kind, kind_unit
-from hoverlta.analysis.sweep.display_units import (
+from hoverlta.model.display import UNIT_SYSTEMS
+from hoverlta.model.errors import FieldProblem, InputError
+from hoverlta.sweeps.columns import UNIT_KIND, column_kind, kind_unit
+from hoverlta.sweeps.display_units import (
     display_unit_of,
     format_value,
     pretty_unit,
     valid_kind,
 )
-from hoverlta.analysis.sweep.limits import Limit, no_column_error, parse_limit
-from hoverlta.analysis.sweep.store import read_units_sidecar
-from hoverlta.model.display import UNIT_SYSTEMS
-from hoverlta.model.errors import FieldProblem, InputError
+from hoverlta.sweeps.limits import Limit, no_column_error, parse_limit
+from hoverlta.sweeps.store import read_units_sidecar
 
 __all__ = ["SweepResults", "numeric_column"]
 
@@ -143,7 +143,7 @@ class SweepResults:
         self.notes: list[str] = []
 
     def limit(self, text: str, where: str) -> Limit:
-        """A requirement on these results (:func:`~hoverlta.analysis.sweep.limits.parse_limit`).
+        """A requirement on these results (:func:`~hoverlta.sweeps.limits.parse_limit`).
 
         Parameters
         ----------

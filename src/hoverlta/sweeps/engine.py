@@ -4,7 +4,7 @@
 (N variants; fields may be broadcast views) and runs the one hover analysis,
 :func:`hoverlta.core.hover.evaluate` -- the same code ``hoverlta analyze`` runs on
 one vehicle -- in blocks of :data:`BLOCK` variants, writing its figures into the
-columns of :func:`hoverlta.analysis.sweep.columns.result_columns` with the
+columns of :func:`hoverlta.sweeps.columns.result_columns` with the
 status codes of :data:`hoverlta.core.hover.REASONS`, the modes of the paper's
 models (:func:`hoverlta.core.paper_modes.paper_modes`) and, on request, the coupled
 model's roots (:mod:`.engine_coupled`); then the trimmed maximum thrusts
@@ -25,14 +25,6 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.analysis.sweep.columns import (
-    SENSITIVITY_RESPONSES,
-    result_columns,
-    user_mixing_column,
-    user_mixing_columns,
-)
-from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS, put_coupled
-from hoverlta.analysis.sweep.engine_thrust import put_max_thrust
 from hoverlta.core.hover import (
     NOT_FINITE,
     OK,
@@ -52,6 +44,14 @@ from hoverlta.core.rotor.coefficients import direct_trim
 from hoverlta.core.rotor.hover import prepare_tables
 from hoverlta.core.rotor.table import rotor_table
 from hoverlta.core.vehicle_arrays import VariantBlock, VehicleArrays
+from hoverlta.sweeps.columns import (
+    SENSITIVITY_RESPONSES,
+    result_columns,
+    user_mixing_column,
+    user_mixing_columns,
+)
+from hoverlta.sweeps.engine_coupled import COUPLED_COLUMNS, put_coupled
+from hoverlta.sweeps.engine_thrust import put_max_thrust
 
 __all__ = ["BLOCK", "EngineResult", "batch_columns", "evaluate_sweep"]
 
@@ -79,7 +79,7 @@ class EngineResult:
     Attributes
     ----------
     columns : dict of str to numpy.ndarray
-        Every column of :func:`hoverlta.analysis.sweep.columns.result_columns`
+        Every column of :func:`hoverlta.sweeps.columns.result_columns`
         (float64; ``lon_modes``/``lat_modes`` as object arrays of str).
     valid : dict of str to numpy.ndarray of bool
         Where each column holds a value (elsewhere it is null).
@@ -127,10 +127,10 @@ def evaluate_sweep(
     mixings : mapping of str to numpy.ndarray, optional
         Vehicle-file mixings: name -> per-rotor weights ``(n, 3)`` (collective,
         longitudinal cyclic, lateral cyclic) [rad per unit], the same for every
-        variant; adds the columns :func:`~hoverlta.analysis.sweep.columns.user_mixing_columns`.
+        variant; adds the columns :func:`~hoverlta.sweeps.columns.user_mixing_columns`.
     coupled : bool
         Also the coupled 8-state model's roots against the paper's
-        (:data:`~hoverlta.analysis.sweep.engine_coupled.COUPLED_COLUMNS`).
+        (:data:`~hoverlta.sweeps.engine_coupled.COUPLED_COLUMNS`).
 
     Returns
     -------
@@ -380,9 +380,9 @@ def put_control_sensitivities(
     """Write the Table 2 and the vehicle file's mixings' accelerations of a block.
 
     Columns: ``<mixing>_<response>`` of
-    :data:`~hoverlta.analysis.sweep.columns.SENSITIVITY_RESPONSES` (where the
+    :data:`~hoverlta.sweeps.columns.SENSITIVITY_RESPONSES` (where the
     layout can form the mixing) and
-    :func:`~hoverlta.analysis.sweep.columns.user_mixing_column` [m/s^2 or rad/s^2 per unit].
+    :func:`~hoverlta.sweeps.columns.user_mixing_column` [m/s^2 or rad/s^2 per unit].
     """
     c = h.model.controls
     for name, mixing in h.mixings.items():

@@ -9,10 +9,10 @@ from __future__ import annotations
 
 import math
 
-from hoverlta.analysis.sweep.columns import EXTRA_KINDS
 from hoverlta.core.constants import G0
 from hoverlta.model.display import SI_UNIT, to_display
 from hoverlta.model.units import from_si
+from hoverlta.sweeps.columns import EXTRA_KINDS
 
 __all__ = ["display_unit_of", "format_value", "pretty_unit", "valid_kind"]
 
@@ -29,7 +29,7 @@ def valid_kind(kind: str | None) -> str | None:
     -------
     str or None
         ``kind`` if it is a kind of :data:`hoverlta.model.display.SI_UNIT` or
-        :data:`hoverlta.analysis.sweep.columns.EXTRA_KINDS`, else None.
+        :data:`hoverlta.sweeps.columns.EXTRA_KINDS`, else None.
     """
     return kind if kind in SI_UNIT or kind in EXTRA_KINDS else None
 
@@ -40,7 +40,7 @@ def display_unit_of(kind: str | None, system: str) -> tuple[float, str]:
     Parameters
     ----------
     kind : str or None
-        Kind of quantity of a column (:mod:`hoverlta.analysis.sweep.columns`);
+        Kind of quantity of a column (:mod:`hoverlta.sweeps.columns`);
         None if not known (then the value is shown as stored, unit ``"SI"``).
     system : {"si", "us"}
         Display units.

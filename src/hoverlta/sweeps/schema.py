@@ -6,8 +6,8 @@ and simple bounds), checked by pydantic as strictly as a vehicle file
 coerced — a flag is ``true`` or ``false`` (not ``"yes"``, ``"true"`` or ``1``),
 a count a whole number (not ``true``, ``3.0`` or ``"3"``), a value a quantity
 text or a number (not a flag). What the values mean (units, grids,
-distributions) is checked in :mod:`hoverlta.model.sweep_values` and
-:mod:`hoverlta.model.sweep_parse`.
+distributions) is checked in :mod:`hoverlta.sweeps.values` and
+:mod:`hoverlta.sweeps.parse`.
 """
 
 from __future__ import annotations

@@ -14,15 +14,15 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from hoverlta.analysis.sweep.columns import EXTRA_KINDS, UNIT_KIND, column_kind, kind_unit
-from hoverlta.analysis.sweep.display_units import display_unit_of, format_value, valid_kind
 from hoverlta.core.constants import G0
 from hoverlta.model.display import SI_UNIT, UNIT_SYSTEMS, display_unit
 from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.model.units import UnitError, mass_or_weight_to_kg, read_quantity
+from hoverlta.sweeps.columns import EXTRA_KINDS, UNIT_KIND, column_kind, kind_unit
+from hoverlta.sweeps.display_units import display_unit_of, format_value, valid_kind
 
 if TYPE_CHECKING:
-    from hoverlta.analysis.sweep.results import SweepResults
+    from hoverlta.sweeps.results import SweepResults
 
 __all__ = ["Limit", "limit_status", "no_column_error", "parse_limit"]
 
@@ -206,7 +206,7 @@ def parse_limit(
         Text columns (``==`` and ``!=`` only).
     kinds : dict of str to str or None, optional
         Column -> kind of quantity; by default from the name
-        (:func:`hoverlta.analysis.sweep.columns.column_kind`) or the unit.
+        (:func:`hoverlta.sweeps.columns.column_kind`) or the unit.
     parameters : tuple of str
         The sweep's parameters, for the message about an unknown column.
 

@@ -17,14 +17,14 @@ import numpy as np
 
 from hoverlta.analysis.batch import vehicle_arrays
 from hoverlta.analysis.hover import HoverAnalysis
-from hoverlta.analysis.sweep.columns import Column, result_columns, user_mixing_columns
-from hoverlta.analysis.sweep.display_units import display_unit_of, format_value
-from hoverlta.analysis.sweep.engine import batch_columns
-from hoverlta.analysis.sweep.engine_coupled import COUPLED_COLUMNS
-from hoverlta.analysis.sweep.limits import Limit, parse_limit
 from hoverlta.core.hover import evaluate
 from hoverlta.core.vehicle_arrays import VariantBlock
 from hoverlta.model.vehicle import Vehicle
+from hoverlta.sweeps.columns import Column, result_columns, user_mixing_columns
+from hoverlta.sweeps.display_units import display_unit_of, format_value
+from hoverlta.sweeps.engine import batch_columns
+from hoverlta.sweeps.engine_coupled import COUPLED_COLUMNS
+from hoverlta.sweeps.limits import Limit, parse_limit
 
 __all__ = ["RequirementCheck", "Requirements", "check_requirements", "vehicle_figures"]
 

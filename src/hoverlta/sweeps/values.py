@@ -1,7 +1,7 @@
 """One sweep parameter of the file, validated: its grid, list or distribution in SI units.
 
 One reason: turn one ``[[parameters]]`` table (already shape-checked by
-:mod:`hoverlta.model.sweep_schema`) into a :class:`~hoverlta.model.sweep_definition.Parameter`
+:mod:`hoverlta.sweeps.schema`) into a :class:`~hoverlta.sweeps.definition.Parameter`
 — values converted to SI units and range-checked, grids expanded, distribution
 arguments checked — collecting every problem with its field path
 (``parameters[1].stop``) in :class:`Problems` instead of stopping at the first.
@@ -15,10 +15,10 @@ from pathlib import Path
 
 from hoverlta.core.constants import G0
 from hoverlta.model.errors import FieldProblem
-from hoverlta.model.sweep_definition import Grid, Parameter
-from hoverlta.model.sweep_parameters import ParameterInfo, parameter_info
-from hoverlta.model.sweep_schema import MAX_VARIANTS, ParameterSection
+from hoverlta.model.parameters import ParameterInfo, parameter_info
 from hoverlta.model.units import MAX_MAGNITUDE, UnitError, mass_or_weight_to_kg, to_si
+from hoverlta.sweeps.definition import Grid, Parameter
+from hoverlta.sweeps.schema import MAX_VARIANTS, ParameterSection
 
 __all__ = ["DRAW_Z", "Problems", "section_parameter"]
 

@@ -37,7 +37,7 @@ import pyarrow.parquet as pq
 
 from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.model.files import write_text_atomically
-from hoverlta.model.sweep_spec import SweepSpec
+from hoverlta.sweeps.definition import SweepSpec
 
 __all__ = [
     "CSV_MAX_ROWS",

@@ -19,9 +19,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.analysis.sweep.columns import Column
 from hoverlta.core.hover import HoverBatch, coupled_model
 from hoverlta.core.paper_modes import AxisModes
+from hoverlta.sweeps.columns import Column
 
 __all__ = ["COUPLED_COLUMNS", "put_coupled"]
 
