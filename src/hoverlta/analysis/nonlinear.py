@@ -44,13 +44,13 @@ streamlined airship hulls; the paper gives none)."""
 LINEAR_MODEL_OPTIONS = dict(
     drag=False, inflow_dynamics=False, actuator_time_constant=None, slung_load=None,
     thrust_limits=False, cyclic_force="trim_thrust", collective_limits=(-np.inf, np.inf),
-    cyclic_limit=np.inf, balance_yaw=False,
+    cyclic_limit=np.inf, balance_yaw=False, tabulate_rotors=False,
 )  # fmt: skip
 """The options that make the nonlinear model's linearization the linear model's: what
 the linear model does not have switched off (drag has zero slope in hover anyway, the
 limits do not act at trim), cyclic forces on the trim thrust (Table 2 footnote a), and
 the linear model's trim, which leaves an unbalanced rotor torque where the cyclic
-cannot cancel it (the trirotor at zero payload)."""
+cannot cancel it (the trirotor at zero payload); the rotor model evaluated directly."""
 
 
 @dataclass(frozen=True)
@@ -134,6 +134,7 @@ def build_nonlinear(
     rotor_nodes: int = 32,
     rotor_model: str | None = None,
     balance_yaw: bool = True,
+    tabulate_rotors: bool = True,
 ) -> NonlinearSetup:
     """Build and trim the nonlinear model of one vehicle.
 
@@ -172,6 +173,9 @@ def build_nonlinear(
         Override of the file's rotor model.
     balance_yaw : bool
         Trim the yaw moment too (:func:`hoverlta.core.nonlinear.trim.hover_trim`).
+    tabulate_rotors : bool
+        Evaluate the rotor model through its table (fast; needs finite collective
+        limits) rather than directly.
 
     Returns
     -------
@@ -188,7 +192,7 @@ def build_nonlinear(
         inflow_dynamics=inflow_dynamics, actuator_time_constant=actuator_time_constant,
         actuator_rate_limit=actuator_rate_limit, collective_limits=tuple(collective_limits),
         cyclic_limit=cyclic_limit, thrust_limits=thrust_limits, cyclic_force=cyclic_force,
-        rotor_nodes=rotor_nodes, balance_yaw=balance_yaw,
+        rotor_nodes=rotor_nodes, balance_yaw=balance_yaw, tabulate_rotors=tabulate_rotors,
     )  # fmt: skip
     analysis = analyze(vehicle, rotor_model)
     v = analysis.vehicle
@@ -196,14 +200,13 @@ def build_nonlinear(
     hull = v.hull
     nl, guess = nonlinear_vehicles(
         analysis.batch, rotor_names=tuple(v.rotor_names), hull_length=hull.length,
-        hull_diameter=hull.max_diameter,
         cross_flow_drag_area=0.0 if calibration is None else calibration.drag_area,
         axial_drag_area=axial_drag_coefficient * hull.volume ** (2.0 / 3.0) if drag else 0.0,
         payload_mass=v.payload_mass, payload_offset=payload_offset, slung_load=slung_load,
         inflow_dynamics=inflow_dynamics, actuator_time_constant=actuator_time_constant,
         actuator_rate_limit=actuator_rate_limit, collective_limits=collective_limits,
         cyclic_limit=cyclic_limit, thrust_limits=thrust_limits, cyclic_force=cyclic_force,
-        rotor_nodes=rotor_nodes,
+        rotor_nodes=rotor_nodes, tabulate_rotors=tabulate_rotors,
     )  # fmt: skip
     trim = hover_trim(nl, guess, balance_yaw=balance_yaw)
     if not bool(trim.converged[0]):

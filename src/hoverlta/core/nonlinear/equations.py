@@ -23,6 +23,7 @@ from numpy.typing import NDArray
 
 from hoverlta.core.nonlinear.hull_drag import hull_drag
 from hoverlta.core.nonlinear.rigid_body import (
+    cross,
     kinetic_energy,
     kirchhoff_forces,
     quaternion_derivative,
@@ -62,10 +63,6 @@ class Evaluation:
     saturated: NDArray[np.bool_]
     rotors: RotorLoads
     tension: FloatArray
-
-
-def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
-    return np.cross(a, b)
 
 
 def evaluate(
@@ -122,7 +119,7 @@ def evaluate(
     u3 = applied.reshape(nb, n, 3)
     # ---- rotors
     pos = veh.rotors.position
-    hub = nu_r[:, None, :3] + _cross(omega[:, None, :], pos)
+    hub = nu_r[:, None, :3] + cross(omega[:, None, :], pos)
     lagged = None
     if veh.inflow_time_constant is not None:
         lag = x[:, veh.inflow_slice].reshape(nb, n, 2)
@@ -142,7 +139,7 @@ def evaluate(
     f_g = weight[:, None] * down
     f_b = -veh.buoyancy[:, None] * down
     force = f_g + f_b + loads.force
-    moment = _cross(veh.cg, f_g) + _cross(veh.cb, f_b) + loads.moment
+    moment = cross(veh.cg, f_g) + cross(veh.cb, f_b) + loads.moment
     tau = np.concatenate([force, moment], axis=-1)
     tau += kirchhoff_forces(veh.rigid_mass, veh.added_mass, nu, nu_r)
     if wind is not None:
@@ -150,11 +147,11 @@ def evaluate(
         if wind_rate is not None:
             w_b_rate = np.einsum("bij,bj->bi", rot_t, wind_rate)
         air = np.zeros((nb, 6))
-        air[:, :3] = w_b_rate - _cross(omega, w_b)
+        air[:, :3] = w_b_rate - cross(omega, w_b)
         tau += np.einsum("bij,bj->bi", veh.added_mass, air)
         fk = (veh.buoyancy / veh.g)[:, None] * w_b_rate
         tau[:, :3] += fk
-        tau[:, 3:] += _cross(veh.cb, fk)
+        tau[:, 3:] += cross(veh.cb, fk)
     if veh.drag is not None:
         tau += hull_drag(veh.drag, veh.rho, nu_r)
     tension = np.zeros(nb)
@@ -162,13 +159,13 @@ def evaluate(
         sl = veh.slung
         ls = veh.load_slice
         p_l, v_l = x[:, ls.start : ls.start + 3], x[:, ls.start + 3 : ls.stop]
-        hook_b_vel = nu[:, :3] + _cross(omega, sl.hook)
+        hook_b_vel = nu[:, :3] + cross(omega, sl.hook)
         hook_pos = x[:, :3] + np.einsum("bij,bj->bi", rot, sl.hook)
         hook_vel = np.einsum("bij,bj->bi", rot, hook_b_vel)
         tension, f_cable = cable_forces(sl, hook_pos, hook_vel, p_l, v_l)
         f_cable_b = np.einsum("bij,bj->bi", rot_t, f_cable)
         tau[:, :3] += f_cable_b
-        tau[:, 3:] += _cross(sl.hook, f_cable_b)
+        tau[:, 3:] += cross(sl.hook, f_cable_b)
         acc = -f_cable / sl.mass[:, None]
         acc[:, 2] += veh.g
         if np.any(sl.drag_area > 0.0):

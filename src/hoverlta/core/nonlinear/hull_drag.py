@@ -10,7 +10,8 @@ relative velocity plus ``omega x r``). The strips are the nodes of Gauss-Chebysh
 quadrature of the second kind, so their areas sum to the planform ``pi L D / 4``
 exactly and a uniform cross flow gives ``C_D S |v| v / 2`` with ``S`` the planform:
 the drag area of the Fig. 4 calibration (:mod:`hoverlta.analysis.drag_calibration`).
-A yaw or pitch rate gives the quadratic rotary damping of the same strips.
+A yaw or pitch rate gives the quadratic rotary damping of the same strips. The hull
+axis lies in the plane of symmetry (``y = 0``) at the CB's height.
 
 Axial: ``X = -rho C_Dx A |u_r| u_r / 2`` at the CB, ``A`` the frontal area.
 """
@@ -41,30 +42,30 @@ class HullDrag:
 
     Attributes
     ----------
-    strip_position : numpy.ndarray, shape (B, K, 3)
-        Strip centres from the body origin, body axes [m] (on the hull axis).
+    strip_x : numpy.ndarray, shape (B, K)
+        Strip centres along the hull axis from the body origin [m].
+    axis_z : numpy.ndarray, shape (B,)
+        Height of the hull axis (the CB) in body axes [m].
     strip_area : numpy.ndarray, shape (B, K)
         ``C_D d(xi) dxi`` per strip [m^2]: the cross-flow drag areas.
     axial_drag_area : numpy.ndarray, shape (B,)
-        ``C_Dx A`` [m^2].
-    centre : numpy.ndarray, shape (B, 3)
-        Where the axial drag acts (the CB) [m].
+        ``C_Dx A`` [m^2], acting on the hull axis.
     """
 
-    strip_position: FloatArray
+    strip_x: FloatArray
+    axis_z: FloatArray
     strip_area: FloatArray
     axial_drag_area: FloatArray
-    centre: FloatArray
 
     @classmethod
-    def spheroid(cls, *, length, diameter, centre, cross_flow_drag_area, axial_drag_area,
+    def spheroid(cls, *, length, centre, cross_flow_drag_area, axial_drag_area,
                  strips: int = 12) -> HullDrag:  # fmt: skip
         """Strips along a spheroid's axis.
 
         Parameters
         ----------
-        length, diameter : numpy.ndarray, shape (B,)
-            ``L``, ``D`` [m].
+        length : numpy.ndarray, shape (B,)
+            ``L`` [m].
         centre : numpy.ndarray, shape (B, 3)
             Hull centre (the CB) from the body origin [m].
         cross_flow_drag_area : numpy.ndarray, shape (B,)
@@ -75,14 +76,11 @@ class HullDrag:
             Number of strips K [-].
         """
         s, w = strip_rule(int(strips))
-        length, diameter = np.asarray(length, float), np.asarray(diameter, float)
-        centre = np.asarray(centre, float)
-        pos = np.repeat(centre[:, None, :], s.size, axis=1)
-        pos[..., 0] += 0.5 * length[:, None] * s
-        # int_{-L/2}^{L/2} D sqrt(1 - (2 xi / L)^2) dxi = (L D / 2) sum w, scaled to C_D S
-        frac = w / w.sum()
-        area = np.asarray(cross_flow_drag_area, float)[:, None] * frac
-        return cls(pos, area, np.asarray(axial_drag_area, float), centre)
+        length, centre = np.asarray(length, float), np.asarray(centre, float)
+        x = centre[:, 0:1] + 0.5 * length[:, None] * s
+        # int D sqrt(1 - (2 xi / L)^2) dxi = (L D / 2) sum w: each strip's share w / sum w
+        area = np.asarray(cross_flow_drag_area, float)[:, None] * (w / w.sum())
+        return cls(x, centre[:, 2].copy(), area, np.asarray(axial_drag_area, float))
 
 
 def hull_drag(drag: HullDrag, rho: FloatArray, nu_r: FloatArray) -> FloatArray:
@@ -96,17 +94,20 @@ def hull_drag(drag: HullDrag, rho: FloatArray, nu_r: FloatArray) -> FloatArray:
     nu_r : numpy.ndarray, shape (B, 6)
         Velocity relative to the air ``[u, v, w, p, q, r]`` [m/s, rad/s].
     """
-    v, w = nu_r[:, None, :3], nu_r[:, None, 3:]
-    vel = v + np.cross(w, drag.strip_position)  # (B, K, 3)
-    cross = vel[..., 1:]
-    speed = np.sqrt(np.sum(cross * cross, axis=-1))
-    half_rho = 0.5 * rho[:, None]
-    f = np.zeros_like(vel)
-    f[..., 1:] = -(half_rho * drag.strip_area * speed)[..., None] * cross
-    u = nu_r[:, 0]
-    fx = -0.5 * rho * drag.axial_drag_area * np.abs(u) * u
-    force = np.sum(f, axis=1)
-    force[:, 0] += fx
-    moment = np.sum(np.cross(drag.strip_position, f), axis=1)
-    moment += np.cross(drag.centre, np.stack([fx, 0.0 * fx, 0.0 * fx], axis=-1))
-    return np.concatenate([force, moment], axis=-1)
+    u, v, w, p, q, r = (nu_r[:, i : i + 1] for i in range(6))
+    x, z = drag.strip_x, drag.axis_z[:, None]
+    # strip velocity v + omega x (x, 0, z): its y and z components
+    vy = v + r * x - p * z
+    vz = w - q * x
+    k = -0.5 * rho[:, None] * drag.strip_area * np.sqrt(vy * vy + vz * vz)
+    fy, fz = k * vy, k * vz
+    fx = -0.5 * rho * drag.axial_drag_area * np.abs(u[:, 0]) * u[:, 0]
+    out = np.empty((nu_r.shape[0], 6))
+    out[:, 0] = fx
+    out[:, 1] = fy.sum(axis=1)
+    out[:, 2] = fz.sum(axis=1)
+    # moments of (fx, fy, fz) at (x, 0, z): (-z fy, z fx - x fz, x fy)
+    out[:, 3] = -drag.axis_z * out[:, 1]
+    out[:, 4] = drag.axis_z * fx - (x * fz).sum(axis=1)
+    out[:, 5] = (x * fy).sum(axis=1)
+    return out

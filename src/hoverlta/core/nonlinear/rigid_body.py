@@ -26,6 +26,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 __all__ = [
+    "cross",
     "euler_from_quaternion",
     "kirchhoff_forces",
     "kinetic_energy",
@@ -134,6 +135,17 @@ def euler_from_quaternion(q: FloatArray) -> FloatArray:
     return np.stack([phi, theta, psi], axis=-1)
 
 
+def cross(a: FloatArray, b: FloatArray) -> FloatArray:
+    """``a x b`` over the last axis (length 3), broadcast (faster than ``numpy.cross``)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = a1 * b2 - a2 * b1
+    out[..., 1] = a2 * b0 - a0 * b2
+    out[..., 2] = a0 * b1 - a1 * b0
+    return out
+
+
 def _matvec(m: FloatArray, v: FloatArray) -> FloatArray:
     return np.einsum("...ij,...j->...i", m, v)
 
@@ -160,11 +172,9 @@ def kirchhoff_forces(
     m_a = _matvec(added_mass, nu_r)
     v, w, vr = nu[..., :3], nu[..., 3:], nu_r[..., :3]
     p = m_rb[..., :3] + m_a[..., :3]
-    force = -np.cross(w, p)
+    force = -cross(w, p)
     moment = -(
-        np.cross(v, m_rb[..., :3])
-        + np.cross(vr, m_a[..., :3])
-        + np.cross(w, m_rb[..., 3:] + m_a[..., 3:])
+        cross(v, m_rb[..., :3]) + cross(vr, m_a[..., :3]) + cross(w, m_rb[..., 3:] + m_a[..., 3:])
     )
     return np.concatenate([force, moment], axis=-1)
 

@@ -33,6 +33,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from hoverlta.core.nonlinear.rigid_body import cross
+from hoverlta.core.nonlinear.rotor_table import RotorTable
 from hoverlta.core.rotor.models import rotor_coefficients
 
 __all__ = ["CYCLIC_FORCES", "RotorLoads", "Rotors", "rotor_loads"]
@@ -79,6 +81,8 @@ class Rotors:
         Quadrature nodes per smooth piece of the annular model.
     cyclic_force : str
         One of :data:`CYCLIC_FORCES`.
+    table : RotorTable or None
+        The rotor model tabulated (:mod:`.rotor_table`); None: evaluated directly.
     """
 
     position: FloatArray
@@ -100,6 +104,7 @@ class Rotors:
     twist_table: FloatArray | None = None
     nodes: int = 32
     cyclic_force: str = "tilt"
+    table: RotorTable | None = None
 
     @property
     def count(self) -> int:
@@ -197,8 +202,12 @@ def rotor_loads(
     bound = INFLOW_MARGIN * k
     clipped = np.abs(wbar) > bound
     wbar = np.clip(wbar, -bound, bound)
-    c = r.coefficients(theta0, wbar)
-    C_T, C_Q = c.C_T.reshape(shape), c.C_Q.reshape(shape)
+    if r.table is not None:
+        C_T, C_Q = r.table.coefficients(theta0.ravel(), (wbar / k).ravel())
+    else:
+        c = r.coefficients(theta0, wbar)
+        C_T, C_Q = c.C_T, c.C_Q
+    C_T, C_Q = C_T.reshape(shape), C_Q.reshape(shape)
     ct, cq = (C_T, C_Q) if lagged is None else lagged
     scale = rho[:, None] * r.area * tip * tip
     on = r.active if working is None else (r.active & working)
@@ -219,7 +228,7 @@ def rotor_loads(
     else:
         t_in = np.where(on, r.trim_thrust, 0.0)
         f_hub = np.stack([t_in * b1, t_in * a1, -thrust], axis=-1)
-    moment = np.sum(np.cross(r.position, f_hub), axis=1)
+    moment = np.sum(cross(r.position, f_hub), axis=1)
     moment[:, 2] += np.sum(r.spin * torque, axis=1)
     return RotorLoads(
         thrust=thrust, torque=torque, power=torque * omega_r / r.transmission_efficiency,

@@ -24,7 +24,7 @@ Inputs are per rotor, rotor-major: collective, longitudinal cyclic, lateral cycl
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -32,7 +32,8 @@ from numpy.typing import ArrayLike, NDArray
 from hoverlta.core.linear_model import CONTROLS
 from hoverlta.core.mass_matrix import added_mass_at, mass_matrix, rigid_body_matrix
 from hoverlta.core.nonlinear.hull_drag import HullDrag
-from hoverlta.core.nonlinear.rotor_forces import CYCLIC_FORCES, Rotors
+from hoverlta.core.nonlinear.rotor_forces import CYCLIC_FORCES, INFLOW_MARGIN, Rotors
+from hoverlta.core.nonlinear.rotor_table import rotor_table
 from hoverlta.core.nonlinear.slung_load import SlungLoad
 from hoverlta.core.rotor.coefficients import COLLECTIVE_LIMITS
 from hoverlta.core.trim import torque_trim_cyclic
@@ -172,6 +173,28 @@ class NonlinearVehicle:
             names += ["load_x", "load_y", "load_z", "load_vx", "load_vy", "load_vz"]
         return tuple(names)
 
+    def take(self, index: ArrayLike) -> NonlinearVehicle:
+        """The vehicles ``index`` of the batch (e.g. ``np.zeros(N, int)``: N copies of the
+        first, for N turbulence seeds); no constant is recomputed."""
+        idx = np.asarray(index, dtype=np.intp).reshape(-1)
+        nb, n = self.size, self.n_rotors
+
+        def part(obj):
+            if obj is None:
+                return None
+            out = {}
+            for f in fields(obj):
+                v = getattr(obj, f.name)
+                if f.name == "table" and v is not None:
+                    blade = v.blade.reshape(nb, n)[idx].reshape(-1)
+                    out[f.name] = replace(v, blade=blade)
+                elif isinstance(v, np.ndarray) and f.name != "twist_table_x" and v.ndim:
+                    out[f.name] = v[idx]
+            return replace(obj, **out)
+
+        out = part(replace(self, rotors=None, drag=None, slung=None))
+        return replace(out, rotors=part(self.rotors), drag=part(self.drag), slung=part(self.slung))
+
     def with_options(self, **changes) -> NonlinearVehicle:
         """The same vehicles with fields replaced (e.g. ``drag=None``, ``thrust_limits=False``)."""
         if "cyclic_force" in changes:
@@ -195,7 +218,6 @@ def nonlinear_vehicles(
     *,
     rotor_names: tuple[str, ...] | None = None,
     hull_length: ArrayLike | None = None,
-    hull_diameter: ArrayLike | None = None,
     cross_flow_drag_area: ArrayLike = 0.0,
     axial_drag_area: ArrayLike = 0.0,
     drag_strips: int = 12,
@@ -210,6 +232,8 @@ def nonlinear_vehicles(
     thrust_limits: bool = True,
     cyclic_force: str = "tilt",
     rotor_nodes: int = 32,
+    tabulate_rotors: bool = True,
+    table_nodes: tuple[int, int] = (241, 41),
 ) -> tuple[NonlinearVehicle, FloatArray]:
     """The nonlinear model of the vehicles of a hover analysis, and their linear trim inputs.
 
@@ -219,8 +243,8 @@ def nonlinear_vehicles(
         The hover analysis of B vehicles (one layout, every vehicle trimmed).
     rotor_names : tuple of str, optional
         For the state and input names (default ``rotor0``, ``rotor1``, ...).
-    hull_length, hull_diameter : array_like, shape (B,), optional
-        Hull ``L``, ``D`` [m]; needed for drag.
+    hull_length : array_like, shape (B,), optional
+        Hull ``L`` [m]; needed for drag.
     cross_flow_drag_area, axial_drag_area : array_like
         ``C_D S`` on the planform and ``C_Dx A`` [m^2]; both 0: no hull drag.
     drag_strips : int
@@ -251,6 +275,12 @@ def nonlinear_vehicles(
         :mod:`.rotor_forces`.
     rotor_nodes : int
         Quadrature nodes per piece of the annular rotor model [-].
+    tabulate_rotors : bool
+        Evaluate the rotor model through a table over the collective limits and the
+        inflow range (:mod:`.rotor_table`: one per distinct blade, built once) instead
+        of directly at every step; only with finite collective limits.
+    table_nodes : tuple of int
+        Table nodes in collective and inflow [-].
 
     Returns
     -------
@@ -334,15 +364,29 @@ def nonlinear_vehicles(
                                                   table.shape[-1]))),
         nodes=int(rotor_nodes), cyclic_force=cyclic_force,
     )  # fmt: skip
+    if tabulate_rotors and np.all(np.isfinite(collective_limits)):
+        blades = dict(
+            solidity=rotors.solidity.ravel(), lift_slope=rotors.lift_slope.ravel(),
+            twist=rotors.twist.ravel(),
+            profile_drag_coefficient=rotors.profile_drag_coefficient.ravel(),
+            twist_table=None if rotors.twist_table is None
+            else rotors.twist_table.reshape(nb * n, -1),
+        )  # fmt: skip
+        table = rotor_table(
+            blades, model=rotors.model, twist_law=rotors.twist_law,
+            twist_table_x=rotors.twist_table_x, theta_range=tuple(collective_limits),
+            s_limit=INFLOW_MARGIN, theta_nodes=table_nodes[0], s_nodes=table_nodes[1],
+            nodes=rotors.nodes,
+        )  # fmt: skip
+        rotors = replace(rotors, table=table)
     drag = None
     cross, axial = _per_vehicle(cross_flow_drag_area, nb), _per_vehicle(axial_drag_area, nb)
     if np.any(cross > 0.0) or np.any(axial > 0.0):
-        if hull_length is None or hull_diameter is None:
-            raise ValueError("hull drag needs hull_length and hull_diameter")
+        if hull_length is None:
+            raise ValueError("hull drag needs hull_length")
         drag = HullDrag.spheroid(
-            length=_per_vehicle(hull_length, nb), diameter=_per_vehicle(hull_diameter, nb),
-            centre=v3("r_B"), cross_flow_drag_area=cross, axial_drag_area=axial,
-            strips=drag_strips,
+            length=_per_vehicle(hull_length, nb), centre=v3("r_B"), cross_flow_drag_area=cross,
+            axial_drag_area=axial, strips=drag_strips,
         )  # fmt: skip
     m = 3 * n
     lower = np.tile(np.array([collective_limits[0], -cyclic_limit, -cyclic_limit]), n)
