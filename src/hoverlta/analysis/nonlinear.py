@@ -33,8 +33,10 @@ from hoverlta.model.vehicle import Vehicle
 __all__ = [
     "AXIAL_DRAG_COEFFICIENT",
     "LINEAR_MODEL_OPTIONS",
+    "LinearizationResult",
     "NonlinearSetup",
     "build_nonlinear",
+    "linearize_vehicle",
 ]
 
 AXIAL_DRAG_COEFFICIENT = 0.025
@@ -42,9 +44,10 @@ AXIAL_DRAG_COEFFICIENT = 0.025
 streamlined airship hulls; the paper gives none)."""
 
 LINEAR_MODEL_OPTIONS = dict(
-    drag=False, inflow_dynamics=False, actuator_time_constant=None, slung_load=None,
-    thrust_limits=False, cyclic_force="trim_thrust", collective_limits=(-np.inf, np.inf),
-    cyclic_limit=np.inf, balance_yaw=False, tabulate_rotors=False,
+    drag=False, payload_offset=(0.0, 0.0, 0.0), inflow_dynamics=False,
+    actuator_time_constant=None, slung_load=None, thrust_limits=False,
+    cyclic_force="trim_thrust", collective_limits=(-np.inf, np.inf), cyclic_limit=np.inf,
+    balance_yaw=False, tabulate_rotors=False,
 )  # fmt: skip
 """The options that make the nonlinear model's linearization the linear model's: what
 the linear model does not have switched off (drag has zero slope in hover anyway, the
@@ -216,3 +219,93 @@ def build_nonlinear(
         )
     return NonlinearSetup(vehicle=nl, trim=trim, analysis=analysis, drag=calibration,
                           options=options)  # fmt: skip
+
+
+@dataclass(frozen=True)
+class LinearizationResult:
+    """The nonlinear model of a vehicle linearized about its hover trim.
+
+    Attributes
+    ----------
+    setup : NonlinearSetup
+    linear : NonlinearLinearization
+        ``A``, ``B`` (batch of one) and the state and input names.
+    """
+
+    setup: NonlinearSetup
+    linear: NonlinearLinearization
+
+    @property
+    def A(self) -> NDArray[np.float64]:
+        """State matrix ``(n_e, n_e)`` [SI, rad]."""
+        return self.linear.A[0]
+
+    @property
+    def B(self) -> NDArray[np.float64]:
+        """Input matrix ``(n_e, 3 n)`` [SI, rad]."""
+        return self.linear.B[0]
+
+    @property
+    def eigenvalues(self) -> NDArray[np.complex128]:
+        """Eigenvalues of ``A``, sorted by real then imaginary part [1/s]."""
+        e = np.linalg.eigvals(self.A)
+        return e[np.lexsort((e.imag, e.real))]
+
+    def trim_dict(self) -> dict:
+        """The trim: states and inputs by name, attitude, rotor thrusts, residual."""
+        s, t = self.setup, self.setup.trim
+        return {
+            "state": dict(zip(s.state_names, t.state[0].tolist(), strict=True)),
+            "inputs": dict(zip(s.input_names, t.inputs[0].tolist(), strict=True)),
+            "phi": float(t.attitude[0, 0]),
+            "theta": float(t.attitude[0, 1]),
+            "thrust": dict(zip(s.vehicle.rotor_names, t.thrust[0].tolist(), strict=True)),
+            "residual": float(t.residual[0]),
+            "yaw_residual": float(t.yaw_residual[0]),
+            "newton_iterations": int(t.iterations),
+        }
+
+    def to_dict(self) -> dict:
+        """JSON-ready: ``states``, ``inputs``, ``A``, ``B``, ``trim``, ``eigenvalues``, options."""
+        s = self.setup
+        opts = {k: (list(v) if isinstance(v, tuple) else v) for k, v in s.options.items()}
+        return {
+            "vehicle": s.analysis.vehicle.name,
+            "payload_mass": float(s.analysis.vehicle.payload_mass),
+            "states": list(self.linear.state_names),
+            "inputs": list(self.linear.input_names),
+            "A": self.A.tolist(),
+            "B": self.B.tolist(),
+            "trim": self.trim_dict(),
+            "eigenvalues": [
+                {"real": float(e.real), "imag": float(e.imag)} for e in self.eigenvalues
+            ],  # fmt: skip
+            "options": opts,
+        }
+
+
+def linearize_vehicle(vehicle: Vehicle, *, as_linear_model: bool = False,
+                      **options) -> LinearizationResult:  # fmt: skip
+    """Trim a vehicle's nonlinear model in hover and linearize it numerically.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    as_linear_model : bool
+        With :data:`LINEAR_MODEL_OPTIONS` (what the linear model does not have
+        switched off): ``A`` then has the eigenvalues of the coupled model of
+        ``hoverlta analyze`` plus the zeros of position and heading.
+    **options
+        Of :func:`build_nonlinear`; defaults here: no hull drag (its slope is zero
+        in hover) and the rotor model evaluated directly.
+
+    Returns
+    -------
+    LinearizationResult
+    """
+    opts = dict(drag=False, tabulate_rotors=False)
+    if as_linear_model:
+        opts.update(LINEAR_MODEL_OPTIONS)
+    opts.update(options)
+    setup = build_nonlinear(vehicle, **opts)
+    return LinearizationResult(setup=setup, linear=setup.linearize())
