@@ -9,6 +9,7 @@ from hoverlta.cli import check as check_cmd
 from hoverlta.cli import control as control_cmd
 from hoverlta.cli import draw as draw_cmd
 from hoverlta.cli import help as help_cls
+from hoverlta.cli import linearize as linearize_cmd
 from hoverlta.cli import mass as mass_cmd
 from hoverlta.cli import mix as mix_cmd
 from hoverlta.cli import report as report_cmd
@@ -36,6 +37,7 @@ for _name, _function in (
     ("reproduce", reproduce_cmd.reproduce),
     ("report", report_cmd.report_cmd),
     ("response", response_cmd.response_cmd),
+    ("linearize", linearize_cmd.linearize_cmd),
     ("steady", steady_cmd.steady_cmd),
     ("mix", mix_cmd.mix_cmd),
     ("control", control_cmd.control_cmd),
