@@ -53,10 +53,10 @@ DEFAULT_PANELS = 200
 
 _SERIES_BELOW = 0.02  # parameter m = k^2 below which the kernels are their power series
 _N_SERIES = 11  # terms: 0.02^11, below rounding (the closed forms lose at most 1e-12 above)
-_FAR_POINTS = 4  # Gauss points on a panel far from the collocation point
-_NEAR_POINTS = 20  # ... on a panel within _NEAR panel lengths
-_NEAR = 3.0
-_SELF_POINTS = 12  # graded points on each half of the collocation point's own panel
+# Gauss points on a source panel by the collocation point's distance in panel lengths:
+# (from, points); the panel itself has the graded rule of _SELF_POINTS per half
+_TIERS = ((0.0, 20), (3.0, 4), (12.0, 2))
+_SELF_POINTS = 12
 
 
 def _series_coefficients() -> NDArray[np.float64]:
@@ -155,7 +155,8 @@ def _graded_self(n: int) -> _Rule:
     return _Rule(np.r_[0.5 - half_t, 0.5 + half_t], np.r_[half_w, half_w])
 
 
-_FAR, _NEARR, _SELF = _gauss(_FAR_POINTS), _gauss(_NEAR_POINTS), _graded_self(_SELF_POINTS)
+_RULES = tuple((start, _gauss(points)) for start, points in _TIERS)
+_SELF = _graded_self(_SELF_POINTS)
 
 
 @dataclass(frozen=True)
@@ -215,8 +216,8 @@ class PanelAddedMass:
 def _panel_integrals(xc, rc, xa, ra, dxp, drp, lp, nx, nr, rule: _Rule, i, j):
     """Integrals over panels ``j`` seen from collocation points ``i`` (index arrays).
 
-    Returns ``(S0, Sx0, Sr0, D0, S1, Sx1, Sr1, D1)``, each of shape ``i.shape``: the
-    kernels times ``r_q ds_q``, and the single layer also times ``x_q`` and ``r_q``.
+    Returns ``(S0, D0, S1, Sx1, Sr1, D1)``, each of shape ``i.shape``: the kernels
+    times ``r_q ds_q``, and mode 1's single layer also times ``x_q`` and ``r_q``.
     """
     t = rule.t
     xq = xa[j][..., None] + dxp[j][..., None] * t
@@ -224,11 +225,9 @@ def _panel_integrals(xc, rc, xa, ra, dxp, drp, lp, nx, nr, rule: _Rule, i, j):
     s0, d0, s1, d1 = _ring_kernels(xc[i][..., None], rc[i][..., None], xq, rq,
                                    nx[j][..., None], nr[j][..., None])  # fmt: skip
     wr = rule.w * rq * lp[j][..., None]
-    out = []
-    for s, d in ((s0, d0), (s1, d1)):
-        sw = s * wr
-        out += [sw.sum(-1), (sw * xq).sum(-1), (sw * rq).sum(-1), (d * wr).sum(-1)]
-    return out
+    sw = s1 * wr
+    return [(s0 * wr).sum(-1), (d0 * wr).sum(-1), sw.sum(-1), (sw * xq).sum(-1),
+            (sw * rq).sum(-1), (d1 * wr).sum(-1)]  # fmt: skip
 
 
 def panel_added_mass(x_nodes: ArrayLike, r_nodes: ArrayLike) -> PanelAddedMass:
@@ -269,23 +268,20 @@ def panel_added_mass(x_nodes: ArrayLike, r_nodes: ArrayLike) -> PanelAddedMass:
     sign = 1.0 if np.sum(dxp * (ra + 0.5 * drp)) > 0 else -1.0
     nx, nr = -sign * drp / lp, sign * dxp / lp
     xc, rc = xa + 0.5 * dxp, ra + 0.5 * drp
-    ii, jj = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
-    dist = np.hypot(xc[:, None] - xc[None, :], rc[:, None] - rc[None, :])
-    near = dist < _NEAR * lp[None, :]
-    np.fill_diagonal(near, False)
-    far = ~near
-    np.fill_diagonal(far, False)
-    mats = [np.zeros((n, n)) for _ in range(8)]
+    # distance of collocation point i from panel j's midpoint, in panel j's lengths
+    dist = np.hypot(xc[:, None] - xc[None, :], rc[:, None] - rc[None, :]) / lp[None, :]
+    np.fill_diagonal(dist, -1.0)  # the panel itself: its own rule
+    mats = [np.empty((n, n)) for _ in range(6)]
     args = (xc, rc, xa, ra, dxp, drp, lp, nx, nr)
-    for mask, rule in ((far, _FAR), (near, _NEARR)):
-        parts = _panel_integrals(*args, rule, ii[mask], jj[mask])
-        for mat, part in zip(mats, parts, strict=True):
-            mat[mask] = part
+    bounds = [start for start, _ in _RULES[1:]] + [np.inf]
+    for (start, rule), stop in zip(_RULES, bounds, strict=True):
+        ii, jj = np.nonzero((dist >= start) & (dist < stop))
+        for mat, part in zip(mats, _panel_integrals(*args, rule, ii, jj), strict=True):
+            mat[ii, jj] = part
     diag = np.arange(n)
-    parts = _panel_integrals(*args, _SELF, diag, diag)
-    for mat, part in zip(mats, parts, strict=True):
+    for mat, part in zip(mats, _panel_integrals(*args, _SELF, diag, diag), strict=True):
         mat[diag, diag] = part
-    S0, _, _, D0, S1, Sx1, Sr1, D1 = mats
+    S0, D0, S1, Sx1, Sr1, D1 = mats
     # volume and centroid of the panelled body (exact for straight panels)
     volume, centroid = _volume_centroid(xn, rn)
     # panel integrals of r, x r and r^2 over ds (exact)
