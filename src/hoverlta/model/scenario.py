@@ -32,6 +32,7 @@ from hoverlta.model.fields import (
     Length,
     Limits,
     count,
+    number,
     quantity,
     shown,
     si_mass_or_weight,
@@ -124,6 +125,11 @@ Vector3Speed = tuple[Speed, Speed, Speed]
 Vector3Angle = tuple[Angle, Angle, Angle]
 Vector3Rate = tuple[AngularVelocity, AngularVelocity, AngularVelocity]
 Seed = count(0, 2**63 - 1, "a seed is a 64-bit integer")
+Runs = count(1, MAX_RUNS, "runs of one batch")
+ConvectionSpeed = quantity("speed", "positive", None, 300.0, "beyond any wind on earth")
+DragCoefficient = number("positive", 10.0, "a cross-flow drag coefficient is about 1")
+RateLimit = quantity("angular_velocity", "positive")
+CyclicLimit = quantity("angle", "positive", None, math.pi / 2, "a cyclic within 90 deg")
 
 
 class ScenarioSection(BaseModel):
@@ -245,8 +251,8 @@ class TurbulenceSection(BaseModel):
     wind_speed_20ft: NonNegativeSpeed | None = None
     altitude: TurbulenceAltitude
     seed: Seed = 0
-    runs: count(1, MAX_RUNS, "runs of one batch") = 1  # type: ignore[valid-type]
-    convection_speed: quantity("speed", "positive", None, 300.0) | None = None  # type: ignore
+    runs: Runs = 1
+    convection_speed: ConvectionSpeed | None = None
 
     @model_validator(mode="after")
     def _one_of(self):
@@ -276,7 +282,31 @@ class SlungLoadSection(BaseModel):
 
     model_config = STRICT
     cable_length: PositiveLength
-    mass: LoadMass
+    mass: LoadMass | None = None
+    hook: Vector3Length | None = None
+
+
+class ModelSection(BaseModel):
+    """``[model]``: options of the nonlinear model (docs/nonlinear.md)."""
+
+    model_config = STRICT
+    drag: bool = True
+    drag_coefficient: DragCoefficient | None = None
+    inflow_dynamics: bool = False
+    actuator_time_constant: PositiveTime | None = None
+    actuator_rate_limit: RateLimit | None = None
+    cyclic_limit: CyclicLimit | None = None
+    thrust_limits: bool = True
+    cyclic_force: Literal["tilt", "trim_thrust"] = "tilt"
+
+    @model_validator(mode="after")
+    def _actuators(self):
+        if self.actuator_rate_limit is not None and self.actuator_time_constant is None:
+            raise ValueError("an actuator_rate_limit needs an actuator_time_constant (the "
+                             "actuators' dynamics)")  # fmt: skip
+        if self.drag_coefficient is not None and not self.drag:
+            raise ValueError("a drag_coefficient with drag = false: drop one")
+        return self
 
 
 class ScenarioFile(BaseModel):
@@ -292,6 +322,7 @@ class ScenarioFile(BaseModel):
     rotor_failures: list[FailureSection] = Field(default_factory=list, max_length=64)
     payload: PayloadSection | None = None
     slung_load: SlungLoadSection | None = None
+    model: ModelSection = ModelSection()
 
     @model_validator(mode="after")
     def _times(self):

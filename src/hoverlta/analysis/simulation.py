@@ -1,0 +1,851 @@
+"""A vehicle flies a scenario in the nonlinear 6-DOF model: plan, run, summarise.
+
+Three steps, each usable alone (``hoverlta simulate`` chains them; the station-
+keeping control of issue 15 uses :func:`plan_scenario` and :func:`fly_plan` to
+fly its turbulence Monte Carlo):
+
+:func:`plan_scenario`
+    A vehicle and a validated scenario file (:mod:`hoverlta.model.scenario`)
+    become a :class:`ScenarioPlan`: the trimmed nonlinear vehicle
+    (:func:`hoverlta.analysis.nonlinear.build_nonlinear`), the initial states
+    (trim plus the file's offsets), the per-rotor control offsets from trim at
+    every step (the mixings resolved by the linear analysis' names,
+    :meth:`~hoverlta.analysis.hover.HoverAnalysis.mixing_weights`), the rotor
+    failure times, and the wind (steady + 1-cosine gusts + Dryden turbulence,
+    :mod:`hoverlta.core.wind`), one run per turbulence seed. Names the vehicle
+    does not have are refused with the field path (exit 2 on the command line).
+:func:`fly_plan`
+    Integrates all runs at once with :func:`hoverlta.core.nonlinear.simulate.simulate`,
+    in pieces of time (the state at the end of a piece starts the next), so that
+    memory is bounded by the output samples kept and a progress callback can
+    report. Peaks and limit counts are taken at every step; the histories are
+    kept every ``output_step``.
+:class:`SimulationResult`
+    Time histories (``outputs``: position, body velocities and rates, Euler
+    angles; the states, controls, rotor thrust and power, wind), a
+    :class:`RunSummary` per run (peaks from trim and their times, final values,
+    settling times, limits hit) and, for several runs, the Monte Carlo
+    statistics; ``to_dict()`` is the JSON summary, ``history_columns()`` the
+    table written as Parquet and CSV.
+
+:func:`simulate_scenario` does all three. SI units and radians throughout;
+positions north-east-down from the trim point, attitudes from the earth axes.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hoverlta.analysis.rows import finite_or_none
+from hoverlta.core import wind as wind_model
+from hoverlta.model.errors import FieldProblem
+from hoverlta.model.scenario import InputSection, ScenarioError, ScenarioFile
+from hoverlta.model.vehicle import Vehicle
+
+__all__ = [
+    "OUTPUTS",
+    "OUTPUT_KINDS",
+    "Progress",
+    "RunSummary",
+    "ScenarioPlan",
+    "SimulationResult",
+    "control_history",
+    "fly_plan",
+    "plan_scenario",
+    "simulate_scenario",
+]
+
+FloatArray = NDArray[np.float64]
+
+#: Outputs derived from the state at every kept sample (SI: m, m/s, rad/s, rad).
+OUTPUTS: tuple[str, ...] = ("north", "east", "down", "u", "v", "w", "p", "q", "r",
+                            "roll", "pitch", "yaw")  # fmt: skip
+#: Kind of each output (display units).
+OUTPUT_KINDS: dict[str, str] = {
+    **dict.fromkeys(("north", "east", "down"), "length"),
+    **dict.fromkeys(("u", "v", "w"), "speed"),
+    **dict.fromkeys(("p", "q", "r"), "angular_velocity"),
+    **dict.fromkeys(("roll", "pitch", "yaw"), "angle"),
+}
+_SI_UNIT = {"length": "m", "speed": "m/s", "angular_velocity": "rad/s", "angle": "rad"}
+#: Deviations below these are no motion, for settling times [SI unit of the kind].
+_STILL = {"length": 1e-3, "speed": 1e-4, "angular_velocity": 1e-6, "angle": 1e-5}
+#: Settling band: this fraction of an output's largest deviation from its final value [-].
+SETTLING_BAND = 0.05
+#: An output is settled if it stays in its band over at least this last fraction of the run.
+SETTLED_TAIL = 0.1
+#: A rotor is at a limit where its thrust or power is within this fraction of it [-].
+LIMIT_RTOL = 1e-3
+#: Values kept per piece of the integration (bounds the memory of a piece) [-].
+PIECE_VALUES = 4_000_000
+
+#: ``progress(step, done, total)``: a description, and the time steps done of the total.
+Progress = Callable[[str, int, int], None]
+
+
+def _scenario_error(path: str, reason: str, source: str | None) -> ScenarioError:
+    return ScenarioError([FieldProblem(path, reason)], source)
+
+
+# --- the plan ------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class ScenarioPlan:
+    """Everything a batched run of a scenario needs, resolved for one vehicle.
+
+    Attributes
+    ----------
+    name, description : str
+        The scenario's (the file's text).
+    vehicle_name : str
+    setup : hoverlta.analysis.nonlinear.NonlinearSetup
+        The nonlinear vehicle (a batch of one) and its hover trim.
+    t : numpy.ndarray, shape (n_t,)
+        Sample times ``0, dt, ..., duration`` [s].
+    dt : float
+        Integration step [s].
+    output_every : int
+        Keep every this many steps [-].
+    seeds : numpy.ndarray of int, shape (B,) or None
+        Turbulence seed of each run (None: no turbulence, one run).
+    x0 : numpy.ndarray, shape (B, n_x)
+        Initial states [SI].
+    control_offsets : numpy.ndarray, shape (n_t, n_u)
+        Per-rotor inputs from trim at each sample [rad] (held over each step).
+    failure_time : numpy.ndarray, shape (n_rotors,)
+        When each rotor fails [s] (inf: never).
+    steady_wind : numpy.ndarray, shape (3,)
+        Earth-axis steady wind [m/s].
+    gusts : tuple of (start [s], duration [s], peak (3,) [m/s], hold [s])
+    turbulence : hoverlta.core.wind.DrydenParameters or None
+    convection_speed : float
+        Speed carrying the frozen turbulence and the gusts' lengths past the vehicle [m/s].
+    wind_heading : float
+        Direction the mean wind blows toward [rad] (the turbulence's u axis).
+    """
+
+    name: str
+    description: str
+    vehicle_name: str
+    setup: object
+    t: FloatArray
+    dt: float
+    output_every: int
+    seeds: NDArray[np.int64] | None
+    x0: FloatArray
+    control_offsets: FloatArray
+    failure_time: FloatArray
+    steady_wind: FloatArray
+    gusts: tuple[tuple[float, float, FloatArray, float], ...]
+    turbulence: wind_model.DrydenParameters | None
+    convection_speed: float
+    wind_heading: float
+
+    @property
+    def runs(self) -> int:
+        """Number of runs flown at once [-]."""
+        return 1 if self.seeds is None else int(self.seeds.size)
+
+    @property
+    def steps(self) -> int:
+        """Integration steps [-]."""
+        return int(self.t.size - 1)
+
+    @property
+    def input_names(self) -> tuple[str, ...]:
+        """Per-rotor inputs of the nonlinear model (``<rotor>_<control>``)."""
+        return tuple(self.setup.input_names)
+
+    def wind_pieces(self, rows: int) -> Iterator[FloatArray]:
+        """The wind at every sample, ``(B, rows, 3)`` pieces in time order [m/s]."""
+        B, n_t = self.runs, self.t.size
+        turb = None
+        if self.turbulence is not None:
+            turb = wind_model.dryden_chunks(self.turbulence, self.convection_speed,
+                                            self.wind_heading, self.dt, n_t, self.seeds,
+                                            rows=rows)  # fmt: skip
+        for k0 in range(0, n_t, rows):
+            t = self.t[k0 : k0 + rows]
+            w = np.broadcast_to(self.steady_wind, (B, t.size, 3)).copy()
+            for start, duration, peak, hold in self.gusts:
+                w += wind_model.gust_history(t, start, duration, peak, hold)
+            if turb is not None:
+                w += next(turb)
+            yield w
+
+
+def _signal(s: InputSection, t: FloatArray) -> FloatArray:
+    """The scalar history of one input at the sample times [rad]."""
+    if s.shape == "table":
+        times = np.array([p[0] for p in s.table])
+        values = np.array([p[1] for p in s.table])
+        return np.interp(t, times, values)  # held before the first and after the last point
+    on = t >= s.start - 1e-9 * max(1.0, s.start)
+    if s.shape == "step":
+        if s.duration is not None:
+            on &= t < s.start + s.duration - 1e-9 * max(1.0, s.start + s.duration)
+        return np.where(on, s.amplitude, 0.0)
+    half = s.start + 0.5 * s.duration
+    end = s.start + s.duration
+    first = on & (t < half - 1e-9 * max(1.0, half))
+    second = (t >= half - 1e-9 * max(1.0, half)) & (t < end - 1e-9 * max(1.0, end))
+    return np.where(first, s.amplitude, 0.0) - np.where(second, s.amplitude, 0.0)
+
+
+def control_history(analysis, inputs: list[InputSection], t: FloatArray,
+                    input_names: tuple[str, ...],
+                    source: str | None = None) -> FloatArray:  # fmt: skip
+    """Per-rotor control offsets from trim of a scenario's inputs [rad].
+
+    Parameters
+    ----------
+    analysis : hoverlta.analysis.hover.HoverAnalysis
+        The vehicle's linear analysis: its mixings (Table 2's and the file's) and names.
+    inputs : list of InputSection
+        The scenario's ``[[inputs]]``.
+    t : numpy.ndarray, shape (n_t,)
+        Sample times [s].
+    input_names : tuple of str
+        The nonlinear model's per-rotor inputs, ``<rotor>_<control>``.
+    source : str, optional
+        The scenario file, for messages.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n_t, n_u)
+
+    Raises
+    ------
+    ScenarioError
+        A mixing or rotor the vehicle does not have (the valid names listed), or a
+        mixing its layout cannot form.
+    """
+    from hoverlta.analysis.mixing_design import named_control_vector
+
+    linear_names = analysis.input_names
+    column = {n: input_names.index(n) for n in linear_names if n in input_names}
+    if len(column) != len(linear_names):
+        missing = [n for n in linear_names if n not in column]
+        raise ValueError(f"the nonlinear model lacks the inputs {missing}")
+    rotors = analysis.vehicle.rotor_names
+    out = np.zeros((t.size, len(input_names)))
+    for i, s in enumerate(inputs):
+        if s.mixing is not None:
+            weights = analysis.mixing_weights()
+            if s.mixing not in weights:
+                raise _scenario_error(f"inputs[{i}].mixing", f"{s.mixing!r} is not a mixing of "
+                                      f"{analysis.vehicle.name!r}: give one of "
+                                      f"{', '.join(weights)}, or a rotor and its control",
+                                      source)  # fmt: skip
+            if weights[s.mixing] is None:
+                formable = [k for k, w in weights.items() if w is not None]
+                raise _scenario_error(f"inputs[{i}].mixing", f"{s.mixing!r} cannot be formed "
+                                      "for this rotor layout: give one of "
+                                      f"{', '.join(formable)}", source)  # fmt: skip
+            vec = named_control_vector(analysis, s.mixing)
+        else:
+            if s.rotor not in rotors:
+                raise _scenario_error(f"inputs[{i}].rotor", f"{s.rotor!r} is not a rotor of "
+                                      f"{analysis.vehicle.name!r}: give one of "
+                                      f"{', '.join(rotors)}", source)  # fmt: skip
+            vec = np.zeros(len(linear_names))
+            vec[linear_names.index(f"{s.rotor}_{s.control}")] = 1.0
+        a = _signal(s, t)
+        for j, name in enumerate(linear_names):
+            if vec[j] != 0.0:
+                out[:, column[name]] += vec[j] * a
+    return out
+
+
+def _convection_speed(sc: ScenarioFile) -> float:
+    """The mean wind carrying turbulence and gusts past the hovering vehicle [m/s]."""
+    turb = sc.turbulence
+    if turb is not None and turb.convection_speed is not None:
+        return float(turb.convection_speed)
+    if sc.wind is not None and sc.wind.speed > 0.0:
+        speed = float(sc.wind.speed)
+    elif turb is not None:
+        w20 = (wind_model.TURBULENCE_LEVELS[turb.level] if turb.level is not None
+               else turb.wind_speed_20ft)  # fmt: skip
+        speed = float(wind_model.log_profile_speed(w20, turb.altitude))
+    else:
+        speed = 0.0
+    return max(speed, wind_model.MIN_CONVECTION_SPEED)
+
+
+def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None = None,
+                  source: str | None = None, analysis=None) -> ScenarioPlan:  # fmt: skip
+    """Resolve a scenario for a vehicle: trim, initial states, controls, failures, wind.
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+        The vehicle at its payload (the scenario's ``[payload]`` offset and
+        ``[slung_load]`` are applied here).
+    scenario : ScenarioFile
+        A validated scenario (:func:`hoverlta.model.scenario.load_scenario`).
+    runs : int, optional
+        Monte Carlo runs (turbulence seeds ``seed, seed + 1, ...``), overriding
+        ``[turbulence] runs``; needs a ``[turbulence]`` table.
+    source : str, optional
+        The scenario file, for messages.
+    analysis : hoverlta.analysis.hover.HoverAnalysis, optional
+        The linear analysis whose mixings name the inputs (default: the one the
+        nonlinear model was built from).
+
+    Returns
+    -------
+    ScenarioPlan
+
+    Raises
+    ------
+    ScenarioError
+        Names the vehicle does not have, or runs without turbulence.
+    """
+    sc = scenario.scenario
+    if runs is not None and scenario.turbulence is None and runs != 1:
+        raise _scenario_error("--seeds", "Monte Carlo runs need a [turbulence] table (each run "
+                              "is one turbulence seed)", source)  # fmt: skip
+    if runs is not None and not 1 <= runs <= 10_000:
+        raise _scenario_error("--seeds", f"must be between 1 and 10000, got {runs}", source)
+    setup = _build(vehicle, scenario, source)
+    a = analysis if analysis is not None else setup.analysis
+    n_steps = int(round(sc.duration / sc.step))
+    t = sc.step * np.arange(n_steps + 1, dtype=float)
+    every = 1 if sc.output_step is None else int(round(sc.output_step / sc.step))
+    offsets = control_history(a, scenario.inputs, t, tuple(setup.input_names), source)
+
+    rotors = vehicle.rotor_names
+    failure = np.full(len(rotors), np.inf)
+    for i, f in enumerate(scenario.rotor_failures):
+        if f.rotor not in rotors:
+            raise _scenario_error(f"rotor_failures[{i}].rotor", f"{f.rotor!r} is not a rotor of "
+                                  f"{vehicle.name!r}: give one of {', '.join(rotors)}",
+                                  source)  # fmt: skip
+        j = rotors.index(f.rotor)
+        failure[j] = min(failure[j], f.time)
+
+    speed = _convection_speed(scenario)
+    w = scenario.wind
+    steady = (wind_model.steady_wind_vector(w.speed, w.direction_from, w.vertical)
+              if w is not None else np.zeros(3))  # fmt: skip
+    heading = (float(w.direction_from) if w is not None else 0.0) + math.pi
+    gusts = []
+    for g in scenario.gusts:
+        duration = g.duration if g.duration is not None else g.length / speed
+        peak = wind_model.steady_wind_vector(g.speed, g.direction_from, g.vertical)
+        gusts.append((float(g.start), float(duration), peak, float(g.hold)))
+
+    turb, seeds = None, None
+    if scenario.turbulence is not None:
+        tb = scenario.turbulence
+        w20 = (wind_model.TURBULENCE_LEVELS[tb.level] if tb.level is not None
+               else tb.wind_speed_20ft)  # fmt: skip
+        turb = wind_model.dryden_low_altitude(tb.altitude, w20)
+        n = runs if runs is not None else tb.runs
+        if tb.seed + n - 1 >= 2**63:
+            raise _scenario_error("turbulence.seed", "seed + runs must stay below 2^63", source)
+        seeds = np.arange(tb.seed, tb.seed + n, dtype=np.int64)
+    B = 1 if seeds is None else seeds.size
+    x0 = _initial_state(setup, scenario, B)
+    return ScenarioPlan(name=sc.name, description=sc.description, vehicle_name=vehicle.name,
+                        setup=setup, t=t, dt=float(sc.step), output_every=every, seeds=seeds,
+                        x0=x0, control_offsets=offsets, failure_time=failure,
+                        steady_wind=steady, gusts=tuple(gusts), turbulence=turb,
+                        convection_speed=speed, wind_heading=heading)  # fmt: skip
+
+
+# --- the nonlinear model (hoverlta.analysis.nonlinear, hoverlta.core.nonlinear) -----------
+
+
+def _build(vehicle: Vehicle, scenario: ScenarioFile, source: str | None):
+    """The trimmed nonlinear model with the scenario's payload, load and model options."""
+    from hoverlta.analysis.nonlinear import build_nonlinear
+
+    m = scenario.model
+    options: dict = dict(drag=m.drag, drag_coefficient=m.drag_coefficient,
+                         inflow_dynamics=m.inflow_dynamics,
+                         actuator_time_constant=m.actuator_time_constant,
+                         thrust_limits=m.thrust_limits, cyclic_force=m.cyclic_force)  # fmt: skip
+    if m.actuator_rate_limit is not None:
+        options["actuator_rate_limit"] = m.actuator_rate_limit
+    if m.cyclic_limit is not None:
+        options["cyclic_limit"] = m.cyclic_limit
+    if scenario.payload is not None:
+        options["payload_offset"] = tuple(scenario.payload.offset)
+    if scenario.slung_load is not None:
+        sl = scenario.slung_load
+        load: dict = {"length": sl.cable_length}
+        if sl.mass is not None:
+            load["mass"] = sl.mass
+        if sl.hook is not None:
+            load["hook"] = tuple(sl.hook)
+        options["slung_load"] = load
+    try:
+        return build_nonlinear(vehicle, **options)
+    except ValueError as exc:
+        text = str(exc)
+        if "slung_load" in text:
+            raise _scenario_error("slung_load", text.replace("slung_load.", ""), source) from None
+        raise
+
+
+def _initial_state(setup, scenario: ScenarioFile, runs: int) -> FloatArray:
+    """Trim plus the scenario's initial offsets, one row per run."""
+    from hoverlta.core.nonlinear.rigid_body import (
+        euler_from_quaternion,
+        quaternion_from_euler,
+        rotation_matrix,
+    )
+
+    ini = scenario.initial
+    x = np.array(setup.trim.state, dtype=float)  # (1, n_x)
+    names = setup.state_names
+    ix = {n: names.index(n) for n in names}
+    q_old = x[:, 3:7].copy()
+    pos_old = x[:, 0:3].copy()
+    euler = euler_from_quaternion(q_old) + np.asarray(ini.attitude)[None, :]
+    q_new = quaternion_from_euler(euler[:, 0], euler[:, 1], euler[:, 2]).reshape(1, 4)
+    x[:, 0:3] += np.asarray(ini.position)[None, :]
+    x[:, 3:7] = q_new
+    for j, n in enumerate(("u", "v", "w")):
+        x[:, ix[n]] += ini.velocity[j]
+    for j, n in enumerate(("p", "q", "r")):
+        x[:, ix[n]] += ini.angular_velocity[j]
+    veh = setup.vehicle
+    if veh.slung is not None:
+        ls = veh.load_slice
+        hook = veh.slung.hook
+        hook_old = pos_old + np.einsum("bij,bj->bi", rotation_matrix(q_old), hook)
+        hook_new = x[:, 0:3] + np.einsum("bij,bj->bi", rotation_matrix(q_new), hook)
+        x[:, ls.start : ls.start + 3] += hook_new - hook_old  # the same place below the hook
+        v_earth = np.einsum("bij,bj->bi", rotation_matrix(q_new), x[:, 7:10])
+        x[:, ls.start + 3 : ls.start + 6] = v_earth
+    return np.repeat(x, runs, axis=0)
+
+
+def _trim_controls(setup) -> FloatArray:
+    """Trim inputs (n_u,) [rad]."""
+    return np.asarray(setup.trim.inputs, dtype=float)[0]
+
+
+def _batched_vehicle(setup, runs: int):
+    """The nonlinear vehicle repeated for ``runs`` runs."""
+    return setup.vehicle if runs == 1 else setup.vehicle.take(np.zeros(runs, dtype=np.intp))
+
+
+def _fly(vehicle, x0: FloatArray, controls: FloatArray, wind: FloatArray, dt: float,
+         failure: FloatArray):  # fmt: skip
+    """One piece of the batched integration."""
+    from hoverlta.core.nonlinear.simulate import simulate
+
+    return simulate(vehicle, x0, np.ascontiguousarray(controls), np.ascontiguousarray(wind), dt,
+                    rotor_failure_time=np.ascontiguousarray(failure))  # fmt: skip
+
+
+def _outputs(setup, states: FloatArray) -> dict[str, FloatArray]:
+    """:data:`OUTPUTS` from states ``(B, n, n_x)`` (yaw as atan2 gives it, in (-pi, pi])."""
+    from hoverlta.core.nonlinear.rigid_body import euler_from_quaternion
+
+    names = setup.state_names
+    out = {o: states[..., names.index(s)] for o, s in
+           (("north", "x"), ("east", "y"), ("down", "z"), ("u", "u"), ("v", "v"), ("w", "w"),
+            ("p", "p"), ("q", "q"), ("r", "r"))}  # fmt: skip
+    euler = euler_from_quaternion(states[..., 3:7])
+    out["roll"], out["pitch"], out["yaw"] = euler[..., 0], euler[..., 1], euler[..., 2]
+    return {o: out[o] for o in OUTPUTS}
+
+
+def _rotor_limits(setup, n_r: int) -> tuple[FloatArray, FloatArray]:
+    """Each rotor's thrust limit [N] (inf: none) and installed power [W]."""
+    thrust = np.asarray(setup.vehicle.rotors.thrust_limit, dtype=float)[0]
+    power = np.array([r.installed_power for r in setup.analysis.vehicle.rotors], dtype=float)
+    return thrust[:n_r], power[:n_r]
+
+
+def _rotor_names(setup, n_r: int) -> tuple[str, ...]:
+    return tuple(setup.vehicle.rotor_names)[:n_r]
+
+
+# --- the run -------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class RunSummary:
+    """What one run did.
+
+    Attributes
+    ----------
+    seed : int or None
+        Its turbulence seed.
+    peak : dict of str to float
+        Largest deviation of each output from trim, signed [SI].
+    peak_time : dict of str to float
+        When it happened [s].
+    final : dict of str to float
+        Each output at the end [SI].
+    settling_time : dict of str to float or None
+        Time after which the output stays within 5 % of its largest deviation from
+        its final value [s]; None if it was still outside in the last 10 % of the run.
+    max_thrust_ratio, max_power_ratio : dict of str to float
+        Each rotor's largest thrust over its limit and power over its installed
+        power [-].
+    thrust_limit_fraction, power_limit_fraction : float
+        Fraction of the steps with some rotor at its thrust or power limit [-].
+    saturation_fraction : float
+        Fraction of the steps with some actuator at a position or rate limit [-].
+    saturation_by_input : dict of str to float
+        The same per input, for the inputs that saturated [-].
+    """
+
+    seed: int | None
+    peak: dict[str, float]
+    peak_time: dict[str, float]
+    final: dict[str, float]
+    settling_time: dict[str, float | None]
+    max_thrust_ratio: dict[str, float]
+    max_power_ratio: dict[str, float]
+    thrust_limit_fraction: float
+    power_limit_fraction: float
+    saturation_fraction: float
+    saturation_by_input: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def limits_hit(self) -> list[str]:
+        """``"thrust"``, ``"power"``, ``"actuator"``: the limits reached in the run."""
+        out = []
+        if self.thrust_limit_fraction > 0:
+            out.append("thrust")
+        if self.power_limit_fraction > 0:
+            out.append("power")
+        if self.saturation_fraction > 0:
+            out.append("actuator")
+        return out
+
+    def to_dict(self) -> dict:
+        """JSON-ready (SI, radians; None for a non-finite value)."""
+        def clean(d: dict) -> dict:
+            return {k: finite_or_none(v) for k, v in d.items()}
+
+        return {"seed": self.seed, "peak": clean(self.peak), "peak_time": clean(self.peak_time),
+                "final": clean(self.final), "settling_time": clean(self.settling_time),
+                "limits_hit": self.limits_hit,
+                "max_thrust_ratio": clean(self.max_thrust_ratio),
+                "max_power_ratio": clean(self.max_power_ratio),
+                "thrust_limit_fraction": self.thrust_limit_fraction,
+                "power_limit_fraction": self.power_limit_fraction,
+                "saturation_fraction": self.saturation_fraction,
+                "saturation_by_input": clean(self.saturation_by_input)}  # fmt: skip
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """Time histories and summaries of a scenario's runs.
+
+    Attributes
+    ----------
+    plan : ScenarioPlan
+    time : numpy.ndarray, shape (n_s,)
+        Kept sample times [s].
+    outputs : dict of str to numpy.ndarray, shape (B, n_s)
+        :data:`OUTPUTS` [SI].
+    trim_outputs : dict of str to float
+        The outputs at trim [SI].
+    states : numpy.ndarray, shape (B, n_s, n_x)
+    state_names : tuple of str
+    controls : numpy.ndarray, shape (B, n_s, n_u)
+        Applied per-rotor inputs (after actuator limits) [rad].
+    input_names : tuple of str
+    thrust, power : numpy.ndarray, shape (B, n_s, n_rotors)
+        Per rotor [N], [W].
+    rotor_names : tuple of str
+    thrust_limit : numpy.ndarray, shape (n_rotors,)
+        Each rotor's thrust limit [N] (inf: none).
+    installed_power : numpy.ndarray, shape (n_rotors,)
+        Each rotor's installed power [W].
+    wind : numpy.ndarray, shape (B, n_s, 3)
+        Earth-axis wind [m/s].
+    summaries : tuple of RunSummary
+    seconds : float
+        Wall time of the integration [s].
+    """
+
+    plan: ScenarioPlan
+    time: FloatArray
+    outputs: dict[str, FloatArray]
+    trim_outputs: dict[str, float]
+    states: FloatArray
+    state_names: tuple[str, ...]
+    controls: FloatArray
+    input_names: tuple[str, ...]
+    thrust: FloatArray
+    power: FloatArray
+    rotor_names: tuple[str, ...]
+    thrust_limit: FloatArray
+    installed_power: FloatArray
+    wind: FloatArray
+    summaries: tuple[RunSummary, ...]
+    seconds: float
+
+    @property
+    def runs(self) -> int:
+        """Number of runs [-]."""
+        return self.states.shape[0]
+
+    def monte_carlo(self) -> dict | None:
+        """Statistics over the runs (None for one run): per output, the mean, standard
+        deviation, median, 95th percentile and largest of the peak magnitudes [SI];
+        the mean and largest limit fractions [-]."""
+        if self.runs < 2:
+            return None
+        out: dict = {"runs": self.runs, "peak_magnitude": {}, "final": {}}
+        for o in OUTPUTS:
+            x = np.abs([s.peak[o] for s in self.summaries])
+            out["peak_magnitude"][o] = {"mean": float(x.mean()), "std": float(x.std(ddof=1)),
+                                        "p50": float(np.percentile(x, 50)),
+                                        "p95": float(np.percentile(x, 95)),
+                                        "max": float(x.max())}  # fmt: skip
+            f = np.array([s.final[o] for s in self.summaries])
+            out["final"][o] = {"mean": float(f.mean()), "std": float(f.std(ddof=1))}
+        for key in ("thrust_limit_fraction", "power_limit_fraction", "saturation_fraction"):
+            x = np.array([getattr(s, key) for s in self.summaries])
+            out[key] = {"mean": float(x.mean()), "max": float(x.max()),
+                        "runs_hit": int(np.count_nonzero(x > 0))}  # fmt: skip
+        return out
+
+    def to_dict(self) -> dict:
+        """The JSON summary (SI units, radians)."""
+        p = self.plan
+        return {
+            "scenario": p.name,
+            "description": p.description,
+            "vehicle": p.vehicle_name,
+            "duration": float(p.t[-1]),
+            "step": p.dt,
+            "output_step": p.dt * p.output_every,
+            "runs": self.runs,
+            "seeds": None if p.seeds is None else [int(s) for s in p.seeds],
+            "units": {o: _SI_UNIT[OUTPUT_KINDS[o]] for o in OUTPUTS},
+            "wind": {"steady": [float(x) for x in p.steady_wind],
+                     "gusts": [{"start": g[0], "duration": g[1], "peak": [float(x) for x in g[2]],
+                                "hold": g[3]} for g in p.gusts],  # fmt: skip
+                     "turbulence": None if p.turbulence is None else {
+                         k: float(getattr(p.turbulence, k)) for k in
+                         ("sigma_u", "sigma_v", "sigma_w", "L_u", "L_v", "L_w")},
+                     "convection_speed": p.convection_speed},  # fmt: skip
+            "rotor_limits": {n: {"thrust_limit": finite_or_none(float(t)),
+                                 "installed_power": float(pw)}
+                             for n, t, pw in zip(self.rotor_names, self.thrust_limit,
+                                                 self.installed_power, strict=True)},
+            "rotor_failures": {n: float(x) for n, x in zip(self.rotor_names, p.failure_time,
+                                                            strict=True) if math.isfinite(x)},
+            "trim": {"outputs": self.trim_outputs,
+                     "controls": dict(zip(self.input_names,
+                                          (float(x) for x in _trim_controls(p.setup)),
+                                          strict=True))},  # fmt: skip
+            "runs_summary": [s.to_dict() for s in self.summaries],
+            "monte_carlo": self.monte_carlo(),
+            "seconds": self.seconds,
+        }
+
+    def history_columns(self) -> dict[str, NDArray]:
+        """The kept time histories as columns of one table, run after run.
+
+        Columns: ``run``, ``seed`` (-1 without turbulence), ``time`` [s], the
+        :data:`OUTPUTS`, the states, ``wind_north/east/down`` [m/s], the applied
+        inputs [rad], ``<rotor>_thrust`` [N] and ``<rotor>_power`` [W].
+        """
+        B, n = self.runs, self.time.size
+        seeds = self.plan.seeds if self.plan.seeds is not None else np.full(1, -1)
+        cols: dict[str, NDArray] = {
+            "run": np.repeat(np.arange(B), n),
+            "seed": np.repeat(np.asarray(seeds, dtype=np.int64), n),
+            "time": np.tile(self.time, B),
+        }
+        for o in OUTPUTS:
+            cols[o] = self.outputs[o].reshape(-1)
+        for j, s in enumerate(self.state_names):
+            key = s if s not in cols else f"state_{s}"
+            cols[key] = self.states[:, :, j].reshape(-1)
+        for j, c in enumerate(("north", "east", "down")):
+            cols[f"wind_{c}"] = self.wind[:, :, j].reshape(-1)
+        for j, s in enumerate(self.input_names):
+            cols[s] = self.controls[:, :, j].reshape(-1)
+        for j, r in enumerate(self.rotor_names):
+            cols[f"{r}_thrust"] = self.thrust[:, :, j].reshape(-1)
+            cols[f"{r}_power"] = self.power[:, :, j].reshape(-1)
+        return cols
+
+
+def _settling(t: FloatArray, y: FloatArray, still: float) -> float | None:
+    """Settling time of one kept history (see :class:`RunSummary`)."""
+    dev = np.abs(y - y[-1])
+    band = max(SETTLING_BAND * float(dev.max()), still)
+    outside = np.flatnonzero(dev > band)
+    if outside.size == 0:
+        return 0.0
+    k = outside[-1] + 1
+    ts = float(t[min(k, t.size - 1)])
+    return ts if ts <= float(t[-1]) * (1.0 - SETTLED_TAIL) else None
+
+
+def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> SimulationResult:
+    """Integrate every run of a plan at once; keep histories and summaries.
+
+    Parameters
+    ----------
+    plan : ScenarioPlan
+    progress : callable, optional
+        ``progress(step, done, total)`` after each piece of time (steps done of all).
+
+    Returns
+    -------
+    SimulationResult
+    """
+    import time as _time
+
+    start_clock = _time.perf_counter()
+    setup = plan.setup
+    B, n_t, every = plan.runs, plan.t.size, plan.output_every
+    state_names = tuple(setup.state_names)
+    input_names = plan.input_names
+    n_x, n_u = len(state_names), len(input_names)
+    n_r = plan.failure_time.size
+    u_trim = _trim_controls(setup)
+    vehicle_b = _batched_vehicle(setup, B)
+    # pieces: bounded memory, and about 100 of them so that progress moves
+    fit = PIECE_VALUES // max(1, B * (n_x + 2 * n_u + 4 * n_r + 4))
+    rows = int(max(2, min(n_t, fit, max(50, math.ceil(n_t / 100)))))
+    kept = np.arange(0, n_t, every)
+    n_s = kept.size
+    states = np.empty((B, n_s, n_x))
+    controls = np.empty((B, n_s, n_u))
+    thrust = np.empty((B, n_s, n_r))
+    power = np.empty((B, n_s, n_r))
+    wind_kept = np.empty((B, n_s, 3))
+    kept_out = {o: np.empty((B, n_s)) for o in OUTPUTS}
+    yaw_prev = None
+    x = plan.x0.copy()
+    trim_out = _outputs(setup, np.asarray(setup.trim.state, dtype=float)[:, None, :])
+    trim_outputs = {o: float(v[0, 0]) for o, v in trim_out.items()}
+    peak = {o: np.zeros(B) for o in OUTPUTS}
+    peak_time = {o: np.zeros(B) for o in OUTPUTS}
+    max_thrust = np.zeros((B, n_r))
+    max_power = np.zeros((B, n_r))
+    thrust_hits = np.zeros(B, dtype=np.int64)
+    power_hits = np.zeros(B, dtype=np.int64)
+    sat_hits = np.zeros(B, dtype=np.int64)
+    sat_by_input = np.zeros((B, n_u), dtype=np.int64)
+    thrust_limit, power_limit = _rotor_limits(setup, n_r)
+    winds = plan.wind_pieces(rows)
+    # pieces share their end sample: piece [k0, k1] starts from the state at k0
+    k0 = 0
+    buffer = next(winds)
+    while k0 < n_t - 1:
+        k1 = min(k0 + rows, n_t - 1)
+        need = k1 - k0 + 1
+        while buffer.shape[1] < need:
+            buffer = np.concatenate([buffer, next(winds)], axis=1)
+        w = buffer[:, :need]
+        u = u_trim[None, None, :] + plan.control_offsets[None, k0 : k1 + 1, :]
+        u = np.broadcast_to(u, (B, need, n_u))
+        fail = np.broadcast_to(plan.failure_time - plan.t[k0], (B, n_r))
+        h = _fly(vehicle_b, x, u, w, plan.dt, fail)
+        # the steps of this piece: samples k0 .. k1-1 (k1 is the next piece's first)
+        last = k1 == n_t - 1
+        sl = slice(0, need if last else need - 1)
+        idx = np.arange(k0, k0 + (need if last else need - 1))
+        out = _outputs(setup, h.state[:, sl])
+        yaw = out["yaw"] if yaw_prev is None else np.concatenate([yaw_prev[:, None], out["yaw"]],
+                                                                 axis=1)  # fmt: skip
+        yaw = np.unwrap(yaw, axis=1)
+        out["yaw"] = yaw if yaw_prev is None else yaw[:, 1:]  # continuous across pieces
+        yaw_prev = out["yaw"][:, -1]
+        for o in OUTPUTS:
+            dev = out[o] - trim_outputs[o]
+            j = np.argmax(np.abs(dev), axis=1)
+            val = np.take_along_axis(dev, j[:, None], axis=1)[:, 0]
+            better = np.abs(val) > np.abs(peak[o])
+            peak[o] = np.where(better, val, peak[o])
+            peak_time[o] = np.where(better, plan.t[idx][j], peak_time[o])
+        th, pw, sat = h.thrust[:, sl], h.power[:, sl], h.saturated[:, sl]
+        max_thrust = np.maximum(max_thrust, (th / thrust_limit).max(axis=1))
+        max_power = np.maximum(max_power, (pw / power_limit).max(axis=1))
+        thrust_hits += np.any(th >= thrust_limit * (1 - LIMIT_RTOL), axis=2).sum(axis=1)
+        power_hits += np.any(pw >= power_limit * (1 - LIMIT_RTOL), axis=2).sum(axis=1)
+        sat_hits += np.any(sat, axis=2).sum(axis=1)
+        sat_by_input += sat.sum(axis=1)
+        keep = (idx % every) == 0
+        pos = idx[keep] // every
+        states[:, pos] = h.state[:, sl][:, keep]
+        controls[:, pos] = h.controls[:, sl][:, keep]
+        thrust[:, pos] = th[:, keep]
+        power[:, pos] = pw[:, keep]
+        wind_kept[:, pos] = w[:, sl][:, keep]
+        for o in OUTPUTS:
+            kept_out[o][:, pos] = out[o][:, keep]
+        x = h.state[:, -1]
+        buffer = buffer[:, need - 1 :]
+        k0 = k1
+        if progress is not None:
+            progress("flying", k0, n_t - 1)
+    t_kept = plan.t[kept]
+    outputs = kept_out
+    steps = n_t
+    summaries = []
+    names = _rotor_names(setup, n_r)
+    for b in range(B):
+        settle = {o: _settling(t_kept, outputs[o][b], _STILL[OUTPUT_KINDS[o]]) for o in OUTPUTS}
+        summaries.append(RunSummary(
+            seed=None if plan.seeds is None else int(plan.seeds[b]),
+            peak={o: float(peak[o][b]) for o in OUTPUTS},
+            peak_time={o: float(peak_time[o][b]) for o in OUTPUTS},
+            final={o: float(outputs[o][b, -1]) for o in OUTPUTS},
+            settling_time=settle,
+            max_thrust_ratio=dict(zip(names, map(float, max_thrust[b]), strict=True)),
+            max_power_ratio=dict(zip(names, map(float, max_power[b]), strict=True)),
+            thrust_limit_fraction=float(thrust_hits[b] / steps),
+            power_limit_fraction=float(power_hits[b] / steps),
+            saturation_fraction=float(sat_hits[b] / steps),
+            saturation_by_input={n: float(sat_by_input[b, j] / steps)
+                                 for j, n in enumerate(input_names) if sat_by_input[b, j]},
+        ))  # fmt: skip
+    return SimulationResult(plan=plan, time=t_kept, outputs=outputs, trim_outputs=trim_outputs,
+                            states=states, state_names=state_names, controls=controls,
+                            input_names=input_names, thrust=thrust, power=power,
+                            rotor_names=names, thrust_limit=thrust_limit,
+                            installed_power=power_limit, wind=wind_kept,
+                            summaries=tuple(summaries),
+                            seconds=_time.perf_counter() - start_clock)  # fmt: skip
+
+
+def simulate_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None = None,
+                      progress: Progress | None = None,
+                      source: str | None = None) -> SimulationResult:  # fmt: skip
+    """Plan and fly a scenario (:func:`plan_scenario`, then :func:`fly_plan`).
+
+    Parameters
+    ----------
+    vehicle : Vehicle
+    scenario : ScenarioFile
+    runs : int, optional
+        Monte Carlo runs (turbulence seeds), overriding the file's.
+    progress : callable, optional
+        ``progress(step, done, total)``.
+    source : str, optional
+        The scenario file, for messages.
+
+    Returns
+    -------
+    SimulationResult
+    """
+    if progress is not None:
+        progress("trimming", 0, 1)
+    plan = plan_scenario(vehicle, scenario, runs=runs, source=source)
+    return fly_plan(plan, progress)

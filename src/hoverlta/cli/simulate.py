@@ -1,0 +1,172 @@
+"""``hoverlta simulate``: fly a scenario file in the nonlinear 6-DOF model."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+from rich.markup import escape
+from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+from rich.table import Table
+
+from hoverlta.cli.common import (
+    FormatOpt,
+    OutputFormat,
+    PayloadOpt,
+    UnitsOpt,
+    VehicleArg,
+    console,
+    err_console,
+    fmt,
+    load_checked,
+    print_json,
+    print_warnings,
+    run_guarded,
+)
+
+#: the files of a simulation directory besides the figures
+HISTORY_PARQUET = "history.parquet"
+HISTORY_CSV = "history.csv"
+SUMMARY = "summary.json"
+SCENARIO_COPY = "scenario.toml"
+
+
+def _write_histories(result, directory) -> None:
+    import pyarrow as pa
+    import pyarrow.csv as pacsv
+    import pyarrow.parquet as pq
+
+    table = pa.table(result.history_columns())
+    pq.write_table(table, directory / HISTORY_PARQUET)
+    pacsv.write_csv(table, directory / HISTORY_CSV)
+
+
+def _fill(result, scenario_text: str, units: str, formats):
+    import json
+
+    from hoverlta.analysis.rows import json_ready
+    from hoverlta.plotting.simulation import write_simulation_figures
+
+    def fill(directory) -> None:
+        _write_histories(result, directory)
+        data = json_ready(result.to_dict())
+        (directory / SUMMARY).write_text(json.dumps(data, indent=1, allow_nan=False) + "\n",
+                                         encoding="utf-8")  # fmt: skip
+        (directory / SCENARIO_COPY).write_text(scenario_text, encoding="utf-8")
+        write_simulation_figures(result, directory, units=units, formats=formats)
+
+    return fill
+
+
+def _print(result, system: str, out_dir) -> None:
+    from hoverlta.analysis.simulation import OUTPUT_KINDS, OUTPUTS
+    from hoverlta.plotting.style import display_factor
+
+    c = console()
+    p = result.plan
+    head = f"[bold]{escape(p.vehicle_name)}[/]: {escape(p.name or 'scenario')}, "
+    head += f"{fmt(float(p.t[-1]), 4)} s at {fmt(p.dt, 4)} s"
+    if result.runs > 1:
+        head += f", {result.runs} runs (seeds {p.seeds[0]}..{p.seeds[-1]})"
+    c.print(head + f"; {result.seconds:.1f} s of computing")
+
+    def shown(o, x):
+        if x is None:
+            return "-"
+        f, _ = display_factor(OUTPUT_KINDS[o], system)
+        return fmt(f * x, 4)
+
+    if result.runs == 1:
+        s = result.summaries[0]
+        t = Table(title="Peaks from trim, final values, settling", title_justify="left",
+                  show_edge=False, pad_edge=False)  # fmt: skip
+        for col in ("output", "peak", "at [s]", "final", "settled after [s]", "unit"):
+            t.add_column(col, justify="left" if col in ("output", "unit") else "right")
+        for o in OUTPUTS:
+            unit = display_factor(OUTPUT_KINDS[o], system)[1]
+            settle = s.settling_time[o]
+            t.add_row(o, shown(o, s.peak[o]), fmt(s.peak_time[o], 4), shown(o, s.final[o]),
+                      "not settled" if settle is None else fmt(settle, 4), unit)  # fmt: skip
+        c.print(t)
+        hit = ", ".join(s.limits_hit) or "none"
+        c.print(f"limits hit: {hit} (thrust {100 * s.thrust_limit_fraction:.1f} %, power "
+                f"{100 * s.power_limit_fraction:.1f} %, actuators "
+                f"{100 * s.saturation_fraction:.1f} % of the steps)")  # fmt: skip
+    else:
+        mc = result.monte_carlo()
+        t = Table(title=f"Peak magnitudes from trim over {result.runs} runs", title_justify="left",
+                  show_edge=False, pad_edge=False)  # fmt: skip
+        for col in ("output", "mean", "std", "median", "95 %", "max", "unit"):
+            t.add_column(col, justify="left" if col in ("output", "unit") else "right")
+        for o in OUTPUTS:
+            m = mc["peak_magnitude"][o]
+            unit = display_factor(OUTPUT_KINDS[o], system)[1]
+            t.add_row(o, *(shown(o, m[k]) for k in ("mean", "std", "p50", "p95", "max")), unit)
+        c.print(t)
+        parts = []
+        for key, label in (("thrust_limit_fraction", "thrust"), ("power_limit_fraction", "power"),
+                           ("saturation_fraction", "actuators")):  # fmt: skip
+            parts.append(f"{label} in {mc[key]['runs_hit']} runs")
+        c.print("limits hit: " + ", ".join(parts))
+    c.print(f"wrote {escape(str(out_dir))}")
+
+
+def _run(vehicle, scenario, out, seeds, payload, output, units, svg) -> None:
+    from hoverlta.analysis.simulation import fly_plan, plan_scenario
+    from hoverlta.model.files import safe_file_name
+    from hoverlta.model.scenario import load_scenario
+    from hoverlta.report.atomic import output_directory, write_directory_atomically
+
+    sc = load_scenario(scenario)
+    v = load_checked(vehicle, payload)
+    # names from files are text: the default directory is a safe file name in the current one
+    stem = sc.scenario.name or scenario.rsplit("/", 1)[-1].removesuffix(".toml")
+    out = out if out is not None else f"{safe_file_name(stem)}-simulation"
+    output_directory(out)  # refuse a directory that is not ours before flying
+    with Progress(TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn(),
+                  TimeRemainingColumn(), console=err_console(), transient=True) as bar:  # fmt: skip
+        task = bar.add_task("trimming", total=1)
+
+        def progress(step: str, done: int, total: int) -> None:
+            bar.update(task, description=step, completed=done, total=total)
+
+        plan = plan_scenario(v, sc, runs=seeds, source=scenario)
+        result = fly_plan(plan, progress)
+        bar.update(task, description="writing")
+        system = units.value if units is not None else v.display_units
+        with open(scenario, encoding="utf-8") as fh:
+            text = fh.read()
+        formats = ("png", "svg") if svg else ("png",)
+        target = write_directory_atomically(out, _fill(result, text, system, formats),
+                                            kind="simulation")  # fmt: skip
+    warnings = plan.setup.analysis.warnings()
+    if output is OutputFormat.json:
+        data = result.to_dict()
+        data["out"] = str(target)
+        data["files"] = sorted(p.name for p in target.iterdir() if not p.name.startswith("."))
+        print_json(data)
+    else:
+        _print(result, system, target)
+    print_warnings(warnings)
+
+
+def simulate_cmd(
+    vehicle: VehicleArg,
+    scenario: Annotated[str, typer.Argument(help="Scenario file (TOML; docs/simulation.md).")],
+    out: Annotated[
+        str | None,
+        typer.Option("--out", "-o", help="Output directory: new, empty or a previous "
+                     "simulation (default NAME-simulation)."),
+    ] = None,
+    seeds: Annotated[
+        int | None,
+        typer.Option("--seeds", help="Monte Carlo runs: turbulence seeds seed, seed+1, ... "
+                     "(overrides [turbulence] runs)."),
+    ] = None,
+    payload: PayloadOpt = None,
+    output: FormatOpt = OutputFormat.table,
+    units: UnitsOpt = None,
+    svg: Annotated[bool, typer.Option("--svg", help="Also write the figures as SVG.")] = False,
+) -> None:
+    """Fly a scenario in the nonlinear 6-DOF model: time histories, summary, figures."""
+    run_guarded(_run, vehicle, scenario, out, seeds, payload, output, units, svg)
