@@ -16,6 +16,7 @@ from hoverlta.cli import report as report_cmd
 from hoverlta.cli import reproduce as reproduce_cmd
 from hoverlta.cli import response as response_cmd
 from hoverlta.cli import rotor as rotor_cmd
+from hoverlta.cli import simulate as simulate_cmd
 from hoverlta.cli import steady as steady_cmd
 from hoverlta.cli import sweep as sweep_cmd
 from hoverlta.cli import vehicles as vehicles_cmd
@@ -38,6 +39,7 @@ for _name, _function in (
     ("report", report_cmd.report_cmd),
     ("response", response_cmd.response_cmd),
     ("linearize", linearize_cmd.linearize_cmd),
+    ("simulate", simulate_cmd.simulate_cmd),
     ("steady", steady_cmd.steady_cmd),
     ("mix", mix_cmd.mix_cmd),
     ("control", control_cmd.control_cmd),
