@@ -19,6 +19,7 @@ from hoverlta.cli.main import app
 COMMANDS = {
     "vehicles", "mass", "analyze", "draw", "check", "reproduce", "report", "response",
     "linearize", "simulate", "steady", "mix", "control", "rotor", "rotor-curve", "sweep", "sweep-plot",
+    "explore",
 }  # fmt: skip
 
 #: what no command needs before it runs: heavy imports of only some commands

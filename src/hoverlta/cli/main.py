@@ -8,6 +8,7 @@ from hoverlta.cli import analyze as analyze_cmd
 from hoverlta.cli import check as check_cmd
 from hoverlta.cli import control as control_cmd
 from hoverlta.cli import draw as draw_cmd
+from hoverlta.cli import explore as explore_cmd
 from hoverlta.cli import help as help_cls
 from hoverlta.cli import linearize as linearize_cmd
 from hoverlta.cli import mass as mass_cmd
@@ -47,6 +48,7 @@ for _name, _function in (
     ("rotor-curve", rotor_cmd.rotor_curve),
     ("sweep", sweep_cmd.sweep),
     ("sweep-plot", sweep_cmd.sweep_plot),
+    ("explore", explore_cmd.explore_cmd),
 ):
     app.command(_name, cls=help_cls.HelpCommand)(_function)
 
