@@ -132,7 +132,7 @@ def test_bad_profiles_are_refused_with_the_field_path(tmp_path, profile, reason)
     f.write_text(bad)
     result = CliRunner().invoke(app, ["mass", str(f)])
     assert result.exit_code == 2, result.output
-    assert "hull" in result.output and reason in result.output, result.output
+    assert "hull.profile" in result.output and reason in result.output, result.output
     assert "Traceback" not in result.output
 
 

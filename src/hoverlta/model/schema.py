@@ -113,14 +113,18 @@ class HullSection(BaseModel):
             raise ValueError("a spheroid hull needs length >= max_diameter (prolate)")
         return self
 
+    @field_validator("profile")
+    @classmethod
+    def _outline(cls, value):
+        if value is not None:
+            _check_profile(value)
+        return value
+
     @model_validator(mode="after")
     def _profile(self):
-        if self.profile is None:
-            return self
-        if self.shape != "custom":
+        if self.profile is not None and self.shape != "custom":
             raise ValueError("'profile' is only used with shape = 'custom' (a spheroid's outline "
                              "is its equation)")  # fmt: skip
-        _check_profile(self.profile)
         return self
 
 
