@@ -18,8 +18,7 @@ from hoverlta.cli.main import app
 #: every command of ``hoverlta`` (a command dropped or renamed must be noticed here)
 COMMANDS = {
     "vehicles", "mass", "analyze", "draw", "check", "reproduce", "report", "response",
-    "linearize", "simulate", "steady", "mix", "control", "rotor", "rotor-curve", "sweep", "sweep-plot",
-    "explore",
+    "steady", "mix", "control", "rotor", "rotor-curve", "sweep", "sweep-plot",
 }  # fmt: skip
 
 #: what no command needs before it runs: heavy imports of only some commands
@@ -58,7 +57,7 @@ def test_analyze_json_loads_neither_plots_nor_optimisers_nor_pint():
     assert "hoverlta.analysis.hover" in modules  # it did analyse
     assert _loaded(modules, HEAVY + ("scipy", "pint")) == []
     unneeded = ("hoverlta.plotting", "hoverlta.report", "hoverlta.analysis.mixing_design",
-                "hoverlta.sweeps")  # fmt: skip
+                "hoverlta.analysis.sweep")  # fmt: skip
     assert sorted(m for m in modules if m.startswith(unneeded)) == []
 
 
