@@ -11,7 +11,6 @@ from dataclasses import replace
 import control
 import numpy as np
 import pytest
-from published import DEG, KNOT, published
 
 from hoverlta.analysis.control import (
     STATES,
@@ -22,6 +21,7 @@ from hoverlta.analysis.hover import analyze
 from hoverlta.core.control_design import ControlDesignError, loop_margins
 from hoverlta.model.control_spec import DEFAULTS
 from hoverlta.model.loader import load_vehicle
+from published import DEG, KNOT, published
 
 VEHICLES = ("birotor", "trirotor", "quadrotor")
 GUST = published("txt_gust_balance") * KNOT  # "10 deg of lateral cyclic ... 6.5-knot gust"

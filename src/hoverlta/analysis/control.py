@@ -593,8 +593,9 @@ class StationKeepingDesign:
             "gust_check": self.steady_gust(gust_k, sp.gust_speed),
             "turbulence": None,
             "undefined": {
-                "turbulence": "needs the nonlinear simulation with Dryden turbulence (issue 14), "
-                "not in this build"
+                "turbulence": "not computed: the Dryden Monte Carlo on the nonlinear model "
+                "(hoverlta.analysis.control_simulation.turbulence_monte_carlo; hoverlta control "
+                "--turbulence)"
             },
         }
         if responses:

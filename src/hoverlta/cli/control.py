@@ -30,7 +30,7 @@ def _table(title: str, *columns: str) -> Table:
     return t
 
 
-def _control(vehicle, payload, spec_path, inputs, model, output, units) -> None:
+def _control(vehicle, payload, spec_path, inputs, model, turbulence, output, units) -> None:
     import math
 
     from hoverlta.analysis.control import (
@@ -64,9 +64,19 @@ def _control(vehicle, payload, spec_path, inputs, model, output, units) -> None:
     except ControlDesignError as exc:
         raise ValueError(str(exc)) from None
     comparison = compare_input_sets(a, spec, full)
+    turb = None
+    if turbulence:
+        from hoverlta.analysis.control_simulation import TurbulenceCase, turbulence_monte_carlo
+
+        turb = turbulence_monte_carlo(
+            design, TurbulenceCase.from_spec(spec.turbulence), calibration_vehicle=full
+        )
     if output is OutputFormat.json:
         data = design.to_dict()
         data["comparison"] = comparison
+        if turb is not None:
+            data["turbulence"] = turb
+            del data["undefined"]["turbulence"]
         print_json(data)
         print_warnings(a.warnings())
         return
@@ -186,7 +196,29 @@ def _control(vehicle, payload, spec_path, inputs, model, output, units) -> None:
     for row in comparison:
         if row.get("design", True) is None:
             out.print(f"{escape(row['inputs'])}: {escape(row['reason'])}")
-    out.print("turbulence: needs the nonlinear simulation (issue 14), not in this build")
+    if turb is None:
+        out.print("turbulence: not run (--turbulence flies the design on the nonlinear model)")
+    else:
+        c = turb["case"]
+        t = _table(
+            f"Dryden turbulence (W20 {speed(c['wind_speed_20ft'])} {su}, {c['seeds']} seeds x "
+            f"{fmt(c['duration'], 4)} s, step {fmt(c['step'], 3)} s), nonlinear model",
+            "state",
+            "rms",
+            "peak",
+        )
+        for s_name, label in (("x", f"x [{lu}]"), ("y", f"y [{lu}]"), ("h", f"h [{lu}]")):
+            e = turb["states"][s_name]
+            t.add_row(label, fmt(length(e["rms"])[0], 3), fmt(length(e["peak"])[0], 3))
+        for s_name, label in (("phi", "roll [deg]"), ("theta", "pitch [deg]"),
+                              ("psi", "heading [deg]")):  # fmt: skip
+            e = turb["states"][s_name]
+            t.add_row(label, fmt(math.degrees(e["rms"]), 3), fmt(math.degrees(e["peak"]), 3))
+        out.print(t)
+        out.print(
+            f"largest share of a limit {fmt(turb['peak_limit_fraction'], 3)}; an actuator beyond "
+            f"its limit {100 * turb['saturated_fraction']:.1f} % of the time"
+        )
     print_warnings(a.warnings())
 
 
@@ -203,9 +235,13 @@ def control_cmd(
     model: Annotated[
         str | None, typer.Option("--model", help="coupled (default) or paper (Eqs. 8-9).")
     ] = None,
+    turbulence: Annotated[
+        bool,
+        typer.Option("--turbulence", help="Fly the design in Dryden turbulence (nonlinear model)."),
+    ] = False,
     payload: PayloadOpt = None,
     output: FormatOpt = OutputFormat.table,
     units: UnitsOpt = None,
 ) -> None:
     """Station keeping: LQR with integral action, closed-loop modes, margins, gust hold."""
-    run_guarded(_control, vehicle, payload, spec, inputs, model, output, units)
+    run_guarded(_control, vehicle, payload, spec, inputs, model, turbulence, output, units)

@@ -461,8 +461,9 @@ def simulate(
     d: NDArray,
     dt: float,
     extra: Callable[[NDArray, int], NDArray] | None = None,
+    z0: NDArray | None = None,
 ) -> NDArray[np.float64]:
-    """``z' = A z + E d(t)`` from ``z = 0``, exact for ``d`` held over each step.
+    """``z' = A z + E d(t)`` from ``z0`` (default 0), exact for ``d`` held over each step.
 
     Each step holds the mean of ``d`` at its two ends (the trapezoidal input) plus
     ``extra(z, i)`` evaluated at the step's start (e.g. a drag that depends on the
@@ -478,6 +479,8 @@ def simulate(
         Step [s].
     extra : callable, optional
         ``extra(z_i, i) -> (k,)``: a state-dependent disturbance added over step ``i``.
+    z0 : numpy.ndarray, shape (n,), optional
+        Initial state.
 
     Returns
     -------
@@ -491,6 +494,8 @@ def simulate(
     ad, ed = phi[:n, :n], phi[:n, n:]
     mid = 0.5 * (d[1:] + d[:-1])
     z = np.zeros((d.shape[0], n))
+    if z0 is not None:
+        z[0] = z0
     for i in range(d.shape[0] - 1):
         di = mid[i] if extra is None else mid[i] + extra(z[i], i)
         z[i + 1] = ad @ z[i] + ed @ di

@@ -28,6 +28,15 @@ Every field is optional; the defaults are those of :data:`DEFAULTS` (documented 
     rise_time = "20 s"          # 1-cosine build-up of the checked gust
     duration = "300 s"
 
+    [turbulence]                # Dryden, flown on the nonlinear model (--turbulence)
+    wind_speed_20ft = "15 knot" # intensity: 15, 30, 45 knot light, moderate, severe
+    altitude = "100 ft"
+    mean_wind = "0 knot"        # steady wind with it, blowing from wind_from
+    wind_from = "90 deg"        # from the east: across the hull
+    seeds = 8
+    duration = "300 s"
+    step = "0.1 s"              # default: 0.5 / the fastest closed-loop pole, at most 0.1 s
+
 Bad files are refused like vehicle files: every problem with its field path
 (``limits.cyclic``), :class:`ControlSpecError` (exit code 2).
 """
@@ -46,6 +55,7 @@ __all__ = [
     "DEFAULTS",
     "INPUT_SETS",
     "LIMIT_KINDS",
+    "TURBULENCE_KINDS",
     "WEIGHT_NAMES",
     "ControlSpec",
     "ControlSpecError",
@@ -70,6 +80,15 @@ LIMIT_KINDS = {
 }
 WEIGHT_NAMES = tuple(k for k in LIMIT_KINDS if k != "integral_time") + ("integral",)
 _GUST = {"speed": "speed", "rise_time": "time", "duration": "time"}
+TURBULENCE_KINDS = {
+    "wind_speed_20ft": "speed",
+    "altitude": "length",
+    "mean_wind": "speed",
+    "wind_from": "angle",
+    "seeds": "count",
+    "duration": "time",
+    "step": "time",
+}
 _DEG = math.pi / 180.0
 _KNOT = 1852.0 / 3600.0
 
@@ -114,6 +133,7 @@ class ControlSpec:
     axial_drag_coefficient: float = 0.025
     rise_time: float = 20.0
     duration: float = 300.0
+    turbulence: dict[str, float] = field(default_factory=dict)
     source: str | None = None
 
     def limit(self, name: str) -> float:
@@ -191,7 +211,7 @@ def parse_control_spec(raw: dict, source: str | None = None) -> ControlSpec:
     def bad(path: str, reason: str) -> None:
         probs.append(FieldProblem(path, reason))
 
-    allowed = {"design", "limits", "weights", "gust"}
+    allowed = {"design", "limits", "weights", "gust", "turbulence"}
     for key in raw:
         if key not in allowed:
             bad(key, f"unknown section (use {', '.join(sorted(allowed))})")
@@ -296,9 +316,44 @@ def parse_control_spec(raw: dict, source: str | None = None) -> ControlSpec:
         rise = kw.get("rise_time", DEFAULTS.rise_time)
         if rise >= kw.get("duration", DEFAULTS.duration):
             bad("gust.rise_time", "must be shorter than gust.duration")
+    turbulence: dict[str, float] = {}
+    sec = raw.get("turbulence", {})
+    if not isinstance(sec, dict):
+        bad("turbulence", "must be a table")
+        sec = {}
+    for key, value in sec.items():
+        kind = TURBULENCE_KINDS.get(key)
+        where = f"turbulence.{key}"
+        if kind is None:
+            bad(where, f"unknown field (use {', '.join(TURBULENCE_KINDS)})")
+            continue
+        if kind == "count":
+            if isinstance(value, bool) or not isinstance(value, int) or not 1 <= value <= 1000:
+                bad(where, "must be a whole number from 1 to 1000")
+            else:
+                turbulence[key] = value
+            continue
+        try:
+            x = _quantity(value, kind)
+        except (UnitError, ValueError) as exc:
+            bad(where, str(exc))
+            continue
+        if key == "wind_from":
+            turbulence[key] = x
+        elif key in ("mean_wind", "wind_speed_20ft") and x < 0.0:
+            bad(where, "must not be negative")
+        elif key == "altitude" and not 0.0 < x <= 304.8:
+            bad(where, "must be above the ground and at most 1000 ft (the low-altitude forms)")
+        elif key in ("duration", "step") and not 0.0 < x <= 36000.0:
+            bad(where, "must be positive and at most 10 h")
+        else:
+            turbulence[key] = x
+    if turbulence.get("step", 0.0) > turbulence.get("duration", math.inf):
+        bad("turbulence.step", "must not exceed turbulence.duration")
     if probs:
         raise ControlSpecError(probs, source)
-    return ControlSpec(limits=limits, weights=weights, source=source, **kw)
+    return ControlSpec(limits=limits, weights=weights, turbulence=turbulence, source=source,
+                       **kw)  # fmt: skip
 
 
 def load_control_spec(path: str | Path) -> ControlSpec:

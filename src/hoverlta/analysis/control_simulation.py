@@ -1,0 +1,312 @@
+"""The station-keeping controller flying the nonlinear model: closed loop and turbulence.
+
+The design of :mod:`hoverlta.analysis.control` (an LQR on the linear model about the
+DCs) closed around issue 14's nonlinear 6-DOF model
+(:func:`hoverlta.core.nonlinear.simulate.simulate`, RK4 at a fixed step): at every
+step the design states are measured from the nonlinear state,
+
+- DC velocities ``v_DC = v_CG + T omega`` (body axes), rates, roll and pitch from the
+  attitude quaternion (3-2-1 Euler angles) less those of the nonlinear trim, the CG's
+  north and east displacement and height, the heading;
+- the integrals of position and heading errors (rectangle rule at the step),
+
+and the controls ``u = u_trim - W K z``, each clipped to its limit (the design's
+deflection limits), are held over the step (the simulation is called one step at a
+time: its interface takes the controls in advance). While a command is clipped the
+integrators stop (conditional integration, against wind-up). Runs are
+batched: one nonlinear vehicle per turbulence seed. The turbulence is issue 14's
+low-altitude Dryden model (:func:`hoverlta.core.wind.dryden_turbulence`, frozen
+turbulence carried by the mean wind). ``docs/control.md`` describes the outputs.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hoverlta.analysis.control import StationKeepingDesign
+from hoverlta.core.control_design import DESIGN_STATES, INTEGRATED
+
+__all__ = [
+    "ClosedLoopRun",
+    "TurbulenceCase",
+    "nonlinear_closed_loop",
+    "turbulence_monte_carlo",
+]
+
+_KNOT = 1852.0 / 3600.0
+_FT = 0.3048
+
+
+@dataclass(frozen=True)
+class TurbulenceCase:
+    """Dryden turbulence for the Monte Carlo (SI).
+
+    Attributes
+    ----------
+    wind_speed_20ft : float
+        Sets the intensity (MIL-F-8785C: 15, 30, 45 knots light, moderate, severe) [m/s].
+    altitude : float
+        Hover height above the ground [m].
+    mean_wind : float
+        Steady wind carried with the turbulence [m/s] (0: the turbulence about the held
+        station alone; it is convected at the model's minimum speed).
+    wind_from : float
+        Compass direction the mean wind blows from [rad] (pi/2: from the east, lateral).
+    seeds : int
+        Runs [-] (seeds 0 .. seeds - 1).
+    duration : float
+        Simulated time [s].
+    step : float or None
+        Step [s]; None: ``0.5 / |fastest closed-loop pole|``, at most 0.1 s (the
+        controller is sampled and held over the step).
+    """
+
+    wind_speed_20ft: float = 15.0 * _KNOT
+    altitude: float = 100.0 * _FT
+    mean_wind: float = 0.0
+    wind_from: float = 0.5 * np.pi
+    seeds: int = 8
+    duration: float = 300.0
+    step: float | None = None
+
+    @classmethod
+    def from_spec(cls, fields: dict) -> TurbulenceCase:
+        """The case of a control specification's ``[turbulence]`` fields (SI)."""
+        return cls(**{k: (int(v) if k == "seeds" else float(v)) for k, v in fields.items()})
+
+
+@dataclass(frozen=True)
+class ClosedLoopRun:
+    """A batched closed-loop run of the nonlinear model (SI, rad).
+
+    Attributes
+    ----------
+    time : numpy.ndarray, shape (n_t,)
+    design_states : numpy.ndarray, shape (B, n_t, 16)
+        :data:`hoverlta.analysis.control.STATES` measured from the nonlinear state.
+    deflections : numpy.ndarray, shape (B, n_t, 3 n)
+        Controls the feedback asks for, minus the trim's, before clipping [rad].
+    limit_fraction : numpy.ndarray, shape (B, n_t)
+        Largest ``|deflection| / limit`` over the rotor controls (the design's limits;
+        above 1: clipped).
+    saturated : numpy.ndarray of bool, shape (B, n_t)
+        A control beyond the design's limit, or at the nonlinear model's position or
+        thrust limit.
+    """
+
+    time: NDArray[np.float64]
+    design_states: NDArray[np.float64]
+    deflections: NDArray[np.float64]
+    limit_fraction: NDArray[np.float64]
+    saturated: NDArray[np.bool_]
+
+
+def _repeat(obj, b: int):
+    """A batch-of-one dataclass (nested) with every leading-1 array repeated ``b`` times."""
+    changes = {}
+    for f in dataclasses.fields(obj):
+        v = getattr(obj, f.name)
+        if f.name == "table":  # a rotor table is laid out per rotor of the batch: evaluate
+            changes[f.name] = None  # the rotor model directly instead
+            continue
+        if f.name == "twist_table_x":
+            continue
+        if isinstance(v, np.ndarray) and v.ndim >= 1 and v.shape[0] == 1:
+            changes[f.name] = np.repeat(v, b, axis=0)
+        elif dataclasses.is_dataclass(v) and not isinstance(v, type):
+            changes[f.name] = _repeat(v, b)
+    return dataclasses.replace(obj, **changes)
+
+
+def _setup(design: StationKeepingDesign, calibration_vehicle, rotor_nodes: int):
+    from hoverlta.analysis.nonlinear import build_nonlinear
+
+    sp = design.spec
+    return build_nonlinear(
+        design.analysis.vehicle,
+        drag_coefficient=sp.cross_flow_drag_coefficient,
+        calibration_vehicle=calibration_vehicle,
+        axial_drag_coefficient=sp.axial_drag_coefficient,
+        rotor_nodes=rotor_nodes,
+        rotor_model=design.analysis.rotor_model,
+    )
+
+
+def nonlinear_closed_loop(
+    design: StationKeepingDesign,
+    wind: NDArray | None,
+    dt: float,
+    n_t: int,
+    *,
+    offset: NDArray | None = None,
+    calibration_vehicle=None,
+    rotor_nodes: int = 16,
+    setup=None,
+) -> ClosedLoopRun:
+    """Fly the design's controller on the nonlinear model, B runs at once.
+
+    Parameters
+    ----------
+    design : StationKeepingDesign
+    wind : numpy.ndarray, shape (B, n_t, 3), or None
+        Wind, earth axes NED [m/s] (None: calm, B = 1 unless ``offset`` has more rows).
+    dt : float
+        Step [s].
+    n_t : int
+        Samples [-].
+    offset : numpy.ndarray, shape (B, 4), optional
+        Initial CG displacement north, east, up [m] and heading [rad] from the station.
+    calibration_vehicle : Vehicle, optional
+        For the hull-drag calibration (the file's full payload).
+    rotor_nodes : int
+        Quadrature nodes of the nonlinear rotor model [-].
+    setup : NonlinearSetup, optional
+        A trimmed nonlinear model to reuse (batch of one).
+
+    Returns
+    -------
+    ClosedLoopRun
+    """
+    from hoverlta.core.nonlinear.rigid_body import euler_from_quaternion, quaternion_from_euler
+    from hoverlta.core.nonlinear.simulate import simulate
+
+    if setup is None:
+        setup = _setup(design, calibration_vehicle, rotor_nodes)
+    b = wind.shape[0] if wind is not None else (1 if offset is None else offset.shape[0])
+    veh = _repeat(setup.vehicle, b) if b > 1 else setup.vehicle
+    x = np.repeat(setup.x0, b, axis=0)
+    u0 = np.repeat(setup.u0, b, axis=0)
+    if offset is not None:
+        x[:, 0] += offset[:, 0]
+        x[:, 1] += offset[:, 1]
+        x[:, 2] -= offset[:, 2]
+        e = euler_from_quaternion(x[:, 3:7])
+        x[:, 3:7] = quaternion_from_euler(e[:, 0], e[:, 1], e[:, 2] + offset[:, 3])
+    a = design.analysis
+    transform = np.asarray(a.props.dc_transform).reshape(-1, 3, 3)[0]
+    cg = np.asarray(veh.cg)
+    pos0 = np.repeat(setup.x0[:, :3], b, axis=0)
+    att0 = euler_from_quaternion(setup.x0[:, 3:7])  # the nonlinear trim's attitude
+    w_k = design.inputs.weights @ design.K  # (3 n, 16): deflection per design state
+    lim = design.inputs.rotor_limits
+    n_z = len(DESIGN_STATES) + len(INTEGRATED)
+    states = np.zeros((b, n_t, n_z))
+    deflections = np.zeros((b, n_t, w_k.shape[0]))
+    saturated = np.zeros((b, n_t), dtype=bool)
+    integral = np.zeros((b, len(INTEGRATED)))
+    zero_wind = np.zeros((b, 2, 3))
+    for k in range(n_t):
+        q = x[:, 3:7]
+        e = euler_from_quaternion(q)
+        omega = x[:, 10:13]
+        v_cg = x[:, 7:10] + np.cross(omega, cg)
+        v_dc = v_cg + omega @ transform.T
+        rot = _body_to_earth(q)
+        p_cg = x[:, :3] + np.einsum("bij,bj->bi", rot, cg) - pos0
+        z = np.zeros((b, n_z))
+        z[:, 0:3] = v_dc
+        z[:, 3:6] = omega
+        z[:, 6] = e[:, 0] - att0[:, 0]
+        z[:, 7] = e[:, 1] - att0[:, 1]
+        z[:, 8] = p_cg[:, 0]
+        z[:, 9] = p_cg[:, 1]
+        z[:, 10] = -p_cg[:, 2]
+        z[:, 11] = np.angle(np.exp(1j * (e[:, 2] - att0[:, 2])))
+        z[:, 12:] = integral
+        states[:, k] = z
+        wanted = -z @ w_k.T
+        delta = np.clip(wanted, -lim, lim)  # the actuators' limits
+        clipped = np.any(delta != wanted, axis=1)
+        deflections[:, k] = wanted
+        if k + 1 == n_t:
+            break
+        w2 = zero_wind if wind is None else wind[:, k : k + 2]
+        h = simulate(veh, x, (u0 + delta)[:, None, :].repeat(2, axis=1), w2, dt)
+        saturated[:, k] = np.any(h.saturated[:, 0], axis=1) | clipped
+        x = h.state[:, 1]
+        # conditional integration (anti-windup): no integration while a command is clipped
+        integral = integral + dt * np.where(clipped[:, None], 0.0, z[:, [8, 9, 10, 11]])
+    frac = np.max(np.abs(deflections) / lim, axis=2)
+    return ClosedLoopRun(
+        time=np.arange(n_t) * dt,
+        design_states=states,
+        deflections=deflections,
+        limit_fraction=frac,
+        saturated=saturated | (frac > 1.0),
+    )
+
+
+def _body_to_earth(q: NDArray) -> NDArray:
+    """Rotation matrices (B, 3, 3) of unit quaternions (scalar first)."""
+    q0, q1, q2, q3 = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
+    return np.stack(
+        [
+            np.stack(
+                [1 - 2 * (q2**2 + q3**2), 2 * (q1 * q2 - q0 * q3), 2 * (q1 * q3 + q0 * q2)], 1
+            ),
+            np.stack(
+                [2 * (q1 * q2 + q0 * q3), 1 - 2 * (q1**2 + q3**2), 2 * (q2 * q3 - q0 * q1)], 1
+            ),
+            np.stack(
+                [2 * (q1 * q3 - q0 * q2), 2 * (q2 * q3 + q0 * q1), 1 - 2 * (q1**2 + q2**2)], 1
+            ),
+        ],
+        axis=1,
+    )
+
+
+def turbulence_monte_carlo(
+    design: StationKeepingDesign,
+    case: TurbulenceCase = TurbulenceCase(),
+    *,
+    calibration_vehicle=None,
+    rotor_nodes: int = 16,
+) -> dict:
+    """RMS and peak position and attitude errors in Dryden turbulence over seeds.
+
+    Returns
+    -------
+    dict
+        Per state (``x``, ``y``, ``h`` [m], ``phi``, ``theta``, ``psi`` [rad]): the RMS
+        over time and runs and the largest peak; the largest share of a control limit;
+        the fraction of time any actuator is beyond its limit (or the nonlinear model's
+        position or thrust limit), over all runs; and the case.
+    """
+    from hoverlta.core.wind import (
+        MIN_CONVECTION_SPEED,
+        dryden_low_altitude,
+        dryden_turbulence,
+        steady_wind_vector,
+    )
+
+    step = case.step
+    if step is None:  # sampled control: at most 0.5 / |fastest pole|, at most 0.1 s
+        step = float(min(0.1, 0.5 / float(np.max(np.abs(design.poles)))))
+    n_t = int(round(case.duration / step)) + 1
+    params = dryden_low_altitude(case.altitude, case.wind_speed_20ft)
+    toward = case.wind_from + np.pi
+    seeds = np.arange(case.seeds)
+    gusts = dryden_turbulence(params, max(case.mean_wind, MIN_CONVECTION_SPEED), toward,
+                              step, n_t, seeds)  # fmt: skip
+    mean = np.asarray(steady_wind_vector(case.mean_wind, case.wind_from), dtype=float)
+    wind = gusts + mean.reshape(1, 1, 3)
+    run = nonlinear_closed_loop(design, wind, step, n_t,
+                                calibration_vehicle=calibration_vehicle,
+                                rotor_nodes=rotor_nodes)  # fmt: skip
+    out: dict = {"model": "nonlinear 6-DOF (issue 14) with the design's controller",
+                 "states": {}}  # fmt: skip
+    for s in ("x", "y", "h", "phi", "theta", "psi"):
+        series = run.design_states[:, :, DESIGN_STATES.index(s)]
+        out["states"][s] = {
+            "rms": float(np.sqrt(np.mean(series**2))),
+            "peak": float(np.max(np.abs(series))),
+        }
+    out["peak_limit_fraction"] = float(run.limit_fraction.max())
+    out["saturated_fraction"] = float(np.mean(run.saturated))
+    out["case"] = {**dataclasses.asdict(case), "step": step}
+    out["sigma"] = [float(params.sigma_u), float(params.sigma_v), float(params.sigma_w)]
+    return out

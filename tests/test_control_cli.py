@@ -1,0 +1,36 @@
+"""``hoverlta control``: the JSON contract and the refusals (exit 2 with the field path)."""
+
+import json
+
+from typer.testing import CliRunner
+
+from hoverlta.cli.main import app
+
+runner = CliRunner()
+
+
+def test_json_has_the_contract_keys():
+    done = runner.invoke(app, ["control", "birotor", "--format", "json"])
+    assert done.exit_code == 0, done.output
+    data = json.loads(done.stdout)
+    for key in ("A", "B", "K", "closed_loop_poles", "margins", "gust_hold", "turbulence"):
+        assert key in data
+    assert data["turbulence"] is None and "turbulence" in data["undefined"]
+    assert len(data["K"]) == len(data["inputs"]) and len(data["K"][0]) == len(data["states"])
+    assert {row["inputs"] for row in data["comparison"]} == {
+        "dc_mixings", "table2_mixings", "rotors"}  # fmt: skip
+    assert set(data["gust_hold"]) == {"x", "y", "z"}
+
+
+def test_bad_spec_names_the_field(tmp_path):
+    spec = tmp_path / "c.toml"
+    spec.write_text('[limits]\ncyclic = "10 m"\n[design]\ninputs = "all"\n')
+    done = runner.invoke(app, ["control", "quadrotor", "--spec", str(spec)])
+    assert done.exit_code == 2
+    assert "limits.cyclic" in done.output and "design.inputs" in done.output
+
+
+def test_zero_thrust_payload_is_refused_with_the_reason():
+    done = runner.invoke(app, ["control", "quadrotor", "--payload", "0 lbf"])
+    assert done.exit_code == 2
+    assert "no thrust" in done.output
