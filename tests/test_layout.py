@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from hoverlta.analysis.hover import analyze
+from hoverlta.core.hull_panel import polyline_volume_centroid as _piecewise_volume
 from hoverlta.drawing.hull_outline import hull_outline
-from hoverlta.drawing.hull_outline import piecewise_volume as _piecewise_volume
 from hoverlta.drawing.layout import vehicle_layout
 from hoverlta.model.errors import VehicleError
 from hoverlta.model.loader import bundled_text, load_vehicle, read_vehicle_text

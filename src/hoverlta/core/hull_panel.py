@@ -43,6 +43,7 @@ __all__ = [
     "meridian_panels",
     "panel_added_mass",
     "profile_added_mass",
+    "polyline_volume_centroid",
     "profile_radius_at",
     "profile_volume_centroid",
     "unit_profile_added_mass",
@@ -123,12 +124,18 @@ def _ring_kernels(x, r, xq, rq, nxq, nrq):
     return s0, d0, s1, d1
 
 
-def _volume_centroid(x: NDArray, r: NDArray) -> tuple[float, float]:
+def polyline_volume_centroid(x: ArrayLike, r: ArrayLike) -> tuple[float, float]:
     """Volume of revolution of a polyline ``r(x)`` and the ``x`` of its centroid [m^3, m].
 
     Exact for straight segments: ``pi int r^2 dx`` and ``pi int x r^2 dx``, with ``dx``
     signed (a meridian run tail to nose gives the same); vertical segments add nothing.
+
+    Parameters
+    ----------
+    x, r : array_like, shape (k,)
+        Stations along the axis and radii there [m], ``r >= 0`` and not all zero.
     """
+    x, r = np.asarray(x, dtype=float), np.asarray(r, dtype=float)
     x0, dx, r0, r1 = x[:-1], np.diff(x), r[:-1], r[1:]
     area = dx * (r0**2 + r0 * r1 + r1**2) / 3.0
     mom = dx * (x0 * (r0**2 + r0 * r1 + r1**2) / 3.0
@@ -283,7 +290,7 @@ def panel_added_mass(x_nodes: ArrayLike, r_nodes: ArrayLike) -> PanelAddedMass:
         mat[diag, diag] = part
     S0, D0, S1, Sx1, Sr1, D1 = mats
     # volume and centroid of the panelled body (exact for straight panels)
-    volume, centroid = _volume_centroid(xn, rn)
+    volume, centroid = polyline_volume_centroid(xn, rn)
     # panel integrals of r, x r and r^2 over ds (exact)
     int_r = lp * rc
     int_xr = lp * (xa * ra + 0.5 * (xa * drp + dxp * ra) + dxp * drp / 3.0)
@@ -373,7 +380,7 @@ def profile_volume_centroid(profile: Sequence[Sequence[float]]) -> tuple[float, 
         Volume centroid from the nose over ``L`` [-].
     """
     p = np.asarray(profile, dtype=float)
-    return _volume_centroid(p[:, 0], p[:, 1])
+    return polyline_volume_centroid(p[:, 0], p[:, 1])
 
 
 def profile_radius_at(profile: Sequence[Sequence[float]], x_over_length: ArrayLike) -> NDArray:

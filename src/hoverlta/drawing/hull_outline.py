@@ -14,9 +14,10 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from hoverlta.core.hull_panel import polyline_volume_centroid
 from hoverlta.model.vehicle import Vehicle
 
-__all__ = ["HullOutline", "hull_outline", "piecewise_volume", "strut_end"]
+__all__ = ["HullOutline", "hull_outline", "strut_end"]
 
 _STATIONS = 161
 _THICK = 0.3  # a strut stays in the hub's cross-section where r >= _THICK * max. radius
@@ -95,20 +96,6 @@ def strut_end(hull: HullOutline, hub: NDArray[np.float64]) -> NDArray[np.float64
     return np.array([best[0], h.axis_y + unit[0] * best[1], h.axis_z + unit[1] * best[1]])
 
 
-def piecewise_volume(x: NDArray, r: NDArray) -> tuple[float, float]:
-    """Volume of revolution of a piecewise-linear r(x) and the x of its centroid."""
-    x0, x1, r0, r1 = x[:-1], x[1:], r[:-1], r[1:]
-    dx = x1 - x0
-    # exact: int (r0 + (r1-r0) s)^2 dx over each segment, and its first moment
-    area = dx * (r0**2 + r0 * r1 + r1**2) / 3.0
-    # first moment: int x r^2 dx, with x = x0 + s dx
-    m = dx * (x0 * (r0**2 + r0 * r1 + r1**2) / 3.0
-              + dx * (r0**2 / 12.0 + r0 * r1 / 6.0 + r1**2 / 4.0))  # fmt: skip
-    vol = float(np.pi * area.sum())
-    cx = float(m.sum() / area.sum()) if area.sum() > 0 else float(0.5 * (x[0] + x[-1]))
-    return vol, cx
-
-
 def hull_outline(vehicle: Vehicle) -> HullOutline:
     """The hull's outline for drawing, volume centroid at the CB.
 
@@ -127,7 +114,7 @@ def hull_outline(vehicle: Vehicle) -> HullOutline:
         s = np.array([p[0] for p in h.profile])  # from the nose, / L
         rr = np.array([p[1] for p in h.profile]) * radius
         dist = s * length
-        vol, centroid = piecewise_volume(dist, rr)
+        vol, centroid = polyline_volume_centroid(dist, rr)
         x = x_cb + centroid - dist  # nose first, centroid at the CB
         return HullOutline(x, rr, 0.0, z_cb, "the file's profile", vol)
     s = 0.5 * (1.0 - np.cos(np.linspace(0.0, np.pi, _STATIONS)))  # denser at the ends
