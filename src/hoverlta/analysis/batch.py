@@ -36,7 +36,11 @@ def _fields(v: Vehicle, n: int) -> dict[str, NDArray]:
     # rotors beyond the vehicle's own pad the batch: copies of its first, inactive
     rotors = [v.rotors[j] if j < len(v.rotors) else v.rotors[0] for j in range(n)]
     for k in ROTOR_FIELDS:
-        values = np.broadcast_arrays(*(np.asarray(getattr(r, k), dtype=float) for r in rotors))
+        raw = [getattr(r, k) for r in rotors]
+        if all(isinstance(x, (float, int)) for x in raw):  # one vehicle: no arrays to stack
+            out[k] = np.array([raw], dtype=float)
+            continue
+        values = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in raw))
         out[k] = np.atleast_2d(np.stack(values, axis=-1))
     out["active"] = (np.arange(n) < len(v.rotors))[None, :]
     if rotors[0].twist_law == "tabulated":
