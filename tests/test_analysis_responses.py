@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 
 from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.paper_figures import paper_figure_responses
 from hoverlta.analysis.responses import (
     OUTPUTS,
     augmented_model,
@@ -19,6 +18,7 @@ from hoverlta.analysis.responses import (
 )
 from hoverlta.analysis.steady_states import climb_rate_per_radian
 from hoverlta.model.loader import load_vehicle
+from hoverlta.paper.figures import paper_figure_responses
 from published import DEG, FT, published
 
 CONFIGS = ("birotor", "trirotor", "quadrotor")

@@ -18,10 +18,10 @@ from hoverlta.analysis.mixing_design import (
     ACCELERATIONS,
     design_mix,
     mix_accelerations,
-    paper_mixing_statements,
     rotation_point,
 )
 from hoverlta.model.loader import load_vehicle
+from hoverlta.paper.mixing_statements import paper_mixing_statements
 from published import FT, printed_tolerance, published
 
 CONFIGS = ("birotor", "trirotor", "quadrotor")

@@ -8,10 +8,10 @@ from pathlib import Path
 import pytest
 
 from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.paper_figures import paper_figure_responses
 from hoverlta.analysis.responses import step_responses
 from hoverlta.analysis.steady_states import figure4_steady_states
 from hoverlta.model.loader import load_vehicle
+from hoverlta.paper.figures import paper_figure_responses
 from hoverlta.plotting.modes import write_mode_figure
 from hoverlta.plotting.responses import write_response_figure
 from hoverlta.plotting.steady import write_steady_figure

@@ -7,9 +7,9 @@ import pytest
 from typer.testing import CliRunner
 
 from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.reproduction import Context, compare_with_paper, published_values
 from hoverlta.cli.main import app
 from hoverlta.model.loader import load_vehicle
+from hoverlta.paper.reproduction import Context, compare_with_paper, published_values
 from hoverlta.report import build as build_mod
 from hoverlta.report.figures import FigureSpec
 from published import DATA, DEG, FT, LBF
@@ -24,7 +24,7 @@ def test_package_copy_of_published_values_is_the_reference():
     ours = (DATA / "published-values.csv").read_text()
     from importlib import resources
 
-    theirs = resources.files("hoverlta.analysis").joinpath("data/published-values.csv").read_text()
+    theirs = resources.files("hoverlta.paper").joinpath("data/published-values.csv").read_text()
     assert ours == theirs
     assert len(published_values()) == len(ours.strip().splitlines()) - 1
 

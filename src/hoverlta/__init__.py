@@ -24,9 +24,10 @@ Layers (imports point one way, enforced by import-linter):
     Vehicle files (TOML with units), validation, the bundled example vehicles.
 ``hoverlta.analysis``
     Result objects built from a vehicle by calling the core.
-``hoverlta.sweeps``, ``hoverlta.drawing``
-    Design sweeps (sweep files, variants, runs, results) and the numeric
-    geometry of the drawings (outline, layout, mode shapes), side by side.
+``hoverlta.sweeps``, ``hoverlta.paper``, ``hoverlta.drawing``
+    Side by side: design sweeps (sweep files, variants, runs, results), the
+    paper's reproduction and the numeric geometry of the drawings (outline,
+    layout, mode shapes).
 ``hoverlta.plotting``, ``hoverlta.report``, ``hoverlta.cli``
     Figures (the only matplotlib importer), the HTML report, the command line.
 """
@@ -60,7 +61,7 @@ _PUBLIC: dict[str, str] = {
     "design_mix": "hoverlta.analysis.mixing_design.design",
     "MixDesign": "hoverlta.analysis.mixing_design.design",
     # the paper
-    "compare_with_paper": "hoverlta.analysis.reproduction",
+    "compare_with_paper": "hoverlta.paper.reproduction",
     # design sweeps
     "run_sweep": "hoverlta.sweeps.runner",
 }
@@ -90,7 +91,6 @@ if TYPE_CHECKING:  # static type checkers and IDEs see the real objects
     from hoverlta.analysis.hover import HoverAnalysis, analyze
     from hoverlta.analysis.mass import MassResult, analyze_mass
     from hoverlta.analysis.mixing_design.design import MixDesign, design_mix
-    from hoverlta.analysis.reproduction import compare_with_paper
     from hoverlta.analysis.responses import forced_responses, step_responses
     from hoverlta.analysis.steady_states import figure4_steady_states
     from hoverlta.model.catalogue import bundled_names
@@ -98,6 +98,7 @@ if TYPE_CHECKING:  # static type checkers and IDEs see the real objects
     from hoverlta.model.loader import load_vehicle, read_vehicle_text
     from hoverlta.model.vehicle import Vehicle
     from hoverlta.model.writer import vehicle_to_toml
+    from hoverlta.paper.reproduction import compare_with_paper
     from hoverlta.sweeps.runner import run_sweep
 
 

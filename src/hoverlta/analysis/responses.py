@@ -16,7 +16,7 @@ paper's Figs. 6-9 (SI: m/s, rad/s, rad; w_DC positive down). Long-time
 behaviour comes from :func:`hoverlta.core.steady_state.steady_state` (settling
 value, or drift rate of an integrator). The result objects are in
 :mod:`hoverlta.analysis.response_results`; the paper's Figs. 6-9 for the
-bundled vehicles at full payload in :mod:`hoverlta.analysis.paper_figures`.
+bundled vehicles at full payload in :mod:`hoverlta.paper.figures`.
 """
 
 from __future__ import annotations

@@ -122,7 +122,7 @@ def write_response_figure(
     Parameters
     ----------
     rs : ResponseSet
-        E.g. :func:`hoverlta.analysis.paper_figures.paper_figure_responses` (Figs. 6-9).
+        E.g. :func:`hoverlta.paper.figures.paper_figure_responses` (Figs. 6-9).
     path : path-like
         ``.png`` or ``.svg`` (or any stem with ``formats``).
     formats : iterable of {"png", "svg"}, optional

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from hoverlta import __version__
-from hoverlta.analysis.reproduction import CONFIGS, Context, Reproduction, compare_with_paper
+from hoverlta.paper.reproduction import CONFIGS, Context, Reproduction, compare_with_paper
 from hoverlta.report import sections
 from hoverlta.report.atomic import output_directory, write_directory_atomically
 from hoverlta.report.figures import FIGURES, FigureSpec

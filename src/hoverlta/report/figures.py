@@ -1,7 +1,7 @@
 """The paper's figures as the report draws them (PNG and SVG).
 
 Each spec draws one figure from the shared analyses of the report's
-:class:`~hoverlta.analysis.reproduction.Context`; the paper's claims that act as
+:class:`~hoverlta.paper.reproduction.Context`; the paper's claims that act as
 inputs (the 6.5-knot gust that calibrates the hull's cross-flow drag) are taken
 from the published values and named in the caption.
 """
@@ -12,13 +12,13 @@ import math
 from collections.abc import Callable
 from pathlib import Path
 
-from hoverlta.analysis.paper_figures import paper_figure_responses
-from hoverlta.analysis.reproduction import CONFIGS, KNOT, Context
 from hoverlta.analysis.rotor_curve import rotor_curve_for_vehicle
 from hoverlta.analysis.steady_states import figure4_steady_states
 from hoverlta.drawing.layout import vehicle_layout
 from hoverlta.drawing.mode_shapes import mode_shapes
 from hoverlta.model.files import safe_file_name
+from hoverlta.paper.figures import paper_figure_responses
+from hoverlta.paper.reproduction import CONFIGS, KNOT, Context
 from hoverlta.plotting.mode_shapes import write_mode_shape_figure
 from hoverlta.plotting.modes import write_mode_figure
 from hoverlta.plotting.responses import write_response_figure

@@ -2,8 +2,8 @@
 
 ``from hoverlta.analysis.mixing_design import X`` for every X of the parts:
 :mod:`~hoverlta.analysis.mixing_design.accelerations` (what a control vector
-does), :mod:`~hoverlta.analysis.mixing_design.design` (solving for a mix) and
-:mod:`~hoverlta.analysis.mixing_design.statements` (the paper's statements).
+does) and :mod:`~hoverlta.analysis.mixing_design.design` (solving for a mix);
+the paper's statements are :mod:`hoverlta.paper.mixing_statements`.
 The formulation is in ``docs/mixing-design.md``.
 """
 
@@ -15,16 +15,13 @@ from hoverlta.analysis.mixing_design.accelerations import (
     rotation_point,
 )
 from hoverlta.analysis.mixing_design.design import MixDesign, design_mix
-from hoverlta.analysis.mixing_design.statements import MixingStatement, paper_mixing_statements
 
 __all__ = [
     "ACCELERATIONS",
     "DIRECTIONS",
     "MixDesign",
-    "MixingStatement",
     "design_mix",
     "mix_accelerations",
     "named_control_vector",
-    "paper_mixing_statements",
     "rotation_point",
 ]

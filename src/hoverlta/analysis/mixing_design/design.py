@@ -28,7 +28,7 @@ acceleration times the length is the tangential acceleration at that radius).
 The result reports the mix, the achieved accelerations, the residual on every
 constrained row, whether the mix is exact, and the yaw rotation point (the
 point ahead of the lateral DC whose initial lateral acceleration is zero,
-``x = -v_dot_DC / r_dot``); :mod:`hoverlta.analysis.mixing_design.statements`
+``x = -v_dot_DC / r_dot``); :mod:`hoverlta.paper.mixing_statements`
 regenerates the paper's statements about mixing (Table 2 gearings, the
 trirotor and quadrotor yaw mixes and rotation points) with this tool.
 Everything is SI and radians (``docs/conventions.md``); the derivation is in

@@ -30,9 +30,9 @@ import numpy as np
 
 from hoverlta.analysis.hover import HoverAnalysis, analyze
 from hoverlta.analysis.mass import MassResult, analyze_mass
-from hoverlta.analysis.mixing_design import paper_mixing_statements
-from hoverlta.analysis.reproduction_notes import REASONS, UPPER_BOUNDS
 from hoverlta.model.loader import load_vehicle
+from hoverlta.paper.mixing_statements import paper_mixing_statements
+from hoverlta.paper.notes import REASONS, UPPER_BOUNDS
 
 FT = 0.3048
 LBF = 4.4482216152605
@@ -76,7 +76,7 @@ class PublishedValue:
 
 def published_values() -> dict[str, PublishedValue]:
     """The paper's published values by id."""
-    text = resources.files("hoverlta.analysis").joinpath("data/published-values.csv")
+    text = resources.files("hoverlta.paper").joinpath("data/published-values.csv")
     with text.open(encoding="utf-8") as fh:
         return {
             r["id"]: PublishedValue(
