@@ -156,7 +156,11 @@ def control_inputs(analysis: HoverAnalysis, spec: ControlSpec = DEFAULTS) -> Con
     if which == "rotors":
         names, cols = list(analysis.input_names), list(np.eye(n3))
     elif which == "dc_mixings":
+        _, b_rot = analysis.state_space("coupled", spec.model)
+        b6 = np.asarray(b_rot[:6], dtype=float)
+        row_scale = np.array([1.0] * 3 + [0.5 * analysis.vehicle.hull.length] * 3)[:, None]
         for d in _DC_DIRECTIONS:
+            tie_note = None
             try:
                 mix = design_mix(analysis, d, model=spec.model)
                 if not mix.exact:  # free the accelerations the layout ties to this one
@@ -164,17 +168,19 @@ def control_inputs(analysis: HoverAnalysis, spec: ControlSpec = DEFAULTS) -> Con
                     tied = [ACCELERATIONS[i] for i in np.flatnonzero(ach > 1e-6 * ach.max())
                             if ACCELERATIONS[i] != DIRECTIONS[d][0]]  # fmt: skip
                     mix = design_mix(analysis, d, model=spec.model, free=tied)
-                    if mix.exact:
-                        notes.append(f"dc_{d}: also gives {', '.join(tied)} (the layout "
-                                     "cannot separate them)")  # fmt: skip
+                    tie_note = (f"dc_{d}: also gives {', '.join(tied)} (the layout cannot "
+                                "separate them)")  # fmt: skip
             except ValueError as exc:
                 notes.append(f"dc_{d}: {exc}")
                 continue
             vec = _normalised(np.asarray(mix.mix, dtype=float).reshape(-1))
-            if not mix.exact or any(abs(abs(vec @ c) - (vec @ vec) ** 0.5 * (c @ c) ** 0.5)
-                                    <= 1e-9 * (vec @ vec) for c in cols):  # fmt: skip
+            effect = np.stack([b6 @ c for c in cols + [vec]], axis=1) * row_scale
+            rank = np.linalg.matrix_rank(effect, tol=1e-9 * np.abs(effect).max())
+            if not mix.exact or rank <= len(cols):  # nothing new about the DC
                 notes.append(f"dc_{d}: no mix gives it apart from the others (left out)")
                 continue
+            if tie_note is not None:
+                notes.append(tie_note)
             names.append(f"dc_{d}")
             cols.append(vec)
     else:
@@ -353,6 +359,19 @@ class StationKeepingDesign:
     def margins(self) -> list[LoopMargins]:
         """Each input's loop broken with the others closed (:func:`loop_margins`)."""
         return loop_margins(self.A, self.B, self.K)
+
+    @cached_property
+    def actuator_margins(self) -> dict[int, LoopMargins]:
+        """Each rotor control's loop broken (``delta_i = -(W K)_i z``), the others closed.
+
+        For a mixing design these are the loops a rotor actuator sees (the LQR's 60-deg
+        guarantee holds for the design's own inputs, :attr:`margins`, not for these).
+        """
+        rotor_b = np.vstack([self.model.B, np.zeros((len(INTEGRATED), self.model.B.shape[1]))])
+        gain = self.inputs.weights @ self.K
+        used = np.flatnonzero(np.any(gain != 0.0, axis=1) & np.any(rotor_b != 0.0, axis=0))
+        return dict(zip(used.tolist(), loop_margins(self.A, rotor_b[:, used], gain[used]),
+                        strict=True))  # fmt: skip
 
     def _steady(self, d: NDArray) -> tuple[NDArray, NDArray, NDArray]:
         """Steady (states, inputs, per-rotor deflections) under constant disturbances
@@ -537,10 +556,16 @@ class StationKeepingDesign:
         return control.ss(a, b, np.eye(n), np.zeros((n, b.shape[1])), states=list(STATES),
                           inputs=ins, outputs=list(STATES), name=name)  # fmt: skip
 
-    def margins_dict(self) -> list[dict]:
-        """JSON-ready margins per input (gain factors [-] and dB, phase [deg])."""
+    def margins_dict(self, actuators: bool = False) -> list[dict]:
+        """JSON-ready margins per input, or per rotor control (``actuators``): gain factors
+        [-] and dB, phase [deg]."""
         out = []
-        for name, m in zip(self.inputs.names, self.margins, strict=True):
+        if actuators:
+            names = self.analysis.input_names
+            pairs = [(names[i], m) for i, m in self.actuator_margins.items()]
+        else:
+            pairs = list(zip(self.inputs.names, self.margins, strict=True))
+        for name, m in pairs:
             out.append({
                 "input": name,
                 "gain_margin_lower": m.gain_margin_lower,
@@ -587,6 +612,7 @@ class StationKeepingDesign:
             "closed_loop_poles": [[float(p.real), float(p.imag)] for p in self.poles],
             "modes": self.modes(),
             "margins": self.margins_dict(),
+            "actuator_margins": self.margins_dict(actuators=True),
             "coupling": self.coupling(),
             "hull_drag": {"drag_area": self.drag_area.tolist(), "note": self.drag_note},
             "gust_hold": self.gust_hold,

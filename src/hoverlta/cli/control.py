@@ -123,6 +123,25 @@ def _control(vehicle, payload, spec_path, inputs, model, turbulence, output, uni
                   "inf" if m["gain_margin_upper"] is None else fmt(m["gain_margin_upper"], 3),
                   fmt(m["phase_margin_deg"], 3), fmt(m["crossover_frequency"], 3))  # fmt: skip
     out.print(t)
+    act = design.margins_dict(actuators=True)
+    if design.inputs.names != tuple(a.input_names) and act:
+        worst = min(act, key=lambda m: m["phase_margin_deg"] or math.inf)
+        low = max(act, key=lambda m: m["gain_margin_lower"])
+        up = min(act, key=lambda m: m["gain_margin_upper"] or math.inf)
+        lows = (
+            "any gain reduction"
+            if low["gain_margin_lower"] == 0
+            else (f"gain reduction to {fmt(low['gain_margin_lower'], 3)} ({escape(low['input'])})")
+        )
+        ups = (
+            "any gain increase"
+            if up["gain_margin_upper"] is None
+            else (f"gain increase to {fmt(up['gain_margin_upper'], 3)} ({escape(up['input'])})")
+        )
+        out.print(
+            f"at the rotor actuators (each broken, the others closed): smallest phase margin "
+            f"{fmt(worst['phase_margin_deg'], 3)} deg ({escape(worst['input'])}); {lows}; {ups}"
+        )
     ins = list(design.inputs.names)
     t = _table("Gains K (u = -K z) [rad per SI unit of the state]", "state", *ins)
     for i, s in enumerate(STATES):
