@@ -9,7 +9,8 @@ the median in black):
   its thrust and shaft power (as fractions of its thrust limit and installed
   power), and the wind;
 - ``track``: the ground track seen from above with the heading drawn along it,
-  the height against time and the attitude against time.
+  the height against time and the attitude against time (and, with a slung
+  load, the load's horizontal offset from the vehicle).
 
 Display units: SI (m, m/s, deg) or US customary (ft, ft/s, deg). Names from files
 (the vehicle's, the scenario's, rotors') are drawn as literal text.
@@ -168,8 +169,11 @@ def controls_figure(result, units: str = "si"):
 
 def track_figure(result, units: str = "si"):
     """Ground track from above with headings, height against time, attitude against time."""
-    fig = new_figure(12.0, 4.8)
-    ax_track, ax_height, ax_att = fig.subplots(1, 3, gridspec_kw={"width_ratios": [1.2, 1, 1]})
+    load = "load_x" in result.state_names
+    fig = new_figure(15.5 if load else 12.0, 4.8)
+    axes = fig.subplots(1, 4 if load else 3,
+                        gridspec_kw={"width_ratios": [1.2, 1, 1, 1] if load else [1.2, 1, 1]})
+    ax_track, ax_height, ax_att = axes[:3]
     f_len, u_len = display_factor("length", units)
     deg, _ = display_factor("angle", units)
     north, east = result.outputs["north"], result.outputs["east"]
@@ -207,6 +211,22 @@ def track_figure(result, units: str = "si"):
     ax_att.set_xlabel("time [s]", fontsize=9)
     ax_att.legend(fontsize=8, frameon=False)
     ax_att.grid(True, alpha=0.3)
+    if load:
+        ax_load = axes[3]
+        names = result.state_names
+        for c, (ls, vs), color in (("north", ("load_x", "x"), _RUN_COLORS[0]),
+                                   ("east", ("load_y", "y"), _RUN_COLORS[1])):
+            rel = (result.states[:, :, names.index(ls)] - result.states[:, :, names.index(vs)])
+            for b in range(0, B, step):
+                ax_load.plot(result.time, f_len * rel[b], color=color,
+                             linewidth=1.4 if B == 1 else 0.5, alpha=1.0 if B == 1 else 0.35,
+                             label=c if b == 0 else None)  # fmt: skip
+        ax_load.set_ylabel(f"slung load from the vehicle [{u_len}]", fontsize=9)
+        ax_load.set_xlabel("time [s]", fontsize=9)
+        ax_load.legend(fontsize=8, frameon=False)
+        ax_load.grid(True, alpha=0.3)
+        ax_load.tick_params(labelsize=8)
+        _readable(ax_load, 0.1)
     for ax in (ax_track, ax_height, ax_att):
         ax.tick_params(labelsize=8)
     _readable(ax_height, 0.1)
