@@ -26,8 +26,8 @@ rotor height) in chunks of 65536, after a warm-up that builds the rotor table:
 
 The two trees alternate, ``--repeats`` times (which goes first alternates too), and
 the medians are printed with the ratio new / baseline (> 1: the current tree is
-faster). The last line is
-one JSON object with the figures.
+faster), and the ratio of the best rates; the load average before and after. The
+last line is one JSON object with the figures.
 """
 
 from __future__ import annotations
@@ -124,6 +124,10 @@ def _measure(src: Path, mode: str, n: int, procs: int) -> dict:
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
+def _load() -> str:
+    return " ".join(f"{x:.2f}" for x in os.getloadavg())
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--baseline", default=BASELINE)
@@ -137,7 +141,7 @@ def main() -> None:
                           check=True, capture_output=True, text=True).stdout.strip()  # fmt: skip
     print(f"baseline {args.baseline} against this tree (HEAD {head} + work tree), "
           f"{args.variants:,} variants of payload-height-grid.toml, "
-          f"{os.cpu_count()} cores")  # fmt: skip
+          f"{os.cpu_count()} cores; load average {_load()}")  # fmt: skip
     modes = tuple(args.modes.split(","))
     rates = {(m, t): [] for m in modes for t in ("baseline", "new")}
     with tempfile.TemporaryDirectory(prefix="hoverlta-baseline-") as tmp:
@@ -151,15 +155,19 @@ def main() -> None:
                     rates[(mode, tree)].append(r["rate"])
                     feasible.setdefault(tree, r["feasible"])
     med = {k: statistics.median(v) for k, v in rates.items()}
+    top = {k: max(v) for k, v in rates.items()}
     labels = {"engine": "engine (arrays given)", "arrays": "arrays + engine",
               "processes": f"arrays + engine, {args.processes} processes",
               "analyze": "analyze() loop (200 variants)"}  # fmt: skip
     result = {"baseline": args.baseline, "variants": args.variants, "repeats": args.repeats}
     for mode in modes:
         b, n = med[(mode, "baseline")], med[(mode, "new")]
+        bt, nt = top[(mode, "baseline")], top[(mode, "new")]
         print(f"  {labels[mode]:34s} baseline {b:12,.1f}  new {n:12,.1f} variants/s"
-              f"   new / baseline = {n / b:.3f}")  # fmt: skip
+              f"   new / baseline = {n / b:.3f} (medians; best: {nt / bt:.3f})")  # fmt: skip
         result[f"{mode}_baseline"], result[f"{mode}_new"], result[f"{mode}_ratio"] = b, n, n / b
+        result[f"{mode}_best_ratio"] = nt / bt
+    print(f"  load average after: {_load()}")
     if feasible["baseline"] != feasible["new"]:
         print(f"  note: feasible variants differ: {feasible}")
     print(json.dumps(result))

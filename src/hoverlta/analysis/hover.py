@@ -142,6 +142,12 @@ class HoverAnalysis:
     def _paper(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
         return {}
 
+    def _paper_a(self, axis: str) -> np.ndarray:
+        """``A`` of the paper's longitudinal or lateral model (the modes need no ``B``)."""
+        if axis in self._paper:
+            return self._paper[axis][0]
+        return self.batch.model.state_matrix(axis)[0]
+
     def _paper_ab(self, axis: str) -> tuple[np.ndarray, np.ndarray]:
         if axis not in self._paper:
             a, b = getattr(self.batch.model, "full" if axis == "coupled" else axis)
@@ -219,8 +225,7 @@ class HoverAnalysis:
         """Named modes of the paper's longitudinal and lateral models."""
         out = []
         for axis, am in self.paper_modes.items():
-            a, _ = self._ab("paper", axis)
-            out += [ModeResult(axis, m) for m in axis_mode_list(am, a)]
+            out += [ModeResult(axis, m) for m in axis_mode_list(am, self._paper_a(axis))]
         return out
 
     @cached_property

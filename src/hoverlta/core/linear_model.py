@@ -158,15 +158,29 @@ class PaperModel:
         """The stability derivatives by name, longitudinal then lateral."""
         return {k: getattr(self, k) for k in LONGITUDINAL_DERIVATIVES + LATERAL_DERIVATIVES}
 
-    def _matrices(self, entries: dict, kinematic: tuple[int, int], rows) -> tuple[NDArray, NDArray]:
+    def _state_matrix(self, entries: dict, kinematic: tuple[int, int]) -> NDArray:
         shape = np.broadcast_shapes(*(np.shape(getattr(self, k)) for k in entries))
-        c = self.controls
-        n = c.thrust.shape[0]
-        shape = np.broadcast_shapes(shape, c.thrust.shape[1:])
+        shape = np.broadcast_shapes(shape, self.controls.thrust.shape[1:])
         a = np.zeros(shape + (4, 4))
         for k, (i, j) in entries.items():
             a[..., i, j] = getattr(self, k)
         a[..., kinematic[0], kinematic[1]] = 1.0
+        return a
+
+    def state_matrix(self, axis: str) -> NDArray:
+        """``A`` of ``"longitudinal"`` (Eq. 8) or ``"lateral"`` (Eq. 9) alone, as in
+        :attr:`longitudinal` and :attr:`lateral` (without building ``B``) [SI]."""
+        if axis == "longitudinal":
+            return self._state_matrix(_LON_ENTRIES, (3, 2))
+        if axis == "lateral":
+            return self._state_matrix(_LAT_ENTRIES, (3, 1))
+        raise ValueError(f"axis must be longitudinal or lateral, got {axis!r}")
+
+    def _matrices(self, entries: dict, kinematic: tuple[int, int], rows) -> tuple[NDArray, NDArray]:
+        a = self._state_matrix(entries, kinematic)
+        shape = a.shape[:-2]
+        c = self.controls
+        n = c.thrust.shape[0]
         b = np.zeros(shape + (4, n, 3))
         for row, col, value in rows(c):
             b[..., row, :, col] = np.broadcast_to(value, (n,) + shape).T
