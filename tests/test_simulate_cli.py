@@ -251,3 +251,17 @@ def test_monte_carlo_shape_and_seeds(trirotor):
     assert not np.allclose(batch.states[0], batch.states[2])
     with pytest.raises(ScenarioError, match="--seeds"):
         plan_scenario(trirotor, read_scenario_text(SMALL), runs=3)
+
+
+def test_settling_times():
+    from hoverlta.analysis.simulation import _settling
+
+    t = np.linspace(0.0, 100.0, 1001)
+    decay = np.exp(-t / 10.0)
+    ramp = t.copy()
+    still = np.zeros_like(t)
+    got = _settling(t, np.stack([decay, ramp, still]), 1e-6)
+    # exp(-t/10) - exp(-10) within 5 % of its largest deviation (1 - exp(-10)) after 30 s
+    expected = 10.0 * np.log(1.0 / (0.05 * (1 - np.exp(-10.0)) + np.exp(-10.0)))
+    assert got[0] == pytest.approx(expected, abs=0.1)
+    assert got[1] is None and got[2] == 0.0  # a ramp never settles; no motion: at once

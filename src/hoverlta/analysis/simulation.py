@@ -226,7 +226,7 @@ def control_history(analysis, inputs: list[InputSection], t: FloatArray,
         A mixing or rotor the vehicle does not have (the valid names listed), or a
         mixing its layout cannot form.
     """
-    from hoverlta.analysis.mixing_design import named_control_vector
+    from hoverlta.analysis.mixing_design.accelerations import named_control_vector
 
     linear_names = analysis.input_names
     column = {n: input_names.index(n) for n in linear_names if n in input_names}
@@ -683,16 +683,16 @@ class SimulationResult:
         return cols
 
 
-def _settling(t: FloatArray, y: FloatArray, still: float) -> float | None:
-    """Settling time of one kept history (see :class:`RunSummary`)."""
-    dev = np.abs(y - y[-1])
-    band = max(SETTLING_BAND * float(dev.max()), still)
-    outside = np.flatnonzero(dev > band)
-    if outside.size == 0:
-        return 0.0
-    k = outside[-1] + 1
-    ts = float(t[min(k, t.size - 1)])
-    return ts if ts <= float(t[-1]) * (1.0 - SETTLED_TAIL) else None
+def _settling(t: FloatArray, y: FloatArray, still: float) -> list[float | None]:
+    """Settling times of kept histories ``y`` (B, n_s) (see :class:`RunSummary`) [s]."""
+    dev = np.abs(y - y[:, -1:])
+    band = np.maximum(SETTLING_BAND * dev.max(axis=1), still)
+    outside = dev > band[:, None]
+    # the sample after the last one outside the band (0 if none is)
+    last = np.where(outside.any(axis=1), t.size - np.argmax(outside[:, ::-1], axis=1), 0)
+    ts = t[np.minimum(last, t.size - 1)]
+    ok = ts <= t[-1] * (1.0 - SETTLED_TAIL)
+    return [float(x) if good else None for x, good in zip(ts, ok, strict=True)]
 
 
 def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> SimulationResult:
@@ -800,8 +800,9 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
     steps = n_t
     summaries = []
     names = _rotor_names(setup, n_r)
+    settling = {o: _settling(t_kept, outputs[o], _STILL[OUTPUT_KINDS[o]]) for o in OUTPUTS}
     for b in range(B):
-        settle = {o: _settling(t_kept, outputs[o][b], _STILL[OUTPUT_KINDS[o]]) for o in OUTPUTS}
+        settle = {o: settling[o][b] for o in OUTPUTS}
         summaries.append(RunSummary(
             seed=None if plan.seeds is None else int(plan.seeds[b]),
             peak={o: float(peak[o][b]) for o in OUTPUTS},
