@@ -5,7 +5,7 @@ position are free); the residual is the six body accelerations of the vehicle at
 in calm air, with the inflow lags at their quasi-steady values, the actuators at the
 inputs and a slung load hanging still at its static stretch. With more unknowns
 than equations each Newton step is the least-norm one in the weighted unknowns
-(collective weight 1, cyclic and attitude ``secondary_weight``): starting from the
+(collective weight 1, cyclic 0.1, attitude 1e-4): starting from the
 linear model's trim (the least-norm thrusts, each rotor's collective for its thrust,
 the torque-trim cyclic) it keeps that trim where the nonlinear model agrees with it,
 and otherwise moves to the nearest nonlinear one.
@@ -97,7 +97,8 @@ def hover_trim(
     *,
     attitude: FloatArray | None = None,
     balance_yaw: bool = True,
-    secondary_weight: float = 0.1,
+    cyclic_weight: float = 0.1,
+    attitude_weight: float = 1e-4,
     tolerance: float = 1e-12,
     max_iterations: int = 30,
     step: float = 1e-6,
@@ -116,9 +117,10 @@ def hover_trim(
         Require zero yaw acceleration. False: as the linear model's trim, which
         leaves an unbalanced rotor torque where the cyclic cannot cancel it (rotors
         at zero thrust); the yaw acceleration left is ``HoverTrim.yaw_residual``.
-    secondary_weight : float
-        Weight of the cyclic and the attitude against the collective in the
-        least-norm steps [-].
+    cyclic_weight, attitude_weight : float
+        Weights of the cyclic and of the attitude against the collective in the
+        least-norm steps [-]: the attitude, whose buoyancy moment is large, is
+        used only for what the rotors cannot balance.
     tolerance : float
         Largest acceleration accepted [m/s^2, rad/s^2].
     max_iterations : int
@@ -134,8 +136,9 @@ def hover_trim(
     z[:, :m] = inputs
     if attitude is not None:
         z[:, m:] = attitude
-    weight = np.full(m + 2, secondary_weight)
+    weight = np.full(m + 2, cyclic_weight)
     weight[0:m:3] = 1.0
+    weight[m:] = attitude_weight
     r = _residual(veh, z, balance_yaw)
     done = np.max(np.abs(r), axis=1) <= tolerance
     it = 0
