@@ -265,3 +265,20 @@ def test_settling_times():
     expected = 10.0 * np.log(1.0 / (0.05 * (1 - np.exp(-10.0)) + np.exp(-10.0)))
     assert got[0] == pytest.approx(expected, abs=0.1)
     assert got[1] is None and got[2] == 0.0  # a ramp never settles; no motion: at once
+
+
+def test_names_from_files_are_text(tmp_path, monkeypatch):
+    """A hostile scenario name makes a safe directory in the current one, and is drawn and
+    printed as it is (no markup, no mathtext, no path)."""
+    monkeypatch.chdir(tmp_path)
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(SMALL.replace('name = "small"', 'name = "../../[bold]$x^2$/run"')
+                        .replace('duration = "4 s"', 'duration = "1 s"'))  # fmt: skip
+    r, text = _invoke(["simulate", "trirotor", str(scenario)])
+    assert r.exit_code == 0, text
+    made = [p for p in tmp_path.iterdir() if p.is_dir()]
+    assert len(made) == 1 and made[0].name.endswith("-simulation")
+    assert "/" not in made[0].name and made[0].parent == tmp_path
+    assert "../../[bold]$x^2$/run" in text
+    assert json.loads((made[0] / "summary.json").read_text())["scenario"] == \
+        "../../[bold]$x^2$/run"

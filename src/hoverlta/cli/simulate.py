@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Annotated
 
 import typer
@@ -120,7 +121,7 @@ def _run(vehicle, scenario, out, seeds, payload, output, units, svg) -> None:
     sc = load_scenario(scenario)
     v = load_checked(vehicle, payload)
     # names from files are text: the default directory is a safe file name in the current one
-    stem = sc.scenario.name or scenario.rsplit("/", 1)[-1].removesuffix(".toml")
+    stem = sc.scenario.name or Path(scenario).stem
     out = out if out is not None else f"{safe_file_name(stem)}-simulation"
     output_directory(out)  # refuse a directory that is not ours before flying
     with Progress(TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn(),
