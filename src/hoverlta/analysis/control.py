@@ -140,12 +140,9 @@ def control_inputs(analysis: HoverAnalysis, spec: ControlSpec = DEFAULTS) -> Con
     T_theta0`` (the thrust the rotor's power gives in hover); an input's limit is the
     largest magnitude keeping every rotor it moves within its limits.
     """
-    from hoverlta.analysis.mixing_design import (
-        ACCELERATIONS,
-        DIRECTIONS,
-        design_mix,
-        named_control_vector,
-    )
+    from hoverlta.analysis.mixing_design.accelerations import DIRECTIONS, named_control_vector
+    from hoverlta.analysis.mixing_design.design import design_mix
+    from hoverlta.core.linear_model import ACCELERATIONS
 
     n3 = 3 * analysis.n
     rot = _rotor_limits(analysis, spec)
@@ -405,9 +402,11 @@ class StationKeepingDesign:
         n = a_v.n
         t_lim = np.asarray(a_v.batch.thrust_limit)[:n, 0] - a_v.rotors.thrust
         rot_lim = self.inputs.rotor_limits
-        labels = [f"{nm} deflection" for nm in a_v.input_names] + [
-            f"{r} thrust (installed power)" for r in a_v.vehicle.rotor_names
-        ]
+        power_bound = (np.arange(rot_lim.size) % 3 == 0) & (rot_lim < self.spec.limit("collective"))
+        labels = [
+            f"{nm} ({'installed-power margin' if pb else 'deflection limit'})"
+            for nm, pb in zip(a_v.input_names, power_bound, strict=True)
+        ] + [f"{r} thrust (installed power)" for r in a_v.vehicle.rotor_names]
         out = {}
         for k, axis in enumerate(AXES):
             d = np.zeros((9, 2))
