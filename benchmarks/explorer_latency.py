@@ -12,9 +12,11 @@ computes). Medians are printed with the ratio of the whole update to the baselin
 
 Browser side (Debian's chromium through Playwright, unless ``--no-browser`` or no
 chromium): the page of each vehicle, the payload slider moved ``repeats`` times,
-each update's request (server and transfer), drawing of each view with plotly.js,
-and the total from the input event to the last view drawn, as the page measures
-them (its "Update timing" panel). The goal of issue 17: every update well under
+each update's request (server and transfer), the time to draw each view with
+plotly.js, the time after which each view is shown (from the request's start; the
+tables and the drawing are shown before the s-plane and the response are drawn)
+and the total to the last view drawn, as the page measures them (its "Update
+timing" panel). The goal of issue 17: every update well under
 200 ms. The last line printed is one JSON object with the figures.
 """
 
@@ -104,9 +106,10 @@ def browser_side(repeats: int) -> dict | None:
                     page.wait_for_selector(f'body[data-updates="{n + 1}"]')
                 entries = page.evaluate("window.__explorer.timings")[1:]  # skip the first load
                 entries = entries[-repeats:]
-                views = {k: _median([e["client"][k] for e in entries])
-                         for k in ("modes", "table2", "margins", "drawing", "roots", "response")}
-                out[name] = {"views_ms": views,
+                keys = ("modes", "table2", "margins", "drawing", "roots", "response")
+                views = {k: _median([e["client"][k] for e in entries]) for k in keys}
+                shown = {k: _median([e["ready_ms"][k] for e in entries]) for k in keys}
+                out[name] = {"views_ms": views, "shown_after_ms": shown,
                              "request_ms": _median([e["request_ms"] for e in entries]),
                              "render_ms": _median([e["render_ms"] for e in entries]),
                              "total_ms": _median([e["total_ms"] for e in entries]),
@@ -139,8 +142,10 @@ def main() -> None:
               f"(goal: under {GOAL_MS:.0f} ms)")
         for name, r in browser.items():
             views = ", ".join(f"{k} {x:.1f}" for k, x in r["views_ms"].items())
+            shown = ", ".join(f"{k} {x:.0f}" for k, x in r["shown_after_ms"].items())
             print(f"  {name:9s} total {r['total_ms']:6.1f} (max {r['total_max_ms']:6.1f})  "
-                  f"request {r['request_ms']:5.1f}  drawing {r['render_ms']:5.1f}   ({views})")
+                  f"request {r['request_ms']:5.1f}  drawing {r['render_ms']:5.1f}   (per view "
+                  f"drawing time: {views})\n            each view shown after: {shown}")
     print(json.dumps({"server": server, "browser": browser, "goal_ms": GOAL_MS}))
 
 

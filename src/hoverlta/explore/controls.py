@@ -73,6 +73,7 @@ _SCALARS = {"payload": "mass.payload", "Z_B": "buoyancy.Z_B", "X_B": "buoyancy.X
 """Vehicle-level controls (sweep parameter names) -> their vehicle-file field."""
 
 _ROTOR_PATH = re.compile(r"^rotors\[(\d+)\]\.(\w+)$")
+_ROTOR_NAME_PATH = re.compile(r"^rotors\[(\d+)\]$")
 
 _MAX_KEYS = 400
 """Most query keys read (a vehicle of 60 rotors with every field edited) [-]."""
@@ -387,8 +388,14 @@ def controls_of_path(path: str, state: ExploreState, base: Vehicle) -> list[str]
     for key, file_path in _SCALARS.items():
         if path == file_path:
             return [key]
-    if path in ("buoyancy", "--payload"):
-        return ["payload"]
+    if path in ("buoyancy", "rotors", "--payload"):  # the trim: what was edited of the load
+        return [k for k in edits if k in _SCALARS or k in GROUP_PLACE
+                or k.endswith((".x", ".diameter"))]  # fmt: skip
+    m = _ROTOR_NAME_PATH.match(path)
+    if m is not None:  # one rotor as a whole (e.g. disks that overlap): its edited fields
+        i = int(m.group(1))
+        name = base.rotors[i].name if i < len(base.rotors) else None
+        return [k for k in edits if k.startswith(f"rotor.{name}.")]
     m = _ROTOR_PATH.match(path)
     if m is None:
         return []

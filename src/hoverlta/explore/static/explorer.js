@@ -69,7 +69,7 @@
       inflight = false; return;
     }
     const t1 = performance.now();
-    if (res.ok) render(data, t0, t1); else renderError(data, res.status);
+    if (res.ok) await render(data, t0, t1); else renderError(data, res.status);
     inflight = false;
     window.__explorer.updates += 1;
     window.__explorer.ready = true;
@@ -243,11 +243,21 @@
         { text: fmt(r.installed_power, 4) }, { text: r.power_used === null ? "-" : fmt(100 * r.power_used, 3),
           cls: r.power_used > 1 ? "neg" : "" }] })));
   }
+  const GLYPH = { CG: "●", CB: "○", DC_longitudinal: "◆", DC_lateral: "■", IC_longitudinal: "▲", IC_lateral: "▼", tail: "✖" };
   function pointsTable(d) {
     const u = d.unit;
     table("points-table", [{ label: "point", text: true }, { label: `x [${u}]` }, { label: `y [${u}]` }, { label: `z [${u}]` }],
-      [...d.points.map((p) => ({ key: p.key, cells: [{ text: p.label }, ...p.position.map((x) => ({ text: fmt(x, 4) }))] })),
-       ...d.hubs.map((h) => ({ key: h.name, cells: [{ text: h.name }, ...h.position.map((x) => ({ text: fmt(x, 4) }))] }))]);
+      [...d.points.map((p) => ({ key: p.key, cells: [{ text: `${GLYPH[p.key] || "•"} ${p.label}` }, ...p.position.map((x) => ({ text: fmt(x, 4) }))] })),
+       ...d.hubs.map((h) => ({ key: h.name, cells: [{ text: `• ${h.name} hub` }, ...h.position.map((x) => ({ text: fmt(x, 4) }))] }))]);
+    const rows = $("points-table").querySelectorAll("tbody tr");
+    d.points.forEach((p, i) => {  // the glyph in the point's colour: the drawing's legend
+      const cell = rows[i].firstChild, s = POINT[p.key];
+      if (!s) return;
+      const g = el("span", { class: "glyph", text: GLYPH[p.key] || "•" });
+      g.style.color = s.color === "#111" || p.key === "CB" ? s.line : s.color;
+      cell.replaceChildren(g, " " + p.label);
+      cell.title = p.description;
+    });
   }
 
   // ---------------------------------------------------------------- plots
@@ -276,7 +286,7 @@
   function drawingPlot(d) {
     const traces = [];
     const layout = { margin: { l: 52, r: 6, t: 20, b: 36 }, font: { size: 10 }, paper_bgcolor: "#fff", plot_bgcolor: "#fff",
-      showlegend: true, legend: { x: 0.78, y: 0.44, yanchor: "top", font: { size: 11 }, title: { text: "points" } },
+      showlegend: false,
       uirevision: "drawing", annotations: [] };
     for (const [name, v] of Object.entries(VIEW)) {
       const xa = "x" + v.ax, ya = "y" + v.ax;
@@ -296,13 +306,11 @@
         y: d.hubs.map((h) => h[name][1]), xaxis: xa, yaxis: ya, showlegend: false, textposition: "bottom center",
         textfont: { size: 10, color: "#1c5d99" }, marker: { symbol: "circle", size: 5, color: "#1c5d99" },
         text: d.hubs.map((h) => esc(h.name)), hovertemplate: "%{text} hub<br>(%{x:.4g}, %{y:.4g}) " + esc(d.unit) + "<extra></extra>" });
-      for (const p of d.points) {
-        const s = POINT[p.key] || { symbol: "circle", color: "#555", line: "#555" };
-        traces.push({ type: "scatter", mode: "markers", x: [p[name][0]], y: [p[name][1]], xaxis: xa, yaxis: ya,
-          name: esc(p.label), legendgroup: p.key, showlegend: name === "side",
-          marker: { symbol: s.symbol, size: 9, color: s.color, line: { color: s.line, width: 1.5 } },
-          hovertemplate: esc(p.description) + "<br>(%{x:.4g}, %{y:.4g}) " + esc(d.unit) + "<extra></extra>" });
-      }
+      const st = d.points.map((p) => POINT[p.key] || { symbol: "circle", color: "#555", line: "#555" });
+      traces.push({ type: "scatter", mode: "markers", x: d.points.map((p) => p[name][0]), y: d.points.map((p) => p[name][1]),
+        xaxis: xa, yaxis: ya, showlegend: false, text: d.points.map((p) => esc(p.description)),
+        marker: { symbol: st.map((s) => s.symbol), size: 9, color: st.map((s) => s.color), line: { color: st.map((s) => s.line), width: 1.5 } },
+        hovertemplate: "%{text}<br>(%{x:.4g}, %{y:.4g}) " + esc(d.unit) + "<extra></extra>" });
       const xr = name === "front" ? null : (v.xrev ? [d.x_range[1], d.x_range[0]] : d.x_range);
       layout["xaxis" + v.ax] = { domain: v.xd, anchor: ya, title: { text: `${v.x} [${esc(d.unit)}]`, font: { size: 11 }, standoff: 2 },
         autorange: xr ? false : (v.xrev ? "reversed" : true), range: xr || undefined, zeroline: false, gridcolor: "#eef0f3" };
@@ -359,7 +367,8 @@
   }
 
   // ---------------------------------------------------------------- rendering
-  function render(d, t0, t1) {
+  const nextFrame = () => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+  async function render(d, t0, t1) {
     const r0 = performance.now();
     current = d;
     clearFieldErrors(); showBanner("");
@@ -380,28 +389,32 @@
     const tm = { server: d.timing_ms };
     let c = performance.now();
     const lap = (name) => { const n = performance.now(); tm[name] = n - c; c = n; };
-    modesTable("modes-table", d.modes); modesTable("coupled-modes-table", d.coupled_modes); lap("modes");
-    table2(d.table2); lap("table2");
-    margins(d.margins); lap("margins");
+    const ready = {};  // per view: from the request's start to the view drawn [ms]
+    const done = (name) => { lap(name); ready[name] = performance.now() - t0; };
+    modesTable("modes-table", d.modes); modesTable("coupled-modes-table", d.coupled_modes); done("modes");
+    table2(d.table2); done("table2");
+    margins(d.margins); done("margins");
     pointsTable(d.drawing);
     $("drawing-sub").textContent = `${d.drawing.hull}; lengths in ${d.drawing.unit}; body axes from the CG`;
     const notes = $("drawing-notes"); notes.replaceChildren(...d.drawing.notes.map((n) => el("li", { text: n })));
-    drawingPlot(d.drawing);
-    lap("drawing");
-    splane(d.roots); lap("roots");
+    drawingPlot(d.drawing); done("drawing");
+    await nextFrame();  // the tables and the drawing are shown while the plots below are drawn
+    c = performance.now();
+    splane(d.roots); done("roots");
     fillResponseControls(d.response);
-    response(d.response); lap("response");
+    response(d.response); done("response");
     const total = performance.now() - t0;
-    const entry = { request_ms: t1 - t0, render_ms: performance.now() - r0, total_ms: total, client: tm };
+    const entry = { request_ms: t1 - t0, render_ms: performance.now() - r0, total_ms: total, client: tm, ready_ms: ready };
     timings.push(entry);
     const server = Object.values(d.timing_ms).reduce((a, b) => a + b, 0);
     $("status").classList.remove("busy");
-    $("status").textContent = `updated in ${fmt(total, 3)} ms: server ${fmt(server, 3)} ms, request ${fmt(t1 - t0, 3)} ms, drawing the views ${fmt(entry.render_ms, 3)} ms`;
+    $("status").textContent = `updated in ${fmt(total, 3)} ms (tables after ${fmt(ready.modes, 3)} ms, drawing ${fmt(ready.drawing, 3)}, s-plane ${fmt(ready.roots, 3)}, response ${fmt(ready.response, 3)}): server ${fmt(server, 3)} ms, request ${fmt(t1 - t0, 3)} ms`;
     timingTable(entry, d.timing_ms);
   }
   function timingTable(entry, server) {
     const rows = Object.entries(server).map(([k, x]) => ({ key: "server:" + k, cells: [{ text: "server: " + k }, { text: fmt(x, 3) }] }));
     for (const [k, x] of Object.entries(entry.client)) if (k !== "server") rows.push({ key: "page:" + k, cells: [{ text: "page: " + k }, { text: fmt(x, 3) }] });
+    for (const [k, x] of Object.entries(entry.ready_ms)) rows.push({ key: "ready:" + k, cells: [{ text: "shown after: " + k }, { text: fmt(x, 3) }] });
     rows.push({ key: "request", cells: [{ text: "request (server and transfer)" }, { text: fmt(entry.request_ms, 3) }] });
     rows.push({ key: "total", cells: [{ text: "total" }, { text: fmt(entry.total_ms, 3) }] });
     table("timing-table", [{ label: "step", text: true }, { label: "time [ms]" }], rows);
