@@ -131,12 +131,21 @@ def test_rotor_table_equals_the_rotor_model():
     direct = evaluate(many.with_options(rotors=_no_table(many.rotors)), x, u).rotors
     np.testing.assert_allclose(table.thrust, direct.thrust, rtol=0, atol=1e-7 * 1e5)
     np.testing.assert_allclose(table.C_T, direct.C_T, rtol=0, atol=1e-9)
-    # at a node the table is the model exactly: the trim collective's own evaluation
-    th = veh.rotors.table
-    c = rotor_coefficients(np.array([th.theta_start]), model="annular", solidity=0.089,
-                           lift_slope=5.73, twist_law="hyperbolic", twist=np.radians(6.5),
-                           wbar=np.array([0.0]), profile_drag_coefficient=0.01)  # fmt: skip
-    assert np.isfinite(c.C_T).all()
+    # at the nodes the table is the model itself
+    tab = veh.rotors.table
+    r = veh.rotors
+    k = r.solidity[0, 0] * r.lift_slope[0, 0] / 8.0
+    theta = tab.theta_start + tab.theta_step * np.array([120.0, 130.0, 131.0])
+    s_node = tab.s_start + tab.s_step * np.array([20.0, 25.0, 3.0])
+    from dataclasses import replace
+
+    ct, cq = replace(tab, blade=np.full(3, tab.blade[0])).coefficients(theta, s_node)
+    c = rotor_coefficients(theta, model="annular", solidity=r.solidity[0, 0],
+                           lift_slope=r.lift_slope[0, 0], twist_law=r.twist_law,
+                           twist=r.twist[0, 0], wbar=k * s_node,
+                           profile_drag_coefficient=r.profile_drag_coefficient[0, 0])  # fmt: skip
+    np.testing.assert_allclose(ct, c.C_T, rtol=1e-12, atol=1e-16)
+    np.testing.assert_allclose(cq, c.C_Q, rtol=1e-12, atol=1e-16)
 
 
 def _no_table(rotors):

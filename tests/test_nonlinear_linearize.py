@@ -115,8 +115,8 @@ def test_linearize_cli_table_and_bad_input():
     assert bad.exit_code == 2 and "--actuator-time-constant" in bad.output
     both = runner.invoke(app, ["linearize", "birotor", "--as-linear-model", "--inflow-dynamics"])
     assert both.exit_code == 2
-    lags = runner.invoke(app, ["linearize", "birotor", "--inflow-dynamics",
-                               "--actuator-time-constant", "0.2 s", "--format", "json"])  # fmt: skip
+    args = ["--inflow-dynamics", "--actuator-time-constant", "0.2 s", "--format", "json"]
+    lags = runner.invoke(app, ["linearize", "birotor", *args])
     d = json.loads(lags.stdout)
     assert len(d["states"]) == 12 + 2 * 2 + 6
     assert np.all(np.array([e["real"] for e in d["eigenvalues"]]) <= 1e-9)
