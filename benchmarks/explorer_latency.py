@@ -46,7 +46,6 @@ def server_side(repeats: int) -> dict:
     out = {}
     for name in hl.bundled_names():
         item = store.get(name)
-        base = hl.analyze(item.vehicle)
         v = item.vehicle
         parts: dict[str, list[float]] = {}
         totals, baseline = [], []
@@ -54,7 +53,7 @@ def server_side(repeats: int) -> dict:
             payload = f"{v.payload_mass * (0.5 + i / (2 * repeats))!r} kg"
             state = parse_state({"payload": payload}, v, name)
             t0 = time.perf_counter()
-            d = explore_view(item, state, base)
+            d = explore_view(item, state)
             json.dumps(d)  # what the server sends
             t1 = time.perf_counter()
             hl.analyze(v.with_payload(v.payload_mass * (0.5 + i / (2 * repeats)))).to_dict()

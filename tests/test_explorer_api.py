@@ -174,6 +174,19 @@ def test_upload_is_validated_like_the_file_and_kept_by_content(client, tmp_path)
     assert client.post("/api/vehicles", content=b"#" * 1_000_001).status_code == 413
 
 
+def test_a_vehicle_the_rotors_cannot_trim_is_fixed_on_the_page(client):
+    heavy = bundled_text("trirotor").replace('payload = "10000 lbf"', 'payload = "60000 lbf"')
+    assert heavy != bundled_text("trirotor")
+    key = client.post("/api/vehicles", content=heavy.encode()).json()["key"]
+    res = client.get("/api/view", params={"vehicle": key})
+    assert res.status_code == 422 and res.json()["controls"]  # the fields to fix it with
+    (p,) = res.json()["error"]["problems"]
+    assert p["path"] == "buoyancy" and p["controls"] == ["payload"]
+    assert "cannot be trimmed with the rotors" in p["reason"]
+    fixed = _view(client, vehicle=key, payload="10000 lbf")
+    assert _same(_modes(fixed), _modes(_view(client, vehicle="trirotor")))
+
+
 def test_nothing_is_written_and_hosts_are_checked(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     c = TestClient(create_app(allowed_hosts=("testserver",)))

@@ -161,7 +161,7 @@ def create_app(
         try:
             item = _item(request)
             state = _state(request, item)
-            data = explore_view(item, state, item.analysis)
+            data = explore_view(item, state)
         except (InputError, ValueError) as exc:
             return _error(exc, state, item, units)
         data["bundled"] = list(BUNDLED)

@@ -389,8 +389,9 @@ def controls_of_path(path: str, state: ExploreState, base: Vehicle) -> list[str]
         if path == file_path:
             return [key]
     if path in ("buoyancy", "rotors", "--payload"):  # the trim: what was edited of the load
-        return [k for k in edits if k in _SCALARS or k in GROUP_PLACE
-                or k.endswith((".x", ".diameter"))]  # fmt: skip
+        edited = [k for k in edits if k in _SCALARS or k in GROUP_PLACE
+                  or k.endswith((".x", ".diameter"))]  # fmt: skip
+        return edited or ["payload"]
     m = _ROTOR_NAME_PATH.match(path)
     if m is not None:  # one rotor as a whole (e.g. disks that overlap): its edited fields
         i = int(m.group(1))

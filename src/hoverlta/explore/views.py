@@ -35,7 +35,7 @@ from hoverlta.explore.controls import (
 )
 from hoverlta.explore.store import StoredVehicle
 from hoverlta.model.display import display_unit, to_display
-from hoverlta.model.errors import problem
+from hoverlta.model.errors import InputError, problem
 from hoverlta.model.vehicle import Vehicle
 from hoverlta.sweeps.requirements import vehicle_figures
 
@@ -329,7 +329,15 @@ def _payload_max(a: HoverAnalysis) -> float:
     return max((v.buoyancy + t) / v.g - v.empty_mass, 0.0)
 
 
-def explore_view(item: StoredVehicle, state: ExploreState, base_analysis: HoverAnalysis) -> dict:
+def _slider_payload_max(item: StoredVehicle, edited: HoverAnalysis) -> float:
+    """The payload slider's end from the base vehicle (the edited one if the base cannot trim)."""
+    try:
+        return _payload_max(item.analysis)
+    except (InputError, ValueError):
+        return _payload_max(edited)
+
+
+def explore_view(item: StoredVehicle, state: ExploreState) -> dict:
     """Everything the page shows for a vehicle and its edits (display units).
 
     Parameters
@@ -338,8 +346,6 @@ def explore_view(item: StoredVehicle, state: ExploreState, base_analysis: HoverA
         The base vehicle.
     state : ExploreState
         The page's edits and settings.
-    base_analysis : HoverAnalysis
-        The base vehicle's analysis (the payload slider's range).
 
     Returns
     -------
@@ -372,7 +378,7 @@ def explore_view(item: StoredVehicle, state: ExploreState, base_analysis: HoverA
         "units": {"system": u.system, "payload": u.unit("payload"),
                   **{k: u.unit(k) for k in ("length", "force", "power", "speed", "angle")}},
         "controls": _timed(timing, "controls",
-                           lambda: _controls(base, v, state, u, _payload_max(base_analysis))),
+                           lambda: _controls(base, v, state, u, _slider_payload_max(item, a))),
         "drawing": _timed(timing, "drawing", lambda: _drawing(vehicle_layout(a), u)),
         "roots": _timed(timing, "roots", lambda: {"decoupled": _roots(d["modes"]),
                                                   "coupled": _roots(d["coupled_modes"])}),
@@ -395,6 +401,6 @@ def base_controls(item: StoredVehicle, state: ExploreState | None, units: str | 
     u = _Units(units or item.vehicle.display_units)
     try:
         pmax = _payload_max(item.analysis)
-    except ValueError:
+    except (InputError, ValueError):
         pmax = 2.0 * item.vehicle.payload_mass
     return _controls(item.vehicle, None, s, u, pmax)
