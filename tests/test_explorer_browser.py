@@ -32,7 +32,10 @@ TIMEOUT = 30_000  # [ms] page waits (a loaded 2-core machine)
 if not Path(CHROMIUM).exists() and not IN_CI:
     pytest.skip("Debian's chromium is not installed (apt-get install chromium); CI installs it "
                 "and runs this test", allow_module_level=True)  # fmt: skip
-sync_api = pytest.importorskip("playwright.sync_api")
+if IN_CI:  # CI must run it: a missing playwright is a failure, not a skip
+    from playwright import sync_api
+else:
+    sync_api = pytest.importorskip("playwright.sync_api")
 
 
 @pytest.fixture(scope="module")
@@ -82,7 +85,7 @@ def _wait_update(page, before: int) -> None:
     # a slider moves by many input events: wait until the last one is drawn
     while True:
         n = _updates(page)
-        time.sleep(0.3)
+        time.sleep(0.15)
         if _updates(page) == n and page.get_attribute("#status", "class") == "status":
             return
 
@@ -133,7 +136,8 @@ def test_bad_input_shows_the_field_path_beside_the_field(server, browser):
     page.press(f"{cell} input.text", "Enter")
     _wait_update(page, before)
     assert page.get_attribute("body", "data-state") == "error"
-    assert "rotors[2].diameter" in page.inner_text(f"{cell} .error")
+    assert "bad" in page.get_attribute(cell, "class")  # the cell is marked, the message under it
+    assert "rotors[2].diameter: must be greater than zero" in page.inner_text("#rotor-errors")
     assert page.inner_text("#error-banner").startswith("error: trirotor: rotors[2].diameter: ")
     assert _zetas(page) == good  # the last good views stay, dimmed
     before = _updates(page)

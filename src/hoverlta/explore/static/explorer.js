@@ -122,7 +122,7 @@
     const text = el("input", { type: "text", class: "text", spellcheck: false });
     text.addEventListener("change", () => setParam(c.key, controlQueryValue(c, text.value)));
     text.addEventListener("keydown", (ev) => { if (ev.key === "Enter") text.dispatchEvent(new Event("change")); });
-    td.append(text, el("span", { class: "result" }), el("div", { class: "error" }));
+    td.append(text, el("span", { class: "result" }));
     return td;
   }
   function buildControls(controls) {
@@ -188,8 +188,13 @@
         }
         if (!node) continue;
         node.classList.add("bad");
-        const box = node.querySelector(".error");
         const line = p.text;
+        if (node.tagName === "TD") {  // a rotor cell: the message under the rotor table
+          const list = $("rotor-errors");
+          if (![...list.children].some((li) => li.textContent === line)) list.append(el("li", { text: line }));
+          continue;
+        }
+        const box = node.querySelector(".error");
         if (box && !box.textContent.includes(line)) box.textContent += (box.textContent ? "\n" : "") + line;
       }
     }
