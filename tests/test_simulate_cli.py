@@ -189,6 +189,10 @@ def test_small_steps_follow_the_linear_model(trirotor):
             peak = np.abs(linear.outputs[lin]).max()
             assert peak > 0
             assert np.abs(nl - linear.outputs[lin]).max() < 1e-3 * peak, (control, o)
+            # the result's own linear comparison is the same linear answer
+            np.testing.assert_allclose(result.linear[o], linear.outputs[lin], atol=1e-12 * peak)
+        comparison = result.linear_comparison()
+        assert max(comparison["relative_difference"][o] for o in ("roll", "p", "r")) < 1e-3
 
 
 def test_input_shapes(trirotor):
@@ -249,6 +253,7 @@ def test_monte_carlo_shape_and_seeds(trirotor):
     again = fly_plan(plan_scenario(trirotor, sc, runs=2))
     np.testing.assert_array_equal(again.states, batch.states[:2])
     assert not np.allclose(batch.states[0], batch.states[2])
+    assert batch.linear is None and batch.to_dict()["linear"] is None  # wind: no linear answer
     with pytest.raises(ScenarioError, match="--seeds"):
         plan_scenario(trirotor, read_scenario_text(SMALL), runs=3)
 

@@ -48,6 +48,7 @@ from hoverlta.model.scenario import InputSection, ScenarioError, ScenarioFile
 from hoverlta.model.vehicle import Vehicle
 
 __all__ = [
+    "LINEAR_OUTPUTS",
     "OUTPUTS",
     "OUTPUT_KINDS",
     "Progress",
@@ -72,6 +73,10 @@ OUTPUT_KINDS: dict[str, str] = {
     **dict.fromkeys(("p", "q", "r"), "angular_velocity"),
     **dict.fromkeys(("roll", "pitch", "yaw"), "angle"),
 }
+#: Outputs compared with the linear model (independent of the reference point: the linear
+#: model's velocities are the dynamic centres').
+LINEAR_OUTPUTS: tuple[str, ...] = ("roll", "pitch", "yaw", "p", "q", "r")
+_LINEAR_NAMES = {"roll": "phi", "pitch": "theta", "yaw": "psi", "p": "p", "q": "q", "r": "r"}
 _SI_UNIT = {"length": "m", "speed": "m/s", "angular_velocity": "rad/s", "angle": "rad"}
 #: Deviations below these are no motion, for settling times [SI unit of the kind].
 _STILL = {"length": 1e-3, "speed": 1e-4, "angular_velocity": 1e-6, "angle": 1e-5}
@@ -128,6 +133,9 @@ class ScenarioPlan:
         Speed carrying the frozen turbulence and the gusts' lengths past the vehicle [m/s].
     wind_heading : float
         Direction the mean wind blows toward [rad] (the turbulence's u axis).
+    linear_comparable : bool
+        Whether the linear model can fly the same scenario: control inputs from trim
+        alone (no wind, failure, initial offset, payload offset or slung load).
     """
 
     name: str
@@ -146,6 +154,7 @@ class ScenarioPlan:
     turbulence: wind_model.DrydenParameters | None
     convection_speed: float
     wind_heading: float
+    linear_comparable: bool = False
 
     @property
     def runs(self) -> int:
@@ -354,11 +363,18 @@ def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None 
         seeds = np.arange(tb.seed, tb.seed + n, dtype=np.int64)
     B = 1 if seeds is None else seeds.size
     x0 = _initial_state(setup, scenario, B)
+    ini = scenario.initial
+    calm = (turb is None and not gusts and not np.any(steady)
+            and not np.any(np.isfinite(failure)) and scenario.slung_load is None
+            and (scenario.payload is None or not any(scenario.payload.offset))
+            and not any(any(v) for v in (ini.position, ini.attitude, ini.velocity,
+                                         ini.angular_velocity)))  # fmt: skip
     return ScenarioPlan(name=sc.name, description=sc.description, vehicle_name=vehicle.name,
                         setup=setup, t=t, dt=float(sc.step), output_every=every, seeds=seeds,
                         x0=x0, control_offsets=offsets, failure_time=failure,
                         steady_wind=steady, gusts=tuple(gusts), turbulence=turb,
-                        convection_speed=speed, wind_heading=heading)  # fmt: skip
+                        convection_speed=speed, wind_heading=heading,
+                        linear_comparable=bool(calm and np.any(offsets)))  # fmt: skip
 
 
 # --- the nonlinear model (hoverlta.analysis.nonlinear, hoverlta.core.nonlinear) -----------
@@ -574,6 +590,10 @@ class SimulationResult:
     summaries : tuple of RunSummary
     seconds : float
         Wall time of the integration [s].
+    linear : dict of str to numpy.ndarray, shape (n_s,), or None
+        Where the plan is linear-comparable: :data:`LINEAR_OUTPUTS` of the coupled
+        linear model (``hoverlta response --model coupled``) flown with the same
+        per-rotor inputs, from trim [rad, rad/s].
     """
 
     plan: ScenarioPlan
@@ -592,6 +612,7 @@ class SimulationResult:
     wind: FloatArray
     summaries: tuple[RunSummary, ...]
     seconds: float
+    linear: dict[str, FloatArray] | None = None
 
     @property
     def runs(self) -> int:
@@ -651,8 +672,30 @@ class SimulationResult:
                                           strict=True))},  # fmt: skip
             "runs_summary": [s.to_dict() for s in self.summaries],
             "monte_carlo": self.monte_carlo(),
+            "linear": self.linear_comparison(),
             "seconds": self.seconds,
         }
+
+    def linear_comparison(self) -> dict | None:
+        """The linear model's answer beside the nonlinear one (None where not comparable):
+        per output of :data:`LINEAR_OUTPUTS` its signed peak and time, and the largest
+        difference of the nonlinear deviation from trim, absolute [SI] and over the
+        linear peak [-] (at the kept samples)."""
+        if self.linear is None:
+            return None
+        out: dict = {"model": "coupled", "peak": {}, "peak_time": {}, "max_difference": {},
+                     "relative_difference": {}}  # fmt: skip
+        for o in LINEAR_OUTPUTS:
+            lin = self.linear[o]
+            k = int(np.argmax(np.abs(lin)))
+            nl = self.outputs[o][0] - self.trim_outputs[o]
+            diff = float(np.abs(nl - lin).max())
+            peak = float(np.abs(lin).max())
+            out["peak"][o] = float(lin[k])
+            out["peak_time"][o] = float(self.time[k])
+            out["max_difference"][o] = diff
+            out["relative_difference"][o] = diff / peak if peak > 0 else None
+        return out
 
     def history_columns(self) -> dict[str, NDArray]:
         """The kept time histories as columns of one table, run after run.
@@ -823,7 +866,21 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
                             rotor_names=names, thrust_limit=thrust_limit,
                             installed_power=power_limit, wind=wind_kept,
                             summaries=tuple(summaries),
-                            seconds=_time.perf_counter() - start_clock)  # fmt: skip
+                            seconds=_time.perf_counter() - start_clock,
+                            linear=_linear(plan, kept))  # fmt: skip
+
+
+def _linear(plan: ScenarioPlan, kept: NDArray) -> dict[str, FloatArray] | None:
+    """The coupled linear model flown with the plan's per-rotor inputs (kept samples)."""
+    if not plan.linear_comparable:
+        return None
+    from hoverlta.analysis.responses import forced_responses
+
+    a = plan.setup.analysis
+    cols = [plan.input_names.index(n) for n in a.input_names]
+    r = forced_responses(a, None, plan.t, plan.control_offsets[:, cols],
+                         model="coupled").responses[0]  # fmt: skip
+    return {o: np.asarray(r.outputs[_LINEAR_NAMES[o]])[kept] for o in LINEAR_OUTPUTS}
 
 
 def simulate_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None = None,

@@ -89,6 +89,15 @@ def _print(result, system: str, out_dir) -> None:
             t.add_row(o, shown(o, s.peak[o]), fmt(s.peak_time[o], 4), shown(o, s.final[o]),
                       "not settled" if settle is None else fmt(settle, 4), unit)  # fmt: skip
         c.print(t)
+        lin = result.linear_comparison()
+        if lin is not None:
+            parts = []
+            for o in ("roll", "pitch", "yaw", "p", "q", "r"):
+                floor = 1e-3 if o in ("roll", "pitch", "yaw") else 1e-4  # [rad], [rad/s]
+                if abs(lin["peak"][o]) >= floor:  # the outputs the input moves
+                    parts.append(f"{o} {100 * lin['relative_difference'][o]:.3g} %")
+            c.print("nonlinear against the coupled linear model, same inputs (largest "
+                    "difference over the linear peak): " + ", ".join(parts))  # fmt: skip
         hit = ", ".join(s.limits_hit) or "none"
         c.print(f"limits hit: {hit} (thrust {100 * s.thrust_limit_fraction:.1f} %, power "
                 f"{100 * s.power_limit_fraction:.1f} %, actuators "

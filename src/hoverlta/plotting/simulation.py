@@ -4,7 +4,9 @@ Three figures of a :class:`hoverlta.analysis.simulation.SimulationResult`, each
 with every run (a Monte Carlo batch: thin lines, at most :data:`MAX_LINES`, and
 the median in black):
 
-- ``states``: position, body velocities, rates and Euler angles against time;
+- ``states``: position, body velocities, rates and Euler angles against time (with,
+  for control inputs alone in calm air, the coupled linear model's attitudes and
+  rates for the same inputs, dashed);
 - ``controls``: each rotor's applied collective, longitudinal and lateral cyclic,
   its thrust and shaft power (as fractions of its thrust limit and installed
   power), and the wind;
@@ -97,12 +99,22 @@ def states_figure(result, units: str = "si"):
             _lines(ax, result.time, result.outputs[o], factor, COLORS["trirotor"])
             ax.axhline(factor * result.trim_outputs[o], color="0.6", linewidth=0.7,
                        linestyle=":")  # fmt: skip
+            if result.linear is not None and o in result.linear:
+                ax.plot(result.time, factor * (result.trim_outputs[o] + result.linear[o]),
+                        color="black", linewidth=1.1, linestyle="--",
+                        label="linear model (coupled), same inputs")  # fmt: skip
             ax.set_ylabel(f"{labels[o]} [{unit}]", fontsize=9)
             ax.grid(True, alpha=0.3)
             ax.tick_params(labelsize=8)
             _readable(ax, _FLOOR[OUTPUT_KINDS[o]])
     for ax in axes[-1]:
         ax.set_xlabel("time [s]", fontsize=9)
+    if result.linear is not None:
+        handles, texts = axes[3, 0].get_legend_handles_labels()
+        fig.legend(handles, texts, loc="lower center", frameon=False, fontsize=9)
+        fig.suptitle(_title(result, "states (solid: nonlinear)"), fontsize=11)
+        fig.tight_layout(rect=(0, 0.03, 1, 0.97))
+        return fig
     fig.suptitle(_title(result, "states"), fontsize=11)
     fig.tight_layout(rect=(0, 0, 1, 0.97))
     return fig
