@@ -16,9 +16,7 @@ ExploreVehicleArg = Annotated[
     typer.Argument(help="Bundled vehicle name or a TOML path to open (default: trirotor). "
                    "The file is read once, at start."),
 ]  # fmt: skip
-PortOpt = Annotated[
-    int, typer.Option("--port", min=0, max=65535, help="TCP port (0: any free port).")
-]
+PortOpt = Annotated[int, typer.Option("--port", help="TCP port, 0 to 65535 (0: any free port).")]
 HostOpt = Annotated[
     str,
     typer.Option("--host", help="Address to listen on. The default is this machine only; "
@@ -46,6 +44,8 @@ def _explore(vehicle: str | None, port: int, host: str, no_browser: bool) -> Non
     from hoverlta.explore.server import bind, make_server, url_of
     from hoverlta.explore.store import VehicleStore
 
+    if not 0 <= port <= 65535:
+        raise problem("--port", f"must be between 0 and 65535, got {port}")
     store = VehicleStore()
     key = "trirotor"
     if vehicle is not None:
