@@ -34,3 +34,18 @@ def test_zero_thrust_payload_is_refused_with_the_reason():
     done = runner.invoke(app, ["control", "quadrotor", "--payload", "0 lbf"])
     assert done.exit_code == 2
     assert "no thrust" in done.output
+
+
+def test_turbulence_monte_carlo_in_the_json(tmp_path):
+    spec = tmp_path / "t.toml"
+    spec.write_text('[turbulence]\nseeds = 2\nduration = "4 s"\nstep = "0.1 s"\n'
+                    'wind_speed_20ft = "30 knot"\n')  # fmt: skip
+    args = ["control", "trirotor", "--spec", str(spec), "--turbulence", "--format", "json"]
+    first = json.loads(runner.invoke(app, args).stdout)["turbulence"]
+    again = json.loads(runner.invoke(app, args).stdout)["turbulence"]
+    assert first == again  # seeded: the same runs
+    assert first["case"]["seeds"] == 2 and first["case"]["step"] == 0.1
+    for s in ("x", "y", "h", "phi", "theta", "psi"):
+        e = first["states"][s]
+        assert 0.0 < e["rms"] <= e["peak"]
+    assert 0.0 <= first["saturated_fraction"] <= 1.0

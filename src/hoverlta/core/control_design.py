@@ -334,12 +334,19 @@ class LoopMargins:
     gain_crossovers: NDArray
 
 
-def _loop_response(a: NDArray, b: NDArray, k: NDArray, s: NDArray) -> NDArray[np.complex128]:
-    """``L(s) = k (sI - a)^-1 b`` for many s (SISO)."""
-    n = a.shape[0]
-    m = s[:, None, None] * np.eye(n) - a
-    x = np.linalg.solve(m, np.broadcast_to(b.astype(complex), (s.size, n))[..., None])[..., 0]
-    return x @ k
+def _loop_responses(a_cl: NDArray, b: NDArray, k: NDArray, s: NDArray) -> NDArray[np.complex128]:
+    """Every input's loop ``L_j(s)`` (the others closed) at many s: shape (len(s), m).
+
+    With ``t_j = K_j (sI - A_cl)^-1 B_j`` of the closed loop ``A_cl = A - B K``, opening
+    loop ``j`` is the rank-one change ``A_cl + B_j K_j``, and the Sherman-Morrison formula
+    gives ``L_j = t_j / (1 - t_j)``: one solve per frequency serves every loop, and the
+    closed loop's resolvent is well conditioned on the imaginary axis.
+    """
+    n = a_cl.shape[0]
+    m = s[:, None, None] * np.eye(n) - a_cl
+    x = np.linalg.solve(m, np.broadcast_to(b.astype(complex), (s.size,) + b.shape))
+    t = np.einsum("jn,snj->sj", k, x)
+    return t / (1.0 - t)
 
 
 def loop_margins(
@@ -348,8 +355,9 @@ def loop_margins(
     """Gain and phase margins of each input's loop, the other loops closed.
 
     Loop ``j`` broken at the actuator: ``L_j(s) = K_j (sI - A + B_-j K_-j)^-1 B_j``
-    (negative feedback ``u_j = -L_j e``). The crossings of ``|L| = 1`` and ``Im L = 0,
-    Re L < 0`` are found on a logarithmic grid and refined by Brent's method.
+    (negative feedback ``u_j = -L_j e``), evaluated from the closed loop's resolvent
+    (:func:`_loop_responses`). The crossings of ``|L| = 1`` and ``Im L = 0, Re L < 0``
+    are found on a logarithmic grid and refined by Brent's method.
 
     Parameters
     ----------
@@ -366,16 +374,17 @@ def loop_margins(
         One per input.
     """
     w = np.logspace(-5, 2, 4000) if omega is None else np.asarray(omega, dtype=float)
+    a_cl = A - B @ K
+    grid = _loop_responses(a_cl, B, K, 1j * w)
     out = []
     for j in range(B.shape[1]):
-        others = [i for i in range(B.shape[1]) if i != j]
-        aj = A - B[:, others] @ K[others]
-        bj, kj = B[:, j], K[j]
+        bj, kj = B[:, [j]], K[[j]]
 
-        def resp(x, aj=aj, bj=bj, kj=kj):
-            return _loop_response(aj, bj, kj, 1j * np.atleast_1d(np.asarray(x, dtype=float)))
+        def resp(x, bj=bj, kj=kj):
+            s = 1j * np.atleast_1d(np.asarray(x, dtype=float))
+            return _loop_responses(a_cl, bj, kj, s)[:, 0]
 
-        lw = resp(w)
+        lw = grid[:, j]
         mag = np.abs(lw) - 1.0
         wc = [
             scipy.optimize.brentq(lambda x: float(np.abs(resp(x)[0]) - 1.0), w[i], w[i + 1])
