@@ -159,6 +159,11 @@ def test_other_refusals(tmp_path):
     scenario.write_text(SMALL)
     r, text = _invoke(["simulate", "trirotor", str(scenario), "--seeds", "4"])
     assert r.exit_code == 2 and "--seeds" in text and "[turbulence]" in text
+    big = tmp_path / "big.toml"  # 1000 runs x 30001 samples kept: refused, not swapped to disk
+    big.write_text('[scenario]\nduration = "600 s"\nstep = "0.02 s"\n[turbulence]\n'
+                   'level = "light"\naltitude = "100 ft"\nruns = 1000\n')
+    r, text = _invoke(["simulate", "trirotor", str(big), "--out", str(tmp_path / "big")])
+    assert r.exit_code == 2 and "scenario.output_step" in text and "GB" in text
     r, text = _invoke(["simulate", "trirotor", str(tmp_path / "none.toml")])
     assert r.exit_code == 2 and "no such scenario file" in text
     # the user's own directory is never replaced

@@ -88,6 +88,8 @@ SETTLED_TAIL = 0.1
 LIMIT_RTOL = 1e-3
 #: Values kept per piece of the integration (bounds the memory of a piece) [-].
 PIECE_VALUES = 4_000_000
+#: Most values the kept histories of one run of ``fly_plan`` may hold (1.6 GB) [-].
+MAX_KEPT_VALUES = 200_000_000
 
 #: ``progress(step, done, total)``: a description, and the time steps done of the total.
 Progress = Callable[[str, int, int], None]
@@ -362,6 +364,15 @@ def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None 
             raise _scenario_error("turbulence.seed", "seed + runs must stay below 2^63", source)
         seeds = np.arange(tb.seed, tb.seed + n, dtype=np.int64)
     B = 1 if seeds is None else seeds.size
+    n_kept = (t.size - 1) // every + 1
+    per_sample = (setup.vehicle.n_states + 2 * setup.vehicle.n_inputs
+                  + 2 * setup.vehicle.n_rotors + 3 + len(OUTPUTS))  # fmt: skip
+    if B * n_kept * per_sample > MAX_KEPT_VALUES:
+        need = B * n_kept * per_sample * 8 / 1e9
+        raise _scenario_error("scenario.output_step", f"{B} runs x {n_kept} kept samples need "
+                              f"{need:.1f} GB for the histories (at most "
+                              f"{MAX_KEPT_VALUES * 8 / 1e9:.1f}): keep fewer samples (a larger "
+                              "output_step) or fly fewer runs", source)  # fmt: skip
     x0 = _initial_state(setup, scenario, B)
     ini = scenario.initial
     calm = (turb is None and not gusts and not np.any(steady)
