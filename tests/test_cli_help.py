@@ -41,7 +41,7 @@ def _cells(line: str) -> list[str]:
 def test_every_command_is_covered():
     names = {" ".join(p) for p, _ in ALL}
     assert {"", "analyze", "vehicles", "vehicles export", "sweep-plot", "rotor-curve"} <= names
-    assert len(ALL) == 20  # with linearize, simulate, explore and control (issues 14, 15, 17)
+    assert len(ALL) == 21  # with linearize, simulate, explore, control, hull-mesh (issues 14-17)
 
 
 @pytest.mark.parametrize("path", [p for p, _ in ALL], ids=lambda p: " ".join(p) or "hoverlta")

@@ -10,6 +10,7 @@ from hoverlta.cli import control as control_cmd
 from hoverlta.cli import draw as draw_cmd
 from hoverlta.cli import explore as explore_cmd
 from hoverlta.cli import help as help_cls
+from hoverlta.cli import hull_mesh as hull_mesh_cmd
 from hoverlta.cli import linearize as linearize_cmd
 from hoverlta.cli import mass as mass_cmd
 from hoverlta.cli import mix as mix_cmd
@@ -49,6 +50,7 @@ for _name, _function in (
     ("sweep", sweep_cmd.sweep),
     ("sweep-plot", sweep_cmd.sweep_plot),
     ("explore", explore_cmd.explore_cmd),
+    ("hull-mesh", hull_mesh_cmd.hull_mesh_cmd),
 ):
     app.command(_name, cls=help_cls.HelpCommand)(_function)
 

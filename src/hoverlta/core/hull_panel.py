@@ -34,7 +34,6 @@ from functools import lru_cache
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.special import ellipe, ellipkm1
 
 __all__ = [
     "DEFAULT_PANELS",
@@ -92,6 +91,8 @@ def _ring_kernels(x, r, xq, rq, nxq, nrq):
     ``S_m = int cos(m t) G dt``, ``D_m = int cos(m t) dG/dn_q dt`` (``G = 1/(4 pi R)``,
     ``t`` the source's azimuth) [1/m and 1/m^2].
     """
+    from scipy.special import ellipe, ellipkm1  # here: a spheroid vehicle never loads scipy
+
     dx = x - xq
     rho2 = dx * dx + (r + rq) ** 2
     m1 = (dx * dx + (r - rq) ** 2) / rho2  # 1 - k^2, without cancellation near p = q
