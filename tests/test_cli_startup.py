@@ -18,7 +18,7 @@ from hoverlta.cli.main import app
 #: every command of ``hoverlta`` (a command dropped or renamed must be noticed here)
 COMMANDS = {
     "vehicles", "mass", "analyze", "draw", "check", "reproduce", "report", "response",
-    "steady", "mix", "control", "rotor", "rotor-curve", "sweep", "sweep-plot",
+    "steady", "mix", "control", "rotor", "rotor-curve", "sweep", "sweep-plot", "hull-mesh",
 }  # fmt: skip
 
 #: what no command needs before it runs: heavy imports of only some commands
