@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from hoverlta.analysis.hover import analyze
+from hoverlta.analysis.response_results import OUTPUTS
 from hoverlta.analysis.responses import (
-    OUTPUTS,
     augmented_model,
     forced_responses,
     step_responses,

@@ -23,14 +23,9 @@ from matplotlib.text import Text
 from hoverlta.analysis.hover import analyze
 from hoverlta.drawing.layout import VehicleLayout, vehicle_layout
 from hoverlta.model.loader import bundled_text, load_vehicle
-from hoverlta.plotting.vehicle import (
-    CENTERS_TITLE,
-    centers_figure,
-    lateral_spacings,
-    layout_figure,
-    write_centers_figure,
-    write_layout_figure,
-)
+from hoverlta.plotting.vehicle.centers import CENTERS_TITLE, centers_figure, write_centers_figure
+from hoverlta.plotting.vehicle.dimensions import lateral_spacings
+from hoverlta.plotting.vehicle.three_views import layout_figure, write_layout_figure
 
 FT = 0.3048
 CONFIGS = ("birotor", "trirotor", "quadrotor")

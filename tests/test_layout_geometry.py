@@ -13,7 +13,7 @@ from hoverlta.analysis.hover import analyze
 from hoverlta.drawing.hull_outline import strut_end
 from hoverlta.drawing.layout import VehicleLayout, vehicle_layout
 from hoverlta.model.loader import bundled_text, load_vehicle, read_vehicle_text
-from hoverlta.plotting.vehicle import lateral_spacings
+from hoverlta.plotting.vehicle.dimensions import lateral_spacings
 
 FT = 0.3048
 CONFIGS = ("birotor", "trirotor", "quadrotor")

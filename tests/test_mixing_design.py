@@ -14,12 +14,9 @@ import pytest
 from scipy.optimize import lsq_linear
 
 from hoverlta.analysis.hover import analyze
-from hoverlta.analysis.mixing_design import (
-    ACCELERATIONS,
-    design_mix,
-    mix_accelerations,
-    rotation_point,
-)
+from hoverlta.analysis.mixing_design.accelerations import mix_accelerations, rotation_point
+from hoverlta.analysis.mixing_design.design import design_mix
+from hoverlta.core.linear_model import ACCELERATIONS
 from hoverlta.model.loader import load_vehicle
 from hoverlta.paper.mixing_statements import paper_mixing_statements
 from published import FT, printed_tolerance, published

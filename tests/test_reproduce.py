@@ -11,7 +11,7 @@ from hoverlta.cli.main import app
 from hoverlta.model.loader import load_vehicle
 from hoverlta.paper.reproduction import Context, compare_with_paper, published_values
 from hoverlta.report import build as build_mod
-from hoverlta.report.figures import FigureSpec
+from hoverlta.report.parallel import FigureSpec
 from published import DATA, DEG, FT, LBF
 
 

@@ -3,12 +3,12 @@
 import numpy as np
 import pytest
 
-from hoverlta.core.rotor import (
+from hoverlta.core.rotor.annular import (
     annular_hyperbolic_thrust_coefficient,
-    annular_rotor,
-    collective_for_thrust_coefficient,
     eq11_thrust_coefficient,
 )
+from hoverlta.core.rotor.bemt import annular_rotor
+from hoverlta.core.rotor.trim import collective_for_thrust_coefficient
 
 SIGMA, A = 0.089, 5.73  # Appendix rotor
 BLADE = dict(solidity=SIGMA, lift_slope=A)

@@ -4,13 +4,10 @@ import numpy as np
 import pytest
 from scipy.integrate import quad
 
-from hoverlta.core.rotor import (
-    annular_rotor,
-    collective_for_thrust_coefficient,
-    eq10_derivatives,
-    paper_method_derivatives,
-    uniform_rotor,
-)
+from hoverlta.core.rotor.bemt import annular_rotor
+from hoverlta.core.rotor.paper_method import paper_method_derivatives
+from hoverlta.core.rotor.trim import collective_for_thrust_coefficient
+from hoverlta.core.rotor.uniform import eq10_derivatives, uniform_rotor
 
 SIGMA, A = 0.089, 5.73  # Appendix rotor
 BLADE = dict(solidity=SIGMA, lift_slope=A)

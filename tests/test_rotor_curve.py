@@ -20,12 +20,10 @@ from hoverlta.analysis.rotor_curve import (
     thrust_coefficient_grid,
 )
 from hoverlta.analysis.rotor_report import rotor_report
-from hoverlta.core.rotor import (
-    annular_rotor,
-    collective_for_thrust_coefficient,
-    eq10_derivatives,
-    trimmed_coefficients,
-)
+from hoverlta.core.rotor.bemt import annular_rotor
+from hoverlta.core.rotor.models import trimmed_coefficients
+from hoverlta.core.rotor.trim import collective_for_thrust_coefficient
+from hoverlta.core.rotor.uniform import eq10_derivatives
 from hoverlta.model.errors import VehicleError
 from hoverlta.model.loader import bundled_text, load_vehicle, read_vehicle_text
 from hoverlta.plotting.rotor import fig3_figure, save_figure, write_fig3

@@ -4,13 +4,15 @@ import numpy as np
 import pytest
 from scipy.optimize import linprog, minimize
 
-from hoverlta.core.rotor import (
+from hoverlta.core.rotor.power import (
     installed_power_required,
     max_thrust_from_power,
+    power_coefficient,
+)
+from hoverlta.core.rotor.trimmed_thrust import (
     max_thrust_trimmed,
     max_thrust_trimmed_independent,
     max_thrust_trimmed_shared,
-    power_coefficient,
 )
 
 

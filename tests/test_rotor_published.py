@@ -12,12 +12,9 @@ import numpy as np
 import pytest
 from scipy.optimize import linprog, minimize
 
-from hoverlta.core.rotor import (
-    max_thrust_from_power,
-    max_thrust_trimmed,
-    rotor_hover_state,
-    untrimmed_max_thrust,
-)
+from hoverlta.core.rotor.power import max_thrust_from_power, untrimmed_max_thrust
+from hoverlta.core.rotor.state import rotor_hover_state
+from hoverlta.core.rotor.trimmed_thrust import max_thrust_trimmed
 
 LBF = 4.4482216152605  # N
 FT = 0.3048  # m

@@ -5,13 +5,10 @@ import dataclasses
 import numpy as np
 import pytest
 
-from hoverlta.core.rotor import (
-    RotorHoverState,
-    TrimError,
-    installed_power_required,
-    rotor_coefficients,
-    rotor_hover_state,
-)
+from hoverlta.core.rotor.models import rotor_coefficients
+from hoverlta.core.rotor.power import installed_power_required
+from hoverlta.core.rotor.state import RotorHoverState, rotor_hover_state
+from hoverlta.core.rotor.trim import TrimError
 
 ROTOR = dict(  # the Appendix rotor in SI
     rho=1.225,

@@ -4,13 +4,9 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from hoverlta.core.rotor import (
-    TrimError,
-    annular_rotor,
-    bracketed_root,
-    collective_for_thrust_coefficient,
-    rotor_coefficients,
-)
+from hoverlta.core.rotor.bemt import annular_rotor
+from hoverlta.core.rotor.models import rotor_coefficients
+from hoverlta.core.rotor.trim import TrimError, bracketed_root, collective_for_thrust_coefficient
 
 BLADE = dict(solidity=0.089, lift_slope=5.73)
 CASES = [

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from hoverlta.core.rotor import (
+from hoverlta.core.rotor.uniform import (
     eq10_derivatives,
     uniform_induced_inflow,
     uniform_rotor,

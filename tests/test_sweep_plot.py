@@ -6,7 +6,7 @@ import pytest
 from typer.testing import CliRunner
 
 from hoverlta.cli.main import app
-from hoverlta.plotting.sweep import parse_limit
+from hoverlta.sweeps.limits import parse_limit
 from hoverlta.sweeps.parse import read_sweep_text
 from hoverlta.sweeps.runner import run_sweep
 
@@ -120,7 +120,7 @@ def test_user_text_in_sweep_plots_is_literal(results, kind):
     from matplotlib.cbook import is_math_text
     from matplotlib.text import Text
 
-    from hoverlta.plotting.sweep import sweep_figure
+    from hoverlta.plotting.sweep.figure import sweep_figure
 
     title = "$x^ $\\alpha$ [/] <b>"
     limits = ["pitch_damping_ratio>=0.015"] if kind == "feasible" else None

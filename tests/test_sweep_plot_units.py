@@ -13,8 +13,9 @@ from typer.testing import CliRunner
 
 from hoverlta.cli.main import app
 from hoverlta.model.display import SI_UNIT, to_display
-from hoverlta.plotting.sweep import display_unit_of, format_value, sweep_figure
+from hoverlta.plotting.sweep.figure import sweep_figure
 from hoverlta.sweeps.columns import EXTRA_KINDS, column_kind
+from hoverlta.sweeps.display_units import display_unit_of, format_value
 from hoverlta.sweeps.parse import read_sweep_text
 from hoverlta.sweeps.runner import run_sweep
 from hoverlta.sweeps.store import units_sidecar

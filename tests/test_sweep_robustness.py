@@ -526,7 +526,7 @@ def test_where_refuses_a_value_that_is_not_on_the_grid(z_grid, where, words, tmp
 def test_where_says_which_value_it_used_and_wrote_is_printed_either_way(z_grid, tmp_path):
     """Within a tenth of the grid spacing the nearest value is used, said on stderr and in the
     title; exact values silently. ``wrote PATH`` on stdout with --out and without."""
-    from hoverlta.plotting.sweep import sweep_figure
+    from hoverlta.plotting.sweep.figure import sweep_figure
 
     out = tmp_path / "p.png"
     args = ["sweep-plot", str(z_grid), "--x", "payload", "--where", "Z_B==23 ft"]

@@ -24,9 +24,7 @@ from hoverlta.core.hover import coupled_model as _coupled_model
 from hoverlta.core.linear_model import (
     ACCELERATIONS,
     CONTROLS,
-    LAT_IDX,
     LATERAL,
-    LON_IDX,
     LONGITUDINAL,
     STATES,
     HoverModel,
@@ -576,4 +574,4 @@ def _unreachable_thrust(vehicle: Vehicle, batch: HoverBatch) -> Exception:
     )
 
 
-__all__ = ["HoverAnalysis", "ModeResult", "analyze", "derivative_name", "LON_IDX", "LAT_IDX"]
+__all__ = ["HoverAnalysis", "ModeResult", "analyze", "derivative_name"]

@@ -27,9 +27,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hoverlta.analysis.hover import HoverAnalysis
-from hoverlta.analysis.mixing_design import named_control_vector
+from hoverlta.analysis.mixing_design.accelerations import named_control_vector
 from hoverlta.analysis.response_results import (
-    OUTPUT_KINDS,
     OUTPUTS,
     ControlInput,
     ResponseSet,
@@ -39,18 +38,7 @@ from hoverlta.core.linear_model import STATES
 from hoverlta.core.responses import forced_response
 from hoverlta.core.steady_state import steady_state
 
-__all__ = [
-    "OUTPUTS",
-    "OUTPUT_KINDS",
-    "ControlInput",
-    "ResponseSet",
-    "VehicleResponse",
-    "augmented_model",
-    "control_input",
-    "forced_responses",
-    "step_responses",
-    "time_vector",
-]
+__all__ = ["augmented_model", "control_input", "forced_responses", "step_responses", "time_vector"]
 
 def augmented_model(
     analysis: HoverAnalysis, model: str = "paper"

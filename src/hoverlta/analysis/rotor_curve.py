@@ -13,7 +13,7 @@ law (:class:`BladeCurve`, e.g. a linear or tabulated twist, which the hyperbolic
 family does not contain) and marks the full-payload trim points of the bundled
 configurations (:mod:`hoverlta.analysis.rotor_trim_points`).
 Derivations: ``docs/rotor.md``. The per-rotor table of ``hoverlta rotor`` is
-:mod:`hoverlta.analysis.rotor_report` (re-exported here).
+:mod:`hoverlta.analysis.rotor_report`.
 """
 
 from __future__ import annotations
@@ -23,7 +23,6 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from hoverlta.analysis.rotor_report import RotorReport, rotor_report
 from hoverlta.analysis.rotor_trim_points import (
     TrimPoint,
     _bundled_trim_points,
@@ -31,13 +30,9 @@ from hoverlta.analysis.rotor_trim_points import (
     trim_points,
 )
 from hoverlta.analysis.rows import finite_or_none
-from hoverlta.core.rotor import (
-    TrimError,
-    collective_for_thrust_coefficient,
-    eq10_derivatives,
-    rotor_coefficients,
-    trimmed_coefficients,
-)
+from hoverlta.core.rotor.models import rotor_coefficients, trimmed_coefficients
+from hoverlta.core.rotor.trim import TrimError, collective_for_thrust_coefficient
+from hoverlta.core.rotor.uniform import eq10_derivatives
 from hoverlta.model.errors import problem
 from hoverlta.model.loader import load_vehicle
 from hoverlta.model.vehicle import Rotor, Vehicle
@@ -47,14 +42,10 @@ __all__ = [
     "BladeCurve",
     "CurveTrimError",
     "RotorCurve",
-    "RotorReport",
-    "TrimPoint",
     "blade_curve",
     "rotor_curve",
     "rotor_curve_for_vehicle",
-    "rotor_report",
     "thrust_coefficient_grid",
-    "trim_points",
 ]
 
 FloatArray = NDArray[np.float64]

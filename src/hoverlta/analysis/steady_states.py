@@ -14,8 +14,8 @@ derivations in ``docs/responses.md``):
 
 The paper gives no drag data; its statement that 10 deg of lateral cyclic
 balances a 6.5-knot gust at full payload *calibrates* the hull's cross-flow
-drag area ``C_D S`` (:mod:`hoverlta.analysis.drag_calibration`, re-exported
-here). The calibration's inputs
+drag area ``C_D S`` (:mod:`hoverlta.analysis.drag_calibration`). The
+calibration's inputs
 are parameters (the paper's values are documented defaults of the public
 functions only), and every result says where its drag area came from in a
 ``calibration_note``. The same area serves the vertical motion: a prolate
@@ -49,15 +49,12 @@ from hoverlta.model.loader import load_vehicle
 from hoverlta.model.vehicle import Vehicle
 
 __all__ = [
-    "DragCalibration",
     "GustBalance",
     "SteadyStateCurves",
     "VerticalSteadyCurve",
     "balanced_gust",
-    "calibrate_drag_area",
     "climb_rate_per_radian",
     "figure4_steady_states",
-    "total_rotor_thrust",
     "vertical_steady_curve",
 ]
 

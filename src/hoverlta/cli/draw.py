@@ -96,7 +96,8 @@ def _draw(vehicle, out, modes, centers, amplitude, snapshots, no_decay, payload,
     lay = vehicle_layout(a)
     shapes = mode_shapes(a, amplitude=amp, snapshots=snapshots, decay=not no_decay, layout=lay)
     from hoverlta.plotting.mode_shapes import write_mode_shape_figure
-    from hoverlta.plotting.vehicle import write_centers_figure, write_layout_figure
+    from hoverlta.plotting.vehicle.centers import write_centers_figure
+    from hoverlta.plotting.vehicle.three_views import write_layout_figure
 
     if modes is not None and not shapes:  # refuse before writing anything
         raise problem("--modes", f"{v.name} has no oscillatory mode to draw (every root is "

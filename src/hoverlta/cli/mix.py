@@ -26,7 +26,7 @@ from hoverlta.cli.response import parse_quantity
 from hoverlta.model.errors import problem
 
 if TYPE_CHECKING:
-    from hoverlta.analysis.mixing_design import MixDesign
+    from hoverlta.analysis.mixing_design.design import MixDesign
 
 _TRANSLATIONAL = ("u_dot", "v_dot", "w_dot")
 
@@ -59,7 +59,8 @@ def _acceleration_si(key: str, text: str) -> float:
 
 def parse_want(items: list[str]) -> str | dict[str, float]:
     """``["yaw"]`` or ``["r_dot=0.01 deg/s^2", "v_dot=0"]`` -> a direction or targets (SI)."""
-    from hoverlta.analysis.mixing_design import ACCELERATIONS, DIRECTIONS
+    from hoverlta.analysis.mixing_design.accelerations import DIRECTIONS
+    from hoverlta.core.linear_model import ACCELERATIONS
 
     if not items:
         raise problem("--want", f"give a direction ({', '.join(DIRECTIONS)}) or key=value")
@@ -99,7 +100,7 @@ def _table(title: str, *columns: str) -> Table:
 
 
 def _print(d: MixDesign, system: str) -> None:
-    from hoverlta.analysis.mixing_design import ACCELERATIONS
+    from hoverlta.core.linear_model import ACCELERATIONS
     from hoverlta.model.display import to_display
 
     out = console()
@@ -149,7 +150,7 @@ def _print(d: MixDesign, system: str) -> None:
 
 def _mix(vehicle, payload, want, free, controls, base, limit, model, output, units, maximize):
     from hoverlta.analysis.hover import analyze
-    from hoverlta.analysis.mixing_design import design_mix
+    from hoverlta.analysis.mixing_design.design import design_mix
 
     if model not in ("paper", "coupled"):
         raise problem("--model", "must be 'paper' or 'coupled'")

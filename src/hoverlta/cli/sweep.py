@@ -317,7 +317,7 @@ def sweep(
 
 
 def _sweep_plot(results, x, y, color, limits, kind, modes, out, fmt, title, where, units):
-    from hoverlta.plotting.sweep import sweep_plot
+    from hoverlta.plotting.sweep.figure import sweep_plot
     from hoverlta.sweeps.results import SweepResults
 
     system = units.value if units is not None else None

@@ -28,7 +28,7 @@ from matplotlib.figure import Figure
 from hoverlta.analysis.rotor_curve import BladeCurve, RotorCurve
 from hoverlta.plotting.style import FORMATS, plain_text, save_atomically
 
-__all__ = ["FORMATS", "fig3_figure", "save_figure", "write_fig3"]
+__all__ = ["fig3_figure", "save_figure", "write_fig3"]
 
 PANELS = ("theta0", "wbar")
 _MARKERS = {"birotor": "o", "trirotor": "s", "quadrotor": "^"}

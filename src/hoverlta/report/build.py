@@ -21,7 +21,7 @@ from hoverlta import __version__
 from hoverlta.paper.reproduction import CONFIGS, Context, Reproduction, compare_with_paper
 from hoverlta.report import sections
 from hoverlta.report.atomic import output_directory, write_directory_atomically
-from hoverlta.report.figures import FIGURES, FigureSpec
+from hoverlta.report.figures import FIGURES
 from hoverlta.report.html import esc, figure, page
 from hoverlta.report.parallel import default_workers, draw_figures
 
@@ -140,4 +140,4 @@ def _page(rep: Reproduction, ctx: Context, figs: dict[str, str]) -> str:
     return page("hoverlta: the paper reproduced", "\n".join(body))
 
 
-__all__ = ["FigureSpec", "ReportResult", "build_report"]
+__all__ = ["ReportResult", "build_report"]

@@ -24,12 +24,13 @@ from hoverlta.plotting.modes import write_mode_figure
 from hoverlta.plotting.responses import write_response_figure
 from hoverlta.plotting.rotor import write_fig3
 from hoverlta.plotting.steady import write_steady_figure
-from hoverlta.plotting.vehicle import write_centers_figure, write_layout_figure
+from hoverlta.plotting.vehicle.centers import write_centers_figure
+from hoverlta.plotting.vehicle.three_views import write_layout_figure
 from hoverlta.report.parallel import FigureSpec, png_svg
 
 FORMATS = ("png", "svg")
 
-__all__ = ["FIGURES", "FORMATS", "FigureSpec"]
+__all__ = ["FIGURES", "FORMATS"]
 
 
 def _analyses(ctx: Context) -> dict:

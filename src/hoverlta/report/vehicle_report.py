@@ -35,9 +35,11 @@ from hoverlta.model.vehicle import Vehicle
 from hoverlta.plotting.mode_shapes import write_mode_shape_figure
 from hoverlta.plotting.modes import write_mode_figure
 from hoverlta.plotting.responses import write_response_figure
-from hoverlta.plotting.vehicle import write_centers_figure, write_layout_figure
+from hoverlta.plotting.vehicle.centers import write_centers_figure
+from hoverlta.plotting.vehicle.three_views import write_layout_figure
 from hoverlta.report import vehicle_sections as sec
 from hoverlta.report.atomic import output_directory, write_directory_atomically
+from hoverlta.report.control_section import station_keeping
 from hoverlta.report.html import esc, figure, page
 from hoverlta.report.parallel import FigureSpec, default_workers, draw_figures, png_svg
 from hoverlta.sweeps.requirements import Requirements, check_requirements
@@ -256,6 +258,7 @@ def _page(ctx: _Context, mass: MassResult, source: str, figs: dict[str, str],
         sec.modes(a),
         figs.get("modes", ""),
         sec.control_power(a, system),
+        station_keeping(a, system),
         "<h2>Step responses</h2>",
         left_out,
         figs.get("responses", ""),

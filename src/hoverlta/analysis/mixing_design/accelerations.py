@@ -18,13 +18,7 @@ from numpy.typing import ArrayLike, NDArray
 from hoverlta.analysis.hover import HoverAnalysis
 from hoverlta.core.linear_model import ACCELERATIONS, CONTROLS
 
-__all__ = [
-    "ACCELERATIONS",
-    "DIRECTIONS",
-    "mix_accelerations",
-    "named_control_vector",
-    "rotation_point",
-]
+__all__ = ["DIRECTIONS", "mix_accelerations", "named_control_vector", "rotation_point"]
 
 _ANGULAR = np.array([False, False, False, True, True, True])
 

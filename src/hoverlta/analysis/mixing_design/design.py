@@ -47,7 +47,6 @@ from numpy.typing import ArrayLike, NDArray
 from hoverlta.analysis.hover import HoverAnalysis
 from hoverlta.analysis.mixing_design.accelerations import (
     _ANGULAR,
-    ACCELERATIONS,
     DIRECTIONS,
     _as_flat,
     _b6,
@@ -55,7 +54,7 @@ from hoverlta.analysis.mixing_design.accelerations import (
     rotation_point,
 )
 from hoverlta.analysis.rows import finite_or_none
-from hoverlta.core.linear_model import CONTROLS
+from hoverlta.core.linear_model import ACCELERATIONS, CONTROLS
 
 __all__ = ["MixDesign", "design_mix"]
 

@@ -1,6 +1,6 @@
 """Pictures of design-sweep results: modes, control power and the feasible region.
 
-:func:`sweep_plot` reads a results file (Parquet or CSV written by
+:func:`~hoverlta.plotting.sweep.figure.sweep_plot` reads a results file (Parquet or CSV written by
 ``hoverlta sweep``) and draws one of
 
 ``modes``
@@ -25,7 +25,7 @@ US units (lbf) and masses in SI (kg). The kind of quantity of each column
 comes from the results file (Parquet field metadata; for CSV the sidecar
 ``<file>.units.json``), or, for older files, from the column's name; a column
 whose unit is not known is labelled ``[SI]``. Every figure has a title and a
-legend or colour bar, and files are written atomically
+legend or colour bar, and files are written atomically.
 
 The parts: :mod:`~hoverlta.plotting.sweep.figure` (choosing and writing the
 picture), :mod:`~hoverlta.plotting.sweep.modes`,
@@ -34,27 +34,7 @@ and :mod:`~hoverlta.plotting.sweep.column` (one picture each),
 :mod:`~hoverlta.plotting.sweep.curves` and :mod:`~hoverlta.plotting.sweep.maps`
 (values against one or two parameters), :mod:`~hoverlta.plotting.sweep.layout`
 (figure, ticks, notes, titles); reading the results, their units and the
-``--where``/``--limit`` requirements are in the analysis layer
+``--where``/``--limit`` requirements are in the sweeps layer
 (:mod:`hoverlta.sweeps.results`, :mod:`hoverlta.sweeps.limits`,
-:mod:`hoverlta.sweeps.display_units`). ``from hoverlta.plotting.sweep
-import X`` keeps working for every public name.
+:mod:`hoverlta.sweeps.display_units`). Import each name from its module.
 """
-
-from hoverlta.plotting.sweep.control import CONTROL_PANELS
-from hoverlta.plotting.sweep.figure import PLOT_KINDS, sweep_figure, sweep_plot
-from hoverlta.plotting.sweep.layout import new_figure
-from hoverlta.sweeps.display_units import display_unit_of, format_value, pretty_unit
-from hoverlta.sweeps.limits import Limit, parse_limit
-
-__all__ = [
-    "CONTROL_PANELS",
-    "PLOT_KINDS",
-    "Limit",
-    "display_unit_of",
-    "format_value",
-    "new_figure",
-    "parse_limit",
-    "pretty_unit",
-    "sweep_figure",
-    "sweep_plot",
-]

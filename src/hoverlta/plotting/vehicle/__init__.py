@@ -1,11 +1,11 @@
 """Drawings of vehicles to scale: the three views (Fig. 1) and the centers (Fig. 2).
 
-One reason: the public face of the vehicle drawings of a
+The vehicle drawings of a
 :class:`~hoverlta.drawing.layout.VehicleLayout` (the geometry, strut ends
 and rotor pairs included, is computed in :mod:`hoverlta.drawing.layout`,
 never here). Every panel has equal aspect and all panels of a figure share
 one scale [inch per metre]; ticks and dimensions are in the display unit
-(ft or m). The modules, one reason each:
+(ft or m). The modules, one reason each (import each name from its module):
 
 - :mod:`.views`: the side/top/front projections of body axes, page scale;
 - :mod:`.parts`: hull, fins, rotor disks with spin arrows, struts;
@@ -16,16 +16,3 @@ one scale [inch per metre]; ticks and dimensions are in the display unit
 - :mod:`.three_views`: the three-view figure (Fig. 1);
 - :mod:`.centers`: the centers close-up (Fig. 2).
 """
-
-from hoverlta.plotting.vehicle.centers import CENTERS_TITLE, centers_figure, write_centers_figure
-from hoverlta.plotting.vehicle.dimensions import lateral_spacings
-from hoverlta.plotting.vehicle.three_views import layout_figure, write_layout_figure
-
-__all__ = [
-    "CENTERS_TITLE",
-    "centers_figure",
-    "lateral_spacings",
-    "layout_figure",
-    "write_centers_figure",
-    "write_layout_figure",
-]
