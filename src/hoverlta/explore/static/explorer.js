@@ -290,9 +290,9 @@
   };
   function drawingPlot(d) {
     const traces = [];
-    const layout = { margin: { l: 52, r: 6, t: 20, b: 36 }, font: { size: 10 }, paper_bgcolor: "#fff", plot_bgcolor: "#fff",
+    const layout = { margin: { l: 52, r: 6, t: 8, b: 36 }, font: { size: 10 }, paper_bgcolor: "#fff", plot_bgcolor: "#fff",
       showlegend: false,
-      uirevision: "drawing", annotations: [] };
+      uirevision: "drawing" };
     for (const [name, v] of Object.entries(VIEW)) {
       const xa = "x" + v.ax, ya = "y" + v.ax;
       for (const part of ["hull", "fin", "strut", "rotor"]) {  // one trace per kind of part
@@ -317,12 +317,10 @@
         marker: { symbol: st.map((s) => s.symbol), size: 9, color: st.map((s) => s.color), line: { color: st.map((s) => s.line), width: 1.5 } },
         hovertemplate: "%{text}<br>(%{x:.4g}, %{y:.4g}) " + esc(d.unit) + "<extra></extra>" });
       const xr = name === "front" ? null : (v.xrev ? [d.x_range[1], d.x_range[0]] : d.x_range);
-      layout["xaxis" + v.ax] = { domain: v.xd, anchor: ya, title: { text: `${v.x} [${esc(d.unit)}]`, font: { size: 11 }, standoff: 2 },
+      layout["xaxis" + v.ax] = { domain: v.xd, anchor: ya, title: { text: `<b>${v.title}</b>   ${v.x} [${esc(d.unit)}]`, font: { size: 11 }, standoff: 2 },
         autorange: xr ? false : (v.xrev ? "reversed" : true), range: xr || undefined, zeroline: false, gridcolor: "#eef0f3" };
       layout["yaxis" + v.ax] = { domain: v.yd, anchor: xa, title: { text: `${v.y} [${esc(d.unit)}]`, font: { size: 11 }, standoff: 2 },
         autorange: v.yrev ? "reversed" : true, scaleanchor: xa, scaleratio: 1, zeroline: false, gridcolor: "#eef0f3" };
-      layout.annotations.push({ text: v.title, xref: xa + " domain", yref: ya + " domain", x: 0, y: 1.0, yanchor: "bottom",
-        xanchor: "left", showarrow: false, font: { size: 12, color: "#3e4c59" } });
     }
     return Plotly.react("drawing", traces, layout, CONFIG);
   }
@@ -354,19 +352,18 @@
   function response(r) {
     const traces = [];
     const layout = { margin: { l: 60, r: 10, t: 8, b: 40 }, font: { size: 11 }, paper_bgcolor: "#fff", plot_bgcolor: "#fff",
-      uirevision: "response",
+      uirevision: "response", legend: { x: 1.01, xanchor: "left", y: 1, tracegroupgap: 40, font: { size: 11 } },
       xaxis: { title: { text: "time [s]" }, anchor: "y3", gridcolor: "#eef0f3" } };
     OUT_GROUPS.forEach((g, i) => {
       const ax = i === 0 ? "" : String(i + 1);
       const unit = r.outputs[g[0]].unit;
       const domain = [[0.69, 1], [0.355, 0.645], [0, 0.31]][i];
       g.forEach((o, j) => traces.push({ type: "scatter", mode: "lines", x: r.t, y: r.outputs[o].values, name: OUT_LABEL[o],
-        legend: "legend" + ax, xaxis: "x", yaxis: "y" + ax, line: { color: OUT_COLOR[j], width: 1.6 },
+        legendgroup: OUT_TITLE[i], legendgrouptitle: j === 0 ? { text: OUT_TITLE[i] } : undefined,
+        xaxis: "x", yaxis: "y" + ax, line: { color: OUT_COLOR[j], width: 1.6 },
         hovertemplate: `${OUT_LABEL[o]} = %{y:.4g} ${esc(unit)}<br>t = %{x:.4g} s<extra></extra>` }));
       layout["yaxis" + ax] = { domain, title: { text: `${OUT_TITLE[i]} [${esc(unit)}]`, font: { size: 11 } },
         zeroline: true, zerolinecolor: "#aaa", gridcolor: "#eef0f3", anchor: "x" };
-      layout["legend" + ax] = { x: 1, xanchor: "right", y: domain[1], yanchor: "top", bgcolor: "rgba(255,255,255,0.8)",
-        borderwidth: 1, bordercolor: "#e3e6ea", font: { size: 11 } };
     });
     return Plotly.react("response", traces, layout, CONFIG);
   }
