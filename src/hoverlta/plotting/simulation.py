@@ -74,10 +74,11 @@ def _lines(ax, t, y, factor, runs_style):
     ax.plot(t, factor * np.median(y, axis=0), color="black", linewidth=1.4)
 
 
-def _title(result, what: str) -> str:
+def _title(result, what: str, median: bool = True) -> str:
     p = result.plan
     name = p.name or "scenario"
-    runs = f", {result.runs} runs (median in black)" if result.runs > 1 else ""
+    runs = "" if result.runs == 1 else (f", {result.runs} runs (median in black)" if median
+                                        else f", {result.runs} runs")  # fmt: skip
     return f"{plain_text(p.vehicle_name)}: {plain_text(name)}, {what}{runs}"
 
 
@@ -174,7 +175,7 @@ def controls_figure(result, units: str = "si"):
     _readable(ax, 0.1)
     for ax in axes[-1]:
         ax.set_xlabel("time [s]", fontsize=9)
-    fig.suptitle(_title(result, "controls and rotors"), fontsize=11)
+    fig.suptitle(_title(result, "controls and rotors", median=False), fontsize=11)
     fig.tight_layout(rect=(0, 0, 1, 0.97))
     return fig
 
@@ -244,7 +245,11 @@ def track_figure(result, units: str = "si"):
     _readable(ax_height, 0.1)
     _readable(ax_att, 0.1)
     ax_track.ticklabel_format(useOffset=False)
-    fig.suptitle(_title(result, "track and attitude"), fontsize=11)
+    if B > 1:
+        ax_track.set_title("track from above (black: the run of median final distance)",
+                           fontsize=9.5)  # fmt: skip
+        ax_height.set_title("black: median", fontsize=9.5)
+    fig.suptitle(_title(result, "track and attitude", median=False), fontsize=11)
     fig.tight_layout(rect=(0, 0, 1, 0.95))
     return fig
 
