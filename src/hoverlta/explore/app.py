@@ -94,6 +94,7 @@ def _error(exc: Exception, state: ExploreState | None, item: StoredVehicle | Non
         {"path": p.path, "reason": p.reason, "text": str(p),
          "controls": [] if base is None else controls_of_path(p.path, state, base)}
         for p in problems]}}  # fmt: skip
+    body["bundled"] = list(BUNDLED)
     if item is not None:
         try:
             body["controls"] = base_controls(item, state, units)

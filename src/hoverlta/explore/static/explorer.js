@@ -423,12 +423,18 @@
   }
   function renderError(d, status) {
     $("status").classList.remove("busy");
-    $("status").textContent = `refused (HTTP ${status}): the views show the last vehicle that could be analysed`;
+    $("status").textContent = `refused (HTTP ${status}): ` + (current ? "the views show the last vehicle that could be analysed"
+      : "correct the input, or choose a vehicle");
     const err = d.error || { message: "unknown error", problems: [] };
     if (d.controls && d.vehicle) {
       const sig = d.vehicle.key + "|" + (params.get("units") || (current ? current.units.system : "")) + "|" + d.vehicle.rotors.join(",");
-      if (sig !== builtFor && !current) { buildControls(d.controls); builtFor = sig; fillControls(d.controls); }
-      else if (sig !== builtFor) { buildControls(d.controls); builtFor = sig; fillControls(d.controls); }
+      if (sig !== builtFor) { buildControls(d.controls); builtFor = sig; fillControls(d.controls); }
+      if (!current) fillVehicleSelect(d.bundled, { key: d.vehicle.key, label: d.vehicle.label });
+    }
+    if (!current && !d.vehicle && d.bundled) {  // nothing to show yet: offer the bundled vehicles
+      const sel = $("vehicle-select");
+      sel.replaceChildren(el("option", { value: "", text: "choose a vehicle" }), ...d.bundled.map((k) => el("option", { value: k, text: k })));
+      sel.value = "";
     }
     clearFieldErrors();
     showBanner("error: " + err.message);
