@@ -108,6 +108,22 @@ def test_download_is_the_vehicle_the_page_shows(client):
     assert _modes(hl.analyze(v).to_dict()) == _modes(_view(client, **query))
 
 
+def test_edits_apply_all_rotors_first_then_each_rotor_then_the_placement(client):
+    query = {"vehicle": "trirotor", "rotor.z": "10 ft", "rotor.tail.z": "12 ft",
+             "rotor.tail.x": "-190 ft", "rotor.x_shift": "1 ft", "rotor.y_scale": "2"}  # fmt: skip
+    v = hl.read_vehicle_text(client.get("/api/download", params=query).text)
+    base = hl.load_vehicle("trirotor")
+    ft = 0.3048
+    assert [r.z / ft for r in v.rotors] == pytest.approx([10.0, 10.0, 12.0])
+    assert v.rotors[2].x / ft == pytest.approx(-189.0)
+    assert v.rotors[0].x == pytest.approx(base.rotors[0].x + ft)
+    assert [r.y for r in v.rotors] == pytest.approx([2 * r.y for r in base.rotors])
+    cells = {c["key"]: c for c in _view(client, **query)["controls"]}
+    assert cells["rotor.tail.x"]["value"] == pytest.approx(-190.0)  # the input ...
+    assert cells["rotor.tail.x"]["result"] == pytest.approx(-189.0)  # ... and the hub it gives
+    assert cells["rotor.front_left.z"]["result"] == pytest.approx(10.0)
+
+
 def test_bad_value_is_refused_with_the_command_lines_reason(client):
     res = client.get("/api/view", params={"vehicle": "trirotor", "payload": "5 m"})
     assert res.status_code == 422
