@@ -84,7 +84,7 @@ def test_error_falls_with_refinement():
         m = mesh_added_mass(v, f)
         err.append(abs(m.matrix[0, 0] / (4 / 3 * np.pi) / 0.5 - 1))
     err.append(abs(0.4967768 / 0.5 - 1))  # level 3: the fixture's value, 1280 triangles
-    assert err[0] > 2.5 * err[1], err  # about second order: 8.6 %, 2.2 %, 0.6 %
+    assert err[0] > 2.5 * err[1] > 2.5 * err[2], err  # about second order: 8.0, 2.2, 0.64 %
 
 
 def test_spheroid_against_lamb():
@@ -100,7 +100,7 @@ def test_spheroid_against_lamb():
 
 
 def test_revolved_profile_against_the_axisymmetric_method():
-    v, f = revolved(DOCS_PROFILE, 120.0, 15.0)
+    v, f = revolved(DOCS_PROFILE, 120.0, 15.0, around=20, panels=26)  # 960 triangles
     m = mesh_added_mass(v, f)
     x, r = meridian_panels([p[0] * 120 for p in DOCS_PROFILE], [p[1] * 15 for p in DOCS_PROFILE])
     a = panel_added_mass(x, r)
@@ -108,8 +108,9 @@ def test_revolved_profile_against_the_axisymmetric_method():
     assert m.matrix[1, 1] == pytest.approx(a.lateral, rel=0.03)
     assert m.matrix[5, 5] == pytest.approx(a.rotation_centroid, rel=0.04)
     # the lateral added-mass centre aft of the centroid (+x aft in the profile): both methods
-    assert m.matrix[1, 5] / m.matrix[1, 1] == pytest.approx(a.centre - a.centroid, rel=0.2)
-    assert m.centroid[0] == pytest.approx(a.centroid, rel=1e-3)
+    assert m.matrix[1, 5] / m.matrix[1, 1] == pytest.approx(a.centre - a.centroid, rel=0.05)
+    # a regular polygon's area is the same fraction of the circle's at every station
+    assert m.centroid[0] == pytest.approx(a.centroid, rel=1e-12)
 
 
 def test_moved_turned_and_inverted_meshes_give_the_same_body():

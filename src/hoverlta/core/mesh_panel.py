@@ -199,6 +199,7 @@ def mesh_added_mass(vertices: ArrayLike, faces: ArrayLike) -> MeshAddedMass:
     # (minus the solid angle of triangle j seen from centroid i over 4 pi: exact), row blocks
     S = np.empty((n, n))
     D = np.empty((n, n))
+    sub_centres, sub_areas = _subdivide(tri, _LEVELS)  # once per triangle, for near rows
     for start in range(0, n, _BLOCK):
         rows = slice(start, min(start + _BLOCK, n))
         d = c[rows, None, :] - c[None, :, :]  # (b, n, 3)
@@ -210,9 +211,8 @@ def mesh_added_mass(vertices: ArrayLike, faces: ArrayLike) -> MeshAddedMass:
         near = near[near[:, 0] + start != near[:, 1]]
         if near.size:
             i, j = near[:, 0] + start, near[:, 1]
-            sub_c, sub_a = _subdivide(tri[j], _LEVELS)
-            rr = np.linalg.norm(c[i][:, None, :] - sub_c, axis=-1)
-            S[i, j] = np.sum(sub_a / rr, axis=1) / (4 * np.pi)
+            rr = np.linalg.norm(c[i][:, None, :] - sub_centres[j], axis=-1)
+            S[i, j] = np.sum(sub_areas[j] / rr, axis=1) / (4 * np.pi)
     diag = np.arange(n)
     S[diag, diag] = _in_plane_inverse_distance(c, tri) / (4 * np.pi)
     D[diag, diag] = 0.0  # a flat triangle seen from a point in its plane
