@@ -521,8 +521,8 @@ class RunSummary:
         Time after which the output stays within 5 % of its largest deviation from
         its final value [s]; None if it was still outside in the last 10 % of the run.
     max_thrust_ratio, max_power_ratio : dict of str to float
-        Each rotor's largest thrust over its limit and power over its installed
-        power [-].
+        Each rotor's largest thrust over its limit (NaN without thrust limits) and
+        power over its installed power [-].
     thrust_limit_fraction, power_limit_fraction : float
         Fraction of the steps with some rotor at its thrust or power limit [-].
     saturation_fraction : float
@@ -797,6 +797,7 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
     sat_hits = np.zeros(B, dtype=np.int64)
     sat_by_input = np.zeros((B, n_u), dtype=np.int64)
     thrust_limit, power_limit = _rotor_limits(setup, n_r)
+    per_limit = np.where(np.isfinite(thrust_limit), thrust_limit, np.nan)  # no limit: no ratio
     winds = plan.wind_pieces(rows)
     # pieces share their end sample: piece [k0, k1] starts from the state at k0
     k0 = 0
@@ -829,7 +830,7 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
             peak[o] = np.where(better, val, peak[o])
             peak_time[o] = np.where(better, plan.t[idx][j], peak_time[o])
         th, pw, sat = h.thrust[:, sl], h.power[:, sl], h.saturated[:, sl]
-        max_thrust = np.maximum(max_thrust, (th / thrust_limit).max(axis=1))
+        max_thrust = np.maximum(max_thrust, (th / per_limit).max(axis=1))
         max_power = np.maximum(max_power, (pw / power_limit).max(axis=1))
         thrust_hits += np.any(th >= thrust_limit * (1 - LIMIT_RTOL), axis=2).sum(axis=1)
         power_hits += np.any(pw >= power_limit * (1 - LIMIT_RTOL), axis=2).sum(axis=1)
@@ -851,7 +852,7 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
             progress("flying", k0, n_t - 1)
     t_kept = plan.t[kept]
     outputs = kept_out
-    steps = n_t
+    samples = n_t  # the limit fractions count every sample (every step and the end)
     summaries = []
     names = _rotor_names(setup, n_r)
     settling = {o: _settling(t_kept, outputs[o], _STILL[OUTPUT_KINDS[o]]) for o in OUTPUTS}
@@ -865,10 +866,10 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
             settling_time=settle,
             max_thrust_ratio=dict(zip(names, map(float, max_thrust[b]), strict=True)),
             max_power_ratio=dict(zip(names, map(float, max_power[b]), strict=True)),
-            thrust_limit_fraction=float(thrust_hits[b] / steps),
-            power_limit_fraction=float(power_hits[b] / steps),
-            saturation_fraction=float(sat_hits[b] / steps),
-            saturation_by_input={n: float(sat_by_input[b, j] / steps)
+            thrust_limit_fraction=float(thrust_hits[b] / samples),
+            power_limit_fraction=float(power_hits[b] / samples),
+            saturation_fraction=float(sat_hits[b] / samples),
+            saturation_by_input={n: float(sat_by_input[b, j] / samples)
                                  for j, n in enumerate(input_names) if sat_by_input[b, j]},
         ))  # fmt: skip
     return SimulationResult(plan=plan, time=t_kept, outputs=outputs, trim_outputs=trim_outputs,
