@@ -65,6 +65,11 @@ class Evaluation:
     tension: FloatArray
 
 
+def _to_body(rot: FloatArray, v: FloatArray) -> FloatArray:
+    """``R^T v``: earth-axis vectors (B, 3) in body axes."""
+    return np.einsum("bji,bj->bi", rot, v)
+
+
 def evaluate(
     veh: NonlinearVehicle,
     x: FloatArray,
@@ -95,12 +100,11 @@ def evaluate(
     q = x[:, 3:7]
     nu = x[:, 7:13]
     rot = rotation_matrix(q)
-    rot_t = np.swapaxes(rot, 1, 2)
     down = rot[:, 2, :]  # earth z (down) in body axes
     omega = nu[:, 3:]
     nu_r = nu
     if wind is not None:
-        w_b = np.einsum("bij,bj->bi", rot_t, wind)
+        w_b = _to_body(rot, wind)
         nu_r = nu.copy()
         nu_r[:, :3] -= w_b
     # ---- inputs
@@ -141,14 +145,11 @@ def evaluate(
     force = f_g + f_b + loads.force
     moment = cross(veh.cg, f_g) + cross(veh.cb, f_b) + loads.moment
     tau = np.concatenate([force, moment], axis=-1)
-    tau += kirchhoff_forces(veh.rigid_mass, veh.added_mass, nu, nu_r)
+    tau += kirchhoff_forces(veh.rigid_mass, veh.added_mass, nu, nu_r, veh.mass_matrix)
     if wind is not None:
-        w_b_rate = np.zeros_like(w_b)
-        if wind_rate is not None:
-            w_b_rate = np.einsum("bij,bj->bi", rot_t, wind_rate)
-        air = np.zeros((nb, 6))
-        air[:, :3] = w_b_rate - cross(omega, w_b)
-        tau += np.einsum("bij,bj->bi", veh.added_mass, air)
+        w_b_rate = np.zeros_like(w_b) if wind_rate is None else _to_body(rot, wind_rate)
+        air = w_b_rate - cross(omega, w_b)
+        tau += np.einsum("bij,bj->bi", veh.added_mass[:, :, :3], air)
         fk = (veh.buoyancy / veh.g)[:, None] * w_b_rate
         tau[:, :3] += fk
         tau[:, 3:] += cross(veh.cb, fk)
@@ -163,7 +164,7 @@ def evaluate(
         hook_pos = x[:, :3] + np.einsum("bij,bj->bi", rot, sl.hook)
         hook_vel = np.einsum("bij,bj->bi", rot, hook_b_vel)
         tension, f_cable = cable_forces(sl, hook_pos, hook_vel, p_l, v_l)
-        f_cable_b = np.einsum("bij,bj->bi", rot_t, f_cable)
+        f_cable_b = _to_body(rot, f_cable)
         tau[:, :3] += f_cable_b
         tau[:, 3:] += cross(sl.hook, f_cable_b)
         acc = -f_cable / sl.mass[:, None]

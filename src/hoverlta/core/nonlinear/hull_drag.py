@@ -59,7 +59,7 @@ class HullDrag:
 
     @classmethod
     def spheroid(cls, *, length, centre, cross_flow_drag_area, axial_drag_area,
-                 strips: int = 12) -> HullDrag:  # fmt: skip
+                 strips: int = 8) -> HullDrag:  # fmt: skip
         """Strips along a spheroid's axis.
 
         Parameters

@@ -151,7 +151,11 @@ def _matvec(m: FloatArray, v: FloatArray) -> FloatArray:
 
 
 def kirchhoff_forces(
-    rigid_mass: FloatArray, added_mass: FloatArray, nu: FloatArray, nu_r: FloatArray
+    rigid_mass: FloatArray,
+    added_mass: FloatArray,
+    nu: FloatArray,
+    nu_r: FloatArray,
+    total_mass: FloatArray | None = None,
 ) -> FloatArray:
     """The velocity-dependent terms of Kirchhoff's equations, on the right-hand side.
 
@@ -160,23 +164,34 @@ def kirchhoff_forces(
     rigid_mass, added_mass : numpy.ndarray, shape (B, 6, 6)
         ``M_RB`` and ``M_A`` about the body origin [kg, kg m, kg m^2].
     nu, nu_r : numpy.ndarray, shape (B, 6)
-        Velocity and velocity relative to the air ``[u, v, w, p, q, r]`` [m/s, rad/s].
+        Velocity and velocity relative to the air ``[u, v, w, p, q, r]`` [m/s, rad/s]
+        (``nu_r is nu`` in calm air).
+    total_mass : numpy.ndarray, shape (B, 6, 6), optional
+        ``M_RB + M_A``, if at hand.
 
     Returns
     -------
     numpy.ndarray, shape (B, 6)
         ``-[omega x p_RB; v x p_RB + omega x h_RB] - [omega x p_A; v_r x p_A + omega x h_A]``
-        [N, N m]: centripetal and Coriolis forces, and the Munk moment.
+        [N, N m]: centripetal and Coriolis forces, and the Munk moment. Computed as
+        ``P = M nu - M_A [w_b; 0]`` (the total momentum, ``w_b = v - v_r``) and
+        ``v x p_RB + v_r x p_A = v x P_lin - w_b x p_A``.
     """
-    m_rb = _matvec(rigid_mass, nu)
-    m_a = _matvec(added_mass, nu_r)
-    v, w, vr = nu[..., :3], nu[..., 3:], nu_r[..., :3]
-    p = m_rb[..., :3] + m_a[..., :3]
-    force = -cross(w, p)
-    moment = -(
-        cross(v, m_rb[..., :3]) + cross(vr, m_a[..., :3]) + cross(w, m_rb[..., 3:] + m_a[..., 3:])
-    )
-    return np.concatenate([force, moment], axis=-1)
+    m = rigid_mass + added_mass if total_mass is None else total_mass
+    big = _matvec(m, nu)
+    v, w = nu[..., :3], nu[..., 3:]
+    calm = nu_r is nu
+    if not calm:
+        w_b = v - nu_r[..., :3]
+        big = big - _matvec(added_mass[..., :, :3], w_b)
+    p, h = big[..., :3], big[..., 3:]
+    out = np.empty(big.shape)
+    out[..., :3] = -cross(w, p)
+    moment = cross(v, p) + cross(w, h)
+    if not calm:
+        moment -= cross(w_b, _matvec(added_mass[..., :3, :], nu_r))
+    out[..., 3:] = -moment
+    return out
 
 
 def kinetic_energy(

@@ -211,8 +211,11 @@ def rotor_loads(
     ct, cq = (C_T, C_Q) if lagged is None else lagged
     scale = rho[:, None] * r.area * tip * tip
     on = r.active if working is None else (r.active & working)
-    thrust = np.where(on, scale * ct, 0.0)
-    torque = np.where(on, scale * r.radius * cq, 0.0)
+    thrust = scale * ct
+    torque = scale * r.radius * cq
+    if not np.all(on):
+        thrust = np.where(on, thrust, 0.0)
+        torque = np.where(on, torque, 0.0)
     limited = np.zeros(shape, dtype=bool)
     if limits:
         mag = np.abs(thrust)

@@ -34,9 +34,11 @@ class RotorTable:
         First node and spacing of the collective grid [rad].
     s_start, s_step : float
         Same for ``s = wbar / (sigma a / 8)`` [-].
-    cells : numpy.ndarray, shape (U (N_theta - 1) (N_s - 1), 2, 16)
-        Per blade and grid cell, for ``C_T`` and ``C_Q``, the coefficients ``c_kl`` of
-        ``sum c_kl t^k u^l`` in the cell's local coordinates ``t, u`` in [0, 1].
+    cells : numpy.ndarray, shape (2, 16, U (N_theta - 1) (N_s - 1))
+        For ``C_T`` and ``C_Q``, per blade and grid cell (last axis, so that a gather
+        gives rows contiguous over the rotors), the coefficients ``c_kl`` (index
+        ``4 k + l``) of ``sum c_kl t^k u^l`` in the cell's local coordinates ``t, u``
+        in [0, 1].
     shape : tuple of int
         ``(U, N_theta - 1, N_s - 1)``.
     blade : numpy.ndarray of int, shape (B n,)
@@ -59,12 +61,19 @@ class RotorTable:
         i = np.clip(ft.astype(np.intp), 0, nt - 1)
         j = np.clip(fs.astype(np.intp), 0, ns - 1)
         t, u = ft - i, fs - j
-        coef = np.take(self.cells, (self.blade * nt + i) * ns + j, axis=0)  # (M, 2, 16)
-        tp = np.stack([np.ones_like(t), t, t * t, t * t * t], axis=-1)
-        up = np.stack([np.ones_like(u), u, u * u, u * u * u], axis=-1)
-        basis = (tp[:, :, None] * up[:, None, :]).reshape(-1, 16)
-        out = np.einsum("mqk,mk->mq", coef, basis)
-        return out[:, 0], out[:, 1]
+        coef = np.take(self.cells, (self.blade * nt + i) * ns + j, axis=2)  # (2, 16, M)
+        t2, u2 = t * t, u * u
+        tp, up = (None, t, t2, t2 * t), (None, u, u2, u2 * u)
+        basis = np.empty((16, t.size))
+        basis[0] = 1.0
+        for k in range(4):
+            for m in range(4):
+                if k and m:
+                    basis[4 * k + m] = tp[k] * up[m]
+                elif k or m:
+                    basis[4 * k + m] = tp[k] if k else up[m]
+        out = np.einsum("qkm,km->qm", coef, basis)
+        return out[0], out[1]
 
 
 _HERMITE = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0],
@@ -161,6 +170,7 @@ def rotor_table(
     shape = (values.shape[0], theta_nodes - 1, s_nodes - 1)
     return RotorTable(
         theta_start=float(theta[0]), theta_step=float(ht), s_start=float(s[0]),
-        s_step=float(hs), cells=np.ascontiguousarray(c.reshape(-1, 2, 16)), shape=shape,
+        s_step=float(hs), cells=np.ascontiguousarray(np.moveaxis(c.reshape(-1, 2, 16), 0, -1)),
+        shape=shape,
         blade=np.asarray(blade, dtype=np.intp).ravel(),
     )  # fmt: skip

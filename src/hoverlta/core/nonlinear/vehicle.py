@@ -220,7 +220,7 @@ def nonlinear_vehicles(
     hull_length: ArrayLike | None = None,
     cross_flow_drag_area: ArrayLike = 0.0,
     axial_drag_area: ArrayLike = 0.0,
-    drag_strips: int = 12,
+    drag_strips: int = 8,
     payload_mass: ArrayLike = 0.0,
     payload_offset: ArrayLike = (0.0, 0.0, 0.0),
     slung_load: dict | None = None,
