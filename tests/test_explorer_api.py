@@ -227,6 +227,32 @@ def test_command_line_refuses_bad_vehicle_and_busy_port():
     assert res.exit_code == 2 and f"port {port} on 127.0.0.1 is in use" in res.output
 
 
+def test_the_command_serves_the_page_and_stops_on_ctrl_c(tmp_path):
+    """``hoverlta explore FILE --port 0 --no-browser`` as a user runs it, then Ctrl-C."""
+    import signal
+    import urllib.request
+
+    (tmp_path / "ship.toml").write_bytes((EXAMPLES / "metric-quadrotor.toml").read_bytes())
+    cmd = [sys.executable, "-c", "from hoverlta.cli.main import main; main()", "explore",
+           str(tmp_path / "ship.toml"), "--port", "0", "--no-browser"]  # fmt: skip
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            cwd=tmp_path)  # fmt: skip
+    try:
+        line = proc.stdout.readline()
+        assert line.startswith("hoverlta explore: http://127.0.0.1:"), line + proc.stderr.read()
+        url = line.split()[2]
+        assert "?vehicle=f-" in url
+        with urllib.request.urlopen(url.replace("/?", "/api/view?"), timeout=60) as res:
+            d = json.loads(res.read())
+        assert d["vehicle"]["label"] == "ship.toml" and d["units"]["length"] == "m"
+    finally:
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=60)
+    # the server shuts down, then Ctrl-C ends the command as every command: one line, 130
+    assert (proc.returncode, err.strip()) == (130, "interrupted")
+    assert sorted(f.name for f in tmp_path.iterdir()) == ["ship.toml"]  # nothing written
+
+
 def test_the_command_module_imports_no_web_stack():
     code = ("import hoverlta.cli.explore, json, sys\n"
             "print(json.dumps(sorted(sys.modules)))")  # fmt: skip
