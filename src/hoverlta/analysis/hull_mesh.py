@@ -69,9 +69,9 @@ class HullMeshResult:
                 Row("M_Ay", "M_Ay", m[1, 1], "mass"),
                 Row("M_Az", "M_Az", m[2, 2], "mass"),
                 Row("I_roll", "Roll added inertia about the centroid", m[3, 3], "inertia"),
-                Row("X_A_yaw", "Sway added-mass centre ahead of the centroid (x)", x_y, "length"),
+                Row("X_A_yaw", "Sway added-mass centre: x from the centroid", x_y, "length"),
                 Row(
-                    "X_A_pitch", "Heave added-mass centre ahead of the centroid (x)", x_z, "length"
+                    "X_A_pitch", "Heave added-mass centre: x from the centroid", x_z, "length"
                 ),  # fmt: skip
                 Row(
                     "I_A_yaw",
