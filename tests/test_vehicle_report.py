@@ -31,7 +31,7 @@ def test_the_report_has_every_section_and_figure(metric_report):
     assert heads == ["Vehicle", "Configuration", "Mass properties, dynamic and instant centers",
                      "Trim in hover", "Thrust limits (Table 1 method)",
                      "Stability derivatives (Eqs. 8-9, per unit mass and inertia)", "Modes",
-                     "Control power", "Step responses"]  # fmt: skip
+                     "Control power", "Station keeping", "Step responses"]  # fmt: skip
     stems = {"views", "centers", "roots", "mode_shapes", "response_collective",
              "response_longitudinal_cyclic", "response_lateral_cyclic",
              "response_differential_cyclic", "response_pitch", "response_yaw"}  # fmt: skip
@@ -43,6 +43,8 @@ def test_the_report_has_every_section_and_figure(metric_report):
     # the file's own mixings are in the control-power table, in the file's units (SI)
     assert "pitch (file)" in html and "yaw (file)" in html
     assert "m/s^2/deg" in html and "ft/s" not in html
+    # the station-keeping design (hoverlta control's default): its margins and gust hold
+    assert "Loop margins" in html and "Steady gust held within the limits [m/s]" in html
 
 
 def test_the_json_beside_the_page_is_the_analysis(metric_report):
