@@ -146,6 +146,8 @@ def _controls(base: Vehicle, edited: Vehicle | None, state: ExploreState, u: _Un
         b = _base_value(c, base)
         lo, hi = _range(c, base, b, payload_max)
         value = state.edits.get(c.key, b)
+        if value is not None:  # a value typed beyond the slider's range widens it
+            lo, hi = min(lo, value), max(hi, value)
         lo_d, hi_d = u(lo, kind), u(hi, kind)
         item.update(unit=u.unit(kind), default=u(b, kind), value=u(value, kind), min=lo_d,
                     max=hi_d, step=_nice_step(lo_d, hi_d))  # fmt: skip
