@@ -354,8 +354,8 @@ def explore_view(item: StoredVehicle, state: ExploreState) -> dict:
     dict
         ``vehicle``, ``units``, ``controls``, ``drawing``, ``roots``, ``modes``,
         ``coupled_modes``, ``table2``, ``margins``, ``response``, ``warnings``,
-        ``undefined``, ``timing_ms`` (per view) and ``vehicle_file`` (the edited
-        vehicle's TOML).
+        ``undefined`` and ``timing_ms`` (each view's computing time [ms]); the
+        edited vehicle's file is ``/api/download``'s.
 
     Raises
     ------
@@ -367,7 +367,7 @@ def explore_view(item: StoredVehicle, state: ExploreState) -> dict:
     """
     timing: dict[str, float] = {}
     base = item.vehicle
-    v, text = _timed(timing, "edit", lambda: edited_vehicle(base, state, item.label))
+    v, _ = _timed(timing, "edit", lambda: edited_vehicle(base, state, item.label))
     a = _timed(timing, "analyze", lambda: analyze(v))
     d = _timed(timing, "modes", lambda: _analysis_json(a))
     u = _Units(state.units or base.display_units)
@@ -391,7 +391,6 @@ def explore_view(item: StoredVehicle, state: ExploreState) -> dict:
         "response": _timed(timing, "response", lambda: _response(a, state, u)),
         "warnings": d["warnings"],
         "undefined": d["undefined"],
-        "vehicle_file": text,
     }
     out["timing_ms"] = timing
     return out
