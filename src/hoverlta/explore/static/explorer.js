@@ -498,6 +498,12 @@
     $("vehicle-file").value = "";
     setParam("vehicle", data.key);
   });
+  $("download").addEventListener("click", (ev) => {  // a refused state has no vehicle file
+    if (document.body.dataset.state === "error") {
+      ev.preventDefault();
+      $("status").textContent = "nothing to download: the current input is refused (see the message above)";
+    }
+  });
   $("copy-link").addEventListener("click", async () => {
     try { await navigator.clipboard.writeText(location.href); $("status").textContent = "link copied: " + location.href; }
     catch (err) { $("status").textContent = "copy this address: " + location.href; }
