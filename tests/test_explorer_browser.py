@@ -22,12 +22,15 @@ import pytest
 from typer.testing import CliRunner
 
 from hoverlta.cli.main import app as cli_app
+from hoverlta.core.constants import G0
+from hoverlta.model.loader import read_vehicle_text
 
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
 IN_CI = os.environ.get("CI", "").lower() in ("true", "1", "yes")
 ARTIFACTS = Path(os.environ.get("HOVERLTA_ARTIFACTS") or Path(__file__).parent / "artifacts")
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 TIMEOUT = 30_000  # [ms] page waits (a loaded 2-core machine)
+LBF = 4.4482216152605  # [N]
 
 if not Path(CHROMIUM).exists() and not IN_CI:
     pytest.skip("Debian's chromium is not installed (apt-get install chromium); CI installs it "
@@ -117,6 +120,11 @@ def test_modes_follow_the_payload_slider(server, browser):
     assert "payload=4000+lbf" in page.url or "payload=4000%20lbf" in page.url
     assert _zetas(page) == _analyze_zetas("--payload", f"{shown} lbf")
     assert _zetas(page) != _analyze_zetas()
+    with page.expect_download() as download:  # the edited vehicle as a vehicle file
+        page.click("#download")
+    assert download.value.suggested_filename == "trirotor-edited.toml"
+    edited = read_vehicle_text(Path(download.value.path()).read_text())
+    assert edited.payload_mass * G0 == pytest.approx(float(shown) * LBF)
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(ARTIFACTS / "explorer-trirotor.png"), full_page=True)
     # the URL holds the state: a new page at that address shows the same
