@@ -117,6 +117,9 @@ def test_a_small_scenario_end_to_end(tmp_path):
     for o in ("east", "roll", "p"):
         kept = table[o].to_numpy() - summary["trim"]["outputs"][o]
         assert abs(run["peak"][o]) >= np.abs(kept).max() - 1e-15
+    # the final state is the history's last row
+    for name in ("x", "q0", "v", "r"):
+        assert run["final_state"][name] == pytest.approx(table[name].to_numpy()[-1], rel=1e-12)
     # the lateral cyclic (applied in the history) is trim + 2 deg from 0.5 s
     col = table["tail_lateral_cyclic"].to_numpy()
     trim = summary["trim"]["controls"]["tail_lateral_cyclic"]

@@ -529,6 +529,8 @@ class RunSummary:
         Fraction of the steps with some actuator at a position or rate limit [-].
     saturation_by_input : dict of str to float
         The same per input, for the inputs that saturated [-].
+    final_state : dict of str to float
+        The whole state vector at the end, by state name [SI].
     """
 
     seed: int | None
@@ -542,6 +544,7 @@ class RunSummary:
     power_limit_fraction: float
     saturation_fraction: float
     saturation_by_input: dict[str, float] = field(default_factory=dict)
+    final_state: dict[str, float] = field(default_factory=dict)
 
     @property
     def limits_hit(self) -> list[str]:
@@ -568,7 +571,8 @@ class RunSummary:
                 "thrust_limit_fraction": self.thrust_limit_fraction,
                 "power_limit_fraction": self.power_limit_fraction,
                 "saturation_fraction": self.saturation_fraction,
-                "saturation_by_input": clean(self.saturation_by_input)}  # fmt: skip
+                "saturation_by_input": clean(self.saturation_by_input),
+                "final_state": clean(self.final_state)}  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -871,6 +875,7 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
             saturation_fraction=float(sat_hits[b] / samples),
             saturation_by_input={n: float(sat_by_input[b, j] / samples)
                                  for j, n in enumerate(input_names) if sat_by_input[b, j]},
+            final_state=dict(zip(state_names, map(float, states[b, -1]), strict=True)),
         ))  # fmt: skip
     return SimulationResult(plan=plan, time=t_kept, outputs=outputs, trim_outputs=trim_outputs,
                             states=states, state_names=state_names, controls=controls,
