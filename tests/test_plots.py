@@ -12,8 +12,8 @@ from hoverlta.analysis.responses import step_responses
 from hoverlta.analysis.steady_states import figure4_steady_states
 from hoverlta.model.loader import load_vehicle
 from hoverlta.paper.figures import paper_figure_responses
-from hoverlta.plotting.modes import write_mode_figure
 from hoverlta.plotting.responses import write_response_figure
+from hoverlta.plotting.s_plane import write_mode_figure
 from hoverlta.plotting.steady import write_steady_figure
 
 CONFIGS = ("birotor", "trirotor", "quadrotor")
@@ -85,7 +85,7 @@ def test_coincident_roots_at_the_origin_share_one_label(tmp_path):
 
     from hoverlta.analysis.hover import analyze
     from hoverlta.model.loader import bundled_text, read_vehicle_text
-    from hoverlta.plotting.modes import mode_figure
+    from hoverlta.plotting.s_plane import mode_figure
 
     text = re.sub(r"^Z_B = .*$", 'Z_B = "0 ft"', bundled_text("birotor"), flags=re.M)
     fig = mode_figure({"birotor": analyze(read_vehicle_text(text))})

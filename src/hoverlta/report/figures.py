@@ -20,9 +20,9 @@ from hoverlta.model.files import safe_file_name
 from hoverlta.paper.figures import paper_figure_responses
 from hoverlta.paper.reproduction import CONFIGS, KNOT, Context
 from hoverlta.plotting.mode_shapes import write_mode_shape_figure
-from hoverlta.plotting.modes import write_mode_figure
 from hoverlta.plotting.responses import write_response_figure
 from hoverlta.plotting.rotor import write_fig3
+from hoverlta.plotting.s_plane import write_mode_figure
 from hoverlta.plotting.steady import write_steady_figure
 from hoverlta.plotting.vehicle.centers import write_centers_figure
 from hoverlta.plotting.vehicle.three_views import write_layout_figure

@@ -33,9 +33,10 @@ from hoverlta.drawing.mode_shapes import ModeShape, mode_shapes
 from hoverlta.model.files import safe_file_name
 from hoverlta.model.vehicle import Vehicle
 from hoverlta.plotting.mode_shapes import write_mode_shape_figure
-from hoverlta.plotting.modes import write_mode_figure
 from hoverlta.plotting.responses import write_response_figure
-from hoverlta.plotting.vehicle import write_centers_figure, write_layout_figure
+from hoverlta.plotting.s_plane import write_mode_figure
+from hoverlta.plotting.vehicle.centers import write_centers_figure
+from hoverlta.plotting.vehicle.three_views import write_layout_figure
 from hoverlta.report import vehicle_sections as sec
 from hoverlta.report.atomic import output_directory, write_directory_atomically
 from hoverlta.report.control_section import station_keeping
