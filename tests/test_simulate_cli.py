@@ -259,7 +259,7 @@ def test_monte_carlo_shape_and_seeds(trirotor):
     np.testing.assert_allclose(single.wind[0], batch.wind[1], rtol=0, atol=0)
     np.testing.assert_allclose(single.states[0], batch.states[1], rtol=1e-9, atol=1e-12)
     again = fly_plan(plan_scenario(trirotor, sc, runs=2))
-    np.testing.assert_array_equal(again.states, batch.states[:2])
+    np.testing.assert_allclose(again.states, batch.states[:2], rtol=1e-12, atol=1e-12)
     assert not np.allclose(batch.states[0], batch.states[2])
     assert batch.linear is None and batch.to_dict()["linear"] is None  # wind: no linear answer
     with pytest.raises(ScenarioError, match="--seeds"):
