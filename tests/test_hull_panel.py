@@ -176,3 +176,11 @@ def test_bad_meridians_refused():
         panel_added_mass([0.0, 0.5, 1.0], [0.1, 0.2, 0.0])
     with pytest.raises(ValueError, match="zero-length"):
         panel_added_mass([0.0, 0.5, 0.5, 1.0], [0.0, 0.2, 0.2, 0.0])
+
+
+def test_invalid_variants_of_a_batch_get_nan_not_an_error():
+    p = profile_added_mass(DOCS_PROFILE, np.array([120.0, -1.0, np.nan, 120.0]),
+                           np.array([30.0, 30.0, 30.0, 0.0]))  # fmt: skip
+    assert np.isfinite(p.axial[0]) and np.all(np.isnan(p.axial[1:]))
+    assert np.all(np.isnan(p.centre_aft[1:]))
+

@@ -518,17 +518,21 @@ def profile_added_mass(profile: Profile, length: ArrayLike, max_diameter: ArrayL
     Returns
     -------
     ProfileAddedMass
-        Arrays of shape ``S``.
+        Arrays of shape ``S``; NaN where a length or diameter is not positive and finite.
     """
     length, diameter = np.broadcast_arrays(np.asarray(length, dtype=float),
                                            np.asarray(max_diameter, dtype=float))  # fmt: skip
-    ratio = length / diameter
-    unique, inverse = np.unique(ratio, return_inverse=True)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ratio = length / diameter
+    good = np.isfinite(ratio) & (ratio > 0) & (length > 0)
+    # a batch's invalid variants (a length or diameter out of bounds) get NaN, not a solution
+    unique, inverse = np.unique(np.where(good, ratio, 1.0), return_inverse=True)
     units = [unit_profile_added_mass(profile, float(f), panels) for f in unique]
     inverse = inverse.reshape(ratio.shape)
 
     def gather(name: str, power: int) -> NDArray[np.float64]:
-        return np.array([getattr(u, name) for u in units])[inverse] * length**power
+        value = np.array([getattr(u, name) for u in units])[inverse] * length**power
+        return np.where(good, value, np.nan)
 
     return ProfileAddedMass(
         volume=gather("volume", 3), centroid=gather("centroid", 1), axial=gather("axial", 3),
