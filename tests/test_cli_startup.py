@@ -18,7 +18,8 @@ from hoverlta.cli.main import app
 #: every command of ``hoverlta`` (a command dropped or renamed must be noticed here)
 COMMANDS = {
     "vehicles", "mass", "analyze", "draw", "check", "reproduce", "report", "response",
-    "steady", "mix", "control", "rotor", "rotor-curve", "sweep", "sweep-plot", "hull-mesh",
+    "linearize", "simulate", "steady", "mix", "control", "rotor", "rotor-curve", "sweep",
+    "sweep-plot", "explore", "hull-mesh",
 }  # fmt: skip
 
 #: what no command needs before it runs: heavy imports of only some commands
@@ -57,7 +58,7 @@ def test_analyze_json_loads_neither_plots_nor_optimisers_nor_pint():
     assert "hoverlta.analysis.hover" in modules  # it did analyse
     assert _loaded(modules, HEAVY + ("scipy", "pint")) == []
     unneeded = ("hoverlta.plotting", "hoverlta.report", "hoverlta.analysis.mixing_design",
-                "hoverlta.analysis.sweep")  # fmt: skip
+                "hoverlta.sweeps")  # fmt: skip
     assert sorted(m for m in modules if m.startswith(unneeded)) == []
 
 
