@@ -43,10 +43,13 @@ class Hull:
         Hull volume ``V`` [m^3] (displaced air ``rho V`` sets the added mass).
     shape : str
         ``"spheroid"`` (added mass from Lamb's coefficients) or ``"custom"``
-        (added masses must be given).
+        (added masses from the ``profile`` by the panel method,
+        :mod:`hoverlta.core.hull_panel`; without a profile they must be given).
     profile : tuple of (float, float) or None
         Custom hull outline, ``(x / L from the nose, r / (D_m / 2))`` pairs
-        [-]; used for drawings only. ``None``: a spheroid of ``L`` and ``D_m``.
+        [-], piecewise linear, its volume centroid at the CB: the hull's added
+        masses, their lateral centre, the fins' root radius and the drawings.
+        ``None``: a spheroid of ``L`` and ``D_m``.
     """
 
     length: float
