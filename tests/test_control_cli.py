@@ -18,7 +18,7 @@ def test_json_has_the_contract_keys():
     assert data["turbulence"] is None and "turbulence" in data["undefined"]
     assert len(data["K"]) == len(data["inputs"]) and len(data["K"][0]) == len(data["states"])
     assert {row["inputs"] for row in data["comparison"]} == {
-        "dc_mixings", "table2_mixings", "rotors"}  # fmt: skip
+        "dc_mixings", "cg_mixings", "table2_mixings", "rotors"}  # fmt: skip
     assert set(data["gust_hold"]) == {"x", "y", "z"}
 
 

@@ -16,6 +16,7 @@ from hoverlta.analysis.control import (
     STATES,
     design_model,
     design_station_keeping,
+    single_axis,
 )
 from hoverlta.analysis.hover import analyze
 from hoverlta.core.control_design import ControlDesignError, loop_margins
@@ -129,3 +130,20 @@ def test_steady_gust_balances_forces(full):
     drag = 0.5 * a.vehicle.rho * d.drag_area[1] * GUST**2
     tilt = -float(a.props.Z_A[0]) * steady["phi"]
     assert float(t @ a1) + tilt + drag == pytest.approx(0.0, abs=1e-9 * drag)
+
+
+def test_dc_mixings_move_one_axis_each_and_the_cg_ones_do_not(full):
+    """The paper's recommendation: mixed about the DC, each input gives one acceleration
+    (coupling 0); mixed about the CG, forces also turn the vehicle about the DC. Either
+    way each input closed on its own axis only still stabilises (the DCs are close to the
+    CG for these vehicles), the DC mixings holding more gust that way."""
+    a = full["trirotor"]
+    dc = design_station_keeping(a, DEFAULTS.with_inputs("dc_mixings"))
+    cg = design_station_keeping(a, DEFAULTS.with_inputs("cg_mixings"))
+    assert max(dc.coupling().values()) <= 1e-12
+    assert max(cg.coupling().values()) > 1e-3
+    axis_dc, axis_cg = single_axis(dc), single_axis(cg)
+    assert np.all(np.linalg.eigvals(axis_dc.A_cl).real < 0.0)
+    assert np.all(np.linalg.eigvals(axis_cg.A_cl).real < 0.0)
+    assert axis_dc.gust_hold["y"]["speed"] > axis_cg.gust_hold["y"]["speed"]
+    assert single_axis(design_station_keeping(a, DEFAULTS.with_inputs("rotors"))) is None

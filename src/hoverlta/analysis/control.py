@@ -23,7 +23,7 @@ derivations are in ``docs/control.md``.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 
 import numpy as np
@@ -65,6 +65,7 @@ __all__ = [
     "design_model",
     "design_station_keeping",
     "hull_drag",
+    "single_axis",
 ]
 
 AXES = ("x", "y", "z")
@@ -130,11 +131,14 @@ def control_inputs(analysis: HoverAnalysis, spec: ControlSpec = DEFAULTS) -> Con
 
     ``"dc_mixings"``: for each of the six directions (surge, sway, heave, roll, pitch,
     yaw about the DC) the minimum-norm per-rotor mix giving that acceleration alone
-    (:func:`~hoverlta.analysis.mixing_design.design_mix`); a direction no mix gives
-    alone (the birotor's pitch) is left out and noted. ``"table2_mixings"``: the
-    paper's six (the plain collective where the geared one cannot be formed; those
-    the layout cannot form left out). ``"rotors"``: every rotor's three controls.
-    A name list: mixings (Table 2's, the file's) and per-rotor inputs.
+    (:func:`~hoverlta.analysis.mixing_design.design_mix`); where the layout ties
+    accelerations together they are freed and noted, and a direction adding nothing
+    new (the birotor's pitch) is left out. ``"cg_mixings"``: the same about the CG
+    (zero moment about the CG for a force: the naive mixing, :func:`_cg_mixings`).
+    ``"table2_mixings"``: the paper's six (the plain collective where the geared one
+    cannot be formed; those the layout cannot form left out). ``"rotors"``: every
+    rotor's three controls. A name list: mixings (Table 2's, the file's) and per-rotor
+    inputs.
 
     The collective's limit is also the installed-power margin, ``(T_max - T) /
     T_theta0`` (the thrust the rotor's power gives in hover); an input's limit is the
@@ -152,6 +156,8 @@ def control_inputs(analysis: HoverAnalysis, spec: ControlSpec = DEFAULTS) -> Con
     which = spec.inputs
     if which == "rotors":
         names, cols = list(analysis.input_names), list(np.eye(n3))
+    elif which == "cg_mixings":
+        names, cols, notes = _cg_mixings(analysis, spec.model)
     elif which == "dc_mixings":
         _, b_rot = analysis.state_space("coupled", spec.model)
         b6 = np.asarray(b_rot[:6], dtype=float)
@@ -224,8 +230,10 @@ def hull_drag(
     return cal, np.array([axial, cal.drag_area, cal.drag_area]), note
 
 
-def design_model(analysis: HoverAnalysis, model: str = "coupled") -> StationKeepingModel:
-    """The 12-state design model with per-rotor inputs (:data:`DESIGN_STATES`)."""
+def _mass_terms(analysis: HoverAnalysis, model: str):
+    """``(M_DC, M_A about the CG, T, r_B)`` of the model: the full DC mass matrix, or the
+    paper's diagonal one [kg, kg m, kg m^2], the added masses, the DC transform [m] and
+    the CB [m]."""
     b = analysis.batch
     f = b.block
     p = b.props
@@ -249,12 +257,50 @@ def design_model(analysis: HoverAnalysis, model: str = "coupled") -> StationKeep
                         ("M_x", "M_y", "M_z", "I_xx_DC", "I_yy_DC", "I_zz_DC")])  # fmt: skip
     else:
         m_dc = transformed_mass_matrix(m6, transform)
-    r_b = v3("r_B")
+    return m_dc, added, transform, v3("r_B")
+
+
+def design_model(analysis: HoverAnalysis, model: str = "coupled") -> StationKeepingModel:
+    """The 12-state design model with per-rotor inputs (:data:`DESIGN_STATES`)."""
+    m_dc, added, transform, r_b = _mass_terms(analysis, model)
     v = analysis.vehicle
     acc = wind_acceleration_columns(transform, m_dc, added, v.rho * v.hull.volume, r_b)
     force = hull_force_columns(transform, m_dc, r_b)
     a8, b8 = analysis.state_space("coupled", model)
     return station_keeping_model(a8, b8, transform, acc, force, decoupled=model == "paper")
+
+
+def _cg_mixings(analysis: HoverAnalysis, model: str):
+    """Per direction, the minimum-norm per-rotor mix giving a pure force or moment about
+    the *CG* (the naive mixing the paper warns against): ``(names, columns, notes)``.
+
+    The generalised force of the controls about the DC is ``G_DC = M_DC B6``; about the
+    CG the moments are ``G_DC + T^T F`` (``P^T G_DC``). Each mix solves ``G_CG delta =
+    e_k`` (angular rows over half the hull length) in the least-norm sense; a direction
+    no mix gives exactly, or one adding nothing new, is left out.
+    """
+    m_dc, _, transform, _ = _mass_terms(analysis, model)
+    _, b_rot = analysis.state_space("coupled", model)
+    g = m_dc @ np.asarray(b_rot[:6], dtype=float)
+    g[3:] += transform.T @ g[:3]
+    scale = np.array([1.0] * 3 + [2.0 / analysis.vehicle.hull.length] * 3)
+    names, cols, notes = [], [], []
+    for k, d in enumerate(_DC_DIRECTIONS):
+        e = np.zeros(6)
+        e[k] = 1.0
+        delta = np.linalg.lstsq(g * scale[:, None], e * scale, rcond=None)[0]
+        got = g @ delta
+        if abs(got[k]) == 0.0 or np.max(np.abs(got / got[k] - e)) > 1e-6:
+            notes.append(f"cg_{d}: no mix gives a pure {d} force or moment about the CG")
+            continue
+        vec = _normalised(delta)
+        effect = np.stack([g @ c for c in cols + [vec]], axis=1) * scale[:, None]
+        if np.linalg.matrix_rank(effect, tol=1e-9 * np.abs(effect).max()) <= len(cols):
+            notes.append(f"cg_{d}: no mix gives it apart from the others (left out)")
+            continue
+        names.append(f"cg_{d}")
+        cols.append(vec)
+    return names, cols, notes
 
 
 def _bryson(spec: ControlSpec, inputs: ControlInputs) -> tuple[NDArray, NDArray]:
@@ -683,6 +729,36 @@ def design_station_keeping(
     )  # fmt: skip
 
 
+_AXIS_STATES = {
+    "longitudinal": ("u_DC", "x", "int_x"), "side": ("v_DC", "y", "int_y"),
+    "vertical": ("w_DC", "h", "int_h"), "roll": ("p", "phi"), "pitch": ("q", "theta"),
+    "yaw": ("r", "psi", "int_psi"),
+}  # fmt: skip
+_TABLE2_AXIS = {
+    "longitudinal_cyclic": "longitudinal", "geared_collective": "vertical",
+    "collective": "vertical", "differential_longitudinal_collective": "pitch",
+    "lateral_cyclic": "side", "differential_lateral_collective": "roll",
+    "differential_cyclic": "yaw",
+}  # fmt: skip
+
+
+def single_axis(design: StationKeepingDesign) -> StationKeepingDesign | None:
+    """The design with each input closed on its own axis only (a decentralised controller).
+
+    Each input keeps the gains on the states of its axis (surge: ``u_DC, x, int_x``;
+    sway, heave and yaw likewise; roll: ``p, phi``; pitch: ``q, theta``) and drops the
+    others. None where an input has no axis (per-rotor inputs, the file's mixings).
+    """
+    mask = np.zeros_like(design.K)
+    for j, name in enumerate(design.inputs.names):
+        axis = name[3:] if name[:3] in ("dc_", "cg_") else _TABLE2_AXIS.get(name)
+        if axis not in _AXIS_STATES:
+            return None
+        for st in _AXIS_STATES[axis]:
+            mask[j, STATES.index(st)] = 1.0
+    return replace(design, K=design.K * mask)
+
+
 def compare_input_sets(
     analysis: HoverAnalysis,
     spec: ControlSpec = DEFAULTS,
@@ -693,7 +769,9 @@ def compare_input_sets(
 
     Per set: the number of inputs, the lateral gust held, the control used and the
     errors in the checked lateral gust (linear closed loop), the mean coupling share of
-    its inputs and the smallest phase margin; or why no design exists.
+    its inputs, the smallest phase margin, and whether the inputs closed each on its
+    own axis only (:func:`single_axis`) still stabilise and what lateral gust they
+    hold; or why no design exists.
     """
     rows = []
     for name in sets:
@@ -705,9 +783,17 @@ def compare_input_sets(
         resp = d.gust_response(1)
         pm = [m.phase_margin for m in d.margins if np.isfinite(m.phase_margin)]
         coupling = d.coupling()
+        axis_only = single_axis(d)
+        axis_row = None
+        if axis_only is not None:
+            slow = float(np.max(np.linalg.eigvals(axis_only.A_cl).real))
+            axis_row = {"stable": slow < 0.0, "slowest_pole": slow,
+                        "lateral_gust_hold": axis_only.gust_hold["y"]["speed"]
+                        if slow < 0.0 else None}  # fmt: skip
         rows.append({
             "inputs": name,
             "n_inputs": len(d.inputs.names),
+            "single_axis_loops": axis_row,
             "lateral_gust_hold": d.gust_hold["y"]["speed"],
             "limited_by": d.gust_hold["y"]["limited_by"],
             "peak_limit_fraction": resp["peak_limit_fraction"],

@@ -195,11 +195,15 @@ def _control(vehicle, payload, spec_path, inputs, model, turbulence, output, uni
         f"peak y [{lu}]",
         "peak roll [deg]",
         "min PM [deg]",
+        f"single-axis loops: held [{su}]",
     )
     for row in comparison:
         if row.get("design", True) is None:
-            t.add_row(escape(row["inputs"]), "-", "-", "-", "-", "-", "-", "-", "-")
+            t.add_row(escape(row["inputs"]), *["-"] * 9)
             continue
+        ax = row["single_axis_loops"]
+        ax_cell = "-" if ax is None else (speed(ax["lateral_gust_hold"]) if ax["stable"]
+                                          else "unstable")  # fmt: skip
         t.add_row(
             escape(row["inputs"]),
             str(row["n_inputs"]),
@@ -210,6 +214,7 @@ def _control(vehicle, payload, spec_path, inputs, model, turbulence, output, uni
             fmt(length(row["peak"]["y"])[0], 3),
             fmt(math.degrees(row["peak"]["phi"]), 3),
             fmt(row["min_phase_margin_deg"], 3),
+            ax_cell,
         )
     out.print(t)
     for row in comparison:
@@ -249,7 +254,10 @@ def control_cmd(
     ] = None,
     inputs: Annotated[
         str | None,
-        typer.Option("--inputs", help="dc_mixings, table2_mixings or rotors (overrides --spec)."),
+        typer.Option(
+            "--inputs",
+            help="dc_mixings, cg_mixings, table2_mixings or rotors (overrides --spec).",
+        ),
     ] = None,
     model: Annotated[
         str | None, typer.Option("--model", help="coupled (default) or paper (Eqs. 8-9).")

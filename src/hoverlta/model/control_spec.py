@@ -4,7 +4,7 @@ Every field is optional; the defaults are those of :data:`DEFAULTS` (documented 
 ``docs/control.md``)::
 
     [design]
-    inputs = "dc_mixings"       # "dc_mixings", "table2_mixings", "rotors" or a list of names
+    inputs = "dc_mixings"       # "dc_mixings", "cg_mixings", "table2_mixings", "rotors" or names
     model = "coupled"           # "coupled" or "paper" (Eqs. 8-9)
 
     [limits]                    # Bryson's rule: weight 1/limit^2
@@ -63,9 +63,10 @@ __all__ = [
     "parse_control_spec",
 ]
 
-INPUT_SETS = ("dc_mixings", "table2_mixings", "rotors")
-"""Named input sets: mixings that act about the DC (one acceleration each), the paper's
-Table 2 mixings, every rotor's collective and cyclic."""
+INPUT_SETS = ("dc_mixings", "cg_mixings", "table2_mixings", "rotors")
+"""Named input sets: mixings that act about the DC (one acceleration each), the same
+about the CG (the naive mixing), the paper's Table 2 mixings, every rotor's collective
+and cyclic."""
 
 LIMIT_KINDS = {
     "position": "length",
