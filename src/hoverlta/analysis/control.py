@@ -2,23 +2,26 @@
 
 One design (:func:`design_station_keeping`) of one vehicle at one payload:
 
-1. the design model (:func:`hoverlta.core.control_design.station_keeping_model`): the
-   hover model about the DCs (coupled, or the paper's Eqs. 8-9) with the CG position,
-   height and heading, wind velocity and acceleration and a hull force as disturbances;
-2. the inputs: mixings acting about the DC (each gives one acceleration, solved with
-   :func:`hoverlta.analysis.mixing_design.design_mix`), the paper's Table 2 mixings, the
-   per-rotor controls, or named ones; each with its deflection limit;
+1. the design model (:func:`design_model`, :func:`hoverlta.core.control_design.
+   station_keeping_model`): the hover model about the DCs (coupled, or the paper's
+   Eqs. 8-9) with the CG position, height and heading, wind velocity and acceleration
+   and a hull force as disturbances;
+2. the inputs (:func:`control_inputs`): mixings acting about the DC (each gives one
+   acceleration, solved with :func:`hoverlta.analysis.mixing_design.design.design_mix`),
+   the same about the CG, the paper's Table 2 mixings, the per-rotor controls, or named
+   ones; each with its deflection limit;
 3. the LQR with integral action on position and heading, weights by Bryson's rule from
    the limits of :class:`~hoverlta.model.control_spec.ControlSpec`;
-4. closed-loop modes, loop-at-a-time margins at each input, the steady gust each axis
-   holds within the deflection and installed-power limits (hull drag quadratic in the
-   gust, :mod:`hoverlta.analysis.drag_calibration`), and the closed loop in a 1-cosine
-   build-up of the checked gust (the *linear* model with the hull drag of the gust; the
-   nonlinear simulation is issue 14's).
+4. closed-loop modes, loop-at-a-time margins at each input and each rotor actuator,
+   the steady gust each axis holds within the deflection and installed-power limits
+   (hull drag quadratic in the gust, :func:`hull_drag`), and the closed loop in a
+   1-cosine build-up of the checked gust (the *linear* model with the hull drag on the
+   air's relative velocity; :mod:`hoverlta.analysis.control_simulation` flies the
+   design on issue 14's nonlinear model).
 
-:func:`compare_input_sets` runs the same requirements over the DC mixings, the
-Table 2 mixings and the per-rotor inputs, side by side. SI units and radians; the
-derivations are in ``docs/control.md``.
+:func:`compare_input_sets` runs the same requirements over the input sets side by side,
+with :func:`single_axis` (each input closed on its own axis only). SI units and
+radians; the derivations are in ``docs/control.md``.
 """
 
 from __future__ import annotations
@@ -58,6 +61,7 @@ from hoverlta.model.vehicle import Vehicle
 
 __all__ = [
     "AXES",
+    "STATES",
     "ControlInputs",
     "StationKeepingDesign",
     "compare_input_sets",
