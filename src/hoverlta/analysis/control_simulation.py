@@ -105,23 +105,6 @@ class ClosedLoopRun:
     saturated: NDArray[np.bool_]
 
 
-def _repeat(obj, b: int):
-    """A batch-of-one dataclass (nested) with every leading-1 array repeated ``b`` times."""
-    changes = {}
-    for f in dataclasses.fields(obj):
-        v = getattr(obj, f.name)
-        if f.name == "table":  # a rotor table is laid out per rotor of the batch: evaluate
-            changes[f.name] = None  # the rotor model directly instead
-            continue
-        if f.name == "twist_table_x":
-            continue
-        if isinstance(v, np.ndarray) and v.ndim >= 1 and v.shape[0] == 1:
-            changes[f.name] = np.repeat(v, b, axis=0)
-        elif dataclasses.is_dataclass(v) and not isinstance(v, type):
-            changes[f.name] = _repeat(v, b)
-    return dataclasses.replace(obj, **changes)
-
-
 def _setup(design: StationKeepingDesign, calibration_vehicle, rotor_nodes: int):
     from hoverlta.analysis.nonlinear import build_nonlinear
 
@@ -177,7 +160,7 @@ def nonlinear_closed_loop(
     if setup is None:
         setup = _setup(design, calibration_vehicle, rotor_nodes)
     b = wind.shape[0] if wind is not None else (1 if offset is None else offset.shape[0])
-    veh = _repeat(setup.vehicle, b) if b > 1 else setup.vehicle
+    veh = setup.vehicle.take(np.zeros(b, dtype=np.intp)) if b > 1 else setup.vehicle
     x = np.repeat(setup.x0, b, axis=0)
     u0 = np.repeat(setup.u0, b, axis=0)
     if offset is not None:
