@@ -113,10 +113,15 @@ def test_steady_wind_is_a_change_of_frame():
 
 def test_munk_moment_of_translation():
     # pure translation through the air: moment -(v x M_A v) = (M_z - M_x) u w in pitch
-    m_a = np.diag([100.0, 500.0, 700.0, 10.0, 20.0, 30.0])[None]
-    nu = np.array([[2.0, 0.0, 1.5, 0.0, 0.0, 0.0]])
-    f = kirchhoff_forces(np.zeros((1, 6, 6)), m_a, nu, nu)
-    np.testing.assert_allclose(f[0], [0, 0, 0, 0, (700.0 - 100.0) * 2.0 * 1.5, 0], atol=1e-12)
+    m_a = np.diag([100.0, 500.0, 700.0, 10.0, 20.0, 30.0])[:, :, None]
+    nu = np.array([[2.0, 0.0, 1.5, 0.0, 0.0, 0.0]]).T
+    f = kirchhoff_forces(m_a, m_a, nu)
+    np.testing.assert_allclose(f[:, 0], [0, 0, 0, 0, (700.0 - 100.0) * 2.0 * 1.5, 0], atol=1e-12)
+    # the same motion as calm air blowing past a body at rest: the Munk moment is the
+    # relative velocity's, the body's own momentum has none
+    m_rb = np.diag([1000.0] * 3 + [50.0, 60.0, 70.0])[:, :, None]
+    still = kirchhoff_forces(m_rb + m_a, m_a, np.zeros((6, 1)), -nu[:3])
+    np.testing.assert_allclose(still, f, atol=1e-12)
 
 
 def test_rotor_table_equals_the_rotor_model():

@@ -23,17 +23,17 @@ from numpy.typing import NDArray
 
 from hoverlta.core.nonlinear.hull_drag import hull_drag
 from hoverlta.core.nonlinear.rigid_body import (
-    cross,
+    cross_rows,
     kinetic_energy,
     kirchhoff_forces,
-    quaternion_derivative,
+    matvec_rows,
     rotation_matrix,
 )
 from hoverlta.core.nonlinear.rotor_forces import RotorLoads, rotor_loads
 from hoverlta.core.nonlinear.slung_load import cable_forces
 from hoverlta.core.nonlinear.vehicle import NonlinearVehicle
 
-__all__ = ["Evaluation", "evaluate", "mechanical_energy"]
+__all__ = ["Evaluation", "Rates", "evaluate", "mechanical_energy", "rates"]
 
 FloatArray = NDArray[np.float64]
 
@@ -65,9 +65,168 @@ class Evaluation:
     tension: FloatArray
 
 
+@dataclass(frozen=True)
+class Rates:
+    """:func:`rates`' result, batch last.
+
+    Attributes
+    ----------
+    derivative : numpy.ndarray, shape (n_x, B)
+    force : numpy.ndarray, shape (6, B)
+        ``tau`` [N, N m].
+    applied, saturated : numpy.ndarray, shape (3 n, B)
+    rotors : RotorLoads
+        Rotor-major ``(n, B)``.
+    tension : numpy.ndarray, shape (B,)
+    """
+
+    derivative: FloatArray
+    force: FloatArray
+    applied: FloatArray
+    saturated: NDArray[np.bool_]
+    rotors: RotorLoads
+    tension: FloatArray
+
+
+def _rotation_rows(q: FloatArray) -> FloatArray:
+    """``R(q)`` with the batch last, shape (3, 3, B), from ``q`` (4, B)."""
+    q0, q1, q2, q3 = q
+    r = np.empty((3, 3) + q0.shape)
+    r[0, 0] = q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3
+    r[0, 1] = 2.0 * (q1 * q2 - q0 * q3)
+    r[0, 2] = 2.0 * (q1 * q3 + q0 * q2)
+    r[1, 0] = 2.0 * (q1 * q2 + q0 * q3)
+    r[1, 1] = q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3
+    r[1, 2] = 2.0 * (q2 * q3 - q0 * q1)
+    r[2, 0] = 2.0 * (q1 * q3 - q0 * q2)
+    r[2, 1] = 2.0 * (q2 * q3 + q0 * q1)
+    r[2, 2] = q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3
+    return r
+
+
 def _to_body(rot: FloatArray, v: FloatArray) -> FloatArray:
-    """``R^T v``: earth-axis vectors (B, 3) in body axes."""
-    return np.einsum("bji,bj->bi", rot, v)
+    """``R^T v`` (batch last: ``rot`` (3, 3, B), ``v`` (3, B))."""
+    return rot[0] * v[0] + rot[1] * v[1] + rot[2] * v[2]
+
+
+def _to_earth(rot: FloatArray, v: FloatArray) -> FloatArray:
+    """``R v`` (batch last)."""
+    return rot[:, 0] * v[0] + rot[:, 1] * v[1] + rot[:, 2] * v[2]
+
+
+def rates(
+    veh: NonlinearVehicle,
+    x: FloatArray,
+    command: FloatArray,
+    wind: FloatArray | None = None,
+    wind_rate: FloatArray | None = None,
+    working: NDArray[np.bool_] | None = None,
+) -> Rates:
+    """The state derivative of B vehicles, batch last (the simulation's form).
+
+    Parameters
+    ----------
+    veh : NonlinearVehicle
+    x : numpy.ndarray, shape (n_x, B)
+    command : numpy.ndarray, shape (3 n, B)
+        [rad].
+    wind, wind_rate : numpy.ndarray, shape (3, B), optional
+        Earth axes [m/s], [m/s^2].
+    working : numpy.ndarray of bool, shape (n, B), optional
+
+    Returns
+    -------
+    Rates
+    """
+    c = veh.component_major
+    n = veh.n_rotors
+    q = x[3:7]
+    nu = x[7:13]
+    u, v, w, p, qq, r = nu
+    rot = _rotation_rows(q)
+    down = rot[2]  # earth z (down) in body axes, (3, B)
+    omega = nu[3:]
+    w_b = None
+    vr, wr = v, w
+    ur = u
+    if wind is not None:
+        w_b = _to_body(rot, wind)
+        ur, vr, wr = u - w_b[0], v - w_b[1], w - w_b[2]
+    # ---- inputs
+    lo, hi = c.input_lower, c.input_upper
+    limited = np.clip(command, lo, hi)
+    saturated = (command < lo) | (command > hi)
+    deriv = np.empty_like(x)
+    if c.actuator_time_constant is not None:
+        applied = x[veh.actuator_slice]
+        want = (limited - applied) / c.actuator_time_constant
+        rate = c.actuator_rate_limit
+        deriv[veh.actuator_slice] = np.clip(want, -rate, rate)
+        saturated = saturated | (np.abs(want) > rate)
+    else:
+        applied = limited
+    # ---- rotors: the hub's velocity along the shaft, w_r + p y - q x
+    rr = c.rotors
+    px, py, _ = rr.position
+    shaft = wr + p * py - qq * px
+    lagged = None
+    if c.inflow_time_constant is not None:
+        lag = x[veh.inflow_slice].reshape(n, 2, -1)
+        lagged = (lag[:, 0], lag[:, 1])
+    loads = rotor_loads(
+        rr, c.rho, applied[0::3], applied[1::3], applied[2::3], shaft, r, working=working,
+        lagged=lagged, limits=veh.thrust_limits,
+    )  # fmt: skip
+    if lagged is not None:
+        target = np.stack([loads.C_T, loads.C_Q], axis=1)
+        deriv[veh.inflow_slice] = ((target - lag) / c.inflow_time_constant[:, None]).reshape(
+            2 * n, -1
+        )
+    if veh.thrust_limits:
+        saturated[0::3] |= loads.thrust_limited
+    # ---- gravity, buoyancy, rotors
+    f_g = (c.mass * veh.g) * down
+    f_b = -c.buoyancy * down
+    tau = np.empty((6,) + u.shape)
+    tau[:3] = f_g + f_b + loads.force
+    tau[3:] = cross_rows(c.cg, f_g) + cross_rows(c.cb, f_b) + loads.moment
+    tau += kirchhoff_forces(c.mass_matrix, c.added_mass, nu, w_b)
+    if wind is not None:
+        w_b_rate = np.zeros_like(w_b) if wind_rate is None else _to_body(rot, wind_rate)
+        air = w_b_rate - cross_rows(omega, w_b)
+        tau += matvec_rows(c.added_mass[:, :3], air)
+        fk = (c.buoyancy / veh.g) * w_b_rate
+        tau[:3] += fk
+        tau[3:] += cross_rows(c.cb, fk)
+    if c.drag_x is not None:
+        nu_r = nu if w_b is None else np.stack([ur, vr, wr, p, qq, r])
+        tau += hull_drag(c.drag_x, c.drag_z, c.drag_area, c.axial_drag_area, c.rho, nu_r)
+    tension = np.zeros(u.shape)
+    if veh.slung is not None:
+        sl, ls = veh.slung, veh.load_slice
+        p_l, v_l = x[ls.start : ls.start + 3], x[ls.start + 3 : ls.stop]
+        hook_pos = x[:3] + _to_earth(rot, c.hook)
+        hook_vel = _to_earth(rot, nu[:3] + cross_rows(omega, c.hook))
+        tension, f_cable = cable_forces(sl, hook_pos, hook_vel, p_l, v_l)
+        f_cable_b = _to_body(rot, f_cable)
+        tau[:3] += f_cable_b
+        tau[3:] += cross_rows(c.hook, f_cable_b)
+        acc = -f_cable / sl.mass
+        acc[2] += veh.g
+        if np.any(sl.drag_area > 0.0):
+            v_rel = v_l if wind is None else v_l - wind
+            speed = np.sqrt(np.sum(v_rel * v_rel, axis=0))
+            acc -= (0.5 * c.rho * sl.drag_area * speed / sl.mass) * v_rel
+        deriv[ls.start : ls.start + 3] = v_l
+        deriv[ls.start + 3 : ls.stop] = acc
+    deriv[0:3] = _to_earth(rot, nu[:3])
+    q0, q1, q2, q3 = q
+    deriv[3] = -0.5 * (q1 * p + q2 * qq + q3 * r)
+    deriv[4] = 0.5 * (q0 * p + q2 * r - q3 * qq)
+    deriv[5] = 0.5 * (q0 * qq + q3 * p - q1 * r)
+    deriv[6] = 0.5 * (q0 * r + q1 * qq - q2 * p)
+    deriv[7:13] = matvec_rows(c.mass_inverse, tau)
+    return Rates(deriv, tau, applied, saturated, loads, tension)
 
 
 def evaluate(
@@ -78,7 +237,7 @@ def evaluate(
     wind_rate: FloatArray | None = None,
     working: NDArray[np.bool_] | None = None,
 ) -> Evaluation:
-    """The state derivative of B vehicles.
+    """The state derivative of B vehicles, batch first (:func:`rates` transposed).
 
     Parameters
     ----------
@@ -95,92 +254,18 @@ def evaluate(
     Returns
     -------
     Evaluation
+        Batch-first arrays; ``rotors`` per-rotor ``(B, n)``, ``force``/``moment`` ``(B, 3)``.
     """
-    nb, n = x.shape[0], veh.n_rotors
-    q = x[:, 3:7]
-    nu = x[:, 7:13]
-    rot = rotation_matrix(q)
-    down = rot[:, 2, :]  # earth z (down) in body axes
-    omega = nu[:, 3:]
-    nu_r = nu
-    if wind is not None:
-        w_b = _to_body(rot, wind)
-        nu_r = nu.copy()
-        nu_r[:, :3] -= w_b
-    # ---- inputs
-    lo, hi = veh.input_lower, veh.input_upper
-    limited = np.clip(command, lo, hi)
-    saturated = (command < lo) | (command > hi)
-    deriv = np.empty_like(x)
-    if veh.actuator_time_constant is not None:
-        applied = x[:, veh.actuator_slice]
-        want = (limited - applied) / veh.actuator_time_constant
-        rate = veh.actuator_rate_limit
-        deriv[:, veh.actuator_slice] = np.clip(want, -rate, rate)
-        saturated = saturated | (np.abs(want) > rate)
-    else:
-        applied = limited
-    u3 = applied.reshape(nb, n, 3)
-    # ---- rotors
-    pos = veh.rotors.position
-    hub = nu_r[:, None, :3] + cross(omega[:, None, :], pos)
-    lagged = None
-    if veh.inflow_time_constant is not None:
-        lag = x[:, veh.inflow_slice].reshape(nb, n, 2)
-        lagged = (lag[..., 0], lag[..., 1])
-    loads = rotor_loads(
-        veh.rotors, veh.rho, u3[..., 0], u3[..., 1], u3[..., 2], hub, omega[:, 2],
-        working=working, lagged=lagged, limits=veh.thrust_limits,
-    )  # fmt: skip
-    if lagged is not None:
-        target = np.stack([loads.C_T, loads.C_Q], axis=-1)
-        lag_rate = (target - lag) / veh.inflow_time_constant[..., None]
-        deriv[:, veh.inflow_slice] = lag_rate.reshape(nb, 2 * n)
-    sat3 = saturated.reshape(nb, n, 3).copy()
-    sat3[..., 0] |= loads.thrust_limited
-    # ---- gravity, buoyancy, rotors
-    weight = veh.mass * veh.g
-    f_g = weight[:, None] * down
-    f_b = -veh.buoyancy[:, None] * down
-    force = f_g + f_b + loads.force
-    moment = cross(veh.cg, f_g) + cross(veh.cb, f_b) + loads.moment
-    tau = np.concatenate([force, moment], axis=-1)
-    tau += kirchhoff_forces(veh.rigid_mass, veh.added_mass, nu, nu_r, veh.mass_matrix)
-    if wind is not None:
-        w_b_rate = np.zeros_like(w_b) if wind_rate is None else _to_body(rot, wind_rate)
-        air = w_b_rate - cross(omega, w_b)
-        tau += np.einsum("bij,bj->bi", veh.added_mass[:, :, :3], air)
-        fk = (veh.buoyancy / veh.g)[:, None] * w_b_rate
-        tau[:, :3] += fk
-        tau[:, 3:] += cross(veh.cb, fk)
-    if veh.drag is not None:
-        tau += hull_drag(veh.drag, veh.rho, nu_r)
-    tension = np.zeros(nb)
-    if veh.slung is not None:
-        sl = veh.slung
-        ls = veh.load_slice
-        p_l, v_l = x[:, ls.start : ls.start + 3], x[:, ls.start + 3 : ls.stop]
-        hook_b_vel = nu[:, :3] + cross(omega, sl.hook)
-        hook_pos = x[:, :3] + np.einsum("bij,bj->bi", rot, sl.hook)
-        hook_vel = np.einsum("bij,bj->bi", rot, hook_b_vel)
-        tension, f_cable = cable_forces(sl, hook_pos, hook_vel, p_l, v_l)
-        f_cable_b = _to_body(rot, f_cable)
-        tau[:, :3] += f_cable_b
-        tau[:, 3:] += cross(sl.hook, f_cable_b)
-        acc = -f_cable / sl.mass[:, None]
-        acc[:, 2] += veh.g
-        if np.any(sl.drag_area > 0.0):
-            v_rel = v_l if wind is None else v_l - wind
-            speed = np.sqrt(np.sum(v_rel * v_rel, axis=-1))
-            acc -= (0.5 * veh.rho * sl.drag_area * speed / sl.mass)[:, None] * v_rel
-        deriv[:, ls.start : ls.start + 3] = v_l
-        deriv[:, ls.start + 3 : ls.stop] = acc
-    deriv[:, 0:3] = np.einsum("bij,bj->bi", rot, nu[:, :3])
-    deriv[:, 3:7] = quaternion_derivative(q, omega)
-    deriv[:, 7:13] = np.einsum("bij,bj->bi", veh.mass_inverse, tau)
+
+    def t(a):
+        return None if a is None else np.ascontiguousarray(np.asarray(a).T)
+
+    r = rates(veh, t(x), t(command), t(wind), t(wind_rate), t(working))
+    lo = r.rotors
+    loads = RotorLoads(**{f: getattr(lo, f).T for f in lo.__dataclass_fields__})
     return Evaluation(
-        derivative=deriv, force=tau, applied=applied, saturated=sat3.reshape(nb, 3 * n),
-        rotors=loads, tension=tension,
+        derivative=r.derivative.T, force=r.force.T, applied=r.applied.T,
+        saturated=r.saturated.T, rotors=loads, tension=r.tension,
     )  # fmt: skip
 
 

@@ -83,31 +83,41 @@ class HullDrag:
         return cls(x, centre[:, 2].copy(), area, np.asarray(axial_drag_area, float))
 
 
-def hull_drag(drag: HullDrag, rho: FloatArray, nu_r: FloatArray) -> FloatArray:
-    """Generalised drag force about the body origin, shape (B, 6) [N, N m].
+def hull_drag(
+    strip_x: FloatArray,
+    axis_z: FloatArray,
+    strip_area: FloatArray,
+    axial_drag_area: FloatArray,
+    rho: FloatArray,
+    nu_r: FloatArray,
+) -> FloatArray:
+    """Generalised drag force about the body origin, batch last: shape (6, B) [N, N m].
 
     Parameters
     ----------
-    drag : HullDrag
+    strip_x, strip_area : numpy.ndarray, shape (K, B)
+        :class:`HullDrag`'s strips, batch last [m], [m^2].
+    axis_z, axial_drag_area : numpy.ndarray, shape (B,)
+        [m], [m^2].
     rho : numpy.ndarray, shape (B,)
         [kg/m^3].
-    nu_r : numpy.ndarray, shape (B, 6)
+    nu_r : numpy.ndarray, shape (6, B)
         Velocity relative to the air ``[u, v, w, p, q, r]`` [m/s, rad/s].
     """
-    u, v, w, p, q, r = (nu_r[:, i : i + 1] for i in range(6))
-    x, z = drag.strip_x, drag.axis_z[:, None]
+    u, v, w, p, q, r = nu_r
+    x, z = strip_x, axis_z
     # strip velocity v + omega x (x, 0, z): its y and z components
     vy = v + r * x - p * z
     vz = w - q * x
-    k = -0.5 * rho[:, None] * drag.strip_area * np.sqrt(vy * vy + vz * vz)
+    k = (-0.5 * rho) * strip_area * np.sqrt(vy * vy + vz * vz)
     fy, fz = k * vy, k * vz
-    fx = -0.5 * rho * drag.axial_drag_area * np.abs(u[:, 0]) * u[:, 0]
-    out = np.empty((nu_r.shape[0], 6))
-    out[:, 0] = fx
-    out[:, 1] = fy.sum(axis=1)
-    out[:, 2] = fz.sum(axis=1)
+    fx = (-0.5 * rho) * axial_drag_area * np.abs(u) * u
+    out = np.empty((6,) + u.shape)
+    out[0] = fx
+    out[1] = fy.sum(axis=0)
+    out[2] = fz.sum(axis=0)
     # moments of (fx, fy, fz) at (x, 0, z): (-z fy, z fx - x fz, x fy)
-    out[:, 3] = -drag.axis_z * out[:, 1]
-    out[:, 4] = drag.axis_z * fx - (x * fz).sum(axis=1)
-    out[:, 5] = (x * fy).sum(axis=1)
+    out[3] = -z * out[1]
+    out[4] = z * fx - (x * fz).sum(axis=0)
+    out[5] = (x * fy).sum(axis=0)
     return out

@@ -16,8 +16,10 @@ equations give (``docs/nonlinear.md`` section 2)
                                 - [omega x p_A; v_r x p_A + omega x h_A],
 
 ``[p_RB; h_RB] = M_RB nu``, ``[p_A; h_A] = M_A nu_r``. The last bracket holds the
-Munk moment ``v_r x p_A`` of a hull moving through the air. All arrays have a
-leading batch dimension ``B``.
+Munk moment ``v_r x p_A`` of a hull moving through the air. The quaternion
+functions take the batch first (``(..., 4)``); :func:`kirchhoff_forces` and the
+``*_rows`` helpers take it last (components first, ``(6, B)``), the layout of the
+state derivative (:func:`hoverlta.core.nonlinear.equations.rates`).
 """
 
 from __future__ import annotations
@@ -27,6 +29,8 @@ from numpy.typing import NDArray
 
 __all__ = [
     "cross",
+    "cross_rows",
+    "matvec_rows",
     "euler_from_quaternion",
     "kirchhoff_forces",
     "kinetic_energy",
@@ -146,51 +150,61 @@ def cross(a: FloatArray, b: FloatArray) -> FloatArray:
     return out
 
 
+def cross_rows(a, b) -> FloatArray:
+    """``a x b`` with the components first: ``a``, ``b`` shape (3, ...) -> (3, ...)."""
+    return np.stack([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])  # fmt: skip
+
+
+def matvec_rows(m: FloatArray, v: FloatArray) -> FloatArray:
+    """``m v`` with the batch last: ``m`` (i, j, B), ``v`` (j, B) -> (i, B)."""
+    return np.einsum("ijb,jb->ib", m, v)
+
+
 def _matvec(m: FloatArray, v: FloatArray) -> FloatArray:
     return np.einsum("...ij,...j->...i", m, v)
 
 
 def kirchhoff_forces(
-    rigid_mass: FloatArray,
+    mass_matrix: FloatArray,
     added_mass: FloatArray,
     nu: FloatArray,
-    nu_r: FloatArray,
-    total_mass: FloatArray | None = None,
+    wind_body: FloatArray | None = None,
 ) -> FloatArray:
     """The velocity-dependent terms of Kirchhoff's equations, on the right-hand side.
 
+    Batch last. With the total momentum ``P = M nu - M_A [w_b; 0]`` (``= M_RB nu +
+    M_A nu_r``) and ``v x p_RB + v_r x p_A = v x P_lin - w_b x p_A``:
+
+        -[omega x p_RB; v x p_RB + omega x h_RB] - [omega x p_A; v_r x p_A + omega x h_A]
+
     Parameters
     ----------
-    rigid_mass, added_mass : numpy.ndarray, shape (B, 6, 6)
-        ``M_RB`` and ``M_A`` about the body origin [kg, kg m, kg m^2].
-    nu, nu_r : numpy.ndarray, shape (B, 6)
-        Velocity and velocity relative to the air ``[u, v, w, p, q, r]`` [m/s, rad/s]
-        (``nu_r is nu`` in calm air).
-    total_mass : numpy.ndarray, shape (B, 6, 6), optional
-        ``M_RB + M_A``, if at hand.
+    mass_matrix, added_mass : numpy.ndarray, shape (6, 6, B)
+        ``M = M_RB + M_A`` and ``M_A`` about the body origin [kg, kg m, kg m^2].
+    nu : numpy.ndarray, shape (6, B)
+        Velocity ``[u, v, w, p, q, r]`` [m/s, rad/s].
+    wind_body : numpy.ndarray, shape (3, B), optional
+        Wind in body axes ``w_b`` [m/s] (None: calm, ``nu_r = nu``).
 
     Returns
     -------
-    numpy.ndarray, shape (B, 6)
-        ``-[omega x p_RB; v x p_RB + omega x h_RB] - [omega x p_A; v_r x p_A + omega x h_A]``
-        [N, N m]: centripetal and Coriolis forces, and the Munk moment. Computed as
-        ``P = M nu - M_A [w_b; 0]`` (the total momentum, ``w_b = v - v_r``) and
-        ``v x p_RB + v_r x p_A = v x P_lin - w_b x p_A``.
+    numpy.ndarray, shape (6, B)
+        [N, N m]: centripetal and Coriolis forces, and the Munk moment ``v_r x p_A``.
     """
-    m = rigid_mass + added_mass if total_mass is None else total_mass
-    big = _matvec(m, nu)
-    v, w = nu[..., :3], nu[..., 3:]
-    calm = nu_r is nu
-    if not calm:
-        w_b = v - nu_r[..., :3]
-        big = big - _matvec(added_mass[..., :, :3], w_b)
-    p, h = big[..., :3], big[..., 3:]
+    big = matvec_rows(mass_matrix, nu)
+    v, w = nu[:3], nu[3:]
+    if wind_body is not None:
+        big -= matvec_rows(added_mass[:, :3], wind_body)
+    p, h = big[:3], big[3:]
     out = np.empty(big.shape)
-    out[..., :3] = -cross(w, p)
-    moment = cross(v, p) + cross(w, h)
-    if not calm:
-        moment -= cross(w_b, _matvec(added_mass[..., :3, :], nu_r))
-    out[..., 3:] = -moment
+    out[:3] = -cross_rows(w, p)
+    moment = cross_rows(v, p) + cross_rows(w, h)
+    if wind_body is not None:
+        nu_r = nu.copy()
+        nu_r[:3] -= wind_body
+        moment -= cross_rows(wind_body, matvec_rows(added_mass[:3], nu_r))
+    out[3:] = -moment
     return out
 
 

@@ -33,7 +33,6 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.core.nonlinear.rigid_body import cross
 from hoverlta.core.nonlinear.rotor_table import RotorTable
 from hoverlta.core.rotor.models import rotor_coefficients
 
@@ -51,6 +50,10 @@ FloatArray = NDArray[np.float64]
 @dataclass(frozen=True)
 class Rotors:
     """The rotors of a batch of vehicles, arrays ``(B, n)`` unless noted (SI, radians).
+
+    The same fields rotor-major (``(n, B)``, ``position`` ``(3, n, B)``, the table's
+    blades in that order) are what :func:`rotor_loads` reads
+    (:attr:`hoverlta.core.nonlinear.vehicle.NonlinearVehicle.rotor_major`).
 
     Attributes
     ----------
@@ -113,7 +116,7 @@ class Rotors:
 
     def coefficients(self, theta0: FloatArray, wbar: FloatArray):
         """:class:`~hoverlta.core.rotor.inflow.RotorCoefficients` at ``theta0``, ``wbar``
-        (both ``(B, n)``) [rad], [-], flattened to ``(B n,)``."""
+        [rad], [-] (the shape of the per-rotor fields), flattened."""
         blade = dict(
             solidity=self.solidity.ravel(), lift_slope=self.lift_slope.ravel(),
             twist_law=self.twist_law,
@@ -130,18 +133,18 @@ class Rotors:
 
 @dataclass(frozen=True)
 class RotorLoads:
-    """Rotor loads of a batch at one instant.
+    """Rotor loads of a batch at one instant; per-rotor arrays rotor-major ``(n, B)``.
 
     Attributes
     ----------
-    thrust, torque, power : numpy.ndarray, shape (B, n)
+    thrust, torque, power : numpy.ndarray, shape (n, B)
         ``T`` [N] (up along the shaft), aerodynamic torque ``Q`` [N m], shaft power
         ``Q Omega_r / eta`` [W].
-    force, moment : numpy.ndarray, shape (B, 3)
+    force, moment : numpy.ndarray, shape (3, B)
         Their resultant in body axes [N] and moment about the body origin [N m].
-    C_T, C_Q : numpy.ndarray, shape (B, n)
+    C_T, C_Q : numpy.ndarray, shape (n, B)
         Quasi-steady coefficients (the targets of the inflow lag) [-].
-    thrust_limited, inflow_clipped : numpy.ndarray of bool, shape (B, n)
+    thrust_limited, inflow_clipped : numpy.ndarray of bool, shape (n, B)
         Where the thrust limit or the inflow-ratio margin acted.
     """
 
@@ -162,7 +165,7 @@ def rotor_loads(
     theta0: FloatArray,
     b1: FloatArray,
     a1: FloatArray,
-    hub_velocity: FloatArray,
+    shaft_velocity: FloatArray,
     yaw_rate: FloatArray,
     working: NDArray[np.bool_] | None = None,
     lagged: tuple[FloatArray, FloatArray] | None = None,
@@ -173,15 +176,17 @@ def rotor_loads(
     Parameters
     ----------
     rotors : Rotors
+        Rotor-major: per-rotor arrays ``(n, B)``, ``position`` ``(3, n, B)``
+        (:attr:`hoverlta.core.nonlinear.vehicle.NonlinearVehicle.rotor_major`).
     rho : numpy.ndarray, shape (B,)
         Air density [kg/m^3].
-    theta0, b1, a1 : numpy.ndarray, shape (B, n)
+    theta0, b1, a1 : numpy.ndarray, shape (n, B)
         Collective, longitudinal and lateral cyclic as applied [rad].
-    hub_velocity : numpy.ndarray, shape (B, n, 3)
-        Hub velocities relative to the air, body axes [m/s].
+    shaft_velocity : numpy.ndarray, shape (n, B)
+        Hub velocity relative to the air along the shaft (body z, down) [m/s].
     yaw_rate : numpy.ndarray, shape (B,)
         Body rate ``r`` [rad/s].
-    working : numpy.ndarray of bool, shape (B, n), optional
+    working : numpy.ndarray of bool, shape (n, B), optional
         False for failed rotors (default: all work).
     lagged : tuple of numpy.ndarray, optional
         Lagged ``(C_T, C_Q)`` (the inflow-dynamics states) used instead of the
@@ -195,11 +200,11 @@ def rotor_loads(
     """
     r = rotors
     shape = theta0.shape
-    omega_r = np.maximum(r.rotor_speed - r.spin * yaw_rate[:, None], 1e-3 * r.rotor_speed)
+    omega_r = np.maximum(r.rotor_speed - r.spin * yaw_rate, 1e-3 * r.rotor_speed)
     tip = omega_r * r.radius
     k = r.solidity * r.lift_slope / 8.0
-    wbar = hub_velocity[..., 2] / tip
     bound = INFLOW_MARGIN * k
+    wbar = shaft_velocity / tip
     clipped = np.abs(wbar) > bound
     wbar = np.clip(wbar, -bound, bound)
     if r.table is not None:
@@ -209,7 +214,7 @@ def rotor_loads(
         C_T, C_Q = c.C_T, c.C_Q
     C_T, C_Q = C_T.reshape(shape), C_Q.reshape(shape)
     ct, cq = (C_T, C_Q) if lagged is None else lagged
-    scale = rho[:, None] * r.area * tip * tip
+    scale = rho * r.area * tip * tip
     on = r.active if working is None else (r.active & working)
     thrust = scale * ct
     torque = scale * r.radius * cq
@@ -226,15 +231,19 @@ def rotor_loads(
             torque = torque * f * np.sqrt(f)
     if r.cyclic_force == "tilt":
         cb = np.cos(b1)
-        d = np.stack([np.sin(b1), cb * np.sin(a1), -cb * np.cos(a1)], axis=-1)
-        f_hub = thrust[..., None] * d
+        fx, fy, fz = thrust * np.sin(b1), thrust * (cb * np.sin(a1)), -thrust * (cb * np.cos(a1))
     else:
         t_in = np.where(on, r.trim_thrust, 0.0)
-        f_hub = np.stack([t_in * b1, t_in * a1, -thrust], axis=-1)
-    moment = np.sum(cross(r.position, f_hub), axis=1)
-    moment[:, 2] += np.sum(r.spin * torque, axis=1)
+        fx, fy, fz = t_in * b1, t_in * a1, -thrust
+    x, y, z = r.position
+    force = np.stack([fx.sum(axis=0), fy.sum(axis=0), fz.sum(axis=0)])
+    moment = np.stack([
+        (y * fz - z * fy).sum(axis=0),
+        (z * fx - x * fz).sum(axis=0),
+        (x * fy - y * fx + r.spin * torque).sum(axis=0),
+    ])  # fmt: skip
     return RotorLoads(
         thrust=thrust, torque=torque, power=torque * omega_r / r.transmission_efficiency,
-        force=np.sum(f_hub, axis=1), moment=moment, C_T=C_T, C_Q=C_Q,
-        thrust_limited=limited, inflow_clipped=clipped & on,
+        force=force, moment=moment, C_T=C_T, C_Q=C_Q, thrust_limited=limited,
+        inflow_clipped=clipped & on,
     )  # fmt: skip

@@ -5,7 +5,8 @@ them); the wind is linear between its samples, so its rate over a step is
 ``(W_{k+1} - W_k) / dt``. After each step the attitude quaternion is normalised
 (the projection keeps ``|q| = 1`` to rounding). A rotor fails at the first stage
 time at or after its failure time. One Python iteration per time step, none per
-vehicle.
+vehicle; inside, the states are held with the batch last (``(n_x, B)``), so that each
+operation of :func:`hoverlta.core.nonlinear.equations.rates` runs over the batch.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.core.nonlinear.equations import evaluate
+from hoverlta.core.nonlinear.equations import rates
 from hoverlta.core.nonlinear.vehicle import NonlinearVehicle
 
 __all__ = ["SimulationHistory", "simulate"]
@@ -135,38 +136,43 @@ def simulate(
     clipped = np.empty((nb, nt, n), dtype=bool)
     tension = np.empty((nb, nt))
     time = np.arange(nt) * dt
-    x = x0.copy()
+    x = np.ascontiguousarray(x0.T)  # batch last: every operation runs over the batch
+    fail = None if failure is None else np.ascontiguousarray(failure.T)
 
     def working(t):
-        return None if failure is None else failure > t
+        return None if fail is None else fail > t
+
+    def rows(a):
+        return np.ascontiguousarray(a.T)
 
     def record(k, ev):
-        applied[:, k], saturated[:, k] = ev.applied, ev.saturated
-        r = ev.rotors
-        thrust[:, k], torque[:, k], power[:, k] = r.thrust, r.torque, r.power
-        clipped[:, k], tension[:, k] = ev.rotors.inflow_clipped, ev.tension
+        lo = ev.rotors
+        applied[:, k], saturated[:, k] = ev.applied.T, ev.saturated.T
+        thrust[:, k], torque[:, k], power[:, k] = lo.thrust.T, lo.torque.T, lo.power.T
+        clipped[:, k], tension[:, k] = lo.inflow_clipped.T, ev.tension
 
+    w1 = None if wind is None else rows(wind[:, 0])
     for k in range(nt):
         t = time[k]
-        u = controls[:, k]
+        u = rows(controls[:, k])
         if wind is None:
-            w0 = wm = w1 = rate = None
+            w0 = wm = rate = None
         else:
-            w0 = wind[:, k]
-            w1 = wind[:, k + 1] if k + 1 < nt else w0
+            w0 = w1
+            w1 = rows(wind[:, k + 1]) if k + 1 < nt else w0
             wm, rate = 0.5 * (w0 + w1), (w1 - w0) / dt
-        e1 = evaluate(veh, x, u, w0, rate, working(t))
-        state[:, k] = x
+        e1 = rates(veh, x, u, w0, rate, working(t))
+        state[:, k] = x.T
         record(k, e1)
         if k + 1 == nt:
             break
         k1 = e1.derivative
-        k2 = evaluate(veh, x + 0.5 * dt * k1, u, wm, rate, working(t + 0.5 * dt)).derivative
-        k3 = evaluate(veh, x + 0.5 * dt * k2, u, wm, rate, working(t + 0.5 * dt)).derivative
-        k4 = evaluate(veh, x + dt * k3, u, w1, rate, working(t + dt)).derivative
+        k2 = rates(veh, x + (0.5 * dt) * k1, u, wm, rate, working(t + 0.5 * dt)).derivative
+        k3 = rates(veh, x + (0.5 * dt) * k2, u, wm, rate, working(t + 0.5 * dt)).derivative
+        k4 = rates(veh, x + dt * k3, u, w1, rate, working(t + dt)).derivative
         x = x + (dt / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
-        q = x[:, 3:7]
-        x[:, 3:7] = q / np.sqrt(np.sum(q * q, axis=1, keepdims=True))
+        q = x[3:7]
+        x[3:7] = q / np.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
     return SimulationHistory(
         time=time, state=state, controls=applied, thrust=thrust, torque=torque, power=power,
         saturated=saturated, inflow_clipped=clipped, tension=tension,

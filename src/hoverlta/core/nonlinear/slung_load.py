@@ -65,28 +65,29 @@ def cable_forces(
     load_position: FloatArray,
     load_velocity: FloatArray,
 ) -> tuple[FloatArray, FloatArray]:
-    """Cable tension and the force of the cable on the vehicle (earth axes).
+    """Cable tension and the force of the cable on the vehicle (earth axes), batch last.
 
     Parameters
     ----------
     load : SlungLoad
-    hook_position, hook_velocity : numpy.ndarray, shape (B, 3)
+    hook_position, hook_velocity : numpy.ndarray, shape (3, B)
         Hook position [m] and velocity [m/s], earth axes.
-    load_position, load_velocity : numpy.ndarray, shape (B, 3)
+    load_position, load_velocity : numpy.ndarray, shape (3, B)
         Load position [m] and velocity [m/s], earth axes.
 
     Returns
     -------
     tension : numpy.ndarray, shape (B,)
         [N], >= 0.
-    force_on_vehicle : numpy.ndarray, shape (B, 3)
+    force_on_vehicle : numpy.ndarray, shape (3, B)
         ``tension e`` at the hook [N] (the load feels its negative).
     """
     d = load_position - hook_position
-    length = np.sqrt(np.sum(d * d, axis=-1))
-    e = d / np.maximum(length, 1e-9)[:, None]
-    rate = np.sum(e * (load_velocity - hook_velocity), axis=-1)
+    length = np.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+    e = d / np.maximum(length, 1e-9)
+    dv = load_velocity - hook_velocity
+    rate = e[0] * dv[0] + e[1] * dv[1] + e[2] * dv[2]
     stretch = length - load.length
     tension = np.where(stretch > 0.0, load.stiffness * stretch + load.damping * rate, 0.0)
     tension = np.maximum(tension, 0.0)
-    return tension, tension[:, None] * e
+    return tension, tension * e
