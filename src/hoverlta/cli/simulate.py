@@ -171,7 +171,7 @@ def simulate_cmd(
     seeds: Annotated[
         int | None,
         typer.Option("--seeds", help="Monte Carlo runs: turbulence seeds seed, seed+1, ... "
-                     "(overrides [turbulence] runs)."),
+                     "(overrides the turbulence table's runs)."),
     ] = None,
     payload: PayloadOpt = None,
     output: FormatOpt = OutputFormat.table,
