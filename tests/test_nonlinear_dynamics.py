@@ -200,3 +200,21 @@ def test_slung_load_hangs_at_the_weight_and_swings_as_a_pendulum():
 def test_rest_state_is_the_trim(neutral):
     x = rest_state(neutral.vehicle, neutral.trim.attitude, neutral.u0)
     np.testing.assert_array_equal(x, neutral.x0)
+
+
+@pytest.mark.parametrize(
+    ("options", "field"),
+    [
+        (dict(payload_offset=(1.0, 2.0)), "payload_offset"),
+        (dict(payload_offset=(np.nan, 0.0, 0.0)), "payload_offset"),
+        (dict(slung_load=dict(length=-1.0)), "slung_load.length"),
+        (dict(slung_load=dict(lenght=3.0)), "slung_load.lenght"),
+        (dict(slung_load=dict(length=10.0, damping_ratio=-1.0)), "slung_load.damping_ratio"),
+        (dict(slung_load=dict(length=10.0, mass=1e9)), "slung_load.mass"),
+        (dict(cyclic_limit=0.0), "cyclic_limit"),
+        (dict(actuator_time_constant=-1.0), "actuator_time_constant"),
+    ],
+)
+def test_unphysical_options_are_refused_by_name(options, field):
+    with pytest.raises(ValueError, match=field.replace(".", r"\.")):
+        build_nonlinear(load_vehicle("birotor"), drag=False, tabulate_rotors=False, **options)

@@ -41,6 +41,7 @@ from hoverlta.core.trim import torque_trim_cyclic
 
 __all__ = [
     "BODY_STATES",
+    "SLUNG_LOAD_KEYS",
     "ComponentMajor",
     "CYCLIC_LIMIT",
     "PITT_PETERS_MASS",
@@ -282,6 +283,58 @@ class NonlinearVehicle:
         return replace(self, **changes)
 
 
+SLUNG_LOAD_KEYS = ("length", "mass", "hook", "stretch", "damping_ratio", "drag_area")
+"""The fields of the ``slung_load`` option of :func:`nonlinear_vehicles`."""
+
+
+def _check_options(cyclic_force, payload_offset, slung_load, collective_limits, cyclic_limit,
+                   rotor_nodes, drag_strips) -> None:  # fmt: skip
+    """Refuse options that are not physical, naming the option (ValueError)."""
+
+    def finite(name, v, positive=False, non_negative=False):
+        a = np.asarray(v, dtype=float)
+        bad = (
+            ~np.isfinite(a)
+            | ((a <= 0.0) if positive else False)
+            | ((a < 0.0) if non_negative else False)
+        )
+        if np.any(bad):
+            what = "positive" if positive else "non-negative" if non_negative else "finite"
+            raise ValueError(f"{name}: must be {what}, got {v!r}")
+
+    if cyclic_force not in CYCLIC_FORCES:
+        raise ValueError(f"cyclic_force: must be one of {CYCLIC_FORCES}, got {cyclic_force!r}")
+    off = np.asarray(payload_offset, dtype=float)
+    if off.shape[-1:] != (3,):
+        raise ValueError(f"payload_offset: must be three coordinates, got {payload_offset!r}")
+    finite("payload_offset", payload_offset)
+    lo, hi = collective_limits
+    if not (lo < hi) or np.isnan(lo) or np.isnan(hi):
+        raise ValueError(f"collective_limits: need lower < upper, got {collective_limits!r}")
+    if not cyclic_limit > 0.0:
+        raise ValueError(f"cyclic_limit: must be positive, got {cyclic_limit!r}")
+    if int(rotor_nodes) < 2 or int(drag_strips) < 1:
+        raise ValueError("rotor_nodes must be at least 2 and drag_strips at least 1")
+    if slung_load is None:
+        return
+    unknown = sorted(set(slung_load) - set(SLUNG_LOAD_KEYS))
+    if unknown:
+        raise ValueError(f"slung_load.{unknown[0]}: unknown field (known: "
+                         f"{', '.join(SLUNG_LOAD_KEYS)})")  # fmt: skip
+    if "length" not in slung_load:
+        raise ValueError("slung_load.length: required")
+    finite("slung_load.length", slung_load["length"], positive=True)
+    if "stretch" in slung_load:
+        finite("slung_load.stretch", slung_load["stretch"], positive=True)
+    for key in ("damping_ratio", "drag_area"):
+        if key in slung_load:
+            finite(f"slung_load.{key}", slung_load[key], non_negative=True)
+    if "hook" in slung_load:
+        finite("slung_load.hook", slung_load["hook"])
+    if "mass" in slung_load:
+        finite("slung_load.mass", slung_load["mass"], positive=True)
+
+
 def _per_vehicle(v: ArrayLike, nb: int) -> FloatArray:
     return np.broadcast_to(np.asarray(v, dtype=float), (nb,)).copy()
 
@@ -366,8 +419,8 @@ def nonlinear_vehicles(
         The linear model's trim inputs: each rotor's collective at its trim thrust and
         the torque-trim longitudinal cyclic [rad] (the start of the nonlinear trim).
     """
-    if cyclic_force not in CYCLIC_FORCES:
-        raise ValueError(f"cyclic_force must be one of {CYCLIC_FORCES}, got {cyclic_force!r}")
+    _check_options(cyclic_force, payload_offset, slung_load, collective_limits, cyclic_limit,
+                   rotor_nodes, drag_strips)  # fmt: skip
     f, h = batch.block, batch
     nb, n = h.size, f.n
     a = f.a
@@ -402,11 +455,12 @@ def nonlinear_vehicles(
     if slung_load is not None:
         sl = dict(slung_load)
         m_load = _per_vehicle(sl.get("mass", payload), nb)
-        if np.any(m_load <= 0.0) or np.any(m_load >= mass):
-            raise ValueError("slung_load.mass must be positive and below the vehicle's mass")
+        if not np.all((m_load > 0.0) & (m_load < mass)):
+            raise ValueError(
+                "slung_load.mass: must be positive and below the vehicle's mass (by default "
+                "the payload hangs on the cable: a vehicle without payload needs a mass)"
+            )
         length = _per_vehicle(sl["length"], nb)
-        if np.any(length <= 0.0):
-            raise ValueError("slung_load.length must be positive")
         hook = _vectors(sl.get("hook", (0.0, 0.0, 0.0)), nb)
         stretch = _per_vehicle(sl.get("stretch", 0.01 * length), nb)
         k = m_load * a.g / stretch
@@ -472,8 +526,11 @@ def nonlinear_vehicles(
     if actuator_time_constant is not None:
         tau_a = np.broadcast_to(np.asarray(actuator_time_constant, float), (nb, m)).copy()
         rate = np.broadcast_to(np.asarray(actuator_rate_limit, float), (nb, m)).copy()
-        if np.any(tau_a <= 0.0) or np.any(rate <= 0.0):
-            raise ValueError("actuator time constants and rate limits must be positive")
+        if not np.all(tau_a > 0.0) or not np.all(rate > 0.0):
+            raise ValueError(
+                "actuator_time_constant, actuator_rate_limit: must be positive, got "
+                f"{actuator_time_constant!r}, {actuator_rate_limit!r}"
+            )
     tau_i = None
     if inflow_dynamics:
         lam0 = np.sqrt(0.5 * np.abs(rot(r.C_T)))
