@@ -224,13 +224,13 @@ def _control(vehicle, payload, spec_path, inputs, model, turbulence, output, uni
         out.print("turbulence: not run (--turbulence flies the design on the nonlinear model)")
     else:
         c = turb["case"]
-        t = _table(
-            f"Dryden turbulence (W20 {speed(c['wind_speed_20ft'])} {su}, {c['seeds']} seeds x "
-            f"{fmt(c['duration'], 4)} s, step {fmt(c['step'], 3)} s), nonlinear model",
-            "state",
-            "rms",
-            "peak",
+        out.print(
+            f"Dryden turbulence on the nonlinear model: W20 {speed(c['wind_speed_20ft'])} {su} "
+            f"at {fmt(length(c['altitude'])[0], 4)} {lu}, mean wind "
+            f"{speed(c['mean_wind'])} {su}, {c['seeds']} seeds x {fmt(c['duration'], 4)} s, "
+            f"step {fmt(c['step'], 3)} s"
         )
+        t = _table("Errors in turbulence", "state", "rms", "peak")
         for s_name, label in (("x", f"x [{lu}]"), ("y", f"y [{lu}]"), ("h", f"h [{lu}]")):
             e = turb["states"][s_name]
             t.add_row(label, fmt(length(e["rms"])[0], 3), fmt(length(e["peak"])[0], 3))
