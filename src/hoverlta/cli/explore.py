@@ -67,7 +67,16 @@ def _explore(vehicle: str | None, port: int, host: str, no_browser: bool) -> Non
         import threading
         import webbrowser
 
-        threading.Timer(0.3, webbrowser.open, [url]).start()
+        def open_page() -> None:
+            try:
+                opened = webbrowser.open(url)
+            except webbrowser.Error:
+                opened = False
+            if not opened:
+                err.print("note: no web browser found here; open the address above in one",
+                          soft_wrap=True)  # fmt: skip
+
+        threading.Timer(0.3, open_page).start()
     try:
         server.run(sockets=[sock])
     finally:
