@@ -218,3 +218,30 @@ def test_rest_state_is_the_trim(neutral):
 def test_unphysical_options_are_refused_by_name(options, field):
     with pytest.raises(ValueError, match=field.replace(".", r"\.")):
         build_nonlinear(load_vehicle("birotor"), drag=False, tabulate_rotors=False, **options)
+
+
+def test_energy_rate_is_the_power_of_rotors_and_drag():
+    # at any state in calm air: dE/dt (differencing the energy along the state
+    # derivative) equals the power of the non-conservative forces; Kirchhoff's terms
+    # do no work, gravity and buoyancy are the potential
+    from hoverlta.core.nonlinear.hull_drag import hull_drag
+
+    s = build_nonlinear(load_vehicle("trirotor"), drag_coefficient=0.3)
+    rng = np.random.default_rng(7)
+    nb = 6
+    veh = s.vehicle.take(np.zeros(nb, int))
+    x = np.repeat(s.x0, nb, axis=0)
+    x[:, 3:7] = quaternion_from_euler(*rng.uniform(-0.4, 0.4, (3, nb)))
+    x[:, 7:13] = rng.normal(0.0, [2.0, 2.0, 1.0, 0.05, 0.05, 0.05], (nb, 6))
+    u = np.repeat(s.u0, nb, axis=0) + rng.normal(0.0, 0.05, (nb, veh.n_inputs))
+    ev = evaluate(veh, x, u)
+    h = 1e-4
+    rate = (mechanical_energy(veh, x + h * ev.derivative)
+            - mechanical_energy(veh, x - h * ev.derivative)) / (2 * h)  # fmt: skip
+    c = veh.component_major
+    drag = hull_drag(c.drag_x, c.drag_z, c.drag_area, c.axial_drag_area, c.rho, x[:, 7:13].T).T
+    rotor = np.concatenate([ev.rotors.force, ev.rotors.moment], axis=1)
+    power = np.sum(x[:, 7:13] * (rotor + drag), axis=1)
+    scale = np.abs(power).max()
+    np.testing.assert_allclose(rate, power, rtol=1e-6, atol=1e-8 * scale)
+    assert np.all(np.sum(x[:, 7:13] * drag, axis=1) < 0.0)  # drag takes energy out
