@@ -60,9 +60,12 @@ def make_server(store: VehicleStore, default_vehicle: str, host: str) -> uvicorn
     default_vehicle : str
         The page's vehicle when its URL names none.
     host : str
-        The bound address: requests must name it (or localhost) in their Host header.
+        The bound address. On a loopback address requests must name it (or
+        localhost) in their Host header (no DNS rebinding); on another address,
+        which the user chose to open to others, any Host is served.
     """
-    hosts = tuple({"127.0.0.1", "localhost", "[::1]", host, f"[{host}]"})
+    loopback = host in ("127.0.0.1", "localhost", "::1") or host.startswith("127.")
+    hosts = tuple({"127.0.0.1", "localhost", "[::1]", host}) if loopback else ("*",)
     app = create_app(store, default_vehicle, allowed_hosts=hosts)
     config = uvicorn.Config(app, log_level="warning", access_log=False, lifespan="off")
     return uvicorn.Server(config)
