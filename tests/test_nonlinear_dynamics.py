@@ -245,3 +245,21 @@ def test_energy_rate_is_the_power_of_rotors_and_drag():
     scale = np.abs(power).max()
     np.testing.assert_allclose(rate, power, rtol=1e-6, atol=1e-8 * scale)
     assert np.all(np.sum(x[:, 7:13] * drag, axis=1) < 0.0)  # drag takes energy out
+
+
+def test_a_neutral_body_moves_with_accelerating_air(neutral):
+    # buoyancy = weight and the CB at the CG: the pressure gradient that accelerates the
+    # air (Froude-Krylov on rho V = m) and the added mass of the air moving with it carry
+    # the body along, whatever its added mass; without those terms it would lag
+    veh = neutral.vehicle.with_options(cb=np.zeros((1, 3)))
+    assert veh.buoyancy[0] == pytest.approx(veh.mass[0] * veh.g, rel=1e-12)
+    dt, nt = 0.1, 101
+    t = np.arange(nt) * dt
+    wind = np.zeros((1, nt, 3))
+    wind[0, :, 0] = 0.05 * t  # 0.05 m/s^2 northward, then east
+    wind[0, :, 1] = 0.02 * t**2
+    h = simulate(veh, neutral.x0, _hold(neutral.u0, nt), wind, dt,
+                 rotor_failure_time=_rotors_off(veh))  # fmt: skip
+    np.testing.assert_allclose(h.state[0, :, 7], wind[0, :, 0], atol=1e-9)
+    np.testing.assert_allclose(h.state[0, :, 8], wind[0, :, 1], atol=1e-9)
+    np.testing.assert_allclose(h.state[0, :, 10:13], 0.0, atol=1e-9)
