@@ -13,8 +13,8 @@ from hoverlta.sweeps.columns import user_mixing_column
 from hoverlta.sweeps.engine import evaluate_sweep
 from hoverlta.sweeps.parse import read_sweep_text
 from hoverlta.sweeps.variants import chunk_table, columns, variant_vehicle
+from test_sweep_engine import RTOL  # the sweep-equals-analyze criterion, defined once
 
-RTOL = 1e-9
 MIXINGS = """
 
 [[mixings]]

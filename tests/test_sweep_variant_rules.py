@@ -40,8 +40,8 @@ from hoverlta.model.writer import vehicle_to_toml
 from hoverlta.sweeps.columns import SENSITIVITY_RESPONSES
 from hoverlta.sweeps.parse import load_sweep
 from hoverlta.sweeps.variants import chunk_table, variant_vehicle
+from test_sweep_engine import RTOL  # the sweep-equals-analyze criterion, defined once
 
-RTOL = 1e-9
 ROOT = Path(__file__).resolve().parents[1]
 METRIC = ROOT / "examples" / "metric-quadrotor.toml"
 

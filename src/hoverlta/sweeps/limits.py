@@ -24,7 +24,13 @@ from hoverlta.sweeps.display_units import display_unit_of, format_value, valid_k
 if TYPE_CHECKING:
     from hoverlta.sweeps.results import SweepResults
 
-__all__ = ["Limit", "limit_status", "no_column_error", "parse_limit"]
+__all__ = ["EQUAL_ATOL", "EQUAL_RTOL", "Limit", "limit_status", "no_column_error", "parse_limit"]
+
+EQUAL_RTOL = 1e-9
+"""Relative difference [-] within which a number column equals the value of an ``==`` or
+``!=`` limit or of a ``--where`` selection (equal to rounding)."""
+EQUAL_ATOL = 1e-12
+"""Absolute difference [SI unit of the column] added to the :data:`EQUAL_RTOL` one."""
 
 _OPS = {
     ">=": np.greater_equal,
@@ -143,9 +149,9 @@ class Limit:
             return eq if self.op == "==" else ~eq & np.array([x is not None for x in v])
         with np.errstate(invalid="ignore"):
             if self.op == "==":
-                ok = np.isclose(v, self.value, rtol=1e-9, atol=1e-12)
+                ok = np.isclose(v, self.value, rtol=EQUAL_RTOL, atol=EQUAL_ATOL)
             elif self.op == "!=":
-                ok = ~np.isclose(v, self.value, rtol=1e-9, atol=1e-12)
+                ok = ~np.isclose(v, self.value, rtol=EQUAL_RTOL, atol=EQUAL_ATOL)
             else:
                 ok = _OPS[self.op](v, self.value)
         return ok & np.isfinite(v)

@@ -26,7 +26,7 @@ from hoverlta.sweeps.display_units import (
     pretty_unit,
     valid_kind,
 )
-from hoverlta.sweeps.limits import Limit, no_column_error, parse_limit
+from hoverlta.sweeps.limits import EQUAL_ATOL, EQUAL_RTOL, Limit, no_column_error, parse_limit
 from hoverlta.sweeps.store import read_units_sidecar
 
 __all__ = ["SweepResults", "numeric_column"]
@@ -192,10 +192,11 @@ class SweepResults:
         """Keep the variants meeting every selection; ``==`` on a number takes a value present.
 
         ``COLUMN==VALUE`` on a numeric column matches the value present that equals
-        ``VALUE`` to rounding (1e-9), or the nearest value present if it is within a
-        tenth of the spacing of the values around it (then :attr:`notes` says which
-        value was used, and so does the title); a value farther from every value
-        present is refused, naming the nearest values.
+        ``VALUE`` to rounding (:data:`~hoverlta.sweeps.limits.EQUAL_RTOL`), or the
+        nearest value present if it is within a tenth of the spacing of the values
+        around it (then :attr:`notes` says which value was used, and so does the
+        title); a value farther from every value present is refused, naming the
+        nearest values.
 
         Parameters
         ----------
@@ -259,7 +260,7 @@ class SweepResults:
         nearest = min((c for c in (below, above) if c is not None), key=lambda c: abs(c - x))
         off = abs(nearest - x)
         moved = Limit(lim.column, "==", nearest, lim.text, lim.kind)
-        if off <= 1e-9 * max(abs(nearest), abs(x)) + 1e-12:
+        if off <= EQUAL_RTOL * max(abs(nearest), abs(x)) + EQUAL_ATOL:
             return moved
         if values.size > 1:  # the spacing around x (beyond the ends: the end's spacing)
             if below is not None and above is not None:

@@ -26,6 +26,7 @@ __all__ = [
     "dims_top",
     "fmt_length",
     "lateral_spacings",
+    "station_tolerance",
     "stations",
 ]
 
@@ -51,6 +52,27 @@ def fmt_length(value: float, unit: str) -> str:
     """
     value = 0.0 if abs(value) < 0.05 else value
     return f"{value:.1f} {unit}".strip()
+
+
+STATION_FRACTION = 0.02
+"""Rotor hubs within this fraction of the largest rotor radius share one dimensioned
+station (x, or hub height z) [-]."""
+
+
+def station_tolerance(rotors: Sequence) -> float:
+    """How close two hub coordinates are to share one dimensioned station [m].
+
+    Parameters
+    ----------
+    rotors : sequence of RotorDisk
+        The layout's rotors (not empty).
+
+    Returns
+    -------
+    float
+        :data:`STATION_FRACTION` times the largest rotor radius [m].
+    """
+    return STATION_FRACTION * max(r.radius for r in rotors)
 
 
 def stations(values: Sequence[float], tol: float) -> list[float]:
@@ -238,7 +260,7 @@ def dims_top(
     rotors = layout.rotors
     if not rotors:
         return
-    tol = 0.02 * max(r.radius for r in rotors)
+    tol = station_tolerance(rotors)
     xs_all = stations([r.center[0] for r in rotors], tol)
     y_top = min(r.center[1] - r.radius for r in rotors) * f  # page top (y grows down)
     y_top = min(y_top, box[2])
@@ -308,7 +330,7 @@ def dims_front(
     rotors = layout.rotors
     if not rotors:
         return
-    tol = 0.02 * max(r.radius for r in rotors)
+    tol = station_tolerance(rotors)
     # page-left edge of the content (the right side +y in this view)
     u_edge = max(r.center[1] + r.radius for r in rotors) * f
     u_edge = max(u_edge, box[1])

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from hoverlta.drawing.layout import VehicleLayout
-from hoverlta.plotting.vehicle.dimensions import stations
+from hoverlta.plotting.vehicle.dimensions import station_tolerance, stations
 from hoverlta.plotting.vehicle.parts import fin_corners
 from hoverlta.plotting.vehicle.views import GAP, LEFT, RIGHT, View, views
 
@@ -105,12 +105,12 @@ def _pads(layout: VehicleLayout, name: str) -> Box:
     """Page pads of a view [inch]: room for the station and hub-height dimensions."""
     left, right, bottom, top = _PADS[name]
     if name == "top" and layout.rotors:
-        tol = 0.02 * max(r.radius for r in layout.rotors)
+        tol = station_tolerance(layout.rotors)
         xs = stations([r.center[0] for r in layout.rotors], tol)
         n_fwd, n_aft = sum(x > tol for x in xs), sum(x < -tol for x in xs)
         top += 0.21 * (max(n_fwd, n_aft) + any(abs(x) <= tol for x in xs))
     if name == "front" and layout.rotors:
-        tol = 0.02 * max(r.radius for r in layout.rotors)
+        tol = station_tolerance(layout.rotors)
         left += 0.18 * len(stations([r.center[2] for r in layout.rotors], tol))
     return left, right, bottom, top
 
