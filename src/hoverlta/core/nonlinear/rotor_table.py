@@ -63,15 +63,10 @@ class RotorTable:
         t, u = ft - i, fs - j
         coef = np.take(self.cells, (self.blade * nt + i) * ns + j, axis=2)  # (2, 16, M)
         t2, u2 = t * t, u * u
-        tp, up = (None, t, t2, t2 * t), (None, u, u2, u2 * u)
-        basis = np.empty((16, t.size))
-        basis[0] = 1.0
-        for k in range(4):
-            for m in range(4):
-                if k and m:
-                    basis[4 * k + m] = tp[k] * up[m]
-                elif k or m:
-                    basis[4 * k + m] = tp[k] if k else up[m]
+        one = np.ones_like(t)
+        tp = np.stack([one, t, t2, t2 * t])
+        up = np.stack([one, u, u2, u2 * u])
+        basis = (tp[:, None, :] * up[None, :, :]).reshape(16, -1)  # row 4 k + l: t^k u^l
         out = np.einsum("qkm,km->qm", coef, basis)
         return out[0], out[1]
 
