@@ -75,12 +75,16 @@ def test_wind_acceleration_column_is_the_displaced_and_added_mass_over_the_dc_ma
     a = full["quadrotor"]
     v, p = a.vehicle, a.props
     model = design_model(a, "coupled")
-    # sway per unit sideways air acceleration: (rho Vol + M'_y - M) / M'_y, the displaced
+    # sway per unit sideways air acceleration: (F_B / g + M'_y - M) / M'_y, the displaced
     # air (Froude-Krylov) and the added masses along y over the DC's mass
     m_y, mass = float(p.M_y[0]), float(p.mass[0])
-    expected = (v.rho * v.hull.volume + m_y - mass) / m_y
+    expected = (float(p.buoyancy[0]) / v.g + m_y - mass) / m_y
     assert model.E[1, 4] == pytest.approx(expected, rel=1e-12)
-    assert 0.9 < expected < 1.1  # a lighter-than-air hull follows the air's acceleration
+    assert 0.9 < expected < 1.0  # carried along by the air's acceleration, nearly
+    # empty, the vehicle is as heavy as the air it displaces: it follows the air exactly
+    empty = design_model(analyze(load_vehicle("quadrotor", "0 lbf")), "coupled")
+    assert empty.E[1, 4] == pytest.approx(1.0, rel=1e-12)
+    assert empty.E[0, 3] == pytest.approx(1.0, rel=1e-12)
     # relative velocity: the wind columns are the negated velocity columns
     assert np.array_equal(model.E[:8, :3], -model.A[:8, :3])
 

@@ -32,3 +32,25 @@ def test_small_offset_nonlinear_closed_loop_follows_the_linear_one(name):
     # it moved: the states are not still at their offsets
     assert abs(linear[-1, STATES.index("y")] - 1.0) > 0.05
     assert not run.saturated.any()
+
+
+def test_small_turbulence_nonlinear_rms_equals_the_linear_wind_model():
+    """The wind columns of the design model (relative velocity, added mass and
+    Froude-Krylov force of the accelerating air, the hull's quadratic drag) against the
+    nonlinear model in a weak Dryden wind (W20 = 1 knot, no clipping): the RMS position
+    errors agree."""
+    from hoverlta.core.wind import dryden_low_altitude, dryden_turbulence
+
+    design = design_station_keeping(analyze(load_vehicle("trirotor")), DEFAULTS)
+    dt, n_t = 0.05, 1201  # 60 s
+    params = dryden_low_altitude(30.48, 1.0 * 1852.0 / 3600.0)
+    wind = dryden_turbulence(params, 1.0, 1.5 * np.pi, dt, n_t, np.array([3]))
+    run = nonlinear_closed_loop(design, wind, dt, n_t, rotor_nodes=8)
+    assert not run.saturated.any()
+    linear = design.wind_response(wind[0], dt)
+    for s in ("x", "y", "h"):
+        i = STATES.index(s)
+        rms_nl = np.sqrt(np.mean(run.design_states[0, :, i] ** 2))
+        rms_lin = np.sqrt(np.mean(linear[:, i] ** 2))
+        assert rms_nl == pytest.approx(rms_lin, rel=0.03), s
+        assert rms_lin > 0.01  # it was moved [m]

@@ -267,8 +267,10 @@ def _mass_terms(analysis: HoverAnalysis, model: str):
 def design_model(analysis: HoverAnalysis, model: str = "coupled") -> StationKeepingModel:
     """The 12-state design model with per-rotor inputs (:data:`DESIGN_STATES`)."""
     m_dc, added, transform, r_b = _mass_terms(analysis, model)
-    v = analysis.vehicle
-    acc = wind_acceleration_columns(transform, m_dc, added, v.rho * v.hull.volume, r_b)
+    # the displaced air the buoyancy implies, F_B / g (as the nonlinear model has it): a
+    # body as heavy as that air, without added mass, moves with the air's acceleration
+    displaced = float(np.ravel(analysis.props.buoyancy)[0]) / analysis.vehicle.g
+    acc = wind_acceleration_columns(transform, m_dc, added, displaced, r_b)
     force = hull_force_columns(transform, m_dc, r_b)
     a8, b8 = analysis.state_space("coupled", model)
     return station_keeping_model(a8, b8, transform, acc, force, decoupled=model == "paper")
@@ -512,35 +514,49 @@ class StationKeepingDesign:
         out[:, 3:6] = -transform - cross_matrix(r_b)
         return out
 
+    def wind_response(
+        self, wind: NDArray, dt: float, z0: NDArray | None = None
+    ) -> NDArray[np.float64]:
+        """The linear closed loop in a wind history: states (n_t, 16).
+
+        The wind velocity (n_t, 3) [m/s], NED, linear between its samples (as the
+        nonlinear simulation takes it); over each step its rate ``(W_k+1 - W_k) / dt``
+        is the air's acceleration, and the hull force is ``0.5 rho C_D S V_r |V_r|``
+        per axis, with ``V_r`` the air's velocity relative to the CB at the step's start
+        and the wind at its middle (quadratic: the one nonlinear term kept).
+        """
+        n_t = wind.shape[0]
+        d = np.zeros((n_t, 9))
+        d[:, :3] = wind
+        rate = np.zeros((n_t, 3))
+        rate[:-1] = np.diff(wind, axis=0) / dt
+        half_rho_cds = 0.5 * self.analysis.vehicle.rho * self.drag_area
+        cb = self._cb_velocity()
+
+        def held(z, i):  # over step i: the air's acceleration and the hull drag
+            rel = 0.5 * (wind[i] + wind[i + 1]) - cb @ z
+            out = np.zeros(9)
+            out[3:6] = rate[i]
+            out[6:] = half_rho_cds * rel * np.abs(rel)
+            return out
+
+        return simulate(self.A_cl, self.E, d, dt, held, z0=z0)
+
     def gust_response(self, axis: int, speed: float | None = None) -> dict:
         """The closed loop in a 1-cosine build-up of a gust along ``axis`` (linear model).
 
-        ``V(t) = V/2 (1 - cos(pi t / t_rise))`` up to ``t_rise``, then ``V``; the wind
-        acceleration input is ``V'``, the hull force ``0.5 rho C_D S V_r |V_r|`` with
-        ``V_r`` the air's velocity relative to the CB. Peaks over ``spec.duration``.
+        ``V(t) = V/2 (1 - cos(pi t / t_rise))`` up to ``t_rise``, then ``V``
+        (:meth:`wind_response`). Peaks over ``spec.duration``.
         """
         sp = self.spec
         v0 = sp.gust_speed if speed is None else speed
         lam = np.abs(self.poles)
         dt = float(min(0.5, 0.2 / max(float(lam.max()), 1e-9), sp.rise_time / 20.0))
         t = np.arange(0.0, sp.duration + 0.5 * dt, dt)
-        ramp = np.clip(t / sp.rise_time, 0.0, 1.0)
-        v = 0.5 * v0 * (1.0 - np.cos(np.pi * ramp))
-        vdot = np.where(t < sp.rise_time, 0.5 * v0 * np.pi / sp.rise_time
-                        * np.sin(np.pi * ramp), 0.0)  # fmt: skip
-        d = np.zeros((t.size, 9))
-        d[:, axis] = v
-        d[:, 3 + axis] = vdot
-        half_rho_cds = 0.5 * self.analysis.vehicle.rho * self.drag_area
-        cb = self._cb_velocity()
-
-        def drag(z, i):  # hull drag on the air's velocity relative to the CB
-            rel = d[i, :3] + 0.5 * (d[i + 1, :3] - d[i, :3]) - cb @ z
-            out = np.zeros(9)
-            out[6:] = half_rho_cds * rel * np.abs(rel)
-            return out
-
-        z = simulate(self.A_cl, self.E, d, dt, drag)
+        v = 0.5 * v0 * (1.0 - np.cos(np.pi * np.clip(t / sp.rise_time, 0.0, 1.0)))
+        wind = np.zeros((t.size, 3))
+        wind[:, axis] = v
+        z = self.wind_response(wind, dt)
         u = -(z @ self.K.T)
         delta = u @ self.inputs.weights.T
         a_v = self.analysis
