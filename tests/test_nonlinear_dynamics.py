@@ -263,3 +263,24 @@ def test_a_neutral_body_moves_with_accelerating_air(neutral):
     np.testing.assert_allclose(h.state[0, :, 7], wind[0, :, 0], atol=1e-9)
     np.testing.assert_allclose(h.state[0, :, 8], wind[0, :, 1], atol=1e-9)
     np.testing.assert_allclose(h.state[0, :, 10:13], 0.0, atol=1e-9)
+
+
+def test_step_is_simulate_one_step_at_a_time():
+    from hoverlta.core.nonlinear.simulate import step
+
+    s = build_nonlinear(load_vehicle("trirotor"), inflow_dynamics=True)
+    veh = s.vehicle.take([0, 0])
+    nt, dt = 6, 0.2
+    u = _hold(np.repeat(s.u0, 2, axis=0), nt)
+    u[1, 2:, 2::3] += 0.1
+    wind = np.zeros((2, nt, 3))
+    wind[:, :, 1] = np.linspace(0.0, 3.0, nt)
+    fail = np.full((2, 3), np.inf)
+    fail[0, 2] = 0.5  # the tail rotor of the first fails within the third step
+    h = simulate(veh, np.repeat(s.x0, 2, axis=0), u, wind, dt, rotor_failure_time=fail)
+    x = np.repeat(s.x0, 2, axis=0)
+    for k in range(nt - 1):
+        x = step(veh, x, u[:, k], wind[:, k], dt, wind_next=wind[:, k + 1], time=k * dt,
+                 rotor_failure_time=fail)  # fmt: skip
+        np.testing.assert_array_equal(x, h.state[:, k + 1])
+    assert h.thrust[0, -1, 2] == 0.0 and h.thrust[1, -1, 2] != 0.0

@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 from hoverlta.core.nonlinear.equations import rates
 from hoverlta.core.nonlinear.vehicle import NonlinearVehicle
 
-__all__ = ["SimulationHistory", "simulate"]
+__all__ = ["SimulationHistory", "simulate", "step"]
 
 FloatArray = NDArray[np.float64]
 
@@ -62,6 +62,85 @@ class SimulationHistory:
     def series(self, name: str) -> FloatArray:
         """One state's history ``(B, n_t)`` by name."""
         return self.state[:, :, self.state_names.index(name)]
+
+
+def _advance(veh, x, u, w0, w1, dt, t, fail, k1=None):
+    """One RK4 step of the batch-last states ``x`` (n_x, B); ``k1`` the derivative at
+    the step's start if already computed. Wind linear from ``w0`` to ``w1`` (3, B)."""
+
+    def working(at):
+        return None if fail is None else fail > at
+
+    wm = rate = None
+    if w0 is not None:
+        wm, rate = 0.5 * (w0 + w1), (w1 - w0) / dt
+    if k1 is None:
+        k1 = rates(veh, x, u, w0, rate, working(t)).derivative
+    k2 = rates(veh, x + (0.5 * dt) * k1, u, wm, rate, working(t + 0.5 * dt)).derivative
+    k3 = rates(veh, x + (0.5 * dt) * k2, u, wm, rate, working(t + 0.5 * dt)).derivative
+    k4 = rates(veh, x + dt * k3, u, w1, rate, working(t + dt)).derivative
+    x = x + (dt / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
+    q = x[3:7]
+    x[3:7] = q / np.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
+    return x
+
+
+def step(
+    vehicle: NonlinearVehicle,
+    x: FloatArray,
+    controls: FloatArray,
+    wind: FloatArray | None,
+    dt: float,
+    *,
+    wind_next: FloatArray | None = None,
+    time: float = 0.0,
+    rotor_failure_time: FloatArray | None = None,
+) -> FloatArray:
+    """One RK4 step of B vehicles (as :func:`simulate`, without the histories).
+
+    For a loop that closes around the model (a controller computing the inputs of each
+    step from the states): four state derivatives per step.
+
+    Parameters
+    ----------
+    vehicle : NonlinearVehicle
+    x : numpy.ndarray, shape (B, n_x)
+    controls : numpy.ndarray, shape (B, 3 n)
+        Held over the step [rad].
+    wind : numpy.ndarray, shape (B, 3), or None
+        At the step's start, earth axes [m/s].
+    dt : float
+        [s].
+    wind_next : numpy.ndarray, shape (B, 3), optional
+        At its end (default: ``wind``, steady over the step).
+    time : float
+        The step's start [s] (for the failure times).
+    rotor_failure_time : numpy.ndarray, shape (B, n), optional
+        [s].
+
+    Returns
+    -------
+    numpy.ndarray, shape (B, n_x)
+        The states at ``time + dt``.
+    """
+    veh = vehicle
+    x = np.asarray(x, dtype=float)
+    u = np.asarray(controls, dtype=float)
+    if x.shape != (veh.size, veh.n_states) or u.shape != (veh.size, veh.n_inputs):
+        raise ValueError(
+            f"x and controls must have shapes ({veh.size}, {veh.n_states}) and "
+            f"({veh.size}, {veh.n_inputs}), got {x.shape} and {u.shape}"
+        )
+    if not (np.isfinite(dt) and dt > 0.0):
+        raise ValueError(f"dt must be positive and finite, got {dt}")
+
+    def rows(a):
+        return None if a is None else np.ascontiguousarray(np.asarray(a, dtype=float).T)
+
+    w0 = rows(wind)
+    w1 = w0 if wind_next is None else rows(wind_next)
+    fail = rows(rotor_failure_time)
+    return _advance(veh, rows(x), rows(u), w0, w1, dt, time, fail).T.copy()
 
 
 def _check(veh: NonlinearVehicle, x0, controls, wind, dt, failure):
@@ -139,9 +218,6 @@ def simulate(
     x = np.ascontiguousarray(x0.T)  # batch last: every operation runs over the batch
     fail = None if failure is None else np.ascontiguousarray(failure.T)
 
-    def working(t):
-        return None if fail is None else fail > t
-
     def rows(a):
         return np.ascontiguousarray(a.T)
 
@@ -155,24 +231,19 @@ def simulate(
     for k in range(nt):
         t = time[k]
         u = rows(controls[:, k])
-        if wind is None:
-            w0 = wm = rate = None
-        else:
+        rate = None
+        if wind is not None:
             w0 = w1
             w1 = rows(wind[:, k + 1]) if k + 1 < nt else w0
-            wm, rate = 0.5 * (w0 + w1), (w1 - w0) / dt
-        e1 = rates(veh, x, u, w0, rate, working(t))
+            rate = (w1 - w0) / dt
+        else:
+            w0 = None
+        e1 = rates(veh, x, u, w0, rate, None if fail is None else fail > t)
         state[:, k] = x.T
         record(k, e1)
         if k + 1 == nt:
             break
-        k1 = e1.derivative
-        k2 = rates(veh, x + (0.5 * dt) * k1, u, wm, rate, working(t + 0.5 * dt)).derivative
-        k3 = rates(veh, x + (0.5 * dt) * k2, u, wm, rate, working(t + 0.5 * dt)).derivative
-        k4 = rates(veh, x + dt * k3, u, w1, rate, working(t + dt)).derivative
-        x = x + (dt / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
-        q = x[3:7]
-        x[3:7] = q / np.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
+        x = _advance(veh, x, u, w0, w1, dt, t, fail, e1.derivative)
     return SimulationHistory(
         time=time, state=state, controls=applied, thrust=thrust, torque=torque, power=power,
         saturated=saturated, inflow_clipped=clipped, tension=tension,
