@@ -11,12 +11,14 @@ same loop so that a busy machine slows both alike, the baseline
 computes). Medians are printed with the ratio of the whole update to the baseline.
 
 Browser side (Debian's chromium through Playwright, unless ``--no-browser`` or no
-chromium): the page of each vehicle, the payload slider moved ``repeats`` times,
-each update's request (server and transfer), the time to draw each view with
-plotly.js, the time after which each view is shown (from the request's start; the
-tables and the drawing are shown before the s-plane and the response are drawn)
-and the total to the last view drawn, as the page measures them (its "Update
-timing" panel). The goal of issue 17: every update well under
+chromium), in a window ``--height`` pixels high (default 2400: every view on
+screen, so each is drawn on every update; the page draws a plot that is off
+screen only when it is scrolled to): the page of each vehicle, the payload slider
+moved ``repeats`` times, each update's request (server and transfer), the time to
+draw each view with plotly.js, the time after which each view is shown (from the
+request's start; the tables and the drawing are shown before the s-plane and the
+response are drawn) and the total to the last view drawn, as the page measures
+them (its "Update timing" panel). The goal of issue 17: every update well under
 200 ms. The last line printed is one JSON object with the figures.
 """
 
@@ -70,7 +72,7 @@ def server_side(repeats: int) -> dict:
     return out
 
 
-def browser_side(repeats: int) -> dict | None:
+def browser_side(repeats: int, height: int) -> dict | None:
     chromium = shutil.which("chromium") or "/usr/bin/chromium"
     try:
         from playwright.sync_api import sync_playwright
@@ -92,7 +94,7 @@ def browser_side(repeats: int) -> dict | None:
     try:
         with sync_playwright() as p:
             browser = p.chromium.launch(executable_path=chromium, args=["--no-sandbox"])
-            page = browser.new_page(viewport={"width": 1600, "height": 1200})
+            page = browser.new_page(viewport={"width": 1600, "height": height})
             for name in hl.bundled_names():
                 page.goto(url_of(sock, name))
                 page.wait_for_selector("body[data-updates]")
@@ -107,7 +109,9 @@ def browser_side(repeats: int) -> dict | None:
                 entries = entries[-repeats:]
                 keys = ("modes", "table2", "margins", "drawing", "roots", "response")
                 views = {k: _median([e["client"][k] for e in entries]) for k in keys}
-                shown = {k: _median([e["ready_ms"][k] for e in entries]) for k in keys}
+                shown = {k: _median([e["ready_ms"][k] for e in entries])
+                         if all(e["ready_ms"][k] is not None for e in entries) else None
+                         for k in keys}  # None: off screen, drawn when scrolled to
                 out[name] = {"views_ms": views, "shown_after_ms": shown,
                              "request_ms": _median([e["request_ms"] for e in entries]),
                              "render_ms": _median([e["render_ms"] for e in entries]),
@@ -126,6 +130,9 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=15)
     ap.add_argument("--no-browser", action="store_true")
+    ap.add_argument("--height", type=int, default=2400,
+                    help="browser window height [px]: 2400 shows every view (each drawn on every "
+                    "update); 1000 shows the top (plots below are drawn when scrolled to)")
     args = ap.parse_args()
     server = server_side(args.repeats)
     print("server: median per update [ms] (baseline: analyze(v).to_dict() in the same loop)")
@@ -133,15 +140,16 @@ def main() -> None:
         parts = ", ".join(f"{k} {x:.1f}" for k, x in r["parts_ms"].items())
         print(f"  {name:9s} update {r['update_ms']:6.1f}  baseline {r['baseline_ms']:5.1f}  "
               f"ratio {r['ratio']:4.1f}x   ({parts})")  # fmt: skip
-    browser = None if args.no_browser else browser_side(args.repeats)
+    browser = None if args.no_browser else browser_side(args.repeats, args.height)
     if browser is None:
         print("browser: not measured (no chromium or playwright, or --no-browser)")
     else:
-        print(f"browser: median per update [ms], from the input event to the last view drawn "
-              f"(goal: under {GOAL_MS:.0f} ms)")
+        print(f"browser ({args.height} px high): median per update [ms], from the request's "
+              f"start to the last view drawn (goal: under {GOAL_MS:.0f} ms)")
         for name, r in browser.items():
             views = ", ".join(f"{k} {x:.1f}" for k, x in r["views_ms"].items())
-            shown = ", ".join(f"{k} {x:.0f}" for k, x in r["shown_after_ms"].items())
+            shown = ", ".join(f"{k} {'off screen' if x is None else f'{x:.0f}'}"
+                              for k, x in r["shown_after_ms"].items())
             print(f"  {name:9s} total {r['total_ms']:6.1f} (max {r['total_max_ms']:6.1f})  "
                   f"request {r['request_ms']:5.1f}  drawing {r['render_ms']:5.1f}   (per view "
                   f"drawing time: {views})\n            each view shown after: {shown}")

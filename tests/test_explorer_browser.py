@@ -107,8 +107,20 @@ def _analyze_zetas(*args: str) -> dict[str, str]:
             else f"{m['damping_ratio']:.3g}" for m in modes}  # fmt: skip
 
 
+def _final_w_dc(payload: str) -> float:
+    """The last w_DC of the page's step response at ``payload``, from its server code [ft/s]."""
+    from hoverlta.explore.controls import parse_state
+    from hoverlta.explore.store import VehicleStore
+    from hoverlta.explore.views import explore_view
+
+    item = VehicleStore().get("trirotor")
+    d = explore_view(item, parse_state({"payload": payload}, item.vehicle, "trirotor"))
+    return d["response"]["outputs"]["w_DC"]["values"][-1]
+
+
 def test_modes_follow_the_payload_slider(server, browser):
-    context = browser.new_context(viewport={"width": 1600, "height": 1200})
+    # a window that shows every view, so that each is drawn (a plot off screen waits)
+    context = browser.new_context(viewport={"width": 1600, "height": 2300})
     page = _open(context, server + "?vehicle=trirotor")
     assert _zetas(page) == _analyze_zetas()
     assert "10000" in page.input_value('[data-key="payload"] input.text')
@@ -168,6 +180,12 @@ def test_two_contexts_do_not_share_state(server, browser):
     a.press('[data-key="payload"] input.text', "Enter")
     _wait_update(a, before)
     assert _zetas(a) == _analyze_zetas("--payload", "2000 lbf") != base
+    # the step response, off screen in this window, is drawn with the new payload when seen
+    a.locator("#response").scroll_into_view_if_needed()
+    a.wait_for_timeout(500)
+    final = a.evaluate("document.getElementById('response').data[1].y.at(-1)")  # w_DC
+    assert final == pytest.approx(_final_w_dc("2000 lbf"), rel=1e-6)
+    assert final != pytest.approx(_final_w_dc("10000 lbf"), rel=1e-3)
     b.reload()
     b.wait_for_selector("body[data-updates]", timeout=TIMEOUT)
     assert _zetas(b) == base and "payload" not in b.url

@@ -370,6 +370,15 @@
 
   // ---------------------------------------------------------------- rendering
   const nextFrame = () => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+  const onScreen = { drawing: true, splane: true, response: true };  // until the observer says
+  const deferred = {};  // plot id -> its drawing with the latest data
+  const observer = new IntersectionObserver((entries) => {
+    for (const e of entries) {
+      onScreen[e.target.id] = e.isIntersecting;
+      if (e.isIntersecting && deferred[e.target.id]) { const draw = deferred[e.target.id]; delete deferred[e.target.id]; draw(); }
+    }
+  }, { rootMargin: "300px 0px" });
+  for (const id of Object.keys(onScreen)) observer.observe($(id));
   async function render(d, t0, t1) {
     const r0 = performance.now();
     current = d;
@@ -399,24 +408,30 @@
     pointsTable(d.drawing);
     $("drawing-sub").textContent = `${d.drawing.hull}; lengths in ${d.drawing.unit}; body axes from the CG`;
     const notes = $("drawing-notes"); notes.replaceChildren(...d.drawing.notes.map((n) => el("li", { text: n })));
-    drawingPlot(d.drawing); done("drawing");
-    await nextFrame();  // the tables and the drawing are shown while the plots below are drawn
-    c = performance.now();
-    splane(d.roots); done("roots");
     fillResponseControls(d.response);
-    response(d.response); done("response");
+    // a plot off screen is drawn when it comes into view (its data kept), not on every knob move
+    const plots = [["drawing", "drawing", () => drawingPlot(d.drawing)], ["roots", "splane", () => splane(d.roots)],
+      ["response", "response", () => response(d.response)]];
+    let first = true;
+    for (const [name, id, draw] of plots) {
+      if (!onScreen[id]) { deferred[id] = draw; tm[name] = 0; ready[name] = null; continue; }
+      delete deferred[id];
+      if (!first) { await nextFrame(); c = performance.now(); }  // show what is drawn so far
+      draw(); done(name); first = false;
+    }
     const total = performance.now() - t0;
     const entry = { request_ms: t1 - t0, render_ms: performance.now() - r0, total_ms: total, client: tm, ready_ms: ready };
     timings.push(entry);
     const server = Object.values(d.timing_ms).reduce((a, b) => a + b, 0);
     $("status").classList.remove("busy");
-    $("status").textContent = `updated in ${fmt(total, 3)} ms (tables after ${fmt(ready.modes, 3)} ms, drawing ${fmt(ready.drawing, 3)}, s-plane ${fmt(ready.roots, 3)}, response ${fmt(ready.response, 3)}): server ${fmt(server, 3)} ms, request ${fmt(t1 - t0, 3)} ms`;
+    const shown = (x) => x === null ? "when scrolled into view" : fmt(x, 3);
+    $("status").textContent = `updated in ${fmt(total, 3)} ms (tables after ${fmt(ready.modes, 3)} ms, drawing ${shown(ready.drawing)}, s-plane ${shown(ready.roots)}, response ${shown(ready.response)}): server ${fmt(server, 3)} ms, request ${fmt(t1 - t0, 3)} ms`;
     timingTable(entry, d.timing_ms);
   }
   function timingTable(entry, server) {
     const rows = Object.entries(server).map(([k, x]) => ({ key: "server:" + k, cells: [{ text: "server: " + k }, { text: fmt(x, 3) }] }));
     for (const [k, x] of Object.entries(entry.client)) if (k !== "server") rows.push({ key: "page:" + k, cells: [{ text: "page: " + k }, { text: fmt(x, 3) }] });
-    for (const [k, x] of Object.entries(entry.ready_ms)) rows.push({ key: "ready:" + k, cells: [{ text: "shown after: " + k }, { text: fmt(x, 3) }] });
+    for (const [k, x] of Object.entries(entry.ready_ms)) rows.push({ key: "ready:" + k, cells: [{ text: "shown after: " + k }, { text: x === null ? "off screen" : fmt(x, 3) }] });
     rows.push({ key: "request", cells: [{ text: "request (server and transfer)" }, { text: fmt(entry.request_ms, 3) }] });
     rows.push({ key: "total", cells: [{ text: "total" }, { text: fmt(entry.total_ms, 3) }] });
     table("timing-table", [{ label: "step", text: true }, { label: "time [ms]" }], rows);
