@@ -67,7 +67,11 @@ def _static(name: str) -> bytes:
 
 
 def _json(data: dict, status: int = 200) -> Response:
-    body = json.dumps(data, allow_nan=False, separators=(",", ":"))
+    """A JSON response without NaN or infinity (a non-finite number becomes null)."""
+    try:
+        body = json.dumps(data, allow_nan=False, separators=(",", ":"))
+    except ValueError:  # rare: walk the data only then
+        body = json.dumps(_finite(data), allow_nan=False, separators=(",", ":"))
     return Response(body, status_code=status, media_type="application/json", headers=_HEADERS)
 
 
@@ -102,7 +106,7 @@ def _error(exc: Exception, state: ExploreState | None, item: StoredVehicle | Non
                                "rotors": list(base.rotor_names)}  # fmt: skip
         except (InputError, ValueError):
             pass
-    return _json(_finite(body), status)
+    return _json(body, status)
 
 
 def create_app(
@@ -166,7 +170,7 @@ def create_app(
         except (InputError, ValueError) as exc:
             return _error(exc, state, item, units)
         data["bundled"] = list(BUNDLED)
-        return _json(_finite(data))
+        return _json(data)
 
     def download(request: Request) -> Response:
         item = state = None
