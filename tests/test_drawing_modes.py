@@ -16,10 +16,10 @@ from hoverlta.analysis.hover import analyze
 from hoverlta.drawing.mode_shapes import mode_shapes
 from hoverlta.model.loader import bundled_text, load_vehicle, read_vehicle_text
 from hoverlta.plotting.mode_shapes import mode_shape_figure, write_mode_shape_figure
+from published import FT
 
 ROOT = Path(__file__).resolve().parents[1]
 VEHICLES = ("birotor", "trirotor", "quadrotor", "metric")
-FT = 0.3048
 STATES = {"longitudinal": ("u_DC", "w_DC", "q", "theta"), "lateral": ("v_DC", "p", "r", "phi")}
 
 

@@ -26,8 +26,8 @@ from hoverlta.model.loader import bundled_text, load_vehicle
 from hoverlta.plotting.vehicle.centers import CENTERS_TITLE, centers_figure, write_centers_figure
 from hoverlta.plotting.vehicle.dimensions import lateral_spacings
 from hoverlta.plotting.vehicle.three_views import layout_figure, write_layout_figure
+from published import FT
 
-FT = 0.3048
 CONFIGS = ("birotor", "trirotor", "quadrotor")
 PAPER_SPACING_FT = {"birotor": 88.0, "trirotor": 70.0, "quadrotor": 85.0}  # Fig. 1 caption
 LABELS = ("CG", "CB", "DC lon", "DC lat", "IC lon", "IC lat")

@@ -14,8 +14,8 @@ from hoverlta.drawing.hull_outline import strut_end
 from hoverlta.drawing.layout import VehicleLayout, vehicle_layout
 from hoverlta.model.loader import bundled_text, load_vehicle, read_vehicle_text
 from hoverlta.plotting.vehicle.dimensions import lateral_spacings
+from published import FT
 
-FT = 0.3048
 CONFIGS = ("birotor", "trirotor", "quadrotor")
 PAIRS = {
     "birotor": [("left", "right")],

@@ -10,9 +10,9 @@ from hoverlta.cli.main import app
 from hoverlta.model.errors import InputError
 from hoverlta.model.loader import load_vehicle
 from hoverlta.sweeps.requirements import check_requirements, vehicle_figures
+from published import LBF
 
 runner = CliRunner()
-LBF = 4.4482216152605
 
 
 @pytest.fixture(scope="module")

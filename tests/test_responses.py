@@ -12,9 +12,8 @@ from hoverlta.core.responses import (
     zoh_discretize,
 )
 from hoverlta.core.steady_state import steady_state
+from published import FT, LBF
 
-FT = 0.3048  # [m]
-LBF = 4.4482216152605  # [N]
 SLUG = LBF / FT  # [kg]
 
 

@@ -15,12 +15,10 @@ from scipy.optimize import linprog, minimize
 from hoverlta.core.rotor.power import max_thrust_from_power, untrimmed_max_thrust
 from hoverlta.core.rotor.state import rotor_hover_state
 from hoverlta.core.rotor.trimmed_thrust import max_thrust_trimmed
+from published import DEG, FT, LBF
 
-LBF = 4.4482216152605  # N
-FT = 0.3048  # m
 SLUG = 14.59390294  # kg
 HP = 745.69987158227  # W
-DEG = np.pi / 180.0  # rad
 RHO = 0.0023769 * SLUG / FT**3  # sea level, the paper's value [kg/m^3]
 
 with open(Path(__file__).parent / "data" / "published_rotor.csv", newline="") as fh:

@@ -14,11 +14,9 @@ from hoverlta.core.steady import (
     spheroid_planform_area,
     steady_vertical_velocity,
 )
+from published import FT, KNOT, LBF
 
-FT = 0.3048  # [m]
-LBF = 4.4482216152605  # [N]
 SLUG = LBF / FT  # [kg]
-KNOT = 1852.0 / 3600.0  # [m/s]
 RHO = 0.0023769 * SLUG / FT**3  # paper's sea-level density [kg/m^3]
 
 

@@ -22,8 +22,7 @@ from hoverlta.model.loader import load_vehicle
 from hoverlta.sweeps.engine import evaluate_sweep
 from hoverlta.sweeps.parse import read_sweep_text
 from hoverlta.sweeps.variants import _uniforms, chunk_arrays, parameter_values
-
-FT = 0.3048
+from published import FT
 
 
 def _sweep_text(parameters: str, sweep: str = "", base: str = 'base = "quadrotor"') -> str:
