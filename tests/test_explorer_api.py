@@ -203,6 +203,19 @@ def test_a_vehicle_the_rotors_cannot_trim_is_fixed_on_the_page(client):
     assert _same(_modes(fixed), _modes(_view(client, vehicle="trirotor")))
 
 
+def test_a_bug_is_reported_as_one(monkeypatch):
+    import hoverlta.explore.app as app_module
+
+    def broken(item, state):
+        raise ZeroDivisionError("float division by zero")
+
+    monkeypatch.setattr(app_module, "explore_view", broken)
+    c = TestClient(app_module.create_app(allowed_hosts=("testserver",)))
+    res = c.get("/api/view", params={"vehicle": "trirotor"})
+    assert res.status_code == 500
+    assert res.json()["error"]["message"].startswith("internal error: ZeroDivisionError: ")
+
+
 def test_nothing_is_written_and_hosts_are_checked(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     c = TestClient(create_app(allowed_hosts=("testserver",)))

@@ -109,6 +109,14 @@ def _error(exc: Exception, state: ExploreState | None, item: StoredVehicle | Non
     return _json(body, status)
 
 
+def _internal(exc: Exception) -> Response:
+    """HTTP 500 for a bug, as the command line reports one; the traceback goes to the log."""
+    _log.exception("internal error")
+    return _json({"error": {"message": f"internal error: {type(exc).__name__}: {exc} (the "
+                            "terminal running hoverlta explore has the traceback)",
+                            "problems": []}}, 500)  # fmt: skip
+
+
 def create_app(
     store: VehicleStore | None = None,
     default_vehicle: str = "trirotor",
@@ -169,6 +177,8 @@ def create_app(
             data = explore_view(item, state)
         except (InputError, ValueError) as exc:
             return _error(exc, state, item, units)
+        except Exception as exc:  # a bug: say so on the page, the traceback in the terminal
+            return _internal(exc)
         data["bundled"] = list(BUNDLED)
         return _json(data)
 

@@ -63,11 +63,11 @@
     let res, data;
     try {
       res = await fetch("/api/view?" + query(), { headers: { Accept: "application/json" } });
-      data = await res.json();
     } catch (err) {
       showBanner("The explorer's server does not answer (stopped?): " + err);
       inflight = false; return;
     }
+    try { data = await res.json(); } catch (err) { data = { error: { message: `HTTP ${res.status}: the server's answer is not JSON`, problems: [] } }; }
     const t1 = performance.now();
     if (res.ok) await render(data, t0, t1); else renderError(data, res.status);
     inflight = false;
