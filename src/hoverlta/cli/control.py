@@ -138,10 +138,13 @@ def _control(vehicle, payload, spec_path, inputs, model, turbulence, output, uni
             if up["gain_margin_upper"] is None
             else (f"gain increase to {fmt(up['gain_margin_upper'], 3)} ({escape(up['input'])})")
         )
-        out.print(
-            f"at the rotor actuators (each broken, the others closed): smallest phase margin "
-            f"{fmt(worst['phase_margin_deg'], 3)} deg ({escape(worst['input'])}); {lows}; {ups}"
+        pms = (
+            "no gain crossover at any (the other actuators carry each loop)"
+            if worst["phase_margin_deg"] is None
+            else f"smallest phase margin {fmt(worst['phase_margin_deg'], 3)} deg "
+            f"({escape(worst['input'])})"
         )
+        out.print(f"at the rotor actuators (each broken, the others closed): {pms}; {lows}; {ups}")
     ins = list(design.inputs.names)
     t = _table("Gains K (u = -K z) [rad per SI unit of the state]", "state", *ins)
     for i, s in enumerate(STATES):
