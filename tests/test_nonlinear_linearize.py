@@ -61,6 +61,23 @@ def test_eigenvalues_of_the_metric_example_through_both_commands(tmp_path):
     assert _compare(np.array(d["A"]), np.array(c["state_space"]["coupled"]["A"])) <= RTOL
 
 
+@pytest.mark.parametrize("name", ["trirotor", "quadrotor"])
+def test_with_flapping_the_eigenvalues_are_those_of_the_in_plane_coupled_model(name):
+    # the rotors' in-plane forces give surge and sway roots: 8 nonzero eigenvalues
+    runner = CliRunner()
+    args = ["--as-linear-model", "--in-plane", "--format", "json"]
+    lin = runner.invoke(app, ["linearize", name, *args])
+    ana = runner.invoke(app, ["analyze", name, "--in-plane", "--format", "json"])
+    assert lin.exit_code == 0 and ana.exit_code == 0, lin.output
+    a_nl = np.array(json.loads(lin.stdout)["A"])
+    a8 = np.array(json.loads(ana.stdout)["state_space"]["coupled"]["A"])
+    e_nl, e_c = np.linalg.eigvals(a_nl), np.linalg.eigvals(a8)
+    scale = np.abs(e_c).max()
+    nl, c = _nonzero(e_nl, scale), _nonzero(e_c, scale)
+    assert nl.size == c.size == 8
+    assert np.max(np.abs(nl - c) / np.abs(c)) <= RTOL
+
+
 def test_control_columns_equal_the_coupled_model_about_the_dynamic_center():
     # B: the rows of the velocities about the DC, v_DC = v + T omega, and the rates
     v = load_vehicle("trirotor")

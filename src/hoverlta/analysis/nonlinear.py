@@ -47,7 +47,7 @@ LINEAR_MODEL_OPTIONS = dict(
     drag=False, payload_offset=(0.0, 0.0, 0.0), inflow_dynamics=False,
     actuator_time_constant=None, slung_load=None, thrust_limits=False,
     cyclic_force="trim_thrust", collective_limits=(-np.inf, np.inf), cyclic_limit=np.inf,
-    balance_yaw=False, tabulate_rotors=False,
+    balance_yaw=False, tabulate_rotors=False, flapping=False,
 )  # fmt: skip
 """The options that make the nonlinear model's linearization the linear model's: what
 the linear model does not have switched off (drag has zero slope in hover anyway, the
@@ -138,6 +138,7 @@ def build_nonlinear(
     rotor_model: str | None = None,
     balance_yaw: bool = True,
     tabulate_rotors: bool = True,
+    flapping: bool = False,
 ) -> NonlinearSetup:
     """Build and trim the nonlinear model of one vehicle.
 
@@ -179,6 +180,8 @@ def build_nonlinear(
     tabulate_rotors : bool
         Evaluate the rotor model through its table (fast; needs finite collective
         limits) rather than directly.
+    flapping : bool
+        The rotors' in-plane forces from hover flapping (speed stability, dihedral).
 
     Returns
     -------
@@ -196,6 +199,7 @@ def build_nonlinear(
         actuator_rate_limit=actuator_rate_limit, collective_limits=tuple(collective_limits),
         cyclic_limit=cyclic_limit, thrust_limits=thrust_limits, cyclic_force=cyclic_force,
         rotor_nodes=rotor_nodes, balance_yaw=balance_yaw, tabulate_rotors=tabulate_rotors,
+        flapping=flapping,
     )  # fmt: skip
     analysis = analyze(vehicle, rotor_model)
     v = analysis.vehicle
@@ -209,7 +213,7 @@ def build_nonlinear(
         inflow_dynamics=inflow_dynamics, actuator_time_constant=actuator_time_constant,
         actuator_rate_limit=actuator_rate_limit, collective_limits=collective_limits,
         cyclic_limit=cyclic_limit, thrust_limits=thrust_limits, cyclic_force=cyclic_force,
-        rotor_nodes=rotor_nodes, tabulate_rotors=tabulate_rotors,
+        rotor_nodes=rotor_nodes, tabulate_rotors=tabulate_rotors, flapping=flapping,
     )  # fmt: skip
     trim = hover_trim(nl, guess, balance_yaw=balance_yaw)
     if not bool(trim.converged[0]):

@@ -37,6 +37,14 @@ ActuatorOpt = Annotated[
     str | None,
     typer.Option("--actuator-time-constant", help='First-order actuators, e.g. "0.2 s".'),
 ]
+InPlaneOpt = Annotated[
+    bool,
+    typer.Option(
+        "--in-plane",
+        help="Rotor in-plane forces from flapping (speed stability, dihedral), as "
+        "'hoverlta analyze --in-plane'.",
+    ),
+]
 RotorModelOpt = Annotated[
     str | None, typer.Option("--rotor-model", help="annular or uniform (default: the file's).")
 ]
@@ -91,13 +99,14 @@ def _print_table(result) -> None:
     out.print(_matrix_table("B", names, list(result.linear.input_names), np.asarray(result.B)))
 
 
-def _linearize(vehicle, payload, output, as_linear, inflow, actuator, rotor_model) -> None:
+def _linearize(vehicle, payload, output, as_linear, inflow, actuator, rotor_model,
+               in_plane) -> None:  # fmt: skip
     from hoverlta.analysis.nonlinear import linearize_vehicle
     from hoverlta.cli.response import parse_quantity
     from hoverlta.model.errors import problem
 
     v = load_checked(vehicle, payload, rotor_model)
-    options = {}
+    options = {"flapping": True} if in_plane else {}
     if inflow:
         options["inflow_dynamics"] = True
     if actuator is not None:
@@ -105,7 +114,7 @@ def _linearize(vehicle, payload, output, as_linear, inflow, actuator, rotor_mode
         if not tau > 0.0:
             raise problem("--actuator-time-constant", "must be positive")
         options["actuator_time_constant"] = tau
-    if as_linear and options:
+    if as_linear and (inflow or actuator is not None):
         raise problem("--as-linear-model", "leaves out the inflow and actuator dynamics")
     result = linearize_vehicle(v, as_linear_model=as_linear, **options)
     if output is OutputFormat.json:
@@ -122,7 +131,8 @@ def linearize_cmd(
     inflow_dynamics: InflowOpt = False,
     actuator_time_constant: ActuatorOpt = None,
     rotor_model: RotorModelOpt = None,
+    in_plane: InPlaneOpt = False,
 ) -> None:
     """Trim the nonlinear model in hover and linearize it numerically: A, B, eigenvalues."""
     run_guarded(_linearize, vehicle, payload, output, as_linear_model, inflow_dynamics,
-                actuator_time_constant, rotor_model)  # fmt: skip
+                actuator_time_constant, rotor_model, in_plane)  # fmt: skip

@@ -167,15 +167,18 @@ def rates(
         applied = limited
     # ---- rotors: the hub's velocity along the shaft, w_r + p y - q x
     rr = c.rotors
-    px, py, _ = rr.position
+    px, py, pz = rr.position
     shaft = wr + p * py - qq * px
+    in_plane = None
+    if rr.flapping:  # the hubs' in-plane velocities, u_r + q z - r y and v_r + r x - p z
+        in_plane = (ur + qq * pz - r * py, vr + r * px - p * pz)
     lagged = None
     if c.inflow_time_constant is not None:
         lag = x[veh.inflow_slice].reshape(n, 2, -1)
         lagged = (lag[:, 0], lag[:, 1])
     loads = rotor_loads(
         rr, c.rho, applied[0::3], applied[1::3], applied[2::3], shaft, r, working=working,
-        lagged=lagged, limits=veh.thrust_limits,
+        lagged=lagged, limits=veh.thrust_limits, in_plane_velocity=in_plane,
     )  # fmt: skip
     if lagged is not None:
         target = np.stack([loads.C_T, loads.C_Q], axis=1)

@@ -35,6 +35,7 @@ from numpy.typing import NDArray
 
 from hoverlta.core.nonlinear.rotor_table import RotorTable
 from hoverlta.core.rotor.models import rotor_coefficients
+from hoverlta.core.rotor.state import flapping_per_advance_ratio
 
 __all__ = ["CYCLIC_FORCES", "RotorLoads", "Rotors", "rotor_loads"]
 
@@ -86,6 +87,9 @@ class Rotors:
         One of :data:`CYCLIC_FORCES`.
     table : RotorTable or None
         The rotor model tabulated (:mod:`.rotor_table`); None: evaluated directly.
+    flapping : bool
+        Tilt the thrust back from the hub's in-plane velocity by the hover flapping
+        ``a1 = (d a1 / d mu) mu`` (the coupled model's optional in-plane terms).
     """
 
     position: FloatArray
@@ -108,6 +112,7 @@ class Rotors:
     nodes: int = 32
     cyclic_force: str = "tilt"
     table: RotorTable | None = None
+    flapping: bool = False
 
     @property
     def count(self) -> int:
@@ -170,6 +175,7 @@ def rotor_loads(
     working: NDArray[np.bool_] | None = None,
     lagged: tuple[FloatArray, FloatArray] | None = None,
     limits: bool = True,
+    in_plane_velocity: tuple[FloatArray, FloatArray] | None = None,
 ) -> RotorLoads:
     """Thrust, torque, power and their resultant for a batch of vehicles.
 
@@ -193,6 +199,9 @@ def rotor_loads(
         quasi-steady coefficients.
     limits : bool
         Apply the thrust limit.
+    in_plane_velocity : tuple of numpy.ndarray, shape (n, B), optional
+        The hubs' velocities relative to the air along body x and y [m/s], for the
+        flapping of ``rotors.flapping``.
 
     Returns
     -------
@@ -229,6 +238,16 @@ def rotor_loads(
             f = np.where(limited, r.thrust_limit / np.where(limited, mag, 1.0), 1.0)
             thrust = thrust * f
             torque = torque * f * np.sqrt(f)
+    if r.flapping and in_plane_velocity is not None:
+        # the disc tilts away from the hub's in-plane velocity: a1 = (d a1/d mu) mu, with
+        # d a1/d mu = 2 (4/3 theta_75 - lambda) at the collective and the momentum inflow
+        inflow = np.sign(thrust) * np.sqrt(np.abs(thrust) / (2.0 * rho * r.area)) / tip
+        a1_mu = flapping_per_advance_ratio(
+            theta0, inflow, r.twist_law, None if r.twist_law == "tabulated" else r.twist,
+            r.twist_table_x, r.twist_table,
+        )  # fmt: skip
+        b1 = b1 - a1_mu * in_plane_velocity[0] / tip
+        a1 = a1 - a1_mu * in_plane_velocity[1] / tip
     if r.cyclic_force == "tilt":
         cb = np.cos(b1)
         fx, fy, fz = thrust * np.sin(b1), thrust * (cb * np.sin(a1)), -thrust * (cb * np.cos(a1))

@@ -364,6 +364,7 @@ def nonlinear_vehicles(
     rotor_nodes: int = 32,
     tabulate_rotors: bool = True,
     table_nodes: tuple[int, int] = (241, 41),
+    flapping: bool = False,
 ) -> tuple[NonlinearVehicle, FloatArray]:
     """The nonlinear model of the vehicles of a hover analysis, and their linear trim inputs.
 
@@ -411,6 +412,10 @@ def nonlinear_vehicles(
         of directly at every step; only with finite collective limits.
     table_nodes : tuple of int
         Table nodes in collective and inflow [-].
+    flapping : bool
+        The rotors' in-plane forces: the thrust tilts back from the hub's in-plane
+        velocity by the hover flapping (speed stability and dihedral; the coupled
+        model's ``in_plane`` terms; the paper neglects them).
 
     Returns
     -------
@@ -493,7 +498,7 @@ def nonlinear_vehicles(
         twist_table=None if table is None
         else np.ascontiguousarray(np.broadcast_to(np.moveaxis(table, 0, 1), (nb, n,
                                                   table.shape[-1]))),
-        nodes=int(rotor_nodes), cyclic_force=cyclic_force,
+        nodes=int(rotor_nodes), cyclic_force=cyclic_force, flapping=bool(flapping),
     )  # fmt: skip
     if tabulate_rotors and np.all(np.isfinite(collective_limits)):
         blades = dict(
