@@ -617,7 +617,8 @@ class StationKeepingDesign:
             a, b = self.A, np.hstack([self.B, self.E])
             ins = list(self.inputs.names) + list(DISTURBANCES)
         tag = "closed" if closed else "open"
-        name = f"{self.analysis.model_name('coupled', self.spec.model)}_station_keeping_{tag}"
+        base = self.analysis.model_name("coupled", self.spec.model).removesuffix("_8state")
+        name = f"{base}_station_keeping_{tag}"  # <vehicle>_<model>_station_keeping_<tag>
         return control.ss(a, b, np.eye(n), np.zeros((n, b.shape[1])), states=list(STATES),
                           inputs=ins, outputs=list(STATES), name=name)  # fmt: skip
 
