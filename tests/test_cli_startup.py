@@ -92,6 +92,8 @@ def test_help_lists_every_command():
 
 
 def test_responses_and_mixing_design_load_the_optimisers_only_when_they_optimise():
-    modules = _modules_after("import hoverlta.analysis.responses, hoverlta.analysis.mixing_design")
+    modules = _modules_after(
+        "import hoverlta.analysis.responses, hoverlta.analysis.mixing_design.design"
+    )
     assert "hoverlta.analysis.mixing_design.design" in modules
     assert _loaded(modules, ("scipy.optimize", "matplotlib", "control", "dask", "pyarrow")) == []
