@@ -400,6 +400,8 @@ def _build(vehicle: Vehicle, scenario: ScenarioFile, source: str | None):
                          inflow_dynamics=m.inflow_dynamics,
                          actuator_time_constant=m.actuator_time_constant,
                          thrust_limits=m.thrust_limits, cyclic_force=m.cyclic_force)  # fmt: skip
+    if m.flapping:
+        options["flapping"] = True
     if m.actuator_rate_limit is not None:
         options["actuator_rate_limit"] = m.actuator_rate_limit
     if m.cyclic_limit is not None:

@@ -298,6 +298,7 @@ class ModelSection(BaseModel):
     cyclic_limit: CyclicLimit | None = None
     thrust_limits: bool = True
     cyclic_force: Literal["tilt", "trim_thrust"] = "tilt"
+    flapping: bool = False
 
     @model_validator(mode="after")
     def _actuators(self):
