@@ -152,3 +152,19 @@ def test_files(tmp_path):
     good = tmp_path / "good.toml"
     good.write_text(BASE)
     assert load_scenario(good).scenario.duration == 60.0
+
+
+def test_the_examples_read_and_resolve():
+    """Every example scenario is valid, and its names resolve for the vehicle it is for."""
+    from pathlib import Path
+
+    from hoverlta.analysis.simulation import plan_scenario
+    from hoverlta.model.loader import load_vehicle
+
+    folder = Path(__file__).parent.parent / "examples" / "scenarios"
+    files = sorted(folder.glob("*.toml"))
+    assert len(files) >= 5
+    for f in files:
+        vehicle = "trirotor" if "hoverlta simulate trirotor" in f.read_text() else "quadrotor"
+        plan = plan_scenario(load_vehicle(vehicle), load_scenario(f), source=str(f))
+        assert plan.steps > 0 and plan.runs >= 1, f.name
