@@ -284,3 +284,25 @@ def test_step_is_simulate_one_step_at_a_time():
                  rotor_failure_time=fail)  # fmt: skip
         np.testing.assert_array_equal(x, h.state[:, k + 1])
     assert h.thrust[0, -1, 2] == 0.0 and h.thrust[1, -1, 2] != 0.0
+
+
+def test_free_pitch_and_roll_swing_at_the_closed_form_frequencies(neutral):
+    # rotors off, neutral buoyancy: a small pitch or roll swings about its dynamic
+    # center at omega^2 = spring / inertia about the DC (core/mass_properties closed
+    # forms, independent of the 6x6 mass matrix the nonlinear model inverts)
+    veh = neutral.vehicle.take([0, 0])
+    props = neutral.analysis.props
+    x0 = np.repeat(neutral.x0, 2, axis=0)
+    x0[0, 3:7] = quaternion_from_euler(0.0, np.radians(1.0), 0.0)
+    x0[1, 3:7] = quaternion_from_euler(np.radians(1.0), 0.0, 0.0)
+    dt, nt = 0.05, 1201
+    h = simulate(veh, x0, _hold(np.repeat(neutral.u0, 2, axis=0), nt), None, dt,
+                 rotor_failure_time=np.zeros((2, veh.n_rotors)))  # fmt: skip
+    euler = euler_from_quaternion(h.state[:, :, 3:7])
+    for k, (angle, omega) in enumerate(((1, props.omega_theta[0]), (0, props.omega_phi[0]))):
+        a = euler[k, :, angle]
+        up = np.flatnonzero((a[:-1] < 0.0) & (a[1:] >= 0.0))
+        # crossing times by linear interpolation between the samples
+        t_cross = (up + a[up] / (a[up] - a[up + 1])) * dt
+        period = np.mean(np.diff(t_cross))
+        assert period == pytest.approx(2 * np.pi / omega, rel=1e-3), (angle, period)  # 2e-5, 3e-4
