@@ -53,6 +53,7 @@ class Evaluation:
         Command beyond a position limit, actuator at its rate limit, or (collective)
         the rotor at its thrust limit.
     rotors : RotorLoads
+        Batch first here: per-rotor fields ``(B, n)``, ``force`` and ``moment`` ``(B, 3)``.
     tension : numpy.ndarray, shape (B,)
         Cable tension [N] (0 without a slung load).
     """
