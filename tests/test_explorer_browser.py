@@ -84,7 +84,11 @@ def _updates(page) -> int:
 
 
 def _wait_update(page, before: int) -> None:
-    page.wait_for_selector(f'body[data-updates="{before + 1}"]', timeout=TIMEOUT)
+    """Wait until the page has finished an update after ``before`` and is idle."""
+    deadline = time.monotonic() + TIMEOUT / 1000
+    while _updates(page) <= before:
+        assert time.monotonic() < deadline, "the page did not update"
+        time.sleep(0.05)
     # a slider moves by many input events: wait until the last one is drawn
     while True:
         n = _updates(page)

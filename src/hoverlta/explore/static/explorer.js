@@ -47,7 +47,13 @@
   // ---------------------------------------------------------------- state and requests
   function query() { return params.toString().replace(/\+/g, "%20"); }
   function setParam(key, value) {
-    if (value === null || value === "") params.delete(key); else params.set(key, value);
+    if (value === null || value === "") {
+      if (!params.has(key)) return;  // nothing changed: no update (Enter and change both fire)
+      params.delete(key);
+    } else {
+      if (params.get(key) === value) return;
+      params.set(key, value);
+    }
     schedule();
   }
   function schedule() {
