@@ -18,7 +18,7 @@ def _general_paper_model(h):
     a = h.block.a
     p, r = h.props, h.rotor
     m6 = mass_matrix(mass=a.mass, I_xx=a.I_xx, I_yy=a.I_yy, I_zz=a.I_zz, I_xz=a.I_xz,
-                     r_B=a.r_B, hull_added_mass=a.hull_added_mass,
+                     r_A=a.hull_added_mass_centre, hull_added_mass=a.hull_added_mass,
                      hull_added_inertia=a.hull_added_inertia, r_T=a.r_T,
                      tail_added_mass=a.tail_added_mass,
                      tail_added_inertia=a.tail_added_inertia)  # fmt: skip

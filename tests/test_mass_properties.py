@@ -83,12 +83,18 @@ def _random_inputs(rng, n):
         I_zz=rng.uniform(1e6, 1e8, n),
         I_xz=rng.uniform(-1e5, 1e5, n),
         r_B=planar(-10, 10),
+        r_A=planar(-10, 10),  # the hull's added-mass centre, apart from the CB
         hull_added_mass=rng.uniform(0, 3e4, (n, 3)),
         hull_added_inertia=rng.uniform(0, 1e7, (n, 3)),
         r_T=planar(-60, 0),
         tail_added_mass=rng.uniform(0, 3e3, (n, 3)),
         tail_added_inertia=rng.uniform(0, 1e6, (n, 3)),
     )
+
+
+def _matrix(inputs):
+    """The general 6x6 of the same inputs (the CB does not enter the mass matrix)."""
+    return mass_matrix(**{k: v for k, v in inputs.items() if k != "r_B"})
 
 
 @pytest.mark.parametrize("convention", ["consistent", "paper"])
@@ -102,8 +108,8 @@ def test_closed_forms_equal_the_general_6x6_formulation(convention):
     p = mass_properties(
         **inputs, empty_mass=empty, buoyancy=rng.uniform(1e4, 1e6, n), dc_convention=convention
     )
-    m6 = mass_matrix(**inputs)
-    position = None if convention == "consistent" else mass_matrix(**{**inputs, "mass": empty})
+    m6 = _matrix(inputs)
+    position = None if convention == "consistent" else _matrix({**inputs, "mass": empty})
     t, j = dynamic_center_transform(m6, position)
     for got, want in (
         (p.M_x, m6[:, 0, 0]), (p.M_y, m6[:, 1, 1]), (p.M_z, m6[:, 2, 2]),
@@ -124,7 +130,7 @@ def test_random_geometries_decouple():
     props = mass_properties(
         **inputs, empty_mass=rng.uniform(1e3, 1e5, n), buoyancy=rng.uniform(1e4, 1e6, n)
     )
-    m6 = mass_matrix(**inputs)
+    m6 = _matrix(inputs)
     m = transformed_mass_matrix(m6, props.dc_transform)
     scale = np.max(np.abs(m6), axis=(-1, -2))
     assert np.all(np.max(np.abs(m[:, :3, 3:]), axis=(-1, -2)) < 1e-11 * scale)

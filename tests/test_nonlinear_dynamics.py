@@ -57,7 +57,7 @@ def _symmetric(setup, buoyancy_factor):
     veh = setup.vehicle
     b = setup.analysis.batch.block
     args = {k: np.broadcast_to(b.s(k), (1,)) for k in ("I_xx", "I_yy", "I_zz", "I_xz")}
-    full = mass_matrix(mass=veh.mass, r_B=veh.cb, hull_added_mass=b.v3("hull_added_mass").T,
+    full = mass_matrix(mass=veh.mass, r_A=veh.cb, hull_added_mass=b.v3("hull_added_mass").T,
                        hull_added_inertia=b.v3("hull_added_inertia").T, r_T=veh.cb,
                        tail_added_mass=np.zeros((1, 3)), tail_added_inertia=np.zeros((1, 3)),
                        **args)  # fmt: skip

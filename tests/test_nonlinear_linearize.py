@@ -61,6 +61,17 @@ def test_eigenvalues_of_the_metric_example_through_both_commands(tmp_path):
     assert _compare(np.array(d["A"]), np.array(c["state_space"]["coupled"]["A"])) <= RTOL
 
 
+def test_eigenvalues_of_a_custom_hull_with_its_added_mass_centre_off_the_cb():
+    # examples/custom-hull.toml: the panel method puts the hull's lateral added mass
+    # 0.78 m aft of the CB (r_A); both models must carry it there
+    v = load_vehicle("examples/custom-hull.toml")
+    arrays = analyze(v).batch.block.a
+    assert not np.allclose(arrays.hull_added_mass_centre, arrays.r_B)
+    result = linearize_vehicle(v, as_linear_model=True)
+    a8, _ = analyze(v).state_space("coupled", "coupled")
+    assert _compare(result.A, a8) <= RTOL
+
+
 @pytest.mark.parametrize("name", ["trirotor", "quadrotor"])
 def test_with_flapping_the_eigenvalues_are_those_of_the_in_plane_coupled_model(name):
     # the rotors' in-plane forces give surge and sway roots: 8 nonzero eigenvalues

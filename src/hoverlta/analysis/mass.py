@@ -135,7 +135,7 @@ class MassResult:
         v, a = self.vehicle, self.added
         return mass_matrix(
             mass=v.mass, I_xx=v.I_xx, I_yy=v.I_yy, I_zz=v.I_zz, I_xz=v.I_xz,
-            r_B=a.hull_centre(v.r_B),
+            r_A=a.hull_centre(v.r_B),
             hull_added_mass=a.hull_translational, hull_added_inertia=a.hull_rotational,
             r_T=v.r_T, tail_added_mass=a.tail_translational,
             tail_added_inertia=a.tail_rotational,

@@ -338,7 +338,7 @@ def coupled_model(
 
     m6 = mass_matrix(
         mass=s("mass"), I_xx=s("I_xx"), I_yy=s("I_yy"), I_zz=s("I_zz"), I_xz=s("I_xz"),
-        r_B=v3("hull_added_mass_centre"), hull_added_mass=v3("hull_added_mass"),
+        r_A=v3("hull_added_mass_centre"), hull_added_mass=v3("hull_added_mass"),
         hull_added_inertia=v3("hull_added_inertia"), r_T=v3("r_T"),
         tail_added_mass=v3("tail_added_mass"), tail_added_inertia=v3("tail_added_inertia"),
     )  # fmt: skip

@@ -119,7 +119,7 @@ def mass_matrix(
     I_yy: ArrayLike,
     I_zz: ArrayLike,
     I_xz: ArrayLike,
-    r_B: ArrayLike,
+    r_A: ArrayLike,
     hull_added_mass: ArrayLike,
     hull_added_inertia: ArrayLike,
     r_T: ArrayLike,
@@ -129,7 +129,7 @@ def mass_matrix(
     """The 6x6 rigid plus added mass matrix about the CG (paper Eq. 3, general form).
 
     The rigid body (:func:`rigid_body_matrix`) plus the hull's added masses at
-    ``r_B`` and the tail's at ``r_T`` (:func:`added_mass_at`). The coupled model
+    ``r_A`` and the tail's at ``r_T`` (:func:`added_mass_at`). The coupled model
     is built on it; :func:`hoverlta.core.mass_properties.mass_properties` gives its
     entries (and the dynamic centers) in closed form.
 
@@ -139,10 +139,10 @@ def mass_matrix(
         Total mass with payload [kg].
     I_xx, I_yy, I_zz, I_xz : array_like
         Rigid-body inertias about the CG [kg m^2].
-    r_B, r_T : array_like, shape (..., 3)
+    r_A, r_T : array_like, shape (..., 3)
         Centres of the hull's and the tail's added masses from the CG, body axes [m]:
-        the CB, or the hull's lateral added-mass centre ``r_A`` where that is
-        elsewhere (:attr:`hoverlta.core.vehicle_arrays.VehicleArrays.hull_added_mass_centre`).
+        ``r_A`` is the hull's lateral added-mass centre, the CB for a spheroid
+        (:attr:`hoverlta.core.vehicle_arrays.VehicleArrays.hull_added_mass_centre`).
     hull_added_mass, tail_added_mass : array_like, shape (..., 3)
         Added masses along x, y, z [kg].
     hull_added_inertia, tail_added_inertia : array_like, shape (..., 3)
@@ -155,6 +155,6 @@ def mass_matrix(
     """
     return (
         rigid_body_matrix(mass, I_xx, I_yy, I_zz, I_xz)
-        + added_mass_at(r_B, hull_added_mass, hull_added_inertia)
+        + added_mass_at(r_A, hull_added_mass, hull_added_inertia)
         + added_mass_at(r_T, tail_added_mass, tail_added_inertia)
     )

@@ -442,7 +442,7 @@ def nonlinear_vehicles(
     args = dict(I_xx=s("I_xx"), I_yy=s("I_yy"), I_zz=s("I_zz"), I_xz=s("I_xz"))
     m_file = s("mass")
     total = mass_matrix(
-        mass=m_file, r_B=v3("r_B"), hull_added_mass=v3("hull_added_mass"),
+        mass=m_file, r_A=v3("hull_added_mass_centre"), hull_added_mass=v3("hull_added_mass"),
         hull_added_inertia=v3("hull_added_inertia"), r_T=v3("r_T"),
         tail_added_mass=v3("tail_added_mass"), tail_added_inertia=v3("tail_added_inertia"),
         **args,
