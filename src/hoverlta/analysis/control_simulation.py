@@ -11,12 +11,13 @@ step the design states are measured from the nonlinear state,
 - the integrals of position and heading errors (rectangle rule at the step),
 
 and the controls ``u = u_trim - W K z``, each clipped to its limit (the design's
-deflection limits), are held over the step (the simulation is called one step at a
-time: its interface takes the controls in advance). While a command is clipped the
-integrators stop (conditional integration, against wind-up). Runs are
-batched: one nonlinear vehicle per turbulence seed. The turbulence is issue 14's
-low-altitude Dryden model (:func:`hoverlta.core.wind.dryden_turbulence`, frozen
-turbulence carried by the mean wind). ``docs/control.md`` describes the outputs.
+deflection limits), are held over the step (:class:`StationKeepingController`, the
+simulation's ``controller`` callback; ``hoverlta simulate`` flies it too, the scenario's
+``[controller]``). While a command is clipped the integrators stop (conditional
+integration, against wind-up). Runs are batched: one nonlinear vehicle per turbulence
+seed. The turbulence is issue 14's low-altitude Dryden model
+(:func:`hoverlta.core.wind.dryden_turbulence`, frozen turbulence carried by the mean
+wind). ``docs/control.md`` describes the outputs.
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ from hoverlta.core.control_design import DESIGN_STATES, INTEGRATED
 
 __all__ = [
     "ClosedLoopRun",
+    "StationKeepingController",
     "TurbulenceCase",
     "nonlinear_closed_loop",
     "turbulence_monte_carlo",
@@ -119,6 +121,105 @@ def _setup(design: StationKeepingDesign, calibration_vehicle, rotor_nodes: int):
     )
 
 
+class StationKeepingController:
+    """A station-keeping design as the controller of the nonlinear simulation.
+
+    The callback of :func:`hoverlta.core.nonlinear.simulate.simulate` (``controller``):
+    ``controller(k, t, x)`` measures the design states of B runs from their nonlinear
+    states ``x`` (B, n_x) (see the module's description), returns the clipped
+    deflections ``delta = clip(-W K z)`` (B, 3 n) [rad] that the simulation adds to the
+    trim inputs, and then integrates the position and heading errors over the step
+    (stopped for a run while one of its commands is clipped). Stateful: one instance per
+    run of the simulation, called once per step in order.
+
+    Parameters
+    ----------
+    designs : sequence of StationKeepingDesign
+        One per vehicle of the batch (one for all runs: repeat it).
+    setups : sequence of NonlinearSetup
+        The trimmed nonlinear models flown (trim: the station and the attitude held).
+    index : numpy.ndarray of int, shape (B,)
+        Which design and setup each run uses.
+    dt : float
+        Step [s].
+
+    Attributes
+    ----------
+    integral : numpy.ndarray, shape (B, 4)
+        Integrals of the x, y, h, psi errors [m s, rad s].
+    last_state, last_wanted : numpy.ndarray
+        The design states ``z`` (B, 16) and the deflections asked for before clipping
+        (B, 3 n) [rad] of the last call.
+    last_clipped : numpy.ndarray of bool, shape (B,)
+        A command of the last call beyond its limit.
+    """
+
+    def __init__(self, designs, setups, index, dt: float) -> None:
+        from hoverlta.core.nonlinear.rigid_body import euler_from_quaternion
+
+        idx = np.asarray(index, dtype=np.intp).reshape(-1)
+        gains = np.stack([d.inputs.weights @ d.K for d in designs])  # (n_d, 3 n, 16)
+        self.gain = gains[idx]
+        self.limits = np.stack([d.inputs.rotor_limits for d in designs])[idx]
+        self.transform = np.stack([
+            np.asarray(d.analysis.props.dc_transform).reshape(-1, 3, 3)[0] for d in designs
+        ])[idx]  # fmt: skip
+        self.cg = np.concatenate([np.asarray(s.vehicle.cg).reshape(-1, 3) for s in setups])[idx]
+        x0 = np.concatenate([s.x0 for s in setups])
+        self.position0 = x0[idx, :3]
+        self.attitude0 = euler_from_quaternion(x0[:, 3:7])[idx]
+        self.dt = float(dt)
+        b = idx.size
+        self.integral = np.zeros((b, len(INTEGRATED)))
+        self.last_state = np.zeros((b, len(DESIGN_STATES) + len(INTEGRATED)))
+        self.last_wanted = np.zeros((b, self.gain.shape[1]))
+        self.last_clipped = np.zeros(b, dtype=bool)
+
+    def measure(self, x: NDArray) -> NDArray:
+        """The design states ``z`` (B, 16) of nonlinear states ``x`` (B, n_x) [SI, rad]."""
+        from hoverlta.core.nonlinear.rigid_body import euler_from_quaternion
+
+        q = x[:, 3:7]
+        e = euler_from_quaternion(q)
+        omega = x[:, 10:13]
+        v_cg = x[:, 7:10] + np.cross(omega, self.cg)
+        v_dc = v_cg + np.einsum("bij,bj->bi", self.transform, omega)
+        p_cg = x[:, :3] + np.einsum("bij,bj->bi", _body_to_earth(q), self.cg) - self.position0
+        z = np.empty((x.shape[0], self.last_state.shape[1]))
+        z[:, 0:3] = v_dc
+        z[:, 3:6] = omega
+        z[:, 6] = e[:, 0] - self.attitude0[:, 0]
+        z[:, 7] = e[:, 1] - self.attitude0[:, 1]
+        z[:, 8] = p_cg[:, 0]
+        z[:, 9] = p_cg[:, 1]
+        z[:, 10] = -p_cg[:, 2]
+        z[:, 11] = np.angle(np.exp(1j * (e[:, 2] - self.attitude0[:, 2])))
+        z[:, 12:] = self.integral
+        return z
+
+    def wanted(self, z: NDArray) -> NDArray:
+        """Deflections the feedback asks for, ``-W K z`` (B, 3 n) [rad], before clipping."""
+        return -np.einsum("bij,bj->bi", self.gain, z)
+
+    def __call__(self, k: int, t: float, x: NDArray) -> NDArray:
+        """The clipped deflections of step ``k`` (B, 3 n) [rad]; integrates the errors."""
+        z = self.measure(x)
+        wanted = self.wanted(z)
+        delta = np.clip(wanted, -self.limits, self.limits)  # the actuators' limits
+        clipped = np.any(delta != wanted, axis=1)
+        self.last_state, self.last_wanted, self.last_clipped = z, wanted, clipped
+        # conditional integration (anti-windup): no integration while a command is clipped
+        self.integral = self.integral + self.dt * np.where(clipped[:, None], 0.0,
+                                                           z[:, [8, 9, 10, 11]])  # fmt: skip
+        return delta
+
+    def limit_fraction(self, wanted: NDArray) -> NDArray:
+        """Largest ``|deflection| / limit`` over the rotor controls [-] of deflections
+        ``(B, 3 n)`` or ``(B, n_t, 3 n)``: ``(B,)`` or ``(B, n_t)``."""
+        lim = self.limits if wanted.ndim == 2 else self.limits[:, None, :]
+        return np.max(np.abs(wanted) / lim, axis=-1)
+
+
 def nonlinear_closed_loop(
     design: StationKeepingDesign,
     wind: NDArray | None,
@@ -131,6 +232,9 @@ def nonlinear_closed_loop(
     setup=None,
 ) -> ClosedLoopRun:
     """Fly the design's controller on the nonlinear model, B runs at once.
+
+    :func:`hoverlta.core.nonlinear.simulate.simulate` with a
+    :class:`StationKeepingController`.
 
     Parameters
     ----------
@@ -162,58 +266,32 @@ def nonlinear_closed_loop(
     b = wind.shape[0] if wind is not None else (1 if offset is None else offset.shape[0])
     veh = setup.vehicle.take(np.zeros(b, dtype=np.intp)) if b > 1 else setup.vehicle
     x = np.repeat(setup.x0, b, axis=0)
-    u0 = np.repeat(setup.u0, b, axis=0)
     if offset is not None:
         x[:, 0] += offset[:, 0]
         x[:, 1] += offset[:, 1]
         x[:, 2] -= offset[:, 2]
         e = euler_from_quaternion(x[:, 3:7])
         x[:, 3:7] = quaternion_from_euler(e[:, 0], e[:, 1], e[:, 2] + offset[:, 3])
-    a = design.analysis
-    transform = np.asarray(a.props.dc_transform).reshape(-1, 3, 3)[0]
-    cg = np.asarray(veh.cg)
-    pos0 = np.repeat(setup.x0[:, :3], b, axis=0)
-    att0 = euler_from_quaternion(setup.x0[:, 3:7])  # the nonlinear trim's attitude
-    w_k = design.inputs.weights @ design.K  # (3 n, 16): deflection per design state
-    lim = design.inputs.rotor_limits
+    ctrl = StationKeepingController([design], [setup], np.zeros(b, dtype=np.intp), dt)
     n_z = len(DESIGN_STATES) + len(INTEGRATED)
     states = np.zeros((b, n_t, n_z))
-    deflections = np.zeros((b, n_t, w_k.shape[0]))
-    saturated = np.zeros((b, n_t), dtype=bool)
-    integral = np.zeros((b, len(INTEGRATED)))
-    zero_wind = np.zeros((b, 2, 3))
-    for k in range(n_t):
-        q = x[:, 3:7]
-        e = euler_from_quaternion(q)
-        omega = x[:, 10:13]
-        v_cg = x[:, 7:10] + np.cross(omega, cg)
-        v_dc = v_cg + omega @ transform.T
-        rot = _body_to_earth(q)
-        p_cg = x[:, :3] + np.einsum("bij,bj->bi", rot, cg) - pos0
-        z = np.zeros((b, n_z))
-        z[:, 0:3] = v_dc
-        z[:, 3:6] = omega
-        z[:, 6] = e[:, 0] - att0[:, 0]
-        z[:, 7] = e[:, 1] - att0[:, 1]
-        z[:, 8] = p_cg[:, 0]
-        z[:, 9] = p_cg[:, 1]
-        z[:, 10] = -p_cg[:, 2]
-        z[:, 11] = np.angle(np.exp(1j * (e[:, 2] - att0[:, 2])))
-        z[:, 12:] = integral
-        states[:, k] = z
-        wanted = -z @ w_k.T
-        delta = np.clip(wanted, -lim, lim)  # the actuators' limits
-        clipped = np.any(delta != wanted, axis=1)
-        deflections[:, k] = wanted
-        if k + 1 == n_t:
-            break
-        w2 = zero_wind if wind is None else wind[:, k : k + 2]
-        h = simulate(veh, x, (u0 + delta)[:, None, :].repeat(2, axis=1), w2, dt)
-        saturated[:, k] = np.any(h.saturated[:, 0], axis=1) | clipped
-        x = h.state[:, 1]
-        # conditional integration (anti-windup): no integration while a command is clipped
-        integral = integral + dt * np.where(clipped[:, None], 0.0, z[:, [8, 9, 10, 11]])
-    frac = np.max(np.abs(deflections) / lim, axis=2)
+    deflections = np.zeros((b, n_t, ctrl.gain.shape[1]))
+    clipped = np.zeros((b, n_t), dtype=bool)
+
+    def record(k, t, xk):
+        delta = ctrl(k, t, xk)
+        states[:, k], deflections[:, k], clipped[:, k] = (ctrl.last_state, ctrl.last_wanted,
+                                                          ctrl.last_clipped)  # fmt: skip
+        return delta
+
+    u0 = np.repeat(setup.u0[:, None, :], n_t, axis=1)
+    w = np.zeros((b, n_t, 3)) if wind is None else wind
+    h = simulate(veh, x, np.repeat(u0, b, axis=0), w, dt, controller=record)
+    states[:, -1] = ctrl.measure(h.state[:, -1])  # the last sample: measured, not applied
+    deflections[:, -1] = ctrl.wanted(states[:, -1])
+    saturated = np.any(h.saturated, axis=2) | clipped
+    saturated[:, -1] = False  # no step follows the last sample
+    frac = ctrl.limit_fraction(deflections)
     return ClosedLoopRun(
         time=np.arange(n_t) * dt,
         design_states=states,

@@ -7,10 +7,13 @@ them); the wind is linear between its samples, so its rate over a step is
 time at or after its failure time. One Python iteration per time step, none per
 vehicle; inside, the states are held with the batch last (``(n_x, B)``), so that each
 operation of :func:`hoverlta.core.nonlinear.equations.rates` runs over the batch.
+A ``controller`` callback closes a feedback loop: its inputs for each step are computed
+from the states at the step's start.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,9 +22,11 @@ from numpy.typing import NDArray
 from hoverlta.core.nonlinear.equations import rates
 from hoverlta.core.nonlinear.vehicle import NonlinearVehicle
 
-__all__ = ["SimulationHistory", "simulate", "step"]
+__all__ = ["Controller", "SimulationHistory", "simulate", "step"]
 
 FloatArray = NDArray[np.float64]
+#: ``controller(k, t, x (B, n_x)) -> (B, 3 n)``: feedback inputs of step ``k`` [rad].
+Controller = Callable[[int, float, FloatArray], FloatArray]
 
 
 @dataclass(frozen=True)
@@ -182,6 +187,7 @@ def simulate(
     dt: float,
     *,
     rotor_failure_time: FloatArray | None = None,
+    controller: Controller | None = None,
 ) -> SimulationHistory:
     """Simulate B vehicles with RK4 at a fixed step.
 
@@ -199,6 +205,12 @@ def simulate(
         Step [s].
     rotor_failure_time : numpy.ndarray, shape (B, n), optional
         When each rotor fails [s] (``inf``: never).
+    controller : callable, optional
+        A feedback loop closed around the model: ``controller(k, t, x)`` with the step
+        ``k`` [-], its start ``t = k dt`` [s] and the states ``x`` ``(B, n_x)`` at it,
+        returns inputs ``(B, 3 n)`` [rad] that are added to ``controls[:, k]`` and held
+        over the step. Called once per step, in order (``n_t - 1`` calls; the last
+        sample is recorded with the last step's feedback held).
 
     Returns
     -------
@@ -228,9 +240,15 @@ def simulate(
         clipped[:, k], tension[:, k] = lo.inflow_clipped.T, ev.tension
 
     w1 = None if wind is None else rows(wind[:, 0])
+    feedback = None
     for k in range(nt):
         t = time[k]
-        u = rows(controls[:, k])
+        if controller is not None and k + 1 < nt:
+            feedback = np.asarray(controller(k, t, x.T.copy()), dtype=float)
+            if feedback.shape != (nb, veh.n_inputs) or not np.all(np.isfinite(feedback)):
+                raise ValueError(f"the controller must return finite inputs of shape "
+                                 f"({nb}, {veh.n_inputs}), got {feedback.shape}")  # fmt: skip
+        u = rows(controls[:, k] if feedback is None else controls[:, k] + feedback)
         rate = None
         if wind is not None:
             w0 = w1
