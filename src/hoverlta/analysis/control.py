@@ -135,7 +135,7 @@ def control_inputs(analysis: HoverAnalysis, spec: ControlSpec = DEFAULTS) -> Con
 
     ``"dc_mixings"``: for each of the six directions (surge, sway, heave, roll, pitch,
     yaw about the DC) the minimum-norm per-rotor mix giving that acceleration alone
-    (:func:`~hoverlta.analysis.mixing_design.design_mix`); where the layout ties
+    (:func:`~hoverlta.analysis.mixing_design.design.design_mix`); where the layout ties
     accelerations together they are freed and noted, and a direction adding nothing
     new (the birotor's pitch) is left out. ``"cg_mixings"``: the same about the CG
     (zero moment about the CG for a force: the naive mixing, :func:`_cg_mixings`).

@@ -131,7 +131,7 @@ def _trim_blade(C_T: ArrayLike, blade: dict) -> tuple[FloatArray, FloatArray, Fl
 
 
 def _blade_arguments(rotor: Rotor) -> dict:
-    """The blade keywords of :func:`hoverlta.core.rotor.annular_rotor` for a vehicle's rotor.
+    """The blade keywords of :func:`hoverlta.core.rotor.bemt.annular_rotor` for a vehicle's rotor.
 
     The same arguments as the hover analysis (``hoverlta.analysis.batch``): the
     file's twist law with its twist or table.
@@ -270,8 +270,8 @@ def blade_curve(
 
     Every reachable grid point is trimmed in one vectorised call, with the
     same functions as :func:`rotor_curve`
-    (:func:`hoverlta.core.rotor.collective_for_thrust_coefficient`,
-    :func:`hoverlta.core.rotor.trimmed_coefficients`, annular model, hover).
+    (:func:`hoverlta.core.rotor.trim.collective_for_thrust_coefficient`,
+    :func:`hoverlta.core.rotor.models.trimmed_coefficients`, annular model, hover).
 
     Parameters
     ----------
@@ -486,10 +486,10 @@ def rotor_curve(
     """Compute the curves of Fig. 3 for a blade of given solidity and lift slope.
 
     Every (twist, C_T) pair is trimmed with
-    :func:`hoverlta.core.rotor.collective_for_thrust_coefficient` (annular
+    :func:`hoverlta.core.rotor.trim.collective_for_thrust_coefficient` (annular
     model, one vectorised call over the whole grid) and its analytic
-    derivatives taken with :func:`hoverlta.core.rotor.trimmed_coefficients`;
-    the uniform-inflow curve is :func:`hoverlta.core.rotor.eq10_derivatives`
+    derivatives taken with :func:`hoverlta.core.rotor.models.trimmed_coefficients`;
+    the uniform-inflow curve is :func:`hoverlta.core.rotor.uniform.eq10_derivatives`
     (Eq. 10).
 
     Parameters
