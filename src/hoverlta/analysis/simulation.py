@@ -44,7 +44,7 @@ from numpy.typing import NDArray
 from hoverlta.analysis.rows import finite_or_none
 from hoverlta.core import wind as wind_model
 from hoverlta.model.errors import FieldProblem
-from hoverlta.model.scenario import InputSection, ScenarioError, ScenarioFile
+from hoverlta.model.scenario import InputSection, ScenarioError, ScenarioFile, controller_spec
 from hoverlta.model.vehicle import Vehicle
 
 __all__ = [
@@ -137,7 +137,10 @@ class ScenarioPlan:
         Direction the mean wind blows toward [rad] (the turbulence's u axis).
     linear_comparable : bool
         Whether the linear model can fly the same scenario: control inputs from trim
-        alone (no wind, failure, initial offset, payload offset or slung load).
+        alone (no wind, failure, initial offset, payload offset, slung load or controller).
+    controller : hoverlta.analysis.control.StationKeepingDesign or None
+        The station-keeping design flown in closed loop (the scenario's
+        ``[controller]``): its clipped deflections are added to the inputs at every step.
     """
 
     name: str
@@ -157,6 +160,7 @@ class ScenarioPlan:
     convection_speed: float
     wind_heading: float
     linear_comparable: bool = False
+    controller: object = None
 
     @property
     def runs(self) -> int:
@@ -291,7 +295,8 @@ def _convection_speed(sc: ScenarioFile) -> float:
 
 
 def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None = None,
-                  source: str | None = None, analysis=None) -> ScenarioPlan:  # fmt: skip
+                  source: str | None = None, analysis=None,
+                  calibration_vehicle: Vehicle | None = None) -> ScenarioPlan:  # fmt: skip
     """Resolve a scenario for a vehicle: trim, initial states, controls, failures, wind.
 
     Parameters
@@ -309,6 +314,9 @@ def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None 
     analysis : hoverlta.analysis.hover.HoverAnalysis, optional
         The linear analysis whose mixings name the inputs (default: the one the
         nonlinear model was built from).
+    calibration_vehicle : Vehicle, optional
+        For the ``[controller]`` design's hull-drag calibration (the file's full
+        payload; default ``vehicle``).
 
     Returns
     -------
@@ -317,7 +325,8 @@ def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None 
     Raises
     ------
     ScenarioError
-        Names the vehicle does not have, or runs without turbulence.
+        Names the vehicle does not have, runs without turbulence, or a controller
+        that cannot be designed or is sampled too coarsely.
     """
     sc = scenario.scenario
     if runs is not None and scenario.turbulence is None and runs != 1:
@@ -331,6 +340,7 @@ def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None 
     t = sc.step * np.arange(n_steps + 1, dtype=float)
     every = 1 if sc.output_step is None else int(round(sc.output_step / sc.step))
     offsets = control_history(a, scenario.inputs, t, tuple(setup.input_names), source)
+    design = _design(setup, scenario, calibration_vehicle, source)
 
     rotors = vehicle.rotor_names
     failure = np.full(len(rotors), np.inf)
@@ -385,7 +395,33 @@ def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None 
                         x0=x0, control_offsets=offsets, failure_time=failure,
                         steady_wind=steady, gusts=tuple(gusts), turbulence=turb,
                         convection_speed=speed, wind_heading=heading,
-                        linear_comparable=bool(calm and np.any(offsets)))  # fmt: skip
+                        linear_comparable=bool(calm and np.any(offsets) and design is None),
+                        controller=design)  # fmt: skip
+
+
+#: The controller is sampled at most this over its fastest closed-loop pole [s rad].
+CONTROL_STEP_FACTOR = 0.5
+
+
+def _design(setup, scenario: ScenarioFile, calibration_vehicle, source: str | None):
+    """The ``[controller]``'s station-keeping design for the trimmed vehicle (or None)."""
+    spec = controller_spec(scenario, source)
+    if spec is None:
+        return None
+    from hoverlta.analysis.control import design_station_keeping
+    from hoverlta.core.control_design import ControlDesignError
+
+    try:
+        design = design_station_keeping(setup.analysis, spec, calibration_vehicle)
+    except (ControlDesignError, ValueError) as exc:
+        raise _scenario_error("controller", str(exc), source) from None
+    fastest = float(np.max(np.abs(design.poles)))
+    most = CONTROL_STEP_FACTOR / fastest
+    if scenario.scenario.step > most * (1 + 1e-9):
+        raise _scenario_error("scenario.step", f"{scenario.scenario.step:g} s is too coarse for "
+                              f"the controller (its fastest closed-loop pole is {fastest:.3g} "
+                              f"rad/s): use a step of at most {most:.3g} s", source)  # fmt: skip
+    return design
 
 
 # --- the nonlinear model (hoverlta.analysis.nonlinear, hoverlta.core.nonlinear) -----------
@@ -470,12 +506,72 @@ def _batched_vehicle(setup, runs: int):
 
 
 def _fly(vehicle, x0: FloatArray, controls: FloatArray, wind: FloatArray, dt: float,
-         failure: FloatArray):  # fmt: skip
+         failure: FloatArray, controller=None):  # fmt: skip
     """One piece of the batched integration."""
     from hoverlta.core.nonlinear.simulate import simulate
 
     return simulate(vehicle, x0, np.ascontiguousarray(controls), np.ascontiguousarray(wind), dt,
-                    rotor_failure_time=np.ascontiguousarray(failure))  # fmt: skip
+                    rotor_failure_time=np.ascontiguousarray(failure),
+                    controller=controller)  # fmt: skip
+
+
+class _Feedback:
+    """The plan's controller over the pieces of :func:`fly_plan`, with its statistics."""
+
+    def __init__(self, plan: ScenarioPlan, runs: int) -> None:
+        from hoverlta.analysis.control_simulation import StationKeepingController
+
+        self.design = plan.controller
+        self.ctrl = StationKeepingController([plan.controller], [plan.setup],
+                                             np.zeros(runs, dtype=np.intp), plan.dt)  # fmt: skip
+        self.steps = 0
+        self.clipped = np.zeros(runs, dtype=np.int64)
+        self.peak_fraction = np.zeros(runs)
+
+    def at(self, k0: int):
+        """The callback of the piece starting at step ``k0``."""
+
+        def callback(k: int, t: float, x: FloatArray) -> FloatArray:
+            delta = self.ctrl(k0 + k, t, x)
+            self.steps += 1
+            self.clipped += self.ctrl.last_clipped
+            frac = self.ctrl.limit_fraction(self.ctrl.last_wanted)
+            self.peak_fraction = np.maximum(self.peak_fraction, frac)
+            return delta
+
+        return callback
+
+    def summary(self) -> dict:
+        """The design's gains and modes and what the feedback asked for in each run."""
+        d = self.design
+        spec = d.spec
+        steps = max(self.steps, 1)
+        return {
+            "design": "station-keeping LQR with integral action (hoverlta control)",
+            "model": spec.model,
+            "input_set": spec.inputs if isinstance(spec.inputs, str) else list(spec.inputs),
+            "spec": spec.source,
+            "inputs": list(d.inputs.names),
+            "states": list(_design_states()),
+            "K": d.K.tolist(),
+            "input_weights": {"rotor_inputs": list(d.analysis.input_names),
+                              "W": d.inputs.weights.tolist()},  # fmt: skip
+            "input_limits": dict(zip(d.inputs.names, d.inputs.limits.tolist(), strict=True)),
+            "rotor_limits": dict(zip(d.analysis.input_names, d.inputs.rotor_limits.tolist(),
+                                     strict=True)),  # fmt: skip
+            "closed_loop_poles": [[float(p.real), float(p.imag)] for p in d.poles],
+            "modes": d.modes(),
+            "margins": d.margins_dict(),
+            "notes": list(d.inputs.notes),
+            "runs": [{"clipped_fraction": float(c / steps), "peak_limit_fraction": float(f)}
+                     for c, f in zip(self.clipped, self.peak_fraction, strict=True)],
+        }  # fmt: skip
+
+
+def _design_states() -> tuple[str, ...]:
+    from hoverlta.analysis.control import STATES
+
+    return STATES
 
 
 def _outputs(setup, states: FloatArray) -> dict[str, FloatArray]:
@@ -611,6 +707,10 @@ class SimulationResult:
         Where the plan is linear-comparable: :data:`LINEAR_OUTPUTS` of the coupled
         linear model (``hoverlta response --model coupled``) flown with the same
         per-rotor inputs, from trim [rad, rad/s].
+    controller : dict or None
+        With a ``[controller]``: the design (inputs, gains ``K``, closed-loop poles and
+        modes, margins) and per run the fraction of steps with a command clipped at its
+        limit and the largest command over its limit [-].
     """
 
     plan: ScenarioPlan
@@ -630,6 +730,7 @@ class SimulationResult:
     summaries: tuple[RunSummary, ...]
     seconds: float
     linear: dict[str, FloatArray] | None = None
+    controller: dict | None = None
 
     @property
     def runs(self) -> int:
@@ -690,6 +791,7 @@ class SimulationResult:
             "runs_summary": [s.to_dict() for s in self.summaries],
             "monte_carlo": self.monte_carlo(),
             "linear": self.linear_comparison(),
+            "controller": self.controller,
             "seconds": self.seconds,
         }
 
@@ -805,6 +907,7 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
     thrust_limit, power_limit = _rotor_limits(setup, n_r)
     per_limit = np.where(np.isfinite(thrust_limit), thrust_limit, np.nan)  # no limit: no ratio
     winds = plan.wind_pieces(rows)
+    feedback = None if plan.controller is None else _Feedback(plan, B)
     # pieces share their end sample: piece [k0, k1] starts from the state at k0
     k0 = 0
     buffer = next(winds)
@@ -817,7 +920,7 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
         u = u_trim[None, None, :] + plan.control_offsets[None, k0 : k1 + 1, :]
         u = np.broadcast_to(u, (B, need, n_u))
         fail = np.broadcast_to(plan.failure_time - plan.t[k0], (B, n_r))
-        h = _fly(vehicle_b, x, u, w, plan.dt, fail)
+        h = _fly(vehicle_b, x, u, w, plan.dt, fail, None if feedback is None else feedback.at(k0))
         # the steps of this piece: samples k0 .. k1-1 (k1 is the next piece's first)
         last = k1 == n_t - 1
         sl = slice(0, need if last else need - 1)
@@ -886,7 +989,9 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
                             installed_power=power_limit, wind=wind_kept,
                             summaries=tuple(summaries),
                             seconds=_time.perf_counter() - start_clock,
-                            linear=_linear(plan, kept))  # fmt: skip
+                            linear=_linear(plan, kept),
+                            controller=None if feedback is None
+                            else feedback.summary())  # fmt: skip
 
 
 def _linear(plan: ScenarioPlan, kept: NDArray) -> dict[str, FloatArray] | None:

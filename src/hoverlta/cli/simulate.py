@@ -70,6 +70,15 @@ def _print(result, system: str, out_dir) -> None:
     if result.runs > 1:
         head += f", {result.runs} runs (seeds {p.seeds[0]}..{p.seeds[-1]})"
     c.print(head + f"; {result.seconds:.1f} s of computing")
+    ctl = result.controller
+    if ctl is not None:
+        slowest = min(-p[0] for p in ctl["closed_loop_poles"])
+        clipped = max(r["clipped_fraction"] for r in ctl["runs"])
+        peak = max(r["peak_limit_fraction"] for r in ctl["runs"])
+        c.print(f"closed loop: station-keeping LQR over {escape(str(ctl['input_set']))} "
+                f"({len(ctl['inputs'])} inputs, slowest closed-loop time constant "
+                f"{fmt(1.0 / slowest, 3)} s); largest command {100 * peak:.3g} % of its limit, "
+                f"clipped in {100 * clipped:.3g} % of the steps")  # fmt: skip
 
     def shown(o, x):
         if x is None:
@@ -140,7 +149,8 @@ def _run(vehicle, scenario, out, seeds, payload, output, units, svg) -> None:
         def progress(step: str, done: int, total: int) -> None:
             bar.update(task, description=step, completed=done, total=total)
 
-        plan = plan_scenario(v, sc, runs=seeds, source=scenario)
+        full = load_checked(vehicle, None) if payload is not None and sc.controller else v
+        plan = plan_scenario(v, sc, runs=seeds, source=scenario, calibration_vehicle=full)
         result = fly_plan(plan, progress)
         bar.update(task, description="writing")
         system = units.value if units is not None else v.display_units

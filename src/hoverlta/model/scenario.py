@@ -18,13 +18,14 @@ from __future__ import annotations
 import math
 import tomllib
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, BeforeValidator, Field, ValidationError, model_validator
 
 from hoverlta.core.constants import G0
 from hoverlta.core.linear_model import CONTROLS
 from hoverlta.core.wind import MAX_ALTITUDE_LOW, TURBULENCE_LEVELS
+from hoverlta.model.control_spec import ControlSpec, ControlSpecError, parse_control_spec
 from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.model.fields import (
     STRICT,
@@ -45,6 +46,7 @@ __all__ = [
     "MAX_STEPS",
     "ScenarioError",
     "ScenarioFile",
+    "controller_spec",
     "load_scenario",
     "read_scenario_text",
 ]
@@ -310,6 +312,49 @@ class ModelSection(BaseModel):
         return self
 
 
+class ControllerSection(BaseModel):
+    """``[controller]``: the station-keeping controller of ``hoverlta control`` flies the run.
+
+    One of ``design = "default"`` (Bryson's rule with the defaults of docs/control.md),
+    ``spec`` (a control specification file, relative to the scenario file) or inline
+    tables of one (``[controller.limits]``, ``[controller.weights]``,
+    ``[controller.gust]``); ``inputs`` and ``model`` override either.
+    """
+
+    model_config = STRICT
+    design: Literal["default"] | None = None
+    spec: str | None = Field(None, min_length=1, max_length=1000)
+    inputs: str | list[str] | None = None
+    model: str | None = None
+    limits: dict[str, Any] | None = None
+    weights: dict[str, Any] | None = None
+    gust: dict[str, Any] | None = None
+
+    @model_validator(mode="after")
+    def _one_of(self):
+        inline = [k for k in ("limits", "weights", "gust") if getattr(self, k) is not None]
+        given = (["design"] if self.design is not None else []) + (
+            ["spec"] if self.spec is not None else []) + (["inline tables"] if inline else [])
+        if len(given) > 1:
+            raise ValueError(f"give one of design = \"default\", spec = \"FILE.toml\" or "
+                             f"inline limits/weights/gust tables, not {' and '.join(given)}")
+        if not given and self.inputs is None and self.model is None:
+            raise ValueError('say which controller: design = "default" (Bryson\'s rule, '
+                             'docs/control.md), spec = "control.toml" or [controller.limits]')
+        return self
+
+    def inline_raw(self) -> dict:
+        """The inline part as a control specification's parsed TOML."""
+        raw: dict = {}
+        design = {k: getattr(self, k) for k in ("inputs", "model") if getattr(self, k) is not None}
+        if design:
+            raw["design"] = design
+        for k in ("limits", "weights", "gust"):
+            if getattr(self, k) is not None:
+                raw[k] = getattr(self, k)
+        return raw
+
+
 class ScenarioFile(BaseModel):
     """A whole scenario file."""
 
@@ -324,6 +369,7 @@ class ScenarioFile(BaseModel):
     payload: PayloadSection | None = None
     slung_load: SlungLoadSection | None = None
     model: ModelSection = ModelSection()
+    controller: ControllerSection | None = None
 
     @model_validator(mode="after")
     def _times(self):
@@ -340,6 +386,62 @@ def _reason(p: FieldProblem) -> FieldProblem:
     return FieldProblem(p.path, p.reason.replace("docs/vehicle-file.md", "docs/simulation.md"))
 
 
+def _inline_spec(section: ControllerSection, source: str | None) -> ControlSpec:
+    """The inline control specification, its problems under ``controller.``."""
+    try:
+        return parse_control_spec(section.inline_raw(), source)
+    except ControlSpecError as exc:
+        problems = [FieldProblem("controller." + p.path.removeprefix("design."), p.reason)
+                    for p in exc.problems]  # fmt: skip
+        raise ScenarioError(problems, source) from None
+
+
+def controller_spec(scenario: ScenarioFile, source: str | None = None) -> ControlSpec | None:
+    """The control specification of a scenario's ``[controller]`` (None without one).
+
+    Parameters
+    ----------
+    scenario : ScenarioFile
+    source : str, optional
+        The scenario file: a ``spec`` file is found relative to its directory (without
+        it, relative to the current one).
+
+    Returns
+    -------
+    ControlSpec or None
+
+    Raises
+    ------
+    ScenarioError
+        A spec file that is missing, or inline fields that are invalid
+        (``controller.limits.cyclic``).
+    ControlSpecError
+        An invalid spec file (its own field paths).
+    """
+    from dataclasses import replace
+
+    from hoverlta.model.control_spec import load_control_spec
+
+    c = scenario.controller
+    if c is None:
+        return None
+    override = _inline_spec(ControllerSection(inputs=c.inputs, model=c.model, design="default"),
+                            source)  # fmt: skip
+    if c.spec is None:
+        return _inline_spec(c, source)
+    base = Path(source).parent if source is not None else Path(".")
+    path = base / c.spec
+    if not path.is_file():
+        raise ScenarioError([FieldProblem("controller.spec", f"no such control specification "
+                                          f"file: {str(path)!r}")], source)  # fmt: skip
+    spec = load_control_spec(path)
+    if c.inputs is not None:
+        spec = replace(spec, inputs=override.inputs)
+    if c.model is not None:
+        spec = replace(spec, model=override.model)
+    return spec
+
+
 def parse_scenario(raw: dict, source: str | None = None) -> ScenarioFile:
     """Validate a scenario file's parsed TOML.
 
@@ -351,10 +453,13 @@ def parse_scenario(raw: dict, source: str | None = None) -> ScenarioFile:
     if not raw:
         raise ScenarioError([FieldProblem("", "the scenario file is empty")], source)
     try:
-        return ScenarioFile.model_validate(raw)
+        scenario = ScenarioFile.model_validate(raw)
     except ValidationError as exc:
         problems = [_reason(p) for p in problems_from_validation(exc)]
         raise ScenarioError(problems, source) from None
+    if scenario.controller is not None:
+        _inline_spec(scenario.controller, source)  # the inline fields, checked with the file
+    return scenario
 
 
 def read_scenario_text(text: str, source: str | None = None) -> ScenarioFile:
