@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from hoverlta.core.wind import KNOT
+from hoverlta.core.constants import KNOT
 from hoverlta.model.scenario import ScenarioError, load_scenario, read_scenario_text
 
 BASE = """

@@ -10,7 +10,7 @@ errors of the estimators for the record lengths used.
 import numpy as np
 import pytest
 
-from hoverlta.core import wind
+from hoverlta.core import constants, wind
 
 # a correlation time L / V of 1 s sampled every 0.1 s: 400 correlation times per run
 DT, N_T, SEEDS = 0.1, 4000, np.arange(100, 300)
@@ -96,7 +96,7 @@ def test_seeds_reproducible_and_independent():
 
 
 def test_low_altitude_scales_and_intensities():
-    ft, kt = wind.FT, wind.KNOT
+    ft, kt = constants.FT, constants.KNOT
     p = wind.dryden_low_altitude(1000 * ft, 30 * kt)
     # at 1000 ft the forms meet: L_u = L_v = L_w = 1000 ft, sigma_u = sigma_v = sigma_w
     assert float(p.L_u) == pytest.approx(1000 * ft, rel=1e-12)

@@ -82,7 +82,6 @@ _TABLE2 = (
     "longitudinal_cyclic", "geared_collective", "differential_longitudinal_collective",
     "lateral_cyclic", "differential_lateral_collective", "differential_cyclic",
 )  # fmt: skip
-_KNOT = 1852.0 / 3600.0
 
 
 @dataclass(frozen=True)

@@ -29,6 +29,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hoverlta.analysis.control import StationKeepingDesign
+from hoverlta.core.constants import FT, KNOT
 from hoverlta.core.control_design import DESIGN_STATES, INTEGRATED
 
 __all__ = [
@@ -39,8 +40,6 @@ __all__ = [
     "turbulence_monte_carlo",
 ]
 
-_KNOT = 1852.0 / 3600.0
-_FT = 0.3048
 
 
 @dataclass(frozen=True)
@@ -67,8 +66,8 @@ class TurbulenceCase:
         controller is sampled and held over the step).
     """
 
-    wind_speed_20ft: float = 15.0 * _KNOT
-    altitude: float = 100.0 * _FT
+    wind_speed_20ft: float = 15.0 * KNOT
+    altitude: float = 100.0 * FT
     mean_wind: float = 0.0
     wind_from: float = 0.5 * np.pi
     seeds: int = 8

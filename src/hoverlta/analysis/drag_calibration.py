@@ -17,12 +17,11 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hoverlta.analysis.hover import HoverAnalysis
+from hoverlta.core.constants import KNOT
 from hoverlta.core.steady import cyclic_side_force, drag_area_from_gust, spheroid_planform_area
 from hoverlta.model.vehicle import Vehicle
 
 __all__ = ["DragCalibration", "calibrate_drag_area", "given_drag", "total_rotor_thrust"]
-
-_KNOT = 1852.0 / 3600.0  # m/s, for the documented defaults only
 
 
 def total_rotor_thrust(vehicle: Vehicle, payload_mass: ArrayLike | None = None) -> NDArray:
@@ -88,7 +87,7 @@ def _planform(vehicle: Vehicle) -> float:
 
 def calibrate_drag_area(
     vehicle: Vehicle | HoverAnalysis,
-    gust_speed: float = 6.5 * _KNOT,
+    gust_speed: float = 6.5 * KNOT,
     lateral_cyclic: float = np.radians(10.0),
     side_force_form: str = "small_angle",
     reference_area: float | None = None,
@@ -134,7 +133,7 @@ def calibrate_drag_area(
     note = (
         f"C_D S = {area:.4g} m^2 (C_D = {area / s:.3f} on {s:.4g} m^2) calibrated from the claim "
         f"that {np.degrees(lateral_cyclic):.3g} deg of lateral cyclic on all rotors balances a "
-        f"{gust_speed / _KNOT:.3g}-knot steady lateral gust at {v.name}'s payload "
+        f"{gust_speed / KNOT:.3g}-knot steady lateral gust at {v.name}'s payload "
         f"(side force {y:.4g} N, {side_force_form} form); not independent drag data"
     )
     return DragCalibration(

@@ -32,7 +32,6 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hoverlta.analysis.drag_calibration import (
-    _KNOT,
     DragCalibration,
     calibrate_drag_area,
     given_drag,
@@ -40,6 +39,7 @@ from hoverlta.analysis.drag_calibration import (
 )
 from hoverlta.analysis.hover import HoverAnalysis, analyze
 from hoverlta.analysis.rows import finite_or_none
+from hoverlta.core.constants import KNOT
 from hoverlta.core.steady import (
     balanced_gust_speed,
     cyclic_side_force,
@@ -250,7 +250,7 @@ def figure4_steady_states(
     sweep_cyclic: float = np.radians(10.0),
     drag_coefficient: float | None = None,
     reference_area: float | None = None,
-    calibration_gust_speed: float = 6.5 * _KNOT,
+    calibration_gust_speed: float = 6.5 * KNOT,
     calibration_cyclic: float = np.radians(10.0),
     side_force_form: str = "small_angle",
     calibration_vehicle: Vehicle | None = None,

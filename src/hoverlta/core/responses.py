@@ -3,8 +3,8 @@
 The linear hover models (Eqs. 8-9) are ``x' = A x + B u`` with states such as
 ``[u_DC, w_DC, q, theta]`` and per-rotor controls. This module integrates them
 exactly for inputs held constant over each sample interval (zero-order hold);
-their steady states are in :mod:`hoverlta.core.steady_state` (re-exported
-here). Everything is batched over leading dimensions:
+their steady states are in :mod:`hoverlta.core.steady_state`. Everything is batched
+over leading dimensions:
 ``A`` is ``(..., n, n)``, ``B`` is ``(..., n, m)``.
 
 The discretisation uses the matrix exponential of a block matrix, never an
@@ -21,14 +21,11 @@ import numpy as np
 import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
-from hoverlta.core.steady_state import SteadyState, steady_state
 from hoverlta.core.system_checks import as_matrix, check_system
 
 __all__ = [
-    "SteadyState",
     "TimeResponse",
     "forced_response",
-    "steady_state",
     "step_response",
     "zoh_discretize",
 ]

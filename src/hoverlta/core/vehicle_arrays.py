@@ -6,7 +6,7 @@ quantities ``(N,)``, 3-vectors ``(N, 3)``, per-rotor quantities ``(N, n)``
 (vehicles with fewer rotors are padded with inactive rotors). Fields may be
 broadcast views of one vehicle (stride 0 along the batch). It is built from
 vehicle files by :func:`hoverlta.analysis.batch.vehicle_arrays` and from a
-sweep's parameters by :func:`hoverlta.analysis.sweep.variants.chunk_arrays`,
+sweep's parameters by :func:`hoverlta.sweeps.variants.chunk_arrays`,
 and read by :mod:`hoverlta.core.hover` through :class:`VariantBlock` (a block of
 variants: per-variant fields ``(B,)``, 3-vectors ``(3, B)``, per-rotor fields
 rotor-major ``(n, B)``, fields that do not vary as ``(1,)``, ``(3, 1)``, ``(n, 1)``

@@ -72,6 +72,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from hoverlta.core.constants import FT, KNOT
+
 __all__ = [
     "FT",
     "KNOT",
@@ -92,10 +94,6 @@ __all__ = [
 
 FloatArray = NDArray[np.float64]
 
-#: one foot [m]
-FT = 0.3048
-#: one knot [m/s]
-KNOT = 1852.0 / 3600.0
 
 #: Wind speed at 20 ft of the standard's turbulence levels [m/s] (MIL-F-8785C Fig. 10:
 #: light 15 knots, moderate 30, severe 45).

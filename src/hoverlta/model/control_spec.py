@@ -48,6 +48,7 @@ import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
+from hoverlta.core.constants import KNOT
 from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.model.units import UnitError, parse_unit, read_quantity, to_si
 
@@ -91,7 +92,6 @@ TURBULENCE_KINDS = {
     "step": "time",
 }
 _DEG = math.pi / 180.0
-_KNOT = 1852.0 / 3600.0
 
 
 class ControlSpecError(InputError):
@@ -129,7 +129,7 @@ class ControlSpec:
     model: str = "coupled"
     limits: dict[str, float] = field(default_factory=dict)
     weights: dict[str, float] = field(default_factory=dict)
-    gust_speed: float = 6.5 * _KNOT
+    gust_speed: float = 6.5 * KNOT
     cross_flow_drag_coefficient: float | None = None
     axial_drag_coefficient: float = 0.025
     rise_time: float = 20.0

@@ -30,16 +30,14 @@ import numpy as np
 
 from hoverlta.analysis.hover import HoverAnalysis, analyze
 from hoverlta.analysis.mass import MassResult, analyze_mass
+from hoverlta.core.constants import FT, LBF
 from hoverlta.model.loader import load_vehicle
 from hoverlta.paper.mixing_statements import paper_mixing_statements
 from hoverlta.paper.notes import REASONS, UPPER_BOUNDS
 
-FT = 0.3048
-LBF = 4.4482216152605
 SLUG = 14.593902937206364
 HP = 745.6998715822702
 DEG = math.pi / 180.0
-KNOT = 1852.0 / 3600.0
 
 CONFIGS = {"bi": "birotor", "tri": "trirotor", "quad": "quadrotor"}
 SETTINGS = {

@@ -14,11 +14,12 @@ from pathlib import Path
 
 from hoverlta.analysis.rotor_curve import rotor_curve_for_vehicle
 from hoverlta.analysis.steady_states import figure4_steady_states
+from hoverlta.core.constants import KNOT
 from hoverlta.drawing.layout import vehicle_layout
 from hoverlta.drawing.mode_shapes import mode_shapes
 from hoverlta.model.files import safe_file_name
 from hoverlta.paper.figures import paper_figure_responses
-from hoverlta.paper.reproduction import CONFIGS, KNOT, Context
+from hoverlta.paper.reproduction import CONFIGS, Context
 from hoverlta.plotting.mode_shapes import write_mode_shape_figure
 from hoverlta.plotting.responses import write_response_figure
 from hoverlta.plotting.rotor import write_fig3
