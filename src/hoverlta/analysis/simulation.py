@@ -141,6 +141,13 @@ class ScenarioPlan:
     controller : hoverlta.analysis.control.StationKeepingDesign or None
         The station-keeping design flown in closed loop (the scenario's
         ``[controller]``): its clipped deflections are added to the inputs at every step.
+    variants : tuple of dict or None
+        With vehicle variants: each variant's parameter values (SI; the runs of a
+        variant are its turbulence seeds). Then ``control_offsets`` is
+        ``(n_variants, n_t, n_u)`` and ``variant_setups`` and ``variant_designs`` hold
+        each variant's trimmed model and controller design (``setup`` is the first's).
+    run_variant : numpy.ndarray of int, shape (B,), or None
+        The variant of each run.
     """
 
     name: str
@@ -161,11 +168,67 @@ class ScenarioPlan:
     wind_heading: float
     linear_comparable: bool = False
     controller: object = None
+    variants: tuple[dict, ...] | None = None
+    run_variant: NDArray[np.intp] | None = None
+    variant_setups: tuple = ()
+    variant_designs: tuple = ()
 
     @property
     def runs(self) -> int:
         """Number of runs flown at once [-]."""
+        if self.run_variant is not None:
+            return int(self.run_variant.size)
         return 1 if self.seeds is None else int(self.seeds.size)
+
+    @property
+    def setups(self) -> tuple:
+        """The trimmed model of each variant (one without variants)."""
+        return self.variant_setups if self.variants is not None else (self.setup,)
+
+    @property
+    def designs(self) -> tuple:
+        """The controller design of each variant (empty without a controller)."""
+        if self.controller is None:
+            return ()
+        return self.variant_designs if self.variants is not None else (self.controller,)
+
+    def run_index(self) -> NDArray[np.intp]:
+        """The variant (setup) of each run (B,) [-] (zeros without variants)."""
+        if self.run_variant is not None:
+            return self.run_variant
+        return np.zeros(self.runs, dtype=np.intp)
+
+    def batch_vehicle(self):
+        """The nonlinear vehicle of every run, one batch."""
+        if self.variants is None:
+            return _batched_vehicle(self.setup, self.runs)
+        from hoverlta.core.nonlinear.batch import concatenate_vehicles
+
+        return concatenate_vehicles([s.vehicle for s in self.setups]).take(self.run_variant)
+
+    def trim_inputs(self) -> FloatArray:
+        """Each run's trim inputs (B, n_u) [rad]."""
+        u = np.concatenate([_trim_controls(s)[None, :] for s in self.setups])
+        return u[self.run_index()]
+
+    def trim_states(self) -> FloatArray:
+        """Each run's trim state (B, n_x) [SI]."""
+        x = np.concatenate([np.asarray(s.trim.state, dtype=float) for s in self.setups])
+        return x[self.run_index()]
+
+    def offsets(self, k0: int, k1: int) -> FloatArray:
+        """The per-rotor offsets from trim of samples ``k0 .. k1 - 1``: ``(B, k1 - k0, n_u)``
+        with variants, else ``(1, k1 - k0, n_u)`` [rad]."""
+        if self.variants is None:
+            return self.control_offsets[None, k0:k1, :]
+        return self.control_offsets[:, k0:k1, :][self.run_variant]
+
+    def rotor_limits(self) -> tuple[FloatArray, FloatArray]:
+        """Each run's rotor thrust limits [N] (inf: none) and installed powers [W], (B, n)."""
+        n_r = self.failure_time.size
+        lim = [_rotor_limits(s, n_r) for s in self.setups]
+        idx = self.run_index()
+        return np.stack([t for t, _ in lim])[idx], np.stack([p for _, p in lim])[idx]
 
     @property
     def steps(self) -> int:
@@ -296,7 +359,8 @@ def _convection_speed(sc: ScenarioFile) -> float:
 
 def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None = None,
                   source: str | None = None, analysis=None,
-                  calibration_vehicle: Vehicle | None = None) -> ScenarioPlan:  # fmt: skip
+                  calibration_vehicle: Vehicle | None = None,
+                  variants=None) -> ScenarioPlan:  # fmt: skip
     """Resolve a scenario for a vehicle: trim, initial states, controls, failures, wind.
 
     Parameters
@@ -315,8 +379,15 @@ def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None 
         The linear analysis whose mixings name the inputs (default: the one the
         nonlinear model was built from).
     calibration_vehicle : Vehicle, optional
-        For the ``[controller]`` design's hull-drag calibration (the file's full
-        payload; default ``vehicle``).
+        The vehicle at the payload of the hull-drag calibration (Fig. 4's claim: the
+        file's full payload; default ``vehicle``), for the model and the
+        ``[controller]`` design.
+    variants : sequence of (dict, Vehicle) or (dict, Vehicle, Vehicle), optional
+        Vehicle variants to fly in the same batch (each with its parameter values,
+        e.g. from a sweep file: :func:`hoverlta.sweeps.scenario_variants.scenario_variants`;
+        the third its drag calibration vehicle):
+        each is built and trimmed on its own, and flies every turbulence seed. At most
+        :data:`MAX_VARIANTS`; ``vehicle`` then only names the batch.
 
     Returns
     -------
@@ -334,13 +405,19 @@ def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None 
                               "is one turbulence seed)", source)  # fmt: skip
     if runs is not None and not 1 <= runs <= 10_000:
         raise _scenario_error("--seeds", f"must be between 1 and 10000, got {runs}", source)
-    setup = _build(vehicle, scenario, source)
-    a = analysis if analysis is not None else setup.analysis
     n_steps = int(round(sc.duration / sc.step))
     t = sc.step * np.arange(n_steps + 1, dtype=float)
     every = 1 if sc.output_step is None else int(round(sc.output_step / sc.step))
-    offsets = control_history(a, scenario.inputs, t, tuple(setup.input_names), source)
-    design = _design(setup, scenario, calibration_vehicle, source)
+    if variants is None:
+        setup = _build(vehicle, scenario, source, calibration_vehicle)
+        a = analysis if analysis is not None else setup.analysis
+        offsets = control_history(a, scenario.inputs, t, tuple(setup.input_names), source)
+        design = _design(setup, scenario, calibration_vehicle, source)
+        setups, designs, labels = (setup,), (design,), None
+    else:
+        setups, designs, labels, offsets = _variant_setups(variants, scenario, t,
+                                                           calibration_vehicle, source)  # fmt: skip
+        setup, design = setups[0], designs[0]
 
     rotors = vehicle.rotor_names
     failure = np.full(len(rotors), np.inf)
@@ -373,7 +450,11 @@ def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None 
         if tb.seed + n - 1 >= 2**63:
             raise _scenario_error("turbulence.seed", "seed + runs must stay below 2^63", source)
         seeds = np.arange(tb.seed, tb.seed + n, dtype=np.int64)
-    B = 1 if seeds is None else seeds.size
+    per_variant = 1 if seeds is None else seeds.size
+    B = per_variant * len(setups)
+    if B > MAX_RUNS:
+        raise _scenario_error("--seeds", f"{len(setups)} variants x {per_variant} seeds = {B} "
+                              f"runs (at most {MAX_RUNS} in one batch)", source)  # fmt: skip
     n_kept = (t.size - 1) // every + 1
     per_sample = (setup.vehicle.n_states + 2 * setup.vehicle.n_inputs
                   + 2 * setup.vehicle.n_rotors + 3 + len(OUTPUTS))  # fmt: skip
@@ -383,7 +464,12 @@ def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None 
                               f"{need:.1f} GB for the histories (at most "
                               f"{MAX_KEPT_VALUES * 8 / 1e9:.1f}): keep fewer samples (a larger "
                               "output_step) or fly fewer runs", source)  # fmt: skip
-    x0 = _initial_state(setup, scenario, B)
+    x0 = np.concatenate([_initial_state(s, scenario, per_variant) for s in setups])
+    run_variant = None
+    if labels is not None:
+        run_variant = np.repeat(np.arange(len(setups), dtype=np.intp), per_variant)
+        if seeds is not None:
+            seeds = np.tile(seeds, len(setups))
     ini = scenario.initial
     calm = (turb is None and not gusts and not np.any(steady)
             and not np.any(np.isfinite(failure)) and scenario.slung_load is None
@@ -395,8 +481,54 @@ def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None 
                         x0=x0, control_offsets=offsets, failure_time=failure,
                         steady_wind=steady, gusts=tuple(gusts), turbulence=turb,
                         convection_speed=speed, wind_heading=heading,
-                        linear_comparable=bool(calm and np.any(offsets) and design is None),
-                        controller=design)  # fmt: skip
+                        linear_comparable=bool(calm and np.any(offsets) and design is None
+                                               and labels is None),
+                        controller=design, variants=labels, run_variant=run_variant,
+                        variant_setups=setups if labels is not None else (),
+                        variant_designs=designs if labels is not None and design is not None
+                        else ())  # fmt: skip
+
+
+#: Most vehicle variants of one batch (each is built and trimmed on its own) [-].
+MAX_VARIANTS = 500
+#: Most runs (variants x seeds) of one batch [-].
+MAX_RUNS = 10_000
+
+
+def _variant_setups(variants, scenario: ScenarioFile, t: FloatArray, calibration_vehicle,
+                    source: str | None):  # fmt: skip
+    """Each variant built, trimmed and resolved: setups, designs, labels, offsets (V, n_t, n_u)."""
+    variants = list(variants)
+    if not 1 <= len(variants) <= MAX_VARIANTS:
+        raise _scenario_error("--variants", f"{len(variants)} variants: give 1 to "
+                              f"{MAX_VARIANTS}", source)  # fmt: skip
+    setups, designs, labels, offsets = [], [], [], []
+    for i, (label, v, *calibration) in enumerate(variants):
+        cal = calibration[0] if calibration else calibration_vehicle
+        named = ", ".join(f"{k}={x:.6g}" if isinstance(x, float) else f"{k}={x}"
+                          for k, x in label.items())  # fmt: skip
+        try:
+            s = _build(v, scenario, source, cal)
+        except ScenarioError:
+            raise
+        except ValueError as exc:
+            raise _scenario_error("--variants", f"variant {i} ({named}): {exc}",
+                                  source) from None  # fmt: skip
+        if setups and tuple(s.vehicle.rotor_names) != tuple(setups[0].vehicle.rotor_names):
+            raise _scenario_error("--variants", f"variant {i} ({named}) has other rotors than "
+                                  "variant 0: the variants of one batch share the layout",
+                                  source)  # fmt: skip
+        offsets.append(control_history(s.analysis, scenario.inputs, t, tuple(s.input_names),
+                                       source))  # fmt: skip
+        try:
+            designs.append(_design(s, scenario, cal, source))
+        except ScenarioError as exc:
+            p = exc.problems[0]
+            raise _scenario_error(p.path, f"variant {i} ({named}): {p.reason}",
+                                  source) from None  # fmt: skip
+        setups.append(s)
+        labels.append(dict(label))
+    return tuple(setups), tuple(designs), tuple(labels), np.stack(offsets)
 
 
 #: The controller is sampled at most this over its fastest closed-loop pole [s rad].
@@ -427,8 +559,10 @@ def _design(setup, scenario: ScenarioFile, calibration_vehicle, source: str | No
 # --- the nonlinear model (hoverlta.analysis.nonlinear, hoverlta.core.nonlinear) -----------
 
 
-def _build(vehicle: Vehicle, scenario: ScenarioFile, source: str | None):
-    """The trimmed nonlinear model with the scenario's payload, load and model options."""
+def _build(vehicle: Vehicle, scenario: ScenarioFile, source: str | None,
+           calibration_vehicle: Vehicle | None = None):  # fmt: skip
+    """The trimmed nonlinear model with the scenario's payload, load and model options (the
+    hull drag calibrated at ``calibration_vehicle``'s payload, default the vehicle's)."""
     from hoverlta.analysis.nonlinear import build_nonlinear
 
     m = scenario.model
@@ -438,6 +572,8 @@ def _build(vehicle: Vehicle, scenario: ScenarioFile, source: str | None):
                          thrust_limits=m.thrust_limits, cyclic_force=m.cyclic_force)  # fmt: skip
     if m.flapping:
         options["flapping"] = True
+    if calibration_vehicle is not None and m.drag and m.drag_coefficient is None:
+        options["calibration_vehicle"] = calibration_vehicle
     if m.actuator_rate_limit is not None:
         options["actuator_rate_limit"] = m.actuator_rate_limit
     if m.cyclic_limit is not None:
@@ -522,8 +658,9 @@ class _Feedback:
         from hoverlta.analysis.control_simulation import StationKeepingController
 
         self.design = plan.controller
-        self.ctrl = StationKeepingController([plan.controller], [plan.setup],
-                                             np.zeros(runs, dtype=np.intp), plan.dt)  # fmt: skip
+        self.designs = plan.designs
+        self.ctrl = StationKeepingController(plan.designs, plan.setups, plan.run_index(),
+                                             plan.dt)  # fmt: skip
         self.steps = 0
         self.clipped = np.zeros(runs, dtype=np.int64)
         self.peak_fraction = np.zeros(runs)
@@ -542,10 +679,19 @@ class _Feedback:
         return callback
 
     def summary(self) -> dict:
-        """The design's gains and modes and what the feedback asked for in each run."""
-        d = self.design
-        spec = d.spec
+        """The design's gains and modes and what the feedback asked for in each run (with
+        vehicle variants: the first variant's design, then each variant's in ``designs``)."""
         steps = max(self.steps, 1)
+        out = self._design_summary(self.design)
+        out["runs"] = [{"clipped_fraction": float(c / steps), "peak_limit_fraction": float(f)}
+                       for c, f in zip(self.clipped, self.peak_fraction, strict=True)]  # fmt: skip
+        if len(self.designs) > 1:
+            out["designs"] = [self._design_summary(d) for d in self.designs]
+        return out
+
+    @staticmethod
+    def _design_summary(d) -> dict:
+        spec = d.spec
         return {
             "design": "station-keeping LQR with integral action (hoverlta control)",
             "model": spec.model,
@@ -563,8 +709,6 @@ class _Feedback:
             "modes": d.modes(),
             "margins": d.margins_dict(),
             "notes": list(d.inputs.notes),
-            "runs": [{"clipped_fraction": float(c / steps), "peak_limit_fraction": float(f)}
-                     for c, f in zip(self.clipped, self.peak_fraction, strict=True)],
         }  # fmt: skip
 
 
@@ -629,6 +773,10 @@ class RunSummary:
         The same per input, for the inputs that saturated [-].
     final_state : dict of str to float
         The whole state vector at the end, by state name [SI].
+    variant : int or None
+        Its vehicle variant (None without variants).
+    parameters : dict or None
+        That variant's parameter values [SI].
     """
 
     seed: int | None
@@ -643,6 +791,8 @@ class RunSummary:
     saturation_fraction: float
     saturation_by_input: dict[str, float] = field(default_factory=dict)
     final_state: dict[str, float] = field(default_factory=dict)
+    variant: int | None = None
+    parameters: dict | None = None
 
     @property
     def limits_hit(self) -> list[str]:
@@ -661,7 +811,10 @@ class RunSummary:
         def clean(d: dict) -> dict:
             return {k: finite_or_none(v) for k, v in d.items()}
 
-        return {"seed": self.seed, "peak": clean(self.peak), "peak_time": clean(self.peak_time),
+        label = {} if self.variant is None else {"variant": self.variant,
+                                                  "parameters": self.parameters}  # fmt: skip
+        return {**label, "seed": self.seed, "peak": clean(self.peak),
+                "peak_time": clean(self.peak_time),
                 "final": clean(self.final), "settling_time": clean(self.settling_time),
                 "limits_hit": self.limits_hit,
                 "max_thrust_ratio": clean(self.max_thrust_ratio),
@@ -694,10 +847,10 @@ class SimulationResult:
     thrust, power : numpy.ndarray, shape (B, n_s, n_rotors)
         Per rotor [N], [W].
     rotor_names : tuple of str
-    thrust_limit : numpy.ndarray, shape (n_rotors,)
-        Each rotor's thrust limit [N] (inf: none).
-    installed_power : numpy.ndarray, shape (n_rotors,)
-        Each rotor's installed power [W].
+    thrust_limit : numpy.ndarray, shape (B, n_rotors)
+        Each run's rotor thrust limits [N] (inf: none).
+    installed_power : numpy.ndarray, shape (B, n_rotors)
+        Each run's rotor installed powers [W].
     wind : numpy.ndarray, shape (B, n_s, 3)
         Earth-axis wind [m/s].
     summaries : tuple of RunSummary
@@ -780,8 +933,9 @@ class SimulationResult:
                      "convection_speed": p.convection_speed},  # fmt: skip
             "rotor_limits": {n: {"thrust_limit": finite_or_none(float(t)),
                                  "installed_power": float(pw)}
-                             for n, t, pw in zip(self.rotor_names, self.thrust_limit,
-                                                 self.installed_power, strict=True)},
+                             for n, t, pw in zip(self.rotor_names, self.thrust_limit[0],
+                                                 self.installed_power[0], strict=True)},
+            "variants": self.variants_summary(),
             "rotor_failures": {n: float(x) for n, x in zip(self.rotor_names, p.failure_time,
                                                             strict=True) if math.isfinite(x)},
             "trim": {"outputs": self.trim_outputs,
@@ -794,6 +948,31 @@ class SimulationResult:
             "controller": self.controller,
             "seconds": self.seconds,
         }
+
+    def variants_summary(self) -> list[dict] | None:
+        """Per vehicle variant (None without): its parameters, runs, trim, rotor limits, and
+        over its runs the largest peak magnitude of each output [SI] and the limits hit."""
+        p = self.plan
+        if p.variants is None:
+            return None
+        out = []
+        for i, (label, setup) in enumerate(zip(p.variants, p.setups, strict=True)):
+            runs = [b for b in range(self.runs) if p.run_variant[b] == i]
+            summ = [self.summaries[b] for b in runs]
+            out.append({
+                "variant": i, "parameters": label, "runs": runs,
+                "trim_controls": dict(zip(self.input_names,
+                                          (float(x) for x in _trim_controls(setup)),
+                                          strict=True)),
+                "rotor_limits": {n: {"thrust_limit": finite_or_none(float(t)),
+                                     "installed_power": float(pw)}
+                                 for n, t, pw in zip(self.rotor_names,
+                                                     self.thrust_limit[runs[0]],
+                                                     self.installed_power[runs[0]], strict=True)},
+                "peak_magnitude": {o: float(max(abs(s.peak[o]) for s in summ)) for o in OUTPUTS},
+                "limits_hit": sorted({h for s in summ for h in s.limits_hit}),
+            })  # fmt: skip
+        return out
 
     def linear_comparison(self) -> dict | None:
         """The linear model's answer beside the nonlinear one (None where not comparable):
@@ -819,15 +998,18 @@ class SimulationResult:
     def history_columns(self) -> dict[str, NDArray]:
         """The kept time histories as columns of one table, run after run.
 
-        Columns: ``run``, ``seed`` (-1 without turbulence), ``time`` [s], the
+        Columns: ``run``, ``seed`` (-1 without turbulence), ``variant`` (-1 without
+        variants), ``time`` [s], the
         :data:`OUTPUTS`, the states, ``wind_north/east/down`` [m/s], the applied
         inputs [rad], ``<rotor>_thrust`` [N] and ``<rotor>_power`` [W].
         """
         B, n = self.runs, self.time.size
-        seeds = self.plan.seeds if self.plan.seeds is not None else np.full(1, -1)
+        seeds = self.plan.seeds if self.plan.seeds is not None else np.full(B, -1)
         cols: dict[str, NDArray] = {
             "run": np.repeat(np.arange(B), n),
             "seed": np.repeat(np.asarray(seeds, dtype=np.int64), n),
+            "variant": np.repeat(np.asarray(self.plan.run_variant if self.plan.run_variant
+                                            is not None else np.full(B, -1), np.int64), n),
             "time": np.tile(self.time, B),
         }
         for o in OUTPUTS:
@@ -879,8 +1061,8 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
     input_names = plan.input_names
     n_x, n_u = len(state_names), len(input_names)
     n_r = plan.failure_time.size
-    u_trim = _trim_controls(setup)
-    vehicle_b = _batched_vehicle(setup, B)
+    u_trim = plan.trim_inputs()
+    vehicle_b = plan.batch_vehicle()
     # pieces: bounded memory, and about 100 of them so that progress moves
     fit = PIECE_VALUES // max(1, B * (n_x + 2 * n_u + 4 * n_r + 4))
     rows = int(max(2, min(n_t, fit, max(50, math.ceil(n_t / 100)))))
@@ -894,8 +1076,8 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
     kept_out = {o: np.empty((B, n_s)) for o in OUTPUTS}
     yaw_prev = None
     x = plan.x0.copy()
-    trim_out = _outputs(setup, np.asarray(setup.trim.state, dtype=float)[:, None, :])
-    trim_outputs = {o: float(v[0, 0]) for o, v in trim_out.items()}
+    trim_run = _outputs(setup, plan.trim_states()[:, None, :])  # each run's own trim (B, 1)
+    trim_outputs = {o: float(v[0, 0]) for o, v in trim_run.items()}
     peak = {o: np.zeros(B) for o in OUTPUTS}
     peak_time = {o: np.zeros(B) for o in OUTPUTS}
     max_thrust = np.zeros((B, n_r))
@@ -904,8 +1086,9 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
     power_hits = np.zeros(B, dtype=np.int64)
     sat_hits = np.zeros(B, dtype=np.int64)
     sat_by_input = np.zeros((B, n_u), dtype=np.int64)
-    thrust_limit, power_limit = _rotor_limits(setup, n_r)
+    thrust_limit, power_limit = plan.rotor_limits()  # (B, n_r)
     per_limit = np.where(np.isfinite(thrust_limit), thrust_limit, np.nan)  # no limit: no ratio
+    per_limit, thrust_at, power_at = per_limit[:, None], thrust_limit[:, None], power_limit[:, None]
     winds = plan.wind_pieces(rows)
     feedback = None if plan.controller is None else _Feedback(plan, B)
     # pieces share their end sample: piece [k0, k1] starts from the state at k0
@@ -917,7 +1100,7 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
         while buffer.shape[1] < need:
             buffer = np.concatenate([buffer, next(winds)], axis=1)
         w = buffer[:, :need]
-        u = u_trim[None, None, :] + plan.control_offsets[None, k0 : k1 + 1, :]
+        u = u_trim[:, None, :] + plan.offsets(k0, k1 + 1)
         u = np.broadcast_to(u, (B, need, n_u))
         fail = np.broadcast_to(plan.failure_time - plan.t[k0], (B, n_r))
         h = _fly(vehicle_b, x, u, w, plan.dt, fail, None if feedback is None else feedback.at(k0))
@@ -932,7 +1115,7 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
         out["yaw"] = yaw if yaw_prev is None else yaw[:, 1:]  # continuous across pieces
         yaw_prev = out["yaw"][:, -1]
         for o in OUTPUTS:
-            dev = out[o] - trim_outputs[o]
+            dev = out[o] - trim_run[o]
             j = np.argmax(np.abs(dev), axis=1)
             val = np.take_along_axis(dev, j[:, None], axis=1)[:, 0]
             better = np.abs(val) > np.abs(peak[o])
@@ -940,9 +1123,9 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
             peak_time[o] = np.where(better, plan.t[idx][j], peak_time[o])
         th, pw, sat = h.thrust[:, sl], h.power[:, sl], h.saturated[:, sl]
         max_thrust = np.maximum(max_thrust, (th / per_limit).max(axis=1))
-        max_power = np.maximum(max_power, (pw / power_limit).max(axis=1))
-        thrust_hits += np.any(th >= thrust_limit * (1 - LIMIT_RTOL), axis=2).sum(axis=1)
-        power_hits += np.any(pw >= power_limit * (1 - LIMIT_RTOL), axis=2).sum(axis=1)
+        max_power = np.maximum(max_power, (pw / power_at).max(axis=1))
+        thrust_hits += np.any(th >= thrust_at * (1 - LIMIT_RTOL), axis=2).sum(axis=1)
+        power_hits += np.any(pw >= power_at * (1 - LIMIT_RTOL), axis=2).sum(axis=1)
         sat_hits += np.any(sat, axis=2).sum(axis=1)
         sat_by_input += sat.sum(axis=1)
         keep = (idx % every) == 0
@@ -969,6 +1152,8 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
         settle = {o: settling[o][b] for o in OUTPUTS}
         summaries.append(RunSummary(
             seed=None if plan.seeds is None else int(plan.seeds[b]),
+            variant=None if plan.run_variant is None else int(plan.run_variant[b]),
+            parameters=None if plan.variants is None else plan.variants[plan.run_variant[b]],
             peak={o: float(peak[o][b]) for o in OUTPUTS},
             peak_time={o: float(peak_time[o][b]) for o in OUTPUTS},
             final={o: float(outputs[o][b, -1]) for o in OUTPUTS},

@@ -67,7 +67,11 @@ def _print(result, system: str, out_dir) -> None:
     p = result.plan
     head = f"[bold]{escape(p.vehicle_name)}[/]: {escape(p.name or 'scenario')}, "
     head += f"{fmt(float(p.t[-1]), 4)} s at {fmt(p.dt, 4)} s"
-    if result.runs > 1:
+    if p.variants is not None:
+        head += f", {len(p.variants)} vehicle variants"
+        if p.seeds is not None:
+            head += f" x {result.runs // len(p.variants)} seeds"
+    elif result.runs > 1:
         head += f", {result.runs} runs (seeds {p.seeds[0]}..{p.seeds[-1]})"
     c.print(head + f"; {result.seconds:.1f} s of computing")
     ctl = result.controller
@@ -127,10 +131,72 @@ def _print(result, system: str, out_dir) -> None:
                            ("saturation_fraction", "actuators")):  # fmt: skip
             parts.append(f"{label} in {mc[key]['runs_hit']} runs")
         c.print("limits hit: " + ", ".join(parts))
+    if p.variants is not None:
+        _print_variants(result, system, c)
     c.print(f"wrote {escape(str(out_dir))}")
 
 
-def _run(vehicle, scenario, out, seeds, payload, output, units, svg) -> None:
+#: Variants listed in the terminal (all are in summary.json).
+SHOWN_VARIANTS = 30
+
+
+def _print_variants(result, system: str, c) -> None:
+    from hoverlta.analysis.simulation import OUTPUT_KINDS
+    from hoverlta.core.constants import G0
+    from hoverlta.model.display import SI_UNIT, to_display
+    from hoverlta.model.parameters import parameter_info
+    from hoverlta.plotting.style import display_factor
+
+    rows = result.variants_summary()
+    names = list(rows[0]["parameters"])
+    shown_out = ("north", "east", "down", "roll", "pitch", "yaw")
+    t = Table(title="Largest peak from trim per variant (over its runs)", title_justify="left",
+              show_edge=False, pad_edge=False)  # fmt: skip
+    t.add_column("variant", justify="right")
+    for n in names:
+        t.add_column(escape(n), justify="right")
+    for o in shown_out:
+        t.add_column(f"{o} [{display_factor(OUTPUT_KINDS[o], system)[1]}]", justify="right")
+    t.add_column("limits hit")
+    for r in rows[:SHOWN_VARIANTS]:
+        cells = [str(r["variant"])]
+        for n in names:
+            info = parameter_info(n)
+            kind = info.kind if info is not None else "dimensionless"
+            x = r["parameters"][n]
+            if kind == "mass_or_weight":  # a payload: as the file gives it, kg or lbf
+                kind, x = ("force", x * G0) if system == "us" else ("mass", x)
+            value, unit = to_display(x, kind, system) if kind in SI_UNIT else (x, "")
+            cells.append(fmt(value, 4) + (f" {escape(unit)}" if unit and unit != "-" else ""))
+        for o in shown_out:
+            f, _ = display_factor(OUTPUT_KINDS[o], system)
+            cells.append(fmt(f * r["peak_magnitude"][o], 4))
+        cells.append(", ".join(r["limits_hit"]) or "none")
+        t.add_row(*cells)
+    c.print(t)
+    if len(rows) > SHOWN_VARIANTS:
+        c.print(f"({len(rows) - SHOWN_VARIANTS} more variants in summary.json)")
+
+
+def _variants(sweep: str | None, sc, scenario: str, v, full):
+    """The vehicle variants of ``--variants`` or the scenario's ``[variants]`` (or None)."""
+    if sweep is None and sc.variants is None:
+        return None
+    from hoverlta.model.errors import FieldProblem
+    from hoverlta.model.scenario import ScenarioError
+    from hoverlta.sweeps.parse import load_sweep
+    from hoverlta.sweeps.scenario_variants import scenario_variants
+
+    if sweep is None:  # the scenario's, relative to the scenario file
+        path = Path(scenario).parent / sc.variants.sweep
+        if not path.is_file():
+            raise ScenarioError([FieldProblem("variants.sweep", "no such sweep file: "
+                                              f"{str(path)!r}")], scenario)  # fmt: skip
+        sweep = str(path)
+    return scenario_variants(load_sweep(sweep), v, full)
+
+
+def _run(vehicle, scenario, out, seeds, payload, output, units, svg, variants) -> None:
     from hoverlta.analysis.simulation import fly_plan, plan_scenario
     from hoverlta.model.files import safe_file_name
     from hoverlta.model.scenario import load_scenario
@@ -138,6 +204,8 @@ def _run(vehicle, scenario, out, seeds, payload, output, units, svg) -> None:
 
     sc = load_scenario(scenario)
     v = load_checked(vehicle, payload)
+    full = load_checked(vehicle, None) if payload is not None else v  # the drag calibration's
+    variant_list = _variants(variants, sc, scenario, v, full)
     # names from files are text: the default directory is a safe file name in the current one
     stem = sc.scenario.name or Path(scenario).stem
     out = out if out is not None else f"{safe_file_name(stem)}-simulation"
@@ -149,8 +217,10 @@ def _run(vehicle, scenario, out, seeds, payload, output, units, svg) -> None:
         def progress(step: str, done: int, total: int) -> None:
             bar.update(task, description=step, completed=done, total=total)
 
-        full = load_checked(vehicle, None) if payload is not None and sc.controller else v
-        plan = plan_scenario(v, sc, runs=seeds, source=scenario, calibration_vehicle=full)
+        if variant_list is not None:
+            bar.update(task, description=f"trimming {len(variant_list)} variants")
+        plan = plan_scenario(v, sc, runs=seeds, source=scenario, calibration_vehicle=full,
+                             variants=variant_list)  # fmt: skip
         result = fly_plan(plan, progress)
         bar.update(task, description="writing")
         system = units.value if units is not None else v.display_units
@@ -187,6 +257,11 @@ def simulate_cmd(
     output: FormatOpt = OutputFormat.table,
     units: UnitsOpt = None,
     svg: Annotated[bool, typer.Option("--svg", help="Also write the figures as SVG.")] = False,
+    variants: Annotated[
+        str | None,
+        typer.Option("--variants", help="Sweep file (docs/sweeps.md): fly each of its vehicle "
+                     "variants (its parameters set on VEHICLE) in the same batch."),
+    ] = None,
 ) -> None:
     """Fly a scenario in the nonlinear 6-DOF model: time histories, summary, figures."""
-    run_guarded(_run, vehicle, scenario, out, seeds, payload, output, units, svg)
+    run_guarded(_run, vehicle, scenario, out, seeds, payload, output, units, svg, variants)

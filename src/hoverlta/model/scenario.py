@@ -355,6 +355,17 @@ class ControllerSection(BaseModel):
         return raw
 
 
+class VariantsSection(BaseModel):
+    """``[variants]``: vehicle variants flown in the same batch (``--variants`` overrides).
+
+    ``sweep``: a sweep file (docs/sweeps.md), relative to the scenario file; its
+    parameters are set on the vehicle simulated, each variant flies every seed.
+    """
+
+    model_config = STRICT
+    sweep: str = Field(min_length=1, max_length=1000)
+
+
 class ScenarioFile(BaseModel):
     """A whole scenario file."""
 
@@ -370,6 +381,7 @@ class ScenarioFile(BaseModel):
     slung_load: SlungLoadSection | None = None
     model: ModelSection = ModelSection()
     controller: ControllerSection | None = None
+    variants: VariantsSection | None = None
 
     @model_validator(mode="after")
     def _times(self):

@@ -149,9 +149,10 @@ def controls_figure(result, units: str = "si"):
         ax = axes[1, j]
         for i in range(len(names)):
             color = _RUN_COLORS[i % len(_RUN_COLORS)]
-            if not (np.isfinite(limit[i]) and limit[i] > 0):
+            lim = np.asarray(limit)[..., i].reshape(-1, 1)  # per run (B, 1), or one for all
+            if not np.all(np.isfinite(lim) & (lim > 0)):
                 continue
-            y = data[:, :, i] / limit[i]
+            y = data[:, :, i] / lim
             for b in range(0, y.shape[0], max(1, math.ceil(y.shape[0] / MAX_LINES))):
                 ax.plot(result.time, y[b], color=color, linewidth=1.3 if y.shape[0] == 1
                         else 0.6, alpha=1.0 if y.shape[0] == 1 else 0.4)  # fmt: skip
