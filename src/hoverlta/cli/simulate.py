@@ -167,7 +167,7 @@ def _print_variants(result, system: str, c) -> None:
             if kind == "mass_or_weight":  # a payload: as the file gives it, kg or lbf
                 kind, x = ("force", x * G0) if system == "us" else ("mass", x)
             value, unit = to_display(x, kind, system) if kind in SI_UNIT else (x, "")
-            cells.append(fmt(value, 4) + (f" {escape(unit)}" if unit and unit != "-" else ""))
+            cells.append(f"{value:.6g}" + (f" {escape(unit)}" if unit and unit != "-" else ""))
         for o in shown_out:
             f, _ = display_factor(OUTPUT_KINDS[o], system)
             cells.append(fmt(f * r["peak_magnitude"][o], 4))
