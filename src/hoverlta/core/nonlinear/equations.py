@@ -11,7 +11,9 @@ origin (``docs/nonlinear.md`` section 2)
 the last two terms the air's acceleration: the added mass of the air moving with
 the wind, and the pressure gradient that accelerates it (Froude-Krylov, acting on
 the displaced air ``rho V = F_B / g`` at the CB). ``W`` is the wind in earth axes,
-``w_b = R^T W``.
+``w_b = R^T W``. The terms are computed by the compiled kernel
+(:func:`hoverlta.core.nonlinear.kernel.derivative`), the one implementation that
+:func:`evaluate`, the simulation, the trim and the linearization share.
 """
 
 from __future__ import annotations
@@ -21,19 +23,12 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.core.nonlinear.hull_drag import hull_drag
-from hoverlta.core.nonlinear.rigid_body import (
-    cross_rows,
-    kinetic_energy,
-    kirchhoff_forces,
-    matvec_rows,
-    rotation_matrix,
-)
-from hoverlta.core.nonlinear.rotor_forces import RotorLoads, rotor_loads
-from hoverlta.core.nonlinear.slung_load import cable_forces
+from hoverlta.core.nonlinear import kernel
+from hoverlta.core.nonlinear.rigid_body import kinetic_energy, rotation_matrix
+from hoverlta.core.nonlinear.rotor_forces import RotorLoads
 from hoverlta.core.nonlinear.vehicle import NonlinearVehicle
 
-__all__ = ["Evaluation", "Rates", "evaluate", "mechanical_energy", "rates"]
+__all__ = ["Evaluation", "evaluate", "mechanical_energy"]
 
 FloatArray = NDArray[np.float64]
 
@@ -53,7 +48,7 @@ class Evaluation:
         Command beyond a position limit, actuator at its rate limit, or (collective)
         the rotor at its thrust limit.
     rotors : RotorLoads
-        Batch first here: per-rotor fields ``(B, n)``, ``force`` and ``moment`` ``(B, 3)``.
+        Per-rotor fields ``(B, n)``, ``force`` and ``moment`` ``(B, 3)``.
     tension : numpy.ndarray, shape (B,)
         Cable tension [N] (0 without a slung load).
     """
@@ -66,171 +61,48 @@ class Evaluation:
     tension: FloatArray
 
 
-@dataclass(frozen=True)
-class Rates:
-    """:func:`rates`' result, batch last.
-
-    Attributes
-    ----------
-    derivative : numpy.ndarray, shape (n_x, B)
-    force : numpy.ndarray, shape (6, B)
-        ``tau`` [N, N m].
-    applied, saturated : numpy.ndarray, shape (3 n, B)
-    rotors : RotorLoads
-        Rotor-major ``(n, B)``.
-    tension : numpy.ndarray, shape (B,)
-    """
-
-    derivative: FloatArray
-    force: FloatArray
-    applied: FloatArray
-    saturated: NDArray[np.bool_]
-    rotors: RotorLoads
-    tension: FloatArray
+def _rows(a, shape, dtype=float):
+    """``a`` as a C-contiguous array of ``shape`` (zeros when None)."""
+    if a is None:
+        return np.zeros(shape, dtype=dtype)
+    return np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=dtype), shape))
 
 
-def _rotation_rows(q: FloatArray) -> FloatArray:
-    """``R(q)`` with the batch last, shape (3, 3, B), from ``q`` (4, B)."""
-    q0, q1, q2, q3 = q
-    r = np.empty((3, 3) + q0.shape)
-    r[0, 0] = q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3
-    r[0, 1] = 2.0 * (q1 * q2 - q0 * q3)
-    r[0, 2] = 2.0 * (q1 * q3 + q0 * q2)
-    r[1, 0] = 2.0 * (q1 * q2 + q0 * q3)
-    r[1, 1] = q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3
-    r[1, 2] = 2.0 * (q2 * q3 - q0 * q1)
-    r[2, 0] = 2.0 * (q1 * q3 - q0 * q2)
-    r[2, 1] = 2.0 * (q2 * q3 + q0 * q1)
-    r[2, 2] = q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3
-    return r
+def direct_coefficients(veh: NonlinearVehicle, x, command, has_wind, wind):
+    """``C_T``, ``C_Q`` (B, n) of the rotor model evaluated directly (no table) at the
+    collective and shaft inflow of states ``x`` (B, n_x) [-]."""
+    nb, n = veh.size, veh.n_rotors
+    theta0, wbar = np.empty((nb, n)), np.empty((nb, n))
+    kernel.rotor_arguments(veh.packed, x, command, has_wind, wind, theta0, wbar,
+                           kernel.workspace(n, veh.n_states))
+    c = veh.rotors.coefficients(theta0, wbar)
+    return (np.ascontiguousarray(np.reshape(c.C_T, (nb, n))),
+            np.ascontiguousarray(np.reshape(c.C_Q, (nb, n))))  # fmt: skip
 
 
-def _to_body(rot: FloatArray, v: FloatArray) -> FloatArray:
-    """``R^T v`` (batch last: ``rot`` (3, 3, B), ``v`` (3, B))."""
-    return rot[0] * v[0] + rot[1] * v[1] + rot[2] * v[2]
-
-
-def _to_earth(rot: FloatArray, v: FloatArray) -> FloatArray:
-    """``R v`` (batch last)."""
-    return rot[:, 0] * v[0] + rot[:, 1] * v[1] + rot[:, 2] * v[2]
-
-
-def rates(
-    veh: NonlinearVehicle,
-    x: FloatArray,
-    command: FloatArray,
-    wind: FloatArray | None = None,
-    wind_rate: FloatArray | None = None,
-    working: NDArray[np.bool_] | None = None,
-) -> Rates:
-    """The state derivative of B vehicles, batch last (the simulation's form).
-
-    Parameters
-    ----------
-    veh : NonlinearVehicle
-    x : numpy.ndarray, shape (n_x, B)
-    command : numpy.ndarray, shape (3 n, B)
-        [rad].
-    wind, wind_rate : numpy.ndarray, shape (3, B), optional
-        Earth axes [m/s], [m/s^2].
-    working : numpy.ndarray of bool, shape (n, B), optional
-
-    Returns
-    -------
-    Rates
-    """
-    c = veh.component_major
-    n = veh.n_rotors
-    q = x[3:7]
-    nu = x[7:13]
-    u, v, w, p, qq, r = nu
-    rot = _rotation_rows(q)
-    down = rot[2]  # earth z (down) in body axes, (3, B)
-    omega = nu[3:]
-    w_b = None
-    vr, wr = v, w
-    ur = u
-    if wind is not None:
-        w_b = _to_body(rot, wind)
-        ur, vr, wr = u - w_b[0], v - w_b[1], w - w_b[2]
-    # ---- inputs
-    lo, hi = c.input_lower, c.input_upper
-    limited = np.clip(command, lo, hi)
-    saturated = (command < lo) | (command > hi)
-    deriv = np.empty_like(x)
-    if c.actuator_time_constant is not None:
-        applied = x[veh.actuator_slice]
-        want = (limited - applied) / c.actuator_time_constant
-        rate = c.actuator_rate_limit
-        deriv[veh.actuator_slice] = np.clip(want, -rate, rate)
-        saturated = saturated | (np.abs(want) > rate)
+def evaluate_rows(veh, x, command, has_wind, wind, wind_rate, working) -> Evaluation:
+    """:func:`evaluate` of C-contiguous float arrays (``wind``, ``wind_rate`` (B, 3) zeros
+    in calm air, ``working`` (B, n) bool)."""
+    nb, n, m = veh.size, veh.n_rotors, veh.n_inputs
+    P = veh.packed
+    lookup = veh.rotors.table is not None
+    if lookup:
+        ct = cq = np.zeros((nb, n))
     else:
-        applied = limited
-    # ---- rotors: the hub's velocity along the shaft, w_r + p y - q x
-    rr = c.rotors
-    px, py, pz = rr.position
-    shaft = wr + p * py - qq * px
-    in_plane = None
-    if rr.flapping:  # the hubs' in-plane velocities, u_r + q z - r y and v_r + r x - p z
-        in_plane = (ur + qq * pz - r * py, vr + r * px - p * pz)
-    lagged = None
-    if c.inflow_time_constant is not None:
-        lag = x[veh.inflow_slice].reshape(n, 2, -1)
-        lagged = (lag[:, 0], lag[:, 1])
-    loads = rotor_loads(
-        rr, c.rho, applied[0::3], applied[1::3], applied[2::3], shaft, r, working=working,
-        lagged=lagged, limits=veh.thrust_limits, in_plane_velocity=in_plane,
-    )  # fmt: skip
-    if lagged is not None:
-        target = np.stack([loads.C_T, loads.C_Q], axis=1)
-        deriv[veh.inflow_slice] = ((target - lag) / c.inflow_time_constant[:, None]).reshape(
-            2 * n, -1
-        )
-    if veh.thrust_limits:
-        saturated[0::3] |= loads.thrust_limited
-    # ---- gravity, buoyancy, rotors
-    f_g = (c.mass * veh.g) * down
-    f_b = -c.buoyancy * down
-    tau = np.empty((6,) + u.shape)
-    tau[:3] = f_g + f_b + loads.force
-    tau[3:] = cross_rows(c.cg, f_g) + cross_rows(c.cb, f_b) + loads.moment
-    tau += kirchhoff_forces(c.mass_matrix, c.added_mass, nu, w_b)
-    if wind is not None:
-        w_b_rate = np.zeros_like(w_b) if wind_rate is None else _to_body(rot, wind_rate)
-        air = w_b_rate - cross_rows(omega, w_b)
-        tau += matvec_rows(c.added_mass[:, :3], air)
-        fk = (c.buoyancy / veh.g) * w_b_rate
-        tau[:3] += fk
-        tau[3:] += cross_rows(c.cb, fk)
-    if c.drag_x is not None:
-        nu_r = nu if w_b is None else np.stack([ur, vr, wr, p, qq, r])
-        tau += hull_drag(c.drag_x, c.drag_z, c.drag_area, c.axial_drag_area, c.rho, nu_r)
-    tension = np.zeros(u.shape)
-    if veh.slung is not None:
-        sl, ls = veh.slung, veh.load_slice
-        p_l, v_l = x[ls.start : ls.start + 3], x[ls.start + 3 : ls.stop]
-        hook_pos = x[:3] + _to_earth(rot, c.hook)
-        hook_vel = _to_earth(rot, nu[:3] + cross_rows(omega, c.hook))
-        tension, f_cable = cable_forces(sl, hook_pos, hook_vel, p_l, v_l)
-        f_cable_b = _to_body(rot, f_cable)
-        tau[:3] += f_cable_b
-        tau[3:] += cross_rows(c.hook, f_cable_b)
-        acc = -f_cable / sl.mass
-        acc[2] += veh.g
-        if np.any(sl.drag_area > 0.0):
-            v_rel = v_l if wind is None else v_l - wind
-            speed = np.sqrt(np.sum(v_rel * v_rel, axis=0))
-            acc -= (0.5 * c.rho * sl.drag_area * speed / sl.mass) * v_rel
-        deriv[ls.start : ls.start + 3] = v_l
-        deriv[ls.start + 3 : ls.stop] = acc
-    deriv[0:3] = _to_earth(rot, nu[:3])
-    q0, q1, q2, q3 = q
-    deriv[3] = -0.5 * (q1 * p + q2 * qq + q3 * r)
-    deriv[4] = 0.5 * (q0 * p + q2 * r - q3 * qq)
-    deriv[5] = 0.5 * (q0 * qq + q3 * p - q1 * r)
-    deriv[6] = 0.5 * (q0 * r + q1 * qq - q2 * p)
-    deriv[7:13] = matvec_rows(c.mass_inverse, tau)
-    return Rates(deriv, tau, applied, saturated, loads, tension)
+        ct, cq = direct_coefficients(veh, x, command, has_wind, wind)
+    dx, tau = np.empty_like(x), np.empty((nb, 6))
+    applied, sat = np.empty((nb, m)), np.empty((nb, m), dtype=bool)
+    thrust, torque, power, c_t, c_q = (np.empty((nb, n)) for _ in range(5))
+    limited, clipped = np.empty((nb, n), dtype=bool), np.empty((nb, n), dtype=bool)
+    fm, tension = np.empty((nb, 6)), np.empty(nb)
+    kernel.derivative_batch(P, x, command, has_wind, wind, wind_rate, working, lookup, ct, cq,
+                            dx, tau, applied, sat, thrust, torque, power, c_t, c_q, limited,
+                            clipped, fm, tension)  # fmt: skip
+    loads = RotorLoads(thrust=thrust, torque=torque, power=power, force=fm[:, :3],
+                       moment=fm[:, 3:], C_T=c_t, C_Q=c_q, thrust_limited=limited,
+                       inflow_clipped=clipped)  # fmt: skip
+    return Evaluation(derivative=dx, force=tau, applied=applied, saturated=sat, rotors=loads,
+                      tension=tension)  # fmt: skip
 
 
 def evaluate(
@@ -241,7 +113,7 @@ def evaluate(
     wind_rate: FloatArray | None = None,
     working: NDArray[np.bool_] | None = None,
 ) -> Evaluation:
-    """The state derivative of B vehicles, batch first (:func:`rates` transposed).
+    """The state derivative of B vehicles.
 
     Parameters
     ----------
@@ -258,19 +130,15 @@ def evaluate(
     Returns
     -------
     Evaluation
-        Batch-first arrays; ``rotors`` per-rotor ``(B, n)``, ``force``/``moment`` ``(B, 3)``.
+        Arrays batch first; ``rotors`` per-rotor ``(B, n)``, ``force``/``moment`` ``(B, 3)``.
     """
-
-    def t(a):
-        return None if a is None else np.ascontiguousarray(np.asarray(a).T)
-
-    r = rates(veh, t(x), t(command), t(wind), t(wind_rate), t(working))
-    lo = r.rotors
-    loads = RotorLoads(**{f: getattr(lo, f).T for f in lo.__dataclass_fields__})
-    return Evaluation(
-        derivative=r.derivative.T, force=r.force.T, applied=r.applied.T,
-        saturated=r.saturated.T, rotors=loads, tension=r.tension,
-    )  # fmt: skip
+    nb, n = veh.size, veh.n_rotors
+    x = _rows(x, (nb, veh.n_states))
+    command = _rows(command, (nb, veh.n_inputs))
+    has_wind = wind is not None
+    working = np.ones((nb, n), dtype=bool) if working is None else _rows(working, (nb, n), bool)
+    return evaluate_rows(veh, x, command, has_wind, _rows(wind, (nb, 3)),
+                         _rows(wind_rate, (nb, 3)), working)  # fmt: skip
 
 
 def mechanical_energy(veh: NonlinearVehicle, x: FloatArray) -> FloatArray:

@@ -14,6 +14,8 @@ A yaw or pitch rate gives the quadratic rotary damping of the same strips. The h
 axis lies in the plane of symmetry (``y = 0``) at the CB's height.
 
 Axial: ``X = -rho C_Dx A |u_r| u_r / 2`` at the CB, ``A`` the frontal area.
+:func:`hull_drag` calls the compiled kernel (:func:`.kernel.hull_drag`), where the
+state derivative computes it.
 """
 
 from __future__ import annotations
@@ -22,6 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+
+from hoverlta.core.nonlinear import kernel
 
 __all__ = ["HullDrag", "hull_drag", "strip_rule"]
 
@@ -104,20 +108,14 @@ def hull_drag(
     nu_r : numpy.ndarray, shape (6, B)
         Velocity relative to the air ``[u, v, w, p, q, r]`` [m/s, rad/s].
     """
-    u, v, w, p, q, r = nu_r
-    x, z = strip_x, axis_z
-    # strip velocity v + omega x (x, 0, z): its y and z components
-    vy = v + r * x - p * z
-    vz = w - q * x
-    k = (-0.5 * rho) * strip_area * np.sqrt(vy * vy + vz * vz)
-    fy, fz = k * vy, k * vz
-    fx = (-0.5 * rho) * axial_drag_area * np.abs(u) * u
-    out = np.empty((6,) + u.shape)
-    out[0] = fx
-    out[1] = fy.sum(axis=0)
-    out[2] = fz.sum(axis=0)
-    # moments of (fx, fy, fz) at (x, 0, z): (-z fy, z fx - x fz, x fy)
-    out[3] = -z * out[1]
-    out[4] = z * fx - (x * fz).sum(axis=0)
-    out[5] = (x * fy).sum(axis=0)
-    return out
+    nb = nu_r.shape[-1]
+
+    def c(a, shape):
+        return np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=float), shape))
+
+    k = np.asarray(strip_x).shape[0]
+    out = np.empty((nb, 6))
+    kernel.hull_drag_batch(c(np.asarray(strip_x).T, (nb, k)), c(np.asarray(strip_area).T, (nb, k)),
+                           c(axis_z, (nb,)), c(axial_drag_area, (nb,)), c(rho, (nb,)),
+                           c(np.asarray(nu_r).T, (nb, 6)), out)  # fmt: skip
+    return out.T

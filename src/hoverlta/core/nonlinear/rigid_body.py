@@ -17,9 +17,9 @@ equations give (``docs/nonlinear.md`` section 2)
 
 ``[p_RB; h_RB] = M_RB nu``, ``[p_A; h_A] = M_A nu_r``. The last bracket holds the
 Munk moment ``v_r x p_A`` of a hull moving through the air. The quaternion
-functions take the batch first (``(..., 4)``); :func:`kirchhoff_forces` and the
-``*_rows`` helpers take it last (components first, ``(6, B)``), the layout of the
-state derivative (:func:`hoverlta.core.nonlinear.equations.rates`).
+functions take the batch first (``(..., 4)``); :func:`kirchhoff_forces` takes it last
+(components first, ``(6, B)``). :func:`rotation_matrix` and :func:`kirchhoff_forces`
+call the compiled kernel (:mod:`.kernel`), where the state derivative computes them.
 """
 
 from __future__ import annotations
@@ -27,14 +27,12 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from hoverlta.core.nonlinear import kernel
+
 __all__ = [
-    "cross",
-    "cross_rows",
-    "matvec_rows",
     "euler_from_quaternion",
     "kirchhoff_forces",
     "kinetic_energy",
-    "quaternion_derivative",
     "quaternion_from_euler",
     "quaternion_multiply",
     "quaternion_from_rotation_vector",
@@ -57,33 +55,11 @@ def rotation_matrix(q: FloatArray) -> FloatArray:
     numpy.ndarray, shape (..., 3, 3)
         ``v_earth = R v_body`` [-].
     """
-    q0, q1, q2, q3 = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
-    r = np.empty(q.shape[:-1] + (3, 3))
-    r[..., 0, 0] = q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3
-    r[..., 0, 1] = 2.0 * (q1 * q2 - q0 * q3)
-    r[..., 0, 2] = 2.0 * (q1 * q3 + q0 * q2)
-    r[..., 1, 0] = 2.0 * (q1 * q2 + q0 * q3)
-    r[..., 1, 1] = q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3
-    r[..., 1, 2] = 2.0 * (q2 * q3 - q0 * q1)
-    r[..., 2, 0] = 2.0 * (q1 * q3 - q0 * q2)
-    r[..., 2, 1] = 2.0 * (q2 * q3 + q0 * q1)
-    r[..., 2, 2] = q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3
-    return r
-
-
-def quaternion_derivative(q: FloatArray, omega: FloatArray) -> FloatArray:
-    """``q' = q (x) (0, omega) / 2`` for body rates ``omega`` [rad/s]; shapes (..., 4), (..., 3)."""
-    q0, q1, q2, q3 = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
-    p, qq, r = omega[..., 0], omega[..., 1], omega[..., 2]
-    return 0.5 * np.stack(
-        [
-            -q1 * p - q2 * qq - q3 * r,
-            q0 * p + q2 * r - q3 * qq,
-            q0 * qq + q3 * p - q1 * r,
-            q0 * r + q1 * qq - q2 * p,
-        ],
-        axis=-1,
-    )
+    q = np.asarray(q, dtype=float)
+    flat = np.ascontiguousarray(q.reshape(-1, 4))
+    r = np.empty((flat.shape[0], 3, 3))
+    kernel.rotation_batch(flat, r)
+    return r.reshape(q.shape[:-1] + (3, 3))
 
 
 def quaternion_multiply(a: FloatArray, b: FloatArray) -> FloatArray:
@@ -139,28 +115,6 @@ def euler_from_quaternion(q: FloatArray) -> FloatArray:
     return np.stack([phi, theta, psi], axis=-1)
 
 
-def cross(a: FloatArray, b: FloatArray) -> FloatArray:
-    """``a x b`` over the last axis (length 3), broadcast (faster than ``numpy.cross``)."""
-    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
-    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
-    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
-    out[..., 0] = a1 * b2 - a2 * b1
-    out[..., 1] = a2 * b0 - a0 * b2
-    out[..., 2] = a0 * b1 - a1 * b0
-    return out
-
-
-def cross_rows(a, b) -> FloatArray:
-    """``a x b`` with the components first: ``a``, ``b`` shape (3, ...) -> (3, ...)."""
-    return np.stack([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                     a[0] * b[1] - a[1] * b[0]])  # fmt: skip
-
-
-def matvec_rows(m: FloatArray, v: FloatArray) -> FloatArray:
-    """``m v`` with the batch last: ``m`` (i, j, B), ``v`` (j, B) -> (i, B)."""
-    return np.einsum("ijb,jb->ib", m, v)
-
-
 def _matvec(m: FloatArray, v: FloatArray) -> FloatArray:
     return np.einsum("...ij,...j->...i", m, v)
 
@@ -192,20 +146,16 @@ def kirchhoff_forces(
     numpy.ndarray, shape (6, B)
         [N, N m]: centripetal and Coriolis forces, and the Munk moment ``v_r x p_A``.
     """
-    big = matvec_rows(mass_matrix, nu)
-    v, w = nu[:3], nu[3:]
-    if wind_body is not None:
-        big -= matvec_rows(added_mass[:, :3], wind_body)
-    p, h = big[:3], big[3:]
-    out = np.empty(big.shape)
-    out[:3] = -cross_rows(w, p)
-    moment = cross_rows(v, p) + cross_rows(w, h)
-    if wind_body is not None:
-        nu_r = nu.copy()
-        nu_r[:3] -= wind_body
-        moment -= cross_rows(wind_body, matvec_rows(added_mass[:3], nu_r))
-    out[3:] = -moment
-    return out
+    nb = nu.shape[-1]
+
+    def rows(a):
+        return np.ascontiguousarray(np.moveaxis(np.asarray(a, dtype=float), -1, 0))
+
+    has_wind = wind_body is not None
+    out = np.empty((nb, 6))
+    kernel.kirchhoff_batch(rows(mass_matrix), rows(added_mass), rows(nu), has_wind,
+                           rows(wind_body) if has_wind else np.zeros((nb, 3)), out)  # fmt: skip
+    return out.T
 
 
 def kinetic_energy(

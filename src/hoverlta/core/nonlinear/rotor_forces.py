@@ -23,7 +23,10 @@ Table 1, :func:`hoverlta.core.rotor.power.hover_thrust_limit`), the torque scale
 with it as induced power (``(T_lim / |T|)^(3/2)``); the shaft inflow ratio is kept
 within 0.9 of ``sigma a / 8``, where annular momentum has a unique solution (beyond
 it, in fast climb or descent near the vortex ring, the model does not hold) and
-flagged. A failed rotor gives no thrust and no torque.
+flagged (:data:`hoverlta.core.nonlinear.kernel.INFLOW_MARGIN`). A failed rotor gives no
+thrust and no torque. The loads are computed by the compiled state derivative
+(:func:`hoverlta.core.nonlinear.kernel.derivative`); this module holds the rotors'
+constants and the loads' record.
 """
 
 from __future__ import annotations
@@ -35,15 +38,11 @@ from numpy.typing import NDArray
 
 from hoverlta.core.nonlinear.rotor_table import RotorTable
 from hoverlta.core.rotor.models import rotor_coefficients
-from hoverlta.core.rotor.state import flapping_per_advance_ratio
 
-__all__ = ["CYCLIC_FORCES", "RotorLoads", "Rotors", "rotor_loads"]
+__all__ = ["CYCLIC_FORCES", "RotorLoads", "Rotors"]
 
 CYCLIC_FORCES = ("tilt", "trim_thrust")
 """How cyclic makes an in-plane force (module docstring)."""
-
-INFLOW_MARGIN = 0.9
-"""Largest |wbar| used, as a fraction of ``sigma a / 8`` [-]."""
 
 FloatArray = NDArray[np.float64]
 
@@ -52,9 +51,7 @@ FloatArray = NDArray[np.float64]
 class Rotors:
     """The rotors of a batch of vehicles, arrays ``(B, n)`` unless noted (SI, radians).
 
-    The same fields rotor-major (``(n, B)``, ``position`` ``(3, n, B)``, the table's
-    blades in that order) are what :func:`rotor_loads` reads
-    (:attr:`hoverlta.core.nonlinear.vehicle.NonlinearVehicle.rotor_major`).
+    The kernel reads them packed (:attr:`.vehicle.NonlinearVehicle.packed`).
 
     Attributes
     ----------
@@ -138,18 +135,18 @@ class Rotors:
 
 @dataclass(frozen=True)
 class RotorLoads:
-    """Rotor loads of a batch at one instant; per-rotor arrays rotor-major ``(n, B)``.
+    """Rotor loads of a batch at one instant; per-rotor arrays ``(B, n)``.
 
     Attributes
     ----------
-    thrust, torque, power : numpy.ndarray, shape (n, B)
+    thrust, torque, power : numpy.ndarray, shape (B, n)
         ``T`` [N] (up along the shaft), aerodynamic torque ``Q`` [N m], shaft power
         ``Q Omega_r / eta`` [W].
-    force, moment : numpy.ndarray, shape (3, B)
+    force, moment : numpy.ndarray, shape (B, 3)
         Their resultant in body axes [N] and moment about the body origin [N m].
-    C_T, C_Q : numpy.ndarray, shape (n, B)
+    C_T, C_Q : numpy.ndarray, shape (B, n)
         Quasi-steady coefficients (the targets of the inflow lag) [-].
-    thrust_limited, inflow_clipped : numpy.ndarray of bool, shape (n, B)
+    thrust_limited, inflow_clipped : numpy.ndarray of bool, shape (B, n)
         Where the thrust limit or the inflow-ratio margin acted.
     """
 
@@ -162,107 +159,3 @@ class RotorLoads:
     C_Q: FloatArray
     thrust_limited: NDArray[np.bool_]
     inflow_clipped: NDArray[np.bool_]
-
-
-def rotor_loads(
-    rotors: Rotors,
-    rho: FloatArray,
-    theta0: FloatArray,
-    b1: FloatArray,
-    a1: FloatArray,
-    shaft_velocity: FloatArray,
-    yaw_rate: FloatArray,
-    working: NDArray[np.bool_] | None = None,
-    lagged: tuple[FloatArray, FloatArray] | None = None,
-    limits: bool = True,
-    in_plane_velocity: tuple[FloatArray, FloatArray] | None = None,
-) -> RotorLoads:
-    """Thrust, torque, power and their resultant for a batch of vehicles.
-
-    Parameters
-    ----------
-    rotors : Rotors
-        Rotor-major: per-rotor arrays ``(n, B)``, ``position`` ``(3, n, B)``
-        (:attr:`hoverlta.core.nonlinear.vehicle.NonlinearVehicle.rotor_major`).
-    rho : numpy.ndarray, shape (B,)
-        Air density [kg/m^3].
-    theta0, b1, a1 : numpy.ndarray, shape (n, B)
-        Collective, longitudinal and lateral cyclic as applied [rad].
-    shaft_velocity : numpy.ndarray, shape (n, B)
-        Hub velocity relative to the air along the shaft (body z, down) [m/s].
-    yaw_rate : numpy.ndarray, shape (B,)
-        Body rate ``r`` [rad/s].
-    working : numpy.ndarray of bool, shape (n, B), optional
-        False for failed rotors (default: all work).
-    lagged : tuple of numpy.ndarray, optional
-        Lagged ``(C_T, C_Q)`` (the inflow-dynamics states) used instead of the
-        quasi-steady coefficients.
-    limits : bool
-        Apply the thrust limit.
-    in_plane_velocity : tuple of numpy.ndarray, shape (n, B), optional
-        The hubs' velocities relative to the air along body x and y [m/s], for the
-        flapping of ``rotors.flapping``.
-
-    Returns
-    -------
-    RotorLoads
-    """
-    r = rotors
-    shape = theta0.shape
-    omega_r = np.maximum(r.rotor_speed - r.spin * yaw_rate, 1e-3 * r.rotor_speed)
-    tip = omega_r * r.radius
-    k = r.solidity * r.lift_slope / 8.0
-    bound = INFLOW_MARGIN * k
-    wbar = shaft_velocity / tip
-    clipped = np.abs(wbar) > bound
-    wbar = np.clip(wbar, -bound, bound)
-    if r.table is not None:
-        C_T, C_Q = r.table.coefficients(theta0.ravel(), (wbar / k).ravel())
-    else:
-        c = r.coefficients(theta0, wbar)
-        C_T, C_Q = c.C_T, c.C_Q
-    C_T, C_Q = C_T.reshape(shape), C_Q.reshape(shape)
-    ct, cq = (C_T, C_Q) if lagged is None else lagged
-    scale = rho * r.area * tip * tip
-    on = r.active if working is None else (r.active & working)
-    thrust = scale * ct
-    torque = scale * r.radius * cq
-    if not np.all(on):
-        thrust = np.where(on, thrust, 0.0)
-        torque = np.where(on, torque, 0.0)
-    limited = np.zeros(shape, dtype=bool)
-    if limits:
-        mag = np.abs(thrust)
-        limited = mag > r.thrust_limit
-        if np.any(limited):
-            f = np.where(limited, r.thrust_limit / np.where(limited, mag, 1.0), 1.0)
-            thrust = thrust * f
-            torque = torque * f * np.sqrt(f)
-    if r.flapping and in_plane_velocity is not None:
-        # the disc tilts away from the hub's in-plane velocity: a1 = (d a1/d mu) mu, with
-        # d a1/d mu = 2 (4/3 theta_75 - lambda) at the collective and the momentum inflow
-        inflow = np.sign(thrust) * np.sqrt(np.abs(thrust) / (2.0 * rho * r.area)) / tip
-        a1_mu = flapping_per_advance_ratio(
-            theta0, inflow, r.twist_law, None if r.twist_law == "tabulated" else r.twist,
-            r.twist_table_x, r.twist_table,
-        )  # fmt: skip
-        b1 = b1 - a1_mu * in_plane_velocity[0] / tip
-        a1 = a1 - a1_mu * in_plane_velocity[1] / tip
-    if r.cyclic_force == "tilt":
-        cb = np.cos(b1)
-        fx, fy, fz = thrust * np.sin(b1), thrust * (cb * np.sin(a1)), -thrust * (cb * np.cos(a1))
-    else:
-        t_in = np.where(on, r.trim_thrust, 0.0)
-        fx, fy, fz = t_in * b1, t_in * a1, -thrust
-    x, y, z = r.position
-    force = np.stack([fx.sum(axis=0), fy.sum(axis=0), fz.sum(axis=0)])
-    moment = np.stack([
-        (y * fz - z * fy).sum(axis=0),
-        (z * fx - x * fz).sum(axis=0),
-        (x * fy - y * fx + r.spin * torque).sum(axis=0),
-    ])  # fmt: skip
-    return RotorLoads(
-        thrust=thrust, torque=torque, power=torque * omega_r / r.transmission_efficiency,
-        force=force, moment=moment, C_T=C_T, C_Q=C_Q, thrust_limited=limited,
-        inflow_clipped=clipped & on,
-    )  # fmt: skip

@@ -8,6 +8,8 @@ interpolants of those values and slopes (the cross slope by a central difference
 the analytic one). The interpolant is the model at the nodes, and its value and
 slopes are continuous everywhere, so the trim and the linearization see a smooth
 function; ``docs/nonlinear.md`` gives the measured difference from the direct model.
+The lookup is compiled (:func:`hoverlta.core.nonlinear.kernel.table_lookup`, Horner's
+scheme in ``t`` of the cubics in ``u``); the values come from the rotor model.
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from hoverlta.core.nonlinear import kernel
 from hoverlta.core.rotor.models import rotor_coefficients
 
 __all__ = ["RotorTable", "rotor_table"]
@@ -56,19 +59,15 @@ class RotorTable:
     def coefficients(self, theta0: FloatArray, s: FloatArray) -> tuple[FloatArray, FloatArray]:
         """``C_T`` and ``C_Q`` at ``theta0`` [rad] and ``s`` [-] (flat, one per rotor)."""
         _, nt, ns = self.shape
-        ft = (theta0 - self.theta_start) / self.theta_step
-        fs = (s - self.s_start) / self.s_step
-        i = np.clip(ft.astype(np.intp), 0, nt - 1)
-        j = np.clip(fs.astype(np.intp), 0, ns - 1)
-        t, u = ft - i, fs - j
-        coef = np.take(self.cells, (self.blade * nt + i) * ns + j, axis=2)  # (2, 16, M)
-        t2, u2 = t * t, u * u
-        one = np.ones_like(t)
-        tp = np.stack([one, t, t2, t2 * t])
-        up = np.stack([one, u, u2, u2 * u])
-        basis = (tp[:, None, :] * up[None, :, :]).reshape(16, -1)  # row 4 k + l: t^k u^l
-        out = np.einsum("qkm,km->qm", coef, basis)
-        return out[0], out[1]
+        theta0, s = np.broadcast_arrays(np.asarray(theta0, float), np.asarray(s, float))
+        shape = theta0.shape
+        c_t, c_q = np.empty(theta0.size), np.empty(theta0.size)
+        kernel.table_batch(np.ascontiguousarray(np.moveaxis(self.cells, -1, 0)),
+                           np.array([self.theta_start, self.theta_step, self.s_start, self.s_step]),
+                           nt, ns, np.ascontiguousarray(self.blade, dtype=np.int64).ravel(),
+                           np.ascontiguousarray(theta0).ravel(), np.ascontiguousarray(s).ravel(),
+                           c_t, c_q)  # fmt: skip
+        return c_t.reshape(shape), c_q.reshape(shape)
 
 
 _HERMITE = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0],

@@ -4,11 +4,15 @@ Inputs are held over each step (zero-order hold, as a flight computer applies
 them); the wind is linear between its samples, so its rate over a step is
 ``(W_{k+1} - W_k) / dt``. After each step the attitude quaternion is normalised
 (the projection keeps ``|q| = 1`` to rounding). A rotor fails at the first stage
-time at or after its failure time. One Python iteration per time step, none per
-vehicle; inside, the states are held with the batch last (``(n_x, B)``), so that each
-operation of :func:`hoverlta.core.nonlinear.equations.rates` runs over the batch.
-A ``controller`` callback closes a feedback loop: its inputs for each step are computed
-from the states at the step's start.
+time at or after its failure time. A ``controller`` callback closes a feedback loop:
+its inputs for each step are computed from the states at the step's start.
+
+Open loop with the rotor table (the default) the whole run is one call of the
+compiled kernel (:func:`hoverlta.core.nonlinear.kernel.simulate_batch`: a loop over the
+vehicles and, inside, over the steps); with a controller, one call per step
+(:func:`~hoverlta.core.nonlinear.kernel.first_step_batch`); with the rotor model
+evaluated directly, per RK4 stage the same kernel's stage and derivative over the
+batch, the rotor model called between.
 """
 
 from __future__ import annotations
@@ -19,7 +23,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.core.nonlinear.equations import rates
+from hoverlta.core.nonlinear import kernel
+from hoverlta.core.nonlinear.equations import evaluate_rows
 from hoverlta.core.nonlinear.vehicle import NonlinearVehicle
 
 __all__ = ["Controller", "SimulationHistory", "simulate", "step"]
@@ -69,25 +74,55 @@ class SimulationHistory:
         return self.state[:, :, self.state_names.index(name)]
 
 
-def _advance(veh, x, u, w0, w1, dt, t, fail, k1=None):
-    """One RK4 step of the batch-last states ``x`` (n_x, B); ``k1`` the derivative at
-    the step's start if already computed. Wind linear from ``w0`` to ``w1`` (3, B)."""
+def _rows(a, shape):
+    return np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=float), shape))
 
-    def working(at):
-        return None if fail is None else fail > at
 
-    wm = rate = None
-    if w0 is not None:
-        wm, rate = 0.5 * (w0 + w1), (w1 - w0) / dt
-    if k1 is None:
-        k1 = rates(veh, x, u, w0, rate, working(t)).derivative
-    k2 = rates(veh, x + (0.5 * dt) * k1, u, wm, rate, working(t + 0.5 * dt)).derivative
-    k3 = rates(veh, x + (0.5 * dt) * k2, u, wm, rate, working(t + 0.5 * dt)).derivative
-    k4 = rates(veh, x + dt * k3, u, w1, rate, working(t + dt)).derivative
-    x = x + (dt / 6.0) * (k1 + 2.0 * (k2 + k3) + k4)
-    q = x[3:7]
-    x[3:7] = q / np.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
-    return x
+def _one_step(veh, x, u, has_wind, w0, w1, dt, t, fail, advance=True):
+    """RK4's first stage (the derivative at ``t`` and what goes with it) and, if
+    ``advance``, the states at ``t + dt`` (batch-first, C-contiguous arrays)."""
+    nb, nx = x.shape
+    n, m = veh.n_rotors, veh.n_inputs
+    if veh.rotors.table is not None:
+        out = np.empty_like(x)
+        applied, sat = np.empty((nb, m)), np.empty((nb, m), dtype=bool)
+        thrust, torque, power = np.empty((nb, n)), np.empty((nb, n)), np.empty((nb, n))
+        clipped, tension = np.empty((nb, n), dtype=bool), np.empty(nb)
+        kernel.first_step_batch(veh.packed, x, u, has_wind, w0, w1, dt, t, fail, advance, out,
+                                applied, sat, thrust, torque, power, clipped, tension,
+                                kernel.workspace(n, nx))  # fmt: skip
+        return out, _Recorded(applied, sat, thrust, torque, power, clipped, tension)
+    # the rotor model evaluated directly: per stage, the kernel's stage and the derivative
+    ks = np.empty((4, nb, nx))
+    xs, work = np.empty_like(x), np.empty((nb, n), dtype=bool)
+    wj, rate = np.zeros((nb, 3)), np.zeros((nb, 3))
+    first = None
+    for j in range(4 if advance else 1):
+        kernel.rk4_stage_batch(j, x, ks, dt, t, fail, has_wind, w0, w1, xs, work, wj, rate)
+        ev = evaluate_rows(veh, xs, u, has_wind, wj, rate, work)
+        ks[j] = ev.derivative
+        first = ev if j == 0 else first
+    out = np.empty_like(x)
+    if advance:
+        kernel.rk4_combine_batch(x, ks, dt, out)
+    return out, first
+
+
+@dataclass(frozen=True)
+class _Recorded:
+    """What the first stage records, in the fields of :class:`~.equations.Evaluation`."""
+
+    applied: FloatArray
+    saturated: NDArray[np.bool_]
+    thrust: FloatArray
+    torque: FloatArray
+    power: FloatArray
+    inflow_clipped: NDArray[np.bool_]
+    tension: FloatArray
+
+    @property
+    def rotors(self):
+        return self
 
 
 def step(
@@ -139,13 +174,13 @@ def step(
     if not (np.isfinite(dt) and dt > 0.0):
         raise ValueError(f"dt must be positive and finite, got {dt}")
 
-    def rows(a):
-        return None if a is None else np.ascontiguousarray(np.asarray(a, dtype=float).T)
-
-    w0 = rows(wind)
-    w1 = w0 if wind_next is None else rows(wind_next)
-    fail = rows(rotor_failure_time)
-    return _advance(veh, rows(x), rows(u), w0, w1, dt, time, fail).T.copy()
+    nb, n = veh.size, veh.n_rotors
+    has_wind = wind is not None
+    x, u = _rows(x, x.shape), _rows(u, u.shape)
+    w0 = _rows(wind if has_wind else 0.0, (nb, 3))
+    w1 = w0 if wind_next is None or not has_wind else _rows(wind_next, (nb, 3))
+    fail = _rows(np.inf if rotor_failure_time is None else rotor_failure_time, (nb, n))
+    return _one_step(veh, x, u, has_wind, w0, w1, float(dt), float(time), fail)[0]
 
 
 def _check(veh: NonlinearVehicle, x0, controls, wind, dt, failure):
@@ -227,41 +262,41 @@ def simulate(
     clipped = np.empty((nb, nt, n), dtype=bool)
     tension = np.empty((nb, nt))
     time = np.arange(nt) * dt
-    x = np.ascontiguousarray(x0.T)  # batch last: every operation runs over the batch
-    fail = None if failure is None else np.ascontiguousarray(failure.T)
-
-    def rows(a):
-        return np.ascontiguousarray(a.T)
-
-    def record(k, ev):
-        lo = ev.rotors
-        applied[:, k], saturated[:, k] = ev.applied.T, ev.saturated.T
-        thrust[:, k], torque[:, k], power[:, k] = lo.thrust.T, lo.torque.T, lo.power.T
-        clipped[:, k], tension[:, k] = lo.inflow_clipped.T, ev.tension
-
-    w1 = None if wind is None else rows(wind[:, 0])
+    has_wind = wind is not None
+    fail = _rows(np.inf if failure is None else failure, (nb, n))
+    dt = float(dt)
+    if controller is None and veh.rotors.table is not None:
+        kernel.simulate_batch(veh.packed, np.ascontiguousarray(x0), np.ascontiguousarray(controls),
+                              has_wind, np.ascontiguousarray(wind) if has_wind
+                              else np.zeros((1, 1, 3)), dt, fail, state, applied, saturated,
+                              thrust, torque, power, clipped, tension,
+                              kernel.workspace(n, veh.n_states))  # fmt: skip
+        return _history(veh, time, state, applied, thrust, torque, power, saturated, clipped,
+                        tension)  # fmt: skip
+    x = np.ascontiguousarray(x0)
+    calm = np.zeros((nb, 3))
     feedback = None
     for k in range(nt):
-        t = time[k]
+        t = float(time[k])
         if controller is not None and k + 1 < nt:
-            feedback = np.asarray(controller(k, t, x.T.copy()), dtype=float)
+            feedback = np.asarray(controller(k, t, x.copy()), dtype=float)
             if feedback.shape != (nb, veh.n_inputs) or not np.all(np.isfinite(feedback)):
                 raise ValueError(f"the controller must return finite inputs of shape "
                                  f"({nb}, {veh.n_inputs}), got {feedback.shape}")  # fmt: skip
-        u = rows(controls[:, k] if feedback is None else controls[:, k] + feedback)
-        rate = None
-        if wind is not None:
-            w0 = w1
-            w1 = rows(wind[:, k + 1]) if k + 1 < nt else w0
-            rate = (w1 - w0) / dt
-        else:
-            w0 = None
-        e1 = rates(veh, x, u, w0, rate, None if fail is None else fail > t)
-        state[:, k] = x.T
-        record(k, e1)
-        if k + 1 == nt:
-            break
-        x = _advance(veh, x, u, w0, w1, dt, t, fail, e1.derivative)
+        u = np.ascontiguousarray(controls[:, k] if feedback is None else controls[:, k] + feedback)
+        w0 = np.ascontiguousarray(wind[:, k]) if has_wind else calm
+        w1 = np.ascontiguousarray(wind[:, k + 1]) if has_wind and k + 1 < nt else w0
+        state[:, k] = x
+        x_next, ev = _one_step(veh, x, u, has_wind, w0, w1, dt, t, fail, advance=k + 1 < nt)
+        lo = ev.rotors
+        applied[:, k], saturated[:, k], tension[:, k] = ev.applied, ev.saturated, ev.tension
+        thrust[:, k], torque[:, k], power[:, k] = lo.thrust, lo.torque, lo.power
+        clipped[:, k] = lo.inflow_clipped
+        x = x_next
+    return _history(veh, time, state, applied, thrust, torque, power, saturated, clipped, tension)
+
+
+def _history(veh, time, state, applied, thrust, torque, power, saturated, clipped, tension):
     return SimulationHistory(
         time=time, state=state, controls=applied, thrust=thrust, torque=torque, power=power,
         saturated=saturated, inflow_clipped=clipped, tension=tension,

@@ -10,7 +10,8 @@ along ``e = (p_L - p_h) / l``. The load feels ``-tension e``, gravity and its ow
 quadratic drag ``-rho C_D A |v_r| v_r / 2``; the vehicle feels ``+tension e`` at the
 hook. A stiff cable (a stretch of a per cent under the static load) makes it a
 spherical pendulum of length ``L`` with a fast bounce mode of frequency
-``sqrt(k / m_L)``.
+``sqrt(k / m_L)``. :func:`cable_forces` calls the compiled kernel (:func:`.kernel.cable`),
+where the state derivative computes it.
 """
 
 from __future__ import annotations
@@ -19,6 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
+
+from hoverlta.core.nonlinear import kernel
 
 __all__ = ["SlungLoad", "cable_forces"]
 
@@ -82,12 +85,16 @@ def cable_forces(
     force_on_vehicle : numpy.ndarray, shape (3, B)
         ``tension e`` at the hook [N] (the load feels its negative).
     """
-    d = load_position - hook_position
-    length = np.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
-    e = d / np.maximum(length, 1e-9)
-    dv = load_velocity - hook_velocity
-    rate = e[0] * dv[0] + e[1] * dv[1] + e[2] * dv[2]
-    stretch = length - load.length
-    tension = np.where(stretch > 0.0, load.stiffness * stretch + load.damping * rate, 0.0)
-    tension = np.maximum(tension, 0.0)
-    return tension, tension * e
+    nb = np.asarray(hook_position).shape[-1]
+
+    def rows(a):
+        return np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=float).T, (nb, 3)))
+
+    def per(a):
+        return np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=float), (nb,)))
+
+    tension, force = np.empty(nb), np.empty((nb, 3))
+    kernel.cable_batch(per(load.stiffness), per(load.damping), per(load.length),
+                       rows(hook_position), rows(hook_velocity), rows(load_position),
+                       rows(load_velocity), tension, force)  # fmt: skip
+    return tension, force.T

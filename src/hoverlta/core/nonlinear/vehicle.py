@@ -33,7 +33,8 @@ from numpy.typing import ArrayLike, NDArray
 from hoverlta.core.linear_model import CONTROLS
 from hoverlta.core.mass_matrix import added_mass_at, mass_matrix, rigid_body_matrix
 from hoverlta.core.nonlinear.hull_drag import HullDrag
-from hoverlta.core.nonlinear.rotor_forces import CYCLIC_FORCES, INFLOW_MARGIN, Rotors
+from hoverlta.core.nonlinear.kernel import INFLOW_MARGIN
+from hoverlta.core.nonlinear.rotor_forces import CYCLIC_FORCES, Rotors
 from hoverlta.core.nonlinear.rotor_table import rotor_table
 from hoverlta.core.nonlinear.slung_load import SlungLoad
 from hoverlta.core.rotor.coefficients import COLLECTIVE_LIMITS
@@ -67,10 +68,10 @@ FloatArray = NDArray[np.float64]
 class ComponentMajor:
     """A :class:`NonlinearVehicle`'s constants with the batch as the last axis.
 
-    What the state derivative reads (:func:`hoverlta.core.nonlinear.equations.rates`):
-    each component a contiguous row over the B vehicles, so that every operation runs
-    over the batch. Shapes: mass matrices ``(6, 6, B)``, vectors ``(3, B)``, per-vehicle
-    ``(B,)``, per-input ``(3 n, B)``; the rotors rotor-major (``rotors``), the drag
+    Each component a contiguous row over the B vehicles, for array code that runs over
+    the batch (the compiled state derivative reads :attr:`NonlinearVehicle.packed`).
+    Shapes: mass matrices ``(6, 6, B)``, vectors ``(3, B)``, per-vehicle ``(B,)``,
+    per-input ``(3 n, B)``; the rotors rotor-major (``rotors``), the drag
     strips ``(K, B)``.
     """
 
@@ -216,7 +217,7 @@ class NonlinearVehicle:
     @cached_property
     def rotor_major(self) -> Rotors:
         """:attr:`rotors` rotor-major: ``(n, B)``, ``position`` ``(3, n, B)``, the table's
-        blades in that order (what :func:`.rotor_forces.rotor_loads` reads)."""
+        blades in that order."""
         r, nb, n = self.rotors, self.size, self.n_rotors
         out = {}
         for f in fields(r):
@@ -250,6 +251,14 @@ class NonlinearVehicle:
             actuator_rate_limit=_last(self.actuator_rate_limit),
             inflow_time_constant=_last(self.inflow_time_constant),
         )  # fmt: skip
+
+    @cached_property
+    def packed(self):
+        """The constants packed for the compiled kernel
+        (:class:`hoverlta.core.nonlinear.kernel.Packed`), computed once."""
+        from hoverlta.core.nonlinear.kernel import pack
+
+        return pack(self)
 
     def take(self, index: ArrayLike) -> NonlinearVehicle:
         """The vehicles ``index`` of the batch (e.g. ``np.zeros(N, int)``: N copies of the
