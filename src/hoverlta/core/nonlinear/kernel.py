@@ -33,6 +33,9 @@ FloatArray = NDArray[np.float64]
 # nothing: the callers pass every array, scratch included, from :func:`workspace`),
 # which in the inner loops cost two thirds of the time
 _jit = njit(cache=True, error_model="numpy", _nrt=False)
+# the entry of a batched run: without the GIL, so that threads run parts of a batch on
+# all cores (a function compiled without reference counting keeps the GIL)
+_entry = njit(cache=True, error_model="numpy", nogil=True)
 
 # flags (int64 vector)
 F_N, F_K, F_TILT, F_FLAP, F_LIMITS, F_ACT, F_INFLOW, F_DRAG, F_SLUNG = range(9)
@@ -160,6 +163,14 @@ def pack(veh) -> Packed:
     c = np.ascontiguousarray
     return Packed(flags, c(sc), c(vec), c(mats), c(ro), c(inp), c(strips, dtype=float),
                   c(cells), c(blade), c(grid))  # fmt: skip
+
+
+def part(P: Packed, start: int, stop: int) -> Packed:
+    """The vehicles ``start:stop`` of a packed batch (views, no copy)."""
+    sl = slice(start, stop)
+    return P._replace(scalars=P.scalars[sl], vectors=P.vectors[sl], matrices=P.matrices[sl],
+                      rotors=P.rotors[sl], inputs=P.inputs[sl], strips=P.strips[sl],
+                      blade=P.blade[sl])  # fmt: skip
 
 
 # ---------------------------------------------------------------- rigid body
@@ -692,8 +703,21 @@ def first_step_batch(P, x, u, has_wind, w0, w1, dt, t, fail, advance, out, appli
                      tau, app, st, rot, lim, clp, fm, zero)  # fmt: skip
 
 
-@_jit
+@_entry
 def simulate_batch(P, x0, controls, has_wind, wind, dt, fail, state, applied, sat, thrust,
+                   torque, power, clipped, tension, ws):  # fmt: skip
+    """RK4 of every vehicle over the samples of ``controls`` (B, n_t, 3 n), recording at
+    each sample the state and what the derivative there gives (:func:`.simulate.simulate`).
+
+    ``wind`` (B, n_t, 3) linear between samples (unused without ``has_wind``); ``fail``
+    (B, n) failure times [s]; ``ws`` a :func:`workspace`. Runs without the GIL.
+    """
+    _simulate_loop(P, x0, controls, has_wind, wind, dt, fail, state, applied, sat, thrust,
+                   torque, power, clipped, tension, ws)  # fmt: skip
+
+
+@_jit
+def _simulate_loop(P, x0, controls, has_wind, wind, dt, fail, state, applied, sat, thrust,
                    torque, power, clipped, tension, ws):  # fmt: skip
     """RK4 of every vehicle over the samples of ``controls`` (B, n_t, 3 n), recording at
     each sample the state and what the derivative there gives (:func:`.simulate.simulate`).

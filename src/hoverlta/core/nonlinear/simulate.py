@@ -17,7 +17,9 @@ batch, the rotor model called between.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,7 +29,9 @@ from hoverlta.core.nonlinear import kernel
 from hoverlta.core.nonlinear.equations import evaluate_rows
 from hoverlta.core.nonlinear.vehicle import NonlinearVehicle
 
-__all__ = ["Controller", "SimulationHistory", "simulate", "step"]
+__all__ = [
+    "Controller", "MIN_PER_THREAD", "SimulationHistory", "default_threads", "simulate", "step",
+]  # fmt: skip
 
 FloatArray = NDArray[np.float64]
 #: ``controller(k, t, x (B, n_x)) -> (B, 3 n)``: feedback inputs of step ``k`` [rad].
@@ -223,6 +227,7 @@ def simulate(
     *,
     rotor_failure_time: FloatArray | None = None,
     controller: Controller | None = None,
+    threads: int | None = None,
 ) -> SimulationHistory:
     """Simulate B vehicles with RK4 at a fixed step.
 
@@ -246,6 +251,10 @@ def simulate(
         returns inputs ``(B, 3 n)`` [rad] that are added to ``controls[:, k]`` and held
         over the step. Called once per step, in order (``n_t - 1`` calls; the last
         sample is recorded with the last step's feedback held).
+    threads : int, optional
+        Threads the batch is split over without a controller (default: one per core,
+        :func:`default_threads`, at least :data:`MIN_PER_THREAD` vehicles each); the
+        result does not depend on it.
 
     Returns
     -------
@@ -266,11 +275,18 @@ def simulate(
     fail = _rows(np.inf if failure is None else failure, (nb, n))
     dt = float(dt)
     if controller is None and veh.rotors.table is not None:
-        kernel.simulate_batch(veh.packed, np.ascontiguousarray(x0), np.ascontiguousarray(controls),
-                              has_wind, np.ascontiguousarray(wind) if has_wind
-                              else np.zeros((1, 1, 3)), dt, fail, state, applied, saturated,
-                              thrust, torque, power, clipped, tension,
-                              kernel.workspace(n, veh.n_states))  # fmt: skip
+        x0, controls = np.ascontiguousarray(x0), np.ascontiguousarray(controls)
+        wind = np.ascontiguousarray(wind) if has_wind else None
+
+        def run(start, stop):
+            sl = slice(start, stop)
+            kernel.simulate_batch(kernel.part(veh.packed, start, stop), x0[sl], controls[sl],
+                                  has_wind, wind[sl] if has_wind else np.zeros((1, 1, 3)), dt,
+                                  fail[sl], state[sl], applied[sl], saturated[sl], thrust[sl],
+                                  torque[sl], power[sl], clipped[sl], tension[sl],
+                                  kernel.workspace(n, veh.n_states))  # fmt: skip
+
+        _in_threads(run, nb, threads)
         return _history(veh, time, state, applied, thrust, torque, power, saturated, clipped,
                         tension)  # fmt: skip
     x = np.ascontiguousarray(x0)
@@ -294,6 +310,34 @@ def simulate(
         clipped[:, k] = lo.inflow_clipped
         x = x_next
     return _history(veh, time, state, applied, thrust, torque, power, saturated, clipped, tension)
+
+
+def default_threads() -> int:
+    """Threads a batch is split over: the cores this process may run on [-]."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+MIN_PER_THREAD = 16
+"""Fewest vehicles a thread of :func:`simulate` is given [-]."""
+
+
+def _in_threads(run, nb: int, threads: int | None) -> None:
+    """``run(start, stop)`` over the batch, split into equal parts run at once (the
+    kernel releases the GIL); the first part in this thread."""
+    k = default_threads() if threads is None else int(threads)
+    k = max(1, min(k, nb // MIN_PER_THREAD))
+    edges = [round(i * nb / k) for i in range(k + 1)]
+    if k == 1:
+        run(0, nb)
+        return
+    with ThreadPoolExecutor(max_workers=k - 1) as pool:
+        futures = [pool.submit(run, edges[i], edges[i + 1]) for i in range(1, k)]
+        run(edges[0], edges[1])
+        for f in futures:
+            f.result()
 
 
 def _history(veh, time, state, applied, thrust, torque, power, saturated, clipped, tension):
