@@ -22,7 +22,8 @@ rotor height) in chunks of 65536, after a warm-up that builds the rotor table:
 ``analyze() loop``
     per variant of 200 spread over the grid, ``analyze(variant_vehicle(spec, i))``
     with its named modes and control sensitivities (the loop of
-    ``benchmarks/sweep_throughput.py``), after 20 untimed calls.
+    ``benchmarks/sweep_throughput.py``), after 20 untimed calls; the fastest of three
+    passes over the 200.
 
 The two trees alternate, ``--repeats`` times (which goes first alternates too), and
 the medians are printed with the ratio new / baseline (> 1: the current tree is
@@ -83,9 +84,13 @@ if mode == "analyze":
     vehicles = [variant_vehicle(spec, int(i)) for i in idx]
     for v in vehicles[:20]:
         a = analyze(v); a.modes; a.control_sensitivity()
-    t = time.perf_counter()
-    for v in vehicles:
-        a = analyze(v); a.modes; a.control_sensitivity()
+    passes = []
+    for _ in range(3):  # three passes over the 200 variants: the fastest pass
+        t = time.perf_counter()
+        for v in vehicles:
+            a = analyze(v); a.modes; a.control_sensitivity()
+        passes.append(time.perf_counter() - t)
+    t = time.perf_counter() - min(passes)
     n, feasible = len(vehicles), len(vehicles)
 elif mode == "engine":
     pre = [arrays(b) for b in chunks]
