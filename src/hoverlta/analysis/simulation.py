@@ -1053,6 +1053,7 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
     SimulationResult
     """
     import time as _time
+    from concurrent.futures import ThreadPoolExecutor
 
     start_clock = _time.perf_counter()
     setup = plan.setup
@@ -1091,19 +1092,9 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
     per_limit, thrust_at, power_at = per_limit[:, None], thrust_limit[:, None], power_limit[:, None]
     winds = plan.wind_pieces(rows)
     feedback = None if plan.controller is None else _Feedback(plan, B)
-    # pieces share their end sample: piece [k0, k1] starts from the state at k0
-    k0 = 0
-    buffer = next(winds)
-    while k0 < n_t - 1:
-        k1 = min(k0 + rows, n_t - 1)
-        need = k1 - k0 + 1
-        while buffer.shape[1] < need:
-            buffer = np.concatenate([buffer, next(winds)], axis=1)
-        w = buffer[:, :need]
-        u = u_trim[:, None, :] + plan.offsets(k0, k1 + 1)
-        u = np.broadcast_to(u, (B, need, n_u))
-        fail = np.broadcast_to(plan.failure_time - plan.t[k0], (B, n_r))
-        h = _fly(vehicle_b, x, u, w, plan.dt, fail, None if feedback is None else feedback.at(k0))
+    def absorb(h, w, k0, k1, need):
+        """Peaks, limits and the kept samples of one flown piece (in order)."""
+        nonlocal yaw_prev, max_thrust, max_power, thrust_hits, power_hits, sat_hits, sat_by_input
         # the steps of this piece: samples k0 .. k1-1 (k1 is the next piece's first)
         last = k1 == n_t - 1
         sl = slice(0, need if last else need - 1)
@@ -1137,11 +1128,42 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
         wind_kept[:, pos] = w[:, sl][:, keep]
         for o in OUTPUTS:
             kept_out[o][:, pos] = out[o][:, keep]
-        x = h.state[:, -1]
-        buffer = buffer[:, need - 1 :]
-        k0 = k1
-        if progress is not None:
-            progress("flying", k0, n_t - 1)
+
+    # pieces share their end sample: piece [k0, k1] starts from the state at k0
+    # the integration of a piece runs in a thread (the kernel releases the GIL) while
+    # this one keeps the statistics of the piece before and draws the next one's wind
+    k0 = 0
+    buffer = next(winds)
+    pending = None
+    pool = ThreadPoolExecutor(max_workers=1)
+    try:
+        while k0 < n_t - 1:
+            k1 = min(k0 + rows, n_t - 1)
+            need = k1 - k0 + 1
+            while buffer.shape[1] < need:
+                buffer = np.concatenate([buffer, next(winds)], axis=1)
+            w = buffer[:, :need]
+            u = u_trim[:, None, :] + plan.offsets(k0, k1 + 1)
+            u = np.broadcast_to(u, (B, need, n_u))
+            fail = np.broadcast_to(plan.failure_time - plan.t[k0], (B, n_r))
+            job = pool.submit(_fly, vehicle_b, x, u, w, plan.dt, fail,
+                              None if feedback is None else feedback.at(k0))  # fmt: skip
+            if pending is not None:
+                absorb(*pending)  # the piece before, while this one flies
+            more = next(winds, None)  # and the next piece's wind
+            h = job.result()
+            pending = (h, w, k0, k1, need)
+            if more is not None:
+                buffer = np.concatenate([buffer, more], axis=1)
+            x = h.state[:, -1]
+            buffer = buffer[:, need - 1 :]
+            k0 = k1
+            if progress is not None:
+                progress("flying", k0, n_t - 1)
+    finally:
+        pool.shutdown(cancel_futures=True)
+    if pending is not None:
+        absorb(*pending)
     t_kept = plan.t[kept]
     outputs = kept_out
     samples = n_t  # the limit fractions count every sample (every step and the end)
