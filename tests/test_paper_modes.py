@@ -70,3 +70,18 @@ def test_batch_names_use_the_general_method_where_residues_are_undefined():
             ref = [m.name for m in classify_modes(lam, vec, axis=axis, A=a4)]
             assert names[i] == ", ".join(ref), (v.name, axis)
             assert [m.mode.name for m in analyze(v).modes if m.axis == axis] == ref
+
+
+def test_sweep_names_equal_analyze_with_the_cb_at_the_cg():
+    """The user-visible symptom, end to end: a sweep row's mode names of the birotor with
+    its CB at the CG (two roots at the origin) are analyze's."""
+    from hoverlta.analysis.batch import vehicle_arrays
+    from hoverlta.sweeps.engine import evaluate_sweep
+
+    v = load_vehicle("birotor").with_options(Z_B=0.0, X_B=0.0)
+    res = evaluate_sweep(vehicle_arrays([load_vehicle("birotor"), v]))
+    modes = analyze(v).modes
+    for key, axis in (("lon_modes", "longitudinal"), ("lat_modes", "lateral")):
+        names = ", ".join(m.mode.name for m in modes if m.axis == axis)
+        assert res.valid[key][1] and res.columns[key][1] == names
+    assert res.columns["lon_modes"][1] == "heave, surge, pitch, pitch"
