@@ -101,9 +101,10 @@ def block_matrix(
     if ok is not None:
         shape = np.broadcast_shapes(shape, ok.shape)
     m = np.zeros(shape + (3, 3))
+    masked = ok is not None and not ok.all()  # all ok: the values as they are
     for name, (i, j) in spec["entries"].items():
         v = derivatives[name]
-        m[..., i, j] = v if ok is None else np.where(ok, v, 0.0)
+        m[..., i, j] = np.where(ok, v, 0.0) if masked else v
     i, j = spec["kinematic"]
     m[..., i, j] = 1.0
     return m
