@@ -33,6 +33,7 @@ FloatArray = NDArray[np.float64]
 # nothing: the callers pass every array, scratch included, from :func:`workspace`),
 # which in the inner loops cost two thirds of the time
 _jit = njit(cache=True, error_model="numpy", _nrt=False)
+_inline = njit(cache=True, error_model="numpy", _nrt=False, inline="always")
 # the entry of a batched run: without the GIL, so that threads run parts of a batch on
 # all cores (a function compiled without reference counting keeps the GIL)
 _entry = njit(cache=True, error_model="numpy", nogil=True)
@@ -176,7 +177,7 @@ def part(P: Packed, start: int, stop: int) -> Packed:
 # ---------------------------------------------------------------- rigid body
 
 
-@_jit
+@_inline
 def rotation(q0, q1, q2, q3):
     """``R(q)`` (body to earth) as nine scalars, row-major (:mod:`.rigid_body`)."""
     return (
@@ -196,21 +197,21 @@ def rotation_batch(q, out):
                 out[b, i, j] = rr[3 * i + j]
 
 
-@_jit
+@_inline
 def _to_body(rr, a0, a1, a2):
     """``R^T a``."""
     return (rr[0] * a0 + rr[3] * a1 + rr[6] * a2, rr[1] * a0 + rr[4] * a1 + rr[7] * a2,
             rr[2] * a0 + rr[5] * a1 + rr[8] * a2)  # fmt: skip
 
 
-@_jit
+@_inline
 def _to_earth(rr, a0, a1, a2):
     """``R a``."""
     return (rr[0] * a0 + rr[1] * a1 + rr[2] * a2, rr[3] * a0 + rr[4] * a1 + rr[5] * a2,
             rr[6] * a0 + rr[7] * a1 + rr[8] * a2)  # fmt: skip
 
 
-@_jit
+@_inline
 def _matvec6(m, a0, a1, a2, a3, a4, a5):
     """``m a`` of a 6x6 matrix, as six scalars."""
     return (
@@ -223,7 +224,7 @@ def _matvec6(m, a0, a1, a2, a3, a4, a5):
     )
 
 
-@_jit
+@_inline
 def _less_wind(ma, wb0, wb1, wb2, p0, p1, p2, h0, h1, h2):
     """``[p; h] - M_A[:, :3] w_b``."""
     return (p0 - (ma[0, 0] * wb0 + ma[0, 1] * wb1 + ma[0, 2] * wb2),
@@ -234,7 +235,7 @@ def _less_wind(ma, wb0, wb1, wb2, p0, p1, p2, h0, h1, h2):
             h2 - (ma[5, 0] * wb0 + ma[5, 1] * wb1 + ma[5, 2] * wb2))  # fmt: skip
 
 
-@_jit
+@_inline
 def kirchhoff(m, ma, v0, v1, v2, w0, w1, w2, has_wind, wb0, wb1, wb2, out):
     """Kirchhoff's velocity terms (:func:`.rigid_body.kirchhoff_forces`) added to ``out`` (6,).
 
@@ -274,7 +275,7 @@ def kirchhoff_batch(m, ma, nu, has_wind, wb, out):
 # ---------------------------------------------------------------- hull drag
 
 
-@_jit
+@_inline
 def hull_drag(strip_x, strip_area, axis_z, axial_area, rho, u, v, w, p, q, r, out):
     """Quadratic hull drag (:mod:`.hull_drag`) about the body origin, added to ``out`` (6,).
 
@@ -312,7 +313,7 @@ def hull_drag_batch(strip_x, strip_area, axis_z, axial_area, rho, nu_r, out):
 # ---------------------------------------------------------------- slung load
 
 
-@_jit
+@_inline
 def cable(stiffness, damping, length, h0, h1, h2, hv0, hv1, hv2, x0, x1, x2, v_l0, v_l1, v_l2):
     """Cable tension [N] and its unit vector from the hook to the load (:mod:`.slung_load`).
 
@@ -344,7 +345,7 @@ def cable_batch(stiffness, damping, length, hook_position, hook_velocity, load_p
 # ---------------------------------------------------------------- rotor table
 
 
-@_jit
+@_inline
 def table_lookup(cells, grid, nt, ns, blade, theta0, s):
     """``C_T``, ``C_Q`` of one rotor from the bicubic table (:mod:`.rotor_table`)."""
     ft = (theta0 - grid[T_THETA0]) / grid[T_DTHETA]
@@ -373,7 +374,7 @@ def table_batch(cells, grid, nt, ns, blade, theta0, s, c_t, c_q):
 # ---------------------------------------------------------------- the state derivative
 
 
-@_jit
+@_inline
 def _inputs(P, b, x, cmd, dx, applied, sat):
     """Position limits, and the actuators' rates into ``dx``; ``applied``, ``sat`` (3 n,)."""
     act = P.flags[F_ACT]
@@ -394,7 +395,7 @@ def _inputs(P, b, x, cmd, dx, applied, sat):
         sat[m] = s
 
 
-@_jit
+@_inline
 def _air(x, has_wind, wind):
     """The rotation and the wind in body axes."""
     rr = rotation(x[3], x[4], x[5], x[6])
@@ -404,7 +405,7 @@ def _air(x, has_wind, wind):
     return rr, wb0, wb1, wb2
 
 
-@_jit
+@_inline
 def _hub(P, b, i, yaw_rate, wr, p, q):
     """A rotor's speed relative to the air, tip speed, shaft inflow ratio (within the
     margin) and whether it was clipped."""
@@ -433,7 +434,7 @@ def rotor_arguments(P, x, cmd, has_wind, wind, theta0, wbar, ws):
             theta0[b, i] = applied[3 * i]
 
 
-@_jit
+@_inline
 def derivative(P, b, x, cmd, has_wind, wind, wrate, working, lookup, ct_given, cq_given,
                dx, tau, applied, sat, thrust, torque, power, c_t, c_q, limited,
                clipped, fm):  # fmt: skip
@@ -606,7 +607,7 @@ def derivative_batch(P, x, cmd, has_wind, wind, wrate, working, lookup, ct_given
 # ---------------------------------------------------------------- RK4
 
 
-@_jit
+@_inline
 def rk4_stage(j, x, ks, dt, t, fail, has_wind, w0, w1, xs, work, wj):
     """RK4 stage ``j`` (0-3) of one vehicle: its state ``xs`` (from ``x`` and the stage
     derivatives ``ks`` before it), the rotors working at its time (``fail`` the failure
@@ -621,7 +622,7 @@ def rk4_stage(j, x, ks, dt, t, fail, has_wind, w0, w1, xs, work, wj):
             wj[i] = w0[i] if j == 0 else (w1[i] if j == 3 else 0.5 * (w0[i] + w1[i]))
 
 
-@_jit
+@_inline
 def rk4_combine(x, ks, dt, out):
     """RK4's step ``x + dt (k1 + 2 (k2 + k3) + k4) / 6``, the quaternion normalised."""
     h = dt / 6.0
@@ -632,7 +633,7 @@ def rk4_combine(x, ks, dt, out):
         out[i] = out[i] / norm
 
 
-@_jit
+@_inline
 def wind_rate(has_wind, w0, w1, dt, rate):
     """The wind's rate over a step, ``(w1 - w0) / dt``."""
     if has_wind:
@@ -655,20 +656,31 @@ def rk4_combine_batch(x, ks, dt, out):
         rk4_combine(x[b], ks[:, b], dt, out[b])
 
 
-@_jit
-def _advance(P, b, x, u, has_wind, w0, w1, dt, t, fail, ks, xs, work, wj, rate, tau, app, st,
-             rot, lim, clp, fm, zero):  # fmt: skip
-    """One RK4 step of vehicle ``b`` from ``x`` (n_x,), in place, ``ks[0]`` holding the
-    derivative at the step's start; wind linear from ``w0`` to ``w1`` (3,); the rest
-    scratch."""
+@_inline
+def _advance(P, b, x, u, has_wind, w0, w1, dt, t, fail, advance, ks, xs, work, wj, rate, tau,
+             app, st, rot, lim, clp, fm, zero, applied, sat, thrust, torque, power,
+             clipped):  # fmt: skip
+    """RK4's first stage of vehicle ``b`` at ``t``, recording what the derivative there
+    gives (``applied`` ... ``clipped``, rows of one sample), and (``advance``) the step
+    from ``x`` (n_x,) in place; wind linear from ``w0`` to ``w1`` (3,); the rest scratch.
+    Returns the cable tension at ``t`` [N]."""
     wind_rate(has_wind, w0, w1, dt, rate)
-    for j in range(1, 4):
+    tension = 0.0
+    for j in range(4 if advance else 1):
         rk4_stage(j, x, ks, dt, t, fail, has_wind, w0, w1, xs, work, wj)
-        derivative(P, b, xs, u, has_wind, wj, rate, work, True, zero, zero, ks[j], tau, app,
-                   st, rot[0], rot[1], rot[2], rot[3], rot[4], lim, clp, fm)  # fmt: skip
-    rk4_combine(x, ks, dt, xs)
-    for i in range(x.shape[0]):
-        x[i] = xs[i]
+        first = j == 0
+        ten = derivative(P, b, xs, u, has_wind, wj, rate, work, True, zero, zero, ks[j], tau,
+                         applied if first else app, sat if first else st,
+                         thrust if first else rot[0], torque if first else rot[1],
+                         power if first else rot[2], rot[3], rot[4], lim,
+                         clipped if first else clp, fm)  # fmt: skip
+        if first:
+            tension = ten
+    if advance:
+        rk4_combine(x, ks, dt, xs)
+        for i in range(x.shape[0]):
+            x[i] = xs[i]
+    return tension
 
 
 def workspace(n: int, nx: int) -> tuple:
@@ -692,15 +704,10 @@ def first_step_batch(P, x, u, has_wind, w0, w1, dt, t, fail, advance, out, appli
         xb = out[b]
         for i in range(nx):
             xb[i] = x[b, i]
-        wa, wz = w0[b], w1[b]
-        wind_rate(has_wind, wa, wz, dt, rate)
-        rk4_stage(0, xb, ks, dt, t, fail[b], has_wind, wa, wz, xs, work, wm)
-        tension[b] = derivative(P, b, xb, u[b], has_wind, wm, rate, work, True, zero, zero,
-                                ks[0], tau, applied[b], sat[b], thrust[b], torque[b], power[b],
-                                rot[0], rot[1], lim, clipped[b], fm)  # fmt: skip
-        if advance:
-            _advance(P, b, xb, u[b], has_wind, wa, wz, dt, t, fail[b], ks, xs, work, wm, rate,
-                     tau, app, st, rot, lim, clp, fm, zero)  # fmt: skip
+        tension[b] = _advance(P, b, xb, u[b], has_wind, w0[b], w1[b], dt, t, fail[b], advance,
+                              ks, xs, work, wm, rate, tau, app, st, rot, lim, clp, fm, zero,
+                              applied[b], sat[b], thrust[b], torque[b], power[b],
+                              clipped[b])  # fmt: skip
 
 
 @_entry
@@ -737,15 +744,9 @@ def _simulate_loop(P, x0, controls, has_wind, wind, dt, fail, state, applied, sa
             u = controls[b, k]
             w0 = wind[b, k] if has_wind else calm
             w1 = (wind[b, k + 1] if k + 1 < nt else w0) if has_wind else calm
-            wind_rate(has_wind, w0, w1, dt, rate)
             for i in range(nx):
                 state[b, k, i] = x[i]
-            rk4_stage(0, x, ks, dt, t, fb, has_wind, w0, w1, xs, work, wm)
-            tension[b, k] = derivative(P, b, x, u, has_wind, wm, rate, work, True, zero, zero,
-                                       ks[0], tau, applied[b, k], sat[b, k], thrust[b, k],
-                                       torque[b, k], power[b, k], rot[0], rot[1], lim,
-                                       clipped[b, k], fm)  # fmt: skip
-            if k + 1 == nt:
-                break
-            _advance(P, b, x, u, has_wind, w0, w1, dt, t, fb, ks, xs, work, wm, rate, tau, app,
-                     st, rot, lim, clp, fm, zero)  # fmt: skip
+            tension[b, k] = _advance(P, b, x, u, has_wind, w0, w1, dt, t, fb, k + 1 < nt, ks, xs,
+                                     work, wm, rate, tau, app, st, rot, lim, clp, fm, zero,
+                                     applied[b, k], sat[b, k], thrust[b, k], torque[b, k],
+                                     power[b, k], clipped[b, k])  # fmt: skip
