@@ -90,6 +90,11 @@ def test_report_is_written_and_self_contained(tmp_path):
     html = (out / "index.html").read_text()
     assert "Table 2" in html and "Every published value" in html
     assert "t2_col_wdot_bi" in html
+    assert "<h2>Nonlinear simulation</h2>" in html
+    assert html.count("Dashed: the same steps flown in the nonlinear 6-DOF") == 8  # alt+caption
+    for name in ("fig6.png", "fig9.png", "nonlinear_lateral_cyclic_10deg.png",
+                 "nonlinear_gust_6_5knot.png", "nonlinear_rotor_failure.png"):
+        assert name in result.figures
     data = json.loads((out / "comparison.json").read_text())
     assert len(data["comparisons"]) == len(published_values())
     for name in result.figures:
@@ -119,6 +124,8 @@ def test_cli_reproduce_json(tmp_path):
     data = json.loads(result.stdout)
     assert data["counts"]["agrees"] > 40
     assert Path(data["report"]).exists()
+    assert {"fig6.png", "fig7.png", "fig8.png", "fig9.png", "nonlinear_rotor_failure.png"} <= set(
+        data["figures"])
 
 
 def test_figures_drawn_in_worker_processes_match_the_serial_run(tmp_path, monkeypatch):

@@ -31,10 +31,13 @@ def test_the_report_has_every_section_and_figure(metric_report):
     assert heads == ["Vehicle", "Configuration", "Mass properties, dynamic and instant centers",
                      "Trim in hover", "Thrust limits (Table 1 method)",
                      "Stability derivatives (Eqs. 8-9, per unit mass and inertia)", "Modes",
-                     "Control power", "Station keeping", "Step responses"]  # fmt: skip
+                     "Control power", "Station keeping", "Step responses",
+                     "Nonlinear simulation"]  # fmt: skip
     stems = {"views", "centers", "roots", "mode_shapes", "response_collective",
              "response_longitudinal_cyclic", "response_lateral_cyclic",
-             "response_differential_cyclic", "response_pitch", "response_yaw"}  # fmt: skip
+             "response_differential_cyclic", "response_pitch", "response_yaw",
+             "nonlinear_lateral_cyclic_10deg", "nonlinear_gust_6_5knot",
+             "nonlinear_rotor_failure"}  # fmt: skip
     assert sorted(d["figures"]) == sorted(f"{s}.{e}" for s in stems for e in ("png", "svg"))
     for name in d["figures"]:
         assert (out / "figures" / name).stat().st_size > 5000

@@ -360,7 +360,7 @@ def _convection_speed(sc: ScenarioFile) -> float:
 def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None = None,
                   source: str | None = None, analysis=None,
                   calibration_vehicle: Vehicle | None = None,
-                  variants=None) -> ScenarioPlan:  # fmt: skip
+                  variants=None, setup=None) -> ScenarioPlan:  # fmt: skip
     """Resolve a scenario for a vehicle: trim, initial states, controls, failures, wind.
 
     Parameters
@@ -388,6 +388,10 @@ def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None 
         the third its drag calibration vehicle):
         each is built and trimmed on its own, and flies every turbulence seed. At most
         :data:`MAX_VARIANTS`; ``vehicle`` then only names the batch.
+    setup : hoverlta.analysis.nonlinear.NonlinearSetup, optional
+        The vehicle's trimmed nonlinear model, built already with the scenario's
+        ``[model]``, payload offset and slung load (several scenarios flown on one
+        model; default: built here).
 
     Returns
     -------
@@ -409,7 +413,8 @@ def plan_scenario(vehicle: Vehicle, scenario: ScenarioFile, *, runs: int | None 
     t = sc.step * np.arange(n_steps + 1, dtype=float)
     every = 1 if sc.output_step is None else int(round(sc.output_step / sc.step))
     if variants is None:
-        setup = _build(vehicle, scenario, source, calibration_vehicle)
+        if setup is None:
+            setup = _build(vehicle, scenario, source, calibration_vehicle)
         a = analysis if analysis is not None else setup.analysis
         offsets = control_history(a, scenario.inputs, t, tuple(setup.input_names), source)
         design = _design(setup, scenario, calibration_vehicle, source)

@@ -42,7 +42,7 @@ def _run(out: str, output: OutputFormat) -> None:
         result = build_report(out, progress)
     rep = result.reproduction
     if output is OutputFormat.json:
-        print_json({"report": str(result.index), **rep.to_dict()})
+        print_json({"report": str(result.index), "figures": result.figures, **rep.to_dict()})
         return
     c = console()
     counts = rep.counts
@@ -66,6 +66,8 @@ def _run(out: str, output: OutputFormat) -> None:
     )
     from rich.markup import escape  # a path the user named is text
 
+    pngs = [n for n in result.figures if n.endswith(".png")]
+    c.print("figures (PNG, SVG beside): " + ", ".join(escape(n) for n in pngs))
     c.print(f"report: {escape(str(result.index))}")
 
 

@@ -18,7 +18,12 @@ from hoverlta.analysis.response_results import ResponseSet
 from hoverlta.analysis.responses import step_responses
 from hoverlta.model.loader import load_vehicle
 
-__all__ = ["PAPER_CONFIGURATIONS", "PAPER_FIGURES", "paper_figure_responses"]
+__all__ = [
+    "PAPER_CONFIGURATIONS",
+    "PAPER_FIGURES",
+    "paper_figure_nonlinear",
+    "paper_figure_responses",
+]
 
 #: The paper's response figures: figure -> (control, outputs, default duration [s], caption).
 PAPER_FIGURES: dict[int, tuple[str, tuple[str, ...], float, str]] = {
@@ -111,3 +116,31 @@ def paper_figure_responses(
         figure=figure,
         note=note,
     )
+
+
+def paper_figure_nonlinear(
+    rs: ResponseSet, analyses: Mapping[str, HoverAnalysis] | None = None
+) -> ResponseSet:
+    """The steps of one of Figs. 6-9 flown in the nonlinear 6-DOF model.
+
+    :func:`hoverlta.analysis.nonlinear_comparison.nonlinear_response_set` with each
+    series' vehicle (the configuration its label names).
+
+    Parameters
+    ----------
+    rs : ResponseSet
+        :func:`paper_figure_responses`' set.
+    analyses : mapping of str to HoverAnalysis, optional
+        As for :func:`paper_figure_responses` (default: the bundled vehicles).
+
+    Returns
+    -------
+    ResponseSet
+    """
+    from hoverlta.analysis.nonlinear_comparison import nonlinear_response_set
+
+    if analyses is None:
+        analyses = {n: analyze(load_vehicle(n)) for n in PAPER_CONFIGURATIONS}
+    items = [analyses[next(n for n in PAPER_CONFIGURATIONS if r.label.startswith(n))]
+             for r in rs.responses]  # fmt: skip
+    return nonlinear_response_set(rs, items)

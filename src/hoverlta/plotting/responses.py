@@ -38,7 +38,12 @@ LABELS = {
     "phi": r"roll angle $\phi$",
     "theta": r"pitch angle $\theta$",
     "psi": r"heading $\psi$",
+    "x": r"CG north $x$",
+    "y": r"CG east $y$",
+    "h": r"CG height $h$",
 }
+#: Kinds of the outputs drawn (the responses' and the design model's positions).
+_KINDS = {**OUTPUT_KINDS, "x": "length", "y": "length", "h": "length"}
 
 
 def _moving(rs: ResponseSet) -> tuple[str, ...]:
@@ -52,7 +57,11 @@ def _moving(rs: ResponseSet) -> tuple[str, ...]:
 
 
 def response_figure(
-    rs: ResponseSet, units: str = "us", outputs: Sequence[str] | None = None
+    rs: ResponseSet,
+    units: str = "us",
+    outputs: Sequence[str] | None = None,
+    overlay: ResponseSet | None = None,
+    labels: tuple[str, str] = ("linear (solid)", "nonlinear 6-DOF (dashed)"),
 ) -> Figure:
     """The figure of a response set (does not write it).
 
@@ -64,6 +73,12 @@ def response_figure(
     outputs : sequence of str, optional
         Panels; default the set's outputs (for a set of all outputs, those
         that move).
+    overlay : ResponseSet, optional
+        The same series another way (e.g. the nonlinear model's,
+        :func:`hoverlta.analysis.nonlinear_comparison.nonlinear_response_set`), drawn
+        dashed in each series' colour; the legend then says which is which (``labels``).
+    labels : tuple of str
+        Legend entries of the solid and the dashed lines.
     """
     if units not in ("us", "si"):
         raise ValueError(f"units must be 'us' or 'si', got {units!r}")
@@ -77,12 +92,19 @@ def response_figure(
     handles = []
     for k, o in enumerate(panels):
         ax = axes.flat[k]
-        factor, unit = display_factor(OUTPUT_KINDS[o], units)
+        factor, unit = display_factor(_KINDS[o], units)
         for i, r in enumerate(rs.responses):
-            (h,) = ax.plot(r.t, factor * r.outputs[o], label=plain_text(r.label),
-                           **series_style(r.label, i))  # fmt: skip
+            style = series_style(r.label, i)
+            if overlay is not None:  # the series by colour; solid and dashed: which model
+                variant = style["linestyle"] == ":"  # a configuration's variant: its own colour
+                style = {**style, "linestyle": "-", **({"color": "#7b3294"} if variant else {})}
+            (h,) = ax.plot(r.t, factor * r.outputs[o], label=plain_text(r.label), **style)
             if k == 0:
                 handles.append(h)
+            if overlay is not None and o in overlay.responses[i].outputs:
+                s = overlay.responses[i]
+                ax.plot(s.t, factor * s.outputs[o], color=h.get_color(), linestyle="--",
+                        linewidth=1.3, dashes=(4, 2))  # fmt: skip
         ax.axhline(0.0, color="0.6", linewidth=0.7, zorder=0)
         ax.set_ylabel(f"{LABELS.get(o, o)} [{unit}]")
         ax.grid(True, color="0.9", linewidth=0.6)
@@ -98,6 +120,13 @@ def response_figure(
                 axes[-2, j].tick_params(labelbottom=True)
                 axes[-2, j].set_xlabel("time [s]")
     fig.suptitle(plain_text(rs.title), fontsize=11.5)
+    if overlay is not None:
+        from matplotlib.lines import Line2D
+
+        if len(rs.responses) == 1:  # one series: the legend says only which line is which
+            handles = []
+        handles += [Line2D([], [], color="0.3", linestyle="-", label=plain_text(labels[0])),
+                    Line2D([], [], color="0.3", linestyle="--", label=plain_text(labels[1]))]
     fig.legend(
         handles=handles,
         loc="lower center",
@@ -116,6 +145,8 @@ def write_response_figure(
     formats: Iterable[str] | None = None,
     units: str = "us",
     outputs: Sequence[str] | None = None,
+    overlay: ResponseSet | None = None,
+    labels: tuple[str, str] = ("linear (solid)", "nonlinear 6-DOF (dashed)"),
 ) -> list[Path]:
     """Draw a response set and write it atomically; return the written paths.
 
@@ -128,6 +159,9 @@ def write_response_figure(
     formats : iterable of {"png", "svg"}, optional
     units : {"us", "si"}
     outputs : sequence of str, optional
+    overlay : ResponseSet, optional
+        Drawn dashed over ``rs`` (:func:`response_figure`).
+    labels : tuple of str
     """
-    fig = response_figure(rs, units=units, outputs=outputs)
+    fig = response_figure(rs, units=units, outputs=outputs, overlay=overlay, labels=labels)
     return write_figure(fig, path, formats)

@@ -23,6 +23,7 @@ from hoverlta.report import sections
 from hoverlta.report.atomic import output_directory, write_directory_atomically
 from hoverlta.report.figures import FIGURES
 from hoverlta.report.html import esc, figure, page
+from hoverlta.report.nonlinear_section import SECTION, case_specs, nonlinear_section
 from hoverlta.report.parallel import default_workers, draw_figures
 
 Progress = Callable[[str, int, int], None]
@@ -56,13 +57,27 @@ class ReportResult:
 
 
 def _draw_figures(
-    ctx: Context, figdir: Path, workers: int, step: Callable[[str, int], None]
+    ctx: Context, figdir: Path, workers: int, step: Callable[[str, int], None], extra=()
 ) -> list[tuple[Path, Path]]:
-    """The paper's figures (:data:`FIGURES`), drawn by :func:`draw_figures`."""
+    """The paper's figures (:data:`FIGURES`, then ``extra``), drawn by :func:`draw_figures`."""
     if workers > 1:
         for cfg in CONFIGS:  # the analyses every figure uses, computed once before forking
             ctx.hover(cfg)
-    return draw_figures(FIGURES, ctx, figdir, workers, step)
+    return draw_figures([*FIGURES, *extra], ctx, figdir, workers, step)
+
+
+#: The configuration of the report's "Nonlinear simulation" section (the paper's Fig. 4 one).
+NONLINEAR_CONFIG = "quad"
+
+
+def _nonlinear(ctx: Context) -> list:
+    """The large-input cases of the quadrotor, and every configuration's nonlinear model
+    built before the figures' workers fork (Figs. 6-9 fly them)."""
+    from hoverlta.analysis.nonlinear_comparison import large_input_cases, nonlinear_setup
+
+    for cfg in CONFIGS:
+        nonlinear_setup(ctx.hover(cfg))
+    return large_input_cases(ctx.hover(NONLINEAR_CONFIG))
 
 
 def build_report(
@@ -90,31 +105,34 @@ def build_report(
     workers = default_workers() if workers is None else int(workers)
     report = progress or (lambda *_: None)
     ctx = Context()
-    total = 2 + len(FIGURES)
-    report("comparing every published value", 0, total)
+    report("comparing every published value", 0, 3 + len(FIGURES))
     rep = compare_with_paper(ctx)
-    report("comparing every published value", 1, total)
+    report("flying the nonlinear model", 1, 3 + len(FIGURES))
+    cases = _nonlinear(ctx)
+    extra = case_specs(cases, "us")
+    total = 2 + len(FIGURES) + len(extra)
     written: list[str] = []
     html_figs: dict[str, str] = {}
 
     def fill(tmp: Path) -> None:
         figdir = tmp / "figures"
         figdir.mkdir()
-        drawn = _draw_figures(ctx, figdir, workers, lambda title, k: report(title, 1 + k, total))
-        for spec, (png, svg) in zip(FIGURES, drawn, strict=True):
+        drawn = _draw_figures(ctx, figdir, workers, lambda title, k: report(title, 1 + k, total),
+                              extra)  # fmt: skip
+        for spec, (png, svg) in zip([*FIGURES, *extra], drawn, strict=True):
             written.extend([png.name, svg.name])
             html_figs[spec.section] = html_figs.get(spec.section, "") + figure(
                 png, spec.caption, svg.name
             )
         (tmp / "comparison.json").write_text(json.dumps(rep.to_dict(), indent=2) + "\n")
-        (tmp / "index.html").write_text(_page(rep, ctx, html_figs), encoding="utf-8")
+        (tmp / "index.html").write_text(_page(rep, ctx, html_figs, cases), encoding="utf-8")
         report("writing the page", total, total)
 
     path = write_directory_atomically(out, fill, kind="reproduction")
     return ReportResult(path, rep, written, time.perf_counter() - t0)
 
 
-def _page(rep: Reproduction, ctx: Context, figs: dict[str, str]) -> str:
+def _page(rep: Reproduction, ctx: Context, figs: dict[str, str], cases=()) -> str:
     stamp = _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M UTC")
     body = [
         "<h1>Stability and Control of VTOL Capable Airships in Hovering Flight, "
@@ -134,6 +152,8 @@ def _page(rep: Reproduction, ctx: Context, figs: dict[str, str]) -> str:
         sections.centers(ctx),
         figs.get("steady", ""),
         figs.get("responses", ""),
+        nonlinear_section(cases, figs.get(SECTION, ""), "us",
+                          '<p class="note">The quadrotor at full payload (beta = 0.85).</p>'),
         sections.mixing(ctx),
         sections.all_values(rep),
     ]

@@ -18,7 +18,7 @@ from hoverlta.core.constants import KNOT
 from hoverlta.drawing.layout import vehicle_layout
 from hoverlta.drawing.mode_shapes import mode_shapes
 from hoverlta.model.files import safe_file_name
-from hoverlta.paper.figures import paper_figure_responses
+from hoverlta.paper.figures import paper_figure_nonlinear, paper_figure_responses
 from hoverlta.paper.reproduction import CONFIGS, Context
 from hoverlta.plotting.mode_shapes import write_mode_shape_figure
 from hoverlta.plotting.responses import write_response_figure
@@ -76,10 +76,20 @@ def _fig5(ctx: Context, stem: Path) -> tuple[Path, Path]:
 
 def _response(number: int) -> Callable[[Context, Path], tuple[Path, Path]]:
     def draw(ctx: Context, stem: Path) -> tuple[Path, Path]:
-        rs = paper_figure_responses(number, _analyses(ctx))
-        return png_svg(write_response_figure(rs, stem, FORMATS))
+        analyses = _analyses(ctx)
+        rs = paper_figure_responses(number, analyses)
+        nl = paper_figure_nonlinear(rs, analyses)
+        return png_svg(write_response_figure(rs, stem, FORMATS, overlay=nl,
+                                             labels=NONLINEAR_LABELS))  # fmt: skip
 
     return draw
+
+
+#: Legend of Figs. 6-9: which line is which model.
+NONLINEAR_LABELS = ("linear, the paper's model (solid)", "nonlinear 6-DOF (dashed)")
+#: Added to the captions of Figs. 6-9.
+_NONLINEAR = (" Dashed: the same steps flown in the nonlinear 6-DOF model (hoverlta simulate: "
+              "hull drag, thrust limits, the thrust tilting with the cyclic).")  # fmt: skip
 
 
 FIGURES: list[FigureSpec] = [
@@ -104,14 +114,14 @@ FIGURES: list[FigureSpec] = [
                "with payload (beta = 0.85), longitudinal and lateral-directional.", "modes",
                _fig5),
     FigureSpec("fig6", "Fig. 6", "Fig. 6: longitudinal response to a 1-deg collective step on "
-               "all rotors (beta = 0.85).", "responses", _response(6)),
+               "all rotors (beta = 0.85)." + _NONLINEAR, "responses", _response(6)),
     FigureSpec("fig7", "Fig. 7", "Fig. 7: longitudinal response to a 1-deg longitudinal cyclic "
-               "step on all rotors (beta = 0.85).", "responses", _response(7)),
+               "step on all rotors (beta = 0.85)." + _NONLINEAR, "responses", _response(7)),
     FigureSpec("fig8", "Fig. 8", "Fig. 8: lateral response to a 1-deg lateral cyclic step on "
-               "all rotors (beta = 0.85).", "responses", _response(8)),
+               "all rotors (beta = 0.85)." + _NONLINEAR, "responses", _response(8)),
     FigureSpec("fig9", "Fig. 9", "Fig. 9: directional response to 1 deg of each "
                "configuration's yaw control (differential cyclic; trirotor with tail-rotor "
-               "lateral cyclic; dotted: quadrotor equal lateral cyclic).", "responses",
+               "lateral cyclic; purple: quadrotor equal lateral cyclic)." + _NONLINEAR, "responses",
                _response(9)),
     *(
         FigureSpec(safe_file_name(f"modeshapes_{name}"), f"mode shapes, {name}",

@@ -26,6 +26,11 @@ from pathlib import Path
 from hoverlta import __version__
 from hoverlta.analysis.hover import HoverAnalysis, analyze
 from hoverlta.analysis.mass import MassResult, mass_result
+from hoverlta.analysis.nonlinear_comparison import (
+    large_input_cases,
+    nonlinear_response_set,
+    nonlinear_setup,
+)
 from hoverlta.analysis.responses import step_responses
 from hoverlta.analysis.rows import json_ready
 from hoverlta.drawing.layout import VehicleLayout, vehicle_layout
@@ -41,6 +46,8 @@ from hoverlta.report import vehicle_sections as sec
 from hoverlta.report.atomic import output_directory, write_directory_atomically
 from hoverlta.report.control_section import station_keeping
 from hoverlta.report.html import esc, figure, page
+from hoverlta.report.nonlinear_section import SECTION as NONLINEAR
+from hoverlta.report.nonlinear_section import case_specs, nonlinear_section
 from hoverlta.report.parallel import FigureSpec, default_workers, draw_figures, png_svg
 from hoverlta.sweeps.requirements import Requirements, check_requirements
 
@@ -60,6 +67,7 @@ class _Context:
     layout: VehicleLayout
     shapes: list[ModeShape]
     system: str
+    nonlinear: bool = False
 
 
 @dataclass
@@ -117,17 +125,22 @@ def response_controls(a: HoverAnalysis) -> tuple[list[tuple[str, float]], list[s
     return out, skipped
 
 
-def _response_spec(name: str, duration: float, stem: str) -> FigureSpec:
+def _response_spec(name: str, duration: float, stem: str, nonlinear: bool) -> FigureSpec:
     def draw(ctx: _Context, stem: Path) -> tuple[Path, Path]:
         rs = step_responses(ctx.analysis, name, duration=duration, dt=0.5,
                             title=f"{ctx.analysis.vehicle.name}: response to a 1-deg step of "
                             f"{name.replace('_', ' ')} (paper's model, Eqs. 8-9)")  # fmt: skip
-        return png_svg(write_response_figure(rs, stem, FORMATS, units=ctx.system))
+        nl = nonlinear_response_set(rs, [ctx.analysis]) if ctx.nonlinear else None
+        return png_svg(write_response_figure(rs, stem, FORMATS, units=ctx.system, overlay=nl,
+                                             labels=("linear, the paper's model (solid)",
+                                                     "nonlinear 6-DOF (dashed)")))  # fmt: skip
 
+    dashed = (" Dashed: the same step flown in the nonlinear 6-DOF model (hoverlta simulate; "
+              "integrated at 0.5 s)." if nonlinear else "")  # fmt: skip
     return FigureSpec(stem, f"response to {name}",
                  f"Step response to 1 deg of {name.replace('_', ' ')} from trim, "
-                 f"{duration:g} s (exact zero-order-hold samples every 0.5 s).", "responses",
-                 draw)  # fmt: skip
+                 f"{duration:g} s (exact zero-order-hold samples every 0.5 s).{dashed}",
+                 "responses", draw)  # fmt: skip
 
 
 def _specs(ctx: _Context, controls: list[tuple[str, float]]) -> list[FigureSpec]:
@@ -157,7 +170,7 @@ def _specs(ctx: _Context, controls: list[tuple[str, float]]) -> list[FigureSpec]
     taken: set[str] = set()
     for n, d in controls:  # a mixing's name is text: its figure's file name is a safe one
         taken.add(slug := safe_file_name(n, taken))
-        specs.append(_response_spec(n, d, f"response_{slug}"))
+        specs.append(_response_spec(n, d, f"response_{slug}", ctx.nonlinear))
     return specs
 
 
@@ -205,9 +218,12 @@ def build_vehicle_report(
     reqs = check_requirements(a, list(limits)) if limits else None
     mass = mass_result(vehicle, a.props)  # the analysis' mass properties, not again
     lay = vehicle_layout(a)
-    ctx = _Context(a, lay, mode_shapes(a, amplitude=math.radians(10.0), layout=lay), system)
+    report("flying the nonlinear model", 0, 1)
+    cases, nonlinear_note = _nonlinear_cases(a)
+    ctx = _Context(a, lay, mode_shapes(a, amplitude=math.radians(10.0), layout=lay), system,
+                   nonlinear=nonlinear_note == "")  # fmt: skip
     controls, skipped = response_controls(a)
-    specs = _specs(ctx, controls)
+    specs = _specs(ctx, controls) + case_specs(cases, system)
     total = len(specs) + 2
     result = VehicleReport(out=Path(out), skipped=skipped, requirements=reqs,
                            warnings=a.warnings())  # fmt: skip
@@ -227,8 +243,8 @@ def build_vehicle_report(
         if reqs is not None:
             (tmp / "requirements.json").write_text(
                 json.dumps(json_ready(reqs.to_dict(system)), indent=2) + "\n")  # fmt: skip
-        (tmp / "index.html").write_text(_page(ctx, mass, source, html_figs, skipped, reqs),
-                                        encoding="utf-8")  # fmt: skip
+        (tmp / "index.html").write_text(_page(ctx, mass, source, html_figs, skipped, reqs,
+                                              cases, nonlinear_note), encoding="utf-8")  # fmt: skip
         report("writing the page", total, total)
 
     result.out = write_directory_atomically(out, fill, kind="vehicle report")
@@ -236,8 +252,18 @@ def build_vehicle_report(
     return result
 
 
+def _nonlinear_cases(a: HoverAnalysis) -> tuple[list, str]:
+    """The large-input cases (built before the figures' workers fork), or why none."""
+    try:
+        nonlinear_setup(a)
+        return large_input_cases(a), ""
+    except ValueError as exc:  # e.g. no rotor thrust to calibrate the hull drag with
+        return [], f'<p class="note">Not flown: {esc(str(exc))}.</p>'
+
+
 def _page(ctx: _Context, mass: MassResult, source: str, figs: dict[str, str],
-          skipped: list[str], reqs: Requirements | None = None) -> str:  # fmt: skip
+          skipped: list[str], reqs: Requirements | None = None, cases=(),
+          nonlinear_note: str = "") -> str:  # fmt: skip
     a, system = ctx.analysis, ctx.system
     v = a.vehicle
     stamp = _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%d %H:%M UTC")
@@ -262,5 +288,6 @@ def _page(ctx: _Context, mass: MassResult, source: str, figs: dict[str, str],
         "<h2>Step responses</h2>",
         left_out,
         figs.get("responses", ""),
+        nonlinear_section(cases, figs.get(NONLINEAR, ""), system, nonlinear_note),
     ]
     return page(f"hoverlta: {v.name}", "\n".join(body))
