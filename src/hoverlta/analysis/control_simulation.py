@@ -35,6 +35,7 @@ from hoverlta.core.control_design import DESIGN_STATES, INTEGRATED
 __all__ = [
     "ClosedLoopRun",
     "StationKeepingController",
+    "dc_velocity",
     "TurbulenceCase",
     "nonlinear_closed_loop",
     "turbulence_monte_carlo",
@@ -120,6 +121,22 @@ def _setup(design: StationKeepingDesign, calibration_vehicle, rotor_nodes: int):
     )
 
 
+def dc_velocity(x: NDArray, cg: NDArray, transform: NDArray) -> NDArray:
+    """DC velocities ``v_DC = v + omega x r_CG + T omega`` (..., 3) [m/s] (body axes).
+
+    Parameters
+    ----------
+    x : numpy.ndarray, shape (..., n_x)
+        Nonlinear states (body-origin velocity ``u, v, w`` and rates ``p, q, r``).
+    cg : numpy.ndarray, shape (..., 3) or (3,)
+        The CG from the body origin [m].
+    transform : numpy.ndarray, shape (..., 3, 3) or (3, 3)
+        The linear model's DC transform ``T`` (``v_DC = v_CG + T omega``) [m].
+    """
+    omega = x[..., 10:13]
+    return x[..., 7:10] + np.cross(omega, cg) + np.einsum("...ij,...j->...i", transform, omega)
+
+
 class StationKeepingController:
     """A station-keeping design as the controller of the nonlinear simulation.
 
@@ -181,8 +198,7 @@ class StationKeepingController:
         q = x[:, 3:7]
         e = euler_from_quaternion(q)
         omega = x[:, 10:13]
-        v_cg = x[:, 7:10] + np.cross(omega, self.cg)
-        v_dc = v_cg + np.einsum("bij,bj->bi", self.transform, omega)
+        v_dc = dc_velocity(x, self.cg, self.transform)
         p_cg = x[:, :3] + np.einsum("bij,bj->bi", _body_to_earth(q), self.cg) - self.position0
         z = np.empty((x.shape[0], self.last_state.shape[1]))
         z[:, 0:3] = v_dc

@@ -21,7 +21,7 @@ Two uses, both flown through ``hoverlta simulate``'s machinery
 
 The DC velocities of the nonlinear state are ``v_DC = v + omega x r_CG + T omega`` (body
 axes; ``T`` the DC transform of the linear model), as the station-keeping controller
-measures them. SI units and radians.
+measures them (:func:`hoverlta.analysis.control_simulation.dc_velocity`). SI units and radians.
 """
 
 from __future__ import annotations
@@ -34,13 +34,13 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from hoverlta.analysis.control_simulation import dc_velocity
 from hoverlta.analysis.hover import HoverAnalysis
 from hoverlta.analysis.response_results import ControlInput, ResponseSet, VehicleResponse
 from hoverlta.core.constants import KNOT
 
 __all__ = [
     "LargeInputCase",
-    "dc_velocity",
     "large_input_cases",
     "nonlinear_response_set",
     "nonlinear_setup",
@@ -65,13 +65,6 @@ def nonlinear_setup(analysis: HoverAnalysis):
     if key not in _SETUPS:
         _SETUPS[key] = build_nonlinear(v)
     return _SETUPS[key]
-
-
-def dc_velocity(x: FloatArray, cg: FloatArray, transform: FloatArray) -> FloatArray:
-    """DC velocities (..., 3) [m/s] of nonlinear states ``x`` (..., n_x): ``v + omega x
-    r_CG + T omega`` with the CG ``cg`` (3,) [m] and the DC transform ``T`` (3, 3) [m]."""
-    omega = x[..., 10:13]
-    return x[..., 7:10] + np.cross(omega, cg) + omega @ np.asarray(transform).T
 
 
 def _toml(s: str) -> str:
@@ -238,9 +231,8 @@ def _lateral_cyclic(a: HoverAnalysis, beta: float) -> LargeInputCase:
 def _gust(a: HoverAnalysis, beta: float, calibration_vehicle) -> LargeInputCase:
     from hoverlta.analysis.control import STATES, design_station_keeping
     from hoverlta.analysis.control_simulation import StationKeepingController
-    from hoverlta.model.control_spec import DEFAULTS
-
     from hoverlta.analysis.simulation import CONTROL_STEP_FACTOR
+    from hoverlta.model.control_spec import DEFAULTS
 
     speed, rise, duration = 6.5 * KNOT, 20.0, 200.0
     design = design_station_keeping(a, DEFAULTS, calibration_vehicle)
