@@ -1060,6 +1060,8 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
     import time as _time
     from concurrent.futures import ThreadPoolExecutor
 
+    from hoverlta.core.nonlinear.running import OUTPUT_STATES, piece_statistics
+
     start_clock = _time.perf_counter()
     setup = plan.setup
     B, n_t, every = plan.runs, plan.t.size, plan.output_every
@@ -1084,8 +1086,12 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
     x = plan.x0.copy()
     trim_run = _outputs(setup, plan.trim_states()[:, None, :])  # each run's own trim (B, 1)
     trim_outputs = {o: float(v[0, 0]) for o, v in trim_run.items()}
-    peak = {o: np.zeros(B) for o in OUTPUTS}
-    peak_time = {o: np.zeros(B) for o in OUTPUTS}
+    # the running statistics (core/nonlinear/running.py), one column per output
+    trim_table = np.ascontiguousarray(np.stack([trim_run[o][:, 0] for o in OUTPUTS], axis=1))
+    state_index = np.array([state_names.index(s) for s in OUTPUT_STATES], dtype=np.int64)
+    peak_table, peak_time_table = np.zeros((B, len(OUTPUTS))), np.zeros((B, len(OUTPUTS)))
+    peak = {o: peak_table[:, i] for i, o in enumerate(OUTPUTS)}
+    peak_time = {o: peak_time_table[:, i] for i, o in enumerate(OUTPUTS)}
     max_thrust = np.zeros((B, n_r))
     max_power = np.zeros((B, n_r))
     thrust_hits = np.zeros(B, dtype=np.int64)
@@ -1094,45 +1100,33 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
     sat_by_input = np.zeros((B, n_u), dtype=np.int64)
     thrust_limit, power_limit = plan.rotor_limits()  # (B, n_r)
     per_limit = np.where(np.isfinite(thrust_limit), thrust_limit, np.nan)  # no limit: no ratio
-    per_limit, thrust_at, power_at = per_limit[:, None], thrust_limit[:, None], power_limit[:, None]
+    limits = tuple(np.ascontiguousarray(np.broadcast_to(v, (B, n_r)), dtype=float)
+                   for v in (per_limit, thrust_limit, power_limit))  # fmt: skip
     winds = plan.wind_pieces(rows)
     feedback = None if plan.controller is None else _Feedback(plan, B)
     def absorb(h, w, k0, k1, need):
         """Peaks, limits and the kept samples of one flown piece (in order)."""
-        nonlocal yaw_prev, max_thrust, max_power, thrust_hits, power_hits, sat_hits, sat_by_input
+        nonlocal yaw_prev
         # the steps of this piece: samples k0 .. k1-1 (k1 is the next piece's first)
-        last = k1 == n_t - 1
-        sl = slice(0, need if last else need - 1)
-        idx = np.arange(k0, k0 + (need if last else need - 1))
-        out = _outputs(setup, h.state[:, sl])
-        yaw = out["yaw"] if yaw_prev is None else np.concatenate([yaw_prev[:, None], out["yaw"]],
-                                                                 axis=1)  # fmt: skip
-        yaw = np.unwrap(yaw, axis=1)
-        out["yaw"] = yaw if yaw_prev is None else yaw[:, 1:]  # continuous across pieces
-        yaw_prev = out["yaw"][:, -1]
-        for o in OUTPUTS:
-            dev = out[o] - trim_run[o]
-            j = np.argmax(np.abs(dev), axis=1)
-            val = np.take_along_axis(dev, j[:, None], axis=1)[:, 0]
-            better = np.abs(val) > np.abs(peak[o])
-            peak[o] = np.where(better, val, peak[o])
-            peak_time[o] = np.where(better, plan.t[idx][j], peak_time[o])
-        th, pw, sat = h.thrust[:, sl], h.power[:, sl], h.saturated[:, sl]
-        max_thrust = np.maximum(max_thrust, (th / per_limit).max(axis=1))
-        max_power = np.maximum(max_power, (pw / power_at).max(axis=1))
-        thrust_hits += np.any(th >= thrust_at * (1 - LIMIT_RTOL), axis=2).sum(axis=1)
-        power_hits += np.any(pw >= power_at * (1 - LIMIT_RTOL), axis=2).sum(axis=1)
-        sat_hits += np.any(sat, axis=2).sum(axis=1)
-        sat_by_input += sat.sum(axis=1)
-        keep = (idx % every) == 0
-        pos = idx[keep] // every
-        states[:, pos] = h.state[:, sl][:, keep]
-        controls[:, pos] = h.controls[:, sl][:, keep]
-        thrust[:, pos] = th[:, keep]
-        power[:, pos] = pw[:, keep]
-        wind_kept[:, pos] = w[:, sl][:, keep]
-        for o in OUTPUTS:
-            kept_out[o][:, pos] = out[o][:, keep]
+        count = need if k1 == n_t - 1 else need - 1
+        idx = np.arange(k0, k0 + count)
+        outs = np.empty((B, count, len(OUTPUTS)))
+        has_prev = yaw_prev is not None
+        yaw_prev = np.zeros(B) if yaw_prev is None else yaw_prev
+        piece_statistics(h.state, h.thrust, h.power, h.saturated, count,
+                         np.ascontiguousarray(plan.t[k0 : k0 + count]), trim_table, state_index,
+                         yaw_prev, has_prev, limits[0], limits[1], limits[2], 1 - LIMIT_RTOL,
+                         peak_table, peak_time_table, max_thrust, max_power, thrust_hits,
+                         power_hits, sat_hits, sat_by_input, outs)  # fmt: skip
+        keep = slice((-k0) % every, count, every)  # the kept samples: k0 + j, j in keep
+        pos = slice((k0 + keep.start) // every, (k0 + keep.start) // every + len(idx[keep]))
+        states[:, pos] = h.state[:, keep]
+        controls[:, pos] = h.controls[:, keep]
+        thrust[:, pos] = h.thrust[:, keep]
+        power[:, pos] = h.power[:, keep]
+        wind_kept[:, pos] = w[:, keep]
+        for i, o in enumerate(OUTPUTS):
+            kept_out[o][:, pos] = outs[:, keep, i]
 
     # pieces share their end sample: piece [k0, k1] starts from the state at k0
     # the integration of a piece runs in a thread (the kernel releases the GIL) while

@@ -197,6 +197,23 @@ def rotation_batch(q, out):
                 out[b, i, j] = rr[3 * i + j]
 
 
+@_jit
+def euler(q0, q1, q2, q3):
+    """3-2-1 Euler angles ``(phi, theta, psi)`` [rad] of a unit quaternion
+    (:func:`.rigid_body.euler_from_quaternion`)."""
+    phi = np.arctan2(2.0 * (q0 * q1 + q2 * q3), 1.0 - 2.0 * (q1 * q1 + q2 * q2))
+    theta = np.arcsin(min(max(2.0 * (q0 * q2 - q3 * q1), -1.0), 1.0))
+    psi = np.arctan2(2.0 * (q0 * q3 + q1 * q2), 1.0 - 2.0 * (q2 * q2 + q3 * q3))
+    return phi, theta, psi
+
+
+@_entry
+def euler_batch(q, out):
+    """:func:`euler` of quaternions ``q`` (N, 4) into ``out`` (N, 3)."""
+    for b in range(q.shape[0]):
+        out[b, 0], out[b, 1], out[b, 2] = euler(q[b, 0], q[b, 1], q[b, 2], q[b, 3])
+
+
 @_inline
 def _to_body(rr, a0, a1, a2):
     """``R^T a``."""

@@ -108,11 +108,11 @@ def quaternion_from_euler(phi, theta, psi) -> FloatArray:
 
 def euler_from_quaternion(q: FloatArray) -> FloatArray:
     """3-2-1 Euler angles ``(phi, theta, psi)`` [rad] of quaternions, shape (..., 4) -> (..., 3)."""
-    q0, q1, q2, q3 = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
-    phi = np.arctan2(2.0 * (q0 * q1 + q2 * q3), 1.0 - 2.0 * (q1 * q1 + q2 * q2))
-    theta = np.arcsin(np.clip(2.0 * (q0 * q2 - q3 * q1), -1.0, 1.0))
-    psi = np.arctan2(2.0 * (q0 * q3 + q1 * q2), 1.0 - 2.0 * (q2 * q2 + q3 * q3))
-    return np.stack([phi, theta, psi], axis=-1)
+    q = np.asarray(q, dtype=float)
+    flat = np.ascontiguousarray(q.reshape(-1, 4))
+    out = np.empty((flat.shape[0], 3))
+    kernel.euler_batch(flat, out)
+    return out.reshape(q.shape[:-1] + (3,))
 
 
 def _matvec(m: FloatArray, v: FloatArray) -> FloatArray:
