@@ -1102,7 +1102,8 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
     per_limit = np.where(np.isfinite(thrust_limit), thrust_limit, np.nan)  # no limit: no ratio
     limits = tuple(np.ascontiguousarray(np.broadcast_to(v, (B, n_r)), dtype=float)
                    for v in (per_limit, thrust_limit, power_limit))  # fmt: skip
-    winds = plan.wind_pieces(rows)
+    # the wind in longer pieces (fewer draws of each run's random numbers: the same numbers)
+    winds = plan.wind_pieces(int(max(rows, min(n_t, PIECE_VALUES // max(1, 8 * B)))))
     feedback = None if plan.controller is None else _Feedback(plan, B)
     def absorb(h, w, k0, k1, need):
         """Peaks, limits and the kept samples of one flown piece (in order)."""
@@ -1149,7 +1150,9 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
                               None if feedback is None else feedback.at(k0))  # fmt: skip
             if pending is not None:
                 absorb(*pending)  # the piece before, while this one flies
-            more = next(winds, None)  # and the next piece's wind
+            more = None  # and the next piece's wind, if the buffer does not hold it
+            if buffer.shape[1] - (need - 1) < min(rows, n_t - 1 - k1) + 1:
+                more = next(winds, None)
             h = job.result()
             pending = (h, w, k0, k1, need)
             if more is not None:
