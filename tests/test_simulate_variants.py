@@ -124,3 +124,22 @@ def test_simulate_variants_command(tmp_path):
     r = runner.invoke(app, ["simulate", "quadrotor", str(tmp_path / "s2.toml"), "--out",
                             str(tmp_path / "o3")])  # fmt: skip
     assert r.exit_code == 2 and "variants.sweep" in r.output
+
+
+def test_each_variant_flies_its_own_controller():
+    """With [controller], every variant gets its own design; its closed loop in the batch
+    is the closed loop of that vehicle flown alone."""
+    sc = read_scenario_text(SCENARIO.replace('"6 s"', '"4 s"').replace('"0.1 s"', '"0.05 s"')
+                            + '[controller]\ndesign = "default"\n')  # fmt: skip
+    base = load_vehicle("quadrotor")
+    labels = [{"Z_B": 6.0}, {"Z_B": 8.5}]
+    variants = [(lab, apply_parameters(base, lab), base) for lab in labels]
+    plan = plan_scenario(base, sc, variants=variants, calibration_vehicle=base)
+    assert len(plan.designs) == 2
+    assert not np.allclose(plan.designs[0].K, plan.designs[1].K)
+    result = fly_plan(plan)
+    assert len(result.controller["designs"]) == 2
+    for i in range(2):
+        alone = fly_plan(plan_scenario(variants[i][1], sc, calibration_vehicle=base))
+        assert np.allclose(result.controls[i], alone.controls[0], rtol=0, atol=1e-12), i
+        assert np.allclose(result.states[i], alone.states[0], rtol=0, atol=1e-12), i
