@@ -33,7 +33,7 @@ def _run(vehicle, out, payload, output, units, limits) -> None:
     # where the report may go (new, empty or a previous report) build_vehicle_report checks
     out = out if out is not None else f"{safe_file_name(v.name)}-report"
 
-    with Progress(TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn(),
+    with Progress(TextColumn("{task.description}", markup=False), BarColumn(), TimeElapsedColumn(),
                   console=err_console(), transient=True) as bar:  # fmt: skip
         task = bar.add_task("starting", total=1)
 

@@ -28,7 +28,7 @@ def _run(out: str, output: OutputFormat) -> None:
     from hoverlta.report.build import build_report
 
     with Progress(
-        TextColumn("{task.description}"),
+        TextColumn("{task.description}", markup=False),
         BarColumn(),
         TimeElapsedColumn(),
         console=err_console(),

@@ -210,7 +210,7 @@ def _run(vehicle, scenario, out, seeds, payload, output, units, svg, variants) -
     stem = sc.scenario.name or Path(scenario).stem
     out = out if out is not None else f"{safe_file_name(stem)}-simulation"
     output_directory(out)  # refuse a directory that is not ours before flying
-    with Progress(TextColumn("{task.description}"), BarColumn(), TimeElapsedColumn(),
+    with Progress(TextColumn("{task.description}", markup=False), BarColumn(), TimeElapsedColumn(),
                   TimeRemainingColumn(), console=err_console(), transient=True) as bar:  # fmt: skip
         task = bar.add_task("trimming", total=1)
 
