@@ -55,7 +55,7 @@ runs = {runs}
 
 def hoverlta_rate(runs: int, duration: float, step: float) -> dict:
     """Vehicle-steps per second of one batched run, and where the time went."""
-    from hoverlta.analysis.simulation import fly_plan, plan_scenario
+    from hoverlta.analysis.simulation import PIECE_VALUES, fly_plan, plan_scenario
     from hoverlta.model.loader import load_vehicle
     from hoverlta.model.scenario import read_scenario_text
 
@@ -64,7 +64,9 @@ def hoverlta_rate(runs: int, duration: float, step: float) -> dict:
     vehicle = load_vehicle("quadrotor")
     plan = plan_scenario(vehicle, read_scenario_text(text))
     start = time.perf_counter()
-    wind = sum(w.shape[1] for w in plan.wind_pieces(plan.t.size))  # the wind alone, once
+    # the wind alone, once, in pieces of the length fly_plan draws
+    rows = max(50, min(plan.t.size, PIECE_VALUES // (8 * runs)))
+    wind = sum(w.shape[1] for w in plan.wind_pieces(rows))
     wind_s = time.perf_counter() - start
     assert wind == plan.t.size
     start = time.perf_counter()
