@@ -1100,7 +1100,7 @@ def fly_plan(plan: ScenarioPlan, progress: Progress | None = None) -> Simulation
     sat_by_input = np.zeros((B, n_u), dtype=np.int64)
     thrust_limit, power_limit = plan.rotor_limits()  # (B, n_r)
     per_limit = np.where(np.isfinite(thrust_limit), thrust_limit, np.nan)  # no limit: no ratio
-    limits = tuple(np.ascontiguousarray(np.broadcast_to(v, (B, n_r)), dtype=float)
+    limits = tuple(np.require(np.broadcast_to(v, (B, n_r)), float, ("C", "W"))
                    for v in (per_limit, thrust_limit, power_limit))  # fmt: skip
     # the wind in longer pieces (fewer draws of each run's random numbers: the same numbers)
     winds = plan.wind_pieces(int(max(rows, min(n_t, PIECE_VALUES // max(1, 8 * B)))))

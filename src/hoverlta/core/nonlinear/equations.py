@@ -65,7 +65,7 @@ def _rows(a, shape, dtype=float):
     """``a`` as a C-contiguous array of ``shape`` (zeros when None)."""
     if a is None:
         return np.zeros(shape, dtype=dtype)
-    return np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=dtype), shape))
+    return kernel.arg(np.broadcast_to(np.asarray(a, dtype=dtype), shape), dtype)
 
 
 def direct_coefficients(veh: NonlinearVehicle, x, command, has_wind, wind):
@@ -76,8 +76,7 @@ def direct_coefficients(veh: NonlinearVehicle, x, command, has_wind, wind):
     kernel.rotor_arguments(veh.packed, x, command, has_wind, wind, theta0, wbar,
                            kernel.workspace(n, veh.n_states))
     c = veh.rotors.coefficients(theta0, wbar)
-    return (np.ascontiguousarray(np.reshape(c.C_T, (nb, n))),
-            np.ascontiguousarray(np.reshape(c.C_Q, (nb, n))))  # fmt: skip
+    return kernel.arg(np.reshape(c.C_T, (nb, n))), kernel.arg(np.reshape(c.C_Q, (nb, n)))
 
 
 def evaluate_rows(veh, x, command, has_wind, wind, wind_rate, working) -> Evaluation:

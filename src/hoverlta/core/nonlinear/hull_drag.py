@@ -111,7 +111,7 @@ def hull_drag(
     nb = nu_r.shape[-1]
 
     def c(a, shape):
-        return np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=float), shape))
+        return kernel.arg(np.broadcast_to(np.asarray(a, dtype=float), shape))
 
     k = np.asarray(strip_x).shape[0]
     out = np.empty((nb, 6))

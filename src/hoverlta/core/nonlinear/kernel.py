@@ -157,13 +157,19 @@ def pack(veh) -> Packed:
         _, nt, ns = tab.shape
         flags[F_TNT], flags[F_TNS] = nt, ns
         cells = np.ascontiguousarray(np.moveaxis(tab.cells, -1, 0))
-        blade = np.asarray(tab.blade, dtype=np.int64).reshape(nb, n)
+        blade = arg(np.asarray(tab.blade).reshape(nb, n), np.int64)
         grid = np.array([tab.theta_start, tab.theta_step, tab.s_start, tab.s_step])
     else:
         cells, blade, grid = np.zeros((1, 2, 16)), np.zeros((nb, n), np.int64), np.ones(4)
-    c = np.ascontiguousarray
-    return Packed(flags, c(sc), c(vec), c(mats), c(ro), c(inp), c(strips, dtype=float),
-                  c(cells), c(blade), c(grid))  # fmt: skip
+    return Packed(flags, arg(sc), arg(vec), arg(mats), arg(ro), arg(inp), arg(strips),
+                  arg(cells), arg(blade, np.int64), arg(grid))  # fmt: skip
+
+
+def arg(a, dtype=np.float64) -> NDArray:
+    """``a`` as the kernel takes arrays: C-contiguous, writeable, of ``dtype`` (copied only
+    if need be; a read-only view, such as ``numpy.broadcast_to`` gives, would make numba
+    compile the kernel a second time)."""
+    return np.require(a, dtype, ("C", "W"))
 
 
 def part(P: Packed, start: int, stop: int) -> Packed:

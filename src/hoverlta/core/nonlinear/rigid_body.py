@@ -56,7 +56,7 @@ def rotation_matrix(q: FloatArray) -> FloatArray:
         ``v_earth = R v_body`` [-].
     """
     q = np.asarray(q, dtype=float)
-    flat = np.ascontiguousarray(q.reshape(-1, 4))
+    flat = kernel.arg(q.reshape(-1, 4))
     r = np.empty((flat.shape[0], 3, 3))
     kernel.rotation_batch(flat, r)
     return r.reshape(q.shape[:-1] + (3, 3))
@@ -109,7 +109,7 @@ def quaternion_from_euler(phi, theta, psi) -> FloatArray:
 def euler_from_quaternion(q: FloatArray) -> FloatArray:
     """3-2-1 Euler angles ``(phi, theta, psi)`` [rad] of quaternions, shape (..., 4) -> (..., 3)."""
     q = np.asarray(q, dtype=float)
-    flat = np.ascontiguousarray(q.reshape(-1, 4))
+    flat = kernel.arg(q.reshape(-1, 4))
     out = np.empty((flat.shape[0], 3))
     kernel.euler_batch(flat, out)
     return out.reshape(q.shape[:-1] + (3,))
@@ -149,7 +149,7 @@ def kirchhoff_forces(
     nb = nu.shape[-1]
 
     def rows(a):
-        return np.ascontiguousarray(np.moveaxis(np.asarray(a, dtype=float), -1, 0))
+        return kernel.arg(np.moveaxis(np.asarray(a, dtype=float), -1, 0))
 
     has_wind = wind_body is not None
     out = np.empty((nb, 6))

@@ -62,11 +62,10 @@ class RotorTable:
         theta0, s = np.broadcast_arrays(np.asarray(theta0, float), np.asarray(s, float))
         shape = theta0.shape
         c_t, c_q = np.empty(theta0.size), np.empty(theta0.size)
-        kernel.table_batch(np.ascontiguousarray(np.moveaxis(self.cells, -1, 0)),
+        kernel.table_batch(kernel.arg(np.moveaxis(self.cells, -1, 0)),
                            np.array([self.theta_start, self.theta_step, self.s_start, self.s_step]),
-                           nt, ns, np.ascontiguousarray(self.blade, dtype=np.int64).ravel(),
-                           np.ascontiguousarray(theta0).ravel(), np.ascontiguousarray(s).ravel(),
-                           c_t, c_q)  # fmt: skip
+                           nt, ns, kernel.arg(self.blade, np.int64).ravel(),
+                           kernel.arg(theta0).ravel(), kernel.arg(s).ravel(), c_t, c_q)  # fmt: skip
         return c_t.reshape(shape), c_q.reshape(shape)
 
 

@@ -79,7 +79,7 @@ class SimulationHistory:
 
 
 def _rows(a, shape):
-    return np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=float), shape))
+    return kernel.arg(np.broadcast_to(np.asarray(a, dtype=float), shape))
 
 
 def _one_step(veh, x, u, has_wind, w0, w1, dt, t, fail, advance=True):
@@ -275,8 +275,8 @@ def simulate(
     fail = _rows(np.inf if failure is None else failure, (nb, n))
     dt = float(dt)
     if controller is None and veh.rotors.table is not None:
-        x0, controls = np.ascontiguousarray(x0), np.ascontiguousarray(controls)
-        wind = np.ascontiguousarray(wind) if has_wind else None
+        x0, controls = kernel.arg(x0), kernel.arg(controls)
+        wind = kernel.arg(wind) if has_wind else None
 
         def run(start, stop):
             sl = slice(start, stop)
@@ -289,7 +289,7 @@ def simulate(
         _in_threads(run, nb, threads)
         return _history(veh, time, state, applied, thrust, torque, power, saturated, clipped,
                         tension)  # fmt: skip
-    x = np.ascontiguousarray(x0)
+    x = kernel.arg(x0)
     calm = np.zeros((nb, 3))
     feedback = None
     for k in range(nt):
@@ -299,9 +299,9 @@ def simulate(
             if feedback.shape != (nb, veh.n_inputs) or not np.all(np.isfinite(feedback)):
                 raise ValueError(f"the controller must return finite inputs of shape "
                                  f"({nb}, {veh.n_inputs}), got {feedback.shape}")  # fmt: skip
-        u = np.ascontiguousarray(controls[:, k] if feedback is None else controls[:, k] + feedback)
-        w0 = np.ascontiguousarray(wind[:, k]) if has_wind else calm
-        w1 = np.ascontiguousarray(wind[:, k + 1]) if has_wind and k + 1 < nt else w0
+        u = kernel.arg(controls[:, k] if feedback is None else controls[:, k] + feedback)
+        w0 = kernel.arg(wind[:, k]) if has_wind else calm
+        w1 = kernel.arg(wind[:, k + 1]) if has_wind and k + 1 < nt else w0
         state[:, k] = x
         x_next, ev = _one_step(veh, x, u, has_wind, w0, w1, dt, t, fail, advance=k + 1 < nt)
         lo = ev.rotors

@@ -88,10 +88,10 @@ def cable_forces(
     nb = np.asarray(hook_position).shape[-1]
 
     def rows(a):
-        return np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=float).T, (nb, 3)))
+        return kernel.arg(np.broadcast_to(np.asarray(a, dtype=float).T, (nb, 3)))
 
     def per(a):
-        return np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=float), (nb,)))
+        return kernel.arg(np.broadcast_to(np.asarray(a, dtype=float), (nb,)))
 
     tension, force = np.empty(nb), np.empty((nb, 3))
     kernel.cable_batch(per(load.stiffness), per(load.damping), per(load.length),
