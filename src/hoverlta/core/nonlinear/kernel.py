@@ -25,7 +25,12 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-__all__ = ["Packed", "pack"]
+__all__ = [
+    "INFLOW_MARGIN", "Packed", "arg", "cable_batch", "derivative_batch", "euler", "euler_batch",
+    "first_step_batch", "hull_drag_batch", "kirchhoff_batch", "pack", "part", "rk4_combine_batch",
+    "rk4_stage_batch", "rotation_batch", "rotor_arguments", "simulate_batch", "table_batch",
+    "workspace",
+]  # fmt: skip
 
 FloatArray = NDArray[np.float64]
 
