@@ -12,17 +12,13 @@ import sys
 from pathlib import Path
 
 import pytest
+from starlette.testclient import TestClient  # the dev extra has starlette and httpx
+from typer.testing import CliRunner
 
-pytest.importorskip("starlette")
-pytest.importorskip("httpx")
-
-from starlette.testclient import TestClient  # noqa: E402
-from typer.testing import CliRunner  # noqa: E402
-
-import hoverlta as hl  # noqa: E402
-from hoverlta.cli.main import app as cli_app  # noqa: E402
-from hoverlta.explore.app import create_app  # noqa: E402
-from hoverlta.model.catalogue import bundled_text  # noqa: E402
+import hoverlta as hl
+from hoverlta.cli.main import app as cli_app
+from hoverlta.explore.app import create_app
+from hoverlta.model.catalogue import bundled_text
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 
