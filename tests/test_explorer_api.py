@@ -12,7 +12,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from starlette.testclient import TestClient  # the dev extra has starlette and httpx
+from starlette.testclient import TestClient  # the dev extra has starlette and httpx2
 from typer.testing import CliRunner
 
 import hoverlta as hl
