@@ -238,8 +238,9 @@ def test_energy_rate_is_the_power_of_rotors_and_drag():
     h = 1e-4
     rate = (mechanical_energy(veh, x + h * ev.derivative)
             - mechanical_energy(veh, x - h * ev.derivative)) / (2 * h)  # fmt: skip
-    c = veh.component_major
-    drag = hull_drag(c.drag_x, c.drag_z, c.drag_area, c.axial_drag_area, c.rho, x[:, 7:13].T).T
+    d = veh.drag
+    drag = hull_drag(d.strip_x.T, d.axis_z, d.strip_area.T, d.axial_drag_area, veh.rho,
+                     x[:, 7:13].T).T  # fmt: skip
     rotor = np.concatenate([ev.rotors.force, ev.rotors.moment], axis=1)
     power = np.sum(x[:, 7:13] * (rotor + drag), axis=1)
     scale = np.abs(power).max()

@@ -43,7 +43,6 @@ from hoverlta.core.trim import torque_trim_cyclic
 __all__ = [
     "BODY_STATES",
     "SLUNG_LOAD_KEYS",
-    "ComponentMajor",
     "CYCLIC_LIMIT",
     "PITT_PETERS_MASS",
     "STATE_NAMES",
@@ -62,43 +61,6 @@ PITT_PETERS_MASS = 8.0 / (3.0 * np.pi)
 """Apparent-mass coefficient of uniform dynamic inflow (Pitt-Peters), 0.849 [-]."""
 
 FloatArray = NDArray[np.float64]
-
-
-@dataclass(frozen=True)
-class ComponentMajor:
-    """A :class:`NonlinearVehicle`'s constants with the batch as the last axis.
-
-    Each component a contiguous row over the B vehicles, for array code that runs over
-    the batch (the compiled state derivative reads :attr:`NonlinearVehicle.packed`).
-    Shapes: mass matrices ``(6, 6, B)``, vectors ``(3, B)``, per-vehicle ``(B,)``,
-    per-input ``(3 n, B)``; the rotors rotor-major (``rotors``), the drag
-    strips ``(K, B)``.
-    """
-
-    mass_matrix: FloatArray
-    mass_inverse: FloatArray
-    added_mass: FloatArray
-    mass: FloatArray
-    cg: FloatArray
-    buoyancy: FloatArray
-    cb: FloatArray
-    rho: FloatArray
-    rotors: Rotors
-    drag_x: FloatArray | None
-    drag_z: FloatArray | None
-    drag_area: FloatArray | None
-    axial_drag_area: FloatArray | None
-    hook: FloatArray | None
-    input_lower: FloatArray
-    input_upper: FloatArray
-    actuator_time_constant: FloatArray | None
-    actuator_rate_limit: FloatArray | None
-    inflow_time_constant: FloatArray | None
-
-
-def _last(v):
-    """The batch (first) axis moved last, contiguous (None stays None)."""
-    return None if v is None else np.ascontiguousarray(np.moveaxis(np.asarray(v), 0, -1))
 
 
 @dataclass(frozen=True)
@@ -213,44 +175,6 @@ class NonlinearVehicle:
         if self.slung is not None:
             names += ["load_x", "load_y", "load_z", "load_vx", "load_vy", "load_vz"]
         return tuple(names)
-
-    @cached_property
-    def rotor_major(self) -> Rotors:
-        """:attr:`rotors` rotor-major: ``(n, B)``, ``position`` ``(3, n, B)``, the table's
-        blades in that order."""
-        r, nb, n = self.rotors, self.size, self.n_rotors
-        out = {}
-        for f in fields(r):
-            v = getattr(r, f.name)
-            if f.name == "position":
-                out[f.name] = np.ascontiguousarray(np.transpose(v, (2, 1, 0)))
-            elif f.name == "twist_table" and v is not None:
-                out[f.name] = np.ascontiguousarray(np.swapaxes(v, 0, 1))
-            elif f.name == "table" and v is not None:
-                out[f.name] = replace(v, blade=np.ascontiguousarray(v.blade.reshape(nb, n).T)
-                                      .reshape(-1))  # fmt: skip
-            elif isinstance(v, np.ndarray) and v.ndim == 2:
-                out[f.name] = np.ascontiguousarray(v.T)
-        return replace(r, **out)
-
-    @cached_property
-    def component_major(self) -> ComponentMajor:
-        """The constants with the batch last (:class:`ComponentMajor`), computed once."""
-        d, sl = self.drag, self.slung
-        return ComponentMajor(
-            mass_matrix=_last(self.mass_matrix), mass_inverse=_last(self.mass_inverse),
-            added_mass=_last(self.added_mass), mass=self.mass, cg=_last(self.cg),
-            buoyancy=self.buoyancy, cb=_last(self.cb), rho=self.rho, rotors=self.rotor_major,
-            drag_x=None if d is None else _last(d.strip_x),
-            drag_z=None if d is None else d.axis_z,
-            drag_area=None if d is None else _last(d.strip_area),
-            axial_drag_area=None if d is None else d.axial_drag_area,
-            hook=None if sl is None else _last(sl.hook),
-            input_lower=_last(self.input_lower), input_upper=_last(self.input_upper),
-            actuator_time_constant=_last(self.actuator_time_constant),
-            actuator_rate_limit=_last(self.actuator_rate_limit),
-            inflow_time_constant=_last(self.inflow_time_constant),
-        )  # fmt: skip
 
     @cached_property
     def packed(self):
