@@ -7,7 +7,8 @@ and trims it (:func:`hoverlta.core.nonlinear.trim.hover_trim`). The hull's cross
 drag area is the Fig. 4 calibration (:func:`hoverlta.analysis.drag_calibration.
 calibrate_drag_area`: 10 deg of lateral cyclic balances a 6.5-knot gust at the
 calibration vehicle's payload) unless a ``C_D`` is given; the axial drag coefficient
-defaults to :data:`AXIAL_DRAG_COEFFICIENT` on ``V^(2/3)``. ``docs/nonlinear.md``.
+defaults to :data:`hoverlta.core.constants.AXIAL_DRAG_COEFFICIENT` on ``V^(2/3)``
+(``docs/nonlinear.md``).
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from hoverlta.analysis.drag_calibration import (
     total_rotor_thrust,
 )
 from hoverlta.analysis.hover import HoverAnalysis, analyze
+from hoverlta.core.constants import AXIAL_DRAG_COEFFICIENT
 from hoverlta.core.nonlinear.linearize import NonlinearLinearization, linearize
 from hoverlta.core.nonlinear.trim import HoverTrim, hover_trim
 from hoverlta.core.nonlinear.vehicle import CYCLIC_LIMIT, NonlinearVehicle, nonlinear_vehicles
@@ -31,7 +33,6 @@ from hoverlta.core.rotor.coefficients import COLLECTIVE_LIMITS
 from hoverlta.model.vehicle import Vehicle
 
 __all__ = [
-    "AXIAL_DRAG_COEFFICIENT",
     "LINEAR_MODEL_OPTIONS",
     "LinearizationResult",
     "NonlinearSetup",
@@ -39,9 +40,6 @@ __all__ = [
     "linearize_vehicle",
 ]
 
-AXIAL_DRAG_COEFFICIENT = 0.025
-"""Default axial drag coefficient of the hull on ``V^(2/3)`` [-] (a typical figure for
-streamlined airship hulls; the paper gives none)."""
 
 LINEAR_MODEL_OPTIONS = dict(
     drag=False, payload_offset=(0.0, 0.0, 0.0), inflow_dynamics=False,

@@ -28,6 +28,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from hoverlta.analysis.hover import analyze
 from hoverlta.analysis.rows import finite_or_none
+from hoverlta.core.rotor.coefficients import COLLECTIVE_LIMITS
 from hoverlta.core.rotor.models import rotor_coefficients, trimmed_coefficients
 from hoverlta.core.rotor.trim import TrimError, collective_for_thrust_coefficient
 from hoverlta.core.rotor.uniform import eq10_derivatives
@@ -58,8 +59,6 @@ DEFAULT_TWISTS = tuple(float(np.deg2rad(d)) for d in (0.0, 3.0, 6.5, 10.0))
 APPENDIX_SOLIDITY = 0.089
 APPENDIX_LIFT_SLOPE = 5.73
 
-#: Collective range searched by every trim of the curves [rad] (+-28.6 deg).
-COLLECTIVE_LIMITS = (-0.5, 0.5)
 
 
 def thrust_coefficient_grid(

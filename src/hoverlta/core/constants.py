@@ -9,3 +9,7 @@ FT = 0.3048
 LBF = 4.4482216152605
 #: One knot [m/s] (1852 m per hour, exact).
 KNOT = 1852.0 / 3600.0
+
+#: Default axial drag coefficient of an airship hull on ``V^(2/3)`` [-] (a typical figure
+#: for streamlined hulls; the paper gives none).
+AXIAL_DRAG_COEFFICIENT = 0.025

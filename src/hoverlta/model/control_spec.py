@@ -48,7 +48,7 @@ import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from hoverlta.core.constants import KNOT
+from hoverlta.core.constants import AXIAL_DRAG_COEFFICIENT, KNOT
 from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.model.units import UnitError, parse_unit, read_quantity, to_si
 
@@ -131,7 +131,7 @@ class ControlSpec:
     weights: dict[str, float] = field(default_factory=dict)
     gust_speed: float = 6.5 * KNOT
     cross_flow_drag_coefficient: float | None = None
-    axial_drag_coefficient: float = 0.025
+    axial_drag_coefficient: float = AXIAL_DRAG_COEFFICIENT
     rise_time: float = 20.0
     duration: float = 300.0
     turbulence: dict[str, float] = field(default_factory=dict)
