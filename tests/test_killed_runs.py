@@ -16,6 +16,7 @@ import shutil
 import signal
 import subprocess
 import sys
+import textwrap
 import time
 from pathlib import Path
 
@@ -242,3 +243,32 @@ atomic.write_directory_atomically({str(tmp_path / "rep")!r},
     assert (tmp_path / "rep" / "index.html").read_text() == "<html>new</html>"  # moved back
     assert _intact(tmp_path / "rep")
     assert _hidden(tmp_path) == set()  # and the other copy removed
+
+
+def test_an_interrupt_that_surfaces_as_another_exception_is_reported_as_an_interrupt():
+    """Ctrl-C while a C extension initialises came back as ``ImportError: initialization
+    failed`` (numba's import in a fresh clone's reproduce): once SIGINT has arrived, any
+    exception ends the command with ``interrupted`` and 130, not 'internal error' and 1."""
+    code = textwrap.dedent("""
+        import signal, sys
+        import typer
+        import hoverlta.cli as cli
+        from hoverlta.cli.common import run_guarded
+        signal.signal(signal.SIGINT, cli._on_sigint)
+        def body(after_interrupt):
+            if not after_interrupt:
+                raise ImportError("initialization failed")
+            try:
+                signal.raise_signal(signal.SIGINT)
+            except KeyboardInterrupt:
+                raise ImportError("initialization failed") from None
+        try:
+            run_guarded(body, sys.argv[1] == "1")
+        except typer.Exit as e:
+            sys.exit(e.exit_code)
+    """)
+    for after, rc, said in ((True, 130, "interrupted"), (False, 1, "internal error")):
+        p = subprocess.run([sys.executable, "-c", code, str(int(after))], capture_output=True,
+                           text=True, timeout=60)  # fmt: skip
+        assert p.returncode == rc, p.stderr
+        assert said in p.stderr and "Traceback" not in p.stderr

@@ -17,6 +17,22 @@ def _redeliver_interrupt(info) -> None:
     sys.__unraisablehook__(info)
 
 
+#: Set once the process has received SIGINT (Ctrl-C), whatever exception it then became.
+interrupt_received = False
+
+
+def _on_sigint(signum, frame) -> None:
+    """Python's own SIGINT behaviour (raise KeyboardInterrupt), remembering that it came: a
+    C extension interrupted while a module initialises reports it as another exception
+    (seen: ``ImportError: initialization failed`` from numba's import under Ctrl-C), which
+    the command guard then reports as the interruption it was."""
+    global interrupt_received
+    interrupt_received = True
+    import signal
+
+    signal.default_int_handler(signum, frame)
+
+
 def main() -> None:
     """Console-script entry point of ``hoverlta``.
 
@@ -25,6 +41,10 @@ def main() -> None:
     (``interrupted``) and exit status 130, never a traceback.
     """
     sys.unraisablehook = _redeliver_interrupt
+    import signal  # a small module over the built-in _signal
+
+    if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
+        signal.signal(signal.SIGINT, _on_sigint)
     try:
         from hoverlta.cli.main import main as run
 

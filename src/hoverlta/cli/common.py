@@ -196,6 +196,11 @@ def run_guarded(fn, *args, **kwargs):
     except (typer.Exit, typer.Abort):
         raise
     except Exception as exc:  # a bug: say so briefly; HOVERLTA_DEBUG=1 shows the traceback
+        import hoverlta.cli
+
+        if hoverlta.cli.interrupt_received:  # Ctrl-C surfaced as another exception
+            err_console().print("interrupted")
+            raise typer.Exit(130) from None
         if os.environ.get("HOVERLTA_DEBUG"):
             raise
         err_console().print(
