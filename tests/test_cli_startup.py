@@ -24,6 +24,9 @@ COMMANDS = {
 
 #: what no command needs before it runs: heavy imports of only some commands
 HEAVY = ("matplotlib", "dask", "pyarrow", "scipy.optimize", "scipy.linalg", "control")
+#: the compiler of the core's loop kernels (hoverlta.core.jit): a batch of one runs them in
+#: Python, so analysing one vehicle never pays numba's ~0.4 s load
+COMPILER = ("numba", "llvmlite")
 
 
 def _modules_after(code: str) -> set[str]:
@@ -56,7 +59,7 @@ def test_analyze_json_loads_neither_plots_nor_optimisers_nor_pint():
     )
     modules = _modules_after(code)
     assert "hoverlta.analysis.hover" in modules  # it did analyse
-    assert _loaded(modules, HEAVY + ("scipy", "pint")) == []
+    assert _loaded(modules, HEAVY + COMPILER + ("scipy", "pint")) == []
     unneeded = ("hoverlta.plotting", "hoverlta.report", "hoverlta.analysis.mixing_design",
                 "hoverlta.sweeps")  # fmt: skip
     assert sorted(m for m in modules if m.startswith(unneeded)) == []
