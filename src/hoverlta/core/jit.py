@@ -14,6 +14,8 @@ are arrays the caller passes in). The same function is
   (sweeps), where it replaces whole-array numpy passes by one pass over the
   batch in cache.
 
+A kernel may call scalar helpers, plain functions of the same subset named by
+module globals (returning floats or tuples of floats); they are compiled with it.
 There is one implementation: the compiled kernel *is* the Python function,
 translated. Floating-point results are the same in both modes (IEEE ``+ - * /``
 and ``sqrt`` are correctly rounded; numba calls the same libm for ``math``
@@ -28,6 +30,7 @@ Python, ``always`` compiles every call (used by the tests to compare the modes).
 from __future__ import annotations
 
 import os
+import types
 from collections.abc import Callable
 from typing import Any
 
@@ -50,12 +53,29 @@ def kernel_mode() -> str:
 
 
 def compiled(fn: Callable[..., Any]) -> Callable[..., Any]:
-    """The numba-compiled form of the loop kernel ``fn`` (compiled once, cached on disk)."""
+    """The numba-compiled form of the loop kernel ``fn`` (compiled once, cached on disk).
+
+    Plain Python functions that ``fn`` calls by a global name (scalar helpers of
+    the same subset, e.g. a quadratic's roots) are compiled too and called
+    compiled: ``fn`` is compiled with those globals bound to their compiled forms.
+    """
     out = _COMPILED.get(fn)
     if out is None:
         from numba import njit  # only here: importing numba costs ~0.2 s
 
-        out = njit(cache=True, nogil=True, error_model="numpy")(fn)
+        names = fn.__globals__
+        helpers = {
+            name: compiled(names[name])
+            for name in fn.__code__.co_names
+            if isinstance(names.get(name), types.FunctionType)
+        }
+        source = fn
+        if helpers:
+            source = types.FunctionType(
+                fn.__code__, {**names, **helpers}, fn.__name__, fn.__defaults__, fn.__closure__
+            )
+            source.__qualname__, source.__module__ = fn.__qualname__, fn.__module__
+        out = njit(cache=True, nogil=True, error_model="numpy")(source)
         _COMPILED[fn] = out
     return out
 
