@@ -30,10 +30,25 @@ def test_bad_spec_names_the_field(tmp_path):
     assert "limits.cyclic" in done.output and "design.inputs" in done.output
 
 
-def test_zero_thrust_payload_is_refused_with_the_reason():
+def test_zero_thrust_leaves_the_horizontal_states_out_and_says_why():
+    """At 0 lbf the rotors carry no thrust: the design holds height, heading and attitude,
+    leaves the horizontal states out (text and JSON); a layout whose inputs cannot reach
+    a state other than those is still refused, naming it."""
     done = runner.invoke(app, ["control", "quadrotor", "--payload", "0 lbf"])
+    assert done.exit_code == 0, done.output
+    assert "not controlled" in done.output and "no thrust" in done.output
+    data = json.loads(runner.invoke(app, ["control", "quadrotor", "--payload", "0 lbf",
+                                          "--format", "json"]).stdout)  # fmt: skip
+    left = {e["state"] for e in data["uncontrollable"]}
+    assert left == {"u_DC", "v_DC", "x", "y", "int_x", "int_y"}
+    assert all("no thrust" in e["reason"] for e in data["uncontrollable"])
+    assert data["gust_hold"]["y"]["speed"] == 0.0 and data["gust_check"]["held"] is False
+    # the Table 2 mixings of the quadrotor at zero thrust cannot reach the yaw rate either
+    done = runner.invoke(app, ["control", "quadrotor", "--payload", "0 lbf",
+                               "--inputs", "table2_mixings"])  # fmt: skip
     assert done.exit_code == 2
-    assert "no thrust" in done.output
+    named = done.output.split("stabilise")[1].split("(")[0]
+    assert "r" in [n.strip() for n in named.split(",")]
 
 
 def test_turbulence_monte_carlo_in_the_json(tmp_path):

@@ -19,7 +19,7 @@ from hoverlta.analysis.control import (
     single_axis,
 )
 from hoverlta.analysis.hover import analyze
-from hoverlta.core.control_design import ControlDesignError, loop_margins
+from hoverlta.core.control_design import loop_margins
 from hoverlta.model.control_spec import DEFAULTS
 from hoverlta.model.loader import load_vehicle
 from published import DEG, KNOT, published
@@ -106,7 +106,7 @@ def test_paper_statement_ten_degrees_of_lateral_cyclic_hold_six_and_a_half_knots
 def test_every_bundled_vehicle_at_payloads(name):
     """Full payload: the per-rotor design holds the 6.5-knot gust within the limits.
     5000 lbf: stabilised, and holds less (cyclic force scales with thrust, Fig. 4).
-    0 lbf: the rotors carry no thrust, nothing moves the vehicle sideways: refused."""
+    (0 lbf, the partial design without horizontal states: tests/test_control_gust_check.py.)"""
     full = load_vehicle(name)
     spec = DEFAULTS.with_inputs("rotors")
     holds = {}
@@ -119,8 +119,6 @@ def test_every_bundled_vehicle_at_payloads(name):
     assert holds["10000 lbf"] >= GUST > holds["5000 lbf"]
     # the hold scales roughly as the square root of the thrust (drag ~ V^2)
     assert holds["5000 lbf"] / holds["10000 lbf"] == pytest.approx(np.sqrt(0.5), rel=0.1)
-    with pytest.raises(ControlDesignError, match="u_DC|v_DC"):
-        design_station_keeping(analyze(load_vehicle(name, "0 lbf")), spec, full)
 
 
 def test_steady_gust_balances_forces(full):

@@ -43,9 +43,11 @@ from hoverlta.core.control_design import (
     LoopMargins,
     StationKeepingModel,
     closed_loop,
+    driven_closure,
     first_limit,
     hull_force_columns,
     integral_augment,
+    largest_feasible,
     loop_margins,
     lqr,
     simulate,
@@ -56,11 +58,15 @@ from hoverlta.core.control_design import (
 )
 from hoverlta.core.dynamic_center import transformed_mass_matrix
 from hoverlta.core.mass_matrix import cross_matrix, mass_matrix, rigid_body_matrix
+from hoverlta.core.wind import gust_history
 from hoverlta.model.control_spec import DEFAULTS, INPUT_SETS, ControlSpec
 from hoverlta.model.vehicle import Vehicle
 
 __all__ = [
     "AXES",
+    "BANDWIDTH_RANGE",
+    "HORIZONTAL_STATES",
+    "NO_THRUST_REASON",
     "STATES",
     "ControlInputs",
     "StationKeepingDesign",
@@ -77,6 +83,22 @@ AXES = ("x", "y", "z")
 STATES = DESIGN_STATES + tuple(f"int_{s}" for s in INTEGRATED)
 """States of the augmented design: the 12 design states and the integrals of x, y, h, psi
 [m s, rad s]."""
+HORIZONTAL_STATES = ("u_DC", "v_DC", "x", "y", "int_x", "int_y")
+"""States a zero-thrust design may leave out: horizontal velocity, position, integrals."""
+NO_THRUST_REASON = "the rotors carry no thrust at this payload: cyclic gives no horizontal force"
+BANDWIDTH_RANGE = (0.01, 1.0)
+"""Bandwidth factors the gust-limited design searches [-] (1: Bryson's rule)."""
+_BANDWIDTH_POWERS = {
+    **dict.fromkeys(("u_DC", "v_DC", "w_DC", "r"), 2),
+    **dict.fromkeys(("x", "y", "h", "psi"), 4),
+    **dict.fromkeys(tuple(f"int_{s}" for s in INTEGRATED), 6),
+}
+"""Power of the bandwidth factor ``k`` on each Bryson weight: the chain velocity ->
+position -> integral keeps its pole pattern, scaled by ``k`` (section 4 of
+docs/control.md)."""
+_RETURN_SHARE = 0.1
+"""The discrete gust's return time: the position error back within this share of its
+peak for good [-]."""
 _DC_DIRECTIONS = ("longitudinal", "side", "vertical", "roll", "pitch", "yaw")
 _TABLE2 = (
     "longitudinal_cyclic", "geared_collective", "differential_longitudinal_collective",
@@ -308,7 +330,12 @@ def _cg_mixings(analysis: HoverAnalysis, model: str):
     return names, cols, notes
 
 
-def _bryson(spec: ControlSpec, inputs: ControlInputs) -> tuple[NDArray, NDArray]:
+def _bryson(
+    spec: ControlSpec, inputs: ControlInputs, bandwidth: float = 1.0
+) -> tuple[NDArray, NDArray]:
+    """Bryson's weights ``(Q, R)``, the translational and heading chains scaled by the
+    bandwidth factor: velocities and yaw rate ``k^2``, positions and heading ``k^4``, their
+    integrals ``k^6``."""
     lim = {
         "u_DC": ("speed",), "v_DC": ("speed",), "w_DC": ("speed",),
         "p": ("rate",), "q": ("rate",), "r": ("rate",),
@@ -324,6 +351,7 @@ def _bryson(spec: ControlSpec, inputs: ControlInputs) -> tuple[NDArray, NDArray]
         else:
             name = lim[st][0]
             q.append(spec.weight(name) / spec.limit(name) ** 2)
+        q[-1] *= bandwidth ** _BANDWIDTH_POWERS.get(st, 0)
     r = []
     for j in range(len(inputs.names)):
         col = inputs.weights[:, j].reshape(-1, 3)
@@ -352,6 +380,15 @@ class StationKeepingDesign:
         Hull ``C_D S`` along x, y, z [m^2].
     drag_note : str
     calibration : DragCalibration
+    kept : numpy.ndarray of int, optional
+        Indices of the states designed on (None: all). The others have zero gains and
+        are driven by nothing kept (:func:`~hoverlta.core.control_design.driven_closure`).
+    uncontrollable : tuple of (str, str)
+        The states left out and why.
+    bandwidth : float
+        Bandwidth factor on Bryson's weights (:func:`_bryson`) [-].
+    gust_limited : dict or None
+        The gust-limited search (``spec.bandwidth == "gust_limited"``), else None.
     """
 
     analysis: HoverAnalysis
@@ -367,6 +404,28 @@ class StationKeepingDesign:
     drag_area: NDArray[np.float64]
     drag_note: str
     calibration: DragCalibration
+    kept: NDArray[np.intp] | None = None
+    uncontrollable: tuple[tuple[str, str], ...] = ()
+    bandwidth: float = 1.0
+    gust_limited: dict | None = None
+
+    @property
+    def kept_index(self) -> NDArray[np.intp]:
+        """Indices of the states designed on [-]."""
+        return np.arange(self.A.shape[0]) if self.kept is None else self.kept
+
+    @property
+    def dropped_index(self) -> NDArray[np.intp]:
+        """Indices of the states left out (zero gains) [-]."""
+        return np.setdiff1d(np.arange(self.A.shape[0]), self.kept_index)
+
+    @cached_property
+    def kept_poles(self) -> NDArray[np.complex128]:
+        """Closed-loop eigenvalues of the states designed on [1/s] (all when none is left
+        out), sorted as :attr:`poles`."""
+        k = self.kept_index
+        lam = np.linalg.eigvals(self.A_cl[np.ix_(k, k)])
+        return lam[np.lexsort((lam.imag, lam.real))]
 
     @property
     def A_cl(self) -> NDArray[np.float64]:
@@ -394,19 +453,22 @@ class StationKeepingDesign:
                 continue
             wn = float(abs(ev))
             shape = np.abs(vec[:, i]) / scale
+            dominant = int(np.argmax(shape))
             out.append({
                 "eigenvalue": [float(ev.real), float(ev.imag)],
                 "natural_frequency": wn,
                 "damping_ratio": float(-ev.real / wn) if wn > 0 else None,
                 "period": float(2 * np.pi / ev.imag) if ev.imag > 0 else None,
-                "dominant_state": STATES[int(np.argmax(shape))],
+                "dominant_state": STATES[dominant],
+                "controlled": bool(dominant in self.kept_index),
             })  # fmt: skip
         return out
 
     @cached_property
     def margins(self) -> list[LoopMargins]:
         """Each input's loop broken with the others closed (:func:`loop_margins`)."""
-        return loop_margins(self.A, self.B, self.K)
+        k = self.kept_index
+        return loop_margins(self.A[np.ix_(k, k)], self.B[k], self.K[:, k])
 
     @cached_property
     def actuator_margins(self) -> dict[int, LoopMargins]:
@@ -418,15 +480,35 @@ class StationKeepingDesign:
         rotor_b = np.vstack([self.model.B, np.zeros((len(INTEGRATED), self.model.B.shape[1]))])
         gain = self.inputs.weights @ self.K
         used = np.flatnonzero(np.any(gain != 0.0, axis=1) & np.any(rotor_b != 0.0, axis=0))
-        return dict(zip(used.tolist(), loop_margins(self.A, rotor_b[:, used], gain[used]),
-                        strict=True))  # fmt: skip
+        k = self.kept_index
+        loops = loop_margins(self.A[np.ix_(k, k)], rotor_b[np.ix_(k, used)], gain[np.ix_(used, k)])
+        return dict(zip(used.tolist(), loops, strict=True))
 
     def _steady(self, d: NDArray) -> tuple[NDArray, NDArray, NDArray]:
         """Steady (states, inputs, per-rotor deflections) under constant disturbances
-        ``d`` (9, k)."""
-        z = steady_state(self.A_cl, self.E, d)
+        ``d`` (9, k), of the states designed on (the others 0)."""
+        k = self.kept_index
+        z = np.zeros((self.A.shape[0], d.shape[1]))
+        z[k] = steady_state(self.A_cl[np.ix_(k, k)], self.E[k], d)
         u = -self.K @ z
         return z, u, self.inputs.weights @ u
+
+    def _drifts(self, d: NDArray) -> NDArray[np.bool_]:
+        """Per column of ``d`` (9, k): whether the states left out keep moving in the
+        steady state (their rates ``A_cl z + E d`` not zero): the station is not held."""
+        drop = self.dropped_index
+        if drop.size == 0:
+            return np.zeros(d.shape[1], dtype=bool)
+        z, _, _ = self._steady(d)
+        rate = self.A_cl[drop] @ z + self.E[drop] @ d
+        scale = np.maximum(np.max(np.abs(self.E @ d), axis=0), 1e-300)
+        return np.max(np.abs(rate), axis=0) > 1e-9 * scale
+
+    def _not_held(self) -> str:
+        """Why a steady gust is not held when states are left out."""
+        states = ", ".join(s for s, _ in self.uncontrollable)
+        reason = self.uncontrollable[0][1] if self.uncontrollable else ""
+        return f"not held: {states} left out ({reason})"
 
     def _thrust_change(self, delta: NDArray, wind_z: NDArray) -> NDArray:
         """Rotor thrust change (n, k) [N]: collective and the relative shaft velocity
@@ -463,6 +545,10 @@ class StationKeepingDesign:
             d = np.zeros((9, 2))
             d[k, 0] = 1.0  # unit wind velocity
             d[6 + k, 1] = 0.5 * a_v.vehicle.rho * self.drag_area[k]  # per V |V|
+            if np.any(self._drifts(d)):  # the gust carries the vehicle away: none is held
+                nothing = {"speed": 0.0, "limited_by": self._not_held()}
+                out[axis] = {**nothing, "positive": dict(nothing), "negative": dict(nothing)}
+                continue
             _, _, delta = self._steady(d)
             wz = np.array([1.0, 0.0]) if k == 2 else np.zeros(2)
             thrust = self._thrust_change(delta, wz)
@@ -485,6 +571,10 @@ class StationKeepingDesign:
         a_v = self.analysis
         n = a_v.n
         d = self._axis_disturbance(axis, speed)[:, None]
+        if self._drifts(d)[0]:
+            return {"speed": float(speed), "held": False, "reason": self._not_held(),
+                    "inputs": None, "deflections": None, "thrust_change": None, "phi": None,
+                    "theta": None, "largest_limit_fraction": None}  # fmt: skip
         z, u, delta = self._steady(d)
         thrust = self._thrust_change(delta, np.array([speed if axis == 2 else 0.0]))[:, 0]
         t_lim = np.asarray(a_v.batch.thrust_limit)[:n, 0] - a_v.rotors.thrust
@@ -494,6 +584,8 @@ class StationKeepingDesign:
                               np.where(thrust > 0, np.inf, 0.0))  # fmt: skip
         return {
             "speed": float(speed),
+            "held": True,
+            "reason": None,
             "inputs": dict(zip(self.inputs.names, u[:, 0].tolist(), strict=True)),
             "deflections": dict(zip(a_v.input_names, delta[:, 0].tolist(), strict=True)),
             "thrust_change": dict(zip(a_v.vehicle.rotor_names, thrust.tolist(), strict=True)),
@@ -541,32 +633,39 @@ class StationKeepingDesign:
 
         return simulate(self.A_cl, self.E, d, dt, held, z0=z0)
 
+    def _limit_history(self, z: NDArray, wind_z: NDArray) -> tuple[NDArray, NDArray]:
+        """Rotor deflections (n_t, 3 n) [rad] of states ``z`` (n_t, 16) and the share of a
+        limit (n_t,) [-]: the largest ``|deflection| / limit`` and ``thrust increase /
+        installed-power margin`` (a downdraft ``wind_z`` (n_t,) [m/s] through the rotors)."""
+        u = -(z @ self.K.T)
+        delta = u @ self.inputs.weights.T
+        a_v = self.analysis
+        n = a_v.n
+        thrust = self._thrust_change(delta.T, wind_z).T
+        t_lim = np.asarray(a_v.batch.thrust_limit)[:n, 0] - a_v.rotors.thrust
+        frac = np.abs(delta) / self.inputs.rotor_limits
+        with np.errstate(divide="ignore", invalid="ignore"):
+            frac_t = np.where(t_lim > 0, np.maximum(thrust, 0.0) / t_lim,
+                              np.where(thrust > 0, np.inf, 0.0))  # fmt: skip
+        return delta, np.maximum(frac.max(axis=1), frac_t.max(axis=1, initial=0.0))
+
     def gust_response(self, axis: int, speed: float | None = None) -> dict:
         """The closed loop in a 1-cosine build-up of a gust along ``axis`` (linear model).
 
         ``V(t) = V/2 (1 - cos(pi t / t_rise))`` up to ``t_rise``, then ``V``
-        (:meth:`wind_response`). Peaks over ``spec.duration``.
+        (:func:`~hoverlta.core.wind.gust_history` held at its peak,
+        :meth:`wind_response`). Peaks over ``spec.duration``.
         """
         sp = self.spec
         v0 = sp.gust_speed if speed is None else speed
         lam = np.abs(self.poles)
         dt = float(min(0.5, 0.2 / max(float(lam.max()), 1e-9), sp.rise_time / 20.0))
         t = np.arange(0.0, sp.duration + 0.5 * dt, dt)
-        v = 0.5 * v0 * (1.0 - np.cos(np.pi * np.clip(t / sp.rise_time, 0.0, 1.0)))
-        wind = np.zeros((t.size, 3))
-        wind[:, axis] = v
+        peak_v = np.zeros(3)
+        peak_v[axis] = v0
+        wind = gust_history(t, 0.0, 2.0 * sp.rise_time, peak_v, hold=sp.duration)[0]
         z = self.wind_response(wind, dt)
-        u = -(z @ self.K.T)
-        delta = u @ self.inputs.weights.T
-        a_v = self.analysis
-        n = a_v.n
-        wz = v if axis == 2 else np.zeros_like(v)
-        thrust = self._thrust_change(delta.T, wz).T
-        t_lim = np.asarray(a_v.batch.thrust_limit)[:n, 0] - a_v.rotors.thrust
-        frac = np.abs(delta) / self.inputs.rotor_limits
-        with np.errstate(divide="ignore", invalid="ignore"):
-            frac_t = np.where(t_lim > 0, np.maximum(thrust, 0.0) / t_lim,
-                              np.where(thrust > 0, np.inf, 0.0))  # fmt: skip
+        delta, share = self._limit_history(z, wind[:, 2])
         peak = {s: float(np.max(np.abs(z[:, DESIGN_STATES.index(s)])))
                 for s in ("x", "y", "h", "phi", "theta", "psi")}  # fmt: skip
         return {
@@ -579,12 +678,95 @@ class StationKeepingDesign:
             "time_step": dt,
             "peak": peak,
             "peak_deflection": float(np.max(np.abs(delta))),
-            "peak_limit_fraction": finite_or_none(float(max(frac.max(), frac_t.max()))),
+            "peak_limit_fraction": finite_or_none(float(share.max())),
             "rms_deflection": float(np.sqrt(np.mean(delta**2))),
-            "saturated_fraction": float(np.mean(np.any(frac > 1.0, axis=1)
-                                                | np.any(frac_t > 1.0, axis=1))),
-            "within_limits": bool(frac.max() <= 1.0 and frac_t.max() <= 1.0),
+            "saturated_fraction": float(np.mean(share > 1.0)),
+            "within_limits": bool(share.max() <= 1.0),
         }  # fmt: skip
+
+    def discrete_gust(
+        self, axis: int, speed: float | None = None, horizon: float | None = None
+    ) -> dict:
+        """The closed loop in the discrete gust along ``axis``: 1-cosine up and back down.
+
+        ``V(t) = V/2 (1 - cos(2 pi t / T))`` for ``0 <= t <= T`` (``T`` =
+        ``spec.discrete_duration``; MIL-F-8785C 3.7.4, :func:`~hoverlta.core.wind.
+        gust_history`), zero after; the linear closed loop with the hull's quadratic drag
+        (:meth:`wind_response`), step ``min(0.5 s, T / 80)``.
+
+        Parameters
+        ----------
+        axis : int
+            0, 1, 2: north, east, down.
+        speed : float, optional
+            Peak [m/s] (default ``spec.gust_speed``).
+        horizon : float, optional
+            Time simulated [s]; default ``T + 6 / |Re|`` of the slowest pole designed
+            on, at least ``spec.duration`` and at most 10 h.
+
+        Returns
+        -------
+        dict
+            Peaks of position, attitude and heading [m, rad] and of the CG's distance from
+            the station, of the share of a limit (deflection and installed power), the
+            return time (from the gust's start until that distance stays within 10 % of
+            its peak; None if not within the horizon, or never: a drift), and for the
+            states left out the drift they are carried by (final displacement, final
+            speed, whether it came to rest).
+        """
+        sp = self.spec
+        v0 = sp.gust_speed if speed is None else speed
+        duration = sp.discrete_duration
+        if horizon is None:
+            slow = float(np.max(self.kept_poles.real))
+            settle = 6.0 / abs(slow) if slow < 0.0 else np.inf
+            horizon = float(min(max(sp.duration, duration + settle), 36000.0))
+        dt = float(min(0.5, duration / 80.0))
+        t = np.arange(0.0, horizon + 0.5 * dt, dt)
+        peak_v = np.zeros(3)
+        peak_v[axis] = v0
+        wind = gust_history(t, 0.0, duration, peak_v)[0]
+        z = self.wind_response(wind, dt)
+        delta, share = self._limit_history(z, wind[:, 2])
+        peak = {s: float(np.max(np.abs(z[:, DESIGN_STATES.index(s)])))
+                for s in ("x", "y", "h", "phi", "theta", "psi")}  # fmt: skip
+        error = np.linalg.norm(z[:, [STATES.index(s) for s in ("x", "y", "h")]], axis=1)
+        beyond = np.flatnonzero(error > _RETURN_SHARE * error.max())
+        back = None  # a drift that comes to rest away from the station never returns
+        if error.max() > 0.0 and beyond.size and beyond[-1] < t.size - 1:
+            back = float(t[beyond[-1] + 1])
+        drift = None
+        if self.dropped_index.size:
+            pos = [STATES.index(s) for s in ("x", "y") if STATES.index(s) in self.dropped_index]
+            vel = [STATES.index(s) for s in ("u_DC", "v_DC")
+                   if STATES.index(s) in self.dropped_index]  # fmt: skip
+            final_speed = float(np.linalg.norm(z[-1, vel])) if vel else 0.0
+            drift = {
+                "states": [STATES[i] for i in pos],
+                "final": [float(z[-1, i]) for i in pos],
+                "peak": float(np.max(np.linalg.norm(z[:, pos], axis=1))) if pos else 0.0,
+                "final_speed": final_speed,
+                "at_rest": bool(final_speed <= 1e-3 * v0),
+            }  # fmt: skip
+        i_peak = int(np.argmax(share))
+        return {
+            "model": "linear closed loop, hull drag quadratic in the air's velocity relative "
+            "to the CB (not the nonlinear simulation)",
+            "shape": "1-cosine up and back down (MIL-F-8785C 3.7.4)",
+            "axis": AXES[axis],
+            "speed": float(v0),
+            "duration": float(duration),
+            "horizon": float(t[-1]),
+            "time_step": dt,
+            "peak": peak,
+            "peak_position_error": float(error.max()),
+            "peak_deflection": float(np.max(np.abs(delta))),
+            "peak_limit_fraction": finite_or_none(float(share[i_peak])),
+            "peak_limit_time": float(t[i_peak]),
+            "within_limits": bool(share.max() <= 1.0),
+            "return_time": back,
+            "drift": drift,
+        }
 
     def coupling(self) -> dict[str, float]:
         """Per input, the share of its initial acceleration off its main axis [-].
@@ -668,6 +850,10 @@ class StationKeepingDesign:
                 zip(a.input_names, self.inputs.rotor_limits.tolist(), strict=True)
             ),  # fmt: skip
             "notes": list(self.inputs.notes),
+            "uncontrollable": [{"state": st, "reason": why} for st, why in self.uncontrollable],
+            "bandwidth": sp.bandwidth,
+            "bandwidth_scale": self.bandwidth,
+            "gust_limited": self.gust_limited,
             "A": self.A.tolist(),
             "B": self.B.tolist(),
             "E": self.E.tolist(),
@@ -675,6 +861,7 @@ class StationKeepingDesign:
             "R": np.diag(self.R).tolist(),
             "K": self.K.tolist(),
             "closed_loop_poles": [[float(p.real), float(p.imag)] for p in self.poles],
+            "controlled_poles": [[float(p.real), float(p.imag)] for p in self.kept_poles],
             "modes": self.modes(),
             "margins": self.margins_dict(),
             "actuator_margins": self.margins_dict(actuators=True),
@@ -691,6 +878,7 @@ class StationKeepingDesign:
         }
         if responses:
             out["gust_response"] = [self.gust_response(k) for k in range(3)]
+            out["discrete_gust"] = [self.discrete_gust(k) for k in range(3)]
         return out
 
 
@@ -716,7 +904,8 @@ def design_station_keeping(
     Raises
     ------
     ControlDesignError
-        A mode no input can move (e.g. position at zero rotor thrust).
+        A mode no input can move, other than the horizontal states at zero rotor
+        thrust (those are left out of the design: ``uncontrollable``).
     """
     inputs = control_inputs(analysis, spec)
     model = design_model(analysis, spec.model)
@@ -726,27 +915,121 @@ def design_station_keeping(
         c[i, DESIGN_STATES.index(s)] = 1.0
     aa, ba = integral_augment(model.A, b, c)
     ea = np.vstack([model.E, np.zeros((len(INTEGRATED), model.E.shape[1]))])
-    bad = stabilizability(aa, ba)
-    if bad:
-        names = []
-        for _, w in bad:
-            for i in np.flatnonzero(w > 0.3 * w.max()):
-                if STATES[i] not in names:
-                    names.append(STATES[i])
-        hint = ""
-        if float(np.sum(analysis.rotors.thrust)) <= 0.0:
-            hint = " (the rotors carry no thrust at this payload, so cyclic gives no force)"
-        raise ControlDesignError(
-            f"{analysis.vehicle.name}: no input of {spec.inputs!r} can stabilise "
-            f"{', '.join(names)}{hint}"
-        )
-    q, r = _bryson(spec, inputs)
-    k, _ = lqr(aa, ba, q, r)
+    kept, uncontrollable = _stabilisable_part(analysis, spec, aa, ba)
     cal, area, note = hull_drag(analysis, spec, calibration_vehicle)
-    return StationKeepingDesign(
-        analysis=analysis, spec=spec, inputs=inputs, model=model, A=aa, B=ba, E=ea, Q=q,
-        R=r, K=k, drag_area=area, drag_note=note, calibration=cal,
-    )  # fmt: skip
+
+    def solve(bandwidth: float) -> StationKeepingDesign:
+        q, r = _bryson(spec, inputs, bandwidth)
+        k = np.zeros((ba.shape[1], aa.shape[0]))
+        k[:, kept], _ = lqr(aa[np.ix_(kept, kept)], ba[kept], q[np.ix_(kept, kept)], r)
+        return StationKeepingDesign(
+            analysis=analysis, spec=spec, inputs=inputs, model=model, A=aa, B=ba, E=ea, Q=q,
+            R=r, K=k, drag_area=area, drag_note=note, calibration=cal,
+            kept=None if kept.size == aa.shape[0] else kept, uncontrollable=uncontrollable,
+            bandwidth=bandwidth,
+        )  # fmt: skip
+
+    if spec.bandwidth != "gust_limited":
+        return solve(1.0)
+    return _gust_limited(solve, spec)
+
+
+def _stabilisable_part(
+    analysis: HoverAnalysis, spec: ControlSpec, aa: NDArray, ba: NDArray
+) -> tuple[NDArray[np.intp], tuple[tuple[str, str], ...]]:
+    """The states to design on and those left out with the reason.
+
+    Every mode with ``Re >= 0`` must be movable (:func:`stabilizability`). When the
+    rotors carry no thrust and the only modes no input moves are horizontal (velocity,
+    position and their integrals, :data:`HORIZONTAL_STATES`), those states and all they
+    drive are left out (:func:`driven_closure`); anything else is refused.
+
+    Raises
+    ------
+    ControlDesignError
+        Naming the states no input can stabilise.
+    """
+    everything = np.arange(aa.shape[0])
+    bad = stabilizability(aa, ba)
+    if not bad:
+        return everything, ()
+    names: list[str] = []
+    for _, w in bad:
+        for i in np.flatnonzero(w > 0.3 * w.max()):
+            if STATES[i] not in names:
+                names.append(STATES[i])
+    thrust = np.abs(np.asarray(analysis.rotors.thrust, dtype=float))
+    weight = abs(float(np.ravel(analysis.props.mass)[0])) * analysis.vehicle.g
+    no_thrust = bool(np.all(thrust <= 1e-9 * weight))
+    hint = f" ({NO_THRUST_REASON})" if no_thrust else ""
+    refusal = ControlDesignError(
+        f"{analysis.vehicle.name}: no input of {spec.inputs!r} can stabilise "
+        f"{', '.join(names)}{hint}"
+    )
+    if not (no_thrust and set(names) <= set(HORIZONTAL_STATES)):
+        raise refusal
+    drop = driven_closure(aa, [STATES.index(n) for n in names])
+    kept = np.setdiff1d(everything, drop)
+    if not set(STATES[i] for i in drop) <= set(HORIZONTAL_STATES):
+        raise refusal
+    if stabilizability(aa[np.ix_(kept, kept)], ba[kept]):
+        raise refusal
+    return kept, tuple((STATES[i], NO_THRUST_REASON) for i in drop)
+
+
+def _gust_limited(solve, spec: ControlSpec) -> StationKeepingDesign:
+    """The largest bandwidth factor in :data:`BANDWIDTH_RANGE` whose design keeps the
+    discrete gust along each axis within every actuator limit (bisection in ``log k``,
+    :func:`largest_feasible`).
+
+    The search measures the gust over ``max(spec.duration, 2 T)``; the design found is
+    then checked over the full horizon of :meth:`StationKeepingDesign.discrete_gust` (a
+    late peak as the integrators unwind), searching again below it on that horizon if it
+    fails.
+    """
+    designs: dict[float, StationKeepingDesign] = {}
+
+    def design(k: float) -> StationKeepingDesign:
+        if k not in designs:
+            designs[k] = solve(k)
+        return designs[k]
+
+    def worst(k: float, horizon: float | None) -> float:
+        d = design(k)
+        shares = [d.discrete_gust(ax, horizon=horizon)["peak_limit_fraction"] for ax in range(3)]
+        return float(max(np.inf if x is None else x for x in shares))
+
+    short = max(spec.duration, 2.0 * spec.discrete_duration)
+    low, high = BANDWIDTH_RANGE
+    k, _, n = largest_feasible(lambda x: worst(x, short), low, high)
+    full = worst(k, None)
+    if full > 1.0 and k > low:
+        k, full, m = largest_feasible(lambda x: worst(x, None), low, k)
+        n += m
+    gusts = [design(k).discrete_gust(ax) for ax in range(3)]
+    axis = int(np.argmax([g["peak_limit_fraction"] or np.inf for g in gusts]))
+    info = {
+        "bandwidth_scale": k,
+        "weight_scales": {
+            "velocities_and_yaw_rate": k**2,
+            "positions_and_heading": k**4,
+            "integrals": k**6,
+        },  # fmt: skip
+        "search": list(BANDWIDTH_RANGE),
+        "evaluations": n,
+        "design_gust": {
+            "speed": spec.gust_speed,
+            "duration": spec.discrete_duration,
+            "axes": list(AXES),
+        },  # fmt: skip
+        "peak_limit_fraction": full,
+        "limiting_axis": AXES[axis],
+        "within_limits": bool(full <= 1.0),
+        "peak_position_error": max(g["peak_position_error"] for g in gusts),
+        "peak_heading_error": max(g["peak"]["psi"] for g in gusts),
+        "return_time": gusts[axis]["return_time"],
+    }
+    return replace(design(k), gust_limited=info)
 
 
 _AXIS_STATES = {
@@ -806,7 +1089,7 @@ def compare_input_sets(
         axis_only = single_axis(d)
         axis_row = None
         if axis_only is not None:
-            slow = float(np.max(np.linalg.eigvals(axis_only.A_cl).real))
+            slow = float(np.max(axis_only.kept_poles.real))
             axis_row = {"stable": slow < 0.0, "slowest_pole": slow,
                         "lateral_gust_hold": axis_only.gust_hold["y"]["speed"]
                         if slow < 0.0 else None}  # fmt: skip
@@ -821,7 +1104,7 @@ def compare_input_sets(
             "peak": resp["peak"],
             "mean_coupling": float(np.mean(list(coupling.values()))),
             "min_phase_margin_deg": float(np.degrees(min(pm))) if pm else None,
-            "slowest_pole": float(np.max(d.poles.real)),
+            "slowest_pole": float(np.max(d.kept_poles.real)),
             "notes": list(d.inputs.notes),
         })  # fmt: skip
     return rows

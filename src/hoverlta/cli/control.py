@@ -30,8 +30,11 @@ def _table(title: str, *columns: str) -> Table:
     return t
 
 
-def _control(vehicle, payload, spec_path, inputs, model, turbulence, output, units) -> None:
+def _control(vehicle, payload, spec_path, inputs, model, gust_limited, turbulence, output,
+             units) -> None:  # fmt: skip
     import math
+
+    import numpy as np
 
     from hoverlta.analysis.control import (
         AXES,
@@ -56,6 +59,10 @@ def _control(vehicle, payload, spec_path, inputs, model, turbulence, output, uni
         from dataclasses import replace
 
         spec = replace(spec, model=model)
+    if gust_limited:
+        from dataclasses import replace
+
+        spec = replace(spec, bandwidth="gust_limited")
     v = load_checked(vehicle, payload)
     full = load_checked(vehicle, None) if payload is not None else v
     a = analyze(v)
@@ -99,14 +106,39 @@ def _control(vehicle, payload, spec_path, inputs, model, turbulence, output, uni
     )
     for note in design.inputs.notes:
         out.print(f"note: {escape(note)}")
+    if design.uncontrollable:
+        states = ", ".join(st for st, _ in design.uncontrollable)
+        out.print(
+            f"[bold]not controlled[/]: {escape(states)} ({escape(design.uncontrollable[0][1])}); "
+            "their gains are zero and their poles stay at 0: height, heading and attitude "
+            "are held, the horizontal position drifts with the air"
+        )
+    g_lim = design.gust_limited
+    if g_lim is not None:
+        w = g_lim["weight_scales"]
+        state = "within" if g_lim["within_limits"] else "[bold]beyond[/]"
+        ret = g_lim["return_time"]
+        out.print(
+            f"gust-limited design: bandwidth {fmt(g_lim['bandwidth_scale'], 3)} x Bryson's "
+            f"(weights x{fmt(w['velocities_and_yaw_rate'], 3)} on the velocities and yaw rate, "
+            f"x{fmt(w['positions_and_heading'], 3)} on the positions and heading, "
+            f"x{fmt(w['integrals'], 3)} on their integrals); the discrete gust "
+            f"({speed(spec.gust_speed)} {su} over {fmt(spec.discrete_duration, 3)} s) is {state} "
+            f"the limits: largest share {fmt(g_lim['peak_limit_fraction'], 3)} "
+            f"({g_lim['limiting_axis']} gust), position error up to "
+            f"{fmt(length(g_lim['peak_position_error'])[0], 3)} {lu}, heading "
+            f"{fmt(math.degrees(g_lim['peak_heading_error']), 3)} deg, back within 10 % "
+            + ("not within the horizon" if ret is None else f"after {fmt(ret, 4)} s")
+        )
     out.print(f"hull drag: {escape(design.drag_note)}")
     t = _table("Closed-loop modes", "eigenvalue [1/s]", "frequency [rad/s]", "damping",
                "period [s]", "dominant state")  # fmt: skip
     for m in design.modes():
         re_, im = m["eigenvalue"]
         ev = f"{re_:.4g}" + (f" ± {im:.4g}j" if im > 0 else "")
+        dominant = m["dominant_state"] + ("" if m["controlled"] else " (not controlled)")
         t.add_row(ev, fmt(m["natural_frequency"], 4), fmt(m["damping_ratio"], 3),
-                  fmt(m["period"], 4), m["dominant_state"])  # fmt: skip
+                  fmt(m["period"], 4), dominant)  # fmt: skip
     out.print(t)
     t = _table(
         "Loop margins (each input's loop broken, the others closed)",
@@ -159,10 +191,13 @@ def _control(vehicle, payload, spec_path, inputs, model, turbulence, output, uni
                   speed(g["positive"]["speed"]), speed(g["negative"]["speed"]))  # fmt: skip
     out.print(t)
     sg = design.steady_gust(1, spec.gust_speed)
-    out.print(
-        f"steady lateral gust {speed(spec.gust_speed)} {su}: largest share of a limit "
-        f"{fmt(sg['largest_limit_fraction'], 3)}, roll {fmt(math.degrees(sg['phi']), 3)} deg"
-    )
+    if sg["held"]:
+        out.print(
+            f"steady lateral gust {speed(spec.gust_speed)} {su}: largest share of a limit "
+            f"{fmt(sg['largest_limit_fraction'], 3)}, roll {fmt(math.degrees(sg['phi']), 3)} deg"
+        )
+    else:
+        out.print(f"steady lateral gust {speed(spec.gust_speed)} {su}: {escape(sg['reason'])}")
     t = _table(
         f"Gust build-up (1-cosine over {fmt(spec.rise_time, 3)} s to "
         f"{speed(spec.gust_speed)} {su}), linear closed loop",
@@ -186,6 +221,34 @@ def _control(vehicle, payload, spec_path, inputs, model, turbulence, output, uni
             fmt(r["peak_limit_fraction"], 3),
             f"{100 * r['saturated_fraction']:.0f} %",
         )
+    out.print(t)
+    t = _table(
+        f"Discrete gust (1-cosine up and back down over {fmt(spec.discrete_duration, 3)} s, "
+        f"peak {speed(spec.gust_speed)} {su}), linear closed loop",
+        "axis",
+        f"peak x [{lu}]",
+        f"peak y [{lu}]",
+        f"peak h [{lu}]",
+        "peak roll [deg]",
+        "peak heading [deg]",
+        "share of limit",
+        "back within 10 % [s]",
+        f"drift [{lu}]",
+    )
+    for k in range(3):
+        r = design.discrete_gust(k)
+        p = r["peak"]
+        drift = r["drift"]
+        t.add_row(
+            names[AXES[k]],
+            *[fmt(length(p[s])[0], 3) for s in ("x", "y", "h")],
+            *[fmt(math.degrees(p[s]), 3) for s in ("phi", "psi")],
+            fmt(r["peak_limit_fraction"], 3),
+            "-" if r["return_time"] is None else fmt(r["return_time"], 4),
+            "-" if drift is None else
+            f"{fmt(length(float(np.hypot(*drift['final'])))[0], 3)}"
+            + (" (at rest)" if drift["at_rest"] else " (still moving)"),
+        )  # fmt: skip
     out.print(t)
     t = _table(
         f"Input sets side by side (lateral gust {speed(spec.gust_speed)} {su})",
@@ -265,6 +328,14 @@ def control_cmd(
     model: Annotated[
         str | None, typer.Option("--model", help="coupled (default) or paper (Eqs. 8-9).")
     ] = None,
+    gust_limited: Annotated[
+        bool,
+        typer.Option(
+            "--gust-limited",
+            help="The largest bandwidth keeping the discrete gust within every actuator limit "
+            "(overrides --spec's design.bandwidth).",
+        ),
+    ] = False,
     turbulence: Annotated[
         bool,
         typer.Option("--turbulence", help="Fly the design in Dryden turbulence (nonlinear model)."),
@@ -274,4 +345,5 @@ def control_cmd(
     units: UnitsOpt = None,
 ) -> None:
     """Station keeping: LQR with integral action, closed-loop modes, margins, gust hold."""
-    run_guarded(_control, vehicle, payload, spec, inputs, model, turbulence, output, units)
+    run_guarded(_control, vehicle, payload, spec, inputs, model, gust_limited, turbulence, output,
+                units)  # fmt: skip

@@ -56,9 +56,11 @@ __all__ = [
     "LoopMargins",
     "StationKeepingModel",
     "closed_loop",
+    "driven_closure",
     "first_limit",
     "hull_force_columns",
     "integral_augment",
+    "largest_feasible",
     "loop_margins",
     "lqr",
     "simulate",
@@ -262,6 +264,77 @@ def stabilizability(A: NDArray, B: NDArray, rtol: float = 1e-9) -> list[tuple[co
         for i in np.flatnonzero(sv <= rtol * max(sv[0], scale)):
             bad.append((complex(ev), np.abs(u[:, i])))
     return bad
+
+
+def driven_closure(A: NDArray, start: list[int]) -> list[int]:
+    """The states ``start`` and every state they drive, directly or through others.
+
+    State ``i`` is driven by ``j`` when ``A[i, j] != 0``. Leaving the closure out of a
+    design (zero gains on it) leaves the rest of the model free of it: ``A[kept,
+    closure] = 0``, so the closed loop is block triangular and its poles are those of the
+    kept part and of ``A[closure, closure]``.
+
+    Parameters
+    ----------
+    A : numpy.ndarray, shape (n, n)
+    start : list of int
+        Indices of the first states.
+
+    Returns
+    -------
+    list of int
+        The closure's indices, sorted.
+    """
+    out = set(start)
+    todo = list(start)
+    while todo:
+        j = todo.pop()
+        for i in np.flatnonzero(A[:, j] != 0.0).tolist():
+            if i not in out:
+                out.add(i)
+                todo.append(i)
+    return sorted(out)
+
+
+def largest_feasible(
+    measure: Callable[[float], float], low: float, high: float, ratio: float = 1.02
+) -> tuple[float, float, int]:
+    """Largest ``x`` in ``[low, high]`` with ``measure(x) <= 1``, by bisection in ``log x``.
+
+    Assumes ``measure`` grows with ``x`` (checked only at the points evaluated): ``high``
+    is returned if it is feasible, ``low`` (with its value above 1) if not even ``low``
+    is; otherwise the bracket is halved in ``log x`` until ``hi / lo <= ratio``, and the
+    feasible end is returned.
+
+    Parameters
+    ----------
+    measure : callable
+        ``measure(x) -> float`` [-]; feasible at most 1.
+    low, high : float
+        The search interval, ``0 < low < high`` [-].
+    ratio : float
+        Bracket width at which to stop [-].
+
+    Returns
+    -------
+    (x, measure(x), evaluations) : (float, float, int)
+    """
+    f_hi = measure(high)
+    if f_hi <= 1.0:
+        return high, f_hi, 1
+    f_lo = measure(low)
+    if f_lo > 1.0:
+        return low, f_lo, 2
+    lo, hi, n = low, high, 2
+    while hi / lo > ratio:
+        mid = float(np.sqrt(lo * hi))
+        f_mid = measure(mid)
+        n += 1
+        if f_mid <= 1.0:
+            lo, f_lo = mid, f_mid
+        else:
+            hi = mid
+    return lo, f_lo, n
 
 
 def lqr(A: NDArray, B: NDArray, Q: NDArray, R: NDArray) -> tuple[NDArray, NDArray]:

@@ -6,6 +6,8 @@ Every field is optional; the defaults are those of :data:`DEFAULTS` (documented 
     [design]
     inputs = "dc_mixings"       # "dc_mixings", "cg_mixings", "table2_mixings", "rotors" or names
     model = "coupled"           # "coupled" or "paper" (Eqs. 8-9)
+    bandwidth = "bryson"        # or "gust_limited": the largest bandwidth keeping the
+                                # discrete gust within every actuator limit
 
     [limits]                    # Bryson's rule: weight 1/limit^2
     position = "5 m"            # CG position error, north and east
@@ -27,6 +29,7 @@ Every field is optional; the defaults are those of :data:`DEFAULTS` (documented 
     axial_drag_coefficient = 0.025       # on volume^(2/3)
     rise_time = "20 s"          # 1-cosine build-up of the checked gust
     duration = "300 s"
+    discrete_duration = "40 s"  # the discrete gust: 1-cosine up and back down (MIL-F-8785C)
 
     [turbulence]                # Dryden, flown on the nonlinear model (--turbulence)
     wind_speed_20ft = "15 knot" # intensity: 15, 30, 45 knot light, moderate, severe
@@ -53,6 +56,7 @@ from hoverlta.model.errors import FieldProblem, InputError
 from hoverlta.model.units import UnitError, parse_unit, read_quantity, to_si
 
 __all__ = [
+    "BANDWIDTHS",
     "DEFAULTS",
     "INPUT_SETS",
     "LIMIT_KINDS",
@@ -63,6 +67,10 @@ __all__ = [
     "load_control_spec",
     "parse_control_spec",
 ]
+
+BANDWIDTHS = ("bryson", "gust_limited")
+"""Design bandwidths: Bryson's rule from the stated limits, or the largest bandwidth (at
+most Bryson's) keeping the discrete gust within every actuator limit."""
 
 INPUT_SETS = ("dc_mixings", "cg_mixings", "table2_mixings", "rotors")
 """Named input sets: mixings that act about the DC (one acceleration each), the same
@@ -81,7 +89,7 @@ LIMIT_KINDS = {
     "cyclic": "angle",
 }
 WEIGHT_NAMES = tuple(k for k in LIMIT_KINDS if k != "integral_time") + ("integral",)
-_GUST = {"speed": "speed", "rise_time": "time", "duration": "time"}
+_GUST = {"speed": "speed", "rise_time": "time", "duration": "time", "discrete_duration": "time"}
 TURBULENCE_KINDS = {
     "wind_speed_20ft": "speed",
     "altitude": "length",
@@ -108,6 +116,8 @@ class ControlSpec:
         One of :data:`INPUT_SETS`, or mixing / per-rotor input names.
     model : str
         ``"coupled"`` or ``"paper"``.
+    bandwidth : str
+        One of :data:`BANDWIDTHS`.
     limits : dict of str to float
         :data:`LIMIT_KINDS` [m, rad, m/s, rad/s, s].
     weights : dict of str to float
@@ -121,12 +131,16 @@ class ControlSpec:
         Hull axial C_D on volume^(2/3) [-].
     rise_time, duration : float
         1-cosine build-up of the checked gust and the simulated time [s].
+    discrete_duration : float
+        The discrete gust (1-cosine up and back down, MIL-F-8785C 3.7.4): its whole
+        duration [s].
     source : str or None
         The file read.
     """
 
     inputs: str | tuple[str, ...] = "dc_mixings"
     model: str = "coupled"
+    bandwidth: str = "bryson"
     limits: dict[str, float] = field(default_factory=dict)
     weights: dict[str, float] = field(default_factory=dict)
     gust_speed: float = 6.5 * KNOT
@@ -134,6 +148,7 @@ class ControlSpec:
     axial_drag_coefficient: float = AXIAL_DRAG_COEFFICIENT
     rise_time: float = 20.0
     duration: float = 300.0
+    discrete_duration: float = 40.0
     turbulence: dict[str, float] = field(default_factory=dict)
     source: str | None = None
 
@@ -222,8 +237,8 @@ def parse_control_spec(raw: dict, source: str | None = None) -> ControlSpec:
         bad("design", "must be a table")
         design = {}
     for key in design:
-        if key not in ("inputs", "model"):
-            bad(f"design.{key}", "unknown field (use inputs, model)")
+        if key not in ("inputs", "model", "bandwidth"):
+            bad(f"design.{key}", "unknown field (use inputs, model, bandwidth)")
     if "inputs" in design:
         v = design["inputs"]
         if isinstance(v, str):
@@ -244,6 +259,11 @@ def parse_control_spec(raw: dict, source: str | None = None) -> ControlSpec:
             bad("design.model", f"{design['model']!r}: use 'coupled' or 'paper'")
         else:
             kw["model"] = design["model"]
+    if "bandwidth" in design:
+        if design["bandwidth"] not in BANDWIDTHS:
+            bad("design.bandwidth", f"{design['bandwidth']!r}: use {' or '.join(BANDWIDTHS)}")
+        else:
+            kw["bandwidth"] = design["bandwidth"]
     limits: dict[str, float] = {}
     sec = raw.get("limits", {})
     if not isinstance(sec, dict):
@@ -286,7 +306,8 @@ def parse_control_spec(raw: dict, source: str | None = None) -> ControlSpec:
     if not isinstance(sec, dict):
         bad("gust", "must be a table")
         sec = {}
-    names = {"speed": "gust_speed", "rise_time": "rise_time", "duration": "duration"}
+    names = {"speed": "gust_speed", "rise_time": "rise_time", "duration": "duration",
+             "discrete_duration": "discrete_duration"}  # fmt: skip
     for key, value in sec.items():
         if key in _GUST:
             try:
@@ -298,6 +319,8 @@ def parse_control_spec(raw: dict, source: str | None = None) -> ControlSpec:
                 bad(f"gust.{key}", "must be positive")
             elif key == "duration" and x > 36000.0:
                 bad(f"gust.{key}", "at most 10 h")
+            elif key == "discrete_duration" and x > 3600.0:
+                bad(f"gust.{key}", "at most 1 h")
             else:
                 kw[names[key]] = x
         elif key in ("cross_flow_drag_coefficient", "axial_drag_coefficient"):
@@ -312,7 +335,7 @@ def parse_control_spec(raw: dict, source: str | None = None) -> ControlSpec:
                 kw[key] = x
         else:
             bad(f"gust.{key}", "unknown field (use speed, cross_flow_drag_coefficient, "
-                "axial_drag_coefficient, rise_time, duration)")  # fmt: skip
+                "axial_drag_coefficient, rise_time, duration, discrete_duration)")  # fmt: skip
     if "rise_time" in kw or "duration" in kw:
         rise = kw.get("rise_time", DEFAULTS.rise_time)
         if rise >= kw.get("duration", DEFAULTS.duration):
