@@ -886,8 +886,13 @@ def design_station_keeping(
     analysis: HoverAnalysis,
     spec: ControlSpec = DEFAULTS,
     calibration_vehicle: Vehicle | None = None,
+    bandwidth: float | None = None,
 ) -> StationKeepingDesign:
     """Design the station-keeping LQR with integral action for one vehicle.
+
+    Weights by Bryson's rule from ``spec``'s limits, at the bandwidth ``spec.bandwidth``
+    asks for: Bryson's own (``"bryson"``), or the largest factor on it keeping the
+    discrete gust within every actuator limit (``"gust_limited"``, :func:`_gust_limited`).
 
     Parameters
     ----------
@@ -896,6 +901,10 @@ def design_station_keeping(
     calibration_vehicle : Vehicle, optional
         The vehicle at the payload the drag calibration refers to (default: the
         analysed one; the CLI passes the file's, full payload).
+    bandwidth : float, optional
+        Design at this bandwidth factor on Bryson's weights instead (:func:`_bryson`:
+        velocities and yaw rate ``k^2``, positions and heading ``k^4``, integrals
+        ``k^6``) [-].
 
     Returns
     -------
@@ -929,6 +938,10 @@ def design_station_keeping(
             bandwidth=bandwidth,
         )  # fmt: skip
 
+    if bandwidth is not None:
+        if not (np.isfinite(bandwidth) and bandwidth > 0.0):
+            raise ValueError(f"bandwidth factor must be positive and finite, got {bandwidth!r}")
+        return solve(float(bandwidth))
     if spec.bandwidth != "gust_limited":
         return solve(1.0)
     return _gust_limited(solve, spec)

@@ -57,6 +57,13 @@ def station_keeping(
         "model. Hull drag: " + esc(d.drag_note) + ".</p>"
     )
     notes = "".join(f'<p class="note">{esc(n)}</p>' for n in d.inputs.notes)
+    if d.uncontrollable:
+        notes += (
+            f'<p class="note">Not controlled: {esc(", ".join(s for s, _ in d.uncontrollable))} '
+            f"({esc(d.uncontrollable[0][1])}); their gains are zero and their poles stay at 0: "
+            "height, heading and attitude are held, the horizontal position drifts with the "
+            "air.</p>"
+        )
     rows = []
     for m in d.modes():
         re_, im = m["eigenvalue"]
@@ -89,11 +96,27 @@ def station_keeping(
         g = d.gust_hold[ax]
         rows.append([esc(_AXIS_NAMES[ax]), _speed(g["speed"], system), esc(g["limited_by"] or "")])
     steady = d.steady_gust(1, d.spec.gust_speed)
-    check = (
-        f"<p>In the steady lateral gust of {_speed(d.spec.gust_speed, system)} {esc(su)} (the "
-        "paper's 6.5 knots) the largest share of a limit is "
-        f"{num(steady['largest_limit_fraction'], 3)}, with "
-        f"{num(float(np.degrees(steady['phi'])), 3)} deg of roll.</p>"
+    gust = f"{_speed(d.spec.gust_speed, system)} {esc(su)} (the paper's 6.5 knots)"
+    if steady["held"]:
+        check = (
+            f"<p>In the steady lateral gust of {gust} the largest share of a limit is "
+            f"{num(steady['largest_limit_fraction'], 3)}, with "
+            f"{num(float(np.degrees(steady['phi'])), 3)} deg of roll.</p>"
+        )
+    else:
+        check = f"<p>The steady lateral gust of {gust} is {esc(steady['reason'])}.</p>"
+    dg = d.discrete_gust(1)
+    back = "not within the time simulated" if dg["return_time"] is None else (
+        f"after {num(dg['return_time'], 4)} s")  # fmt: skip
+    length_unit = to_display(1.0, "length", system)[1]
+    check += (
+        f"<p>In the discrete lateral gust (1-cosine up and back down over "
+        f"{num(dg['duration'], 3)} s to {gust}; linear closed loop) the largest share of a "
+        f"limit is {num(dg['peak_limit_fraction'], 3)}, the CG moves up to "
+        f"{num(to_display(dg['peak_position_error'], 'length', system)[0], 3)} "
+        f"{esc(length_unit)} from the station and is back within 10 % of that {back} "
+        "(<code>hoverlta control --gust-limited</code>: the largest bandwidth keeping it "
+        "within the limits).</p>"
     )
     hold = (
         f"<h3>Steady gust held within the limits [{esc(su)}]</h3>"
