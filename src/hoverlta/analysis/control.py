@@ -1040,8 +1040,12 @@ def _gust_limited(solve, spec: ControlSpec) -> StationKeepingDesign:
         "within_limits": bool(full <= 1.0),
         "peak_position_error": max(g["peak_position_error"] for g in gusts),
         "peak_heading_error": max(g["peak"]["psi"] for g in gusts),
-        "return_time": gusts[axis]["return_time"],
-    }
+        # the slowest axis back; None if one is not back within its horizon, or drifts
+        "return_time": None if any(g["return_time"] is None for g in gusts)
+        else max(g["return_time"] for g in gusts),
+        "drift": max((g["drift"]["peak"] for g in gusts if g["drift"] is not None),
+                     default=None),
+    }  # fmt: skip
     return replace(design(k), gust_limited=info)
 
 

@@ -127,8 +127,14 @@ def _control(vehicle, payload, spec_path, inputs, model, gust_limited, turbulenc
             f"the limits: largest share {fmt(g_lim['peak_limit_fraction'], 3)} "
             f"({g_lim['limiting_axis']} gust), position error up to "
             f"{fmt(length(g_lim['peak_position_error'])[0], 3)} {lu}, heading "
-            f"{fmt(math.degrees(g_lim['peak_heading_error']), 3)} deg, back within 10 % "
-            + ("not within the horizon" if ret is None else f"after {fmt(ret, 4)} s")
+            f"{fmt(math.degrees(g_lim['peak_heading_error']), 3)} deg, "
+            + (
+                f"carried up to {fmt(length(g_lim['drift'])[0], 3)} {lu} with the air (the "
+                "horizontal position is not controlled)"
+                if g_lim["drift"] is not None
+                else "back within 10 % "
+                + ("not within the time simulated" if ret is None else f"after {fmt(ret, 4)} s")
+            )
         )
     out.print(f"hull drag: {escape(design.drag_note)}")
     t = _table("Closed-loop modes", "eigenvalue [1/s]", "frequency [rad/s]", "damping",
@@ -235,8 +241,10 @@ def _control(vehicle, payload, spec_path, inputs, model, gust_limited, turbulenc
         "back within 10 % [s]",
         f"drift [{lu}]",
     )
+    worst = 0.0
     for k in range(3):
         r = design.discrete_gust(k)
+        worst = max(worst, r["peak_limit_fraction"] or math.inf)
         p = r["peak"]
         drift = r["drift"]
         t.add_row(
@@ -250,6 +258,12 @@ def _control(vehicle, payload, spec_path, inputs, model, gust_limited, turbulenc
             + (" (at rest)" if drift["at_rest"] else " (still moving)"),
         )  # fmt: skip
     out.print(t)
+    if worst > 1.0 and g_lim is None:
+        out.print(
+            f"the discrete gust asks for {fmt(worst, 3)} x a limit: --gust-limited (or "
+            + escape('[design] bandwidth = "gust_limited"')
+            + ") designs the largest bandwidth within them"
+        )
     t = _table(
         f"Input sets side by side (lateral gust {speed(spec.gust_speed)} {su})",
         "inputs",
