@@ -5,7 +5,7 @@
 - In the discrete 6.5-knot gust (1-cosine up and back down over 40 s), the gust-limited
   design keeps every actuator within its deflection and power limits along each axis,
   also checked at a 5x finer step, and the bisection is tight (5 % more bandwidth leaves
-  them).
+  them). Payloads every 2,500 lbf.
 - The *steady* 6.5-knot lateral gust is held within the limits at full payload only:
   below it the paper says it is not ("At lower payloads ... reduced", Fig. 4), a strict
   xfail with the computed hold; the hold grows with the payload.
@@ -31,7 +31,7 @@ from hoverlta.model.loader import load_vehicle
 from published import KNOT, published
 
 VEHICLES = ("birotor", "trirotor", "quadrotor")
-PAYLOADS = (0, 5000, 10000)
+PAYLOADS = (0, 2500, 5000, 7500, 10000)
 GUST = published("txt_gust_balance") * KNOT  # the paper's 6.5 knots
 GUST_LIMITED = replace(DEFAULTS, bandwidth="gust_limited")
 PAPER = (
@@ -101,14 +101,22 @@ def test_discrete_gust_within_every_actuator_limit(designs, name, lbf):
     assert np.max(np.abs(deflection) / d.inputs.rotor_limits) <= 1.0
     info = d.gust_limited
     assert info["within_limits"] and info["peak_limit_fraction"] <= 1.0
-    k = info["bandwidth_scale"]
-    if k < 1.0:  # the largest bandwidth: 5 % more and the lateral gust leaves the limits
-        wider = design_station_keeping(d.analysis, GUST_LIMITED, load_vehicle(name), 1.05 * k)
-        assert wider.discrete_gust(1)["peak_limit_fraction"] > 1.0
+    assert (info["bandwidth_scale"] < 1.0) == (lbf > 0)  # Bryson's design is beyond them
     if lbf == 0:  # position not held: carried with the air, V T / 2, and at rest after it
         drift = d.discrete_gust(1)["drift"]
         assert drift["at_rest"]
         assert drift["final"][1] == pytest.approx(GUST * 40.0 / 2.0, rel=1e-3)
+
+
+@pytest.mark.parametrize("lbf", [2500, 10000])
+def test_the_bandwidth_found_is_the_largest(designs, lbf):
+    """5 % more bandwidth than the gust-limited design's and the lateral gust leaves the
+    limits (the bisection stops at a bracket of 2 %)."""
+    d = designs["trirotor", lbf]
+    k = d.gust_limited["bandwidth_scale"]
+    wider = design_station_keeping(d.analysis, DEFAULTS, load_vehicle("trirotor"), 1.05 * k)
+    assert wider.bandwidth == 1.05 * k and wider.gust_limited is None
+    assert wider.discrete_gust(1)["peak_limit_fraction"] > 1.0
 
 
 @pytest.mark.parametrize(("name", "lbf"), CASES)
