@@ -15,9 +15,15 @@ One design (:func:`design_station_keeping`) of one vehicle at one payload:
 4. closed-loop modes, loop-at-a-time margins at each input and each rotor actuator,
    the steady gust each axis holds within the deflection and installed-power limits
    (hull drag quadratic in the gust, :func:`hull_drag`), and the closed loop in a
-   1-cosine build-up of the checked gust (the *linear* model with the hull drag on the
-   air's relative velocity; :mod:`hoverlta.analysis.control_simulation` flies the
-   design on issue 14's nonlinear model).
+   1-cosine build-up of the checked gust and in the discrete gust, up and back down
+   (the *linear* model with the hull drag on the air's relative velocity;
+   :mod:`hoverlta.analysis.control_simulation` flies the design on issue 14's
+   nonlinear model).
+
+At zero rotor thrust the horizontal states no input moves are left out of the design
+(:func:`_stabilisable_part`); ``spec.bandwidth == "gust_limited"`` searches the largest
+bandwidth factor on Bryson's weights keeping the discrete gust within every actuator
+limit (:func:`_gust_limited`).
 
 :func:`compare_input_sets` runs the same requirements over the input sets side by side,
 with :func:`single_axis` (each input closed on its own axis only). SI units and

@@ -25,11 +25,15 @@ Design (:func:`lqr`, :func:`integral_augment`, :func:`stabilizability`)
     ``z = [x; int(C x) dt]`` and ``u = -K z`` minimises ``int z^T Q z + u^T R u dt``
     (continuous algebraic Riccati equation, :func:`scipy.linalg.solve_continuous_are`).
 
+    :func:`driven_closure` gives the states a left-out set drives (a design without the
+    states no input moves, e.g. horizontal position at zero rotor thrust).
+
 Assessment
     :func:`loop_margins` (each input's loop broken with the others closed, frequency
     response on a grid refined at the crossings), :func:`steady_state` (a constant
-    disturbance) and :func:`first_limit` (the smallest gust at which a steady quantity,
-    ``a V + b V |V|``, reaches its limit).
+    disturbance), :func:`first_limit` (the smallest gust at which a steady quantity,
+    ``a V + b V |V|``, reaches its limit) and :func:`largest_feasible` (bisection for
+    the largest bandwidth keeping a gust within the limits).
 """
 
 from __future__ import annotations
