@@ -106,15 +106,18 @@ def station_keeping(
     else:
         check = f"<p>The steady lateral gust of {gust} is {esc(steady['reason'])}.</p>"
     dg = d.discrete_gust(1)
-    back = "not within the time simulated" if dg["return_time"] is None else (
-        f"after {num(dg['return_time'], 4)} s")  # fmt: skip
+    back = "is back within 10 % of that " + (
+        "not within the time simulated" if dg["return_time"] is None
+        else f"after {num(dg['return_time'], 4)} s")  # fmt: skip
+    if dg["drift"] is not None:
+        back = "comes to rest there (the horizontal position is not controlled)"
     length_unit = to_display(1.0, "length", system)[1]
     check += (
         f"<p>In the discrete lateral gust (1-cosine up and back down over "
         f"{num(dg['duration'], 3)} s to {gust}; linear closed loop) the largest share of a "
         f"limit is {num(dg['peak_limit_fraction'], 3)}, the CG moves up to "
         f"{num(to_display(dg['peak_position_error'], 'length', system)[0], 3)} "
-        f"{esc(length_unit)} from the station and is back within 10 % of that {back} "
+        f"{esc(length_unit)} from the station and {back} "
         "(<code>hoverlta control --gust-limited</code>: the largest bandwidth keeping it "
         "within the limits).</p>"
     )
