@@ -711,6 +711,9 @@ class _Feedback:
             "rotor_limits": dict(zip(d.analysis.input_names, d.inputs.rotor_limits.tolist(),
                                      strict=True)),  # fmt: skip
             "closed_loop_poles": [[float(p.real), float(p.imag)] for p in d.poles],
+            "controlled_poles": [[float(p.real), float(p.imag)] for p in d.kept_poles],
+            "uncontrollable": [{"state": st, "reason": why} for st, why in d.uncontrollable],
+            "bandwidth_scale": d.bandwidth,
             "modes": d.modes(),
             "margins": d.margins_dict(),
             "notes": list(d.inputs.notes),

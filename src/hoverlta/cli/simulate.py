@@ -76,13 +76,17 @@ def _print(result, system: str, out_dir) -> None:
     c.print(head + f"; {result.seconds:.1f} s of computing")
     ctl = result.controller
     if ctl is not None:
-        slowest = min(-p[0] for p in ctl["closed_loop_poles"])
+        slowest = min(-p[0] for p in ctl["controlled_poles"])  # of the states controlled
         clipped = max(r["clipped_fraction"] for r in ctl["runs"])
         peak = max(r["peak_limit_fraction"] for r in ctl["runs"])
         c.print(f"closed loop: station-keeping LQR over {escape(str(ctl['input_set']))} "
                 f"({len(ctl['inputs'])} inputs, slowest closed-loop time constant "
                 f"{fmt(1.0 / slowest, 3)} s); largest command {100 * peak:.3g} % of its limit, "
                 f"clipped in {100 * clipped:.3g} % of the steps")  # fmt: skip
+        if ctl["uncontrollable"]:
+            left = ", ".join(e["state"] for e in ctl["uncontrollable"])
+            c.print(f"not controlled: {escape(left)} "
+                    f"({escape(ctl['uncontrollable'][0]['reason'])})")  # fmt: skip
 
     def shown(o, x):
         if x is None:
