@@ -2,6 +2,7 @@
 
 import json
 
+import pytest
 from typer.testing import CliRunner
 
 from hoverlta.cli.main import app
@@ -64,3 +65,22 @@ def test_turbulence_monte_carlo_in_the_json(tmp_path):
         e = first["states"][s]
         assert 0.0 < e["rms"] <= e["peak"]
     assert 0.0 <= first["saturated_fraction"] <= 1.0
+
+
+def test_simulate_flies_the_zero_thrust_design(tmp_path):
+    """`hoverlta simulate` with the partial design at 0 lbf: the nonlinear vehicle is
+    carried with the 6.5-knot discrete gust (40 s) by about V T / 2 = 66.9 m and says
+    which states it does not control (measured: 67.03 m)."""
+    from pathlib import Path
+
+    scenario = Path(__file__).parents[1] / "examples/scenarios/station-keeping-discrete-gust.toml"
+    out = tmp_path / "run"
+    done = runner.invoke(app, ["simulate", "trirotor", str(scenario), "--payload", "0 lbf",
+                               "-o", str(out)])  # fmt: skip
+    assert done.exit_code == 0, done.output
+    assert "not controlled: u_DC, v_DC, x, y, int_x, int_y" in done.output
+    summary = json.loads((out / "summary.json").read_text())
+    drift = summary["runs_summary"][0]["final"]["east"]
+    assert drift == pytest.approx(-6.5 * 1852.0 / 3600.0 * 40.0 / 2.0, rel=0.01)
+    assert {e["state"] for e in summary["controller"]["uncontrollable"]} == {
+        "u_DC", "v_DC", "x", "y", "int_x", "int_y"}  # fmt: skip
