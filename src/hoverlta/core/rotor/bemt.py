@@ -101,8 +101,9 @@ def annular_rotor(
 class AnnularBlade:
     """A batch of annular-momentum rotor blades, checked and broadcast once.
 
-    :func:`annular_rotor` evaluates one at a collective; a trim evaluates
-    :meth:`thrust` at many collectives (:func:`hoverlta.core.rotor.trim.newton_collective`).
+    :func:`annular_rotor` evaluates one at a collective. (The hover trim of many
+    rotors evaluates the same quadrature rotor by rotor in a loop kernel,
+    :mod:`.annular_trim`.)
 
     Parameters
     ----------
@@ -155,18 +156,6 @@ class AnnularBlade:
             self.k[e],
         )
 
-    def take(self, index: NDArray[np.intp]) -> AnnularBlade:
-        """The blades ``index`` of a 1-D batch (flat indices)."""
-        out = object.__new__(AnnularBlade)
-        out.shape = (len(index),)
-        for name in ("sigma", "a", "lambda_c", "x0", "cd0", "k", "_lc", "_half_sa", "_k"):
-            setattr(out, name, getattr(self, name)[index])
-        tw = self.tw
-        out.tw = type(tw)(tw.law, tw.twist[index] if tw.law != "tabulated" else tw.twist,
-                          tw.table_x, None if tw.table is None else tw.table[index])  # fmt: skip
-        out.rule = self.rule
-        return out
-
     def _annuli(self, theta0: FloatArray):
         theta0 = np.broadcast_to(as_float(theta0), self.shape)
         edges = self.tw.breakpoints(theta0, self.x0)
@@ -176,13 +165,6 @@ class AnnularBlade:
         x = start + length * s
         lam, lam_phi, lam_lc = solve_inflow(self.tw.phi(theta0, x), self._lc, self._k)
         return x, length * w, lam, lam_phi, lam_lc
-
-    def thrust(self, theta0: ArrayLike) -> tuple[FloatArray, FloatArray]:
-        """``C_T`` and ``dC_T/dtheta0`` [1/rad] at the collective ``theta0`` [rad]."""
-        x, wx, lam, lam_phi, _ = self._annuli(theta0)
-        g = 4.0 * x * np.abs(lam) * (lam - self._lc)
-        g_theta = self._half_sa * x * x * (1.0 - lam_phi)
-        return np.sum(wx * g, axis=(-2, -1)), np.sum(wx * g_theta, axis=(-2, -1))
 
     def coefficients(self, theta0: ArrayLike) -> RotorCoefficients:
         """:class:`~.inflow.RotorCoefficients` at the collective ``theta0`` [rad]."""

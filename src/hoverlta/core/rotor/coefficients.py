@@ -20,9 +20,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from .bemt import AnnularBlade
+from .annular_trim import TRIM_ROWS, annular_hover_trim
 from .models import rotor_coefficients, trimmed_coefficients
-from .trim import collective_for_thrust_coefficient, newton_collective
+from .trim import collective_for_thrust_coefficient
 from .twist import make_twist
 
 __all__ = [
@@ -101,34 +101,37 @@ def direct_coefficients(C_T: FloatArray, *, model: str, **blade: object) -> Coef
 
 
 def _newton_annular(c: FloatArray, blade: dict, check: bool) -> tuple[Coefficients, NDArray]:
-    """The annular rotor's trim by Newton (1-D ``c``); with ``check``, the targets Newton
-    does not settle are checked against the reachable range first (outside: 0)."""
-    rotor = AnnularBlade(profile_drag_coefficient=0.0, theta0=c, **blade)
-
-    def thrust(theta0, idx):
-        part = rotor if idx.size == c.size else rotor.take(idx)
-        return part.thrust(theta0)
-
-    guess = uniform_hover_coefficients(c, rotor.sigma, rotor.a, **_twist(blade))["theta0"]
-    theta, done = newton_collective(thrust, c, guess, COLLECTIVE_LIMITS)
+    """The annular rotor's hover trim by Newton per rotor (1-D ``c``,
+    :func:`.annular_trim.annular_hover_trim`); the targets Newton does not settle are
+    solved by the bracketed root finder, with ``check`` after checking them against
+    the reachable range (outside: 0)."""
+    with np.errstate(all="ignore"):  # a bad blade is reported by the trim's checks
+        guess = uniform_hover_coefficients(
+            c, blade["solidity"], blade["lift_slope"], **_twist(blade)
+        )["theta0"]
+    rows, done = annular_hover_trim(c, **blade, guess=guess, collective_limits=COLLECTIVE_LIMITS)
+    vals = dict(zip(TRIM_ROWS, rows, strict=True))
     inside = np.ones(c.shape, dtype=bool)
     if not np.all(done):
         rest = np.flatnonzero(~done)
         sub = {k: _take(k, v, rest) for k, v in blade.items()}
+        theta = np.zeros(rest.size)
+        solve = np.ones(rest.size, dtype=bool)
         if check:
             c_lo, c_hi = reachable_thrust_coefficients(model="annular", **sub)
-            reach = (c[rest] >= c_lo) & (c[rest] <= c_hi)
-            inside[rest[~reach]] = False
-            theta[rest[~reach]] = 0.0
-            rest, sub = rest[reach], {k: _take(k, v, reach) for k, v in sub.items()}
-        if rest.size:
-            theta[rest] = collective_for_thrust_coefficient(
-                c[rest], model="annular", collective_limits=COLLECTIVE_LIMITS, **sub
+            solve = (c[rest] >= c_lo) & (c[rest] <= c_hi)
+            inside[rest[~solve]] = False
+        if np.any(solve):
+            part = {k: _take(k, v, solve) for k, v in sub.items()}
+            theta[solve] = collective_for_thrust_coefficient(
+                c[rest[solve]], model="annular", collective_limits=COLLECTIVE_LIMITS, **part
             )
-    vals = _quantities(theta, rotor.coefficients(theta))
-    if not np.all(inside):
-        for q in QUANTITIES:
-            vals[q] = np.where(inside, vals[q], 0.0)
+        at = coefficients_at(theta, model="annular", **sub)
+        for q in TRIM_ROWS:
+            vals[q][rest] = at[q]
+        if not np.all(inside):
+            for q in QUANTITIES:
+                vals[q] = np.where(inside, vals[q], 0.0)
     return vals, inside
 
 
@@ -156,9 +159,10 @@ def reachable_thrust_coefficients(*, model: str, **blade: object) -> tuple[Float
 def direct_trim(C_T: FloatArray, *, model: str, **blade: object) -> tuple[Coefficients, NDArray]:
     """The hover state of rotors at their thrust coefficients, computed directly.
 
-    The annular model: safeguarded Newton iterations on the quadrature model from
-    the uniform-inflow collective (:func:`.trim.newton_collective`, converged to
-    rounding), then the model at the collective; a target Newton does not settle
+    The annular model in hover: safeguarded Newton iterations per rotor on the
+    quadrature model from the uniform-inflow collective, converged to rounding,
+    then the model at the collective (the loop kernel of
+    :func:`.annular_trim.annular_hover_trim`); a target Newton does not settle
     is checked against the reachable range and, inside it, solved by the
     bracketed root finder (:func:`.trim.collective_for_thrust_coefficient`,
     tolerance 1e-12 rad). The uniform model (and a tabulated twist with it): the
@@ -181,7 +185,7 @@ def direct_trim(C_T: FloatArray, *, model: str, **blade: object) -> tuple[Coeffi
         Where a collective within :data:`COLLECTIVE_LIMITS` gives ``C_T``.
     """
     c = np.asarray(C_T, dtype=float)
-    if model == "annular" and c.size:
+    if model == "annular" and c.size and not {"wbar", "root_cutout"} & set(blade):
         return _newton_annular(c, blade, check=True)
     c_lo, c_hi = reachable_thrust_coefficients(model=model, **blade)
     inside = (c >= c_lo) & (c <= c_hi)

@@ -7,9 +7,10 @@ uniform-inflow rotor is solved in closed form
 per-blade table of the hover state versus ``C_T`` (:mod:`.table`, built once
 per process) for the blades a caller prepared a table for
 (:func:`prepare_tables`: sweeps, with many rotors per blade), else directly
-(root finder and quadrature, :func:`.coefficients.direct_trim`), as for one
-vehicle or a blade parameter drawn per variant. A tabulated twist is trimmed
-directly with either model.
+(Newton per rotor on the quadrature model, :func:`.coefficients.direct_trim`), as
+for one vehicle or a blade parameter drawn per variant: all those rotors in one
+call, each with its own blade. Both are loop kernels (:mod:`hoverlta.core.jit`).
+A tabulated twist is trimmed directly with either model.
 
 Arrays have any shape ``S`` (a sweep passes rotor-major ``(n, B)``); blade
 parameters broadcast to ``S`` (a tabulated twist's table to ``S + (m,)``).
@@ -167,16 +168,26 @@ def hover_coefficients(
         return out, ok
     if model != "annular":
         raise ValueError(f"unknown rotor model {model!r}")
-    for key, idx in blade_groups(solidity, lift_slope, twist, twist_law, sel):
+    by_table = [] if tables is not None and not tables else [
+        (key, idx)
+        for key, idx in blade_groups(solidity, lift_slope, twist, twist_law, sel)
+        if tables is None or key in tables
+    ]  # fmt: skip
+    rest = sel.reshape(-1)
+    if by_table:
+        rest = rest.copy()
+        for _, idx in by_table:
+            rest[idx] = False
+    groups = [(table_of(key).lookup, idx) for key, idx in by_table]
+    if np.any(rest):  # the others directly, each rotor with its own blade
+        idx = np.flatnonzero(rest)
+        blade = dict(solidity=pick(solidity), lift_slope=pick(lift_slope), twist_law=twist_law,
+                     twist=pick(twist))  # fmt: skip
+        groups.append((lambda c, blade=blade: direct(c, model="annular", **blade), idx))
+    for trim, idx in groups:
         every = idx.size == sel.size
-        c = flat_c if every else flat_c[idx]
-        if tables is None or key in tables:
-            table = table_of(key)
-            inside = table.in_range(c)
-            vals = table.coefficients(np.where(inside, c, 0.5 * (table.c_min + table.c_max)))
-        else:
-            vals, inside = direct(c, model="annular", **key.blade())
-        if every:  # one blade for the whole batch: no scatter
+        vals, inside = trim(flat_c if every else flat_c[idx])
+        if every:  # one trim for the whole batch: no scatter
             return {q: vals[q].reshape(shape) for q in QUANTITIES}, inside.reshape(shape)
         ok.reshape(-1)[idx] = inside
         for q in QUANTITIES:

@@ -34,12 +34,14 @@ the interpolant against the direct path at random thrusts.
 
 from __future__ import annotations
 
+import math
 from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
+from ..jit import run_kernel
 from .coefficients import COLLECTIVE_LIMITS, QUANTITIES, coefficients_at, direct_coefficients
 from .trim import collective_for_thrust_coefficient
 
@@ -225,31 +227,31 @@ class RotorTable:
             )
         return theta
 
-    def _locate(self, c: FloatArray) -> tuple[NDArray[np.intp], FloatArray]:
-        """Global cell index of each query and the local coordinate t in [0, 1]."""
-        seg = self._seg.take(np.searchsorted(self._edges, c, side="right"), axis=0)
-        s = np.sqrt(np.maximum((c - seg[:, 0]) * seg[:, 1], 0.0))
-        s *= seg[:, 2]
-        j = np.minimum(s.astype(np.intp), seg[:, 2].astype(np.intp) - 1)
-        return seg[:, 3].astype(np.intp) + j, s - j
+    def _interpolate(
+        self, c: FloatArray
+    ) -> tuple[dict[str, FloatArray], NDArray[np.bool_], NDArray[np.intp], int]:
+        """Interpolated quantities at ``c`` (1-D) by :func:`_table_kernel`.
 
-    def _interpolate(self, c: FloatArray) -> tuple[dict[str, FloatArray], NDArray[np.intp]]:
-        idx, t = self._locate(c)
-        a = self._coef.take(idx, axis=2)  # (4, Q, n)
-        p = a[3] * t
-        p += a[2]
-        p *= t
-        p += a[1]
-        p *= t
-        p += a[0]
-        return dict(zip(QUANTITIES, p, strict=True)), idx
+        Returns the quantities (the midpoint's where ``c`` is outside the range),
+        the in-range flags, the cell of each query and the number of queries in
+        bad cells.
+        """
+        c = np.ascontiguousarray(c, dtype=float)
+        n = c.size
+        out = np.empty((len(QUANTITIES), n))
+        cell = np.empty(n, dtype=np.intp)
+        inside = np.empty(n, dtype=np.bool_)
+        mid = 0.5 * (self.c_min + self.c_max)
+        n_bad = run_kernel(_table_kernel, n, c, self.c_min, self.c_max, mid, self._seg,
+                           self._edges, self._coef, self._bad, out, cell, inside)  # fmt: skip
+        return dict(zip(QUANTITIES, out, strict=True)), inside, cell, int(n_bad)
 
     def _verify(self, rtol: float, atol_scale: float) -> None:
         cells = np.arange(self._bad.size)
         seg = np.searchsorted(self._seg[:, 3], cells, side="right") - 1
         u = (cells - self._seg[seg, 3] + 0.5) / self._seg[seg, 2]
         c = self._seg[seg, 0] + u * u / self._seg[seg, 1]
-        est, _ = self._interpolate(c)
+        est = self._interpolate(c)[0]
         first = _coefficients_at(est["theta0"], self.key)
         ok = first["C_T_theta0"] > 0
         theta = est["theta0"] - np.divide(
@@ -288,14 +290,111 @@ class RotorTable:
         dict of str to numpy.ndarray
             :data:`QUANTITIES`.
         """
-        c = np.asarray(C_T, dtype=float)
-        out, idx = self._interpolate(c)
-        bad = np.flatnonzero(self._bad.take(idx))
-        if bad.size:
-            direct = direct_coefficients(c[bad], model="annular", **self.key.blade())
+        return self.lookup(C_T)[0]
+
+    def lookup(self, C_T: FloatArray) -> tuple[dict[str, FloatArray], NDArray[np.bool_]]:
+        """Hover state quantities at any thrust coefficients, and where they are reachable.
+
+        Parameters
+        ----------
+        C_T : numpy.ndarray, 1-D
+            Thrust coefficients [-].
+
+        Returns
+        -------
+        coefficients : dict of str to numpy.ndarray
+            :data:`QUANTITIES`: interpolated in good cells, computed directly
+            (:func:`.coefficients.direct_coefficients`) in bad ones; where ``C_T``
+            is out of range, the values at the middle of the range.
+        inside : numpy.ndarray of bool
+            :meth:`in_range`.
+        """
+        c = np.ascontiguousarray(C_T, dtype=float)
+        out, inside, cell, n_bad = self._interpolate(c)
+        if n_bad:
+            bad = np.flatnonzero(self._bad.take(cell))
+            mid = 0.5 * (self.c_min + self.c_max)
+            direct = direct_coefficients(
+                np.where(inside[bad], c[bad], mid), model="annular", **self.key.blade()
+            )
             for q in QUANTITIES:
                 out[q][bad] = direct[q]
-        return out
+        return out, inside
+
+
+def _table_kernel(
+    c: FloatArray,
+    c_min: float,
+    c_max: float,
+    c_mid: float,
+    seg: FloatArray,
+    edges: FloatArray,
+    coef: FloatArray,
+    bad: NDArray[np.bool_],
+    out: FloatArray,
+    cell: NDArray[np.intp],
+    inside: NDArray[np.bool_],
+) -> int:
+    """Loop kernel of :meth:`RotorTable.lookup`: locate each ``C_T`` and evaluate the cubics.
+
+    Per query: the segment (``edges`` sorted, as ``searchsorted(side="right")``),
+    ``u = sqrt((C_T - c_k) / L)`` scaled to the segment's cells, the cell and the
+    local coordinate ``t`` in [0, 1], then Horner's rule on the cell's cubic
+    ``f0 + t d0 + t^2 (...) + t^3 (...)`` per quantity (see the module docstring).
+
+    Parameters
+    ----------
+    c : numpy.ndarray, shape (n,)
+        Thrust coefficients [-].
+    c_min, c_max, c_mid : float
+        Reachable range and its middle [-]; ``c`` outside the range is replaced by ``c_mid``.
+    seg : numpy.ndarray, shape (S, 4)
+        Per segment: anchor ``c_k`` [-], ``1 / L`` [-], cell count, first cell index.
+    edges : numpy.ndarray, shape (S - 1,)
+        Interior segment boundaries in ``C_T``, sorted [-].
+    coef : numpy.ndarray, shape (4, Q, cells)
+        The cubics' coefficients per quantity and cell.
+    bad : numpy.ndarray of bool, shape (cells,)
+        Cells that failed verification.
+    out : numpy.ndarray, shape (Q, n)
+        Output: the quantities [their units].
+    cell, inside : numpy.ndarray, shape (n,)
+        Output: each query's cell; whether it was in range.
+
+    Returns
+    -------
+    int
+        Number of queries in bad cells.
+    """
+    n_bad = 0
+    n_edges = edges.shape[0]
+    n_q = coef.shape[1]
+    for i in range(c.shape[0]):
+        ci = c[i]
+        ok = ci >= c_min and ci <= c_max
+        if not ok:
+            ci = c_mid
+        inside[i] = ok
+        g = 0
+        while g < n_edges and edges[g] <= ci:
+            g += 1
+        r = (ci - seg[g, 0]) * seg[g, 1]
+        s = math.sqrt(r if r > 0.0 else 0.0)
+        s *= seg[g, 2]
+        j = int(s)
+        last = int(seg[g, 2]) - 1
+        if j > last:
+            j = last
+        k = int(seg[g, 3]) + j
+        t = s - j
+        for q in range(n_q):
+            p = coef[3, q, k] * t + coef[2, q, k]
+            p = p * t + coef[1, q, k]
+            out[q, i] = p * t + coef[0, q, k]
+        cell[i] = k
+        if bad[k]:
+            n_bad += 1
+    return n_bad
 
 
 _CACHE: OrderedDict[BladeKey, RotorTable] = OrderedDict()

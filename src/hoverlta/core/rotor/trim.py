@@ -22,7 +22,6 @@ __all__ = [
     "TrimError",
     "bracketed_root",
     "collective_for_thrust_coefficient",
-    "newton_collective",
 ]
 
 FloatArray = NDArray[np.float64]
@@ -178,75 +177,6 @@ def collective_for_thrust_coefficient(
         return rotor_coefficients(theta0, model=model, **sub).C_T - goal[idx]
 
     return bracketed_root(residual, np.full(target.shape, lo), np.full(target.shape, hi), xtol=xtol)
-
-
-def newton_collective(
-    thrust: Callable[[FloatArray, NDArray[np.intp]], tuple[FloatArray, FloatArray]],
-    C_T: ArrayLike,
-    guess: ArrayLike,
-    collective_limits: tuple[float, float] = (-0.5, 0.5),
-    *,
-    xtol: float = 1e-13,
-    maxiter: int = 12,
-) -> tuple[FloatArray, NDArray[np.bool_]]:
-    """Trim collectives by safeguarded Newton iterations on ``C_T(theta0)`` (1-D batch).
-
-    ``C_T`` increases with ``theta0``, so each iterate narrows a bracket; a Newton
-    step that leaves it (or a vanishing slope) is replaced by bisection. An
-    element has converged when its Newton step is below ``xtol``; its collective
-    is then the last iterate minus that step (quadratic convergence: exact to
-    rounding). Elements that do not converge in ``maxiter`` iterations (a target
-    outside the reachable range, the square-root branch of an untwisted blade at
-    zero thrust) are reported for the bracketed root finder
-    (:func:`collective_for_thrust_coefficient`).
-
-    Parameters
-    ----------
-    thrust : callable
-        ``thrust(theta0, idx)`` -> ``(C_T, dC_T/dtheta0)`` of the elements ``idx``
-        (flat indices) at the collectives ``theta0`` [rad].
-    C_T : array_like, 1-D
-        Target thrust coefficients [-].
-    guess : array_like, 1-D
-        Starting collectives [rad] (e.g. the uniform-inflow closed form).
-    collective_limits : tuple of float
-        The bracket [rad].
-    xtol : float
-        Convergence: Newton step below this [rad].
-    maxiter : int
-        Iteration limit.
-
-    Returns
-    -------
-    theta0 : numpy.ndarray
-        Collectives [rad] (undefined where not converged).
-    converged : numpy.ndarray of bool
-    """
-    target = as_float(C_T).ravel()
-    lo, hi = (float(v) for v in collective_limits)
-    theta = np.clip(as_float(guess).ravel(), lo, hi)
-    a, b = np.full(theta.shape, lo), np.full(theta.shape, hi)
-    done = np.zeros(theta.shape, dtype=bool)
-    live = np.arange(theta.size)
-    for _ in range(maxiter):
-        if live.size == 0:
-            break
-        t = theta[live]
-        f, d = thrust(t, live)
-        f = f - target[live]
-        al = np.where(f < 0.0, t, a[live])
-        bl = np.where(f > 0.0, t, b[live])
-        slope = d > 0.0
-        step = np.divide(f, d, out=np.zeros_like(f), where=slope)
-        new = t - step
-        root = f == 0.0
-        conv = root | (slope & (np.abs(step) <= xtol))  # a step below xtol: converged
-        newton = conv | (slope & (new > al) & (new < bl))
-        theta[live] = np.where(root, t, np.where(newton, new, 0.5 * (al + bl)))
-        a[live], b[live] = al, bl
-        done[live] = conv
-        live = live[~conv]
-    return theta, done
 
 
 _PER_ELEMENT = ("solidity", "lift_slope", "twist", "wbar", "root_cutout")
