@@ -6,7 +6,7 @@ import control
 import numpy as np
 import pytest
 
-from hoverlta.core import eig4
+from hoverlta.core import jit
 from hoverlta.core.eig4 import (
     charpoly_coefficients,
     eigenvalue_order,
@@ -209,8 +209,9 @@ def test_dispatcher_shapes_and_values(n, rng):
     np.testing.assert_allclose(z, ref, rtol=0, atol=1e-9)
 
 
-def test_blocks_boundaries(rng):
-    A = lon_matrices(2 * eig4.BLOCK + 17, rng)
+def test_results_do_not_depend_on_the_batch(rng):
+    # from jit.COMPILE_AT matrices on the kernel runs compiled, below it in Python
+    A = lon_matrices(jit.COMPILE_AT + 17, rng)
     z = eigvals4(A)
     np.testing.assert_array_equal(z[-17:], eigvals4(A[-17:]))
     assert matched_error(z, np.linalg.eigvals(A)).max() < 1e-12
