@@ -10,7 +10,8 @@
   below it the paper says it is not ("At lower payloads ... reduced", Fig. 4), a strict
   xfail with the computed hold; the hold grows with the payload.
 - One case on the nonlinear model (trirotor 5000 lbf): the lateral drift, sway, roll and
-  share of a limit of the nonlinear closed loop agree with the linear one.
+  share of a limit of the nonlinear closed loop agree with the linear one (and the
+  heading too in a small gust).
 """
 
 from dataclasses import replace
@@ -148,29 +149,40 @@ def test_steady_hold_grows_with_payload_as_fig4(name):
 
 
 def test_nonlinear_closed_loop_in_the_discrete_gust_agrees_with_the_linear(designs):
-    """Trirotor at 5000 lbf, gust-limited design, the 6.5-knot lateral discrete gust flown
-    on the nonlinear 6-DOF model for 120 s. Measured: lateral drift 46.1 m nonlinear vs
-    46.2 m linear (largest difference 0.14 m, 0.3 % of the peak), sway velocity 0.25 %,
-    roll 1.3 %, peak share of a limit 0.983 both; the heading differs (peak 0.80 deg
-    nonlinear vs 1.85 deg linear) and the nonlinear model moves 0.6 m north and up."""
+    """Trirotor at 5000 lbf, gust-limited design, the lateral discrete gust flown 120 s on
+    the nonlinear 6-DOF model, at the paper's 6.5 knots and at 0.1 knot (one batch).
+
+    Measured at 6.5 knots: lateral drift 46.1 m nonlinear vs 46.2 m linear (largest
+    difference 0.14 m, 0.3 % of the peak), sway velocity 0.25 %, roll 1.3 %, peak share
+    of a limit 0.983 both; the heading differs (peak 0.80 deg nonlinear vs 1.85 deg
+    linear), a finite-amplitude effect: its largest difference is 8.6 % of the peak at
+    1 knot, 1.4 % at 0.1 knot, 0.7 % at 0.01 knot (lateral drift, sway and roll 0.1-0.2 %
+    at each). The nonlinear model also moves north by 1.2-1.5 % of the lateral drift at
+    every amplitude (0.01 m at 0.1 knot), which the linear model does not (2e-7 m)."""
     from hoverlta.analysis.control_simulation import nonlinear_closed_loop
 
     d = designs["trirotor", 5000]
     dt = float(min(0.1, 0.5 / np.max(np.abs(d.poles))))
     n_t = int(round(120.0 / dt)) + 1
-    wind = gust_history(np.arange(n_t) * dt, 0.0, 40.0, np.array([0.0, GUST, 0.0]))
+    t = np.arange(n_t) * dt
+    wind = np.concatenate([gust_history(t, 0.0, 40.0, np.array([0.0, v, 0.0]))
+                           for v in (GUST, 0.1 * KNOT)])  # fmt: skip
     run = nonlinear_closed_loop(d, wind, dt, n_t, calibration_vehicle=load_vehicle("trirotor"),
                                 rotor_nodes=8)  # fmt: skip
-    linear = d.wind_response(wind[0], dt)
-    nonlinear = run.design_states[0]
-    for s, share in (("y", 0.01), ("v_DC", 0.01), ("phi", 0.03)):
+    checks = [  # (run, state, largest difference over the linear peak)
+        (0, "y", 0.01), (0, "v_DC", 0.01), (0, "phi", 0.03),
+        (1, "y", 0.01), (1, "v_DC", 0.01), (1, "phi", 0.01), (1, "psi", 0.02),
+    ]  # fmt: skip
+    for b, s, share in checks:
+        linear = d.wind_response(wind[b], dt)
         i = STATES.index(s)
         peak = np.max(np.abs(linear[:, i]))
-        assert np.max(np.abs(nonlinear[:, i] - linear[:, i])) <= share * peak, s
+        assert np.max(np.abs(run.design_states[b, :, i] - linear[:, i])) <= share * peak, (b, s)
+    linear = d.wind_response(wind[0], dt)
     assert np.max(np.abs(linear[:, STATES.index("y")])) > 40.0  # it was moved [m]
     deflection = -(linear @ d.K.T) @ d.inputs.weights.T
     share_linear = np.max(np.abs(deflection) / d.inputs.rotor_limits)
-    assert run.limit_fraction.max() == pytest.approx(share_linear, abs=0.01)
+    assert run.limit_fraction[0].max() == pytest.approx(share_linear, abs=0.01)
     assert run.limit_fraction.max() <= 1.0 and not run.saturated.any()
 
 
