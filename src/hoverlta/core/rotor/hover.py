@@ -135,14 +135,16 @@ def hover_coefficients(
         False where no collective within the limits gives ``C_T``.
     """
     shape = sel.shape
-    out = {q: np.zeros(shape) for q in QUANTITIES}
-    ok = np.ones(shape, dtype=bool)
     flat_c = C_T.reshape(-1)
+
+    def zeros() -> tuple[Coefficients, NDArray[np.bool_]]:
+        return {q: np.zeros(shape) for q in QUANTITIES}, np.ones(shape, dtype=bool)
 
     def pick(v):
         return np.broadcast_to(v, shape).reshape(-1)[idx]
 
     if twist_law == "tabulated":
+        out, ok = zeros()
         idx = np.flatnonzero(sel.ravel())
         if idx.size == 0:
             return out, ok
@@ -156,6 +158,7 @@ def hover_coefficients(
             out[q].reshape(-1)[idx] = vals[q]
         return out, ok
     if model == "uniform":
+        out, ok = zeros()
         idx = np.flatnonzero(sel.ravel())
         vals = uniform_hover_coefficients(
             flat_c[idx], pick(solidity), pick(lift_slope), twist_law, pick(twist)
@@ -173,22 +176,21 @@ def hover_coefficients(
         for key, idx in blade_groups(solidity, lift_slope, twist, twist_law, sel)
         if tables is None or key in tables
     ]  # fmt: skip
-    rest = sel.reshape(-1)
-    if by_table:
-        rest = rest.copy()
+    groups = [(table_of(key).lookup, idx) for key, idx in by_table]
+    if sum(idx.size for _, idx in by_table) < np.count_nonzero(sel):
+        rest = sel.reshape(-1).copy()  # the others directly, each rotor with its own blade
         for _, idx in by_table:
             rest[idx] = False
-    groups = [(table_of(key).lookup, idx) for key, idx in by_table]
-    if np.any(rest):  # the others directly, each rotor with its own blade
         idx = np.flatnonzero(rest)
         blade = dict(solidity=pick(solidity), lift_slope=pick(lift_slope), twist_law=twist_law,
                      twist=pick(twist))  # fmt: skip
         groups.append((lambda c, blade=blade: direct(c, model="annular", **blade), idx))
+    if len(groups) == 1 and groups[0][1].size == sel.size:  # one trim for the whole batch
+        vals, inside = groups[0][0](flat_c)
+        return {q: vals[q].reshape(shape) for q in QUANTITIES}, inside.reshape(shape)
+    out, ok = zeros()
     for trim, idx in groups:
-        every = idx.size == sel.size
-        vals, inside = trim(flat_c if every else flat_c[idx])
-        if every:  # one trim for the whole batch: no scatter
-            return {q: vals[q].reshape(shape) for q in QUANTITIES}, inside.reshape(shape)
+        vals, inside = trim(flat_c[idx])
         ok.reshape(-1)[idx] = inside
         for q in QUANTITIES:
             out[q].reshape(-1)[idx] = vals[q]

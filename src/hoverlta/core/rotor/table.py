@@ -198,7 +198,8 @@ class RotorTable:
         )
         lows = np.minimum(self._seg[:, 0], self._seg[:, 0] + lengths_arr)
         self._edges = lows[1:].copy()  # interior segment boundaries in C_T, sorted
-        self._coef = np.ascontiguousarray(np.concatenate(coefs, axis=-1))  # (4, Q, cells)
+        # (cells, Q, 4): a cell's cubics side by side in memory, as the lookup reads them
+        self._coef = np.ascontiguousarray(np.concatenate(coefs, axis=-1).transpose(2, 1, 0))
         self._bad = np.zeros(off, dtype=bool)
         self._verify(rtol, atol_scale)
 
@@ -259,7 +260,7 @@ class RotorTable:
         )
         truth = _coefficients_at(theta, self.key)
         bad = ~ok
-        scale = np.max(np.abs(self._coef[0]), axis=-1)
+        scale = np.max(np.abs(self._coef[:, :, 0]), axis=0)
         allowed = {}
         for iq, q in enumerate(QUANTITIES):
             allowed[q] = rtol * np.abs(truth[q]) + atol_scale * scale[iq]
@@ -352,8 +353,8 @@ def _table_kernel(
         Per segment: anchor ``c_k`` [-], ``1 / L`` [-], cell count, first cell index.
     edges : numpy.ndarray, shape (S - 1,)
         Interior segment boundaries in ``C_T``, sorted [-].
-    coef : numpy.ndarray, shape (4, Q, cells)
-        The cubics' coefficients per quantity and cell.
+    coef : numpy.ndarray, shape (cells, Q, 4)
+        The cubics' coefficients per cell and quantity, constant term first.
     bad : numpy.ndarray of bool, shape (cells,)
         Cells that failed verification.
     out : numpy.ndarray, shape (Q, n)
@@ -388,9 +389,9 @@ def _table_kernel(
         k = int(seg[g, 3]) + j
         t = s - j
         for q in range(n_q):
-            p = coef[3, q, k] * t + coef[2, q, k]
-            p = p * t + coef[1, q, k]
-            out[q, i] = p * t + coef[0, q, k]
+            p = coef[k, q, 3] * t + coef[k, q, 2]
+            p = p * t + coef[k, q, 1]
+            out[q, i] = p * t + coef[k, q, 0]
         cell[i] = k
         if bad[k]:
             n_bad += 1
