@@ -19,7 +19,7 @@ from hoverlta.core.rotor.coefficients import (
     uniform_hover_coefficients,
 )
 from hoverlta.core.rotor.hover import hover_coefficients
-from hoverlta.core.rotor.table import BladeKey, rotor_table
+from hoverlta.core.rotor.table import BladeKey, RotorTable, rotor_table
 from hoverlta.core.rotor.trim import collective_for_thrust_coefficient
 
 DEG = np.pi / 180.0
@@ -75,7 +75,7 @@ def _both_modes(monkeypatch, fn):
 
 @pytest.mark.parametrize("name", BLADES)
 def test_direct_trim_same_bits_in_python_and_compiled(monkeypatch, rng, name):
-    blade = _blade(name, 40)
+    blade = BLADES[name]  # one blade for all rotors (a twist table of one row)
     c = _targets(rng, blade, 40)
     (py, py_in), (jit, jit_in) = _both_modes(
         monkeypatch, lambda: direct_trim(c, model="annular", **blade)
@@ -144,6 +144,22 @@ def test_table_lookup_same_bits_in_python_and_compiled(monkeypatch, rng):
     # out of range: the values at the middle of the range
     mid = table.coefficients(np.array([0.5 * (table.c_min + table.c_max)]))
     assert np.all(py["theta0"][~py_in] == mid["theta0"][0])
+
+
+def test_table_queries_in_bad_cells_are_computed_directly(rng):
+    """A cell that failed verification is not interpolated: its queries are trimmed directly."""
+    table = RotorTable(KEY, nodes=1024)
+    c = rng.uniform(table.c_min, table.c_max, 50)
+    interpolated = table.coefficients(c)
+    _, _, cell, _ = table._interpolate(c)
+    table._bad[cell[::2]] = True  # as if those cells had failed
+    mixed, inside = table.lookup(c)
+    truth, _ = direct_trim(c, model="annular", **KEY.blade())
+    bad = table._bad[cell]
+    assert inside.all() and bad.sum() >= 25
+    for q in QUANTITIES:
+        assert np.array_equal(mixed[q][bad], truth[q][bad]), q
+        assert np.array_equal(mixed[q][~bad], interpolated[q][~bad]), q
 
 
 def test_table_at_its_nodes_equals_the_direct_trim():

@@ -199,8 +199,10 @@ def direct_trim(C_T: FloatArray, *, model: str, **blade: object) -> tuple[Coeffi
 
 
 def _take(key: str, value: object, rows: NDArray) -> object:
-    """Per-rotor blade values at ``rows`` (scalars, laws and the table's stations are shared)."""
-    if not isinstance(value, np.ndarray) or key == "twist_table_x" or value.ndim == 0:
+    """Per-rotor blade values at ``rows`` (scalars, laws, the table's stations and a twist
+    table of one row are shared)."""
+    shared = key == "twist_table_x" or (key == "twist_table" and value.ndim == 1)
+    if not isinstance(value, np.ndarray) or value.ndim == 0 or shared:
         return value
     return value[rows]
 
