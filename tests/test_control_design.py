@@ -149,3 +149,19 @@ def test_dc_mixings_move_one_axis_each_and_the_cg_ones_do_not(full):
     assert np.all(np.linalg.eigvals(axis_cg.A_cl).real < 0.0)
     assert axis_dc.gust_hold["y"]["speed"] > axis_cg.gust_hold["y"]["speed"]
     assert single_axis(design_station_keeping(a, DEFAULTS.with_inputs("rotors"))) is None
+
+
+def test_largest_feasible_and_driven_closure():
+    """The bisection brackets the largest x with measure(x) <= 1 to its ratio (x^2 / 4:
+    x = 2), returns an end when that end decides it; the closure follows A's columns."""
+    from hoverlta.core.control_design import driven_closure, largest_feasible
+
+    x, value, n = largest_feasible(lambda x: x * x / 4.0, 0.01, 10.0, ratio=1.001)
+    assert value <= 1.0 and 2.0 / 1.001 <= x <= 2.0 and n > 2
+    assert largest_feasible(lambda x: x, 0.1, 0.5)[0] == 0.5  # the top end is feasible
+    assert largest_feasible(lambda x: 2.0 + x, 0.1, 0.5)[:2] == (0.1, 2.1)  # none is
+    a = np.zeros((5, 5))
+    a[1, 0] = a[2, 1] = 1.0  # 0 drives 1 drives 2; 3 drives 4; 4 drives nothing
+    a[4, 3] = 2.0
+    assert driven_closure(a, [0]) == [0, 1, 2]
+    assert driven_closure(a, [3, 1]) == [1, 2, 3, 4]
