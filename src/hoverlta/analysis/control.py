@@ -1041,7 +1041,7 @@ def _gust_limited(solve, spec: ControlSpec) -> StationKeepingDesign:
             "duration": spec.discrete_duration,
             "axes": list(AXES),
         },  # fmt: skip
-        "peak_limit_fraction": full,
+        "peak_limit_fraction": finite_or_none(full),
         "limiting_axis": AXES[axis],
         "within_limits": bool(full <= 1.0),
         "peak_position_error": max(g["peak_position_error"] for g in gusts),
