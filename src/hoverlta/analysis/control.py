@@ -1094,7 +1094,9 @@ def compare_input_sets(
     """The same requirements over several input sets, side by side.
 
     Per set: the number of inputs, the lateral gust held, the control used and the
-    errors in the checked lateral gust (linear closed loop), the mean coupling share of
+    errors in the checked lateral gust (linear closed loop), the bandwidth factor and the
+    lateral discrete gust's share of a limit, position error and return time (with
+    ``spec.bandwidth == "gust_limited"`` each set's own search), the mean coupling share of
     its inputs, the smallest phase margin, and whether the inputs closed each on its
     own axis only (:func:`single_axis`) still stabilise and what lateral gust they
     hold; or why no design exists.
@@ -1107,6 +1109,7 @@ def compare_input_sets(
             rows.append({"inputs": name, "design": None, "reason": str(exc)})
             continue
         resp = d.gust_response(1)
+        discrete = d.discrete_gust(1)
         pm = [m.phase_margin for m in d.margins if np.isfinite(m.phase_margin)]
         coupling = d.coupling()
         axis_only = single_axis(d)
@@ -1128,6 +1131,9 @@ def compare_input_sets(
             "mean_coupling": float(np.mean(list(coupling.values()))),
             "min_phase_margin_deg": float(np.degrees(min(pm))) if pm else None,
             "slowest_pole": float(np.max(d.kept_poles.real)),
+            "bandwidth_scale": d.bandwidth,
+            "discrete_gust": {k: discrete[k] for k in
+                              ("peak_limit_fraction", "peak_position_error", "return_time")},
             "notes": list(d.inputs.notes),
         })  # fmt: skip
     return rows

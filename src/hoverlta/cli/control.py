@@ -276,10 +276,13 @@ def _control(vehicle, payload, spec_path, inputs, model, gust_limited, turbulenc
         "peak roll [deg]",
         "min PM [deg]",
         f"single-axis loops: held [{su}]",
+        "bandwidth k",
+        "discrete: share",
+        f"discrete: CG moved [{lu}]",
     )
     for row in comparison:
         if row.get("design", True) is None:
-            t.add_row(escape(row["inputs"]), *["-"] * 9)
+            t.add_row(escape(row["inputs"]), *["-"] * 12)
             continue
         ax = row["single_axis_loops"]
         ax_cell = "-" if ax is None else (speed(ax["lateral_gust_hold"]) if ax["stable"]
@@ -295,6 +298,9 @@ def _control(vehicle, payload, spec_path, inputs, model, gust_limited, turbulenc
             fmt(math.degrees(row["peak"]["phi"]), 3),
             fmt(row["min_phase_margin_deg"], 3),
             ax_cell,
+            fmt(row["bandwidth_scale"], 3),
+            fmt(row["discrete_gust"]["peak_limit_fraction"], 3),
+            fmt(length(row["discrete_gust"]["peak_position_error"])[0], 3),
         )
     out.print(t)
     for row in comparison:
