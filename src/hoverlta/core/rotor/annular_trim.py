@@ -10,8 +10,8 @@ vehicle's few rotors, compiled for a sweep's many). Per rotor and iteration the
 kernel evaluates the quadrature of :mod:`.bemt` (``docs/rotor.md`` sections
 1.3-1.5): the span split where the local loading changes sign (and at a twist
 table's stations), 32 Gauss-Legendre nodes per piece after the map
-``x = 3 s^2 - 2 s^3``, and per node the closed-form inflow (``docs/rotor.md``
-Eq. 1.3)
+``x = 3 s^2 - 2 s^3``, and per node the closed-form inflow of the blade-element /
+annular-momentum balance (``docs/rotor.md`` section 1.3, hover: ``lambda_c = 0``)
 
     lambda = 2 k phi / (k + D),   D = sqrt(k^2 + 4 k |phi|),   k = sigma a / 8,
 
@@ -165,7 +165,10 @@ def _hover_trim_kernel(
     table_x, table : numpy.ndarray, shapes (m,) and (n, m)
         A tabulated twist's stations [-] and values [rad] (unused otherwise).
     s_rule, w_rule : tuple of float
-        Nodes and weights on [0, 1] (:func:`.bemt._unit_rule`).
+        Nodes and weights on [0, 1] (:func:`.bemt._unit_rule`), as Python floats:
+        in Python mode arithmetic on them is faster than on numpy scalars (the
+        per-rotor inputs are converted with ``float`` once per rotor for the same
+        reason).
     lo, hi, xtol : float
         Collective limits and the Newton convergence step [rad].
     maxiter : int
@@ -274,7 +277,7 @@ def _hover_trim_kernel(
                         f = min(max(f, 0.0), 1.0)
                         lo_t = table[i, q]
                         phi = x * (th + (lo_t + f * (table[i, q + 1] - lo_t)))
-                    # lambda has the sign of phi (Eq. 1.3): |phi|, |lambda| by that sign
+                    # lambda has the sign of phi (docs/rotor.md 1.3): |phi|, |lambda| by it
                     if phi >= 0.0:
                         D = math.sqrt(kk + k4 * phi)
                         lam = k2 * phi / (k + D)

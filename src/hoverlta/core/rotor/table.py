@@ -358,7 +358,9 @@ def _table_kernel(
     bad : numpy.ndarray of bool, shape (cells,)
         Cells that failed verification.
     out : numpy.ndarray, shape (Q, n)
-        Output: the quantities [their units].
+        Output: :data:`.coefficients.QUANTITIES` of the annular (Eq. 11) model, ``theta0``
+        [rad], ``C_T_theta0`` [1/rad], ``C_T_wbar`` [-], ``C_Qi`` [-], ``C_Q_theta0``
+        [1/rad], ``C_Q_wbar`` [-].
     cell, inside : numpy.ndarray, shape (n,)
         Output: each query's cell; whether it was in range.
 
