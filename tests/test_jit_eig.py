@@ -162,3 +162,18 @@ def test_import_loads_no_compiler():
     code = "import hoverlta.core.eig4, sys; print('numba' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+@pytest.mark.filterwarnings("error")
+def test_hostile_coefficients_equal_in_both_modes_and_raise_nothing(monkeypatch):
+    # Python raises on a division by zero or a math domain error where compiled code
+    # returns inf/NaN: the kernels must never get there, whatever the input
+    vals = np.array([0.0, -0.0, 1.0, -3.0, np.inf, -np.inf, np.nan, 1e300, 5e-324])
+    c = np.array(list(itertools.product(vals, repeat=4))).T
+    for f, k in [(eig4.quadratic_roots, 2), (eig4.cubic_roots, 3), (eig4.quartic_roots, 4)]:
+        (rp, ip), (rj, ij) = in_both_modes(monkeypatch, f, *c[:k])
+        for x, y in zip((*rp, *ip), (*rj, *ij), strict=True):
+            assert_same_bits(x, y)
+    for k in (1, 2, 3, 4):
+        py, jit = in_both_modes(monkeypatch, eig4.polynomial_roots, list(c[:k]))
+        assert_same_bits(py, jit)
