@@ -19,7 +19,8 @@ temporary directory and imported as ``hoverlta_base`` beside this tree's
     variants (measured on ``--direct`` variants).
 ``analyze``
     the call of ``analyze()`` of one bundled vehicle (its rotors trimmed by Newton,
-    in Python: a batch of a few rotors), per call.
+    in Python: a batch of a few rotors), per call; also of the quadrotor with its
+    twist as a table of three stations (the tabulated law's quadrature pieces).
 
 The last line printed is one JSON object with the figures.
 """
@@ -136,12 +137,23 @@ def sweep_arguments(n: int, random_twist: bool) -> list[tuple[tuple, dict]]:
     return out
 
 
-def analyze_arguments(name: str) -> tuple[tuple, dict]:
-    """``hover_coefficients`` arguments of ``analyze()`` of a bundled vehicle."""
-    from hoverlta.analysis.hover import analyze
-    from hoverlta.model.loader import load_vehicle
+TABULATED = "quadrotor, tabulated twist"
+"""The bundled quadrotor with its blade's twist given as a table of three stations."""
 
-    vehicle = load_vehicle(name)
+
+def analyze_arguments(name: str) -> tuple[tuple, dict]:
+    """``hover_coefficients`` arguments of ``analyze()`` of a bundled vehicle (or TABULATED)."""
+    from hoverlta.analysis.hover import analyze
+    from hoverlta.model.loader import bundled_text, load_vehicle, read_vehicle_text
+
+    if name == TABULATED:
+        text = bundled_text("quadrotor").replace('twist_law = "hyperbolic"',
+                                                 'twist_law = "tabulated"')  # fmt: skip
+        table = 'twist_table = [[0.0, "0 deg"], [0.5, "-5 deg"], [1.0, "-10 deg"]]'
+        text = re.sub(r'^twist = "6\.5 deg".*$', table, text, flags=re.M)
+        vehicle = read_vehicle_text(text, "tabulated.toml")
+    else:
+        vehicle = load_vehicle(name)
     return hover_arguments(lambda: analyze(vehicle))
 
 
@@ -204,7 +216,7 @@ def main() -> None:
                   "each quantity's scale")  # fmt: skip
             result[f"sweep_{label}_s_per_1e6"] = {k: v * per for k, v in t.items()}
             result[f"sweep_{label}_difference"] = diff
-        for name in ("birotor", "trirotor", "quadrotor"):
+        for name in ("birotor", "trirotor", "quadrotor", TABULATED):
             call = analyze_arguments(name)
             t = stage([call], args.repeats, inner=200)
             diff = same_results([call])
@@ -212,7 +224,7 @@ def main() -> None:
             print(f"analyze {name} ({call[0][0].size} rotors, Python): baseline "
                   f"{us['baseline']:.0f} us per call, kernels {us['kernels']:.0f} us "
                   f"({us['baseline'] / us['kernels']:.2f}x); difference {diff:.1e}")  # fmt: skip
-            result[f"analyze_{name}_us"] = us
+            result[f"analyze_{re.sub(r'[, ]+', '_', name)}_us"] = us
     print(f"numba imported: {'numba' in sys.modules} (the sweeps compile the kernels)")
     print(f"load average after: {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
     print(json.dumps(result))

@@ -262,6 +262,13 @@ def _hover_trim_kernel(
                 length = work[e + 1] - start
                 if length == 0.0:
                     continue
+                x_q = dx_q = t_q = dt_q = 0.0
+                if law == 2:  # the piece lies in one segment of the table (split at stations)
+                    q = 0
+                    while q < m - 2 and table_x[q + 1] <= start + 0.5 * length:
+                        q += 1
+                    x_q, dx_q = table_x[q], table_x[q + 1] - table_x[q]
+                    t_q, dt_q = table[i, q], table[i, q + 1] - table[i, q]
                 for s_j, w_j in zip(s_rule, w_rule):  # noqa: B905 (numba: no strict=)
                     x = start + length * s_j
                     wx = length * w_j
@@ -269,14 +276,13 @@ def _hover_trim_kernel(
                         phi = th * x + tw
                     elif law == 0:
                         phi = x * (th + tw * x)
-                    else:
-                        q = 0
-                        while q < m - 2 and table_x[q + 1] <= x:
-                            q += 1
-                        f = (x - table_x[q]) / (table_x[q + 1] - table_x[q])
-                        f = min(max(f, 0.0), 1.0)
-                        lo_t = table[i, q]
-                        phi = x * (th + (lo_t + f * (table[i, q + 1] - lo_t)))
+                    else:  # linear interpolation, constant outside the table (numpy.interp)
+                        f = (x - x_q) / dx_q
+                        if f < 0.0:
+                            f = 0.0
+                        elif f > 1.0:
+                            f = 1.0
+                        phi = x * (th + (t_q + f * dt_q))
                     # lambda has the sign of phi (docs/rotor.md 1.3): |phi|, |lambda| by it
                     if phi >= 0.0:
                         D = math.sqrt(kk + k4 * phi)
