@@ -24,8 +24,8 @@ the (rotor, piece, node) arrays, and compiled it trims millions of rotors.
 
 from __future__ import annotations
 
-import math
 from functools import lru_cache
+from math import isfinite, sqrt
 
 import numpy as np
 from numpy.typing import NDArray
@@ -232,7 +232,7 @@ def _hover_trim_kernel(
                 work[n_edges] = 1.0
                 n_edges += 1
                 for j in range(1, n_edges):  # clip to [0, 1], insertion sort
-                    v = min(max(work[j], 0.0), 1.0) if math.isfinite(work[j]) else 1.0
+                    v = min(max(work[j], 0.0), 1.0) if isfinite(work[j]) else 1.0
                     q = j
                     while q > 0 and work[q - 1] > v:
                         work[q] = work[q - 1]
@@ -244,7 +244,7 @@ def _hover_trim_kernel(
                     p = -th / tw
                 elif law == 1 and th != 0.0:
                     p = -tw / th
-                if not math.isfinite(p):
+                if not isfinite(p):
                     p = 1.0
                 work[0] = 0.0
                 work[1] = min(max(p, 0.0), 1.0)
@@ -285,11 +285,11 @@ def _hover_trim_kernel(
                         phi = x * (th + (t_q + f * dt_q))
                     # lambda has the sign of phi (docs/rotor.md 1.3): |phi|, |lambda| by it
                     if phi >= 0.0:
-                        D = math.sqrt(kk + k4 * phi)
+                        D = sqrt(kk + k4 * phi)
                         lam = k2 * phi / (k + D)
                         alam = lam
                     else:
-                        D = math.sqrt(kk + k4 * -phi)
+                        D = sqrt(kk + k4 * -phi)
                         lam = k2 * phi / (k + D)
                         alam = -lam
                     lam_phi = k / D
