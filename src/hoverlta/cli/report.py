@@ -29,6 +29,7 @@ def _run(vehicle, out, payload, output, units, limits) -> None:
     from hoverlta.report.vehicle_report import build_vehicle_report
 
     v = load_checked(vehicle, payload)
+    full = load_checked(vehicle, None) if payload is not None else None  # drag calibration
     # the vehicle's name is text: the default directory is a safe file name in the current one;
     # where the report may go (new, empty or a previous report) build_vehicle_report checks
     out = out if out is not None else f"{safe_file_name(v.name)}-report"
@@ -42,7 +43,8 @@ def _run(vehicle, out, payload, output, units, limits) -> None:
 
         result = build_vehicle_report(v, out, source=str(vehicle),
                                       units=None if units is None else units.value,
-                                      progress=progress, limits=limits)  # fmt: skip
+                                      progress=progress, limits=limits,
+                                      calibration_vehicle=full)  # fmt: skip
     if output is OutputFormat.json:
         reqs = result.requirements
         print_json({"report": str(result.index), "figures": result.figures,

@@ -68,6 +68,7 @@ class _Context:
     shapes: list[ModeShape]
     system: str
     nonlinear: bool = False
+    calibration_vehicle: Vehicle | None = None
 
 
 @dataclass
@@ -182,6 +183,7 @@ def build_vehicle_report(
     progress: Progress | None = None,
     workers: int | None = None,
     limits: list[str] | None = None,
+    calibration_vehicle: Vehicle | None = None,
 ) -> VehicleReport:
     """Analyse ``vehicle`` and write its design-review report directory.
 
@@ -203,6 +205,9 @@ def build_vehicle_report(
     limits : list of str, optional
         Design requirements ``COLUMN OP VALUE`` (:mod:`hoverlta.sweeps.requirements`),
         checked and tabulated first on the page; bad ones raise before anything is drawn.
+    calibration_vehicle : Vehicle, optional
+        The vehicle at the payload the station-keeping section's hull-drag calibration
+        refers to (as ``hoverlta control``: the file's payload; default ``vehicle``).
 
     Returns
     -------
@@ -221,7 +226,8 @@ def build_vehicle_report(
     report("flying the nonlinear model", 0, 1)
     cases, nonlinear_note = _nonlinear_cases(a)
     ctx = _Context(a, lay, mode_shapes(a, amplitude=math.radians(10.0), layout=lay), system,
-                   nonlinear=nonlinear_note == "")  # fmt: skip
+                   nonlinear=nonlinear_note == "",
+                   calibration_vehicle=calibration_vehicle)  # fmt: skip
     controls, skipped = response_controls(a)
     specs = _specs(ctx, controls) + case_specs(cases, system)
     total = len(specs) + 2
@@ -284,7 +290,7 @@ def _page(ctx: _Context, mass: MassResult, source: str, figs: dict[str, str],
         sec.modes(a),
         figs.get("modes", ""),
         sec.control_power(a, system),
-        station_keeping(a, system),
+        station_keeping(a, system, ctx.calibration_vehicle),
         "<h2>Step responses</h2>",
         left_out,
         figs.get("responses", ""),
