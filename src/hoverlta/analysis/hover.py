@@ -30,12 +30,7 @@ from hoverlta.core.linear_model import (
     HoverModel,
 )
 from hoverlta.core.max_thrust import trimmed_max_thrusts
-from hoverlta.core.mixing import (
-    MIXINGS,
-    accelerations,
-    clean_accelerations,
-    weights_mixing,
-)
+from hoverlta.core.mixing import MIXINGS, accelerations, weights_mixing
 from hoverlta.core.mode_motion import InstantCenter, instant_center_height
 from hoverlta.core.modes import Mode, classify_modes, eigen_decomposition
 from hoverlta.core.paper_modes import AxisModes, axis_mode_list, paper_modes
@@ -272,7 +267,7 @@ class HoverAnalysis:
         return out
 
     def _accelerations(self, mixing) -> dict[str, float]:
-        acc = clean_accelerations(accelerations(self.batch.model.controls, mixing))
+        acc = accelerations(self.batch.model.controls, mixing, clean=True)
         return {k: float(np.ravel(acc[k])[0]) if k in acc else 0.0 for k in ACCELERATIONS}
 
     def control_sensitivity(self) -> dict[str, dict[str, float] | None]:

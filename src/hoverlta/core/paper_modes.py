@@ -26,6 +26,7 @@ participation -- and the real root with the most heave (yaw) participation.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -33,6 +34,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hoverlta.core.eig4 import eigenvalue_order, eigvals3
+from hoverlta.core.jit import run_kernel
 from hoverlta.core.linear_model import LATERAL, LONGITUDINAL, PaperModel
 from hoverlta.core.modes import (
     Mode,
@@ -130,14 +132,6 @@ def root_participation(m: FloatArray, roots: NDArray, lateral: bool) -> FloatArr
     mags = np.stack([np.abs((roots + p[:, None]) * roots + q[:, None]) for p, q in quads], -1)
     tot = mags.sum(axis=-1, keepdims=True)
     return np.divide(mags, tot, out=np.zeros_like(mags), where=tot > 0)
-
-
-def _aperiodic_share(quads, group: int, x: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """Participation of state ``group`` in the real eigenvalue ``x`` (residue rule), and
-    the sum of the residues' magnitudes (0: the residues are not defined)."""
-    mags = [np.abs((x + p) * x + q) for p, q in quads]
-    tot = mags[0] + mags[1] + mags[2]
-    return np.divide(mags[group], tot, out=np.zeros_like(tot), where=tot > 0), tot
 
 
 @dataclass(frozen=True)
@@ -254,10 +248,135 @@ def paper_modes(
         }
 
 
-def _share_is_group(share: FloatArray, lateral: bool) -> NDArray[np.bool_]:
-    """Whether a root belongs to the digit-0 group (heave, yaw) by its share of it: the
-    larger group, at a tie the first in GROUPS order (heave before pitch, roll before yaw)."""
-    return share > 0.5 + _HALF_TIE if lateral else share >= 0.5 - _HALF_TIE
+def _axis_kernel(m, z, lateral, group, codes, undefined, osc, w_n, zeta, has_frequency,
+                 pair_real, pair_imag, period, real_root, max_real):  # fmt: skip
+    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): mode slots and codes of one axis.
+
+    Per vehicle ``k`` of the blocks ``m`` ``(B, 3, 3)`` [SI] and their sorted roots
+    ``z`` ``(B, 3)`` [1/s]: the residues ``det(l I - A_ii) = l^2 + p_i l + q_i`` of
+    the three states at the real root ``z[k, 1]`` and at the pair's root ``z[k, 0]``,
+    the digit-0 group's share of each (state ``group``), the mode digits (0/1
+    aperiodic of the digit-0/other group, +2 oscillatory, 4 integrator, 7 none) in
+    mode order; for three real roots the real-root slot (the most participation of
+    the group, the first at a tie) and the other two as the oscillation slot's
+    factor. Writes the outputs (arrays ``(B,)``): ``codes``, ``undefined`` (residues
+    not defined: a second root at the origin or a repeated root), ``osc`` (a pair),
+    ``w_n`` [rad/s], ``zeta`` [-], ``has_frequency``, ``pair_real``, ``pair_imag``
+    [1/s], ``period`` [s], ``real_root`` [1/s], ``max_real`` [1/s]. A division by
+    zero gives the IEEE result without dividing (inf with the quotient's sign, NaN
+    for 0/0); a negative product of roots gives ``w_n`` NaN.
+    """
+    hi = 0.5 + _HALF_TIE  # lateral: a share above it is yaw (a tie is roll)
+    lo = 0.5 - _HALF_TIE  # longitudinal: a share at or above it is heave (a tie too)
+    two_pi = 2.0 * math.pi
+    for k in range(m.shape[0]):
+        a00, a01, a02 = m[k, 0, 0], m[k, 0, 1], m[k, 0, 2]
+        a10, a11, a12 = m[k, 1, 0], m[k, 1, 1], m[k, 1, 2]
+        # det(l I - A_ii) = l^2 + p_i l + q_i without state i ([w, q, theta] or [p, r, phi])
+        p0, p1, p2 = -a11, -a00, -(a00 + a11)
+        q2 = a00 * a11 - a01 * a10
+        if lateral:
+            q0, q1 = 0.0, -a02
+        else:
+            q0, q1 = -a12, 0.0
+        x0, y0, x1 = z[k, 0].real, z[k, 0].imag, z[k, 1].real
+        o = y0 > ORIGIN_TOL
+        # the real root z[k, 1]: residue magnitudes, the group's share
+        g0 = abs((x1 + p0) * x1 + q0)
+        g1 = abs((x1 + p1) * x1 + q1)
+        g2 = abs((x1 + p2) * x1 + q2)
+        t1 = g0 + g1 + g2
+        share = ((g0 if group == 0 else g1) / t1) if t1 > 0 else 0.0
+        c_real1 = 0 if ((share > hi) if lateral else (share >= lo)) else 1
+        # the pair's root x0 + i y0: complex residue magnitudes
+        y2 = y0 * y0
+        re_ = x0 * x0 - y2 + p0 * x0 + q0
+        im_ = y0 * (2.0 * x0 + p0)
+        c0 = math.sqrt(re_ * re_ + im_ * im_)
+        re_ = x0 * x0 - y2 + p1 * x0 + q1
+        im_ = y0 * (2.0 * x0 + p1)
+        c1 = math.sqrt(re_ * re_ + im_ * im_)
+        re_ = x0 * x0 - y2 + p2 * x0 + q2
+        im_ = y0 * (2.0 * x0 + p2)
+        c2 = math.sqrt(re_ * re_ + im_ * im_)
+        tot = c0 + c1 + c2
+        share = ((c0 if group == 0 else c1) / tot) if tot > 0 else 0.0
+        c_pair = 2 if ((share > hi) if lateral else (share >= lo)) else 3
+        und = t1 == 0 or abs(x1) <= ORIGIN_TOL or (o and tot == 0)
+        lam = x1
+        ssum = 2.0 * x0
+        prod = x0 * x0 + y0 * y0
+        top = x0 if (x0 > x1 or x0 != x0) else x1  # numpy.maximum (NaN first)
+        if o:
+            d1, d2 = (c_real1, 4) if x1 < 0 else (4, c_real1)
+            code = ((c_pair * 8 + d1) * 8 + d2) * 8 + 7
+        else:  # three real roots r0 <= r1 <= r2 (overdamped): pick the real-root slot
+            r0, r1, r2 = x0, x1, z[k, 2].real
+            g0 = abs((r0 + p0) * r0 + q0)
+            g1 = abs((r0 + p1) * r0 + q1)
+            g2 = abs((r0 + p2) * r0 + q2)
+            t0 = g0 + g1 + g2
+            s0 = ((g0 if group == 0 else g1) / t0) if t0 > 0 else 0.0
+            g0 = abs((r1 + p0) * r1 + q0)
+            g1 = abs((r1 + p1) * r1 + q1)
+            g2 = abs((r1 + p2) * r1 + q2)
+            s1 = ((g0 if group == 0 else g1) / t1) if t1 > 0 else 0.0
+            g0 = abs((r2 + p0) * r2 + q0)
+            g1 = abs((r2 + p1) * r2 + q1)
+            g2 = abs((r2 + p2) * r2 + q2)
+            t2 = g0 + g1 + g2
+            s2 = ((g0 if group == 0 else g1) / t2) if t2 > 0 else 0.0
+            und = (und or t0 == 0 or t2 == 0 or r0 == r1 or r1 == r2 or abs(r0) <= ORIGIN_TOL
+                   or abs(r1) <= ORIGIN_TOL or abs(r2) <= ORIGIN_TOL)  # fmt: skip
+            best = 0  # numpy.argmax: the first largest share, a NaN first
+            if s0 == s0:
+                if s1 != s1:
+                    best = 1
+                else:
+                    if s1 > s0:
+                        best = 1
+                    if s2 != s2 or s2 > (s1 if best == 1 else s0):
+                        best = 2
+            if best == 0:
+                lam, f1, f2 = r0, r1, r2
+            elif best == 1:
+                lam, f1, f2 = r1, r0, r2
+            else:
+                lam, f1, f2 = r2, r0, r1
+            ssum = f1 + f2
+            prod = f1 * f2
+            top = r2
+            e0 = 0 if ((s0 > hi) if lateral else (s0 >= lo)) else 1
+            e1 = 0 if ((s1 > hi) if lateral else (s1 >= lo)) else 1
+            e2 = 0 if ((s2 > hi) if lateral else (s2 >= lo)) else 1
+            n_neg = (1 if r0 < 0 else 0) + (1 if r1 < 0 else 0) + (1 if r2 < 0 else 0)
+            code = 0
+            for j in range(4):  # the integrator's 0 among the roots in ascending order
+                if j == n_neg:
+                    d = 4
+                else:
+                    i = j if j < n_neg else j - 1
+                    d = e0 if i == 0 else (e1 if i == 1 else e2)
+                code = code * 8 + d
+        w = math.sqrt(prod) if prod >= 0 else math.nan
+        den = 2.0 * w
+        if den != 0:
+            zt = -ssum / den
+        elif ssum == 0 or ssum != ssum:
+            zt = math.nan
+        else:
+            zt = math.copysign(math.inf, -ssum) * math.copysign(1.0, den)
+        codes[k] = code
+        undefined[k] = und
+        osc[k] = o
+        w_n[k] = w
+        zeta[k] = zt
+        has_frequency[k] = prod > 0
+        pair_real[k] = x0
+        pair_imag[k] = y0
+        period[k] = two_pi / y0 if y0 != 0 else math.copysign(math.inf, y0)
+        real_root[k] = lam
+        max_real[k] = top
 
 
 def _axis_modes(
@@ -268,64 +387,18 @@ def _axis_modes(
     The roots are in the order of :func:`hoverlta.core.eig4.sort_eigenvalues`: a
     conjugate pair gives ``[l+, real, l-]`` (the usual case: the real root is then
     the heave or yaw mode), three real roots ``[r0 <= r1 <= r2]`` (the real-root
-    slot is then the one with the most heave or yaw participation).
+    slot is then the one with the most heave or yaw participation); per vehicle by
+    the loop kernel :func:`_axis_kernel`, and where the residues are not defined by
+    the general method.
     """
     spec = AXES[axis]
-    group, lateral = spec["group"], spec["lateral"]
     nb = m.shape[0]
-    zero = np.zeros(nb)
-    quads = _quads(m, lateral, zero)
-    re, im = z.real, z.imag
-    x0, y0, x1 = re[:, 0], im[:, 0], re[:, 1]
-    osc = y0 > ORIGIN_TOL
-    lam = x1.copy()
-    ssum = 2.0 * x0
-    prod = x0 * x0 + y0 * y0
-    share1, tot1 = _aperiodic_share(quads, group, x1)
-    c_real1 = np.where(_share_is_group(share1, lateral), 0, 1)
-    # the pair's group from the complex residues at x0 + i y0
-    y2 = y0 * y0
-    cm = []
-    for p, q in quads:
-        real = x0 * x0 - y2 + p * x0 + q
-        imag = y0 * (2.0 * x0 + p)
-        cm.append(np.sqrt(real * real + imag * imag))
-    tot = cm[0] + cm[1] + cm[2]
-    pair_share = np.divide(cm[group], tot, out=np.zeros_like(tot), where=tot > 0)
-    # where the residues are not defined (general method below): a root at the origin
-    # besides the integrator's, or a multiple root (a pair is simple: only real roots)
-    undefined = (tot1 == 0) | (np.abs(x1) <= ORIGIN_TOL) | (osc & (tot == 0))
-    c_pair = np.where(_share_is_group(pair_share, lateral), 2, 3)
-    neg1 = x1 < 0  # digits: 0/1 aperiodic/other group, +2 oscillatory, 4 integrator, 7 none
-    d = [c_pair, np.where(neg1, c_real1, 4), np.where(neg1, 4, c_real1), np.full(nb, 7)]
-    top = np.maximum(x0, x1)
-    real_rows = np.flatnonzero(~osc)
-    if real_rows.size:  # three real roots (overdamped): pick the real-root slot
-        r = re[real_rows]
-        qs = [(p[real_rows], q[real_rows]) for p, q in quads]
-        shares = [_aperiodic_share(qs, group, r[:, j]) for j in range(3)]
-        part = np.stack([sh for sh, _ in shares], axis=1)
-        undefined[real_rows] |= (
-            (shares[0][1] == 0) | (shares[2][1] == 0) | (r[:, 0] == r[:, 1]) | (r[:, 1] == r[:, 2])
-            | np.any(np.abs(r) <= ORIGIN_TOL, axis=1)
-        )
-        k = np.argmax(part, axis=1)
-        ar = np.arange(real_rows.size)
-        lam[real_rows] = r[ar, k]
-        r1, r2 = r[ar, np.where(k == 0, 1, 0)], r[ar, np.where(k == 2, 1, 2)]
-        ssum[real_rows] = r1 + r2
-        prod[real_rows] = r1 * r2
-        top[real_rows] = r[:, 2]
-        cr = np.where(_share_is_group(part, lateral), 0, 1)
-        n_neg = (r < 0).sum(axis=1)  # where the integrator's 0 goes among the roots
-        for j in range(4):
-            d[j][real_rows] = np.where(
-                j < n_neg, cr[:, min(j, 2)], np.where(j == n_neg, 4, cr[:, max(j - 1, 0)])
-            )
-    w_n = np.sqrt(prod)
-    zeta = -ssum / (2.0 * w_n)
-    period = 2.0 * np.pi / y0
-    codes = ((d[0] * 8 + d[1]) * 8 + d[2]) * 8 + d[3]
+    z = np.ascontiguousarray(z, dtype=np.complex128)
+    codes = np.empty(nb, dtype=np.int64)
+    undefined, osc, has_w = (np.empty(nb, dtype=bool) for _ in range(3))
+    w_n, zeta, x0, y0, period, lam, top = (np.empty(nb) for _ in range(7))
+    run_kernel(_axis_kernel, nb, m, z, spec["lateral"], spec["group"], codes, undefined, osc,
+               w_n, zeta, has_w, x0, y0, period, lam, top)  # fmt: skip
     # the general method where the residues are not defined, as axis_mode_list names them
     general = undefined & ok
     rows = np.flatnonzero(general)
@@ -338,7 +411,7 @@ def _axis_modes(
         codes[rows] = _general_codes(axis, a4)
     return AxisModes(
         axis=axis, matrix=m, roots=z, codes=codes, general=general, oscillatory=osc,
-        natural_frequency=w_n, damping_ratio=zeta, has_frequency=prod > 0,
+        natural_frequency=w_n, damping_ratio=zeta, has_frequency=has_w,
         eigenvalue_real=x0, eigenvalue_imag=y0, period=period, real_eigenvalue=lam,
         max_real=top,
     )  # fmt: skip
@@ -435,7 +508,5 @@ def axis_mode_list(am: AxisModes, a4: FloatArray, index: int = 0) -> list[Mode]:
     modes = []
     for col, k in enumerate(keep):
         participation = {st: float(part[k, i]) for i, st in enumerate(states)}
-        modes.append(
-            Mode.of_root(pr, k, labels[col], states[state[k]], participation, vec[:, col])
-        )
+        modes.append(Mode.of_root(pr, k, labels[col], states[state[k]], participation, vec[:, col]))
     return modes

@@ -19,6 +19,7 @@ checks the columns against ``hoverlta analyze`` of each variant's vehicle.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
@@ -33,12 +34,13 @@ from hoverlta.core.hover import (
     HoverBatch,
     evaluate,
 )
+from hoverlta.core.jit import run_kernel
 from hoverlta.core.linear_model import (
     ACCELERATIONS,
     LATERAL_DERIVATIVES,
     LONGITUDINAL_DERIVATIVES,
 )
-from hoverlta.core.mixing import accelerations, clean_accelerations, weights_mixing
+from hoverlta.core.mixing import accelerations, weights_mixing
 from hoverlta.core.paper_modes import AxisModes, mode_names_of_codes, paper_modes
 from hoverlta.core.rotor.coefficients import direct_trim
 from hoverlta.core.rotor.hover import prepare_tables
@@ -225,22 +227,39 @@ def _finish(a, out, valid, status, codes, max_thrust: bool, trimmed=None) -> Eng
     return EngineResult(columns=out, valid=valid, status=status)
 
 
-def _not_finite(out, valid, names, rows=slice(None)) -> NDArray[np.bool_] | None:
-    """Where a value marked valid in one of the columns ``names`` is inf or NaN."""
-    bad = None
+def _not_finite_kernel(values, valid, start, bad):
+    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): ``bad[k]`` also where the value
+    ``values[start + k]`` is marked ``valid`` and is inf or NaN."""
+    x = values[start : start + bad.shape[0]]
+    ok = valid[start : start + bad.shape[0]]
+    for k in range(bad.shape[0]):
+        bad[k] = bad[k] | (ok[k] & (not math.isfinite(x[k])))  # no branch: vectorised
+
+
+def _not_finite(out, valid, names, rows: slice = slice(None)) -> NDArray[np.bool_]:
+    """Where a value marked valid in one of the float columns ``names`` is inf or NaN,
+    for the variants ``rows``; one pass over each column."""
+    n = len(valid[next(iter(valid))]) if valid else 0
+    start, stop, _ = rows.indices(n)
+    bad = np.zeros(stop - start, dtype=bool)
     for name in names:
-        v = out[name][rows]
-        if v.dtype != object:
-            b = valid[name][rows] & ~np.isfinite(v)
-            bad = b if bad is None else bad | b
+        v = out[name]
+        if v.dtype == np.float64:  # the mode names are objects
+            run_kernel(_not_finite_kernel, stop - start, _arg(v), _arg(valid[name], np.bool_),
+                       start, bad)  # fmt: skip
     return bad
+
+
+def _arg(x: np.ndarray, dtype: type = np.float64) -> np.ndarray:
+    """A column as the kernel takes it: C-contiguous and writeable (a copy only if not)."""
+    if not (x.dtype == dtype and x.flags.c_contiguous and x.flags.writeable):
+        x = np.array(x, dtype=dtype, order="C")
+    return x
 
 
 def _overflow(out, valid, status: NDArray[np.int8]) -> None:
     """Variants with a valid figure that is not finite: :data:`NOT_FINITE`, no figures."""
-    bad = _not_finite(out, valid, out)
-    if bad is not None:
-        status[bad] = NOT_FINITE
+    status[_not_finite(out, valid, out)] = NOT_FINITE
     gone = status == NOT_FINITE
     if np.any(gone):
         for name in valid:
@@ -276,9 +295,7 @@ def _write_block(
     put_control_sensitivities(put, h, ok, mixings)
     # ---- overflow: no modes or coupled model from derivatives that are not finite (the
     # other columns are checked once at the end, :func:`_overflow`)
-    bad = _not_finite(out, valid, derivatives, B)
-    if bad is not None:
-        st[bad] = NOT_FINITE
+    st[_not_finite(out, valid, derivatives, B)] = NOT_FINITE
     ok = st == OK
     if block_modes:
         if modes is None:
@@ -386,11 +403,11 @@ def put_control_sensitivities(
     """
     c = h.model.controls
     for name, mixing in h.mixings.items():
-        acc = clean_accelerations(accelerations(c, mixing))
+        acc = accelerations(c, mixing, clean=True)
         mask = ok & mixing.available
         for k in SENSITIVITY_RESPONSES[name]:
             put(f"{name}_{k}", acc[k], mask)
     for name, weights in mixings.items():
-        acc = clean_accelerations(accelerations(c, weights_mixing(weights)))
+        acc = accelerations(c, weights_mixing(weights), clean=True)
         for k in ACCELERATIONS:
             put(user_mixing_column(name, k), acc[k], ok)
