@@ -209,12 +209,19 @@ def test_dispatcher_shapes_and_values(n, rng):
     np.testing.assert_allclose(z, ref, rtol=0, atol=1e-9)
 
 
-def test_results_do_not_depend_on_the_batch(rng):
-    # from jit.COMPILE_AT matrices on the kernel runs compiled, below it in Python
-    A = lon_matrices(jit.COMPILE_AT + 17, rng)
+def test_results_do_not_depend_on_the_batch(rng, monkeypatch):
+    # a big batch (compiled in "auto": jit.compiles), its last 17 matrices alone in Python
+    A = lon_matrices(40_000, rng)
     z = eigvals4(A)
+    monkeypatch.setenv("HOVERLTA_JIT", "never")
     np.testing.assert_array_equal(z[-17:], eigvals4(A[-17:]))
     assert matched_error(z, np.linalg.eigvals(A)).max() < 1e-12
+    monkeypatch.setenv("HOVERLTA_JIT", "auto")
+
+    def kernel():  # a kernel never compiled, at the default cost per element
+        pass
+
+    assert jit.compiles(kernel, 40_000) and not jit.compiles(kernel, 17)
 
 
 def test_charpoly_matches_numpy_poly(rng):

@@ -10,9 +10,17 @@ are arrays the caller passes in). The same function is
   line starts as fast as before (``tests/test_cli_startup.py``), and at a batch
   of one scalar Python is faster than a thousand small numpy operations;
 - compiled by numba (``njit(cache=True)``, once per installation, cached beside
-  the module) and run compiled for batches of at least :data:`COMPILE_AT`
-  (sweeps), where it replaces whole-array numpy passes by one pass over the
-  batch in cache.
+  the module) and run compiled where that pays (sweeps), replacing whole-array
+  numpy passes by one pass over the batch in cache.
+
+Which mode runs is a cost estimate (:func:`compiles`): a batch's time in Python
+(``n`` times the kernel's :func:`python_seconds` per element) against what
+compiling costs this process: :data:`LOAD_SECONDS` while numba is not loaded,
+:data:`CACHED_LOAD_SECONDS` for one more cached kernel once it is, nothing for
+a kernel already compiled. So ``analyze`` of one vehicle never loads numba, a
+sweep of a million variants compiles everything, and a small sweep loads numba
+only if its batches would take longer in Python. The choice changes the time,
+never the numbers.
 
 A kernel may call scalar helpers, plain functions of the same subset named by
 module globals (returning floats or tuples of floats); they are compiled with it.
@@ -20,7 +28,7 @@ There is one implementation: the compiled kernel *is* the Python function,
 translated. Floating-point results are the same in both modes (IEEE ``+ - * /``
 and ``sqrt`` are correctly rounded; numba calls the same libm for ``math``
 functions; no fast-math, no contraction to FMA), which the tests check bit for
-bit (``tests/test_jit_kernels.py``). A kernel keeps the arguments of ``math``
+bit (``tests/test_jit_*.py``). A kernel keeps the arguments of ``math``
 functions inside their domains and divides only by nonzero numbers (Python raises
 where compiled code returns ``nan``/``inf``), so both modes also fail alike: never.
 ``HOVERLTA_JIT=never`` runs every kernel in
@@ -34,16 +42,63 @@ import types
 from collections.abc import Callable
 from typing import Any
 
-__all__ = ["COMPILE_AT", "compiled", "kernel_mode", "run_kernel"]
+__all__ = [
+    "CACHED_LOAD_SECONDS",
+    "DEFAULT_PYTHON_SECONDS",
+    "LOAD_SECONDS",
+    "compiled",
+    "compiles",
+    "kernel_mode",
+    "python_seconds",
+    "run_kernel",
+]
 
-COMPILE_AT = 512
-"""Batch size from which a kernel runs compiled [-] (below it, in Python).
+LOAD_SECONDS = 0.5
+"""What a process pays to import numba and load its first cached kernel [s]
+(measured 0.4-0.9 s on the 2-core machine)."""
 
-Loading numba and the cached machine code costs about 0.4 s per process; a
-kernel in Python costs of order 10-100 us per batch element: from a few hundred
-elements on, compiling pays."""
+CACHED_LOAD_SECONDS = 0.005
+"""What one more cached kernel costs to load once numba is loaded [s] (2-5 ms)."""
+
+DEFAULT_PYTHON_SECONDS = 20e-6
+"""A kernel's time per batch element in Python when it does not state its own [s]."""
 
 _COMPILED: dict[Callable[..., Any], Callable[..., Any]] = {}
+
+_F = Callable[..., Any]
+
+
+def python_seconds(seconds: float) -> Callable[[_F], _F]:
+    """Decorator: the kernel's measured time per batch element in Python [s].
+
+    Returns the function itself (a plain function, as numba needs), marked with
+    the attribute ``python_seconds`` that :func:`compiles` reads.
+    """
+
+    def mark(fn: _F) -> _F:
+        fn.python_seconds = float(seconds)  # type: ignore[attr-defined]
+        return fn
+
+    return mark
+
+
+def compiles(fn: Callable[..., Any], n: int) -> bool:
+    """Whether ``run_kernel(fn, n, ...)`` runs compiled (``HOVERLTA_JIT``, then the cost).
+
+    Parameters
+    ----------
+    fn : callable
+        The kernel.
+    n : int
+        Batch size [-].
+    """
+    mode = kernel_mode()
+    if mode != "auto":
+        return mode == "always"
+    if fn in _COMPILED:
+        return True
+    in_python = n * getattr(fn, "python_seconds", DEFAULT_PYTHON_SECONDS)
+    return in_python >= (CACHED_LOAD_SECONDS if _COMPILED else LOAD_SECONDS)
 
 
 def kernel_mode() -> str:
@@ -88,7 +143,7 @@ def run_kernel(fn: Callable[..., Any], n: int, *args: Any) -> Any:
     fn : callable
         The kernel (plain Python in the numba subset; outputs among ``args``).
     n : int
-        Batch size [-], which chooses the mode (:data:`COMPILE_AT`, ``HOVERLTA_JIT``).
+        Batch size [-], which with the kernel's cost chooses the mode (:func:`compiles`).
     *args
         The kernel's arguments (numpy arrays, floats, ints).
 
@@ -96,7 +151,6 @@ def run_kernel(fn: Callable[..., Any], n: int, *args: Any) -> Any:
     -------
     Whatever ``fn`` returns.
     """
-    mode = kernel_mode()
-    if mode == "always" or (mode == "auto" and n >= COMPILE_AT):
+    if compiles(fn, n):
         return compiled(fn)(*args)
     return fn(*args)
