@@ -19,6 +19,7 @@ from hoverlta.core.mixing import (
     ROUNDING_RTOL,
     accelerations,
     clean_accelerations,
+    sensitivities,
     standard_mixings,
     weights_mixing,
 )
@@ -203,6 +204,10 @@ def test_mixings_and_accelerations_python_and_compiled_equal(monkeypatch, batche
             b = _in_mode(monkeypatch, "always", lambda: clean_accelerations(raw))  # noqa: B023
             assert all(_same_bits(a[k], b[k]) for k in a), name
             assert all(_same_bits(a[k], x) for k, x in accelerations(c, m, clean=True).items())
+        together = sensitivities(c, dict(cases))  # the columns prepared once: the same
+        for name, m in cases:
+            ref = accelerations(c, m, clean=True)
+            assert all(_same_bits(together[name][k], ref[k]) for k in ref), name
 
 
 def test_accelerations_equal_the_paper_models_input_matrix(batches):

@@ -30,7 +30,7 @@ from hoverlta.core.linear_model import (
     HoverModel,
 )
 from hoverlta.core.max_thrust import trimmed_max_thrusts
-from hoverlta.core.mixing import MIXINGS, accelerations, weights_mixing
+from hoverlta.core.mixing import MIXINGS, sensitivities, weights_mixing
 from hoverlta.core.mode_motion import InstantCenter, instant_center_height
 from hoverlta.core.modes import Mode, classify_modes, eigen_decomposition
 from hoverlta.core.paper_modes import AxisModes, axis_mode_list, paper_modes
@@ -266,8 +266,8 @@ class HoverAnalysis:
                         out[derivative_name(si, sj)] = float(a[i, j])
         return out
 
-    def _accelerations(self, mixing) -> dict[str, float]:
-        acc = accelerations(self.batch.model.controls, mixing, clean=True)
+    @staticmethod
+    def _floats(acc: dict[str, np.ndarray]) -> dict[str, float]:
         return {k: float(np.ravel(acc[k])[0]) if k in acc else 0.0 for k in ACCELERATIONS}
 
     def control_sensitivity(self) -> dict[str, dict[str, float] | None]:
@@ -277,12 +277,15 @@ class HoverAnalysis:
 
     @cached_property
     def _control_sensitivity(self) -> dict[str, dict[str, float] | None]:
-        out: dict[str, dict[str, float] | None] = {}
-        for name in MIXINGS:
-            m = self.batch.mixings[name]
-            out[name] = self._accelerations(m) if bool(np.ravel(m.available)[0]) else None
-        for name, vec in self.user_mixings().items():
-            out[name] = self._accelerations(weights_mixing(vec))
+        mixings = self.batch.mixings
+        formed = {k: m for k, m in mixings.items() if bool(np.ravel(m.available)[0])}
+        acc = sensitivities(self.batch.model.controls, formed)
+        out: dict[str, dict[str, float] | None] = {
+            name: self._floats(acc[name]) if name in acc else None for name in MIXINGS
+        }
+        user = {k: weights_mixing(vec) for k, vec in self.user_mixings().items()}
+        for name, a in sensitivities(self.batch.model.controls, user).items():
+            out[name] = self._floats(a)
         return out
 
     def user_mixings(self) -> dict[str, np.ndarray]:

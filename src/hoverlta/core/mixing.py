@@ -36,6 +36,7 @@ way (:func:`accelerations`).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -50,6 +51,7 @@ __all__ = [
     "Mixing",
     "accelerations",
     "clean_accelerations",
+    "sensitivities",
     "standard_mixings",
     "weights_mixing",
 ]
@@ -299,9 +301,13 @@ def _acceleration_kernel(col, thrust, lon_q, lon_r, lat_p, lat_r, inv_mx, inv_my
     ``(5, B)`` is scratch.
     """
     n, nb = thrust.shape
-    if kc > 0:  # collective: w_dot, p_dot, q_dot, r_dot
-        for j in range(4):
-            _rotor_sum(col[j], wc, kc, out, 2 + j)
+    if kc > 0:  # collective: w_dot, p_dot, q_dot, r_dot (rows 2 to 5)
+        for i in range(n):
+            for k in range(nb):
+                w = wc[i, k] if kc == 2 else 1.0
+                for j in range(4):
+                    t = col[j, i, k] * w if kc == 2 else col[j, i, k]
+                    out[2 + j, k] = t if i == 0 else out[2 + j, k] + t
     if kb > 0:  # longitudinal cyclic: thrust, q_dot, r_dot
         _rotor_sum(thrust, wb, kb, tmp, 0)
         _rotor_sum(lon_q, wb, kb, tmp, 1)
@@ -362,6 +368,47 @@ _PRODUCED = {
 ``(kc, kb, ka)`` (:func:`_weight_kind`) produces."""
 
 
+def _prepared(c: ControlColumns) -> tuple[tuple[int, ...], list[NDArray]]:
+    """The batch shape of the control columns and the columns as the kernel takes them."""
+    per_vehicle = (c.inv_mx, c.inv_my)
+    nb = c.thrust.shape[1:]
+    shapes = (c.collective.shape[2:], *(np.shape(x) for x in per_vehicle))
+    if any(sh != nb for sh in shapes):
+        nb = np.broadcast_shapes(nb, *shapes)
+    full = (c.thrust.shape[0],) + nb
+    cols = [_full(c.collective, (4,) + full)]
+    cols += [_full(x, full) for x in (c.thrust, c.lon_q, c.lon_r, c.lat_p, c.lat_r)]
+    cols += [_full(x, nb) for x in per_vehicle]
+    return nb, cols
+
+
+def _mixing_accelerations(
+    prepared: tuple[tuple[int, ...], list[NDArray]], m: Mixing, clean: bool
+) -> dict[str, FloatArray]:
+    """:func:`accelerations` of a mixing from the :func:`_prepared` control columns."""
+    nb, cols = prepared
+    wc, wb, wa = m.collective, m.longitudinal_cyclic, m.lateral_cyclic
+    kinds = (_weight_kind(wc), _weight_kind(wb), _weight_kind(wa))
+    # the yaw terms of both cyclics added per rotor before the sum (per-rotor weights)
+    fused_r = wb is not None and wa is not None and not isinstance(wb, float)
+    used = [np.shape(w)[1:] for w, kind in zip((wc, wb, wa), kinds, strict=True) if kind == 2]
+    if any(sh != nb for sh in used):
+        nb2 = np.broadcast_shapes(nb, *used)
+        if nb2 != nb:  # weights per vehicle, controls the same for all: broadcast those
+            full = (cols[1].shape[0],) + nb2
+            cols = ([_full(cols[0], (4,) + full)] + [_full(x, full) for x in cols[1:6]]
+                    + [_full(x, nb2) for x in cols[6:]])  # fmt: skip
+            nb = nb2
+    full = (cols[1].shape[0],) + nb
+    weights = [_full(w, full) if kind == 2 else _UNUSED
+               for w, kind in zip((wc, wb, wa), kinds, strict=True)]  # fmt: skip
+    out = np.empty((6,) + nb)
+    rows = _PRODUCED[kinds]
+    run_kernel(_acceleration_kernel, nb[0], *cols, *weights, *kinds, fused_r, rows, bool(clean),
+               out, np.empty((5,) + nb))  # fmt: skip
+    return {k: out[i] for i, k in enumerate(ACCELERATIONS) if rows[i]}
+
+
 def accelerations(c: ControlColumns, m: Mixing, clean: bool = False) -> dict[str, FloatArray]:
     """Initial accelerations about the DCs per unit of a mixing (a row of Table 2).
 
@@ -381,28 +428,28 @@ def accelerations(c: ControlColumns, m: Mixing, clean: bool = False) -> dict[str
         produce in the paper's model (the others are exactly zero and absent)
         [m/s^2, rad/s^2 per unit]; rows of one ``(6, B)`` array.
     """
-    wc, wb, wa = m.collective, m.longitudinal_cyclic, m.lateral_cyclic
-    kinds = (_weight_kind(wc), _weight_kind(wb), _weight_kind(wa))
-    # the yaw terms of both cyclics added per rotor before the sum (per-rotor weights)
-    fused_r = wb is not None and wa is not None and not isinstance(wb, float)
-    n = c.thrust.shape[0]
-    used = [w for w, kind in zip((wc, wb, wa), kinds, strict=True) if kind == 2]
-    per_vehicle = (c.inv_mx, c.inv_my)
-    nb = np.broadcast_shapes(c.thrust.shape[1:], c.collective.shape[2:],
-                             *(np.shape(x) for x in per_vehicle),
-                             *(np.shape(w)[1:] for w in used))  # fmt: skip
-    full = (n,) + nb
-    weights = [
-        _full(w, full) if kind == 2 else _UNUSED
-        for w, kind in zip((wc, wb, wa), kinds, strict=True)
-    ]
-    cols = [_full(c.collective, (4,) + full)]
-    cols += [_full(x, full) for x in (c.thrust, c.lon_q, c.lon_r, c.lat_p, c.lat_r)]
-    out = np.empty((6,) + nb)
-    rows = _PRODUCED[kinds]
-    run_kernel(_acceleration_kernel, nb[0], *cols, *(_full(x, nb) for x in per_vehicle),
-               *weights, *kinds, fused_r, rows, bool(clean), out, np.empty((5,) + nb))  # fmt: skip
-    return {k: out[i] for i, k in enumerate(ACCELERATIONS) if rows[i]}
+    return _mixing_accelerations(_prepared(c), m, clean)
+
+
+def sensitivities(
+    c: ControlColumns, mixings: Mapping[str, Mixing], clean: bool = True
+) -> dict[str, dict[str, FloatArray]]:
+    """:func:`accelerations` of several mixings of a batch (the columns prepared once).
+
+    Parameters
+    ----------
+    c : ControlColumns
+    mixings : mapping of str to Mixing
+    clean : bool
+        Rounding noise to 0 (:func:`clean_accelerations`), by default.
+
+    Returns
+    -------
+    dict of str to dict of str to numpy.ndarray, shape (B,)
+        Per mixing, as :func:`accelerations` [m/s^2, rad/s^2 per unit].
+    """
+    prepared = _prepared(c)
+    return {name: _mixing_accelerations(prepared, m, clean) for name, m in mixings.items()}
 
 
 _UNUSED = np.zeros((1, 1))

@@ -112,24 +112,20 @@ def block_matrix(
     return m
 
 
-def _quads(m: FloatArray, lateral: bool, zero: FloatArray):
-    """``(p_i, q_i)`` with ``det(l I - A_ii) = l^2 + p_i l + q_i`` for the three states."""
-    a00, a01, a10, a11 = m[:, 0, 0], m[:, 0, 1], m[:, 1, 0], m[:, 1, 1]
-    last = (-(a00 + a11), a00 * a11 - a01 * a10)
-    if lateral:  # [p, r, phi]: without p, without r, without phi
-        return [(-a11, zero), (-a00, -m[:, 0, 2]), last]
-    return [(-a11, -m[:, 1, 2]), (-a00, zero), last]  # [w, q, theta]
-
-
 def root_participation(m: FloatArray, roots: NDArray, lateral: bool) -> FloatArray:
     """Participation of the three states in each root of the 3x3 blocks, ``(B, 3, 3)``.
 
     ``[k, root, state] = |det(l I - A_ii)| / sum_j |det(l I - A_jj)|`` [-] (0 where
-    every numerator vanishes: a root of higher multiplicity).
+    every numerator vanishes: a root of higher multiplicity), with ``det(l I - A_ii) =
+    l^2 + p_i l + q_i`` (``A_ii``: the block without state ``i``; as :func:`_axis_kernel`).
     """
-    zero = np.zeros(m.shape[0])
-    quads = _quads(m, lateral, zero)
-    mags = np.stack([np.abs((roots + p[:, None]) * roots + q[:, None]) for p, q in quads], -1)
+    a00, a01, a10, a11 = m[:, 0, 0], m[:, 0, 1], m[:, 1, 0], m[:, 1, 1]
+    p = np.stack([-a11, -a00, -(a00 + a11)], axis=-1)[:, None, :]  # (B, 1, state)
+    q = np.zeros((m.shape[0], 1, 3))
+    q[:, 0, 1 if lateral else 0] = -m[:, 0, 2] if lateral else -m[:, 1, 2]
+    q[:, 0, 2] = a00 * a11 - a01 * a10
+    z = roots[:, :, None]
+    mags = np.abs((z + p) * z + q)
     tot = mags.sum(axis=-1, keepdims=True)
     return np.divide(mags, tot, out=np.zeros_like(mags), where=tot > 0)
 

@@ -40,7 +40,7 @@ from hoverlta.core.linear_model import (
     LATERAL_DERIVATIVES,
     LONGITUDINAL_DERIVATIVES,
 )
-from hoverlta.core.mixing import accelerations, weights_mixing
+from hoverlta.core.mixing import sensitivities, weights_mixing
 from hoverlta.core.paper_modes import AxisModes, mode_names_of_codes, paper_modes
 from hoverlta.core.rotor.coefficients import direct_trim
 from hoverlta.core.rotor.hover import prepare_tables
@@ -402,12 +402,11 @@ def put_control_sensitivities(
     :func:`~hoverlta.sweeps.columns.user_mixing_column` [m/s^2 or rad/s^2 per unit].
     """
     c = h.model.controls
-    for name, mixing in h.mixings.items():
-        acc = accelerations(c, mixing, clean=True)
-        mask = ok & mixing.available
+    for name, acc in sensitivities(c, h.mixings).items():
+        mask = ok & h.mixings[name].available
         for k in SENSITIVITY_RESPONSES[name]:
             put(f"{name}_{k}", acc[k], mask)
-    for name, weights in mixings.items():
-        acc = accelerations(c, weights_mixing(weights), clean=True)
+    user = {name: weights_mixing(w) for name, w in mixings.items()}
+    for name, acc in sensitivities(c, user).items():
         for k in ACCELERATIONS:
             put(user_mixing_column(name, k), acc[k], ok)
