@@ -42,7 +42,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.core.jit import run_kernel
+from hoverlta.core.jit import python_seconds, run_kernel
 from hoverlta.core.linear_model import ACCELERATIONS, ControlColumns
 
 __all__ = [
@@ -111,6 +111,7 @@ class Mixing:
         return np.stack(cols, axis=1)
 
 
+@python_seconds(20e-6)  # measured per vehicle in Python, four rotors
 def _table2_kernel(q_col, w_col, y, xi, active, centre_tol, weights, available, sums):
     """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): the geared Table 2 mixings.
 
@@ -282,6 +283,7 @@ def _clean_rows(values, rows, rtol, top):
                     values[j, k] = 0.0
 
 
+@python_seconds(8e-6)  # measured per vehicle and mixing in Python, four rotors
 def _acceleration_kernel(col, thrust, lon_q, lon_r, lat_p, lat_r, inv_mx, inv_my, wc, wb, wa,
                          kc, kb, ka, fused_r, rows, clean, out, tmp):  # fmt: skip
     """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): accelerations per unit mixing.
@@ -339,6 +341,7 @@ def _acceleration_kernel(col, thrust, lon_q, lon_r, lat_p, lat_r, inv_mx, inv_my
         _clean_rows(out, rows, ROUNDING_RTOL, tmp[4])
 
 
+@python_seconds(1e-6)  # measured per vehicle in Python
 def _clean_kernel(values, rows, rtol, top):
     """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): :func:`_clean_rows`."""
     _clean_rows(values, rows, rtol, top)

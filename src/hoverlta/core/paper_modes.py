@@ -34,7 +34,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hoverlta.core.eig4 import eigenvalue_order, eigvals3
-from hoverlta.core.jit import run_kernel
+from hoverlta.core.jit import python_seconds, run_kernel
 from hoverlta.core.linear_model import LATERAL, LONGITUDINAL, PaperModel
 from hoverlta.core.modes import (
     Mode,
@@ -244,6 +244,7 @@ def paper_modes(
         }
 
 
+@python_seconds(4e-6)  # measured per vehicle in Python (two axes: twice)
 def _axis_kernel(m, z, lateral, group, codes, undefined, osc, w_n, zeta, has_frequency,
                  pair_real, pair_imag, period, real_root, max_real):  # fmt: skip
     """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): mode slots and codes of one axis.

@@ -34,7 +34,7 @@ from hoverlta.core.hover import (
     HoverBatch,
     evaluate,
 )
-from hoverlta.core.jit import run_kernel
+from hoverlta.core.jit import python_seconds, run_kernel
 from hoverlta.core.linear_model import (
     ACCELERATIONS,
     LATERAL_DERIVATIVES,
@@ -227,6 +227,7 @@ def _finish(a, out, valid, status, codes, max_thrust: bool, trimmed=None) -> Eng
     return EngineResult(columns=out, valid=valid, status=status)
 
 
+@python_seconds(0.7e-6)  # measured per value in Python
 def _not_finite_kernel(values, valid, start, bad):
     """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): ``bad[k]`` also where the value
     ``values[start + k]`` is marked ``valid`` and is inf or NaN."""
