@@ -196,3 +196,22 @@ def test_spec_fields_are_validated_with_their_paths():
                             "gust": {"discrete_duration": "40 m"}})  # fmt: skip
     paths = {p.path for p in err.value.problems}
     assert paths == {"design.bandwidth", "gust.discrete_duration"}
+
+
+@pytest.mark.parametrize("lbf", [0, 5000])
+def test_modes_list_every_pole_once_and_name_the_left_out_states(designs, lbf):
+    d = designs["trirotor", lbf]
+    modes = d.modes()
+    count = sum(m["multiplicity"] * (2 if m["eigenvalue"][1] > 0 else 1) for m in modes)
+    assert count == d.A.shape[0]
+    listed = [complex(*m["eigenvalue"]) for m in modes for _ in range(m["multiplicity"])]
+    poles = [p for p in d.poles if p.imag >= -1e-12]  # real poles and upper half-plane
+    key = lambda z: (round(z.real, 9), round(z.imag, 9))  # noqa: E731
+    np.testing.assert_allclose(sorted(listed, key=key), sorted(poles, key=key), atol=1e-9)
+    left = [m for m in modes if not m["controlled"]]
+    if lbf == 0:  # one entry: the six horizontal states' pole at 0, all of them named
+        assert len(left) == 1 and left[0]["multiplicity"] == len(d.dropped_index)
+        assert left[0]["dominant_state"] == ", ".join(STATES[j] for j in d.dropped_index)
+        assert set(left[0]["dominant_state"].split(", ")) == set(HORIZONTAL_STATES)
+    else:
+        assert left == [] and {m["dominant_state"] for m in modes} >= {"x", "y", "psi", "h"}

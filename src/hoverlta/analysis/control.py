@@ -448,26 +448,40 @@ class StationKeepingDesign:
         """One entry per real pole or conjugate pair: frequency, damping, dominant state.
 
         The dominant state is the largest entry of the eigenvector scaled by each state's
-        Bryson limit (so metres and radians compare as fractions of their limits).
+        Bryson limit (so metres and radians compare as fractions of their limits), among
+        the states designed on. The states left out (:attr:`uncontrollable`) drive none of
+        those, so the closed loop is block triangular: their poles are those of their own
+        block, one entry per distinct pole with its ``multiplicity`` and all the left-out
+        states named (a repeated pole of a chain such as ``u -> x -> int_x`` has one
+        eigenvector per chain, which would name one state several times).
         """
-        lam, vec = np.linalg.eig(self.A_cl)
-        scale = 1.0 / np.sqrt(np.diag(self.Q))
+        k = self.kept_index
+        lam, vec = np.linalg.eig(self.A_cl[np.ix_(k, k)])
+        scale = 1.0 / np.sqrt(np.diag(self.Q)[k])
         out = []
         for i in np.lexsort((lam.imag, lam.real)):
             ev = lam[i]
             if ev.imag < -1e-12 * max(abs(ev), 1e-300):
                 continue
-            wn = float(abs(ev))
             shape = np.abs(vec[:, i]) / scale
-            dominant = int(np.argmax(shape))
-            out.append({
-                "eigenvalue": [float(ev.real), float(ev.imag)],
-                "natural_frequency": wn,
-                "damping_ratio": float(-ev.real / wn) if wn > 0 else None,
-                "period": float(2 * np.pi / ev.imag) if ev.imag > 0 else None,
-                "dominant_state": STATES[dominant],
-                "controlled": bool(dominant in self.kept_index),
-            })  # fmt: skip
+            out.append(_mode_entry(ev, STATES[k[int(np.argmax(shape))]], True, 1))
+        d = self.dropped_index
+        if d.size:
+            left = np.linalg.eigvals(self.A_cl[np.ix_(d, d)])
+            left = left[np.lexsort((left.imag, left.real))]
+            names = ", ".join(STATES[j] for j in d)
+            tol = 1e-9 * max(1.0, float(np.max(np.abs(left))))
+            distinct: list[list] = []
+            for ev in left:
+                if ev.imag < -tol:
+                    continue
+                for entry in distinct:
+                    if abs(entry[0] - ev) <= tol:
+                        entry[1] += 1
+                        break
+                else:
+                    distinct.append([ev, 1])
+            out += [_mode_entry(ev, names, False, m) for ev, m in distinct]
         return out
 
     @cached_property
@@ -886,6 +900,20 @@ class StationKeepingDesign:
             out["gust_response"] = [self.gust_response(k) for k in range(3)]
             out["discrete_gust"] = [self.discrete_gust(k) for k in range(3)]
         return out
+
+
+def _mode_entry(ev: complex, dominant: str, controlled: bool, multiplicity: int) -> dict:
+    """A closed-loop mode as :meth:`StationKeepingDesign.modes` lists it."""
+    wn = float(abs(ev))
+    return {
+        "eigenvalue": [float(ev.real), float(ev.imag)],
+        "natural_frequency": wn,
+        "damping_ratio": float(-ev.real / wn) if wn > 0 else None,
+        "period": float(2 * np.pi / ev.imag) if ev.imag > 0 else None,
+        "dominant_state": dominant,
+        "controlled": controlled,
+        "multiplicity": multiplicity,
+    }
 
 
 def design_station_keeping(

@@ -142,6 +142,7 @@ def _control(vehicle, payload, spec_path, inputs, model, gust_limited, turbulenc
     for m in design.modes():
         re_, im = m["eigenvalue"]
         ev = f"{re_:.4g}" + (f" ± {im:.4g}j" if im > 0 else "")
+        ev += f" (x{m['multiplicity']})" if m["multiplicity"] > 1 else ""
         dominant = m["dominant_state"] + ("" if m["controlled"] else " (not controlled)")
         t.add_row(ev, fmt(m["natural_frequency"], 4), fmt(m["damping_ratio"], 3),
                   fmt(m["period"], 4), dominant)  # fmt: skip
