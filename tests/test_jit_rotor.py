@@ -1,16 +1,25 @@
-"""The rotor's loop kernels: the hover trim (Newton per rotor) and the table lookup.
+"""The rotor's loop kernels: the annulus quadrature, the hover trim and the table lookup.
 
 Both modes of :func:`hoverlta.core.jit.run_kernel` give the same bits
-(``HOVERLTA_JIT=never`` against ``always``); the Newton trim against the numpy
-quadrature of :class:`hoverlta.core.rotor.bemt.AnnularBlade` (its root satisfies
-the thrust equation to rounding, its coefficients are the model's there) and
-against the bracketed root finder; the table at its own nodes against the direct trim.
+(``HOVERLTA_JIT=never`` against ``always``). The quadrature
+(:func:`hoverlta.core.rotor.bemt.annulus_integrals`, evaluated over a batch by
+:class:`~hoverlta.core.rotor.bemt.AnnularBlade`) against scipy's adaptive quadrature
+of the per-annulus model written independently (quadratic formula, complex-step
+derivatives) and against the closed form of the hyperbolic blade; the Newton trim
+against that quadrature (the same function: the same bits at its root) and the
+bracketed root finder; the table at its own nodes against the direct trim, and out
+of range like it.
 """
+
+import cmath
 
 import numpy as np
 import pytest
+from scipy.integrate import quad
 
+from hoverlta.core.rotor.annular import annular_hyperbolic_thrust_coefficient
 from hoverlta.core.rotor.annular_trim import annular_hover_trim
+from hoverlta.core.rotor.bemt import annular_rotor
 from hoverlta.core.rotor.coefficients import (
     COLLECTIVE_LIMITS,
     QUANTITIES,
@@ -87,15 +96,14 @@ def test_direct_trim_same_bits_in_python_and_compiled(monkeypatch, rng, name):
 
 @pytest.mark.parametrize("name", BLADES)
 def test_newton_root_satisfies_the_thrust_equation(rng, name):
-    """The kernel against the numpy quadrature (AnnularBlade) and the bracketed root finder."""
+    """The trim kernel against the quadrature (AnnularBlade) and the bracketed root finder."""
     blade = _blade(name, 60)
     c = _targets(rng, blade, 60)
     vals, inside = direct_trim(c, model="annular", **blade)
     theta = vals["theta0"][inside]
     model = coefficients_at(theta, model="annular", **_rows(blade, inside))  # AnnularBlade
-    for q in QUANTITIES[1:]:
-        err = np.abs(vals[q][inside] - model[q])
-        assert np.all(err <= 1e-14 * np.max(np.abs(model[q]))), (q, np.max(err))
+    for q in QUANTITIES[1:]:  # one quadrature (annulus_integrals): the same bits
+        assert np.array_equal(vals[q][inside], model[q]), q
     bracketed = collective_for_thrust_coefficient(
         c[inside],
         model="annular",
@@ -105,7 +113,7 @@ def test_newton_root_satisfies_the_thrust_equation(rng, name):
     )
     assert np.max(np.abs(theta - bracketed)) <= 1e-12
     # where Newton converged (all but the sqrt branch of the untwisted blade at zero thrust)
-    # the residual is rounding: C_T(theta0) of the numpy quadrature is the target
+    # the residual is rounding: C_T(theta0) of the quadrature is the target
     guess = uniform_hover_coefficients(c, blade["solidity"], blade["lift_slope"], **_twist(blade))
     rows, done = annular_hover_trim(
         c, **blade, guess=guess["theta0"], collective_limits=COLLECTIVE_LIMITS
@@ -141,9 +149,11 @@ def test_table_lookup_same_bits_in_python_and_compiled(monkeypatch, rng):
     assert np.array_equal(py_in, jit_in) and np.array_equal(py_in, table.in_range(c))
     for q in QUANTITIES:
         assert np.array_equal(py[q], jit[q]), q
-    # out of range: the values at the middle of the range
-    mid = table.coefficients(np.array([0.5 * (table.c_min + table.c_max)]))
-    assert np.all(py["theta0"][~py_in] == mid["theta0"][0])
+    # out of range: 0, as the direct trim
+    direct, direct_in = direct_trim(c, model="annular", **KEY.blade())
+    assert np.array_equal(direct_in, py_in) and np.count_nonzero(~py_in) >= 20
+    for q in QUANTITIES:
+        assert np.all(py[q][~py_in] == 0.0) and np.array_equal(direct[q][~py_in], py[q][~py_in])
 
 
 def test_table_queries_in_bad_cells_are_computed_directly(rng):
@@ -190,3 +200,128 @@ def test_sweep_hover_coefficients_same_bits_in_both_modes(monkeypatch, rng):
     assert np.array_equal(py_ok, jit_ok)
     for q in QUANTITIES:
         assert np.array_equal(py[q], jit[q]), q
+
+
+# ---- the annulus quadrature (AnnularBlade, any shaft inflow, root cut-out and batch shape)
+
+SIGMA, LIFT = 0.089, 5.73
+K = SIGMA * LIFT / 8.0
+FIELDS = ("C_T", "C_Q", "C_T_theta0", "C_T_wbar", "C_Q_theta0", "C_Q_wbar", "lambda_mean")
+LAWS = {
+    "linear": dict(twist_law="linear", twist=-0.2),
+    "hyperbolic": dict(twist_law="hyperbolic", twist=6.5 * DEG),
+    "untwisted": dict(twist_law="linear", twist=0.0),
+    "tabulated": dict(twist_law="tabulated", twist=None, **TABLE),
+}
+
+
+@pytest.mark.parametrize("name", LAWS)
+def test_blade_same_bits_in_python_and_compiled(monkeypatch, rng, name):
+    """A broadcast batch (collective x shaft inflow x root cut-out) with edge values, both modes;
+    each element equals its own evaluation (the batch is a loop over rotors)."""
+    theta0 = rng.uniform(-0.4, 0.4, (12, 1, 1))
+    theta0[:4, 0, 0] = (0.0, -0.0, 0.2, 1e-300)  # 0.2: linear twist's zero at the tip
+    wbar = np.array([0.0, -0.0, 0.45 * K, -0.9 * K])[None, :, None]
+    x0 = np.array([0.0, 0.2, 0.999])
+    law = dict(LAWS[name])
+    if name == "tabulated":  # a table per collective
+        law["twist_table"] = TABLE["twist_table"] * rng.uniform(-1.5, 1.5, (12, 1, 1, 1))
+    kw = dict(solidity=SIGMA, lift_slope=LIFT, wbar=wbar, root_cutout=x0, **law)
+    py, jit = _both_modes(monkeypatch, lambda: annular_rotor(theta0, **kw))
+    assert py.C_T.shape == (12, 4, 3)
+    for f in FIELDS:
+        assert np.array_equal(getattr(py, f), getattr(jit, f)), f
+    monkeypatch.setenv("HOVERLTA_JIT", "never")
+    for i, j, m in ((0, 0, 0), (1, 1, 1), (3, 3, 2), (7, 2, 1), (11, 3, 0)):
+        one = dict(kw, wbar=wbar[0, j, 0], root_cutout=x0[m])
+        if name == "tabulated":
+            one["twist_table"] = law["twist_table"][i, 0, 0]
+        single = annular_rotor(theta0[i, 0, 0], **one)
+        for f in FIELDS:
+            assert getattr(single, f) == getattr(py, f)[i, j, m], (i, j, m, f)
+
+
+def _reference(theta0: float, law: dict, wbar: float, x0: float, cd0: float) -> dict:
+    """scipy's adaptive quadrature of the per-annulus model, written independently: the
+    inflow from the quadratic formula s lambda^2 + B lambda - k phi = 0 (the code uses the
+    cancellation-free form), the derivatives by complex steps in theta0 and lambda_c."""
+    lc0, h = -wbar, 1e-30
+    x_t, t_t = TABLE["twist_table_x"], TABLE["twist_table"]
+
+    def phi(x, t0):
+        if law["twist_law"] == "linear":
+            return x * (t0 + law["twist"] * x)
+        if law["twist_law"] == "hyperbolic":
+            return t0 * x + law["twist"]
+        return x * (t0 + np.interp(x, x_t, t_t))
+
+    def annulus(x, t0, lc):  # dC_T/dx and dC_Qi/dx at one x (complex t0, lc allowed)
+        p = phi(x, t0)
+        s = 1.0 if p.real >= 0.0 else -1.0
+        B = K - s * lc
+        lam = s * (cmath.sqrt(B * B + 4.0 * K * s * p) - B) / 2.0
+        g = 4.0 * x * s * lam * (lam - lc)
+        return g, lam * g
+
+    def integral(f):
+        if law["twist_law"] == "linear":
+            kinks = [-theta0 / law["twist"]] if law["twist"] else []
+        elif law["twist_law"] == "hyperbolic":
+            kinks = [-law["twist"] / theta0] if theta0 else []
+        else:
+            d = np.diff(t_t)
+            kinks = [*x_t, *(x_t[:-1] - (theta0 + t_t[:-1]) / d * np.diff(x_t))]
+        pts = [p for p in kinks if x0 < p < 1.0] or None
+        return quad(f, x0, 1.0, points=pts, epsabs=1e-15, epsrel=1e-13, limit=400)[0]
+
+    out = {
+        "C_T": integral(lambda x: annulus(x, theta0, lc0)[0].real),
+        "C_Q": integral(lambda x: annulus(x, theta0, lc0)[1].real + SIGMA * cd0 / 2.0 * x**3),
+    }
+    for q, i in (("C_T", 0), ("C_Q", 1)):
+        out[f"{q}_theta0"] = integral(lambda x, i=i: annulus(x, theta0 + 1j * h, lc0)[i].imag / h)
+        out[f"{q}_wbar"] = -integral(lambda x, i=i: annulus(x, theta0, lc0 + 1j * h)[i].imag / h)
+    return out
+
+
+@pytest.mark.parametrize("name", LAWS)
+@pytest.mark.parametrize(
+    ("theta0", "wbar", "x0"), [(0.1, 0.0, 0.0), (-0.05, 0.4 * K, 0.15), (0.16, -0.4 * K, 0.0)]
+)
+def test_quadrature_against_scipy_adaptive_quadrature(monkeypatch, name, theta0, wbar, x0):
+    """All six outputs, compiled, against :func:`_reference` (measured: at most 6.2e-17)."""
+    monkeypatch.setenv("HOVERLTA_JIT", "always")
+    law = LAWS[name]
+    r = annular_rotor(theta0, solidity=SIGMA, lift_slope=LIFT, wbar=wbar, root_cutout=x0,
+                      profile_drag_coefficient=0.01, **law)  # fmt: skip
+    ref = _reference(theta0, law, wbar, x0, 0.01)
+    for f, v in ref.items():
+        assert abs(float(getattr(r, f)) - v) <= 1e-15, (f, float(getattr(r, f)), v)
+
+
+def test_quadrature_against_the_closed_form_of_the_hyperbolic_blade(monkeypatch, rng):
+    """C_T of the hyperbolic blade in closed form (``annular.py``, Eq. 11 generalised), any
+    signs, shaft inflow and root cut-out, against the quadrature compiled."""
+    monkeypatch.setenv("HOVERLTA_JIT", "always")
+    n = 300
+    theta0, theta_h = rng.uniform(-0.4, 0.4, n), rng.uniform(-0.2, 0.2, n)
+    wbar, x0 = rng.uniform(-0.5 * K, 0.5 * K, n), rng.uniform(0.0, 0.3, n)
+    kw = dict(solidity=SIGMA, lift_slope=LIFT, wbar=wbar, root_cutout=x0)
+    closed = annular_hyperbolic_thrust_coefficient(theta0, theta_h, **kw)
+    quadrature = annular_rotor(theta0, twist_law="hyperbolic", twist=theta_h, **kw).C_T
+    assert np.max(np.abs(closed - quadrature)) <= 1e-14
+
+
+def test_table_and_direct_trim_agree_out_of_range():
+    """Through the blade's table or directly, an unreachable rotor gets 0 and ok False."""
+    table = rotor_table(KEY)
+    c = np.array([[table.c_min - 1e-3, 0.5 * table.c_max, 2.0 * table.c_max, table.c_max]])
+    sel = np.ones(c.shape, dtype=bool)
+    args = dict(model="annular", solidity=KEY.solidity, lift_slope=KEY.lift_slope,
+                twist_law=KEY.twist_law, twist=KEY.twist)  # fmt: skip
+    by_table, ok_table = hover_coefficients(c, sel, tables={KEY}, **args)
+    direct, ok_direct = hover_coefficients(c, sel, tables=frozenset(), **args)
+    assert np.array_equal(ok_table, ok_direct) and ok_table.tolist() == [[0, 1, 0, 1]]
+    for q in QUANTITIES:
+        assert np.all(by_table[q][~ok_table] == 0.0) and np.all(direct[q][~ok_direct] == 0.0)
+        np.testing.assert_allclose(by_table[q][ok_table], direct[q][ok_table], rtol=1e-10)

@@ -6,32 +6,21 @@ In hover (no shaft inflow, no root cut-out) the trimmed state of an annular
 safeguarded Newton iterations on ``C_T(theta0)`` and evaluates the
 :data:`.coefficients.QUANTITIES` there, one rotor after the other, in the loop
 kernel :func:`_hover_trim_kernel` (:mod:`hoverlta.core.jit`: in Python for one
-vehicle's few rotors, compiled for a sweep's many). Per rotor and iteration the
-kernel evaluates the quadrature of :mod:`.bemt` (``docs/rotor.md`` sections
-1.3-1.5): the span split where the local loading changes sign (and at a twist
-table's stations), 32 Gauss-Legendre nodes per piece after the map
-``x = 3 s^2 - 2 s^3``, and per node the closed-form inflow of the blade-element /
-annular-momentum balance (``docs/rotor.md`` section 1.3, hover: ``lambda_c = 0``)
-
-    lambda = 2 k phi / (k + D),   D = sqrt(k^2 + 4 k |phi|),   k = sigma a / 8,
-
-with ``g = dC_T/dx = 4 x |lambda| lambda`` and the derivative integrands of
-section 1.4. It is :class:`.bemt.AnnularBlade` at ``wbar = 0``, ``x0 = 0`` (the
-tests check the two against each other), written as scalar loops: at one
+vehicle's few rotors, compiled for a sweep's many). Each iteration evaluates the
+model by :func:`.bemt.annulus_integrals`, the one implementation of the Eq. 11
+quadrature (``docs/rotor.md`` sections 1.3-1.5), at ``wbar = 0`` and ``x0 = 0``;
+only ``C_T`` and ``dC_T/dtheta0`` while iterating, all six at the root. At one
 vehicle the Python loop over a few rotors is faster than numpy's passes over
-the (rotor, piece, node) arrays, and compiled it trims millions of rotors.
+(rotor, piece, node) arrays would be, and compiled it trims millions of rotors.
 """
 
 from __future__ import annotations
 
-from functools import lru_cache
-from math import isfinite, sqrt
-
 import numpy as np
 from numpy.typing import NDArray
 
-from ..jit import run_kernel
-from .bemt import DEFAULT_NODES, _unit_rule
+from ..jit import python_seconds, run_kernel
+from .bemt import DEFAULT_NODES, LAW_CODES, _unit_rule, annulus_integrals
 from .checks import check_positive
 from .twist import make_twist
 
@@ -40,20 +29,12 @@ __all__ = ["TRIM_ROWS", "annular_hover_trim"]
 TRIM_ROWS = ("theta0", "C_T_theta0", "C_T_wbar", "C_Qi", "C_Q_theta0", "C_Q_wbar", "C_T")
 """Rows of the kernel's output: :data:`.coefficients.QUANTITIES`, then ``C_T`` [-]."""
 
-_LAWS = {"linear": 0, "hyperbolic": 1, "tabulated": 2}
 NEWTON_XTOL = 1e-13
 """A rotor has converged when its Newton step is below this [rad]."""
 NEWTON_MAXITER = 12
 """Newton iterations per rotor before it is left to the bracketed root finder [-]."""
 
 FloatArray = NDArray[np.float64]
-
-
-@lru_cache(maxsize=8)
-def _rule_tuples(nodes: int) -> tuple[tuple[float, ...], tuple[float, ...]]:
-    """The quadrature rule of :func:`.bemt._unit_rule` as tuples of Python floats."""
-    s, w = _unit_rule(nodes)
-    return tuple(float(v) for v in s), tuple(float(v) for v in w)
 
 
 def annular_hover_trim(
@@ -126,16 +107,17 @@ def annular_hover_trim(
         table_x, table = np.zeros(2), np.zeros((1, 2))
         tw = per_rotor(law.twist)
         work = np.empty(3)
-    s_rule, w_rule = _rule_tuples(DEFAULT_NODES)
+    s_rule, w_rule = _unit_rule(DEFAULT_NODES)
     lo, hi = (float(v) for v in collective_limits)
     out = np.empty((len(TRIM_ROWS), n))
     done = np.empty(n, dtype=np.bool_)
-    run_kernel(_hover_trim_kernel, n, c, sigma_a, _LAWS[law.law], tw, table_x, table,
+    run_kernel(_hover_trim_kernel, n, c, sigma_a, LAW_CODES[law.law], tw, table_x, table,
                per_rotor(guess), s_rule, w_rule, lo, hi, NEWTON_XTOL, NEWTON_MAXITER, work,
                out, done)  # fmt: skip
     return out, done
 
 
+@python_seconds(130e-6)  # measured per rotor in Python at C_T 0.004-0.012 (a 4-station table: 4x)
 def _hover_trim_kernel(
     c: FloatArray,
     sigma_a: FloatArray,
@@ -161,7 +143,7 @@ def _hover_trim_kernel(
     c, sigma_a, twist, guess : numpy.ndarray, shape (n,)
         ``C_T`` [-], ``sigma a`` [1/rad], twist [rad], start [rad].
     law : int
-        0 linear, 1 hyperbolic, 2 tabulated.
+        :data:`.bemt.LAW_CODES`: 0 linear, 1 hyperbolic, 2 tabulated.
     table_x, table : numpy.ndarray, shapes (m,) and (n, m)
         A tabulated twist's stations [-] and values [rad] (unused otherwise).
     s_rule, w_rule : tuple of float
@@ -174,7 +156,8 @@ def _hover_trim_kernel(
     maxiter : int
         Newton iterations [-].
     work : numpy.ndarray
-        Scratch for the span's breakpoints, 3 (2 m + 1 tabulated).
+        Scratch for the span's breakpoints (:func:`.bemt.annulus_integrals`): 3
+        (2 m + 1 tabulated).
     out : numpy.ndarray, shape (7, n)
         Output, :data:`TRIM_ROWS`.
     done : numpy.ndarray of bool, shape (n,)
@@ -201,9 +184,6 @@ def _hover_trim_kernel(
                 continue
         target = float(c[i])
         sa = float(sigma_a[i])
-        k = sa / 8.0
-        k2, k4, kk = 2.0 * k, 4.0 * k, k * k
-        half_sa = 0.5 * sa
         tw = float(twist[i])
         th = min(max(float(guess[i]), lo), hi)
         a_lo, b_hi = lo, hi
@@ -212,104 +192,15 @@ def _hover_trim_kernel(
         it = 0
         while it <= maxiter:
             full = it == maxiter
-            # ---- the span's breakpoints: where phi changes sign, and the table's stations
-            if law == 2:
-                n_edges = 0
-                work[n_edges] = 0.0
-                n_edges += 1
-                for j in range(m - 1):
-                    d = table[i, j + 1] - table[i, j]
-                    p = 1.0
-                    if d != 0.0:
-                        frac = -(th + table[i, j]) / d
-                        if frac >= 0.0 and frac <= 1.0:
-                            p = table_x[j] + frac * (table_x[j + 1] - table_x[j])
-                    work[n_edges] = p
-                    n_edges += 1
-                for j in range(m):
-                    work[n_edges] = table_x[j]
-                    n_edges += 1
-                work[n_edges] = 1.0
-                n_edges += 1
-                for j in range(1, n_edges):  # clip to [0, 1], insertion sort
-                    v = min(max(work[j], 0.0), 1.0) if isfinite(work[j]) else 1.0
-                    q = j
-                    while q > 0 and work[q - 1] > v:
-                        work[q] = work[q - 1]
-                        q -= 1
-                    work[q] = v
-            else:
-                p = 1.0
-                if law == 0 and tw != 0.0:
-                    p = -th / tw
-                elif law == 1 and th != 0.0:
-                    p = -tw / th
-                if not isfinite(p):
-                    p = 1.0
-                work[0] = 0.0
-                work[1] = min(max(p, 0.0), 1.0)
-                work[2] = 1.0
-                n_edges = 3
-            # ---- quadrature over the pieces
-            i_g = 0.0
-            i_gt = 0.0
-            i_lg = 0.0
-            i_glc = 0.0
-            i_qt = 0.0
-            i_qlc = 0.0
-            for e in range(n_edges - 1):
-                start = work[e]
-                length = work[e + 1] - start
-                if length == 0.0:
-                    continue
-                x_q = dx_q = t_q = dt_q = 0.0
-                if law == 2:  # the piece lies in one segment of the table (split at stations)
-                    q = 0
-                    while q < m - 2 and table_x[q + 1] <= start + 0.5 * length:
-                        q += 1
-                    x_q, dx_q = table_x[q], table_x[q + 1] - table_x[q]
-                    t_q, dt_q = table[i, q], table[i, q + 1] - table[i, q]
-                for s_j, w_j in zip(s_rule, w_rule):  # noqa: B905 (numba: no strict=)
-                    x = start + length * s_j
-                    wx = length * w_j
-                    if law == 1:
-                        phi = th * x + tw
-                    elif law == 0:
-                        phi = x * (th + tw * x)
-                    else:  # linear interpolation, constant outside the table (numpy.interp)
-                        f = (x - x_q) / dx_q
-                        if f < 0.0:
-                            f = 0.0
-                        elif f > 1.0:
-                            f = 1.0
-                        phi = x * (th + (t_q + f * dt_q))
-                    # lambda has the sign of phi (docs/rotor.md 1.3): |phi|, |lambda| by it
-                    if phi >= 0.0:
-                        D = sqrt(kk + k4 * phi)
-                        lam = k2 * phi / (k + D)
-                        alam = lam
-                    else:
-                        D = sqrt(kk + k4 * -phi)
-                        lam = k2 * phi / (k + D)
-                        alam = -lam
-                    lam_phi = k / D
-                    g = 4.0 * x * alam * lam
-                    g_theta = half_sa * x * x * (1.0 - lam_phi)
-                    i_g += wx * g
-                    i_gt += wx * g_theta
-                    if full:
-                        lam_lc = alam / D
-                        g_lc = -half_sa * x * lam_lc
-                        i_lg += wx * (lam * g)
-                        i_glc += wx * g_lc
-                        i_qt += wx * (lam_phi * x * g + lam * g_theta)
-                        i_qlc += wx * (lam_lc * g + lam * g_lc)
+            i_g, i_gt, c_t_w, c_qi, c_q_th, c_q_w = annulus_integrals(
+                law, th, tw, table_x, table, i, 0.0, 0.0, sa, s_rule, w_rule, work, full
+            )
             if full:
                 out[1, i] = i_gt
-                out[2, i] = -i_glc
-                out[3, i] = i_lg
-                out[4, i] = i_qt
-                out[5, i] = -i_qlc
+                out[2, i] = c_t_w
+                out[3, i] = c_qi
+                out[4, i] = c_q_th
+                out[5, i] = c_q_w
                 out[6, i] = i_g
                 break
             # ---- one safeguarded Newton step

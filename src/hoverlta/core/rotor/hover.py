@@ -130,7 +130,7 @@ def hover_coefficients(
     coefficients : dict of str to numpy.ndarray, shape S
         :data:`.coefficients.QUANTITIES`: ``theta0`` [rad], ``C_T_theta0``,
         ``C_Q_theta0`` [1/rad], ``C_T_wbar``, ``C_Qi``, ``C_Q_wbar`` [-]; 0 where
-        not trimmed.
+        not selected and where not reachable (``ok`` False), through a table or not.
     ok : numpy.ndarray of bool, shape S
         False where no collective within the limits gives ``C_T``.
     """

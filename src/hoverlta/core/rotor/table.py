@@ -41,8 +41,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from ..jit import run_kernel
-from .coefficients import COLLECTIVE_LIMITS, QUANTITIES, coefficients_at, direct_coefficients
+from ..jit import python_seconds, run_kernel
+from .bemt import AnnularBlade
+from .coefficients import COLLECTIVE_LIMITS, QUANTITIES, _quantities, direct_coefficients
 from .trim import collective_for_thrust_coefficient
 
 __all__ = ["BladeKey", "RotorTable", "rotor_table"]
@@ -81,9 +82,21 @@ class BladeKey:
         }
 
 
-def _coefficients_at(theta0: FloatArray, key: BladeKey) -> dict[str, FloatArray]:
-    """The tabulated quantities (and C_T) of the annular model at ``theta0`` [rad]."""
-    return coefficients_at(theta0, model="annular", **key.blade())
+BUILD_EVALUATIONS = 9
+"""Quadrature evaluations of a table's build per node [-] (the nodes' guess grid, three
+Newton steps, the residual, the values, the verification's two: 73747 at 8192 nodes)."""
+
+
+def _coefficients_at(
+    theta0: FloatArray, key: BladeKey, batch: int | None = None
+) -> dict[str, FloatArray]:
+    """The tabulated quantities (and C_T) of the annular model at ``theta0`` [rad].
+
+    As :func:`.coefficients.coefficients_at` (no profile drag); ``batch`` chooses
+    the quadrature kernel's mode (:meth:`.bemt.AnnularBlade.coefficients`).
+    """
+    blade = AnnularBlade(**key.blade(), profile_drag_coefficient=0.0, theta0=theta0)
+    return _quantities(theta0, blade.coefficients(theta0, batch=batch))
 
 
 def _kinks(key: BladeKey, lo: float, hi: float) -> list[float]:
@@ -137,10 +150,12 @@ class RotorTable:
         self, key: BladeKey, nodes: int = 8192, rtol: float = 1e-11, atol_scale: float = 1e-12
     ):
         self.key = key
+        # the build's quadrature runs compiled when its total would take longer in Python
+        self._batch = BUILD_EVALUATIONS * int(nodes)
         lo, hi = COLLECTIVE_LIMITS
         kinks = _kinks(key, lo, hi)
         th_edges = np.array([lo, *kinks, hi])
-        c_edges = _coefficients_at(th_edges, key)["C_T"]
+        c_edges = _coefficients_at(th_edges, key, self._batch)["C_T"]
         if np.any(np.diff(c_edges) <= 0.0):
             raise ValueError("C_T is not increasing with the collective for this blade")
         self.c_min, self.c_max = float(c_edges[0]), float(c_edges[-1])
@@ -170,7 +185,7 @@ class RotorTable:
             c = anchor + (far - anchor) * u * u
             theta = self._solve_nodes(c, t_lo, t_hi)
             theta[0] = t_anchor
-            vals = _coefficients_at(theta, key)
+            vals = _coefficients_at(theta, key, self._batch)
             # cubic per cell in t: f0 + t d0 + t^2 (3 df - 2 d0 - d1) + t^3 (d0 + d1 - 2 df)
             cell = np.empty((4, len(QUANTITIES), m))
             for iq, q in enumerate(QUANTITIES):
@@ -208,15 +223,15 @@ class RotorTable:
     ) -> FloatArray:
         """Collectives at the node thrust coefficients: guess, Newton, bracketed fallback."""
         grid = np.linspace(t_lo, t_hi, grid_size or 2 * c.size + 1)
-        c_grid = _coefficients_at(grid, self.key)["C_T"]
+        c_grid = _coefficients_at(grid, self.key, self._batch)["C_T"]
         theta = np.interp(c, c_grid, grid)
         for _ in range(3):
-            v = _coefficients_at(theta, self.key)
+            v = _coefficients_at(theta, self.key, self._batch)
             step = np.divide(
                 v["C_T"] - c, v["C_T_theta0"], out=np.zeros_like(c), where=v["C_T_theta0"] > 0
             )
             theta = np.clip(theta - step, t_lo, t_hi)
-        res = np.abs(_coefficients_at(theta, self.key)["C_T"] - c)
+        res = np.abs(_coefficients_at(theta, self.key, self._batch)["C_T"] - c)
         bad = ~(res <= 1e-15 * np.maximum(np.max(np.abs(c)), 1e-300))
         if np.any(bad):
             theta[bad] = collective_for_thrust_coefficient(
@@ -233,18 +248,17 @@ class RotorTable:
     ) -> tuple[dict[str, FloatArray], NDArray[np.bool_], NDArray[np.intp], int]:
         """Interpolated quantities at ``c`` (1-D) by :func:`_table_kernel`.
 
-        Returns the quantities (the midpoint's where ``c`` is outside the range),
-        the in-range flags, the cell of each query and the number of queries in
-        bad cells.
+        Returns the quantities (0 where ``c`` is outside the range), the in-range
+        flags, the cell of each query (-1 outside the range) and the number of
+        queries in bad cells.
         """
         c = np.ascontiguousarray(c, dtype=float)
         n = c.size
         out = np.empty((len(QUANTITIES), n))
         cell = np.empty(n, dtype=np.intp)
         inside = np.empty(n, dtype=np.bool_)
-        mid = 0.5 * (self.c_min + self.c_max)
-        n_bad = run_kernel(_table_kernel, n, c, self.c_min, self.c_max, mid, self._seg,
-                           self._edges, self._coef, self._bad, out, cell, inside)  # fmt: skip
+        n_bad = run_kernel(_table_kernel, n, c, self.c_min, self.c_max, self._seg, self._edges,
+                           self._coef, self._bad, out, cell, inside)  # fmt: skip
         return dict(zip(QUANTITIES, out, strict=True)), inside, cell, int(n_bad)
 
     def _verify(self, rtol: float, atol_scale: float) -> None:
@@ -253,12 +267,12 @@ class RotorTable:
         u = (cells - self._seg[seg, 3] + 0.5) / self._seg[seg, 2]
         c = self._seg[seg, 0] + u * u / self._seg[seg, 1]
         est = self._interpolate(c)[0]
-        first = _coefficients_at(est["theta0"], self.key)
+        first = _coefficients_at(est["theta0"], self.key, self._batch)
         ok = first["C_T_theta0"] > 0
         theta = est["theta0"] - np.divide(
             first["C_T"] - c, first["C_T_theta0"], out=np.zeros_like(c), where=ok
         )
-        truth = _coefficients_at(theta, self.key)
+        truth = _coefficients_at(theta, self.key, self._batch)
         bad = ~ok
         scale = np.max(np.abs(self._coef[:, :, 0]), axis=0)
         allowed = {}
@@ -305,29 +319,27 @@ class RotorTable:
         -------
         coefficients : dict of str to numpy.ndarray
             :data:`QUANTITIES`: interpolated in good cells, computed directly
-            (:func:`.coefficients.direct_coefficients`) in bad ones; where ``C_T``
-            is out of range, the values at the middle of the range.
+            (:func:`.coefficients.direct_coefficients`) in bad ones; 0 where
+            ``C_T`` is out of range, as :func:`.coefficients.direct_trim` (so a
+            rotor's numbers do not depend on whether its blade has a table).
         inside : numpy.ndarray of bool
             :meth:`in_range`.
         """
         c = np.ascontiguousarray(C_T, dtype=float)
         out, inside, cell, n_bad = self._interpolate(c)
         if n_bad:
-            bad = np.flatnonzero(self._bad.take(cell))
-            mid = 0.5 * (self.c_min + self.c_max)
-            direct = direct_coefficients(
-                np.where(inside[bad], c[bad], mid), model="annular", **self.key.blade()
-            )
+            bad = np.flatnonzero(self._bad.take(cell) & inside)
+            direct = direct_coefficients(c[bad], model="annular", **self.key.blade())
             for q in QUANTITIES:
                 out[q][bad] = direct[q]
         return out, inside
 
 
+@python_seconds(7e-6)  # per query in Python, as measured for 4c7b67d
 def _table_kernel(
     c: FloatArray,
     c_min: float,
     c_max: float,
-    c_mid: float,
     seg: FloatArray,
     edges: FloatArray,
     coef: FloatArray,
@@ -347,8 +359,8 @@ def _table_kernel(
     ----------
     c : numpy.ndarray, shape (n,)
         Thrust coefficients [-].
-    c_min, c_max, c_mid : float
-        Reachable range and its middle [-]; ``c`` outside the range is replaced by ``c_mid``.
+    c_min, c_max : float
+        Reachable range [-]; a ``c`` outside it gets 0 and cell -1.
     seg : numpy.ndarray, shape (S, 4)
         Per segment: anchor ``c_k`` [-], ``1 / L`` [-], cell count, first cell index.
     edges : numpy.ndarray, shape (S - 1,)
@@ -362,12 +374,12 @@ def _table_kernel(
         [rad], ``C_T_theta0`` [1/rad], ``C_T_wbar`` [-], ``C_Qi`` [-], ``C_Q_theta0``
         [1/rad], ``C_Q_wbar`` [-].
     cell, inside : numpy.ndarray, shape (n,)
-        Output: each query's cell; whether it was in range.
+        Output: each query's cell (-1 out of range); whether it was in range.
 
     Returns
     -------
     int
-        Number of queries in bad cells.
+        Number of queries (in range) in bad cells.
     """
     n_bad = 0
     n_edges = edges.shape[0]
@@ -375,9 +387,12 @@ def _table_kernel(
     for i in range(c.shape[0]):
         ci = c[i]
         ok = ci >= c_min and ci <= c_max
-        if not ok:
-            ci = c_mid
         inside[i] = ok
+        if not ok:
+            for q in range(n_q):
+                out[q, i] = 0.0
+            cell[i] = -1
+            continue
         g = 0
         while g < n_edges and edges[g] <= ci:
             g += 1

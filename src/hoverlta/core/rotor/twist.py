@@ -1,4 +1,4 @@
-"""Blade twist laws: local pitch times radius, its sign changes, uniform-inflow moments.
+"""Blade twist laws: their validation and the pitch moment of the uniform-inflow model.
 
 Three laws, all with the collective ``theta0`` [rad] added everywhere:
 
@@ -9,7 +9,9 @@ Three laws, all with the collective ``theta0`` [rad] added everywhere:
   extrapolation outside the table, as :func:`numpy.interp`)
 
 The annulus relations only need ``phi(x) = theta(x) * x`` [rad], which stays finite
-at the hub for the hyperbolic law. The derivation is in ``docs/rotor.md``.
+at the hub for the hyperbolic law; the annular model evaluates it node by node
+(:func:`.bemt.annulus_integrals`), the uniform model through :meth:`TwistLaw.pitch_moment`.
+The derivation is in ``docs/rotor.md``.
 """
 
 from __future__ import annotations
@@ -53,18 +55,6 @@ class TwistLaw:
             return self.table.shape[:-1]
         return self.twist.shape
 
-    def phi(self, theta0: FloatArray, x: FloatArray) -> FloatArray:
-        """Local pitch times radius, theta(x) * x [rad].
-
-        ``theta0`` has the batch shape ``S``; ``x`` has shape ``S + (K, N)``.
-        """
-        t0 = theta0[..., None, None]
-        if self.law == "linear":
-            return x * (t0 + self.twist[..., None, None] * x)
-        if self.law == "hyperbolic":
-            return t0 * x + self.twist[..., None, None]
-        return x * (t0 + self._interp(x))
-
     def _interp(self, x: FloatArray) -> FloatArray:
         xt = self.table_x
         idx = np.clip(np.searchsorted(xt, x, side="right") - 1, 0, xt.size - 2)
@@ -74,38 +64,6 @@ class TwistLaw:
         lo = np.take_along_axis(table, flat, axis=-1).reshape(x.shape)
         hi = np.take_along_axis(table, flat + 1, axis=-1).reshape(x.shape)
         return lo + w * (hi - lo)
-
-    def broadcast_to(self, shape: tuple[int, ...]) -> TwistLaw:
-        """The same law with its parameters broadcast to the batch ``shape``."""
-        twist = np.broadcast_to(self.twist, shape) if self.law != "tabulated" else self.twist
-        table = (
-            None
-            if self.table is None
-            else np.broadcast_to(self.table, shape + self.table.shape[-1:])
-        )
-        return TwistLaw(self.law, twist, self.table_x, table)
-
-    def breakpoints(self, theta0: FloatArray, x0: FloatArray) -> FloatArray:
-        """Sorted points splitting [x0, 1] where phi changes sign or has a kink.
-
-        ``theta0``, ``x0`` and the law's parameters must already have the batch
-        shape ``S`` (see :meth:`broadcast_to`). Returns shape ``S + (P,)``; the
-        first entry is ``x0``, the last is 1. Repeated points give zero-length
-        intervals, which contribute nothing.
-        """
-        with np.errstate(divide="ignore", invalid="ignore"):
-            if self.law == "linear":
-                pts = (-theta0 / self.twist)[..., None]
-            elif self.law == "hyperbolic":
-                pts = (-self.twist / theta0)[..., None]
-            else:
-                xt, tb = self.table_x, self.table
-                frac = -(theta0[..., None] + tb[..., :-1]) / np.diff(tb, axis=-1)
-                roots = np.where((frac >= 0.0) & (frac <= 1.0), xt[:-1] + frac * np.diff(xt), 1.0)
-                pts = np.concatenate([roots, np.broadcast_to(xt, roots.shape[:-1] + xt.shape)], -1)
-        lo = x0[..., None]
-        pts = np.clip(np.where(np.isfinite(pts), pts, 1.0), lo, 1.0)
-        return np.sort(np.concatenate([lo, pts, np.ones_like(lo)], axis=-1), axis=-1)
 
     def pitch_moment(self, theta0: FloatArray, x0: FloatArray) -> FloatArray:
         """Integral of theta(x) x^2 over [x0, 1] [rad] (uniform inflow, Eq. 10)."""
