@@ -28,6 +28,7 @@ from hoverlta.core.rotor.coefficients import (
     uniform_hover_coefficients,
 )
 from hoverlta.core.rotor.hover import hover_coefficients
+from hoverlta.core.rotor.models import thrust_coefficient
 from hoverlta.core.rotor.table import BladeKey, RotorTable, rotor_table
 from hoverlta.core.rotor.trim import collective_for_thrust_coefficient
 
@@ -218,7 +219,8 @@ LAWS = {
 @pytest.mark.parametrize("name", LAWS)
 def test_blade_same_bits_in_python_and_compiled(monkeypatch, rng, name):
     """A broadcast batch (collective x shaft inflow x root cut-out) with edge values, both modes;
-    each element equals its own evaluation (the batch is a loop over rotors)."""
+    each element equals its own evaluation (the batch is a loop over rotors), and the thrust
+    alone (the bracketed root finder's residual) equals the full evaluation's."""
     theta0 = rng.uniform(-0.4, 0.4, (12, 1, 1))
     theta0[:4, 0, 0] = (0.0, -0.0, 0.2, 1e-300)  # 0.2: linear twist's zero at the tip
     wbar = np.array([0.0, -0.0, 0.45 * K, -0.9 * K])[None, :, None]
@@ -231,6 +233,9 @@ def test_blade_same_bits_in_python_and_compiled(monkeypatch, rng, name):
     assert py.C_T.shape == (12, 4, 3)
     for f in FIELDS:
         assert np.array_equal(getattr(py, f), getattr(jit, f)), f
+    # the root finder's thrust alone: the same bits
+    for c_t in _both_modes(monkeypatch, lambda: thrust_coefficient(theta0, model="annular", **kw)):
+        assert np.array_equal(c_t, py.C_T)
     monkeypatch.setenv("HOVERLTA_JIT", "never")
     for i, j, m in ((0, 0, 0), (1, 1, 1), (3, 3, 2), (7, 2, 1), (11, 3, 0)):
         one = dict(kw, wbar=wbar[0, j, 0], root_cutout=x0[m])

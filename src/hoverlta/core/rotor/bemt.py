@@ -247,9 +247,10 @@ def _blade_kernel(
     s_rule: tuple[float, ...],
     w_rule: tuple[float, ...],
     work: FloatArray,
+    full: bool,
     out: FloatArray,
 ) -> None:
-    """Loop kernel of :meth:`AnnularBlade.coefficients`: :func:`annulus_integrals` per rotor.
+    """Loop kernel of :class:`AnnularBlade`: :func:`annulus_integrals` per rotor.
 
     Parameters
     ----------
@@ -264,6 +265,8 @@ def _blade_kernel(
         The quadrature rule (:func:`_unit_rule`).
     work : numpy.ndarray
         Scratch, as :func:`annulus_integrals`.
+    full : bool
+        False: only ``C_T`` and ``C_T_theta0`` (rows 0 and 1; 40 % less work).
     out : numpy.ndarray, shape (6, n)
         Output: ``C_T``, ``C_T_theta0``, ``C_T_wbar``, ``C_Qi``, ``C_Q_theta0``,
         ``C_Q_wbar`` (as :func:`annulus_integrals` returns them).
@@ -271,14 +274,15 @@ def _blade_kernel(
     for i in range(theta0.shape[0]):
         c_t, c_t_th, c_t_w, c_qi, c_q_th, c_q_w = annulus_integrals(
             law, float(theta0[i]), float(twist[i]), table_x, table, i, float(x0[i]),
-            float(lambda_c[i]), float(sigma_a[i]), s_rule, w_rule, work, True,
+            float(lambda_c[i]), float(sigma_a[i]), s_rule, w_rule, work, full,
         )  # fmt: skip
         out[0, i] = c_t
         out[1, i] = c_t_th
-        out[2, i] = c_t_w
-        out[3, i] = c_qi
-        out[4, i] = c_q_th
-        out[5, i] = c_q_w
+        if full:
+            out[2, i] = c_t_w
+            out[3, i] = c_qi
+            out[4, i] = c_q_th
+            out[5, i] = c_q_w
 
 
 def annular_rotor(
@@ -405,6 +409,29 @@ class AnnularBlade:
             self._twist = flat(tw.twist)
             self._work = np.empty(3)
 
+    def _run(self, theta0: ArrayLike, batch: int | None, full: bool) -> FloatArray:
+        """The kernel's output rows (6, size) at ``theta0`` [rad] (see :func:`_blade_kernel`)."""
+        n = self.size
+        th = np.ascontiguousarray(np.broadcast_to(as_float(theta0), self.shape)).reshape(n)
+        out = np.empty((6, n))
+        s_rule, w_rule = self.rule
+        run_kernel(_blade_kernel, max(n, batch or 0), self._law, th, self._twist, self._table_x,
+                   self._table, self._x0, self._lc, self._sigma_a, s_rule, w_rule, self._work,
+                   full, out)  # fmt: skip
+        return out
+
+    def thrust_coefficient(self, theta0: ArrayLike, *, batch: int | None = None) -> FloatArray:
+        """``C_T`` [-] at the collective ``theta0`` [rad] (what a root finder needs).
+
+        The same bits as :meth:`coefficients` ``.C_T`` at 60 % of its work.
+
+        Parameters
+        ----------
+        theta0, batch
+            As :meth:`coefficients`.
+        """
+        return self._run(theta0, batch, False)[0].reshape(self.shape)[()]
+
     def coefficients(self, theta0: ArrayLike, *, batch: int | None = None) -> RotorCoefficients:
         """:class:`~.inflow.RotorCoefficients` at the collective ``theta0`` [rad].
 
@@ -419,13 +446,7 @@ class AnnularBlade:
             their total, so that they run compiled when Python would take longer
             in all than loading the compiled kernel. Only the time depends on it.
         """
-        n = self.size
-        th = np.ascontiguousarray(np.broadcast_to(as_float(theta0), self.shape)).reshape(n)
-        out = np.empty((6, n))
-        s_rule, w_rule = self.rule
-        run_kernel(_blade_kernel, max(n, batch or 0), self._law, th, self._twist, self._table_x,
-                   self._table, self._x0, self._lc, self._sigma_a, s_rule, w_rule, self._work,
-                   out)  # fmt: skip
+        out = self._run(theta0, batch, True)
         C_T, C_T_theta0, C_T_wbar, C_Qi, C_Q_theta0, C_Q_wbar = (
             v.reshape(self.shape)[()] for v in out
         )

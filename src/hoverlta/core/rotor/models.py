@@ -4,11 +4,11 @@ from __future__ import annotations
 
 from numpy.typing import ArrayLike
 
-from .bemt import annular_rotor
+from .bemt import AnnularBlade, annular_rotor
 from .inflow import RotorCoefficients
 from .uniform import uniform_rotor, uniform_rotor_trimmed
 
-__all__ = ["MODELS", "rotor_coefficients", "trimmed_coefficients"]
+__all__ = ["MODELS", "rotor_coefficients", "thrust_coefficient", "trimmed_coefficients"]
 
 MODELS = ("uniform", "annular")
 
@@ -31,6 +31,25 @@ def rotor_coefficients(theta0: ArrayLike, *, model: str, **blade: object) -> Rot
     if model == "annular":
         return annular_rotor(theta0, **blade)
     raise ValueError(f"unknown rotor model {model!r}; expected one of {MODELS}")
+
+
+def thrust_coefficient(theta0: ArrayLike, *, model: str, **blade: object) -> ArrayLike:
+    """``C_T`` [-] at collective ``theta0`` [rad]: :func:`rotor_coefficients` ``.C_T``, the same
+    bits, without the torque and derivatives the annular model would compute for nothing
+    (:meth:`.bemt.AnnularBlade.thrust_coefficient`; a root finder's residual).
+
+    Parameters
+    ----------
+    theta0 : float or array_like
+        Collective pitch [rad].
+    model : str
+        ``"uniform"`` or ``"annular"``.
+    **blade
+        As :func:`rotor_coefficients`.
+    """
+    if model == "annular":
+        return AnnularBlade(**blade, theta0=theta0).thrust_coefficient(theta0)
+    return rotor_coefficients(theta0, model=model, **blade).C_T
 
 
 def trimmed_coefficients(

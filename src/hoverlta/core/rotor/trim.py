@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .checks import as_float
-from .models import rotor_coefficients
+from .models import thrust_coefficient
 
 __all__ = [
     "TrimError",
@@ -154,8 +154,8 @@ def collective_for_thrust_coefficient(
         raise ValueError(f"collective_limits must be increasing, got {collective_limits}")
     blade = {k: v for k, v in blade.items() if k != "profile_drag_coefficient"}
     target = as_float(C_T)
-    ct_lo = rotor_coefficients(np.asarray(lo), model=model, **blade).C_T
-    ct_hi = rotor_coefficients(np.asarray(hi), model=model, **blade).C_T
+    ct_lo = thrust_coefficient(np.asarray(lo), model=model, **blade)
+    ct_hi = thrust_coefficient(np.asarray(hi), model=model, **blade)
     target, ct_lo, ct_hi = np.broadcast_arrays(target, ct_lo, ct_hi)
     bad = ~((target >= ct_lo) & (target <= ct_hi))
     if np.any(bad):
@@ -174,7 +174,7 @@ def collective_for_thrust_coefficient(
             k: (v[idx] if isinstance(v, np.ndarray) and k != "twist_table_x" else v)
             for k, v in flat.items()
         }  # the table's stations are shared, not per element
-        return rotor_coefficients(theta0, model=model, **sub).C_T - goal[idx]
+        return thrust_coefficient(theta0, model=model, **sub) - goal[idx]
 
     return bracketed_root(residual, np.full(target.shape, lo), np.full(target.shape, hi), xtol=xtol)
 
