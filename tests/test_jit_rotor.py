@@ -330,3 +330,33 @@ def test_table_and_direct_trim_agree_out_of_range():
     for q in QUANTITIES:
         assert np.all(by_table[q][~ok_table] == 0.0) and np.all(direct[q][~ok_direct] == 0.0)
         np.testing.assert_allclose(by_table[q][ok_table], direct[q][ok_table], rtol=1e-10)
+
+
+def test_inflow_ratio_solves_the_balance_in_both_modes(monkeypatch):
+    """solve_inflow (the one inflow formula, also per node of the annulus quadrature): the
+    balance k (phi - lambda) = |lambda| (lambda - lambda_c) holds, the derivatives equal
+    central differences, and Python and compiled runs agree bit for bit."""
+    from hoverlta.core.rotor.inflow import solve_inflow
+
+    rng = np.random.default_rng(3)
+    n = 4000
+    phi = rng.standard_normal(n) * 0.05
+    phi[:3] = (0.0, -0.0, 1e-300)
+    k = rng.uniform(0.01, 0.1, n)
+    lc = rng.uniform(-0.9, 0.9, n) * k
+    runs = []
+    for mode in ("never", "always"):
+        monkeypatch.setenv("HOVERLTA_JIT", mode)
+        runs.append(solve_inflow(phi, lc, k))
+    for a, b in zip(*runs, strict=True):
+        np.testing.assert_array_equal(a, b)
+    lam, d_phi, d_lc = runs[0]
+    assert np.all(np.sign(lam) == np.sign(phi))
+    residual = k * (phi - lam) - np.abs(lam) * (lam - lc)
+    assert np.max(np.abs(residual)) < 1e-15
+    h = 1e-7
+    away = np.abs(phi) > 1e-4  # the derivative in lambda_c has a kink at phi = 0
+    fd_phi = (solve_inflow(phi + h, lc, k)[0] - solve_inflow(phi - h, lc, k)[0]) / (2 * h)
+    fd_lc = (solve_inflow(phi, lc + h, k)[0] - solve_inflow(phi, lc - h, k)[0]) / (2 * h)
+    np.testing.assert_allclose(d_phi[away], fd_phi[away], rtol=1e-6)
+    np.testing.assert_allclose(d_lc[away], fd_lc[away], rtol=1e-5, atol=1e-9)

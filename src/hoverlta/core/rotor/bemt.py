@@ -25,14 +25,14 @@ trim's Newton iterations (:mod:`.annular_trim`) call it rotor by rotor.
 from __future__ import annotations
 
 from functools import lru_cache
-from math import isfinite, sqrt
+from math import isfinite
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..jit import python_seconds, run_kernel
 from .checks import as_float, check_positive, check_root_cutout
-from .inflow import RotorCoefficients, check_climb_inflow
+from .inflow import RotorCoefficients, check_climb_inflow, inflow_ratio
 from .twist import make_twist
 
 __all__ = ["DEFAULT_NODES", "LAW_CODES", "AnnularBlade", "annular_rotor", "annulus_integrals"]
@@ -133,11 +133,8 @@ def annulus_integrals(
     """
     th = theta0
     k = sigma_a / 8.0
-    k2, k4 = 2.0 * k, 4.0 * k
     half_sa = 0.5 * sigma_a
     lc = lambda_c
-    b_pos, b_neg = k - lc, k + lc  # B = k - sign(phi) lambda_c
-    bb_pos, bb_neg = b_pos * b_pos, b_neg * b_neg
     m = table_x.shape[0]
     # ---- the span's breakpoints: where phi changes sign, and the table's stations
     if law == 2:
@@ -210,22 +207,13 @@ def annulus_integrals(
                 elif f > 1.0:
                     f = 1.0
                 phi = x * (th + (t_q + f * dt_q))
-            # lambda has the sign of phi (docs/rotor.md 1.3): |phi|, |lambda| by it
-            if phi >= 0.0:
-                D = sqrt(bb_pos + k4 * phi)
-                lam = k2 * phi / (b_pos + D)
-                alam = lam
-            else:
-                D = sqrt(bb_neg + k4 * -phi)
-                lam = k2 * phi / (b_neg + D)
-                alam = -lam
-            lam_phi = k / D
+            lam, lam_phi, lam_lc = inflow_ratio(phi, lc, k)  # of the sign of phi
+            alam = abs(lam)
             g = 4.0 * x * alam * (lam - lc)
             g_theta = half_sa * x * x * (1.0 - lam_phi)
             i_g += wx * g
             i_gt += wx * g_theta
             if full:
-                lam_lc = alam / D
                 g_lc = -half_sa * x * lam_lc
                 i_lg += wx * (lam * g)
                 i_glc += wx * g_lc

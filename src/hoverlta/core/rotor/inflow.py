@@ -17,11 +17,14 @@ has no cancellation as phi -> 0. Derivation: ``docs/rotor.md``.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from math import sqrt
 
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["RotorCoefficients", "check_climb_inflow", "solve_inflow"]
+from ..jit import python_seconds, run_kernel
+
+__all__ = ["RotorCoefficients", "check_climb_inflow", "inflow_ratio", "solve_inflow"]
 
 FloatArray = NDArray[np.float64]
 
@@ -55,10 +58,56 @@ class RotorCoefficients:
     lambda_mean: FloatArray
 
 
+def inflow_ratio(phi: float, lambda_c: float, k: float) -> tuple[float, float, float]:
+    """The inflow of one annulus (or disc): the closed form of the module's docstring.
+
+    The one implementation of the balance ``k (phi - lambda) = |lambda| (lambda - lambda_c)``:
+    a scalar helper of the loop kernels (:mod:`hoverlta.core.jit`), called per
+    quadrature node by :func:`hoverlta.core.rotor.bemt.annulus_integrals` and per element
+    by :func:`solve_inflow`.
+
+    Parameters
+    ----------
+    phi : float
+        Local pitch times radius theta(x) x [rad] (uniform model: its disc mean).
+    lambda_c : float
+        Climb inflow ratio, -w_s / (Omega R) [-]; requires |lambda_c| < k.
+    k : float
+        sigma a / 8 (annulus) [-].
+
+    Returns
+    -------
+    lam : float
+        Inflow ratio lambda, of the sign of phi [-].
+    dlam_dphi : float
+        d lambda / d phi = k / D [1/rad].
+    dlam_dlc : float
+        d lambda / d lambda_c = |lambda| / D [-].
+    """
+    if phi >= 0.0:
+        b = k - lambda_c
+        d = sqrt(b * b + 4.0 * k * phi)
+        lam = 2.0 * k * phi / (b + d)
+        return lam, k / d, lam / d
+    b = k + lambda_c
+    d = sqrt(b * b + 4.0 * k * -phi)
+    lam = 2.0 * k * phi / (b + d)
+    return lam, k / d, -lam / d
+
+
+@python_seconds(2e-6)
+def _inflow_kernel(phi, lambda_c, k, lam, dlam_dphi, dlam_dlc):  # noqa: ANN001
+    """Loop kernel of :func:`solve_inflow` over flat arrays (outputs the last three)."""
+    for i in range(phi.shape[0]):
+        lam[i], dlam_dphi[i], dlam_dlc[i] = inflow_ratio(phi[i], lambda_c[i], k[i])
+
+
 def solve_inflow(
     phi: FloatArray, lambda_c: FloatArray, k: FloatArray
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """Solve k (phi - lambda) = |lambda| (lambda - lambda_c) for lambda.
+    """Solve k (phi - lambda) = |lambda| (lambda - lambda_c) for lambda, over arrays.
+
+    :func:`inflow_ratio` per element of the broadcast arrays.
 
     Parameters
     ----------
@@ -78,11 +127,13 @@ def solve_inflow(
     dlam_dlc : ndarray
         d lambda / d lambda_c = |lambda| / D [-].
     """
-    s = np.where(phi >= 0.0, 1.0, -1.0)
-    B = k - s * lambda_c
-    D = np.sqrt(B * B + 4.0 * k * np.abs(phi))
-    lam = 2.0 * k * phi / (B + D)
-    return lam, k / D, np.abs(lam) / D
+    arrays = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in (phi, lambda_c, k)))
+    shape = arrays[0].shape
+    flat = [np.ascontiguousarray(x).reshape(-1) for x in arrays]
+    out = [np.empty(flat[0].size) for _ in range(3)]
+    run_kernel(_inflow_kernel, flat[0].size, *flat, *out)
+    lam, dlam_dphi, dlam_dlc = (x.reshape(shape) for x in out)
+    return lam, dlam_dphi, dlam_dlc
 
 
 def check_climb_inflow(lambda_c: FloatArray, k: FloatArray) -> None:
