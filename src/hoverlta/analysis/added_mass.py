@@ -16,7 +16,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from hoverlta.core.hull import spheroid_added_mass
-from hoverlta.core.hull_panel import profile_added_mass, profile_radius_at, profile_volume_centroid
 from hoverlta.core.tail import fin_added_mass
 from hoverlta.model.vehicle import Vehicle
 
@@ -137,6 +136,8 @@ def fin_root_radius(vehicle: Vehicle) -> float | np.ndarray:
     hull, arm = vehicle.hull, vehicle.tail.arm
     b = hull.max_diameter / 2
     if hull.profile is not None:
+        from hoverlta.core.hull_panel import profile_radius_at, profile_volume_centroid
+
         centroid = profile_volume_centroid(hull.profile)[1]
         return b * profile_radius_at(hull.profile, centroid + arm / hull.length)
     s = np.minimum(np.abs(arm) / (hull.length / 2), 1.0)
@@ -186,6 +187,9 @@ def added_masses(vehicle: Vehicle) -> AddedMasses:
         k1, k2, kp = _plain(c.k1), _plain(c.k2), _plain(c.k_prime)
         method = "spheroid"
     elif hull.profile is not None:
+        # the panel method only for a custom hull (its quadrature rules cost ~9 ms to import)
+        from hoverlta.core.hull_panel import profile_added_mass
+
         p = profile_added_mass(hull.profile, hull.length, hull.max_diameter)
         # the shape from the profile, the displaced air from the file's volume (as the
         # spheroid's): each per-density value times rho V / V_profile
