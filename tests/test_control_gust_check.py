@@ -215,3 +215,21 @@ def test_modes_list_every_pole_once_and_name_the_left_out_states(designs, lbf):
         assert set(left[0]["dominant_state"].split(", ")) == set(HORIZONTAL_STATES)
     else:
         assert left == [] and {m["dominant_state"] for m in modes} >= {"x", "y", "psi", "h"}
+
+
+@pytest.mark.parametrize("lbf", [0, 5000])
+def test_gains_of_the_partial_and_gust_limited_designs_equal_python_control_lqr(designs, lbf):
+    """The exported K: python-control's lqr on the exported A, B, Q, R restricted to the
+    states designed on (all of them above 0 lbf), zero gains on the states left out."""
+    import control
+
+    d = designs["trirotor", lbf]
+    data = d.to_dict(responses=False)
+    a, b, q, r, k = (np.array(data[key]) for key in ("A", "B", "Q", "R", "K"))
+    q, r = (np.diag(m) if m.ndim == 1 else m for m in (q, r))  # diagonal weights as vectors
+    kept, left = d.kept_index, d.dropped_index
+    assert (left.size > 0) == (lbf == 0)
+    ref, _, _ = control.lqr(a[np.ix_(kept, kept)], b[kept], q[np.ix_(kept, kept)], r)
+    np.testing.assert_allclose(k[:, kept], ref, rtol=1e-6, atol=1e-9 * np.abs(ref).max())
+    assert np.all(k[:, left] == 0.0)
+    assert d.bandwidth < 1.0 or lbf == 0  # the gust-limited search did scale the weights
