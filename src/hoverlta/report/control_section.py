@@ -68,11 +68,12 @@ def station_keeping(
     for m in d.modes():
         re_, im = m["eigenvalue"]
         rows.append([
-            num(re_, 4) + (f" &plusmn; {num(im, 4)}j" if im > 0 else ""),
+            num(re_, 4) + (f" &plusmn; {num(im, 4)}j" if im > 0 else "")
+            + (f" (&times;{m['multiplicity']})" if m["multiplicity"] > 1 else ""),
             num(m["natural_frequency"], 4),
             num(m["damping_ratio"], 3),
             "&ndash;" if m["period"] is None else num(m["period"], 4),
-            esc(m["dominant_state"]),
+            esc(m["dominant_state"]) + ("" if m["controlled"] else " (not controlled)"),
         ])  # fmt: skip
     modes = "<h3>Closed-loop modes</h3>" + table(
         ["eigenvalue [1/s]", "omega_n [rad/s]", "zeta", "period [s]", "dominant state"], rows
