@@ -49,6 +49,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hoverlta.core.dynamic_center import dc_coordinates
+from hoverlta.core.jit import python_seconds, run_kernel
 from hoverlta.core.mass_properties import MassProperties
 from hoverlta.core.restoring import moments_about_dc
 from hoverlta.core.rotor.state import RotorHoverState
@@ -234,6 +235,7 @@ def paper_model(
     The entries of ``M_DC^-1 D_DC`` with the diagonal of ``M_DC`` and the cross
     terms dropped, as sums over the rotors with the hub positions measured from
     the longitudinal DC, ``xi = x + X_DC`` (``docs/linear-model.md`` section 3).
+    Computed by the loop kernel :func:`_paper_model_kernel`.
 
     Parameters
     ----------
@@ -251,40 +253,119 @@ def paper_model(
     PaperModel
     """
     d, h = props, rotor
-    T_w, M_z, I_yy, I_xx, I_zz = h.T_w, d.M_z, d.I_yy_DC, d.I_xx_DC, d.I_zz_DC
     xi = x + d.X_DC
-    Twx = T_w * xi
-    inv_p, inv_q, inv_r = 1.0 / I_xx, 1.0 / I_yy, 1.0 / I_zz
-    T, T_theta0 = h.thrust, h.T_theta0
+    vehicle = (d.M_z, d.I_xx_DC, d.I_yy_DC, d.I_zz_DC, d.Z_DC, d.Z_DC_lateral, d.X_DC_lateral,
+               d.buoyancy, d.mass, d.M_x, d.M_y, d.pitch_stiffness, d.roll_stiffness,
+               d.yaw_roll_stiffness)  # fmt: skip
+    state = (h.thrust, h.T_w, h.T_theta0, h.T_Omega, h.Q_theta0, h.Q_w, h.Q_Omega)
+    geometry = (x, y, z, spin, xi)
+    n = np.shape(h.thrust)[0]
+    # each batch length is 1 or B (np.broadcast_shapes costs ~0.7 us a shape at one vehicle;
+    # _pack raises on lengths that do not broadcast)
+    nv = (max(np.shape(v)[0] for v in vehicle),)
+    ns = (max(np.shape(v)[1] for v in state),)
+    ng = (max(np.shape(v)[1] for v in geometry),)
+    nb = (max(nv[0], ns[0], ng[0]),)
+    if not {nv[0], ns[0], ng[0]} <= {1, nb[0]}:
+        raise ValueError(f"batch lengths {nv[0]}, {ns[0]}, {ng[0]} do not broadcast")
+    vehicle_in = _pack(vehicle, nv)
+    state_in = _pack(state, (n,) + ns)
+    geometry_in = _pack(geometry, (n,) + ng)
+    per_rotor = np.empty((8, n) + nb)
+    sums = np.empty((8,) + nb)
+    per_vehicle = np.empty((7,) + nv)
+    run_kernel(_paper_model_kernel, nb[0], vehicle_in, state_in, geometry_in, float(d.g),
+               per_rotor, sums, per_vehicle)  # fmt: skip
     controls = ControlColumns(
-        collective=np.stack(np.broadcast_arrays(
-            -T_theta0 / M_z, -T_theta0 * y * inv_p, T_theta0 * xi * inv_q,
-            spin * h.Q_theta0 * inv_r)),
-        thrust=T,
-        lon_q=T * (z + d.Z_DC) * inv_q,
-        lon_r=-T * y * inv_r,
-        lat_p=-T * (z + d.Z_DC_lateral) * inv_p,
-        lat_r=T * (x + d.X_DC_lateral) * inv_r,
-        inv_mx=1.0 / d.M_x,
-        inv_my=1.0 / d.M_y,
+        collective=per_rotor[:4], thrust=h.thrust, lon_q=per_rotor[4], lon_r=per_rotor[5],
+        lat_p=per_rotor[6], lat_r=per_rotor[7], inv_mx=per_vehicle[5], inv_my=per_vehicle[6],
     )  # fmt: skip
     return PaperModel(
-        X_theta=d.Z_A / d.M_x,
-        Z_w=-T_w.sum(axis=0) / M_z,
-        Z_q=Twx.sum(axis=0) / M_z,
-        M_w=Twx.sum(axis=0) / I_yy,
-        M_q=-(Twx * xi).sum(axis=0) / I_yy,
-        M_theta=-d.pitch_stiffness / I_yy,
-        Y_phi=-d.Z_A / d.M_y,
-        L_p=-(T_w * y * y).sum(axis=0) / I_xx,
-        L_r=(h.T_Omega * spin * y).sum(axis=0) / I_xx,
-        L_phi=-d.roll_stiffness / I_xx,
-        N_p=(spin * h.Q_w * y).sum(axis=0) / I_zz,
-        N_r=-(spin * spin * h.Q_Omega).sum(axis=0) / I_zz,
-        N_phi=-d.yaw_roll_stiffness / I_zz,
-        controls=controls,
-        xi=xi,
-    )
+        X_theta=per_vehicle[0], Z_w=sums[0], Z_q=sums[1], M_w=sums[2], M_q=sums[3],
+        M_theta=per_vehicle[2], Y_phi=per_vehicle[1], L_p=sums[4], L_r=sums[5],
+        L_phi=per_vehicle[3], N_p=sums[6], N_r=sums[7], N_phi=per_vehicle[4],
+        controls=controls, xi=xi,
+    )  # fmt: skip
+
+
+def _pack(arrays: tuple, shape: tuple[int, ...]) -> NDArray:
+    """The ``arrays`` broadcast to ``shape`` and stacked: one C-contiguous kernel argument."""
+    out = np.empty((len(arrays),) + shape)
+    for i, a in enumerate(arrays):
+        out[i] = a
+    return out
+
+
+@python_seconds(12e-6)  # measured per vehicle in Python, three rotors
+def _paper_model_kernel(vehicle, state, geometry, g, per_rotor, sums, per_vehicle):
+    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`) of :func:`paper_model`.
+
+    Inputs: ``vehicle`` ``(14, P)``: ``M'_z``, ``I'_xx,DC``, ``I'_yy,DC``,
+    ``I'_zz,DC``, ``Z_DC``, ``Z*_DC``, ``X*_DC``, ``F_B``, ``M``, ``M'_x``,
+    ``M'_y``, the pitch, roll and yaw-roll stiffnesses; ``state`` ``(7, n, S)``:
+    ``T``, ``T_w``, ``T_theta0``, ``T_Omega``, ``Q_theta0``, ``Q_w``, ``Q_Omega``;
+    ``geometry`` ``(5, n, G)``: ``x``, ``y``, ``z``, spin, ``xi``; ``g`` [m/s^2]
+    (``P``, ``S``, ``G`` each 1 or the batch size ``B``). Writes ``per_rotor``
+    ``(8, n, B)``: the four collective columns, ``lon_q``, ``lon_r``, ``lat_p``,
+    ``lat_r``; ``sums`` ``(8, B)``: ``Z_w``, ``Z_q``, ``M_w``, ``M_q``, ``L_p``,
+    ``L_r``, ``N_p``, ``N_r``; ``per_vehicle`` ``(7, P)``: ``X_theta``, ``Y_phi``,
+    ``M_theta``, ``L_phi``, ``N_phi``, ``1/M'_x``, ``1/M'_y``. The operations are
+    those of the numpy expressions they replace, in the same order; the rotor sums
+    add the rotors in order to ``0.0`` (as ``numpy.sum`` over the rotor axis of fewer
+    than 8 rotors; from 8 on numpy adds pairwise in some layouts).
+    """
+    nv = vehicle.shape[1]
+    n, ns = state.shape[1], state.shape[2]
+    ng = geometry.shape[2]
+    nb = sums.shape[1]
+    for k in range(nv):
+        z_a = vehicle[7, k] - vehicle[8, k] * g
+        m_x, m_y = vehicle[9, k], vehicle[10, k]
+        per_vehicle[0, k] = z_a / m_x
+        per_vehicle[1, k] = -z_a / m_y
+        per_vehicle[2, k] = -vehicle[11, k] / vehicle[2, k]
+        per_vehicle[3, k] = -vehicle[12, k] / vehicle[1, k]
+        per_vehicle[4, k] = -vehicle[13, k] / vehicle[3, k]
+        per_vehicle[5, k] = 1.0 / m_x
+        per_vehicle[6, k] = 1.0 / m_y
+    for k in range(nb):
+        kv = k if nv > 1 else 0
+        ks = k if ns > 1 else 0
+        kg = k if ng > 1 else 0
+        m_z, i_xx, i_yy, i_zz = vehicle[0, kv], vehicle[1, kv], vehicle[2, kv], vehicle[3, kv]
+        z_dc, z_dc_lat, x_dc_lat = vehicle[4, kv], vehicle[5, kv], vehicle[6, kv]
+        inv_p, inv_q, inv_r = 1.0 / i_xx, 1.0 / i_yy, 1.0 / i_zz
+        s_w = s_wx = s_wxx = s_wyy = s_oy = s_qy = s_qo = 0.0
+        for i in range(n):
+            t, t_w, t_th = state[0, i, ks], state[1, i, ks], state[2, i, ks]
+            t_om, q_th, q_w, q_om = (
+                state[3, i, ks],
+                state[4, i, ks],
+                state[5, i, ks],
+                state[6, i, ks],
+            )
+            x, y, z = geometry[0, i, kg], geometry[1, i, kg], geometry[2, i, kg]
+            spin, xi = geometry[3, i, kg], geometry[4, i, kg]
+            per_rotor[0, i, k] = -t_th / m_z
+            per_rotor[1, i, k] = -t_th * y * inv_p
+            per_rotor[2, i, k] = t_th * xi * inv_q
+            per_rotor[3, i, k] = spin * q_th * inv_r
+            per_rotor[4, i, k] = t * (z + z_dc) * inv_q
+            per_rotor[5, i, k] = -t * y * inv_r
+            per_rotor[6, i, k] = -t * (z + z_dc_lat) * inv_p
+            per_rotor[7, i, k] = t * (x + x_dc_lat) * inv_r
+            twx = t_w * xi
+            s_w, s_wx, s_wxx = s_w + t_w, s_wx + twx, s_wxx + twx * xi
+            s_wyy, s_oy = s_wyy + t_w * y * y, s_oy + t_om * spin * y
+            s_qy, s_qo = s_qy + spin * q_w * y, s_qo + spin * spin * q_om
+        sums[0, k] = -s_w / m_z
+        sums[1, k] = s_wx / m_z
+        sums[2, k] = s_wx / i_yy
+        sums[3, k] = -s_wxx / i_yy
+        sums[4, k] = -s_wyy / i_xx
+        sums[5, k] = s_oy / i_xx
+        sums[6, k] = s_qy / i_zz
+        sums[7, k] = -s_qo / i_zz
 
 
 @dataclass(frozen=True)

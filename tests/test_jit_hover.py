@@ -1,0 +1,157 @@
+"""Loop kernels of the hover core: Python and compiled runs agree bit for bit, and the
+kernels agree with independent methods (issue 13, speed).
+
+The kernels: :func:`hoverlta.core.linear_model._paper_model_kernel` (the paper's
+Eqs. 8-9 about the DCs).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from hoverlta.core.linear_model import paper_model
+from hoverlta.core.mass_properties import MassProperties
+from hoverlta.core.rotor.state import RotorHoverState
+
+N = 600  # the tests force each mode
+
+
+def _same_bits(a, b) -> bool:
+    """Equal arrays bit for bit (NaN where NaN, the sign of zero too), same shape."""
+    a, b = np.asarray(a), np.asarray(b)
+    if a.shape != b.shape or a.dtype != b.dtype:
+        return False
+    if a.dtype.kind not in "fc":
+        return bool(np.array_equal(a, b))
+    return bool(np.array_equal(np.atleast_1d(a).view(np.uint8), np.atleast_1d(b).view(np.uint8)))
+
+
+def _in_mode(monkeypatch, mode: str, fn):
+    monkeypatch.setenv("HOVERLTA_JIT", mode)
+    try:
+        return fn()
+    finally:
+        monkeypatch.delenv("HOVERLTA_JIT")
+
+
+def _fields(obj, prefix=""):
+    """Every array of a (nested) result dataclass by name."""
+    out = {}
+    for f in dataclasses.fields(obj):
+        v = getattr(obj, f.name)
+        if dataclasses.is_dataclass(v):
+            out.update(_fields(v, prefix + f.name + "."))
+        else:
+            out[prefix + f.name] = v
+    return out
+
+
+# ---------------------------------------------------------------- the paper's models
+
+
+def _random_model_inputs(n_rotors: int, nb: int, seed: int):
+    """Random mass properties (B,), rotor states and hub positions (n, B), with hostile
+    rows: zero and positive buoyancy margins ``Z_A``, a rotor at the CG, inactive rotors
+    (all zero), negative springs, NaN inputs."""
+    rng = np.random.default_rng(seed)
+
+    def pos(*shape):
+        return rng.uniform(0.5, 2.0, shape) * 10.0 ** rng.uniform(-1, 4, shape)
+
+    props = {f.name: pos(nb) for f in dataclasses.fields(MassProperties) if f.name != "g"}
+    for k in ("X_DC", "Z_DC", "X_DC_lateral", "Z_DC_lateral", "I_xz", "I_xz_DC",
+              "pitch_stiffness", "roll_stiffness", "yaw_roll_stiffness"):  # fmt: skip
+        props[k] = rng.normal(0.0, 3.0, nb) * 10.0 ** rng.uniform(-2, 3, nb)
+    g = 9.80665
+    props["buoyancy"] = props["mass"] * g * rng.uniform(0.0, 1.3, nb)
+    props["buoyancy"][:5] = props["mass"][:5] * g  # Z_A = 0 to the last bit
+    props["buoyancy"][5:10] = props["mass"][5:10] * g * 1.2  # buoyancy exceeds weight
+    props["pitch_stiffness"][10:15] = -np.abs(props["pitch_stiffness"][10:15])
+    props["mass"][20] = np.nan
+    p = MassProperties(g=g, **props)
+    names = [f.name for f in dataclasses.fields(RotorHoverState)]
+    state = {k: rng.normal(0.0, 1.0, (n_rotors, nb)) * 10.0 ** rng.uniform(-2, 4, (n_rotors, nb))
+             for k in names}  # fmt: skip
+    x = rng.normal(0.0, 5.0, (n_rotors, nb))
+    y = rng.normal(0.0, 5.0, (n_rotors, nb))
+    z = rng.normal(0.0, 2.0, (n_rotors, nb))
+    spin = rng.choice([-1.0, 1.0], (n_rotors, nb))
+    x[0, 30:40] = y[0, 30:40] = 0.0  # a rotor at the CG
+    x[:, 40:50] = -props["X_DC"][40:50]  # hubs on the DC station: xi = 0
+    for k in names:  # inactive last rotor
+        state[k][-1, 50:60] = 0.0
+    x[-1, 50:60] = y[-1, 50:60] = 0.0
+    state["T_w"][-1, 60] = np.nan
+    x[0, 61] = np.inf
+    return p, RotorHoverState(**state), x, y, z, spin
+
+
+def _numpy_paper_model(d, h, x, y, z, spin) -> dict:
+    """The whole-array numpy expressions the kernel replaced (the reference it must
+    reproduce bit for bit)."""
+    T_w, M_z, I_yy, I_xx, I_zz = h.T_w, d.M_z, d.I_yy_DC, d.I_xx_DC, d.I_zz_DC
+    xi = x + d.X_DC
+    Twx = T_w * xi
+    inv_p, inv_q, inv_r = 1.0 / I_xx, 1.0 / I_yy, 1.0 / I_zz
+    T, T_theta0 = h.thrust, h.T_theta0
+    return {
+        "controls.collective": np.stack(np.broadcast_arrays(
+            -T_theta0 / M_z, -T_theta0 * y * inv_p, T_theta0 * xi * inv_q,
+            spin * h.Q_theta0 * inv_r)),
+        "controls.thrust": T,
+        "controls.lon_q": T * (z + d.Z_DC) * inv_q,
+        "controls.lon_r": -T * y * inv_r,
+        "controls.lat_p": -T * (z + d.Z_DC_lateral) * inv_p,
+        "controls.lat_r": T * (x + d.X_DC_lateral) * inv_r,
+        "controls.inv_mx": 1.0 / d.M_x,
+        "controls.inv_my": 1.0 / d.M_y,
+        "X_theta": d.Z_A / d.M_x,
+        "Z_w": -T_w.sum(axis=0) / M_z,
+        "Z_q": Twx.sum(axis=0) / M_z,
+        "M_w": Twx.sum(axis=0) / I_yy,
+        "M_q": -(Twx * xi).sum(axis=0) / I_yy,
+        "M_theta": -d.pitch_stiffness / I_yy,
+        "Y_phi": -d.Z_A / d.M_y,
+        "L_p": -(T_w * y * y).sum(axis=0) / I_xx,
+        "L_r": (h.T_Omega * spin * y).sum(axis=0) / I_xx,
+        "L_phi": -d.roll_stiffness / I_xx,
+        "N_p": (spin * h.Q_w * y).sum(axis=0) / I_zz,
+        "N_r": -(spin * spin * h.Q_Omega).sum(axis=0) / I_zz,
+        "N_phi": -d.yaw_roll_stiffness / I_zz,
+        "xi": xi,
+    }  # fmt: skip
+
+
+@pytest.mark.parametrize("n_rotors", [1, 3, 4, 6])
+def test_paper_model_modes_agree_and_equal_the_numpy_expressions(monkeypatch, n_rotors):
+    """Both modes bit for bit, and bit for bit the numpy expressions (fewer than 8 rotors,
+    where ``numpy.sum`` adds in order), on random batches with hostile rows."""
+    args = _random_model_inputs(n_rotors, N, seed=n_rotors)
+    with np.errstate(all="ignore"):
+        ref = _numpy_paper_model(*args)
+        py = _fields(_in_mode(monkeypatch, "never", lambda: paper_model(*args)))
+        nb = _fields(_in_mode(monkeypatch, "always", lambda: paper_model(*args)))
+    assert py.keys() == nb.keys() == ref.keys()
+    for k in ref:
+        assert _same_bits(py[k], nb[k]), k
+        assert _same_bits(py[k], ref[k]), k
+    assert np.isnan(py["Z_w"][60]) and np.isnan(py["X_theta"][20])
+    assert np.all(py["X_theta"][:5] == 0.0) and np.all(py["X_theta"][5:10] > 0)
+
+
+def test_paper_model_broadcasts_one_vehicles_geometry_and_mass(monkeypatch):
+    """Hub positions ``(n, 1)`` and mass properties ``(1,)`` with rotor states ``(n, B)``:
+    the shapes and bits of the numpy broadcasting, in both modes."""
+    p, h, x, y, z, spin = _random_model_inputs(4, 70, seed=9)
+    p1 = MassProperties(**{k: (v if k == "g" else v[7:8]) for k, v in vars(p).items()})
+    args = (p1, h, x[:, 3:4], y[:, 3:4], z[:, 3:4], spin[:, 3:4])
+    ref = _numpy_paper_model(*args)
+    for mode in ("never", "always"):
+        out = _fields(_in_mode(monkeypatch, mode, lambda: paper_model(*args)))  # noqa: B023
+        for k in ref:
+            assert _same_bits(out[k], ref[k]), (mode, k)
+    with pytest.raises(ValueError, match="broadcast"):
+        paper_model(p, h, x[:, :7], y[:, :7], z[:, :7], spin[:, :7])
