@@ -2,7 +2,8 @@
 kernels agree with independent methods (issue 13, speed).
 
 The kernels: :func:`hoverlta.core.linear_model._paper_model_kernel` (the paper's
-Eqs. 8-9 about the DCs).
+Eqs. 8-9 about the DCs), :func:`hoverlta.core.mass_properties._mass_properties_kernel`
+(primed masses, DCs, springs).
 """
 
 from __future__ import annotations
@@ -12,8 +13,10 @@ import dataclasses
 import numpy as np
 import pytest
 
+from hoverlta.core.dynamic_center import dynamic_center_transform
 from hoverlta.core.linear_model import paper_model
-from hoverlta.core.mass_properties import MassProperties
+from hoverlta.core.mass_matrix import mass_matrix
+from hoverlta.core.mass_properties import MassProperties, mass_properties
 from hoverlta.core.rotor.state import RotorHoverState
 
 N = 600  # the tests force each mode
@@ -155,3 +158,128 @@ def test_paper_model_broadcasts_one_vehicles_geometry_and_mass(monkeypatch):
             assert _same_bits(out[k], ref[k]), (mode, k)
     with pytest.raises(ValueError, match="broadcast"):
         paper_model(p, h, x[:, :7], y[:, :7], z[:, :7], spin[:, :7])
+
+
+# ---------------------------------------------------------------- mass properties
+
+
+def _random_mass_inputs(shape: tuple[int, ...], seed: int) -> dict:
+    """Random inputs of batch ``shape`` (flat rows hostile: no added mass, buoyancy equal
+    to and above the weight, CB at the CG, a NaN mass, a negative inertia)."""
+    rng = np.random.default_rng(seed)
+    n = int(np.prod(shape))
+
+    def planar(lo, hi):
+        r = rng.uniform(lo, hi, (n, 3))
+        r[:, 1] = 0.0
+        return r
+
+    d = dict(
+        mass=rng.uniform(1e3, 1e5, n), I_xx=rng.uniform(1e5, 1e7, n),
+        I_yy=rng.uniform(1e6, 1e8, n), I_zz=rng.uniform(1e6, 1e8, n),
+        I_xz=rng.uniform(-1e5, 1e5, n), r_B=planar(-10, 10), r_A=planar(-10, 10),
+        hull_added_mass=rng.uniform(0, 3e4, (n, 3)),
+        hull_added_inertia=rng.uniform(0, 1e7, (n, 3)), r_T=planar(-60, 0),
+        tail_added_mass=rng.uniform(0, 3e3, (n, 3)),
+        tail_added_inertia=rng.uniform(0, 1e6, (n, 3)),
+    )  # fmt: skip
+    d["empty_mass"] = d["mass"] * rng.uniform(0.3, 1.0, n)
+    d["buoyancy"] = d["mass"] * 9.80665 * rng.uniform(0.0, 1.3, n)
+    if n > 12:
+        for k in ("hull_added_mass", "tail_added_mass", "hull_added_inertia"):
+            d[k][:3] = 0.0
+        d["buoyancy"][3:6] = d["mass"][3:6] * 9.80665  # Z_A = 0
+        d["buoyancy"][6:8] = d["mass"][6:8] * 9.80665 * 1.5
+        d["r_B"][8] = 0.0
+        d["mass"][9] = np.nan
+        d["I_xx"][10] = -1e5
+    return {k: v.reshape(shape + v.shape[1:]) for k, v in d.items()}
+
+
+def _numpy_mass_properties(inputs: dict, convention: str, g: float = 9.80665) -> dict:
+    """The whole-array numpy expressions the kernel replaced (the bit-for-bit reference)."""
+    v = {k: np.asarray(x, dtype=float) for k, x in inputs.items()}
+    xb, zb = v["r_B"][..., 0], v["r_B"][..., 2]
+    xt, zt = v["r_T"][..., 0], v["r_T"][..., 2]
+    xa, za = v["r_A"][..., 0], v["r_A"][..., 2]
+    hm = [v["hull_added_mass"][..., i] for i in range(3)]
+    hj = [v["hull_added_inertia"][..., i] for i in range(3)]
+    tm = [v["tail_added_mass"][..., i] for i in range(3)]
+    tj = [v["tail_added_inertia"][..., i] for i in range(3)]
+    M, FB = v["mass"], v["buoyancy"]
+    add = (hm[0] + tm[0], hm[1] + tm[1], hm[2] + tm[2])
+    Mx, My, Mz = M + add[0], M + add[1], M + add[2]
+    C_uq = hm[0] * za + tm[0] * zt
+    C_vp = -(hm[1] * za + tm[1] * zt)
+    C_vr = hm[1] * xa + tm[1] * xt
+    C_wq = -(hm[2] * xa + tm[2] * xt)
+    Jp = v["I_xx"] + hj[0] + hm[1] * za * za + tj[0] + tm[1] * zt * zt
+    Jq = (v["I_yy"] + hj[1] + hm[0] * za * za + hm[2] * xa * xa + tj[1] + tm[0] * zt * zt
+          + tm[2] * xt * xt)  # fmt: skip
+    Jr = v["I_zz"] + hj[2] + hm[1] * xa * xa + tj[2] + tm[1] * xt * xt
+    Jpr = v["I_xz"] + hm[1] * xa * za + tm[1] * xt * zt
+    if convention == "paper":
+        Me = v["empty_mass"]
+        Px, Py, Pz = Me + add[0], Me + add[1], Me + add[2]
+    else:
+        Px, Py, Pz = Mx, My, Mz
+    T_uq, T_vp, T_vr, T_wq = C_uq / Px, C_vp / Py, C_vr / Py, C_wq / Pz
+    Z_A = FB - M * g
+    return dict(
+        mass=M, buoyancy=FB, M_x=Mx, M_y=My, M_z=Mz, I_xx=Jp, I_yy=Jq, I_zz=Jr, I_xz=Jpr,
+        X_DC=T_wq, Z_DC=-T_uq, X_DC_lateral=-T_vr, Z_DC_lateral=T_vp,
+        I_xx_DC=Jp - 2.0 * T_vp * C_vp + T_vp * T_vp * My,
+        I_yy_DC=Jq - 2.0 * (T_uq * C_uq + T_wq * C_wq) + T_uq * T_uq * Mx + T_wq * T_wq * Mz,
+        I_zz_DC=Jr - 2.0 * T_vr * C_vr + T_vr * T_vr * My,
+        I_xz_DC=Jpr + T_vp * C_vr + C_vp * T_vr - T_vp * T_vr * My,
+        pitch_stiffness=-(FB * zb - Z_A * T_uq), roll_stiffness=-(FB * zb + Z_A * T_vp),
+        yaw_roll_stiffness=-(-FB * xb + Z_A * T_vr),
+    )  # fmt: skip
+
+
+@pytest.mark.parametrize("convention", ["consistent", "paper"])
+@pytest.mark.parametrize("shape", [(N,), (), (3, 7)])
+def test_mass_properties_modes_agree_and_equal_the_numpy_expressions(
+    monkeypatch, convention, shape
+):
+    """Both modes bit for bit, and bit for bit the numpy expressions, for a batch with
+    hostile rows, one vehicle of scalars and a 2-D batch."""
+    inputs = _random_mass_inputs(shape, seed=len(shape))
+    with np.errstate(all="ignore"):
+        ref = _numpy_mass_properties(inputs, convention)
+        out = {
+            mode: _in_mode(monkeypatch, mode, lambda: mass_properties(  # noqa: B023
+                **inputs, dc_convention=convention))  # noqa: B023
+            for mode in ("never", "always")
+        }  # fmt: skip
+    for k in ref:
+        assert _same_bits(getattr(out["never"], k), getattr(out["always"], k)), k
+        assert _same_bits(getattr(out["never"], k), ref[k]), k
+        assert type(getattr(out["never"], k)) is type(ref[k]), k  # np.float64 at one vehicle
+
+
+def test_mass_properties_equal_the_general_6x6_in_both_modes(monkeypatch):
+    """The independent method: the 6x6 mass matrix and its DC transform (linear solve)."""
+    inputs = _random_mass_inputs((200,), seed=11)
+    inputs["mass"][9] = 5e4  # no NaN here
+    inputs["I_xx"][10] = 1e6
+    m6 = mass_matrix(**{k: v for k, v in inputs.items()
+                        if k not in ("r_B", "empty_mass", "buoyancy")})  # fmt: skip
+    t, j = dynamic_center_transform(m6)
+    for mode in ("never", "always"):
+        p = _in_mode(monkeypatch, mode, lambda: mass_properties(**inputs))
+        np.testing.assert_allclose(p.I_yy_DC, j[:, 1, 1], rtol=1e-12)
+        np.testing.assert_allclose(p.I_xx_DC, j[:, 0, 0], rtol=1e-12)
+        np.testing.assert_allclose(p.M_z, m6[:, 2, 2], rtol=1e-15)
+        np.testing.assert_allclose(p.dc_transform, t, rtol=1e-12, atol=1e-14 * np.abs(t).max())
+
+
+@pytest.mark.parametrize("mode", ["never", "always"])
+def test_mass_properties_refuse_centres_off_the_plane_in_both_modes(monkeypatch, mode):
+    inputs = _random_mass_inputs((20,), seed=2)
+    inputs["r_T"][13, 1] = 0.5
+    with pytest.raises(ValueError, match="plane of symmetry"):
+        _in_mode(monkeypatch, mode, lambda: mass_properties(**inputs))
+    inputs["r_T"][13, 1] = np.nan
+    with pytest.raises(ValueError, match="plane of symmetry"):
+        _in_mode(monkeypatch, mode, lambda: mass_properties(**inputs))

@@ -35,6 +35,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hoverlta.core.constants import G0
+from hoverlta.core.jit import python_seconds, run_kernel
 
 __all__ = ["DC_CONVENTIONS", "MassProperties", "mass_properties"]
 
@@ -188,11 +189,11 @@ def _sqrt_or_nan(x: NDArray) -> FloatArray:
     return np.sqrt(np.where(x >= 0, x, np.nan))
 
 
-def _components(name: str, v: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
+def _vector(name: str, v: ArrayLike) -> FloatArray:
     v = np.asarray(v, dtype=float)
     if v.shape[-1:] != (3,):
         raise ValueError(f"{name} must have shape (..., 3), got {v.shape}")
-    return v[..., 0], v[..., 1], v[..., 2]
+    return v
 
 
 def mass_properties(
@@ -259,63 +260,94 @@ def mass_properties(
     """
     if dc_convention not in DC_CONVENTIONS:
         raise ValueError(f"dc_convention must be one of {DC_CONVENTIONS}, not {dc_convention!r}")
-    xb, yb, zb = _components("r_B", r_B)
-    xt, yt, zt = _components("r_T", r_T)
-    xa, ya, za = (xb, yb, zb) if r_A is None else _components("r_A", r_A)
-    if np.any(yb != 0.0) or np.any(yt != 0.0) or np.any(ya != 0.0):
-        raise ValueError("r_B, r_A and r_T must lie in the plane of symmetry (y = 0)")
-    hm = _components("hull_added_mass", hull_added_mass)
-    hj = _components("hull_added_inertia", hull_added_inertia)
-    tm = _components("tail_added_mass", tail_added_mass)
-    tj = _components("tail_added_inertia", tail_added_inertia)
     M = np.asarray(mass, dtype=float)
     FB = np.asarray(buoyancy, dtype=float)
-    add = (hm[0] + tm[0], hm[1] + tm[1], hm[2] + tm[2])
-    Mx, My, Mz = M + add[0], M + add[1], M + add[2]
-    # translation-rotation couplings of the mass matrix about the CG
-    C_uq = hm[0] * za + tm[0] * zt
-    C_vp = -(hm[1] * za + tm[1] * zt)
-    C_vr = hm[1] * xa + tm[1] * xt
-    C_wq = -(hm[2] * xa + tm[2] * xt)
-    Jp = np.asarray(I_xx, dtype=float) + hj[0] + hm[1] * za * za + tj[0] + tm[1] * zt * zt
-    Jq = (
-        np.asarray(I_yy, dtype=float)
-        + hj[1]
-        + hm[0] * za * za
-        + hm[2] * xa * xa
-        + tj[1]
-        + tm[0] * zt * zt
-        + tm[2] * xt * xt
-    )
-    Jr = np.asarray(I_zz, dtype=float) + hj[2] + hm[1] * xa * xa + tj[2] + tm[1] * xt * xt
-    Jpr = np.asarray(I_xz, dtype=float) + hm[1] * xa * za + tm[1] * xt * zt  # I'_xz
-    if dc_convention == "paper":
-        Me = np.asarray(empty_mass, dtype=float)
-        Px, Py, Pz = Me + add[0], Me + add[1], Me + add[2]
-    else:
-        Px, Py, Pz = Mx, My, Mz
-    T_uq, T_vp, T_vr, T_wq = C_uq / Px, C_vp / Py, C_vr / Py, C_wq / Pz
-    Z_A = FB - M * g
+    Me = np.asarray(empty_mass, dtype=float) if dc_convention == "paper" else M
+    rb = _vector("r_B", r_B)
+    vectors = (rb, _vector("r_T", r_T), rb if r_A is None else _vector("r_A", r_A),
+               _vector("hull_added_mass", hull_added_mass),
+               _vector("hull_added_inertia", hull_added_inertia),
+               _vector("tail_added_mass", tail_added_mass),
+               _vector("tail_added_inertia", tail_added_inertia))  # fmt: skip
+    scalars = (M, FB, Me, I_xx, I_yy, I_zz, I_xz)
+    shape = np.broadcast(*scalars, *(v[..., 0] for v in vectors)).shape
+    vec = np.empty(shape + (7, 3))
+    for i, v in enumerate(vectors):
+        vec[..., i, :] = v
+    sca = np.empty(shape + (7,))
+    for i, v in enumerate(scalars):
+        sca[..., i] = v
+    out = np.empty((18,) + shape)
+    size = sca.size // 7
+    off_plane = run_kernel(_mass_properties_kernel, size, sca.reshape(size, 7),
+                           vec.reshape(size, 7, 3), float(g), out.reshape(18, size))  # fmt: skip
+    if off_plane:
+        raise ValueError("r_B, r_A and r_T must lie in the plane of symmetry (y = 0)")
     return MassProperties(
-        g=g,
-        mass=M,
-        buoyancy=FB,
-        M_x=Mx,
-        M_y=My,
-        M_z=Mz,
-        I_xx=Jp,
-        I_yy=Jq,
-        I_zz=Jr,
-        I_xz=Jpr,
-        X_DC=T_wq,
-        Z_DC=-T_uq,
-        X_DC_lateral=-T_vr,
-        Z_DC_lateral=T_vp,
-        I_xx_DC=Jp - 2.0 * T_vp * C_vp + T_vp * T_vp * My,
-        I_yy_DC=Jq - 2.0 * (T_uq * C_uq + T_wq * C_wq) + T_uq * T_uq * Mx + T_wq * T_wq * Mz,
-        I_zz_DC=Jr - 2.0 * T_vr * C_vr + T_vr * T_vr * My,
-        I_xz_DC=Jpr + T_vp * C_vr + C_vp * T_vr - T_vp * T_vr * My,
-        pitch_stiffness=-(FB * zb - Z_A * T_uq),
-        roll_stiffness=-(FB * zb + Z_A * T_vp),
-        yaw_roll_stiffness=-(-FB * xb + Z_A * T_vr),
-    )
+        g=g, mass=M, buoyancy=FB, M_x=out[0], M_y=out[1], M_z=out[2], I_xx=out[3],
+        I_yy=out[4], I_zz=out[5], I_xz=out[6], X_DC=out[7], Z_DC=out[8],
+        X_DC_lateral=out[9], Z_DC_lateral=out[10], I_xx_DC=out[11], I_yy_DC=out[12],
+        I_zz_DC=out[13], I_xz_DC=out[14], pitch_stiffness=out[15], roll_stiffness=out[16],
+        yaw_roll_stiffness=out[17],
+    )  # fmt: skip
+
+
+@python_seconds(7e-6)  # measured per vehicle in Python
+def _mass_properties_kernel(scalars, vectors, g, out):
+    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`) of :func:`mass_properties`.
+
+    Inputs per vehicle ``k``: ``scalars[k]`` ``(M, F_B, P, I_xx, I_yy, I_zz, I_xz)``
+    (``P`` the empty mass for the ``"paper"`` convention, else ``M``) and
+    ``vectors[k]`` ``(r_B, r_T, r_A, hull added mass, hull added inertia, tail added
+    mass, tail added inertia)``, ``(7, 3)``; ``g`` [m/s^2]. Writes ``out[:, k]``:
+    ``M'_x, M'_y, M'_z``, ``I'_xx, I'_yy, I'_zz, I'_xz``, ``X_DC, Z_DC, X*_DC, Z*_DC``,
+    the four inertias about the DCs, the pitch, roll and yaw-roll stiffnesses.
+    Returns whether a centre lies off the plane of symmetry (``y != 0``).
+    The operations are those of the module docstring's closed forms, in the order of
+    the numpy expressions this kernel replaced.
+    """
+    off_plane = False
+    for k in range(scalars.shape[0]):
+        m, fb, p, i_xx, i_yy, i_zz, i_xz = (scalars[k, 0], scalars[k, 1], scalars[k, 2],
+                                            scalars[k, 3], scalars[k, 4], scalars[k, 5],
+                                            scalars[k, 6])  # fmt: skip
+        xb, zb = vectors[k, 0, 0], vectors[k, 0, 2]
+        xt, zt = vectors[k, 1, 0], vectors[k, 1, 2]
+        xa, za = vectors[k, 2, 0], vectors[k, 2, 2]
+        if vectors[k, 0, 1] != 0.0 or vectors[k, 1, 1] != 0.0 or vectors[k, 2, 1] != 0.0:
+            off_plane = True
+        hm0, hm1, hm2 = vectors[k, 3, 0], vectors[k, 3, 1], vectors[k, 3, 2]
+        hj0, hj1, hj2 = vectors[k, 4, 0], vectors[k, 4, 1], vectors[k, 4, 2]
+        tm0, tm1, tm2 = vectors[k, 5, 0], vectors[k, 5, 1], vectors[k, 5, 2]
+        tj0, tj1, tj2 = vectors[k, 6, 0], vectors[k, 6, 1], vectors[k, 6, 2]
+        add0, add1, add2 = hm0 + tm0, hm1 + tm1, hm2 + tm2
+        m_x, m_y, m_z = m + add0, m + add1, m + add2
+        # translation-rotation couplings of the mass matrix about the CG
+        c_uq = hm0 * za + tm0 * zt
+        c_vp = -(hm1 * za + tm1 * zt)
+        c_vr = hm1 * xa + tm1 * xt
+        c_wq = -(hm2 * xa + tm2 * xt)
+        jp = i_xx + hj0 + hm1 * za * za + tj0 + tm1 * zt * zt
+        jq = (i_yy + hj1 + hm0 * za * za + hm2 * xa * xa + tj1 + tm0 * zt * zt
+              + tm2 * xt * xt)  # fmt: skip
+        jr = i_zz + hj2 + hm1 * xa * xa + tj2 + tm1 * xt * xt
+        jpr = i_xz + hm1 * xa * za + tm1 * xt * zt  # I'_xz
+        t_uq, t_vp, t_vr, t_wq = (
+            c_uq / (p + add0),
+            c_vp / (p + add1),
+            c_vr / (p + add1),
+            c_wq / (p + add2),
+        )
+        z_a = fb - m * g
+        out[0, k], out[1, k], out[2, k] = m_x, m_y, m_z
+        out[3, k], out[4, k], out[5, k], out[6, k] = jp, jq, jr, jpr
+        out[7, k], out[8, k], out[9, k], out[10, k] = t_wq, -t_uq, -t_vr, t_vp
+        out[11, k] = jp - 2.0 * t_vp * c_vp + t_vp * t_vp * m_y
+        out[12, k] = (jq - 2.0 * (t_uq * c_uq + t_wq * c_wq) + t_uq * t_uq * m_x
+                      + t_wq * t_wq * m_z)  # fmt: skip
+        out[13, k] = jr - 2.0 * t_vr * c_vr + t_vr * t_vr * m_y
+        out[14, k] = jpr + t_vp * c_vr + c_vp * t_vr - t_vp * t_vr * m_y
+        out[15, k] = -(fb * zb - z_a * t_uq)
+        out[16, k] = -(fb * zb + z_a * t_vp)
+        out[17, k] = -(-fb * xb + z_a * t_vr)
+    return off_plane
