@@ -3,7 +3,8 @@ kernels agree with independent methods (issue 13, speed).
 
 The kernels: :func:`hoverlta.core.linear_model._paper_model_kernel` (the paper's
 Eqs. 8-9 about the DCs), :func:`hoverlta.core.mass_properties._mass_properties_kernel`
-(primed masses, DCs, springs).
+(primed masses, DCs, springs), :func:`hoverlta.core.trim._thrust_kernel` (least-norm
+thrust trim).
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from hoverlta.core.linear_model import paper_model
 from hoverlta.core.mass_matrix import mass_matrix
 from hoverlta.core.mass_properties import MassProperties, mass_properties
 from hoverlta.core.rotor.state import RotorHoverState
+from hoverlta.core.trim import thrust_distribution
 
 N = 600  # the tests force each mode
 
@@ -283,3 +285,107 @@ def test_mass_properties_refuse_centres_off_the_plane_in_both_modes(monkeypatch,
     inputs["r_T"][13, 1] = np.nan
     with pytest.raises(ValueError, match="plane of symmetry"):
         _in_mode(monkeypatch, mode, lambda: mass_properties(**inputs))
+
+
+# ---------------------------------------------------------------- thrust trim
+
+
+def _numpy_thrust_distribution(x, y, load, moment, actf):
+    """The whole-array Gram-Schmidt the kernel replaced (the bit-for-bit reference)."""
+    batch = np.broadcast_shapes(x.shape[1:], y.shape[1:], actf.shape[1:], load.shape, moment.shape)
+    span = np.maximum(np.maximum(np.abs(x).max(axis=0), np.abs(y).max(axis=0)), 1e-12)
+    inv = 1.0 / span
+    rows = [actf, x * inv, y * inv]
+    rhs = [load, np.broadcast_to(moment * inv, batch), np.zeros(batch)]
+    q, lmat, keep = [], [], []
+    for i, r in enumerate(rows):
+        v = np.array(np.broadcast_to(r, (x.shape[0],) + batch))
+        coef = []
+        for qj in q:
+            c = (v * qj).sum(axis=0)
+            v -= c * qj
+            coef.append(c)
+        for j, qj in enumerate(q):
+            c = (v * qj).sum(axis=0)
+            v -= c * qj
+            coef[j] = coef[j] + c
+        norm = np.sqrt((v * v).sum(axis=0))
+        ref = np.sqrt((r * r).sum(axis=0))
+        kept = norm > 1e-10 * np.maximum(ref, 1e-300) if i else norm > 0
+        q.append(np.where(kept, v / np.where(kept, norm, 1.0), 0.0))
+        lmat.append((coef, norm))
+        keep.append(kept)
+    ysol = []
+    for i in range(3):
+        coef, diag = lmat[i]
+        acc = np.array(np.broadcast_to(rhs[i], batch), dtype=float)
+        for j, c in enumerate(coef):
+            acc -= c * ysol[j]
+        ysol.append(np.where(keep[i], acc / np.where(keep[i], diag, 1.0), 0.0))
+    t = ysol[0] * q[0] + ysol[1] * q[1] + ysol[2] * q[2]
+    res = [np.abs((r * t).sum(axis=0) - b) for r, b in zip(rows, rhs, strict=True)]
+    ref = np.maximum(np.maximum(np.abs(rhs[0]), np.abs(rhs[1])), 1e-300)
+    return t, np.maximum(np.maximum(res[0], res[1]), res[2]) / ref
+
+
+def _random_layouts(n: int, m: int, seed: int):
+    """Random layouts with hostile columns: collinear rotors, a rotor at the CG, inactive
+    rotors, zero load and moment, NaN and infinite inputs."""
+    rng = np.random.default_rng(seed)
+    x = rng.uniform(-60, 60, (n, m))
+    y = rng.uniform(-40, 40, (n, m))
+    y[:, :40] = 0.0  # on the centre line
+    x[:, 40:80] = 0.0  # abeam the CG
+    x[0, 80:100] = y[0, 80:100] = 0.0  # a rotor at the CG
+    active = np.ones((n, m), dtype=bool)
+    active[-1, 100:140] = False
+    x, y = np.where(active, x, 0.0), np.where(active, y, 0.0)
+    x[:, 140:150] = y[:, 140:150] = 0.0  # every rotor at the CG
+    load = rng.uniform(-1e4, 5e4, m)
+    load[150:160] = 0.0
+    moment = np.where(rng.uniform(size=m) < 0.7, 0.0, rng.uniform(-1e5, 1e5, m))
+    x[-1, 160], y[0, 161], load[162], moment[163] = np.nan, np.inf, np.nan, -np.inf
+    return x, y, load, moment, active
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4, 6])
+def test_thrust_trim_modes_agree_and_equal_the_numpy_gram_schmidt(monkeypatch, n):
+    x, y, load, moment, active = _random_layouts(n, N, seed=n)
+    with np.errstate(all="ignore"):
+        t_ref, r_ref = _numpy_thrust_distribution(x, y, load, moment, active.astype(float))
+        got = {mode: _in_mode(monkeypatch, mode, lambda: thrust_distribution(  # noqa: B023
+            x, y, load, moment, active=active))  # noqa: B023
+            for mode in ("never", "always")}  # fmt: skip
+    for mode, g in got.items():
+        assert _same_bits(g.thrust, t_ref), mode
+        assert _same_bits(g.residual, r_ref), mode
+        assert _same_bits(g.feasible, r_ref < 1e-9), mode
+    assert np.all(got["never"].thrust[~active] == 0.0)
+    assert not got["never"].feasible[160:164].any()  # NaN/inf inputs never trim
+
+
+def test_thrust_trim_is_the_least_norm_solution_in_both_modes(monkeypatch):
+    """The independent method: numpy.linalg.lstsq (SVD, least norm) per vehicle."""
+    x, y, load, moment, active = _random_layouts(4, 300, seed=8)
+    x, y, load, moment, active = (a[..., 164:] for a in (x, y, load, moment, active))
+    for mode in ("never", "always"):
+        got = _in_mode(monkeypatch, mode, lambda: thrust_distribution(  # noqa: B023
+            x, y, load, moment, active=active))  # fmt: skip
+        for k in np.flatnonzero(got.feasible):
+            span = max(np.abs(x[:, k]).max(), np.abs(y[:, k]).max(), 1e-12)
+            a = np.stack([active[:, k].astype(float), x[:, k] / span, y[:, k] / span])
+            want = np.linalg.lstsq(a, [load[k], moment[k] / span, 0.0], rcond=1e-10)[0]
+            np.testing.assert_allclose(got.thrust[:, k], want, rtol=1e-9,
+                                       atol=1e-9 * max(abs(load[k]), 1.0))  # fmt: skip
+        assert got.feasible.sum() > 50
+
+
+def test_thrust_trim_of_one_vehicle_without_a_batch_axis(monkeypatch):
+    x = np.array([51.5, 51.5, -32.5, -32.5])
+    y = np.array([-30.0, 30.0, -30.0, 30.0])
+    ref_t, ref_r = _numpy_thrust_distribution(x, y, np.asarray(1e4), np.asarray(0.0),
+                                              np.ones(4))  # fmt: skip
+    for mode in ("never", "always"):
+        got = _in_mode(monkeypatch, mode, lambda: thrust_distribution(x, y, 1e4))
+        assert _same_bits(got.thrust, ref_t) and _same_bits(got.residual, ref_r)
+        assert type(got.residual) is type(ref_r) and type(got.feasible) is np.bool_
