@@ -4,7 +4,7 @@ kernels agree with independent methods (issue 13, speed).
 The kernels: :func:`hoverlta.core.linear_model._paper_model_kernel` (the paper's
 Eqs. 8-9 about the DCs), :func:`hoverlta.core.mass_properties._mass_properties_kernel`
 (primed masses, DCs, springs), :func:`hoverlta.core.trim._thrust_kernel` (least-norm
-thrust trim).
+thrust trim), :func:`hoverlta.core.hover._validity_kernel` (input checks).
 """
 
 from __future__ import annotations
@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from hoverlta.core.dynamic_center import dynamic_center_transform
+from hoverlta.core.hover import BAD_AIR, BAD_MASS, BAD_ROTOR, OVERLAP, validity
 from hoverlta.core.linear_model import paper_model
 from hoverlta.core.mass_matrix import mass_matrix
 from hoverlta.core.mass_properties import MassProperties, mass_properties
@@ -389,3 +390,106 @@ def test_thrust_trim_of_one_vehicle_without_a_batch_axis(monkeypatch):
         got = _in_mode(monkeypatch, mode, lambda: thrust_distribution(x, y, 1e4))
         assert _same_bits(got.thrust, ref_t) and _same_bits(got.residual, ref_r)
         assert type(got.residual) is type(ref_r) and type(got.feasible) is np.bool_
+
+
+# ---------------------------------------------------------------- input checks
+
+
+class _Block:
+    """The part of a VariantBlock that validity reads: per-variant ``(B,)``/``(1,)``,
+    3-vectors ``(3, B)``, per-rotor ``(n, B)``/``(n, 1)`` fields."""
+
+    def __init__(self, n: int, nb: int, seed: int):
+        rng = np.random.default_rng(seed)
+        self.n = n
+        self._s = {k: rng.uniform(0.5, 2.0, nb) for k in
+                   ("mass", "empty_mass", "I_xx", "I_yy", "I_zz", "buoyancy", "rho")}  # fmt: skip
+        self._v3 = {k: rng.uniform(0.0, 2.0, (3, nb)) for k in
+                    ("hull_added_mass", "hull_added_inertia", "tail_added_mass",
+                     "tail_added_inertia")}  # fmt: skip
+        self._r = {k: rng.uniform(0.1, 1.0, (n, nb)) for k in
+                   ("radius", "rotor_speed", "lift_slope", "solidity", "figure_of_merit",
+                    "transmission_efficiency", "twist", "profile_drag_coefficient",
+                    "installed_power")}  # fmt: skip
+        for k in ("x", "y", "z"):
+            self._r[k] = rng.uniform(-6.0, 6.0, (n, nb))
+        self._r["radius"] *= 3.0  # many overlapping disks
+        # hostile values, one or a few per field, in columns that several checks share
+        for j, k in enumerate(self._s):
+            self._s[k][rng.integers(0, nb, 3)] = [0.0, -1.0, np.nan][j % 3]
+        for k, v in self._v3.items():
+            v[rng.integers(0, 3), rng.integers(0, nb, 3)] = [-1e-9, np.nan, -0.0][len(k) % 3]
+        for k, v in self._r.items():
+            v[rng.integers(0, n), rng.integers(0, nb, 2)] = [0.0, 1.5, -1.0, np.nan, np.inf][
+                len(k) % 5]  # fmt: skip
+        self._r["solidity"][0, :3] = 1.0  # the closed end of (0, 1]
+
+    def s(self, name):
+        return self._s[name]
+
+    def v3(self, name):
+        return self._v3[name]
+
+    def r(self, name, dtype=float):
+        return self._r[name].astype(dtype)
+
+
+def _numpy_validity(f, act):
+    """The whole-array checks the kernel replaced (the reference)."""
+    nb = act.shape[1]
+    status = np.zeros(nb, dtype=np.int8)
+
+    def flag(bad, code):
+        status[(status == 0) & np.broadcast_to(bad, (nb,))] = code
+
+    mass_bad = ~(f.s("mass") > 0) | ~(f.s("empty_mass") > 0)
+    for name in ("I_xx", "I_yy", "I_zz"):
+        mass_bad = mass_bad | ~(f.s(name) > 0)
+    flag(mass_bad, BAD_MASS)
+    air_bad = ~(f.s("buoyancy") >= 0) | ~(f.s("rho") > 0)
+    for name in ("hull_added_mass", "hull_added_inertia", "tail_added_mass", "tail_added_inertia"):
+        air_bad = air_bad | ~np.all(f.v3(name) >= 0, axis=0)
+    flag(air_bad, BAD_AIR)
+
+    def frac(v):
+        return (v > 0) & (v <= 1)
+
+    good = (f.r("radius") > 0) & (f.r("rotor_speed") > 0) & (f.r("lift_slope") > 0)
+    good = good & frac(f.r("solidity")) & frac(f.r("figure_of_merit"))
+    good = good & frac(f.r("transmission_efficiency")) & np.isfinite(f.r("twist"))
+    good = good & (f.r("profile_drag_coefficient") >= 0) & (f.r("installed_power") >= 0)
+    x, y, z, rad = f.r("x"), f.r("y"), f.r("z"), f.r("radius")
+    good = good & np.isfinite(x) & np.isfinite(y) & np.isfinite(z)
+    flag(np.any(act & ~good, axis=0), BAD_ROTOR)
+    over = np.zeros(nb, dtype=bool)
+    for i in range(f.n):
+        for j in range(i + 1, f.n):
+            gap = np.hypot(x[i] - x[j], y[i] - y[j])
+            need = rad[i] + rad[j]
+            over = over | (act[i] & act[j] & (gap < need) & (np.abs(z[i] - z[j]) < need))
+    flag(over, OVERLAP)
+    return status
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4, 6])
+def test_validity_modes_agree_and_equal_the_numpy_checks(monkeypatch, n):
+    f = _Block(n, N, seed=n)
+    rng = np.random.default_rng(n)
+    act = rng.uniform(size=(n, N)) < 0.8  # inactive rotors: their fields are not checked
+    with np.errstate(all="ignore"):
+        ref = _numpy_validity(f, act)
+        py = _in_mode(monkeypatch, "never", lambda: validity(f, act))
+        nb = _in_mode(monkeypatch, "always", lambda: validity(f, act))
+    assert _same_bits(py, ref) and _same_bits(nb, ref)
+    seen = set(np.unique(ref))
+    assert {0, BAD_MASS, BAD_AIR, BAD_ROTOR} <= seen and (n == 1 or OVERLAP in seen)
+
+
+def test_validity_broadcasts_one_vehicles_fields(monkeypatch):
+    """Fields of one vehicle ``(1,)``/``(n, 1)`` against activity ``(n, B)``."""
+    f = _Block(4, 1, seed=3)
+    f._r["radius"][:] = 0.5
+    act = np.random.default_rng(0).uniform(size=(4, 50)) < 0.6
+    ref = _numpy_validity(f, act)
+    for mode in ("never", "always"):
+        assert _same_bits(_in_mode(monkeypatch, mode, lambda: validity(f, act)), ref), mode
