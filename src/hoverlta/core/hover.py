@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.core.jit import python_seconds, run_kernel
+from hoverlta.core.jit import batch_empty, python_seconds, run_kernel
 from hoverlta.core.linear_model import (
     HoverModel,
     PaperModel,
@@ -122,10 +122,10 @@ def validity(f: VariantBlock, act: NDArray[np.bool_]) -> NDArray[np.int8]:
     rotor = [f.r(name) for name in _VALIDITY_ROTOR]
     nv = max(v.shape[-1] for v in vehicle)
     nr = max(v.shape[-1] for v in rotor)
-    vehicle_in = np.empty((len(vehicle), nv))
+    vehicle_in = batch_empty((len(vehicle),), nv)  # rows apart by an odd number of lines
     for i, v in enumerate(vehicle):
         vehicle_in[i] = v
-    rotor_in = np.empty((len(rotor), f.n, nr))
+    rotor_in = batch_empty((len(rotor), f.n), nr)
     for i, v in enumerate(rotor):
         rotor_in[i] = v
     status = np.empty(act.shape[1], dtype=np.int8)

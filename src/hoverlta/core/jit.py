@@ -46,6 +46,7 @@ __all__ = [
     "CACHED_LOAD_SECONDS",
     "DEFAULT_PYTHON_SECONDS",
     "LOAD_SECONDS",
+    "batch_empty",
     "compiled",
     "compiles",
     "kernel_mode",
@@ -133,6 +134,23 @@ def compiled(fn: Callable[..., Any]) -> Callable[..., Any]:
         out = njit(cache=True, nogil=True, error_model="numpy")(source)
         _COMPILED[fn] = out
     return out
+
+
+def batch_empty(lead: tuple[int, ...], nb: int) -> Any:
+    """An uninitialised float64 array ``lead + (nb,)`` (a view), its rows an odd number of
+    cache lines apart.
+
+    A kernel that loops over the batch reads and writes many rows at once; rows a power
+    of two bytes apart (a batch of 8192) fall into the same cache sets and evict each
+    other (measured: the paper's models 1.18 ms vs 0.41 ms per 8192 vehicles). Batches
+    below 64 are not padded (one vehicle: the rows are C-contiguous).
+    """
+    import numpy as np
+
+    if nb < 64:
+        return np.empty(lead + (nb,))
+    lines = -(-nb // 8)
+    return np.empty(lead + ((lines | 1) * 8,))[..., :nb]
 
 
 def run_kernel(fn: Callable[..., Any], n: int, *args: Any) -> Any:

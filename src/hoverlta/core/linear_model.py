@@ -49,7 +49,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hoverlta.core.dynamic_center import dc_coordinates
-from hoverlta.core.jit import python_seconds, run_kernel
+from hoverlta.core.jit import batch_empty, python_seconds, run_kernel
 from hoverlta.core.mass_properties import MassProperties
 from hoverlta.core.restoring import moments_about_dc
 from hoverlta.core.rotor.state import RotorHoverState
@@ -271,9 +271,9 @@ def paper_model(
     vehicle_in = _pack(vehicle, nv)
     state_in = _pack(state, (n,) + ns)
     geometry_in = _pack(geometry, (n,) + ng)
-    per_rotor = np.empty((8, n) + nb)
-    sums = np.empty((8,) + nb)
-    per_vehicle = np.empty((7,) + nv)
+    per_rotor = batch_empty((8, n), nb[0])
+    sums = batch_empty((8,), nb[0])
+    per_vehicle = batch_empty((7,), nv[0])
     run_kernel(_paper_model_kernel, nb[0], vehicle_in, state_in, geometry_in, float(d.g),
                per_rotor, sums, per_vehicle)  # fmt: skip
     controls = ControlColumns(
@@ -289,8 +289,9 @@ def paper_model(
 
 
 def _pack(arrays: tuple, shape: tuple[int, ...]) -> NDArray:
-    """The ``arrays`` broadcast to ``shape`` and stacked: one C-contiguous kernel argument."""
-    out = np.empty((len(arrays),) + shape)
+    """The ``arrays`` broadcast to ``shape`` and stacked: one kernel argument (rows apart by
+    an odd number of cache lines, :func:`hoverlta.core.jit.batch_empty`)."""
+    out = batch_empty((len(arrays),) + shape[:-1], shape[-1])
     for i, a in enumerate(arrays):
         out[i] = a
     return out

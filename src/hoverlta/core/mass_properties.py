@@ -35,7 +35,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hoverlta.core.constants import G0
-from hoverlta.core.jit import python_seconds, run_kernel
+from hoverlta.core.jit import batch_empty, python_seconds, run_kernel
 
 __all__ = ["DC_CONVENTIONS", "MassProperties", "mass_properties"]
 
@@ -271,16 +271,20 @@ def mass_properties(
                _vector("tail_added_inertia", tail_added_inertia))  # fmt: skip
     scalars = (M, FB, Me, I_xx, I_yy, I_zz, I_xz)
     shape = np.broadcast(*scalars, *(v[..., 0] for v in vectors)).shape
-    vec = np.empty(shape + (7, 3))
-    for i, v in enumerate(vectors):
-        vec[..., i, :] = v
-    sca = np.empty(shape + (7,))
+    size = int(np.prod(shape))
+    # one row per field (a 1-D batch: rows an odd number of cache lines apart, jit.batch_empty)
+    flat = len(shape) == 1
+    sca = batch_empty((7,), size) if flat else np.empty((7,) + shape)
     for i, v in enumerate(scalars):
-        sca[..., i] = v
-    out = np.empty((18,) + shape)
-    size = sca.size // 7
-    off_plane = run_kernel(_mass_properties_kernel, size, sca.reshape(size, 7),
-                           vec.reshape(size, 7, 3), float(g), out.reshape(18, size))  # fmt: skip
+        sca[i] = v
+    vec = batch_empty((7, 3), size) if flat else np.empty((7, 3) + shape)
+    for i, v in enumerate(vectors):
+        vec[i] = v.T if v.ndim <= 2 else np.moveaxis(v, -1, 0)
+    out = batch_empty((18,), size) if flat else np.empty((18,) + shape)
+    off_plane = run_kernel(_mass_properties_kernel, size,
+                           sca if flat else sca.reshape(7, size),
+                           vec if flat else vec.reshape(7, 3, size), float(g),
+                           out if flat else out.reshape(18, size))  # fmt: skip
     if off_plane:
         raise ValueError("r_B, r_A and r_T must lie in the plane of symmetry (y = 0)")
     return MassProperties(
@@ -296,10 +300,10 @@ def mass_properties(
 def _mass_properties_kernel(scalars, vectors, g, out):
     """Loop kernel (:func:`hoverlta.core.jit.run_kernel`) of :func:`mass_properties`.
 
-    Inputs per vehicle ``k``: ``scalars[k]`` ``(M, F_B, P, I_xx, I_yy, I_zz, I_xz)``
+    Inputs per vehicle ``k``: ``scalars[:, k]`` ``(M, F_B, P, I_xx, I_yy, I_zz, I_xz)``
     (``P`` the empty mass for the ``"paper"`` convention, else ``M``) and
-    ``vectors[k]`` ``(r_B, r_T, r_A, hull added mass, hull added inertia, tail added
-    mass, tail added inertia)``, ``(7, 3)``; ``g`` [m/s^2]. Writes ``out[:, k]``:
+    ``vectors[:, :, k]`` ``(r_B, r_T, r_A, hull added mass, hull added inertia, tail
+    added mass, tail added inertia)``, ``(7, 3)``; ``g`` [m/s^2]. Writes ``out[:, k]``:
     ``M'_x, M'_y, M'_z``, ``I'_xx, I'_yy, I'_zz, I'_xz``, ``X_DC, Z_DC, X*_DC, Z*_DC``,
     the four inertias about the DCs, the pitch, roll and yaw-roll stiffnesses.
     Returns whether a centre lies off the plane of symmetry (``y != 0``).
@@ -307,19 +311,19 @@ def _mass_properties_kernel(scalars, vectors, g, out):
     the numpy expressions this kernel replaced.
     """
     off_plane = False
-    for k in range(scalars.shape[0]):
-        m, fb, p, i_xx, i_yy, i_zz, i_xz = (scalars[k, 0], scalars[k, 1], scalars[k, 2],
-                                            scalars[k, 3], scalars[k, 4], scalars[k, 5],
-                                            scalars[k, 6])  # fmt: skip
-        xb, zb = vectors[k, 0, 0], vectors[k, 0, 2]
-        xt, zt = vectors[k, 1, 0], vectors[k, 1, 2]
-        xa, za = vectors[k, 2, 0], vectors[k, 2, 2]
-        if vectors[k, 0, 1] != 0.0 or vectors[k, 1, 1] != 0.0 or vectors[k, 2, 1] != 0.0:
+    for k in range(scalars.shape[1]):
+        m, fb, p, i_xx, i_yy, i_zz, i_xz = (scalars[0, k], scalars[1, k], scalars[2, k],
+                                            scalars[3, k], scalars[4, k], scalars[5, k],
+                                            scalars[6, k])  # fmt: skip
+        xb, zb = vectors[0, 0, k], vectors[0, 2, k]
+        xt, zt = vectors[1, 0, k], vectors[1, 2, k]
+        xa, za = vectors[2, 0, k], vectors[2, 2, k]
+        if vectors[0, 1, k] != 0.0 or vectors[1, 1, k] != 0.0 or vectors[2, 1, k] != 0.0:
             off_plane = True
-        hm0, hm1, hm2 = vectors[k, 3, 0], vectors[k, 3, 1], vectors[k, 3, 2]
-        hj0, hj1, hj2 = vectors[k, 4, 0], vectors[k, 4, 1], vectors[k, 4, 2]
-        tm0, tm1, tm2 = vectors[k, 5, 0], vectors[k, 5, 1], vectors[k, 5, 2]
-        tj0, tj1, tj2 = vectors[k, 6, 0], vectors[k, 6, 1], vectors[k, 6, 2]
+        hm0, hm1, hm2 = vectors[3, 0, k], vectors[3, 1, k], vectors[3, 2, k]
+        hj0, hj1, hj2 = vectors[4, 0, k], vectors[4, 1, k], vectors[4, 2, k]
+        tm0, tm1, tm2 = vectors[5, 0, k], vectors[5, 1, k], vectors[5, 2, k]
+        tj0, tj1, tj2 = vectors[6, 0, k], vectors[6, 1, k], vectors[6, 2, k]
         add0, add1, add2 = hm0 + tm0, hm1 + tm1, hm2 + tm2
         m_x, m_y, m_z = m + add0, m + add1, m + add2
         # translation-rotation couplings of the mass matrix about the CG

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from hoverlta.core.jit import python_seconds, run_kernel
+from hoverlta.core.jit import batch_empty, python_seconds, run_kernel
 
 #: [-] a torque-trim cyclic below this fraction of its scale (the cyclic that would cancel
 #: the sum of every rotor's torque magnitude) is rounding, not torque: the torques, the
@@ -98,14 +98,16 @@ def thrust_distribution(
     actf = np.ones_like(x) if active is None else np.asarray(active, dtype=float)
     batch = np.broadcast_shapes(x.shape[1:], y.shape[1:], actf.shape[1:], load.shape, moment.shape)
     n = x.shape[0]
-    rows = np.empty((3, n) + batch)
+    size = int(np.prod(batch))
+    flat = len(batch) == 1  # then rows an odd number of cache lines apart (jit.batch_empty)
+    rows = batch_empty((3, n), size) if flat else np.empty((3, n) + batch)
     rows[0], rows[1], rows[2] = actf, x, y
-    rhs = np.empty((2,) + batch)
+    rhs = batch_empty((2,), size) if flat else np.empty((2,) + batch)
     rhs[0], rhs[1] = load, moment
     thrust = np.empty((n,) + batch)
     residual = np.empty(batch)
-    size = residual.size
-    run_kernel(_thrust_kernel, size, rows.reshape(3, n, size), rhs.reshape(2, size),
+    run_kernel(_thrust_kernel, size, rows if flat else rows.reshape(3, n, size),
+               rhs if flat else rhs.reshape(2, size),
                thrust.reshape(n, size), residual.reshape(size), np.empty((3, n)),
                np.empty((3, 6)))  # fmt: skip
     if not batch:  # one vehicle without a batch axis: scalars, as numpy's 0-d results
