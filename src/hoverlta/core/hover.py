@@ -27,13 +27,11 @@ the coupled model (:func:`hoverlta.core.linear_model.hover_model`).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.core.jit import batch_empty, python_seconds, run_kernel
 from hoverlta.core.linear_model import (
     HoverModel,
     PaperModel,
@@ -117,80 +115,42 @@ def validity(f: VariantBlock, act: NDArray[np.bool_]) -> NDArray[np.int8]:
         0 where valid, else the first failing code among :data:`BAD_MASS`,
         :data:`BAD_AIR`, :data:`BAD_ROTOR`, :data:`OVERLAP`.
     """
-    vehicle = [f.s(name) for name in _VALIDITY_SCALARS]
-    vehicle += [c for name in _VALIDITY_VECTORS for c in f.v3(name)]
-    rotor = [f.r(name) for name in _VALIDITY_ROTOR]
-    nv = max(v.shape[-1] for v in vehicle)
-    nr = max(v.shape[-1] for v in rotor)
-    vehicle_in = batch_empty((len(vehicle),), nv)  # rows apart by an odd number of lines
-    for i, v in enumerate(vehicle):
-        vehicle_in[i] = v
-    rotor_in = batch_empty((len(rotor), f.n), nr)
-    for i, v in enumerate(rotor):
-        rotor_in[i] = v
-    status = np.empty(act.shape[1], dtype=np.int8)
-    run_kernel(_validity_kernel, status.size, vehicle_in, rotor_in,
-               np.ascontiguousarray(act, dtype=np.bool_), status)  # fmt: skip
+    nb = act.shape[1]
+    status = np.zeros(nb, dtype=np.int8)
+
+    def flag(bad, code):
+        bad = np.broadcast_to(bad, (nb,))
+        status[(status == 0) & bad] = code
+
+    mass_bad = ~(f.s("mass") > 0) | ~(f.s("empty_mass") > 0)
+    for name in ("I_xx", "I_yy", "I_zz"):
+        mass_bad = mass_bad | ~(f.s(name) > 0)
+    flag(mass_bad, BAD_MASS)
+    air_bad = ~(f.s("buoyancy") >= 0) | ~(f.s("rho") > 0)
+    for name in ("hull_added_mass", "hull_added_inertia", "tail_added_mass", "tail_added_inertia"):
+        air_bad = air_bad | ~np.all(f.v3(name) >= 0, axis=0)
+    flag(air_bad, BAD_AIR)
+
+    def frac(v):
+        return (v > 0) & (v <= 1)
+
+    good = (f.r("radius") > 0) & (f.r("rotor_speed") > 0) & (f.r("lift_slope") > 0)
+    good = good & frac(f.r("solidity")) & frac(f.r("figure_of_merit"))
+    good = good & frac(f.r("transmission_efficiency")) & np.isfinite(f.r("twist"))
+    good = good & (f.r("profile_drag_coefficient") >= 0) & (f.r("installed_power") >= 0)
+    x, y, z, rad = f.r("x"), f.r("y"), f.r("z"), f.r("radius")
+    good = good & np.isfinite(x) & np.isfinite(y) & np.isfinite(z)
+    flag(np.any(act & ~good, axis=0), BAD_ROTOR)
+    over = np.zeros(1, dtype=bool)
+    for i in range(f.n):  # overlapping disks, as the vehicle-file check
+        for j in range(i + 1, f.n):
+            gap = np.hypot(x[i] - x[j], y[i] - y[j])
+            need = rad[i] + rad[j]
+            close = act[i] & act[j] & (gap < need)
+            if np.any(close):  # only then the heights matter
+                over = over | (close & (np.abs(z[i] - z[j]) < need))
+    flag(over, OVERLAP)
     return status
-
-
-_VALIDITY_SCALARS = ("mass", "empty_mass", "I_xx", "I_yy", "I_zz", "buoyancy", "rho")
-_VALIDITY_VECTORS = ("hull_added_mass", "hull_added_inertia", "tail_added_mass",
-                     "tail_added_inertia")  # fmt: skip
-_VALIDITY_ROTOR = ("radius", "rotor_speed", "lift_slope", "solidity", "figure_of_merit",
-                   "transmission_efficiency", "twist", "profile_drag_coefficient",
-                   "installed_power", "x", "y", "z")  # fmt: skip
-
-
-@python_seconds(15e-6)  # measured per vehicle in Python, three rotors (22 us with four)
-def _validity_kernel(vehicle, rotor, act, status):
-    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`) of :func:`validity`.
-
-    Inputs: ``vehicle`` ``(19, P)``: the fields :data:`_VALIDITY_SCALARS`, then the
-    components of :data:`_VALIDITY_VECTORS`; ``rotor`` ``(12, n, R)``: the fields
-    :data:`_VALIDITY_ROTOR`; ``act`` ``(n, B)`` (``P``, ``R`` 1 or ``B``). Writes
-    ``status`` ``(B,)``: the first failing code. A comparison with NaN fails, so NaN
-    inputs are invalid; disks overlap where their centres are closer than the sum of
-    the radii (``numpy.hypot``) and their heights differ by less.
-    """
-    nv, n, nr, na = vehicle.shape[1], rotor.shape[1], rotor.shape[2], act.shape[1]
-    for k in range(status.shape[0]):
-        kv = k if nv > 1 else 0
-        kr = k if nr > 1 else 0
-        ka = k if na > 1 else 0
-        code = OK
-        for m in range(5):  # masses and inertias
-            if not vehicle[m, kv] > 0:
-                code = BAD_MASS
-        if code == OK:
-            if not (vehicle[5, kv] >= 0 and vehicle[6, kv] > 0):  # buoyancy, density
-                code = BAD_AIR
-            for m in range(7, 19):  # added masses and inertias
-                if not vehicle[m, kv] >= 0:
-                    code = BAD_AIR
-        if code == OK:
-            for i in range(n):
-                if not act[i, ka]:
-                    continue
-                good = rotor[0, i, kr] > 0 and rotor[1, i, kr] > 0 and rotor[2, i, kr] > 0
-                for m in range(3, 6):  # solidity, figure of merit, transmission: in (0, 1]
-                    good = good and rotor[m, i, kr] > 0 and rotor[m, i, kr] <= 1
-                good = good and math.isfinite(rotor[6, i, kr])
-                good = good and rotor[7, i, kr] >= 0 and rotor[8, i, kr] >= 0
-                for m in range(9, 12):
-                    good = good and math.isfinite(rotor[m, i, kr])
-                if not good:
-                    code = BAD_ROTOR
-        if code == OK:  # overlapping disks, as the vehicle-file check
-            for i in range(n):
-                for j in range(i + 1, n):
-                    if act[i, ka] and act[j, ka]:
-                        gap = np.hypot(rotor[9, i, kr] - rotor[9, j, kr],
-                                       rotor[10, i, kr] - rotor[10, j, kr])  # fmt: skip
-                        need = rotor[0, i, kr] + rotor[0, j, kr]
-                        if gap < need and abs(rotor[11, i, kr] - rotor[11, j, kr]) < need:
-                            code = OVERLAP
-        status[k] = code
 
 
 @dataclass(frozen=True)
