@@ -271,9 +271,9 @@ def paper_model(
     vehicle_in = _pack(vehicle, nv)
     state_in = _pack(state, (n,) + ns)
     geometry_in = _pack(geometry, (n,) + ng)
-    per_rotor = batch_empty((8, n), nb[0])
-    sums = batch_empty((8,), nb[0])
-    per_vehicle = batch_empty((7,), nv[0])
+    per_rotor = np.empty((8, n) + nb)  # C-contiguous: the columns' users need it
+    sums = np.empty((8,) + nb)
+    per_vehicle = np.empty((7,) + nv)
     run_kernel(_paper_model_kernel, nb[0], vehicle_in, state_in, geometry_in, float(d.g),
                per_rotor, sums, per_vehicle)  # fmt: skip
     controls = ControlColumns(
