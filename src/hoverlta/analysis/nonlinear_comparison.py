@@ -38,6 +38,7 @@ from hoverlta.analysis.control_simulation import dc_velocity
 from hoverlta.analysis.hover import HoverAnalysis
 from hoverlta.analysis.response_results import ControlInput, ResponseSet, VehicleResponse
 from hoverlta.core.constants import KNOT
+from hoverlta.model.vehicle import Vehicle
 
 __all__ = [
     "LargeInputCase",
@@ -53,18 +54,23 @@ _ANGLES = {"phi": "roll", "theta": "pitch", "psi": "yaw", "p": "p", "q": "q", "r
 _SETUPS: dict = {}
 
 
-def nonlinear_setup(analysis: HoverAnalysis):
+def nonlinear_setup(analysis: HoverAnalysis, calibration_vehicle: Vehicle | None = None):
     """The vehicle's trimmed nonlinear model (the full model), built once per process.
 
     Keyed by the vehicle's name and payload, so that the figures of one report share it.
+    ``calibration_vehicle`` (the file's vehicle, at its payload) calibrates the hull drag
+    where the vehicle's own payload cannot (no rotor thrust at 0 lbf); a call without it
+    gets the model built before for the same analysis, whichever calibration it had.
     """
     from hoverlta.analysis.nonlinear import build_nonlinear
 
     v = analysis.vehicle
     key = (v.name, float(v.payload_mass), id(analysis))
-    if key not in _SETUPS:
-        _SETUPS[key] = build_nonlinear(v)
-    return _SETUPS[key]
+    known = _SETUPS.get(key)
+    if known is None or (calibration_vehicle is not None and known[0] is not calibration_vehicle):
+        setup = build_nonlinear(v, calibration_vehicle=calibration_vehicle)
+        _SETUPS[key] = known = (calibration_vehicle, setup)
+    return known[1]
 
 
 def _toml(s: str) -> str:
@@ -86,13 +92,15 @@ def _scenario(name: str, duration: float, dt: float, rotor_names: Sequence[str],
     return "\n".join(lines) + "\n" + extra
 
 
-def _fly(analysis: HoverAnalysis, text: str, setup=None):
+def _fly(analysis: HoverAnalysis, text: str, setup=None,
+         calibration_vehicle: Vehicle | None = None):  # fmt: skip
     from hoverlta.analysis.simulation import fly_plan, plan_scenario
     from hoverlta.model.scenario import read_scenario_text
 
     sc = read_scenario_text(text)
     setup = nonlinear_setup(analysis) if setup is None else setup
-    plan = plan_scenario(analysis.vehicle, sc, setup=setup)
+    plan = plan_scenario(analysis.vehicle, sc, setup=setup,
+                         calibration_vehicle=calibration_vehicle)  # fmt: skip
     return plan, fly_plan(plan)
 
 
@@ -243,7 +251,7 @@ def _gust(a: HoverAnalysis, beta: float, calibration_vehicle) -> LargeInputCase:
             '[controller]\ndesign = "default"\n')  # fmt: skip
     text = _scenario("6.5-knot gust", duration, dt, a.vehicle.rotor_names,
                      np.zeros((a.n, 3)), extra=gust)  # fmt: skip
-    plan, result = _fly(a, text)
+    plan, result = _fly(a, text, calibration_vehicle=calibration_vehicle)
     wind = next(plan.wind_pieces(plan.t.size))[0]  # the gust the nonlinear run flew (n_t, 3)
     z_lin = design.wind_response(wind, dt)
     samples = np.zeros(result.time.size, np.intp)  # the samples measured as one batch
@@ -320,6 +328,7 @@ def large_input_cases(analysis: HoverAnalysis, calibration_vehicle=None) -> list
     from hoverlta.core.control_design import ControlDesignError
 
     beta = float(np.asarray(analysis.batch.props.beta).reshape(-1)[0])
+    nonlinear_setup(analysis, calibration_vehicle)  # the model the cases fly
     cases = [_lateral_cyclic(analysis, beta)]
     try:
         cases.append(_gust(analysis, beta, calibration_vehicle))

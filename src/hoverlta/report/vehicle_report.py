@@ -224,7 +224,7 @@ def build_vehicle_report(
     mass = mass_result(vehicle, a.props)  # the analysis' mass properties, not again
     lay = vehicle_layout(a)
     report("flying the nonlinear model", 0, 1)
-    cases, nonlinear_note = _nonlinear_cases(a)
+    cases, nonlinear_note = _nonlinear_cases(a, calibration_vehicle)
     ctx = _Context(a, lay, mode_shapes(a, amplitude=math.radians(10.0), layout=lay), system,
                    nonlinear=nonlinear_note == "",
                    calibration_vehicle=calibration_vehicle)  # fmt: skip
@@ -258,11 +258,13 @@ def build_vehicle_report(
     return result
 
 
-def _nonlinear_cases(a: HoverAnalysis) -> tuple[list, str]:
-    """The large-input cases (built before the figures' workers fork), or why none."""
+def _nonlinear_cases(a: HoverAnalysis, calibration_vehicle: Vehicle | None = None
+                     ) -> tuple[list, str]:  # fmt: skip
+    """The large-input cases (built before the figures' workers fork), or why none; the
+    hull drag calibrated at ``calibration_vehicle``'s payload (the file's) when given."""
     try:
-        nonlinear_setup(a)
-        return large_input_cases(a), ""
+        nonlinear_setup(a, calibration_vehicle)
+        return large_input_cases(a, calibration_vehicle), ""
     except ValueError as exc:  # e.g. no rotor thrust to calibrate the hull drag with
         return [], f'<p class="note">Not flown: {esc(str(exc))}.</p>'
 
