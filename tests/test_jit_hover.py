@@ -18,26 +18,9 @@ from hoverlta.core.linear_model import paper_model
 from hoverlta.core.mass_matrix import mass_matrix
 from hoverlta.core.mass_properties import MassProperties, mass_properties
 from hoverlta.core.rotor.state import RotorHoverState
+from kernel_modes import in_mode, same_bits
 
 N = 600  # the tests force each mode
-
-
-def _same_bits(a, b) -> bool:
-    """Equal arrays bit for bit (NaN where NaN, the sign of zero too), same shape."""
-    a, b = np.asarray(a), np.asarray(b)
-    if a.shape != b.shape or a.dtype != b.dtype:
-        return False
-    if a.dtype.kind not in "fc":
-        return bool(np.array_equal(a, b))
-    return bool(np.array_equal(np.atleast_1d(a).view(np.uint8), np.atleast_1d(b).view(np.uint8)))
-
-
-def _in_mode(monkeypatch, mode: str, fn):
-    monkeypatch.setenv("HOVERLTA_JIT", mode)
-    try:
-        return fn()
-    finally:
-        monkeypatch.delenv("HOVERLTA_JIT")
 
 
 def _fields(obj, prefix=""):
@@ -135,12 +118,12 @@ def test_paper_model_modes_agree_and_equal_the_numpy_expressions(monkeypatch, n_
     args = _random_model_inputs(n_rotors, N, seed=n_rotors)
     with np.errstate(all="ignore"):
         ref = _numpy_paper_model(*args)
-        py = _fields(_in_mode(monkeypatch, "never", lambda: paper_model(*args)))
-        nb = _fields(_in_mode(monkeypatch, "always", lambda: paper_model(*args)))
+        py = _fields(in_mode(monkeypatch, "never", lambda: paper_model(*args)))
+        nb = _fields(in_mode(monkeypatch, "always", lambda: paper_model(*args)))
     assert py.keys() == nb.keys() == ref.keys()
     for k in ref:
-        assert _same_bits(py[k], nb[k]), k
-        assert _same_bits(py[k], ref[k]), k
+        assert same_bits(py[k], nb[k]), k
+        assert same_bits(py[k], ref[k]), k
     assert np.isnan(py["Z_w"][60]) and np.isnan(py["X_theta"][20])
     assert np.all(py["X_theta"][:5] == 0.0) and np.all(py["X_theta"][5:10] > 0)
 
@@ -153,9 +136,9 @@ def test_paper_model_broadcasts_one_vehicles_geometry_and_mass(monkeypatch):
     args = (p1, h, x[:, 3:4], y[:, 3:4], z[:, 3:4], spin[:, 3:4])
     ref = _numpy_paper_model(*args)
     for mode in ("never", "always"):
-        out = _fields(_in_mode(monkeypatch, mode, lambda: paper_model(*args)))  # noqa: B023
+        out = _fields(in_mode(monkeypatch, mode, lambda: paper_model(*args)))  # noqa: B023
         for k in ref:
-            assert _same_bits(out[k], ref[k]), (mode, k)
+            assert same_bits(out[k], ref[k]), (mode, k)
     with pytest.raises(ValueError, match="broadcast"):
         paper_model(p, h, x[:, :7], y[:, :7], z[:, :7], spin[:, :7])
 
@@ -248,13 +231,13 @@ def test_mass_properties_modes_agree_and_equal_the_numpy_expressions(
     with np.errstate(all="ignore"):
         ref = _numpy_mass_properties(inputs, convention)
         out = {
-            mode: _in_mode(monkeypatch, mode, lambda: mass_properties(  # noqa: B023
+            mode: in_mode(monkeypatch, mode, lambda: mass_properties(  # noqa: B023
                 **inputs, dc_convention=convention))  # noqa: B023
             for mode in ("never", "always")
         }  # fmt: skip
     for k in ref:
-        assert _same_bits(getattr(out["never"], k), getattr(out["always"], k)), k
-        assert _same_bits(getattr(out["never"], k), ref[k]), k
+        assert same_bits(getattr(out["never"], k), getattr(out["always"], k)), k
+        assert same_bits(getattr(out["never"], k), ref[k]), k
         assert type(getattr(out["never"], k)) is type(ref[k]), k  # np.float64 at one vehicle
 
 
@@ -267,7 +250,7 @@ def test_mass_properties_equal_the_general_6x6_in_both_modes(monkeypatch):
                         if k not in ("r_B", "empty_mass", "buoyancy")})  # fmt: skip
     t, j = dynamic_center_transform(m6)
     for mode in ("never", "always"):
-        p = _in_mode(monkeypatch, mode, lambda: mass_properties(**inputs))
+        p = in_mode(monkeypatch, mode, lambda: mass_properties(**inputs))
         np.testing.assert_allclose(p.I_yy_DC, j[:, 1, 1], rtol=1e-12)
         np.testing.assert_allclose(p.I_xx_DC, j[:, 0, 0], rtol=1e-12)
         np.testing.assert_allclose(p.M_z, m6[:, 2, 2], rtol=1e-15)
@@ -279,7 +262,7 @@ def test_mass_properties_refuse_centres_off_the_plane_in_both_modes(monkeypatch,
     inputs = _random_mass_inputs((20,), seed=2)
     inputs["r_T"][13, 1] = 0.5
     with pytest.raises(ValueError, match="plane of symmetry"):
-        _in_mode(monkeypatch, mode, lambda: mass_properties(**inputs))
+        in_mode(monkeypatch, mode, lambda: mass_properties(**inputs))
     inputs["r_T"][13, 1] = np.nan
     with pytest.raises(ValueError, match="plane of symmetry"):
-        _in_mode(monkeypatch, mode, lambda: mass_properties(**inputs))
+        in_mode(monkeypatch, mode, lambda: mass_properties(**inputs))

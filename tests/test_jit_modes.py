@@ -35,26 +35,9 @@ from hoverlta.core.vehicle_arrays import VariantBlock
 from hoverlta.model.loader import load_vehicle
 from hoverlta.sweeps.engine import evaluate_sweep
 from hoverlta.sweeps.variants import chunk_arrays
+from kernel_modes import in_mode, same_bits
 
-N = 700  # above COMPILE_AT: "auto" compiles; the tests force each mode anyway
-
-
-def _same_bits(a, b) -> bool:
-    """Equal arrays bit for bit (NaN where NaN, the sign of zero too)."""
-    a, b = np.asarray(a), np.asarray(b)
-    if a.shape != b.shape or a.dtype != b.dtype:
-        return False
-    if a.dtype.kind not in "fc":
-        return bool(np.array_equal(a, b))
-    return bool(np.array_equal(np.atleast_1d(a).view(np.uint8), np.atleast_1d(b).view(np.uint8)))
-
-
-def _in_mode(monkeypatch, mode: str, fn):
-    monkeypatch.setenv("HOVERLTA_JIT", mode)
-    try:
-        return fn()
-    finally:
-        monkeypatch.delenv("HOVERLTA_JIT")
+N = 700  # the tests force each mode (HOVERLTA_JIT)
 
 
 def _variants(n: int = N, seed: int = 3):
@@ -111,12 +94,12 @@ def test_paper_modes_python_and_compiled_equal_bit_for_bit(monkeypatch, batches)
     ok[::17] = False
     cases.append((d, ok))
     for model, ok in cases:
-        py = _in_mode(monkeypatch, "never", lambda: paper_modes(model, ok))  # noqa: B023
-        nb = _in_mode(monkeypatch, "always", lambda: paper_modes(model, ok))  # noqa: B023
+        py = in_mode(monkeypatch, "never", lambda: paper_modes(model, ok))  # noqa: B023
+        nb = in_mode(monkeypatch, "always", lambda: paper_modes(model, ok))  # noqa: B023
         for axis in AXES:
             for field in vars(py[axis]):
                 if field != "axis":
-                    assert _same_bits(getattr(py[axis], field), getattr(nb[axis], field)), field
+                    assert same_bits(getattr(py[axis], field), getattr(nb[axis], field)), field
         osc = py["longitudinal"].oscillatory | py["lateral"].oscillatory
         assert osc.any() and (~osc).any()  # both kinds of rows were run
 
@@ -186,28 +169,28 @@ def test_mixings_and_accelerations_python_and_compiled_equal(monkeypatch, batche
     modes, bit for bit, for every Table 2 mixing and a file's per-rotor mixings."""
     for h in batches:
         args = (h.model.controls, h.y, h.model.xi, h.active)
-        py = _in_mode(monkeypatch, "never", lambda: standard_mixings(*args))  # noqa: B023
-        nb = _in_mode(monkeypatch, "always", lambda: standard_mixings(*args))  # noqa: B023
+        py = in_mode(monkeypatch, "never", lambda: standard_mixings(*args))  # noqa: B023
+        nb = in_mode(monkeypatch, "always", lambda: standard_mixings(*args))  # noqa: B023
         for name in MIXINGS:
             for field in ("collective", "longitudinal_cyclic", "lateral_cyclic", "available"):
                 a, b = getattr(py[name], field), getattr(nb[name], field)
-                assert (a is None and b is None) or _same_bits(a, b), (name, field)
+                assert (a is None and b is None) or same_bits(a, b), (name, field)
         c, cases = _mixing_cases(h)
         for name, m in cases:
             for clean in (False, True):
-                a = _in_mode(monkeypatch, "never", lambda: accelerations(c, m, clean))  # noqa: B023
-                b = _in_mode(monkeypatch, "always", lambda: accelerations(c, m, clean))  # noqa: B023
+                a = in_mode(monkeypatch, "never", lambda: accelerations(c, m, clean))  # noqa: B023
+                b = in_mode(monkeypatch, "always", lambda: accelerations(c, m, clean))  # noqa: B023
                 assert a.keys() == b.keys()
-                assert all(_same_bits(a[k], b[k]) for k in a), name
+                assert all(same_bits(a[k], b[k]) for k in a), name
             raw = accelerations(c, m)
-            a = _in_mode(monkeypatch, "never", lambda: clean_accelerations(raw))  # noqa: B023
-            b = _in_mode(monkeypatch, "always", lambda: clean_accelerations(raw))  # noqa: B023
-            assert all(_same_bits(a[k], b[k]) for k in a), name
-            assert all(_same_bits(a[k], x) for k, x in accelerations(c, m, clean=True).items())
+            a = in_mode(monkeypatch, "never", lambda: clean_accelerations(raw))  # noqa: B023
+            b = in_mode(monkeypatch, "always", lambda: clean_accelerations(raw))  # noqa: B023
+            assert all(same_bits(a[k], b[k]) for k in a), name
+            assert all(same_bits(a[k], x) for k, x in accelerations(c, m, clean=True).items())
         together = sensitivities(c, dict(cases))  # the columns prepared once: the same
         for name, m in cases:
             ref = accelerations(c, m, clean=True)
-            assert all(_same_bits(together[name][k], ref[k]) for k in ref), name
+            assert all(same_bits(together[name][k], ref[k]) for k in ref), name
 
 
 def test_accelerations_equal_the_paper_models_input_matrix(batches):
@@ -254,7 +237,7 @@ def test_geared_mixings_balance_and_clean_sets_only_noise_to_zero(batches):
             for k, x in raw.items():
                 noise = np.abs(x) <= ROUNDING_RTOL * top
                 assert np.all(cleaned[k][noise] == 0.0)
-                assert _same_bits(cleaned[k][~noise], x[~noise])
+                assert same_bits(cleaned[k][~noise], x[~noise])
     nan_row = {"a": np.array([np.nan, 1.0]), "b": np.array([1e-30, 1e-30])}
     out = clean_accelerations(nan_row)
     assert out["b"][0] == 1e-30 and out["b"][1] == 0.0  # a NaN keeps its vehicle's entries
@@ -277,11 +260,11 @@ def test_engine_columns_python_and_compiled_equal(monkeypatch):
             return evaluate_sweep(chunk_arrays(base, values, n), mixings=mixings,
                                   coupled=coupled)  # noqa: B023  # fmt: skip
 
-        py = _in_mode(monkeypatch, "never", run)
-        nb = _in_mode(monkeypatch, "always", run)
-        assert py.status[0] == NOT_FINITE and _same_bits(py.status, nb.status)
+        py = in_mode(monkeypatch, "never", run)
+        nb = in_mode(monkeypatch, "always", run)
+        assert py.status[0] == NOT_FINITE and same_bits(py.status, nb.status)
         assert py.columns.keys() == nb.columns.keys()
         for k in py.columns:
-            assert _same_bits(py.valid[k], nb.valid[k]), k
+            assert same_bits(py.valid[k], nb.valid[k]), k
             v = py.valid[k]
-            assert _same_bits(py.columns[k][v], nb.columns[k][v]), k
+            assert same_bits(py.columns[k][v], nb.columns[k][v]), k
