@@ -221,7 +221,7 @@ def test_results_do_not_depend_on_the_batch(rng, monkeypatch):
     def kernel():  # a kernel never compiled, at the default cost per element
         pass
 
-    assert jit.compiles(kernel, 40_000) and not jit.compiles(kernel, 17)
+    assert jit.compiles(kernel, 100_000) and not jit.compiles(kernel, 17)
 
 
 def test_charpoly_matches_numpy_poly(rng):

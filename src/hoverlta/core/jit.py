@@ -13,13 +13,19 @@ are arrays the caller passes in). The same function is
   the module) and run compiled where that pays (sweeps), replacing whole-array
   numpy passes by one pass over the batch in cache.
 
-Which mode runs is a cost estimate (:func:`compiles`): a batch's time in Python
-(``n`` times the kernel's :func:`python_seconds` per element) against what
-compiling costs this process: :data:`LOAD_SECONDS` while numba is not loaded,
-:data:`CACHED_LOAD_SECONDS` for one more cached kernel once it is, nothing for
-a kernel already compiled. So ``analyze`` of one vehicle never loads numba, a
-sweep of a million variants compiles everything, and a small sweep loads numba
-only if its batches would take longer in Python. The choice changes the time,
+Which mode runs is a cost rule (:func:`compiles`), the ski-rental rule: a
+kernel runs in Python, each call adding its estimated time (``n`` times the
+kernel's :func:`python_seconds` per element) to what this process has spent on
+it, until that spending, this call included, reaches what compiling would cost
+this process: :data:`LOAD_SECONDS` to import numba (shared by all kernels: the
+spending of every kernel counts against it) and, per kernel,
+:data:`CACHED_LOAD_SECONDS` if its compiled form is cached on disk or
+:data:`COMPILE_SECONDS` if numba would have to compile it. From then on it runs
+compiled. So ``analyze`` of one vehicle never loads numba, a sweep of a million
+variants compiles everything in its first batch, and a loop of ``analyze``
+calls runs in Python until its kernels' time in Python has paid for loading
+them (a few hundred vehicles), compiled after: never more than about twice the
+cheaper of the two choices made in hindsight. The choice changes the time,
 never the numbers.
 
 A kernel may call scalar helpers, plain functions of the same subset named by
@@ -44,6 +50,7 @@ from typing import Any
 
 __all__ = [
     "CACHED_LOAD_SECONDS",
+    "COMPILE_SECONDS",
     "DEFAULT_PYTHON_SECONDS",
     "LOAD_SECONDS",
     "batch_empty",
@@ -61,10 +68,20 @@ LOAD_SECONDS = 0.5
 CACHED_LOAD_SECONDS = 0.005
 """What one more cached kernel costs to load once numba is loaded [s] (2-5 ms)."""
 
+COMPILE_SECONDS = 1.0
+"""What numba takes to compile a kernel not cached on disk [s] (0.3-3 s, with its helpers)."""
+
 DEFAULT_PYTHON_SECONDS = 20e-6
 """A kernel's time per batch element in Python when it does not state its own [s]."""
 
 _COMPILED: dict[Callable[..., Any], Callable[..., Any]] = {}
+
+_SPENT: dict[Callable[..., Any], float] = {}
+"""Per kernel, its estimated time in Python in this process so far [s]."""
+
+_CACHED: dict[Callable[..., Any], bool] = {}
+
+_MODE: list[str | None] = [None, "auto"]  # HOVERLTA_JIT as last read, and its mode
 
 _F = Callable[..., Any]
 
@@ -84,7 +101,7 @@ def python_seconds(seconds: float) -> Callable[[_F], _F]:
 
 
 def compiles(fn: Callable[..., Any], n: int) -> bool:
-    """Whether ``run_kernel(fn, n, ...)`` runs compiled (``HOVERLTA_JIT``, then the cost).
+    """Whether ``run_kernel(fn, n, ...)`` runs compiled (``HOVERLTA_JIT``, then the cost rule).
 
     Parameters
     ----------
@@ -98,14 +115,46 @@ def compiles(fn: Callable[..., Any], n: int) -> bool:
         return mode == "always"
     if fn in _COMPILED:
         return True
-    in_python = n * getattr(fn, "python_seconds", DEFAULT_PYTHON_SECONDS)
-    return in_python >= (CACHED_LOAD_SECONDS if _COMPILED else LOAD_SECONDS)
+    rent = _SPENT.get(fn, 0.0) + n * getattr(fn, "python_seconds", DEFAULT_PYTHON_SECONDS)
+    if rent < (CACHED_LOAD_SECONDS if _cached(fn) else COMPILE_SECONDS):
+        return False
+    return bool(_COMPILED) or rent + sum(_SPENT.values()) - _SPENT.get(fn, 0.0) >= LOAD_SECONDS
+
+
+def _cached(fn: Callable[..., Any]) -> bool:
+    """Whether numba's cache beside ``fn``'s module holds it, as far as a file's age tells.
+
+    Checks for numba's index file of ``fn`` in the module's ``__pycache__`` (numba's
+    default place when the package directory is writable; elsewhere this says
+    "not cached" and the rule waits longer than needed) newer than the module's
+    source, without importing numba.
+    """
+    out = _CACHED.get(fn)
+    if out is None:
+        import sys
+        from pathlib import Path
+
+        code = fn.__code__
+        path = Path(code.co_filename)
+        name = (
+            f"{path.stem}.{fn.__qualname__}-{code.co_firstlineno}"
+            f".py{sys.version_info[0]}{sys.version_info[1]}.nbi"
+        )
+        try:  # an index older than the source is stale: numba would compile again
+            out = (path.parent / "__pycache__" / name).stat().st_mtime >= path.stat().st_mtime
+        except OSError:
+            out = False
+        _CACHED[fn] = out
+    return out
 
 
 def kernel_mode() -> str:
     """``auto`` (default), ``never`` or ``always``, from ``HOVERLTA_JIT``."""
-    mode = os.environ.get("HOVERLTA_JIT", "auto").strip().lower()
-    return mode if mode in ("never", "always") else "auto"
+    raw = os.environ.get("HOVERLTA_JIT")
+    if raw != _MODE[0]:
+        mode = (raw or "auto").strip().lower()
+        _MODE[:] = [raw, mode if mode in ("never", "always") else "auto"]
+    return _MODE[1]  # type: ignore[return-value]
 
 
 def compiled(fn: Callable[..., Any]) -> Callable[..., Any]:
@@ -169,6 +218,11 @@ def run_kernel(fn: Callable[..., Any], n: int, *args: Any) -> Any:
     -------
     Whatever ``fn`` returns.
     """
+    out = _COMPILED.get(fn)
+    if out is not None and _MODE[1] != "never" and os.environ.get("HOVERLTA_JIT") == _MODE[0]:
+        return out(*args)  # the common case first, cheaply
     if compiles(fn, n):
         return compiled(fn)(*args)
+    if kernel_mode() == "auto":
+        _SPENT[fn] = _SPENT.get(fn, 0.0) + n * getattr(fn, "python_seconds", DEFAULT_PYTHON_SECONDS)
     return fn(*args)
