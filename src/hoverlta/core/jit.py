@@ -126,8 +126,9 @@ def _cached(fn: Callable[..., Any]) -> bool:
 
     Checks for numba's index file of ``fn`` in the module's ``__pycache__`` (numba's
     default place when the package directory is writable; elsewhere this says
-    "not cached" and the rule waits longer than needed) newer than the module's
-    source, without importing numba.
+    "not cached" and the rule waits longer than needed), without importing numba.
+    An index made from another version of the source (numba compares a hash of
+    its text) is taken as cached: an installed package's sources do not change.
     """
     out = _CACHED.get(fn)
     if out is None:
@@ -140,11 +141,7 @@ def _cached(fn: Callable[..., Any]) -> bool:
             f"{path.stem}.{fn.__qualname__}-{code.co_firstlineno}"
             f".py{sys.version_info[0]}{sys.version_info[1]}.nbi"
         )
-        try:  # an index older than the source is stale: numba would compile again
-            out = (path.parent / "__pycache__" / name).stat().st_mtime >= path.stat().st_mtime
-        except OSError:
-            out = False
-        _CACHED[fn] = out
+        out = _CACHED[fn] = (path.parent / "__pycache__" / name).is_file()
     return out
 
 
