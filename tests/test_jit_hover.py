@@ -3,7 +3,11 @@ kernels agree with independent methods (issue 13, speed).
 
 The kernels: :func:`hoverlta.core.linear_model._paper_model_kernel` (the paper's
 Eqs. 8-9 about the DCs), :func:`hoverlta.core.mass_properties._mass_properties_kernel`
-(primed masses, DCs, springs).
+(primed masses, DCs, springs), :func:`hoverlta.core.trim._thrust_kernel` (least-norm
+thrust trim, a shared layout factored once). The input checks
+(:func:`hoverlta.core.hover.validity`, grouped numpy checks through
+:meth:`hoverlta.core.vehicle_arrays.VariantBlock.group`) against the per-field checks they
+replaced.
 """
 
 from __future__ import annotations
@@ -14,10 +18,13 @@ import numpy as np
 import pytest
 
 from hoverlta.core.dynamic_center import dynamic_center_transform
+from hoverlta.core.hover import BAD_AIR, BAD_MASS, BAD_ROTOR, OVERLAP, validity
 from hoverlta.core.linear_model import paper_model
 from hoverlta.core.mass_matrix import mass_matrix
 from hoverlta.core.mass_properties import MassProperties, mass_properties
 from hoverlta.core.rotor.state import RotorHoverState
+from hoverlta.core.trim import thrust_distribution
+from hoverlta.core.vehicle_arrays import ROTOR_FIELDS, VariantBlock, VehicleArrays
 from kernel_modes import in_mode, same_bits
 
 N = 600  # the tests force each mode
@@ -266,3 +273,262 @@ def test_mass_properties_refuse_centres_off_the_plane_in_both_modes(monkeypatch,
     inputs["r_T"][13, 1] = np.nan
     with pytest.raises(ValueError, match="plane of symmetry"):
         in_mode(monkeypatch, mode, lambda: mass_properties(**inputs))
+
+
+# ---------------------------------------------------------------- thrust trim
+
+
+def _numpy_thrust_distribution(x, y, load, moment, actf):
+    """The whole-array Gram-Schmidt the kernel replaced (the bit-for-bit reference)."""
+    batch = np.broadcast_shapes(x.shape[1:], y.shape[1:], actf.shape[1:], load.shape, moment.shape)
+    span = np.maximum(np.maximum(np.abs(x).max(axis=0), np.abs(y).max(axis=0)), 1e-12)
+    inv = 1.0 / span
+    rows = [actf, x * inv, y * inv]
+    rhs = [load, np.broadcast_to(moment * inv, batch), np.zeros(batch)]
+    q, lmat, keep = [], [], []
+    for i, r in enumerate(rows):
+        v = np.array(np.broadcast_to(r, (x.shape[0],) + r.shape[1:]))
+        coef = []
+        for qj in q:
+            c = (v * qj).sum(axis=0)
+            v -= c * qj
+            coef.append(c)
+        for j, qj in enumerate(q):
+            c = (v * qj).sum(axis=0)
+            v -= c * qj
+            coef[j] = coef[j] + c
+        norm = np.sqrt((v * v).sum(axis=0))
+        ref = np.sqrt((r * r).sum(axis=0))
+        kept = norm > 1e-10 * np.maximum(ref, 1e-300) if i else norm > 0
+        q.append(np.where(kept, v / np.where(kept, norm, 1.0), 0.0))
+        lmat.append((coef, norm))
+        keep.append(kept)
+    ysol = []
+    for i in range(3):
+        coef, diag = lmat[i]
+        acc = np.array(np.broadcast_to(rhs[i], batch), dtype=float)
+        for j, c in enumerate(coef):
+            acc -= c * ysol[j]
+        ysol.append(np.where(keep[i], acc / np.where(keep[i], diag, 1.0), 0.0))
+    t = ysol[0] * q[0] + ysol[1] * q[1] + ysol[2] * q[2]
+    res = [np.abs((r * t).sum(axis=0) - b) for r, b in zip(rows, rhs, strict=True)]
+    ref = np.maximum(np.maximum(np.abs(rhs[0]), np.abs(rhs[1])), 1e-300)
+    return t, np.maximum(np.maximum(res[0], res[1]), res[2]) / ref
+
+
+def _random_layouts(n: int, m: int, seed: int):
+    """Random layouts with hostile columns: collinear rotors, a rotor at the CG, inactive
+    rotors, zero load and moment, NaN and infinite inputs."""
+    rng = np.random.default_rng(seed)
+    x = rng.uniform(-60, 60, (n, m))
+    y = rng.uniform(-40, 40, (n, m))
+    y[:, :40] = 0.0  # on the centre line
+    x[:, 40:80] = 0.0  # abeam the CG
+    x[0, 80:100] = y[0, 80:100] = 0.0  # a rotor at the CG
+    active = np.ones((n, m), dtype=bool)
+    active[-1, 100:140] = False
+    x, y = np.where(active, x, 0.0), np.where(active, y, 0.0)
+    x[:, 140:150] = y[:, 140:150] = 0.0  # every rotor at the CG
+    load = rng.uniform(-1e4, 5e4, m)
+    load[150:160] = 0.0
+    moment = np.where(rng.uniform(size=m) < 0.7, 0.0, rng.uniform(-1e5, 1e5, m))
+    x[-1, 160], y[0, 161], load[162], moment[163] = np.nan, np.inf, np.nan, -np.inf
+    return x, y, load, moment, active
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4, 6])
+def test_thrust_trim_modes_agree_and_equal_the_numpy_gram_schmidt(monkeypatch, n):
+    """A layout per vehicle: each factored on its own."""
+    x, y, load, moment, active = _random_layouts(n, N, seed=n)
+    with np.errstate(all="ignore"):
+        t_ref, r_ref = _numpy_thrust_distribution(x, y, load, moment, active.astype(float))
+        got = {mode: in_mode(monkeypatch, mode, lambda: thrust_distribution(  # noqa: B023
+            x, y, load, moment, active=active))  # noqa: B023
+            for mode in ("never", "always")}  # fmt: skip
+    for mode, g in got.items():
+        assert same_bits(g.thrust, t_ref), mode
+        assert same_bits(g.residual, r_ref), mode
+        assert same_bits(g.feasible, r_ref < 1e-9), mode
+    assert np.all(got["never"].thrust[~active] == 0.0)
+    assert not got["never"].feasible[160:164].any()  # NaN/inf inputs never trim
+
+
+@pytest.mark.parametrize("column", [0, 45, 85, 110, 145, 160, 161])
+def test_thrust_trim_of_one_layout_for_many_loads_in_both_modes(monkeypatch, column):
+    """One layout ``(n, 1)`` (factored once) for many loads and moments, the sweep's case:
+    bit for bit the numpy Gram-Schmidt on the broadcast layout, and the same as each
+    vehicle with its own copy of the layout."""
+    x, y, load, moment, active = _random_layouts(4, N, seed=11)
+    col = slice(column, column + 1)
+    lx, ly, la = x[:, col], y[:, col], active[:, col]
+    with np.errstate(all="ignore"):
+        t_ref, r_ref = _numpy_thrust_distribution(lx, ly, load, moment, la.astype(float))
+        for mode in ("never", "always"):
+            one = in_mode(monkeypatch, mode, lambda: thrust_distribution(  # noqa: B023
+                lx, ly, load, moment, active=la))  # fmt: skip
+            each = in_mode(monkeypatch, mode, lambda: thrust_distribution(  # noqa: B023
+                np.repeat(lx, N, 1), np.repeat(ly, N, 1), load, moment,
+                active=np.repeat(la, N, 1)))  # fmt: skip
+            assert same_bits(one.thrust, t_ref) and same_bits(one.residual, r_ref), mode
+            assert same_bits(each.thrust, t_ref) and same_bits(each.residual, r_ref), mode
+            # one moment for every load: the right-hand sides broadcast too
+            m0 = np.asarray(moment[7])
+            t0, r0 = _numpy_thrust_distribution(lx, ly, load, m0, la.astype(float))
+            got = in_mode(monkeypatch, mode, lambda: thrust_distribution(  # noqa: B023
+                lx, ly, load, m0, active=la))  # noqa: B023  # fmt: skip
+            assert same_bits(got.thrust, t0) and same_bits(got.residual, r0), mode
+
+
+def test_thrust_trim_is_the_least_norm_solution_in_both_modes(monkeypatch):
+    """The independent method: numpy.linalg.lstsq (SVD, least norm) per vehicle."""
+    x, y, load, moment, active = _random_layouts(4, 300, seed=8)
+    x, y, load, moment, active = (a[..., 164:] for a in (x, y, load, moment, active))
+    for mode in ("never", "always"):
+        got = in_mode(monkeypatch, mode, lambda: thrust_distribution(  # noqa: B023
+            x, y, load, moment, active=active))  # fmt: skip
+        for k in np.flatnonzero(got.feasible):
+            span = max(np.abs(x[:, k]).max(), np.abs(y[:, k]).max(), 1e-12)
+            a = np.stack([active[:, k].astype(float), x[:, k] / span, y[:, k] / span])
+            want = np.linalg.lstsq(a, [load[k], moment[k] / span, 0.0], rcond=1e-10)[0]
+            np.testing.assert_allclose(got.thrust[:, k], want, rtol=1e-9,
+                                       atol=1e-9 * max(abs(load[k]), 1.0))  # fmt: skip
+        assert got.feasible.sum() > 50
+
+
+def test_thrust_trim_of_one_vehicle_without_a_batch_axis(monkeypatch):
+    x = np.array([51.5, 51.5, -32.5, -32.5])
+    y = np.array([-30.0, 30.0, -30.0, 30.0])
+    ref_t, ref_r = _numpy_thrust_distribution(x, y, np.asarray(1e4), np.asarray(0.0),
+                                              np.ones(4))  # fmt: skip
+    for mode in ("never", "always"):
+        got = in_mode(monkeypatch, mode, lambda: thrust_distribution(x, y, 1e4))
+        assert same_bits(got.thrust, ref_t) and same_bits(got.residual, ref_r)
+        assert type(got.residual) is type(ref_r) and type(got.feasible) is np.bool_
+
+
+def test_thrust_trim_of_a_two_dimensional_batch(monkeypatch):
+    """A batch ``(3, 7)`` whose layout varies along one axis only (broadcast per vehicle)."""
+    x, y, load, moment, active = _random_layouts(3, 200, seed=5)
+    lx, ly = x[:, 164:167, None], y[:, 164:167, None]  # (n, 3, 1)
+    ld, mo = load[:21].reshape(3, 7), moment[:21].reshape(3, 7)
+    t_ref, r_ref = _numpy_thrust_distribution(lx, ly, ld, mo, np.ones((3, 1, 1)))
+    for mode in ("never", "always"):
+        got = in_mode(monkeypatch, mode, lambda: thrust_distribution(lx, ly, ld, mo))
+        assert same_bits(got.thrust, t_ref) and same_bits(got.residual, r_ref), mode
+
+
+# ---------------------------------------------------------------- input checks
+
+
+def _hostile_arrays(n: int, nb: int, seed: int, constant: tuple[str, ...] = ()) -> VehicleArrays:
+    """Random vehicles with hostile values (zero, negative, NaN, infinite) in some fields;
+    the fields ``constant`` are one vehicle's, broadcast over the batch (stride 0)."""
+    rng = np.random.default_rng(seed)
+    d: dict = {k: rng.uniform(0.5, 2.0, nb) for k in
+               ("mass", "empty_mass", "I_xx", "I_yy", "I_zz", "I_xz", "buoyancy", "rho",
+                "X_B")}  # fmt: skip
+    for k in ("r_B", "r_T", "hull_added_mass", "hull_added_inertia", "tail_added_mass",
+              "tail_added_inertia"):  # fmt: skip
+        d[k] = rng.uniform(0.0, 2.0, (nb, 3))
+    for k in ROTOR_FIELDS:
+        d[k] = rng.uniform(0.1, 1.0, (nb, n))
+    for k in ("x", "y", "z"):
+        d[k] = rng.uniform(-6.0, 6.0, (nb, n))
+    d["radius"] *= 3.0  # many overlapping disks
+    hostile = [0.0, -1.0, np.nan, np.inf, 1.5, -1e-9, -0.0]
+    for j, k in enumerate(d):
+        if k in ("I_xz", "X_B", "r_B", "r_T", "spin"):
+            continue  # not checked
+        v = d[k]
+        for c in rng.integers(0, nb, 3):
+            idx = (c,) + tuple(int(rng.integers(0, s)) for s in v.shape[1:])
+            v[idx] = hostile[(j + int(c)) % len(hostile)]
+    d["solidity"][:3, 0] = 1.0  # the closed end of (0, 1]
+    d["active"] = rng.uniform(size=(nb, n)) < 0.8  # inactive rotors are not checked
+    for k in constant:
+        d[k] = np.broadcast_to(d[k][:1], d[k].shape)
+    return VehicleArrays(**d)
+
+
+def _per_field_validity(f, act):
+    """The per-field whole-array checks the grouped ones replaced (the reference)."""
+    nb = act.shape[1]
+    status = np.zeros(nb, dtype=np.int8)
+
+    def flag(bad, code):
+        status[(status == 0) & np.broadcast_to(bad, (nb,))] = code
+
+    mass_bad = ~(f.s("mass") > 0) | ~(f.s("empty_mass") > 0)
+    for name in ("I_xx", "I_yy", "I_zz"):
+        mass_bad = mass_bad | ~(f.s(name) > 0)
+    flag(mass_bad, BAD_MASS)
+    air_bad = ~(f.s("buoyancy") >= 0) | ~(f.s("rho") > 0)
+    for name in ("hull_added_mass", "hull_added_inertia", "tail_added_mass", "tail_added_inertia"):
+        air_bad = air_bad | ~np.all(f.v3(name) >= 0, axis=0)
+    flag(air_bad, BAD_AIR)
+
+    def frac(v):
+        return (v > 0) & (v <= 1)
+
+    good = (f.r("radius") > 0) & (f.r("rotor_speed") > 0) & (f.r("lift_slope") > 0)
+    good = good & frac(f.r("solidity")) & frac(f.r("figure_of_merit"))
+    good = good & frac(f.r("transmission_efficiency")) & np.isfinite(f.r("twist"))
+    good = good & (f.r("profile_drag_coefficient") >= 0) & (f.r("installed_power") >= 0)
+    x, y, z, rad = f.r("x"), f.r("y"), f.r("z"), f.r("radius")
+    good = good & np.isfinite(x) & np.isfinite(y) & np.isfinite(z)
+    flag(np.any(act & ~good, axis=0), BAD_ROTOR)
+    over = np.zeros(nb, dtype=bool)
+    for i in range(f.n):
+        for j in range(i + 1, f.n):
+            gap = np.hypot(x[i] - x[j], y[i] - y[j])
+            need = rad[i] + rad[j]
+            over = over | (act[i] & act[j] & (gap < need) & (np.abs(z[i] - z[j]) < need))
+    flag(over, OVERLAP)
+    return status
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4, 6])
+@pytest.mark.parametrize("constant", [(), ("empty_mass", "rho", "tail_added_mass", "radius",
+                                           "solidity", "x", "y")])  # fmt: skip
+def test_validity_equals_the_per_field_checks(n, constant):
+    """Grouped checks (constant fields stacked, varying ones each) give the codes of the
+    per-field checks, on hostile values, with some fields constant over the batch."""
+    a = _hostile_arrays(n, N, seed=n, constant=constant)
+    with np.errstate(all="ignore"):
+        f = VariantBlock(a, slice(0, N))
+        act = f.r("active", dtype=bool)
+        ref = _per_field_validity(VariantBlock(a, slice(0, N)), act)
+        got = validity(f, act)
+    assert same_bits(got, ref)
+    seen = set(np.unique(ref))
+    assert {0, BAD_MASS, BAD_AIR, BAD_ROTOR} <= seen
+    assert n == 1 or "x" in constant or OVERLAP in seen  # (one layout may not overlap)
+
+
+def test_validity_of_one_vehicle_against_many_activities():
+    """Every field one vehicle's ``(1,)``/``(n, 1)`` (all in the constant groups) against
+    activity ``(n, B)``."""
+    a = _hostile_arrays(4, 1, seed=3)
+    a = dataclasses.replace(a, radius=np.full((1, 4), 0.5))
+    act = np.random.default_rng(0).uniform(size=(4, 50)) < 0.6
+    with np.errstate(all="ignore"):
+        ref = _per_field_validity(VariantBlock(a, slice(0, 1)), act)
+        got = validity(VariantBlock(a, slice(0, 1)), act)
+    assert same_bits(got, ref)
+    assert got.shape == (50,) and got.flags.writeable
+
+
+def test_block_groups_hold_the_fields():
+    """VariantBlock.group: the constant fields stacked, the varying ones each, equal to the
+    fields read one by one."""
+    a = _hostile_arrays(3, 40, seed=2, constant=("radius", "x", "mass"))
+    f, g = VariantBlock(a, slice(5, 25)), VariantBlock(a, slice(5, 25))
+    groups = f.group("r", ("radius", "z", "x"))
+    assert [names for names, _ in groups] == [("radius", "x"), ("z",)]
+    assert groups[0][1].shape == (2, 3, 1) and groups[1][1].shape == (1, 3, 20)
+    for names, v in groups:
+        for i, k in enumerate(names):
+            assert same_bits(v[i], g.r(k))
+    assert same_bits(f.s("mass"), a.mass[:1]) and same_bits(f.s("rho"), a.rho[5:25])
+    assert same_bits(f.v3("r_B"), a.r_B[5:25].T.copy())
+    assert not f.r("x").flags.writeable and not f.s("rho").flags.writeable

@@ -119,6 +119,8 @@ class AddedMasses:
 
 def _vector(*parts) -> np.ndarray:
     """A 3-vector ``(3,)``, or ``(n, 3)`` when a part is an array over a batch."""
+    if all(np.ndim(p) == 0 for p in parts):  # one vehicle: no arrays to broadcast
+        return np.array(parts, dtype=float)
     return np.stack(np.broadcast_arrays(*(np.asarray(p, dtype=float) for p in parts)), axis=-1)
 
 

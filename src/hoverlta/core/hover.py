@@ -28,6 +28,7 @@ the coupled model (:func:`hoverlta.core.linear_model.hover_model`).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from numpy.typing import NDArray
@@ -98,8 +99,40 @@ TRIM_FAILURES = (NO_TRIM, POWER, COLLECTIVE)
 properties, dynamic centers and untrimmed maximum thrust are kept)."""
 
 
+_POSITIVE_MASSES = ("mass", "empty_mass", "I_xx", "I_yy", "I_zz")
+_ADDED_MASSES = ("hull_added_mass", "hull_added_inertia", "tail_added_mass", "tail_added_inertia")
+_ROTOR_BOUNDS = {  # valid where above < v, at_least <= v, v <= at_most
+    "radius": (0.0, -np.inf, np.inf),
+    "rotor_speed": (0.0, -np.inf, np.inf),
+    "lift_slope": (0.0, -np.inf, np.inf),
+    "solidity": (0.0, -np.inf, 1.0),
+    "figure_of_merit": (0.0, -np.inf, 1.0),
+    "transmission_efficiency": (0.0, -np.inf, 1.0),
+    "profile_drag_coefficient": (-np.inf, 0.0, np.inf),
+    "installed_power": (-np.inf, 0.0, np.inf),
+}
+_ROTOR_FINITE = ("twist", "x", "y", "z")
+
+
+@lru_cache(maxsize=64)
+def _bounds(names: tuple[str, ...]) -> NDArray[np.float64]:
+    """``(above, at_least, at_most)`` of the rotor fields ``names``, ``(3, k, 1, 1)``."""
+    out = np.array([_ROTOR_BOUNDS[k] for k in names]).T[:, :, None, None].copy()
+    out.flags.writeable = False
+    return out
+
+
+@lru_cache(maxsize=16)
+def _pairs(n: int) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """The rotor pairs ``i < j`` of ``n`` rotors."""
+    return np.triu_indices(n, 1)
+
+
 def validity(f: VariantBlock, act: NDArray[np.bool_]) -> NDArray[np.int8]:
     """Status codes of a block for physically invalid inputs.
+
+    The fields checked alike are checked together (:meth:`VariantBlock.group`: the
+    constant fields at once, each varying field over the block).
 
     Parameters
     ----------
@@ -116,41 +149,32 @@ def validity(f: VariantBlock, act: NDArray[np.bool_]) -> NDArray[np.int8]:
         :data:`BAD_AIR`, :data:`BAD_ROTOR`, :data:`OVERLAP`.
     """
     nb = act.shape[1]
-    status = np.zeros(nb, dtype=np.int8)
-
-    def flag(bad, code):
-        bad = np.broadcast_to(bad, (nb,))
-        status[(status == 0) & bad] = code
-
-    mass_bad = ~(f.s("mass") > 0) | ~(f.s("empty_mass") > 0)
-    for name in ("I_xx", "I_yy", "I_zz"):
-        mass_bad = mass_bad | ~(f.s(name) > 0)
-    flag(mass_bad, BAD_MASS)
+    mass_bad = False
+    for _, v in f.group("s", _POSITIVE_MASSES):  # positive (not NaN)
+        mass_bad = mass_bad | ~np.all(v > 0, axis=0)
     air_bad = ~(f.s("buoyancy") >= 0) | ~(f.s("rho") > 0)
-    for name in ("hull_added_mass", "hull_added_inertia", "tail_added_mass", "tail_added_inertia"):
-        air_bad = air_bad | ~np.all(f.v3(name) >= 0, axis=0)
-    flag(air_bad, BAD_AIR)
-
-    def frac(v):
-        return (v > 0) & (v <= 1)
-
-    good = (f.r("radius") > 0) & (f.r("rotor_speed") > 0) & (f.r("lift_slope") > 0)
-    good = good & frac(f.r("solidity")) & frac(f.r("figure_of_merit"))
-    good = good & frac(f.r("transmission_efficiency")) & np.isfinite(f.r("twist"))
-    good = good & (f.r("profile_drag_coefficient") >= 0) & (f.r("installed_power") >= 0)
+    for _, v in f.group("v3", _ADDED_MASSES):  # not negative (not NaN)
+        air_bad = air_bad | ~np.all(v >= 0, axis=(0, 1))
+    good = True
+    for names, v in f.group("r", tuple(_ROTOR_BOUNDS)):
+        above, at_least, at_most = _bounds(names)
+        good = good & np.all((v > above) & (v >= at_least) & (v <= at_most), axis=0)
+    for _, v in f.group("r", _ROTOR_FINITE):
+        good = good & np.all(np.isfinite(v), axis=0)
+    rotor_bad = np.any(act & ~good, axis=0)
+    # overlapping disks, as the vehicle-file check
+    i, j = _pairs(f.n)
     x, y, z, rad = f.r("x"), f.r("y"), f.r("z"), f.r("radius")
-    good = good & np.isfinite(x) & np.isfinite(y) & np.isfinite(z)
-    flag(np.any(act & ~good, axis=0), BAD_ROTOR)
-    over = np.zeros(1, dtype=bool)
-    for i in range(f.n):  # overlapping disks, as the vehicle-file check
-        for j in range(i + 1, f.n):
-            gap = np.hypot(x[i] - x[j], y[i] - y[j])
-            need = rad[i] + rad[j]
-            close = act[i] & act[j] & (gap < need)
-            if np.any(close):  # only then the heights matter
-                over = over | (close & (np.abs(z[i] - z[j]) < need))
-    flag(over, OVERLAP)
-    return status
+    need = rad[i] + rad[j]
+    close = act[i] & act[j] & (np.hypot(x[i] - x[j], y[i] - y[j]) < need)
+    if np.any(close):  # only then the heights matter
+        close = close & (np.abs(z[i] - z[j]) < need)
+    over = np.any(close, axis=0)
+    # the first failing code
+    status = np.where(over, np.int8(OVERLAP), np.zeros(nb, dtype=np.int8))
+    status = np.where(rotor_bad, np.int8(BAD_ROTOR), status)
+    status = np.where(air_bad, np.int8(BAD_AIR), status)
+    return np.where(mass_bad, np.int8(BAD_MASS), status)
 
 
 @dataclass(frozen=True)

@@ -92,13 +92,17 @@ def lamb_coefficients(fineness_ratio: ArrayLike) -> LambCoefficients:
         raise ValueError("fineness ratio must be finite and >= 1 (prolate spheroid)")
     e = np.sqrt(1.0 - 1.0 / f**2)
     e2 = e * e
-    # each form only where it is used (a batch of slender hulls never sums the series)
+    # each form only where it is used (a batch of slender hulls never sums the series);
+    # on 1-D arrays (numpy's scalar paths of ** and sums round differently)
     small = np.atleast_1d(e < _SERIES_BELOW)
     e1, e21 = np.atleast_1d(e), np.atleast_1d(e2)
-    alpha0, beta0, d_over_e2 = (np.empty(e1.shape) for _ in range(3))
-    if np.any(small):
+    if np.all(small):  # every hull near the sphere (one vehicle: one form or the other)
+        alpha0, beta0, d_over_e2 = _series(e21)
+    elif not np.any(small):
+        alpha0, beta0, d_over_e2 = _closed(e1)
+    else:
+        alpha0, beta0, d_over_e2 = (np.empty(e1.shape) for _ in range(3))
         alpha0[small], beta0[small], d_over_e2[small] = _series(e21[small])
-    if not np.all(small):
         alpha0[~small], beta0[~small], d_over_e2[~small] = _closed(e1[~small])
     alpha0, beta0, d_over_e2 = (x.reshape(e.shape) for x in (alpha0, beta0, d_over_e2))
     k1 = alpha0 / (2.0 - alpha0)

@@ -21,10 +21,13 @@ front rotors, as the paper says).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from hoverlta.core.jit import python_seconds, run_kernel
 
 #: [-] a torque-trim cyclic below this fraction of its scale (the cyclic that would cancel
 #: the sum of every rotor's torque magnitude) is rounding, not torque: the torques, the
@@ -93,41 +96,100 @@ def thrust_distribution(
     load = np.asarray(rotor_load, dtype=float)
     moment = np.asarray(pitch_moment, dtype=float)
     actf = np.ones_like(x) if active is None else np.asarray(active, dtype=float)
-    batch = np.broadcast_shapes(x.shape[1:], y.shape[1:], actf.shape[1:], load.shape, moment.shape)
-    span = np.maximum(np.maximum(np.abs(x).max(axis=0), np.abs(y).max(axis=0)), 1e-12)
-    inv = 1.0 / span
-    rows = [actf, x * inv, y * inv]
-    rhs = [load, np.broadcast_to(moment * inv, batch), np.zeros(batch)]
-    q, lmat, keep = [], [], []
-    for i, r in enumerate(rows):
-        v = np.array(r)
-        coef = []
-        for qj in q:
-            c = (v * qj).sum(axis=0)
-            v -= c * qj
-            coef.append(c)
-        for j, qj in enumerate(q):  # reorthogonalise
-            c = (v * qj).sum(axis=0)
-            v -= c * qj
-            coef[j] = coef[j] + c
-        norm = np.sqrt((v * v).sum(axis=0))
-        ref = np.sqrt((r * r).sum(axis=0))
-        kept = norm > 1e-10 * np.maximum(ref, 1e-300) if i else norm > 0
-        q.append(np.where(kept, v / np.where(kept, norm, 1.0), 0.0))
-        lmat.append((coef, norm))
-        keep.append(kept)
-    ysol = []
-    for i in range(3):
-        coef, diag = lmat[i]
-        acc = np.array(np.broadcast_to(rhs[i], batch), dtype=float)
-        for j, c in enumerate(coef):
-            acc -= c * ysol[j]
-        ysol.append(np.where(keep[i], acc / np.where(keep[i], diag, 1.0), 0.0))
-    t = ysol[0] * q[0] + ysol[1] * q[1] + ysol[2] * q[2]  # (n, ...) even for a fixed layout
-    res = [np.abs((r * t).sum(axis=0) - b) for r, b in zip(rows, rhs, strict=True)]
-    ref = np.maximum(np.maximum(np.abs(rhs[0]), np.abs(rhs[1])), 1e-300)
-    residual = np.maximum(np.maximum(res[0], res[1]), res[2]) / ref
-    return ThrustTrim(thrust=t, residual=residual, feasible=residual < 1e-9)
+    n = x.shape[0]
+    layout = np.broadcast_shapes(x.shape[1:], y.shape[1:], actf.shape[1:])
+    batch = np.broadcast_shapes(layout, load.shape, moment.shape)
+    size = math.prod(batch)
+    # the layout's rows once when every vehicle has the same layout, else per vehicle
+    nl = 1 if math.prod(layout) == 1 else size
+    rows = np.empty((3, n, nl))
+    for i, v in enumerate((actf, x, y)):
+        rows[i] = v.reshape(n, 1) if nl == 1 else np.broadcast_to(v, (n,) + batch).reshape(n, nl)
+    nr = 1 if load.size == 1 and moment.size == 1 else size
+    rhs = np.empty((2, nr))
+    for i, v in enumerate((load, moment)):
+        rhs[i] = v.reshape(1) if nr == 1 else np.broadcast_to(v, batch).reshape(nr)
+    thrust = np.empty((n,) + batch)
+    residual = np.empty(batch)
+    run_kernel(_thrust_kernel, size, rows, rhs, thrust.reshape(n, size), residual.reshape(size),
+               np.empty((3, n)), np.empty((3, 6)))  # fmt: skip
+    if not batch:  # one vehicle without a batch axis: scalars, as numpy's 0-d results
+        residual = residual[()]
+    return ThrustTrim(thrust=thrust, residual=residual, feasible=residual < 1e-9)
+
+
+def _maximum(a: float, b: float) -> float:
+    """``numpy.maximum`` of two floats: NaN if either is NaN."""
+    return a if (a >= b or a != a) else b
+
+
+@python_seconds(12e-6)  # measured per vehicle in Python, three rotors, one layout
+def _thrust_kernel(rows, rhs, thrust, residual, q, lmat):
+    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`) of :func:`thrust_distribution`.
+
+    Inputs ``rows`` ``(3, n, L)``: active (1.0/0.0), ``x``, ``y`` [m] of ``L`` layouts
+    (1: one layout for the whole batch, else one per vehicle); ``rhs`` ``(2, P)``: the
+    rotor load [N] and pitch moment [N m] (``P`` 1 or the batch). Writes ``thrust``
+    ``(n, B)`` [N] and ``residual`` ``(B,)`` [-]. Scratch: ``q`` ``(3, n)`` (the
+    orthonormal rows of the layout), ``lmat`` ``(3, 6)`` (per row: its projections on the
+    earlier rows, its norm, whether kept, its solution). A layout is factored once for
+    the vehicles that share it (the modified Gram-Schmidt, twice), then each vehicle's
+    right-hand side is solved by forward substitution. Sums over the rotors add in rotor
+    order to ``0.0`` and maxima propagate NaN, as numpy's whole-array passes did.
+    """
+    n, nl, nb = rows.shape[1], rows.shape[2], thrust.shape[1]
+    inv = 1.0
+    factored = -1
+    for k in range(nb):
+        kl = k if nl > 1 else 0
+        if kl != factored:  # the layout's rows [1, x / s, y / s], orthonormalised
+            factored = kl
+            sx = abs(rows[1, 0, kl]) if n else 0.0
+            sy = abs(rows[2, 0, kl]) if n else 0.0
+            for i in range(1, n):
+                sx = _maximum(sx, abs(rows[1, i, kl]))
+                sy = _maximum(sy, abs(rows[2, i, kl]))
+            inv = 1.0 / _maximum(_maximum(sx, sy), 1e-12)
+            for r in range(3):
+                ref = 0.0
+                for i in range(n):
+                    v = rows[r, i, kl] * inv if r else rows[r, i, kl]
+                    q[r, i] = v
+                    ref = ref + v * v
+                for sweep in range(2):  # Gram-Schmidt, then reorthogonalise
+                    for j in range(r):
+                        c = 0.0
+                        for i in range(n):
+                            c = c + q[r, i] * q[j, i]
+                        for i in range(n):
+                            q[r, i] = q[r, i] - c * q[j, i]
+                        lmat[r, j] = c if sweep == 0 else lmat[r, j] + c
+                norm = 0.0
+                for i in range(n):
+                    norm = norm + q[r, i] * q[r, i]
+                norm = math.sqrt(norm)
+                kept = norm > 1e-10 * _maximum(math.sqrt(ref), 1e-300) if r else norm > 0
+                for i in range(n):
+                    q[r, i] = q[r, i] / norm if kept else 0.0
+                lmat[r, 3] = norm
+                lmat[r, 4] = 1.0 if kept else 0.0
+        kr = k if rhs.shape[1] > 1 else 0
+        b0, b1 = rhs[0, kr], rhs[1, kr] * inv
+        for r in range(3):  # forward substitution of L y = rhs (the norms on the diagonal)
+            acc = b0 if r == 0 else (b1 if r == 1 else 0.0)
+            for j in range(r):
+                acc = acc - lmat[r, j] * lmat[j, 5]
+            lmat[r, 5] = acc / lmat[r, 3] if lmat[r, 4] != 0.0 else 0.0
+        y0, y1, y2 = lmat[0, 5], lmat[1, 5], lmat[2, 5]
+        res0 = res1 = res2 = 0.0
+        for i in range(n):
+            t = y0 * q[0, i] + y1 * q[1, i] + y2 * q[2, i]
+            thrust[i, k] = t
+            res0 = res0 + rows[0, i, kl] * t
+            res1 = res1 + rows[1, i, kl] * inv * t
+            res2 = res2 + rows[2, i, kl] * inv * t
+        worst = _maximum(_maximum(abs(res0 - b0), abs(res1 - b1)), abs(res2 - 0.0))
+        residual[k] = worst / _maximum(_maximum(abs(b0), abs(b1)), 1e-300)
 
 
 def torque_trim_cyclic(

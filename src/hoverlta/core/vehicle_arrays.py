@@ -117,11 +117,21 @@ class VehicleArrays:
         return replace(self, **out)
 
 
+_PER_VARIANT_FIELDS = ("mass", "empty_mass", "buoyancy", "X_B", "I_xx", "I_yy", "I_zz", "I_xz",
+                       "rho")  # fmt: skip
+_VECTOR_FIELDS = ("r_B", "r_T", "hull_added_mass", "hull_added_inertia", "tail_added_mass",
+                  "tail_added_inertia", "hull_added_mass_centre")  # fmt: skip
+
+
 class VariantBlock:
     """Block access to a :class:`VehicleArrays`: per-variant ``(B,)``, per-rotor ``(n, B)``.
 
     A field that does not vary over the batch (a broadcast view) is returned as
     ``(1,)`` or ``(n, 1)`` without a copy, so that constant inputs cost nothing.
+    The fields of a kind (per-variant, 3-vector, per-rotor) are read together on the
+    first access to one of them: the constant ones into one array (one row per field,
+    :meth:`group`), each varying one into its own block copy. One vehicle is all
+    constant, so its fields cost a few numpy calls, not a few per field.
 
     Parameters
     ----------
@@ -131,45 +141,87 @@ class VariantBlock:
         The variants of the block.
     """
 
+    _KINDS = {"s": _PER_VARIANT_FIELDS, "v3": _VECTOR_FIELDS, "r": ROTOR_FIELDS}
+
     def __init__(self, a: VehicleArrays, B: slice):
         self.a, self.B, self.N = a, B, a.size
         self.n = a.active.shape[-1]
         self._cache: dict = {}
+        self._groups: dict[str, tuple[dict[str, int], np.ndarray]] = {}
 
     def _constant(self, v: np.ndarray) -> bool:
         return v.shape[0] == 1 or v.strides[0] == 0
 
-    def _rows(self, v: np.ndarray, shape: tuple[int, ...]) -> np.ndarray:
-        """The block's rows of a field of batch ``shape`` (one row if it is constant), a view."""
+    def _shape(self, kind: str) -> tuple[int, ...]:
+        return {"s": (self.N,), "v3": (self.N, 3), "r": (self.N, self.n)}[kind]
+
+    def _block(self, kind: str, v: np.ndarray) -> np.ndarray:
+        """The block's rows of a field of ``kind``, batch last (``(B,)``, ``(3, B)``,
+        ``(n, B)``; one column if it is constant), a C-contiguous copy."""
+        shape = self._shape(kind)
         if v.shape != shape:
             v = np.broadcast_to(v, shape)
-        return v[:1] if self._constant(v) else v[self.B]
+        rows = v[:1] if self._constant(v) else v[self.B]
+        return rows.copy() if kind == "s" else rows.T.copy()
 
-    def _read(self, key, make):
-        """A field of the block, made once and read-only (callers share it)."""
+    def _read_kind(self, kind: str) -> None:
+        """Read every float field of ``kind``: the constant ones into one array
+        ``(k,) + (1,)`` / ``(k, 3, 1)`` / ``(k, n, 1)``, the others one copy each."""
+        shape = self._shape(kind)
+        index: dict[str, int] = {}
+        rows = []
+        for name in self._KINDS[kind]:
+            v = np.asarray(getattr(self.a, name), dtype=float)
+            if v.shape != shape:
+                v = np.broadcast_to(v, shape)
+            if self._constant(v):
+                index[name] = len(rows)
+                rows.append(v[0])
+            else:
+                v = self._block(kind, v)
+                v.flags.writeable = False
+                self._cache[(kind, name)] = v
+        stack = np.array(rows, dtype=float).reshape((len(rows),) + shape[1:] + (1,))
+        stack.flags.writeable = False
+        self._groups[kind] = (index, stack)
+        for name, i in index.items():
+            self._cache[(kind, name)] = stack[i]
+
+    def group(self, kind: str, names: tuple[str, ...]) -> list[tuple[tuple[str, ...], np.ndarray]]:
+        """The fields ``names`` of ``kind`` (``"s"``, ``"v3"``, ``"r"``) in groups of
+        one shape, for checks that treat them alike: the constant ones stacked
+        ``(k, 1)`` / ``(k, 3, 1)`` / ``(k, n, 1)``, each varying one ``(1, B)`` /
+        ``(1, 3, B)`` / ``(1, n, B)`` (units of the fields; read-only views, except the
+        stack of a subset of the constant fields, a copy)."""
+        if kind not in self._groups:
+            self._read_kind(kind)
+        index, stack = self._groups[kind]
+        const = tuple(k for k in names if k in index)
+        out = []
+        if const:
+            rows = stack if const == tuple(index) else stack[[index[k] for k in const]]
+            out.append((const, rows))
+        return out + [((k,), self._cache[(kind, k)][None]) for k in names if k not in index]
+
+    def _field(self, kind: str, name: str, dtype=float) -> np.ndarray:
+        key = (kind, name) if dtype is float else (kind, name, np.dtype(dtype).str)
         v = self._cache.get(key)
         if v is None:
-            v = make()
+            if dtype is float and name in self._KINDS[kind] and kind not in self._groups:
+                self._read_kind(kind)
+                return self._cache[key]
+            v = self._block(kind, np.asarray(getattr(self.a, name), dtype=dtype))
             v.flags.writeable = False
             self._cache[key] = v
         return v
 
     def s(self, name: str) -> FloatArray:
         """A per-variant field as ``(B,)`` or ``(1,)`` (units of the field), read-only."""
-
-        def make():
-            return self._rows(np.asarray(getattr(self.a, name), dtype=float), (self.N,)).copy()
-
-        return self._read(("s", name), make)
+        return self._field("s", name)
 
     def v3(self, name: str) -> FloatArray:
         """A 3-vector field as ``(3, B)`` or ``(3, 1)`` (units of the field), read-only."""
-
-        def make():
-            v = np.asarray(getattr(self.a, name), dtype=float)
-            return self._rows(v, (self.N, 3)).T.copy()
-
-        return self._read(("v3", name), make)
+        return self._field("v3", name)
 
     def twist_table(self) -> FloatArray | None:
         """The tabulated twist of the block's rotors, ``(n, B, m)`` [rad] (None: no table)."""
@@ -182,9 +234,4 @@ class VariantBlock:
     def r(self, name: str, dtype=float) -> np.ndarray:
         """A per-rotor field, rotor-major, as ``(n, B)`` or ``(n, 1)`` (units of the field),
         read-only."""
-
-        def make():
-            v = np.asarray(getattr(self.a, name), dtype=dtype)
-            return self._rows(v, (self.N, self.n)).T.copy()
-
-        return self._read(("r", name, np.dtype(dtype).str), make)
+        return self._field("r", name, dtype)
