@@ -26,22 +26,28 @@ def _fields(v: Vehicle, n: int) -> dict[str, NDArray]:
     and density (:func:`hoverlta.analysis.added_mass.added_masses`).
     """
     am = added_masses(v)
-    out = {k: np.atleast_1d(np.asarray(getattr(v, k), dtype=float)) for k in _PER_VEHICLE}
-    for key, value in (("r_B", v.r_B), ("r_A", am.hull_centre(v.r_B)), ("r_T", v.r_T),
+    out = {k: np.array(getattr(v, k), dtype=float, ndmin=1, copy=None) for k in _PER_VEHICLE}
+    r_B = v.r_B
+    for key, value in (("r_B", r_B), ("r_A", am.hull_centre(r_B)), ("r_T", v.r_T),
                        ("hull_added_mass", am.hull_translational),
                        ("hull_added_inertia", am.hull_rotational),
                        ("tail_added_mass", am.tail_translational),
                        ("tail_added_inertia", am.tail_rotational)):  # fmt: skip
-        out[key] = np.atleast_2d(value)
+        out[key] = np.array(value, dtype=float, ndmin=2, copy=None)
     # rotors beyond the vehicle's own pad the batch: copies of its first, inactive
     rotors = [v.rotors[j] if j < len(v.rotors) else v.rotors[0] for j in range(n)]
-    for k in ROTOR_FIELDS:
-        raw = [getattr(r, k) for r in rotors]
-        if all(isinstance(x, (float, int)) for x in raw):  # one vehicle: no arrays to stack
-            out[k] = np.array([raw], dtype=float)
-            continue
-        values = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in raw))
-        out[k] = np.atleast_2d(np.stack(values, axis=-1))
+    raw = {k: [getattr(r, k) for r in rotors] for k in ROTOR_FIELDS}
+    # the fields that are numbers (one vehicle: all) as rows of one table, (1, n) each
+    if {type(x) for xs in raw.values() for x in xs} <= {float, int}:
+        plain = list(ROTOR_FIELDS)
+    else:
+        plain = [k for k, xs in raw.items() if all(isinstance(x, (float, int)) for x in xs)]
+    table = np.array([raw[k] for k in plain], dtype=float).reshape(len(plain), 1, n)
+    out.update(zip(plain, table, strict=True))
+    for k in ROTOR_FIELDS:  # fields of variants: arrays over the batch
+        if k not in out:
+            values = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in raw[k]))
+            out[k] = np.atleast_2d(np.stack(values, axis=-1))
     out["active"] = (np.arange(n) < len(v.rotors))[None, :]
     if rotors[0].twist_law == "tabulated":
         out["twist_table"] = np.array([[[p[1] for p in r.twist_table] for r in rotors]])

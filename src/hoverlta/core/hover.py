@@ -151,25 +151,25 @@ def validity(f: VariantBlock, act: NDArray[np.bool_]) -> NDArray[np.int8]:
     nb = act.shape[1]
     mass_bad = False
     for _, v in f.group("s", _POSITIVE_MASSES):  # positive (not NaN)
-        mass_bad = mass_bad | ~np.all(v > 0, axis=0)
+        mass_bad = mass_bad | ~(v > 0).all(axis=0)
     air_bad = ~(f.s("buoyancy") >= 0) | ~(f.s("rho") > 0)
     for _, v in f.group("v3", _ADDED_MASSES):  # not negative (not NaN)
-        air_bad = air_bad | ~np.all(v >= 0, axis=(0, 1))
+        air_bad = air_bad | ~(v >= 0).all(axis=(0, 1))
     good = True
     for names, v in f.group("r", tuple(_ROTOR_BOUNDS)):
         above, at_least, at_most = _bounds(names)
-        good = good & np.all((v > above) & (v >= at_least) & (v <= at_most), axis=0)
+        good = good & ((v > above) & (v >= at_least) & (v <= at_most)).all(axis=0)
     for _, v in f.group("r", _ROTOR_FINITE):
-        good = good & np.all(np.isfinite(v), axis=0)
-    rotor_bad = np.any(act & ~good, axis=0)
+        good = good & np.isfinite(v).all(axis=0)
+    rotor_bad = (act & ~good).any(axis=0)
     # overlapping disks, as the vehicle-file check
     i, j = _pairs(f.n)
     x, y, z, rad = f.r("x"), f.r("y"), f.r("z"), f.r("radius")
     need = rad[i] + rad[j]
     close = act[i] & act[j] & (np.hypot(x[i] - x[j], y[i] - y[j]) < need)
-    if np.any(close):  # only then the heights matter
+    if close.any():  # only then the heights matter
         close = close & (np.abs(z[i] - z[j]) < need)
-    over = np.any(close, axis=0)
+    over = close.any(axis=0)
     # the first failing code
     status = np.where(over, np.int8(OVERLAP), np.zeros(nb, dtype=np.int8))
     status = np.where(rotor_bad, np.int8(BAD_ROTOR), status)
@@ -298,16 +298,16 @@ def evaluate(
     fm, eta = f.r("figure_of_merit"), f.r("transmission_efficiency")
     installed = np.where(act, f.r("installed_power"), 0.0)
     t_max = np.where(act, hover_thrust_limit(installed, disks.rho, disks.area, fm, eta), 0.0)
-    st[(st == OK) & np.any(act & (np.abs(T) > t_max), axis=0)] = POWER
+    st[(st == OK) & (act & (np.abs(T) > t_max)).any(axis=0)] = POWER
     # ---- rotor hover state
     sel = act & ((st == OK) | (st == POWER))
-    C_T = T / (disks.force if np.all(sel) else np.where(sel, disks.force, 1.0))
+    C_T = T / (disks.force if sel.all() else np.where(sel, disks.force, 1.0))
     coef, in_range = hover_coefficients(
         C_T, sel, model=a.rotor_model, solidity=f.r("solidity"), lift_slope=f.r("lift_slope"),
         twist_law=a.twist_law, twist=f.r("twist"), twist_table_x=a.twist_table_x,
         twist_table=f.twist_table(), tables=tables, table_of=table_of, direct=direct,
     )  # fmt: skip
-    st[(st == OK) & np.any(sel & ~in_range, axis=0)] = COLLECTIVE
+    st[(st == OK) & (sel & ~in_range).any(axis=0)] = COLLECTIVE
     rotor = hover_state(
         disks, T, C_T, coef, solidity=f.r("solidity"),
         profile_drag_coefficient=f.r("profile_drag_coefficient"), figure_of_merit=fm,
