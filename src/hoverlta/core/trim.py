@@ -123,7 +123,9 @@ def _maximum(a: float, b: float) -> float:
     return a if (a >= b or a != a) else b
 
 
-@python_seconds(12e-6)  # measured per vehicle in Python, three rotors, one layout
+# measured per vehicle in Python, three rotors: ~9 us when the batch shares one layout,
+# 30-40 us when each vehicle has its own (one vehicle alone: ~35 us)
+@python_seconds(12e-6)
 def _thrust_kernel(rows, rhs, thrust, residual, q, lmat):
     """Loop kernel (:func:`hoverlta.core.jit.run_kernel`) of :func:`thrust_distribution`.
 
