@@ -27,12 +27,14 @@ subspace ``null(A^k)``.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hoverlta.core.eig4 import eigenvalue_order
+from hoverlta.core.jit import python_seconds, run_kernel
 
 __all__ = [
     "AXIS_STATES",
@@ -45,6 +47,7 @@ __all__ = [
     "eigen_decomposition",
     "first_max",
     "modal_properties",
+    "modal_scalars",
     "mode_mask",
     "mode_names",
     "participation_factors",
@@ -119,6 +122,56 @@ class ModalProperties:
     at_origin: NDArray[np.bool_]
 
 
+def modal_scalars(
+    re: float, im: float, wn: float, origin_tol: float
+) -> tuple[float, float, float, bool, bool]:
+    """Damping ratio, period, time constant and the two flags of one eigenvalue.
+
+    The scalar form of :func:`modal_properties` (a loop-kernel helper,
+    :mod:`hoverlta.core.jit`; ``wn = |lambda|`` is computed by the caller).
+
+    Parameters
+    ----------
+    re, im : float
+        The eigenvalue ``re + i im`` [1/s].
+    wn : float
+        ``|lambda|`` [rad/s].
+    origin_tol : float
+        As in :func:`modal_properties` [1/s], ``>= 0``.
+
+    Returns
+    -------
+    tuple
+        ``(damping_ratio [-], period [s], time_constant [s], is_oscillatory,
+        at_origin)``, NaN where undefined.
+    """
+    origin = wn <= origin_tol
+    osc = abs(im) > origin_tol and not origin
+    zeta = math.nan if origin else -re / wn  # not at the origin: wn > 0 (or NaN)
+    period = 2.0 * math.pi / abs(im) if osc else math.nan
+    tau = math.nan
+    if not osc and not origin:  # re == 0 only with a NaN |lambda|: IEEE -1/0
+        tau = -1.0 / re if re != 0.0 else -math.copysign(math.inf, re)
+    return zeta, period, tau, osc, origin
+
+
+@python_seconds(2e-6)  # measured per eigenvalue in Python
+def _modal_kernel(lam, wn, origin_tol, out, flags):
+    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`) of :func:`modal_properties`.
+
+    ``lam`` ``(N, 2)``: real and imaginary parts [1/s]; ``wn`` ``(N,)``: their moduli
+    [rad/s]. Writes ``out`` ``(3, N)``: damping ratio [-], period [s], time constant
+    [s], and ``flags`` ``(2, N)``: oscillatory, at the origin.
+    """
+    for k in range(wn.shape[0]):
+        zeta, period, tau, osc, origin = modal_scalars(lam[k, 0], lam[k, 1], wn[k], origin_tol)
+        out[0, k] = zeta
+        out[1, k] = period
+        out[2, k] = tau
+        flags[0, k] = osc
+        flags[1, k] = origin
+
+
 def modal_properties(eigenvalues: ArrayLike, origin_tol: float = 1e-9) -> ModalProperties:
     """Natural frequency, damping ratio, period and time constant of eigenvalues.
 
@@ -128,22 +181,26 @@ def modal_properties(eigenvalues: ArrayLike, origin_tol: float = 1e-9) -> ModalP
         Eigenvalues [1/s].
     origin_tol : float
         Eigenvalues with ``|lambda| <= origin_tol`` are at the origin, and
-        imaginary parts ``|Im| <= origin_tol`` count as real [1/s].
+        imaginary parts ``|Im| <= origin_tol`` count as real [1/s]; ``>= 0``.
 
     Returns
     -------
     ModalProperties
         Arrays of the input's shape.
     """
+    if not origin_tol >= 0.0:
+        raise ValueError(f"origin_tol must be >= 0, got {origin_tol!r}")
     lam = np.asarray(eigenvalues, dtype=np.complex128)
     wn = np.abs(lam)
-    origin = wn <= origin_tol
-    osc = (np.abs(lam.imag) > origin_tol) & ~origin
-    aperiodic = ~osc & ~origin
-    with np.errstate(divide="ignore", invalid="ignore"):
-        zeta = np.where(origin, np.nan, -lam.real / np.where(origin, 1.0, wn))
-        period = np.where(osc, 2.0 * np.pi / np.abs(np.where(osc, lam.imag, 1.0)), np.nan)
-        tau = np.where(aperiodic, -1.0 / np.where(aperiodic, lam.real, 1.0), np.nan)
+    flat = np.ascontiguousarray(lam).reshape(-1)
+    out = np.empty((3, flat.size))
+    flags = np.empty((2, flat.size), dtype=bool)
+    with np.errstate(invalid="ignore"):  # inf / inf in Python (infinite eigenvalues): NaN
+        run_kernel(_modal_kernel, flat.size, flat.view(np.float64).reshape(-1, 2),
+                   wn.reshape(-1), float(origin_tol), out, flags)  # fmt: skip
+    shape = lam.shape
+    zeta, period, tau = (x.reshape(shape) for x in out)
+    osc, origin = (x.reshape(shape) for x in flags)
     return ModalProperties(lam, wn, zeta, period, tau, osc, origin)
 
 

@@ -33,15 +33,15 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from hoverlta.core.eig4 import eigenvalue_order, eigvals3
-from hoverlta.core.jit import python_seconds, run_kernel
+from hoverlta.core.eig4 import _cdiv, eigvals3
+from hoverlta.core.jit import batch_empty, python_seconds, run_kernel
 from hoverlta.core.linear_model import LATERAL, LONGITUDINAL, PaperModel
 from hoverlta.core.modes import (
+    TIE_TOL,
     Mode,
     classify_modes,
     eigen_decomposition,
-    first_max,
-    modal_properties,
+    modal_scalars,
     mode_mask,
     mode_names,
 )
@@ -57,7 +57,6 @@ __all__ = [
     "mode_digits",
     "mode_names_of_codes",
     "paper_modes",
-    "root_participation",
 ]
 
 ORIGIN_TOL = 1e-9
@@ -98,36 +97,57 @@ def block_matrix(
     batch (:meth:`hoverlta.core.linear_model.PaperModel.derivatives`, or a sweep's
     columns). Rows not ``ok`` are zero (their inputs may be anything).
     """
-    spec = AXES[axis]
-    shape = np.broadcast_shapes(*(np.shape(derivatives[k]) for k in spec["entries"]))
-    if ok is not None:
-        shape = np.broadcast_shapes(shape, ok.shape)
-    m = np.zeros(shape + (3, 3))
-    masked = ok is not None and not ok.all()  # all ok: the values as they are
-    for name, (i, j) in spec["entries"].items():
-        v = derivatives[name]
-        m[..., i, j] = np.where(ok, v, 0.0) if masked else v
-    i, j = spec["kinematic"]
-    m[..., i, j] = 1.0
+    names = AXES[axis]["entries"]
+    values = [derivatives[k] for k in names] + ([] if ok is None else [ok])
+    m = np.zeros(np.broadcast(*values).shape + (3, 3))
+    _fill_block(m, derivatives, axis, None if ok is None or ok.all() else ok)
     return m
 
 
-def root_participation(m: FloatArray, roots: NDArray, lateral: bool) -> FloatArray:
-    """Participation of the three states in each root of the 3x3 blocks, ``(B, 3, 3)``.
+def _fill_block(
+    m: FloatArray, derivatives: Mapping[str, FloatArray], axis: str, ok: NDArray[np.bool_] | None
+) -> None:
+    """Write the derivatives and the kinematic 1 of an axis into the zero blocks ``m``
+    ``(..., 3, 3)``; with ``ok``, zero in the rows not ``ok``."""
+    spec = AXES[axis]
+    for name, (i, j) in spec["entries"].items():
+        v = derivatives[name]
+        m[..., i, j] = v if ok is None else np.where(ok, v, 0.0)
+    i, j = spec["kinematic"]
+    m[..., i, j] = 1.0
 
-    ``[k, root, state] = |det(l I - A_ii)| / sum_j |det(l I - A_jj)|`` [-] (0 where
-    every numerator vanishes: a root of higher multiplicity), with ``det(l I - A_ii) =
-    l^2 + p_i l + q_i`` (``A_ii``: the block without state ``i``; as :func:`_axis_kernel`).
-    """
-    a00, a01, a10, a11 = m[:, 0, 0], m[:, 0, 1], m[:, 1, 0], m[:, 1, 1]
-    p = np.stack([-a11, -a00, -(a00 + a11)], axis=-1)[:, None, :]  # (B, 1, state)
-    q = np.zeros((m.shape[0], 1, 3))
-    q[:, 0, 1 if lateral else 0] = -m[:, 0, 2] if lateral else -m[:, 1, 2]
-    q[:, 0, 2] = a00 * a11 - a01 * a10
-    z = roots[:, :, None]
-    mags = np.abs((z + p) * z + q)
-    tot = mags.sum(axis=-1, keepdims=True)
-    return np.divide(mags, tot, out=np.zeros_like(mags), where=tot > 0)
+
+def _minor_polynomials(m, k: int, lateral: bool) -> tuple[float, ...]:
+    """``(p_0, p_1, p_2, q_0, q_1, q_2)`` of ``det(l I - A_ii) = l^2 + p_i l + q_i`` of the
+    block ``m[k]`` without state ``i`` (``[w, q, theta]`` or ``[p, r, phi]``; a loop-kernel
+    helper, :mod:`hoverlta.core.jit`)."""
+    a00, a01, a02 = float(m[k, 0, 0]), float(m[k, 0, 1]), float(m[k, 0, 2])
+    a10, a11, a12 = float(m[k, 1, 0]), float(m[k, 1, 1]), float(m[k, 1, 2])
+    if lateral:
+        q0, q1 = 0.0, -a02
+    else:
+        q0, q1 = -a12, 0.0
+    return -a11, -a00, -(a00 + a11), q0, q1, a00 * a11 - a01 * a10
+
+
+def _residues(x: float, y: float, p0: float, p1: float, p2: float, q0: float, q1: float,
+              q2: float) -> tuple[float, float, float]:  # fmt: skip
+    """``|det(l I - A_ii)|`` of the three states at the root ``l = x + i y`` (a loop-kernel
+    helper): ``|(x + p_i) x + q_i|`` for a real root (``y == 0``), else the modulus of
+    ``x^2 - y^2 + p_i x + q_i + i y (2 x + p_i)``."""
+    if y == 0.0:
+        return abs((x + p0) * x + q0), abs((x + p1) * x + q1), abs((x + p2) * x + q2)
+    y2 = y * y
+    re_ = x * x - y2 + p0 * x + q0
+    im_ = y * (2.0 * x + p0)
+    c0 = math.sqrt(re_ * re_ + im_ * im_)
+    re_ = x * x - y2 + p1 * x + q1
+    im_ = y * (2.0 * x + p1)
+    c1 = math.sqrt(re_ * re_ + im_ * im_)
+    re_ = x * x - y2 + p2 * x + q2
+    im_ = y * (2.0 * x + p2)
+    c2 = math.sqrt(re_ * re_ + im_ * im_)
+    return c0, c1, c2
 
 
 @dataclass(frozen=True)
@@ -230,72 +250,72 @@ def paper_modes(
         ``"longitudinal"`` and ``"lateral"``.
     """
     derivatives = model.derivatives() if isinstance(model, PaperModel) else model
-    blocks = [block_matrix(derivatives, axis, ok) for axis in AXES]
-    nb = blocks[0].shape[0]
-    if nb <= 64:  # few vehicles: one kernel call for both axes (the same roots either way)
-        z = eigvals3(np.concatenate(blocks))
-        roots = [z[:nb], z[nb:]]
-    else:
-        roots = [eigvals3(m) for m in blocks]
+    shape = np.broadcast(ok, *(derivatives[k] for spec in AXES.values()
+                               for k in spec["entries"])).shape  # fmt: skip
+    nb = shape[0]
+    masked = not ok.all()  # all ok: the values as they are
+    m = np.zeros((2 * nb, 3, 3))  # the longitudinal blocks, then the lateral ones
+    lon, lat = m[:nb], m[nb:]
+    for axis, block in zip(AXES, (lon, lat), strict=True):
+        _fill_block(block, derivatives, axis, ok if masked else None)
+    codes = np.empty(2 * nb, dtype=np.int64)
+    flags = np.empty((3, 2 * nb), dtype=bool)
+    out = batch_empty((7,), 2 * nb)
+    groups = AXES["longitudinal"]["group"], AXES["lateral"]["group"]
     with np.errstate(invalid="ignore", divide="ignore"):  # no frequency: NaN, masked
+        if nb <= 64:  # few vehicles: one call of each kernel for both axes
+            z = eigvals3(m)
+            run_kernel(_axis_kernel, 2 * nb, m, z, nb, *groups, codes, flags, out)
+            roots = z[:nb], z[nb:]
+        else:  # the axes apart (the same numbers)
+            roots = eigvals3(lon), eigvals3(lat)
+            for i, z in enumerate(roots):
+                rows = slice(i * nb, (i + 1) * nb)
+                run_kernel(_axis_kernel, nb, m[rows], z, nb * (1 - i), *groups, codes[rows],
+                           flags[:, rows], out[:, rows])  # fmt: skip
         return {
-            axis: _axis_modes(axis, m, z, ok, derivatives)
-            for axis, m, z in zip(AXES, blocks, roots, strict=True)
+            axis: _axis_modes(axis, block, z, ok, derivatives, codes[rows], flags[:, rows],
+                              out[:, rows])  # fmt: skip
+            for axis, block, z, rows in zip(AXES, (lon, lat), roots,
+                                            (slice(0, nb), slice(nb, 2 * nb)), strict=True)
         }
 
 
-@python_seconds(4e-6)  # measured per vehicle in Python (two axes: twice)
-def _axis_kernel(m, z, lateral, group, codes, undefined, osc, w_n, zeta, has_frequency,
-                 pair_real, pair_imag, period, real_root, max_real):  # fmt: skip
-    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): mode slots and codes of one axis.
+@python_seconds(4e-6)  # measured per vehicle and axis in Python
+def _axis_kernel(m, z, lateral_from, group_lon, group_lat, codes, flags, out):
+    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): mode slots and codes of the axes.
 
-    Per vehicle ``k`` of the blocks ``m`` ``(B, 3, 3)`` [SI] and their sorted roots
-    ``z`` ``(B, 3)`` [1/s]: the residues ``det(l I - A_ii) = l^2 + p_i l + q_i`` of
-    the three states at the real root ``z[k, 1]`` and at the pair's root ``z[k, 0]``,
-    the digit-0 group's share of each (state ``group``), the mode digits (0/1
-    aperiodic of the digit-0/other group, +2 oscillatory, 4 integrator, 7 none) in
-    mode order; for three real roots the real-root slot (the most participation of
-    the group, the first at a tie) and the other two as the oscillation slot's
-    factor. Writes the outputs (arrays ``(B,)``): ``codes``, ``undefined`` (residues
-    not defined: a second root at the origin or a repeated root), ``osc`` (a pair),
-    ``w_n`` [rad/s], ``zeta`` [-], ``has_frequency``, ``pair_real``, ``pair_imag``
-    [1/s], ``period`` [s], ``real_root`` [1/s], ``max_real`` [1/s]. A division by
-    zero gives the IEEE result without dividing (inf with the quotient's sign, NaN
-    for 0/0); a negative product of roots gives ``w_n`` NaN.
+    Per row ``k`` of the blocks ``m`` ``(R, 3, 3)`` [SI] (rows from ``lateral_from`` on
+    lateral, the others longitudinal) and their sorted roots ``z`` ``(R, 3)`` [1/s]: the
+    residues ``det(l I - A_ii) = l^2 + p_i l + q_i`` (:func:`_residues`) of the three
+    states at the real root ``z[k, 1]`` and at the pair's root ``z[k, 0]``, the digit-0
+    group's share of each (state ``group_lon`` or ``group_lat``), the mode digits (0/1
+    aperiodic of the digit-0/other group, +2 oscillatory, 4 integrator, 7 none) in mode
+    order; for three real roots the real-root slot (the most participation of the
+    group, the first at a tie) and the other two as the oscillation slot's factor.
+    Writes ``codes[k]``, ``flags[:, k]``: residues not defined (a second root at the
+    origin or a repeated root), a pair, has a frequency; ``out[:, k]``: ``w_n``
+    [rad/s], ``zeta`` [-], the pair's real and imaginary part [1/s], period [s], the
+    real slot's root [1/s], the largest real part [1/s]. A division by zero gives the
+    IEEE result without dividing (inf with the quotient's sign, NaN for 0/0); a
+    negative product of roots gives ``w_n`` NaN.
     """
     hi = 0.5 + _HALF_TIE  # lateral: a share above it is yaw (a tie is roll)
     lo = 0.5 - _HALF_TIE  # longitudinal: a share at or above it is heave (a tie too)
     two_pi = 2.0 * math.pi
     for k in range(m.shape[0]):
-        a00, a01, a02 = m[k, 0, 0], m[k, 0, 1], m[k, 0, 2]
-        a10, a11, a12 = m[k, 1, 0], m[k, 1, 1], m[k, 1, 2]
-        # det(l I - A_ii) = l^2 + p_i l + q_i without state i ([w, q, theta] or [p, r, phi])
-        p0, p1, p2 = -a11, -a00, -(a00 + a11)
-        q2 = a00 * a11 - a01 * a10
-        if lateral:
-            q0, q1 = 0.0, -a02
-        else:
-            q0, q1 = -a12, 0.0
-        x0, y0, x1 = z[k, 0].real, z[k, 0].imag, z[k, 1].real
+        lateral = k >= lateral_from
+        group = group_lat if lateral else group_lon
+        p0, p1, p2, q0, q1, q2 = _minor_polynomials(m, k, lateral)
+        x0, y0, x1 = float(z[k, 0].real), float(z[k, 0].imag), float(z[k, 1].real)
         o = y0 > ORIGIN_TOL
         # the real root z[k, 1]: residue magnitudes, the group's share
-        g0 = abs((x1 + p0) * x1 + q0)
-        g1 = abs((x1 + p1) * x1 + q1)
-        g2 = abs((x1 + p2) * x1 + q2)
+        g0, g1, g2 = _residues(x1, 0.0, p0, p1, p2, q0, q1, q2)
         t1 = g0 + g1 + g2
-        share = ((g0 if group == 0 else g1) / t1) if t1 > 0 else 0.0
-        c_real1 = 0 if ((share > hi) if lateral else (share >= lo)) else 1
-        # the pair's root x0 + i y0: complex residue magnitudes
-        y2 = y0 * y0
-        re_ = x0 * x0 - y2 + p0 * x0 + q0
-        im_ = y0 * (2.0 * x0 + p0)
-        c0 = math.sqrt(re_ * re_ + im_ * im_)
-        re_ = x0 * x0 - y2 + p1 * x0 + q1
-        im_ = y0 * (2.0 * x0 + p1)
-        c1 = math.sqrt(re_ * re_ + im_ * im_)
-        re_ = x0 * x0 - y2 + p2 * x0 + q2
-        im_ = y0 * (2.0 * x0 + p2)
-        c2 = math.sqrt(re_ * re_ + im_ * im_)
+        s1 = ((g0 if group == 0 else g1) / t1) if t1 > 0 else 0.0
+        c_real1 = 0 if ((s1 > hi) if lateral else (s1 >= lo)) else 1
+        # the pair's root x0 + i y0 (used where it is one: o)
+        c0, c1, c2 = _residues(x0, y0, p0, p1, p2, q0, q1, q2)
         tot = c0 + c1 + c2
         share = ((c0 if group == 0 else c1) / tot) if tot > 0 else 0.0
         c_pair = 2 if ((share > hi) if lateral else (share >= lo)) else 3
@@ -308,19 +328,11 @@ def _axis_kernel(m, z, lateral, group, codes, undefined, osc, w_n, zeta, has_fre
             d1, d2 = (c_real1, 4) if x1 < 0 else (4, c_real1)
             code = ((c_pair * 8 + d1) * 8 + d2) * 8 + 7
         else:  # three real roots r0 <= r1 <= r2 (overdamped): pick the real-root slot
-            r0, r1, r2 = x0, x1, z[k, 2].real
-            g0 = abs((r0 + p0) * r0 + q0)
-            g1 = abs((r0 + p1) * r0 + q1)
-            g2 = abs((r0 + p2) * r0 + q2)
+            r0, r1, r2 = x0, x1, float(z[k, 2].real)
+            g0, g1, g2 = _residues(r0, 0.0, p0, p1, p2, q0, q1, q2)
             t0 = g0 + g1 + g2
             s0 = ((g0 if group == 0 else g1) / t0) if t0 > 0 else 0.0
-            g0 = abs((r1 + p0) * r1 + q0)
-            g1 = abs((r1 + p1) * r1 + q1)
-            g2 = abs((r1 + p2) * r1 + q2)
-            s1 = ((g0 if group == 0 else g1) / t1) if t1 > 0 else 0.0
-            g0 = abs((r2 + p0) * r2 + q0)
-            g1 = abs((r2 + p1) * r2 + q1)
-            g2 = abs((r2 + p2) * r2 + q2)
+            g0, g1, g2 = _residues(r2, 0.0, p0, p1, p2, q0, q1, q2)
             t2 = g0 + g1 + g2
             s2 = ((g0 if group == 0 else g1) / t2) if t2 > 0 else 0.0
             und = (und or t0 == 0 or t2 == 0 or r0 == r1 or r1 == r2 or abs(r0) <= ORIGIN_TOL
@@ -364,42 +376,26 @@ def _axis_kernel(m, z, lateral, group, codes, undefined, osc, w_n, zeta, has_fre
         else:
             zt = math.copysign(math.inf, -ssum) * math.copysign(1.0, den)
         codes[k] = code
-        undefined[k] = und
-        osc[k] = o
-        w_n[k] = w
-        zeta[k] = zt
-        has_frequency[k] = prod > 0
-        pair_real[k] = x0
-        pair_imag[k] = y0
-        period[k] = two_pi / y0 if y0 != 0 else math.copysign(math.inf, y0)
-        real_root[k] = lam
-        max_real[k] = top
+        flags[0, k] = und
+        flags[1, k] = o
+        flags[2, k] = prod > 0
+        out[0, k] = w
+        out[1, k] = zt
+        out[2, k] = x0
+        out[3, k] = y0
+        out[4, k] = two_pi / y0 if y0 != 0 else math.copysign(math.inf, y0)
+        out[5, k] = lam
+        out[6, k] = top
 
 
 def _axis_modes(
-    axis: str, m: FloatArray, z: NDArray, ok: NDArray[np.bool_], derivatives
+    axis: str, m: FloatArray, z: NDArray, ok: NDArray[np.bool_], derivatives, codes, flags, out
 ) -> AxisModes:
-    """Mode slots, properties and names of one axis from the sorted 3x3 eigenvalues.
-
-    The roots are in the order of :func:`hoverlta.core.eig4.sort_eigenvalues`: a
-    conjugate pair gives ``[l+, real, l-]`` (the usual case: the real root is then
-    the heave or yaw mode), three real roots ``[r0 <= r1 <= r2]`` (the real-root
-    slot is then the one with the most heave or yaw participation); per vehicle by
-    the loop kernel :func:`_axis_kernel`, and where the residues are not defined by
-    the general method.
-    """
-    spec = AXES[axis]
-    nb = m.shape[0]
-    z = np.ascontiguousarray(z, dtype=np.complex128)
-    codes = np.empty(nb, dtype=np.int64)
-    undefined, osc, has_w = (np.empty(nb, dtype=bool) for _ in range(3))
-    w_n, zeta, x0, y0, period, lam, top = (np.empty(nb) for _ in range(7))
-    run_kernel(_axis_kernel, nb, m, z, spec["lateral"], spec["group"], codes, undefined, osc,
-               w_n, zeta, has_w, x0, y0, period, lam, top)  # fmt: skip
-    # the general method where the residues are not defined, as axis_mode_list names them
-    general = undefined & ok
-    rows = np.flatnonzero(general)
-    if rows.size:
+    """The :class:`AxisModes` of one axis from the outputs of :func:`_axis_kernel` (its rows
+    of them), with the general method where the residues are not defined."""
+    general = flags[0] & ok
+    if general.any():
+        rows = np.flatnonzero(general)
         a4 = axis_matrix(derivatives, axis, m, rows)
         finite = np.all(np.isfinite(a4), axis=(1, 2))
         rows, a4 = rows[finite], a4[finite]
@@ -407,10 +403,10 @@ def _axis_modes(
         general[rows] = True
         codes[rows] = _general_codes(axis, a4)
     return AxisModes(
-        axis=axis, matrix=m, roots=z, codes=codes, general=general, oscillatory=osc,
-        natural_frequency=w_n, damping_ratio=zeta, has_frequency=has_w,
-        eigenvalue_real=x0, eigenvalue_imag=y0, period=period, real_eigenvalue=lam,
-        max_real=top,
+        axis=axis, matrix=m, roots=z, codes=codes, general=general, oscillatory=flags[1],
+        natural_frequency=out[0], damping_ratio=out[1], has_frequency=flags[2],
+        eigenvalue_real=out[2], eigenvalue_imag=out[3], period=out[4], real_eigenvalue=out[5],
+        max_real=out[6],
     )  # fmt: skip
 
 
@@ -446,16 +442,184 @@ def _general_codes(axis: str, a4: FloatArray) -> NDArray[np.int64]:
     return ((d[:, 0] * 8 + d[:, 1]) * 8 + d[:, 2]) * 8 + d[:, 3]
 
 
-def _null_vectors(a: FloatArray, lam: NDArray[np.complex128]) -> NDArray[np.complex128]:
-    """Unit vectors spanning the null space of ``A - lambda I`` (columns), one per eigenvalue,
-    phase as :func:`hoverlta.core.modes.eigen_decomposition`."""
-    n = a.shape[-1]
-    shifted = a[None, :, :] - lam[:, None, None] * np.eye(n)
-    _, _, vh = np.linalg.svd(shifted)
-    vec = np.conj(vh[:, -1, :]).T  # (n, k): the right singular vector of the least value
-    big = np.argmax(np.abs(vec), axis=0)
-    phase = vec[big, np.arange(vec.shape[1])]
-    return vec * (np.abs(phase) / phase) / np.linalg.norm(vec, axis=0)
+def _precedes(xi: float, yi: float, xj: float, yj: float) -> bool:
+    """Whether ``xi + i yi`` comes strictly before ``xj + i yj`` in the order of
+    :func:`hoverlta.core.eig4.sort_eigenvalues` (key ``(-Im, Re)``; a loop-kernel helper)."""
+    return -yi < -yj or (-yi == -yj and xi < xj)
+
+
+def _block_null_vector(m, b: int, lateral: bool, x: float, y: float) -> tuple[float, ...]:
+    """A null vector ``(w_0, w_1, w_2)`` of ``M - lambda I``, ``M = m[b]``, ``lambda = x + i y``,
+    as six floats (re, im of each; a loop-kernel helper), not normalised.
+
+    The block's last row is kinematic (``theta' = q``, ``phi' = p``: state ``k = 1`` or
+    ``0``), so ``w_k = lambda w_2``, and each of the two other rows ``i`` reads
+    ``alpha_i w_o + beta_i w_2 = 0`` (``o``: the remaining state, ``w`` or ``r``) with
+    ``alpha_i = M_io - lambda [i = o]``, ``beta_i = (M_ik - lambda [i = k]) lambda + M_i2``.
+    The row with the largest coefficient (``|re| + |im|``, the first of equals) gives
+    ``(w_o, w_2) = (-beta_i, alpha_i)`` (no division; both rows zero -- a repeated
+    root -- give ``w_o = 1, w_2 = 0``).
+    """
+    k, o = (0, 1) if lateral else (1, 0)
+    best, br, bi, cr, ci = -1.0, 1.0, 0.0, 0.0, 0.0  # alpha (br, bi), beta (cr, ci)
+    for i in range(2):
+        ar, ai = float(m[b, i, o]) - (x if i == o else 0.0), -y if i == o else 0.0
+        kr, ki = float(m[b, i, k]) - (x if i == k else 0.0), -y if i == k else 0.0
+        er = kr * x - ki * y + float(m[b, i, 2])
+        ei = kr * y + ki * x
+        size = max(abs(ar) + abs(ai), abs(er) + abs(ei))
+        if size > best:
+            best, br, bi, cr, ci = size, ar, ai, er, ei
+    if not best > 0.0:
+        br, bi, cr, ci = 0.0, 0.0, -1.0, 0.0
+    # w_o = -beta, w_2 = alpha, w_k = lambda alpha
+    wor, woi, w2r, w2i = -cr, -ci, br, bi
+    wkr, wki = x * br - y * bi, x * bi + y * br
+    if lateral:  # states p (k), r (o), phi
+        return wkr, wki, wor, woi, w2r, w2i
+    return wor, woi, wkr, wki, w2r, w2i  # w (o), q (k), theta
+
+
+def _normalised(ar: float, ai: float, br: float, bi: float, cr: float, ci: float, dr: float,
+                di: float) -> tuple[float, ...]:  # fmt: skip
+    """The vector ``(a, b, c, d)`` (re, im of each) scaled to unit 2-norm with its largest
+    component (squared modulus, the first of equals) real and positive, the phase of
+    :func:`hoverlta.core.modes.eigen_decomposition`; no negative zeros (a loop-kernel
+    helper). A zero, infinite or NaN vector gives NaN."""
+    # scaled by a power of two first (exact): no underflow or overflow of the squares
+    top = max(abs(ar), abs(ai), abs(br), abs(bi), abs(cr), abs(ci), abs(dr), abs(di))
+    if not 0.0 < top < math.inf:  # zero, infinite or NaN
+        return math.nan, math.nan, math.nan, math.nan, math.nan, math.nan, math.nan, math.nan
+    f = math.ldexp(1.0, -math.frexp(top)[1])
+    ar, ai, br, bi, cr, ci = ar * f, ai * f, br * f, bi * f, cr * f, ci * f
+    dr, di = dr * f, di * f
+    ma, mb, mc, md = ar * ar + ai * ai, br * br + bi * bi, cr * cr + ci * ci, dr * dr + di * di
+    big, pr, pi, m2 = 0, ar, ai, ma  # m2 >= 1/4 below
+    if mb > m2:
+        big, pr, pi, m2 = 1, br, bi, mb
+    if mc > m2:
+        big, pr, pi, m2 = 2, cr, ci, mc
+    if md > m2:
+        big, pr, pi, m2 = 3, dr, di, md
+    # v conj(v_big) / |v_big|^2 (v_big becomes 1), then over the norm (>= 1)
+    ar, ai = (ar * pr + ai * pi) / m2, (ai * pr - ar * pi) / m2
+    br, bi = (br * pr + bi * pi) / m2, (bi * pr - br * pi) / m2
+    cr, ci = (cr * pr + ci * pi) / m2, (ci * pr - cr * pi) / m2
+    dr, di = (dr * pr + di * pi) / m2, (di * pr - dr * pi) / m2
+    norm = math.sqrt((ar * ar + ai * ai) + (br * br + bi * bi) + (cr * cr + ci * ci)
+                     + (dr * dr + di * di))  # fmt: skip
+    ar, ai = (1.0 / norm, 0.0) if big == 0 else (ar / norm + 0.0, ai / norm + 0.0)
+    br, bi = (1.0 / norm, 0.0) if big == 1 else (br / norm + 0.0, bi / norm + 0.0)
+    cr, ci = (1.0 / norm, 0.0) if big == 2 else (cr / norm + 0.0, ci / norm + 0.0)
+    dr, di = (1.0 / norm, 0.0) if big == 3 else (dr / norm + 0.0, di / norm + 0.0)
+    return ar, ai, br, bi, cr, ci, dr, di
+
+
+@python_seconds(30e-6)  # measured per vehicle in Python
+def _mode_list_kernel(row, m, z, wn, lateral, out, vec):
+    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): the modes of one axis per vehicle.
+
+    Per vehicle ``b`` of the 4-state models ``[[0, row[b]], [0, m[b]]]`` (``row`` ``(B,
+    3)``: the DC velocity's row without its zero; ``m`` ``(B, 3, 3)``: the block [SI]):
+    the eigenvalues, the integrator's 0 and the roots ``z[b]`` (``(B, 6)``: re, im)
+    [1/s] of the block (moduli ``wn[b]`` [rad/s]), in the order of
+    :func:`hoverlta.core.eig4.eigenvalue_order` (stable, by ``(-Im, Re)``); the modes
+    among them (a conjugate pair once, ``Im > 0``) into the slots ``s = 0, 1, ...`` of
+    ``out[b, s]`` ``(B, 4, 13)``:
+
+    - 0, 1: the eigenvalue's re, im [1/s]; 2-5: modulus [rad/s], damping ratio [-],
+      period [s], time constant [s] (:func:`hoverlta.core.modes.modal_scalars`);
+    - 6-9: participation of the four states [-] (the integrator: the DC velocity
+      alone; a root: its residues (:func:`_residues`) normalised, a root counted
+      real, ``|Im| <= ORIGIN_TOL``, at its real part as in :func:`_axis_kernel`);
+    - 10: the dominant state (the first within :data:`hoverlta.core.modes.TIE_TOL` of
+      the largest participation, as :func:`hoverlta.core.modes.first_max`), -1 in a
+      slot without a mode; 11, 12: oscillatory, at the origin (1.0 or 0.0);
+
+    and the eigenvector ``vec[b, s]`` (4 complex as 8 floats, :func:`_normalised`):
+    ``e_0`` for the integrator (and a root at 0), else ``[row . w / lambda, w]`` with
+    the block's null vector ``w`` (:func:`_block_null_vector`). The roots are taken
+    finite.
+    """
+    for b in range(m.shape[0]):
+        p0, p1, p2, q0, q1, q2 = _minor_polynomials(m, b, lateral)
+        x1, y1, x2, y2 = float(z[b, 0]), float(z[b, 1]), float(z[b, 2]), float(z[b, 3])
+        x3, y3 = float(z[b, 4]), float(z[b, 5])
+        d0, d1, d2 = float(row[b, 0]), float(row[b, 1]), float(row[b, 2])
+        # places of [0, z0, z1, z2] in the stable order by (-Im, Re)
+        r0, r1, r2, r3 = 0, 0, 0, 0
+        if _precedes(x1, y1, 0.0, 0.0):
+            r0 += 1
+        else:
+            r1 += 1
+        if _precedes(x2, y2, 0.0, 0.0):
+            r0 += 1
+        else:
+            r2 += 1
+        if _precedes(x3, y3, 0.0, 0.0):
+            r0 += 1
+        else:
+            r3 += 1
+        if _precedes(x2, y2, x1, y1):
+            r1 += 1
+        else:
+            r2 += 1
+        if _precedes(x3, y3, x1, y1):
+            r1 += 1
+        else:
+            r3 += 1
+        if _precedes(x3, y3, x2, y2):
+            r2 += 1
+        else:
+            r3 += 1
+        s = 0
+        for place in range(4):
+            e = 0 if r0 == place else (1 if r1 == place else (2 if r2 == place else 3))
+            x = 0.0 if e == 0 else (x1 if e == 1 else (x2 if e == 2 else x3))
+            y = 0.0 if e == 0 else (y1 if e == 1 else (y2 if e == 2 else y3))
+            w = 0.0 if e == 0 else float(wn[b, e - 1])
+            zeta, period, tau, osc, origin = modal_scalars(x, y, w, ORIGIN_TOL)
+            if osc and y < 0.0:
+                continue  # the conjugate of a pair's mode
+            out[b, s, 0], out[b, s, 1], out[b, s, 2] = x, y, w
+            out[b, s, 3], out[b, s, 4], out[b, s, 5] = zeta, period, tau
+            if e == 0:
+                g0, g1, g2, tot = 0.0, 0.0, 0.0, 0.0
+            else:
+                g0, g1, g2 = _residues(x, y if abs(y) > ORIGIN_TOL else 0.0,
+                                       p0, p1, p2, q0, q1, q2)  # fmt: skip
+                tot = g0 + g1 + g2
+            u0 = 1.0 if e == 0 else 0.0
+            u1 = g0 / tot if tot > 0 else 0.0
+            u2 = g1 / tot if tot > 0 else 0.0
+            u3 = g2 / tot if tot > 0 else 0.0
+            out[b, s, 6], out[b, s, 7], out[b, s, 8], out[b, s, 9] = u0, u1, u2, u3
+            top = u0  # numpy.max: NaN propagates
+            if u1 > top or u1 != u1:
+                top = u1
+            if u2 > top or u2 != u2:
+                top = u2
+            if u3 > top or u3 != u3:
+                top = u3
+            top = top - TIE_TOL
+            state = 0 if u0 >= top else (1 if u1 >= top else (2 if u2 >= top else (
+                3 if u3 >= top else 0)))  # fmt: skip
+            out[b, s, 10] = state
+            out[b, s, 11] = 1.0 if osc else 0.0
+            out[b, s, 12] = 1.0 if origin else 0.0
+            if e == 0 or (x == 0.0 and y == 0.0):  # the DC velocity alone (exact)
+                v = (1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+            else:
+                ar, ai, br, bi, cr, ci = _block_null_vector(m, b, lateral, x, y)
+                sr = d0 * ar + d1 * br + d2 * cr
+                si = d0 * ai + d1 * bi + d2 * ci
+                v0r, v0i = _cdiv(sr, si, x, y)
+                v = _normalised(v0r, v0i, ar, ai, br, bi, cr, ci)
+            for i in range(8):
+                vec[b, s, i] = v[i]
+            s += 1
+        for place in range(s, 4):
+            out[b, place, 10] = -1.0
 
 
 def axis_mode_list(am: AxisModes, a4: FloatArray, index: int = 0) -> list[Mode]:
@@ -463,12 +627,14 @@ def axis_mode_list(am: AxisModes, a4: FloatArray, index: int = 0) -> list[Mode]:
 
     The eigenvalues are the integrator's 0 and the roots of :class:`AxisModes`, named
     by its mode codes (the names a sweep gives) and ranked by their residue
-    participation; the eigenvectors are the null vectors of ``A - lambda I``. Where
-    the residues are not defined (:attr:`AxisModes.general`: an eigenvalue at the
-    origin besides the integrator, or a repeated root -- the CB at the CG: no attitude
-    spring) the axis is classified by the general method from LAPACK eigenvectors
-    and the origin cluster's invariant subspace
-    (:func:`~hoverlta.core.modes.classify_modes`, whose names the codes hold there).
+    participation; the eigenvectors are the null vectors of ``A - lambda I`` (Gaussian
+    elimination with complete pivoting), all by the loop kernel
+    :func:`_mode_list_kernel`. Where the residues are not defined
+    (:attr:`AxisModes.general`: an eigenvalue at the origin besides the integrator, or
+    a repeated root -- the CB at the CG: no attitude spring) the axis is classified by
+    the general method from LAPACK eigenvectors and the origin cluster's invariant
+    subspace (:func:`~hoverlta.core.modes.classify_modes`, whose names the codes hold
+    there).
 
     Parameters
     ----------
@@ -484,26 +650,33 @@ def axis_mode_list(am: AxisModes, a4: FloatArray, index: int = 0) -> list[Mode]:
     list of Mode
         In eigenvalue order (a conjugate pair once, ``Im > 0``).
     """
-    states = LONGITUDINAL if am.axis == "longitudinal" else LATERAL
+    spec = AXES[am.axis]
+    states = spec["model_states"]
     if am.general[index]:
-        lam_g, vec = eigen_decomposition(a4)
-        return classify_modes(lam_g, vec, state_names=states, axis=am.axis, A=a4)
-    roots = am.roots[index]
-    share = root_participation(am.matrix[index][None], roots[None], AXES[am.axis]["lateral"])
-    lam = np.concatenate([[0.0 + 0.0j], roots])
-    part = np.zeros((4, 4))  # [eigenvalue, state]
-    part[0, 0] = 1.0  # the integrator: the DC velocity alone
-    part[1:, 1:] = share[0]
-    order = eigenvalue_order(lam)
-    lam, part = lam[order], part[order]
-    pr = modal_properties(lam, ORIGIN_TOL)
-    keep = np.flatnonzero(mode_mask(lam, ORIGIN_TOL))
-    vec = _null_vectors(a4, lam[keep])
-    state = first_max(part.T)
-    names = AXES[am.axis]["names"]
+        lam_g, vec_g = eigen_decomposition(a4)
+        return classify_modes(lam_g, vec_g, state_names=states, axis=am.axis, A=a4)
+    a4 = np.asarray(a4, dtype=float)
+    block = am.matrix[index : index + 1]
+    if a4.shape != (4, 4) or a4[:, 0].any() or (a4[1:, 1:] != block[0]).any():
+        raise ValueError("a4 must be the 4-state matrix of the axis: a zero first column and "
+                         "the 3x3 block of the AxisModes")  # fmt: skip
+    roots = am.roots[index : index + 1]
+    out = np.empty((1, 4, 13))
+    vec = np.empty((1, 4, 4), dtype=np.complex128)
+    run_kernel(_mode_list_kernel, 1, a4[None, 0, 1:], block, roots.view(np.float64),
+               np.abs(roots), spec["lateral"], out, vec.view(np.float64))  # fmt: skip
+    names = spec["names"]
     labels = [names[d] for d in mode_digits(am.codes[index]) if d != 7]
     modes = []
-    for col, k in enumerate(keep):
-        participation = {st: float(part[k, i]) for i, st in enumerate(states)}
-        modes.append(Mode.of_root(pr, k, labels[col], states[state[k]], participation, vec[:, col]))
+    for s, (re, im, wn, zeta, period, tau, *part, state, osc, origin) in enumerate(
+        out[0].tolist()
+    ):
+        if state < 0:
+            break
+        modes.append(Mode(
+            name=labels[s], eigenvalue=complex(re, im), natural_frequency=wn,
+            damping_ratio=zeta, period=period, time_constant=tau, is_oscillatory=osc > 0,
+            at_origin=origin > 0, dominant_state=states[int(state)],
+            participation=dict(zip(states, part, strict=True)), eigenvector=vec[0, s],
+        ))  # fmt: skip
     return modes
