@@ -2,6 +2,8 @@
 bit for bit, and the kernels agree with independent methods (issue 13, speed).
 
 The kernels: :func:`hoverlta.core.paper_modes._axis_kernel` (mode slots and codes),
+:func:`hoverlta.core.paper_modes._mode_list_kernel` (one vehicle's modes: eigenvectors,
+participation), :func:`hoverlta.core.modes._modal_kernel` (modal properties),
 :func:`hoverlta.core.mixing._table2_kernel` (the geared Table 2 mixings),
 :func:`hoverlta.core.mixing._acceleration_kernel` and ``_clean_kernel`` (control
 sensitivity) and :func:`hoverlta.sweeps.engine._not_finite_kernel` (overflow check).
@@ -23,11 +25,17 @@ from hoverlta.core.mixing import (
     standard_mixings,
     weights_mixing,
 )
-from hoverlta.core.modes import participation_factors
+from hoverlta.core.modes import (
+    classify_modes,
+    eigen_decomposition,
+    modal_properties,
+    participation_factors,
+)
 from hoverlta.core.paper_modes import (
     AXES,
     _general_codes,
     axis_matrix,
+    axis_mode_list,
     mode_names_of_codes,
     paper_modes,
 )
@@ -268,3 +276,199 @@ def test_engine_columns_python_and_compiled_equal(monkeypatch):
             assert same_bits(py.valid[k], nb.valid[k]), k
             v = py.valid[k]
             assert same_bits(py.columns[k][v], nb.columns[k][v]), k
+
+
+# --- one vehicle's modes (axis_mode_list: _mode_list_kernel) and modal_properties ----------
+
+_MODE_FIELDS = ("name", "eigenvalue", "natural_frequency", "damping_ratio", "period",
+                "time_constant", "is_oscillatory", "at_origin", "dominant_state")  # fmt: skip
+
+
+def _rows_of(model, ok, limit):
+    """``(AxisModes, a4, index)`` of up to ``limit`` vehicles per axis of a batch whose axis
+    the kernel names (not the general method; finite)."""
+    modes = paper_modes(model, ok)
+    derivatives = model.derivatives() if hasattr(model, "derivatives") else model
+    out = []
+    for axis, am in modes.items():
+        fine = ok & ~am.general & np.all(np.isfinite(am.matrix), axis=(1, 2))
+        rows = np.flatnonzero(fine)[:limit]
+        for k, a4 in zip(rows, axis_matrix(derivatives, axis, am.matrix, rows), strict=True):
+            out.append((am, a4, int(k)))
+    return out
+
+
+@pytest.fixture(scope="module")
+def design_rows():
+    """The bundled designs at the file's payload, 0 lbf and 2500 lbf, with the CB through
+    the CG and below it (near-zero yaw roots ~1e-5 1/s, pairs, three real roots)."""
+    from hoverlta.analysis.hover import analyze
+
+    out = []
+    for name in ("birotor", "trirotor", "quadrotor"):
+        v = load_vehicle(name)
+        for w in (v, v.with_options(payload_mass=0.0), v.with_options(payload_mass=1134.0),
+                  v.with_options(Z_B=0.05), v.with_options(Z_B=-0.5)):  # fmt: skip
+            a = analyze(w)
+            out += [(am, a.state_space(axis)[0], 0) for axis, am in a.paper_modes.items()
+                    if not am.general[0]]  # fmt: skip
+    return out
+
+
+@pytest.fixture(scope="module")
+def mode_rows(design_rows, batches):
+    """The designs, vehicles of the test batches and random derivative columns (wide range,
+    decoupled blocks)."""
+    out = list(design_rows)
+    for h in batches:
+        out += _rows_of(h.model, h.status == 0, 60)
+    out += _rows_of(_random_derivatives(N), np.ones(N, dtype=bool), 150)
+    return out
+
+
+def test_mode_list_python_and_compiled_equal_bit_for_bit(monkeypatch, mode_rows):
+    """Every field of every Mode of axis_mode_list in both kernel modes (eigenvectors and
+    participation included)."""
+    kinds = set()
+    for am, a4, k in mode_rows:
+        py = in_mode(monkeypatch, "never", lambda: axis_mode_list(am, a4, k))  # noqa: B023
+        nb = in_mode(monkeypatch, "always", lambda: axis_mode_list(am, a4, k))  # noqa: B023
+        assert len(py) == len(nb)
+        for x, y in zip(py, nb, strict=True):
+            for f in _MODE_FIELDS:
+                assert same_bits(np.asarray(getattr(x, f)), np.asarray(getattr(y, f))), f
+            assert list(x.participation) == list(y.participation)
+            assert same_bits(list(x.participation.values()), list(y.participation.values()))
+            assert same_bits(x.eigenvector, y.eigenvector)
+            kinds.add((x.is_oscillatory, x.at_origin))
+    assert kinds == {(True, False), (False, False), (False, True)}
+
+
+def _normalised(v):
+    """``v`` with its largest component real positive and unit 2-norm (the convention)."""
+    big = np.argmax(np.abs(v))
+    return v * (np.abs(v[big]) / v[big]) / np.linalg.norm(v)
+
+
+def test_mode_vectors_are_eigenvectors_equal_to_lapack_and_the_svd_null_space(mode_rows):
+    """Independent methods: each eigenvector has a residual ``|A v - lambda v|`` at rounding
+    level, unit norm, its largest component real positive, and equals (normalised alike)
+    LAPACK's eigenvector of the nearest eigenvalue and the SVD null vector of ``A - lambda I``
+    (the method before the kernel) to the accuracy their conditioning allows."""
+    eps = np.finfo(float).eps
+    n_pair = n_small = 0
+    for am, a4, k in mode_rows:
+        lam_l, vec_l = np.linalg.eig(a4)
+        scale = np.linalg.norm(a4, 2)
+        for mode in axis_mode_list(am, a4, k):
+            v, lam = mode.eigenvector, mode.eigenvalue
+            assert np.linalg.norm(v) == pytest.approx(1.0, abs=4 * eps)
+            big = np.argmax(np.abs(v))
+            assert v[big].imag == 0.0 and v[big].real > 0
+            assert np.linalg.norm(a4 @ v - lam * v) <= 1e-14 * scale
+            # the eigenvalue's separation from the others bounds the vectors' difference
+            gap = np.min(np.abs(np.delete(lam_l, np.argmin(np.abs(lam_l - lam))) - lam))
+            tol = 2e-14 * scale / gap
+            ref = _normalised(vec_l[:, np.argmin(np.abs(lam_l - lam))])
+            assert np.max(np.abs(v - ref)) <= tol
+            _, _, vh = np.linalg.svd(a4 - lam * np.eye(4))
+            assert np.max(np.abs(v - _normalised(np.conj(vh[-1])))) <= tol
+            n_pair += mode.is_oscillatory
+            n_small += 0 < abs(lam) < 1e-4
+    assert n_pair > 100 and n_small > 20
+
+
+def test_mode_vectors_equal_long_double_inverse_iteration(design_rows):
+    """Independent method, componentwise: the eigenvectors of the bundled designs against
+    inverse iteration in long double (80-bit) on the same float matrices -- every component
+    above 1e-13 to 1e-13 relative (the SVD null vectors before the kernel were off by up to
+    2e-7 in the tiny roll rate of the yaw mode)."""
+    if np.finfo(np.longdouble).eps >= np.finfo(float).eps:
+        pytest.skip("long double is double on this platform")
+    ld = np.clongdouble
+    for am, a4, k in design_rows:
+        A = np.asarray(a4, dtype=np.longdouble).astype(ld)
+        for mode in axis_mode_list(am, a4, k):
+            lam, x = ld(mode.eigenvalue), np.ones(4, dtype=ld)
+            for _ in range(4):  # inverse iteration with an eigenvalue update
+                y = _solve_ld(A - lam * np.eye(4, dtype=ld), x)
+                x = y / y[np.argmax(np.abs(y))]
+                lam = (A @ x)[np.argmax(np.abs(x))] / x[np.argmax(np.abs(x))]
+            ref = x / np.sqrt(np.sum(np.abs(x) ** 2))
+            v = mode.eigenvector.astype(ld)
+            big = np.abs(ref) > 1e-13
+            assert np.all(np.abs(v - ref)[big] <= 1e-13 * np.abs(ref)[big]), mode.name
+            assert np.all(np.abs(v - ref) <= 1e-15)
+
+
+def _solve_ld(M, b):
+    """``M x = b`` by Gaussian elimination with partial pivoting in the arrays' precision."""
+    M, b, n = M.copy(), b.copy(), b.size
+    for k in range(n):
+        p = k + int(np.argmax(np.abs(M[k:, k])))
+        M[[k, p]], b[[k, p]] = M[[p, k]], b[[p, k]]
+        if M[k, k] == 0:  # the exact eigenvalue: any large x
+            M[k, k] = np.finfo(np.longdouble).eps * (1 + np.max(np.abs(M)))
+        f = M[k + 1 :, k] / M[k, k]
+        M[k + 1 :] -= f[:, None] * M[k]
+        b[k + 1 :] -= f * b[k]
+    x = np.zeros_like(b)
+    for k in range(n - 1, -1, -1):
+        x[k] = (b[k] - M[k, k + 1 :] @ x[k + 1 :]) / M[k, k]
+    return x
+
+
+def test_mode_list_participation_and_names_equal_the_general_method(mode_rows):
+    """Independent method: names, dominant states and participations of the kernel against
+    classify_modes (LAPACK eigenvectors, |V W| participation) on the same 4-state matrices."""
+    for am, a4, k in mode_rows:
+        ours = axis_mode_list(am, a4, k)
+        ref = classify_modes(*eigen_decomposition(a4), axis=am.axis, A=a4)
+        assert [m.name for m in ours] == [m.name for m in ref]
+        for m, r in zip(ours, ref, strict=True):
+            assert abs(m.eigenvalue - r.eigenvalue) <= 1e-9 * (1 + abs(r.eigenvalue))
+            if max(r.participation.values()) - sorted(r.participation.values())[-2] > 1e-6:
+                assert m.dominant_state == r.dominant_state
+            for s, p in r.participation.items():
+                assert m.participation[s] == pytest.approx(p, abs=1e-9)
+
+
+def test_axis_mode_list_rejects_a_matrix_of_another_model():
+    from hoverlta.analysis.hover import analyze
+
+    a = analyze(load_vehicle("trirotor"))
+    am = a.paper_modes["longitudinal"]
+    a4 = a.state_space("longitudinal")[0].copy()
+    assert axis_mode_list(am, a4)  # the model's own matrix
+    for i, j in ((1, 1), (2, 0), (3, 2)):
+        bad = a4.copy()
+        bad[i, j] += 0.1
+        with pytest.raises(ValueError, match="4-state matrix"):
+            axis_mode_list(am, bad)
+
+
+def test_modal_properties_python_and_compiled_equal_the_numpy_formulas(monkeypatch):
+    """modal_properties (its loop kernel) in both modes, bit for bit, against the formulas in
+    numpy on eigenvalues at and near the origin and the tolerance, NaN and infinite ones."""
+    rng = np.random.default_rng(4)
+    lam = rng.normal(size=(40, 6)) * 10.0 ** rng.uniform(-10, 2, (40, 6))
+    lam = lam + 1j * np.where(rng.uniform(size=(40, 6)) < 0.5, 0.0, rng.normal(size=(40, 6)))
+    lam[0] = [0, 1e-9, 1e-9j, -1e-9 + 1e-10j, 2e-9j, -0.0]
+    lam[1] = [np.nan, 1j * np.nan, complex(np.nan, 2), complex(0, np.nan), np.inf, -np.inf + 1j]
+    for tol in (1e-9, 0.0, 0.3):
+        py = in_mode(monkeypatch, "never", lambda: modal_properties(lam, tol))  # noqa: B023
+        nb = in_mode(monkeypatch, "always", lambda: modal_properties(lam, tol))  # noqa: B023
+        wn = np.abs(lam)
+        origin = wn <= tol
+        osc = (np.abs(lam.imag) > tol) & ~origin
+        aperiodic = ~osc & ~origin
+        with np.errstate(all="ignore"):
+            ref = {"natural_frequency": wn, "at_origin": origin, "is_oscillatory": osc,
+                   "damping_ratio": np.where(origin, np.nan, -lam.real / wn),
+                   "period": np.where(osc, 2.0 * np.pi / np.abs(lam.imag), np.nan),
+                   "time_constant": np.where(aperiodic, -1.0 / lam.real, np.nan)}  # fmt: skip
+        for f, x in ref.items():
+            assert same_bits(getattr(py, f), x) and same_bits(getattr(nb, f), x), (f, tol)
+    assert modal_properties(2j).period.shape == ()
+    with pytest.raises(ValueError, match="origin_tol"):
+        modal_properties(lam, -1.0)

@@ -155,7 +155,7 @@ def modal_scalars(
     return zeta, period, tau, osc, origin
 
 
-@python_seconds(2e-6)  # measured per eigenvalue in Python
+@python_seconds(1.1e-6)  # measured per eigenvalue in Python
 def _modal_kernel(lam, wn, origin_tol, out, flags):
     """Loop kernel (:func:`hoverlta.core.jit.run_kernel`) of :func:`modal_properties`.
 

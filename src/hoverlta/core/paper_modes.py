@@ -515,7 +515,7 @@ def _normalised(ar: float, ai: float, br: float, bi: float, cr: float, ci: float
     return ar, ai, br, bi, cr, ci, dr, di
 
 
-@python_seconds(30e-6)  # measured per vehicle in Python
+@python_seconds(50e-6)  # measured per vehicle in Python (48-49 us)
 def _mode_list_kernel(row, m, z, wn, lateral, out, vec):
     """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): the modes of one axis per vehicle.
 
