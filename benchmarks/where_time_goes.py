@@ -169,9 +169,10 @@ def analyze_stages(calls: int, repeats: int) -> dict:
     _wrap(hover, "thrust_distribution", "  thrust trim")
     _wrap(ah, "paper_modes", "modes: roots, names (core.paper_modes)")
     _wrap(ah, "axis_mode_list", "modes: eigenvectors, participation")
-    # all mixings at once (sensitivities), or one call per mixing before (accelerations)
-    _wrap(ah, "sensitivities" if hasattr(ah, "sensitivities") else "accelerations",
-          "control sensitivity")  # fmt: skip
+    # all mixings in one array (sensitivity_table), all at once (sensitivities), or one call
+    # per mixing before (accelerations)
+    _wrap(ah, next(f for f in ("sensitivity_table", "sensitivities", "accelerations")
+                   if hasattr(ah, f)), "control sensitivity")  # fmt: skip
     best_total, best = np.inf, {}
     for _ in range(repeats):
         _reset()

@@ -30,7 +30,7 @@ from hoverlta.core.linear_model import (
     HoverModel,
 )
 from hoverlta.core.max_thrust import trimmed_max_thrusts
-from hoverlta.core.mixing import MIXINGS, sensitivities, weights_mixing
+from hoverlta.core.mixing import MIXINGS, sensitivity_table, weights_mixing
 from hoverlta.core.mode_motion import InstantCenter, instant_center_height
 from hoverlta.core.modes import Mode, classify_modes, eigen_decomposition
 from hoverlta.core.paper_modes import AxisModes, axis_mode_list, paper_modes
@@ -266,10 +266,6 @@ class HoverAnalysis:
                         out[derivative_name(si, sj)] = float(a[i, j])
         return out
 
-    @staticmethod
-    def _floats(acc: dict[str, np.ndarray]) -> dict[str, float]:
-        return {k: float(np.ravel(acc[k])[0]) if k in acc else 0.0 for k in ACCELERATIONS}
-
     def control_sensitivity(self) -> dict[str, dict[str, float] | None]:
         """Initial accelerations per unit mixing [m/s^2/rad, rad/s^2/rad] (Table 2), of
         the Table 2 mixings (None where the layout cannot form one) and the file's own."""
@@ -278,14 +274,15 @@ class HoverAnalysis:
     @cached_property
     def _control_sensitivity(self) -> dict[str, dict[str, float] | None]:
         mixings = self.batch.mixings
-        formed = {k: m for k, m in mixings.items() if bool(np.ravel(m.available)[0])}
-        acc = sensitivities(self.batch.model.controls, formed)
-        out: dict[str, dict[str, float] | None] = {
-            name: self._floats(acc[name]) if name in acc else None for name in MIXINGS
-        }
-        user = {k: weights_mixing(vec) for k, vec in self.user_mixings().items()}
-        for name, a in sensitivities(self.batch.model.controls, user).items():
-            out[name] = self._floats(a)
+        formed = [k for k in MIXINGS if mixings[k].available.ravel()[0]]
+        user = self.user_mixings()
+        table = sensitivity_table(self.batch.model.controls,
+                                  [mixings[k] for k in formed]
+                                  + [weights_mixing(w) for w in user.values()])  # fmt: skip
+        rows = table[:, :, 0].tolist()  # one vehicle: all mixings' floats at once
+        out: dict[str, dict[str, float] | None] = dict.fromkeys(MIXINGS)
+        for name, row in zip(formed + list(user), rows, strict=True):
+            out[name] = dict(zip(ACCELERATIONS, row, strict=True))
         return out
 
     def user_mixings(self) -> dict[str, np.ndarray]:

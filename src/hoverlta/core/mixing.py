@@ -36,7 +36,7 @@ way (:func:`accelerations`).
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -53,7 +53,9 @@ __all__ = [
     "clean_accelerations",
     "sensitivities",
     "standard_mixings",
+    "sensitivity_table",
     "weights_mixing",
+    "write_sensitivities",
 ]
 
 MIXINGS = (
@@ -261,90 +263,130 @@ def _rotor_sum(x, w, kind, out, row):
             out[row, k] = t if i == 0 else out[row, k] + t
 
 
-def _clean_rows(values, rows, rtol, top):
-    """Scalar helper of the kernels: rounding noise to 0, in place, per vehicle ``k``.
-
-    Among the rows of ``values`` ``(m, B)`` marked in ``rows`` ``(m,)``, an entry of
-    column ``k`` with ``|a| <= rtol max |a|`` is set to 0 (a NaN in the column keeps
-    every entry, as ``numpy.max`` propagates it). ``top`` ``(B,)`` is scratch.
-    """
-    first = True
-    for j in range(values.shape[0]):
-        if rows[j]:
-            for k in range(values.shape[1]):
-                v = abs(values[j, k])
-                m = top[k]
-                top[k] = v if first else (m if m != m else (v if (v > m or v != v) else m))
-            first = False
-    for j in range(values.shape[0]):
-        if rows[j]:
-            for k in range(values.shape[1]):
-                if abs(values[j, k]) <= rtol * top[k]:
-                    values[j, k] = 0.0
+def _row_max(x, top, first):
+    """Scalar helper of the kernels: ``top[k] = max(top[k], |x[k]|)`` (``x[k]`` if
+    ``first``), NaN propagating as in ``numpy.max``."""
+    for k in range(x.shape[0]):
+        v = abs(x[k])
+        t = top[k]
+        top[k] = v if first else (t if t != t else (v if (v > t or v != v) else t))
 
 
-@python_seconds(8e-6)  # measured per vehicle and mixing in Python, four rotors
-def _acceleration_kernel(col, thrust, lon_q, lon_r, lat_p, lat_r, inv_mx, inv_my, wc, wb, wa,
-                         kc, kb, ka, fused_r, rows, clean, out, tmp):  # fmt: skip
-    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): accelerations per unit mixing.
+def _zero_noise(x, top, rtol):
+    """Scalar helper of the kernels: ``x[k] = 0`` where ``|x[k]| <= rtol top[k]``."""
+    for k in range(x.shape[0]):
+        if abs(x[k]) <= rtol * top[k]:
+            x[k] = 0.0
+
+
+@python_seconds(6e-6)  # measured per vehicle and mixing in Python, four rotors
+def _sensitivity_kernel(col, thrust, lon_q, lon_r, lat_p, lat_r, inv_mx, inv_my, weights,
+                        slots, kinds, fused, produced, clean, dest, dest_rows, start,
+                        tmp):  # fmt: skip
+    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): accelerations per unit of
+    several mixings, written where the caller keeps them.
 
     The sums over the rotors (in order, as ``numpy.sum`` over the rotor axis) of the
     per-rotor columns ``col`` ``(4, n, B)``, ``thrust``, ``lon_q``, ``lon_r``,
     ``lat_p``, ``lat_r`` ``(n, B)``
-    (:class:`~hoverlta.core.linear_model.ControlColumns`) times the weights ``wc``,
-    ``wb``, ``wa`` ``(n, B)`` [rad per unit] of the collective, longitudinal and
-    lateral cyclic, of the kinds ``kc``, ``kb``, ``ka`` (:func:`_weight_kind`: 0 none,
-    1 the unit control, summed without weights, 2 weights); ``inv_mx``, ``inv_my``
-    ``(B,)`` [1/kg]. With ``fused_r`` the yaw terms of both cyclics are added per
-    rotor before the sum. Writes the rows of ``out`` ``(6, B)``
-    (:data:`~hoverlta.core.linear_model.ACCELERATIONS`) that the mixing produces
-    (``rows`` ``(6,)``) [m/s^2, rad/s^2 per unit], with ``clean`` their rounding
-    noise set to 0 (:func:`_clean_rows`); the others are left as they are. ``tmp``
-    ``(5, B)`` is scratch.
+    (:class:`~hoverlta.core.linear_model.ControlColumns`) times each mixing's weights
+    [rad per unit]; ``inv_mx``, ``inv_my`` ``(B,)`` [1/kg]. Mixing ``m`` has the weight
+    kinds ``kinds[m]`` ``(3,)`` of its collective, longitudinal and lateral cyclic
+    (:func:`_weight_kind`: 0 none, 1 the unit control, summed without weights, 2 the
+    weights ``weights[slots[m, c]]`` ``(n, B)`` of ``weights`` ``(K, n, B)``). With
+    ``fused[m]`` the yaw terms of both cyclics are added per rotor before the sum. The
+    accelerations of :data:`~hoverlta.core.linear_model.ACCELERATIONS` the mixing
+    produces (``produced[m]`` ``(6,)``) [m/s^2, rad/s^2 per unit], with ``clean`` their
+    rounding noise set to 0 (:func:`clean_accelerations`), are summed in place in
+    ``dest[dest_rows[m, j], start + k]`` (distinct rows; the others are not touched).
+    ``tmp`` ``(6, B)`` is scratch.
     """
     n, nb = thrust.shape
-    if kc > 0:  # collective: w_dot, p_dot, q_dot, r_dot (rows 2 to 5)
-        for i in range(n):
-            for k in range(nb):
-                w = wc[i, k] if kc == 2 else 1.0
-                for j in range(4):
-                    t = col[j, i, k] * w if kc == 2 else col[j, i, k]
-                    out[2 + j, k] = t if i == 0 else out[2 + j, k] + t
-    if kb > 0:  # longitudinal cyclic: thrust, q_dot, r_dot
-        _rotor_sum(thrust, wb, kb, tmp, 0)
-        _rotor_sum(lon_q, wb, kb, tmp, 1)
-        if fused_r:  # both cyclics' yaw terms per rotor, then the sum
+    for m in range(kinds.shape[0]):
+        kc, kb, ka = kinds[m, 0], kinds[m, 1], kinds[m, 2]
+        wc, wb, wa = weights[slots[m, 0]], weights[slots[m, 1]], weights[slots[m, 2]]
+        fused_r = fused[m]
+        du = dest[dest_rows[m, 0], start : start + nb]
+        dv = dest[dest_rows[m, 1], start : start + nb]
+        dw = dest[dest_rows[m, 2], start : start + nb]
+        dp = dest[dest_rows[m, 3], start : start + nb]
+        dq = dest[dest_rows[m, 4], start : start + nb]
+        dr = dest[dest_rows[m, 5], start : start + nb]
+        if kc > 0:  # collective: w_dot, p_dot, q_dot, r_dot
             for i in range(n):
                 for k in range(nb):
-                    t = lon_r[i, k] * wb[i, k] + (lat_r[i, k] * wa[i, k] if ka == 2
-                                                  else lat_r[i, k])  # fmt: skip
-                    tmp[2, k] = t if i == 0 else tmp[2, k] + t
-        else:
-            _rotor_sum(lon_r, wb, kb, tmp, 2)
-        for k in range(nb):
-            out[0, k] = tmp[0, k] * inv_mx[k]
-            out[4, k] = out[4, k] + tmp[1, k] if kc > 0 else tmp[1, k]
-            if fused_r or ka == 0:  # else r_dot below: col + (lon + lat)
-                out[5, k] = out[5, k] + tmp[2, k] if kc > 0 else tmp[2, k]
-    if ka > 0:  # lateral cyclic: thrust, p_dot, r_dot
-        _rotor_sum(thrust, wa, ka, tmp, 3)
-        _rotor_sum(lat_p, wa, ka, tmp, 4)
-        if not fused_r:
-            _rotor_sum(lat_r, wa, ka, tmp, 0)
-        for k in range(nb):
-            out[1, k] = tmp[3, k] * inv_my[k]
-            out[3, k] = out[3, k] + tmp[4, k] if kc > 0 else tmp[4, k]
-            if not fused_r:  # r_dot = col + (lon + lat): the cyclics' sum first
-                r_cyc = tmp[2, k] + tmp[0, k] if kb > 0 else tmp[0, k]
-                out[5, k] = out[5, k] + r_cyc if kc > 0 else r_cyc
-    if clean:
-        _clean_rows(out, rows, ROUNDING_RTOL, tmp[4])
+                    if kc == 2:
+                        w = wc[i, k]
+                        t0, t1 = col[0, i, k] * w, col[1, i, k] * w
+                        t2, t3 = col[2, i, k] * w, col[3, i, k] * w
+                    else:
+                        t0, t1, t2, t3 = col[0, i, k], col[1, i, k], col[2, i, k], col[3, i, k]
+                    if i == 0:
+                        dw[k], dp[k], dq[k], dr[k] = t0, t1, t2, t3
+                    else:
+                        dw[k], dp[k], dq[k], dr[k] = dw[k] + t0, dp[k] + t1, dq[k] + t2, dr[k] + t3
+        if kb > 0:  # longitudinal cyclic: thrust, q_dot, r_dot
+            _rotor_sum(thrust, wb, kb, tmp, 0)
+            _rotor_sum(lon_q, wb, kb, tmp, 1)
+            if fused_r:  # both cyclics' yaw terms per rotor, then the sum
+                for i in range(n):
+                    for k in range(nb):
+                        t = lon_r[i, k] * wb[i, k] + (lat_r[i, k] * wa[i, k] if ka == 2
+                                                      else lat_r[i, k])  # fmt: skip
+                        tmp[2, k] = t if i == 0 else tmp[2, k] + t
+            else:
+                _rotor_sum(lon_r, wb, kb, tmp, 2)
+            for k in range(nb):
+                du[k] = tmp[0, k] * inv_mx[k]
+                dq[k] = dq[k] + tmp[1, k] if kc > 0 else tmp[1, k]
+                if fused_r or ka == 0:  # else r_dot below: col + (lon + lat)
+                    dr[k] = dr[k] + tmp[2, k] if kc > 0 else tmp[2, k]
+        if ka > 0:  # lateral cyclic: thrust, p_dot, r_dot
+            _rotor_sum(thrust, wa, ka, tmp, 3)
+            _rotor_sum(lat_p, wa, ka, tmp, 4)
+            if not fused_r:
+                _rotor_sum(lat_r, wa, ka, tmp, 0)
+            for k in range(nb):
+                dv[k] = tmp[3, k] * inv_my[k]
+                dp[k] = dp[k] + tmp[4, k] if kc > 0 else tmp[4, k]
+                if not fused_r:  # r_dot = col + (lon + lat): the cyclics' sum first
+                    r_cyc = tmp[2, k] + tmp[0, k] if kb > 0 else tmp[0, k]
+                    dr[k] = dr[k] + r_cyc if kc > 0 else r_cyc
+        if clean:  # rounding noise to 0 (clean_accelerations), the produced rows in order
+            top = tmp[5]
+            keep = produced[m]
+            first = True
+            if keep[0]:
+                _row_max(du, top, first)
+                first = False
+            if keep[1]:
+                _row_max(dv, top, first)
+                first = False
+            if keep[2]:
+                _row_max(dw, top, first)
+                first = False
+            if keep[3]:
+                _row_max(dp, top, first)
+                first = False
+            if keep[4]:
+                _row_max(dq, top, first)
+                first = False
+            if keep[5]:
+                _row_max(dr, top, first)
+            for j, x in ((0, du), (1, dv), (2, dw), (3, dp), (4, dq), (5, dr)):
+                if keep[j]:
+                    _zero_noise(x, top, ROUNDING_RTOL)
 
 
 @python_seconds(1e-6)  # measured per vehicle in Python
-def _clean_kernel(values, rows, rtol, top):
-    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): :func:`_clean_rows`."""
-    _clean_rows(values, rows, rtol, top)
+def _clean_kernel(values, rtol, top):
+    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): rounding noise of the rows of
+    ``values`` ``(m, B)`` to 0 (:func:`clean_accelerations`); ``top`` ``(B,)`` is
+    scratch."""
+    for j in range(values.shape[0]):
+        _row_max(values[j], top, j == 0)
+    for j in range(values.shape[0]):
+        _zero_noise(values[j], top, rtol)
 
 
 def _arg(x, dtype: type = np.float64) -> NDArray:
@@ -362,13 +404,13 @@ def _full(x, shape: tuple[int, ...], dtype: type = np.float64) -> NDArray:
     return _arg(x if x.shape == shape else np.broadcast_to(x, shape), dtype)
 
 
-_PRODUCED = {
-    (kc, kb, ka): np.array([kb > 0, ka > 0, kc > 0, kc > 0 or ka > 0, kc > 0 or kb > 0,
-                            kc > 0 or kb > 0 or ka > 0])
-    for kc in range(3) for kb in range(3) for ka in range(3)
-}  # fmt: skip
-"""Which of :data:`~hoverlta.core.linear_model.ACCELERATIONS` a mixing of weight kinds
-``(kc, kb, ka)`` (:func:`_weight_kind`) produces."""
+_PRODUCED_ROWS = np.array([
+    [[[kb > 0, ka > 0, kc > 0, kc > 0 or ka > 0, kc > 0 or kb > 0, kc > 0 or kb > 0 or ka > 0]
+      for ka in range(3)] for kb in range(3)] for kc in range(3)
+])  # fmt: skip
+"""``[kc, kb, ka]``: which of :data:`~hoverlta.core.linear_model.ACCELERATIONS` a mixing
+of weight kinds ``(kc, kb, ka)`` (:func:`_weight_kind`) produces, ``(6,)``."""
+
 
 
 def _prepared(c: ControlColumns) -> tuple[tuple[int, ...], list[NDArray]]:
@@ -385,31 +427,90 @@ def _prepared(c: ControlColumns) -> tuple[tuple[int, ...], list[NDArray]]:
     return nb, cols
 
 
-def _mixing_accelerations(
-    prepared: tuple[tuple[int, ...], list[NDArray]], m: Mixing, clean: bool
-) -> dict[str, FloatArray]:
-    """:func:`accelerations` of a mixing from the :func:`_prepared` control columns."""
+def _weight_stack(weighted: list, shape: tuple[int, int]) -> tuple[FloatArray, NDArray[np.int64]]:
+    """The weights as one ``(K, n, B)`` kernel argument, and the index of each in it.
+
+    Weights that are planes of one array already (the Table 2 mixings' of
+    :func:`standard_mixings`) are passed as that array, without a copy.
+    """
+    base = weighted[0].base if weighted and isinstance(weighted[0], np.ndarray) else None
+    if (isinstance(base, np.ndarray) and base.ndim == 3 and base.shape[1:] == shape
+            and base.dtype == np.float64 and base.flags.c_contiguous):  # fmt: skip
+        slot = []
+        for w in weighted:
+            if not (isinstance(w, np.ndarray) and w.base is base and w.shape == shape):
+                break
+            i, rem = divmod(w.ctypes.data - base.ctypes.data, base.strides[0])
+            if rem or not 0 <= i < base.shape[0] or w.strides != base.strides[1:]:
+                break
+            slot.append(i)
+        else:
+            return base, np.array(slot + [0], dtype=np.int64)
+    stack = np.empty((max(len(weighted), 1),) + shape)
+    for s, w in enumerate(weighted):
+        stack[s] = w
+    return stack, np.arange(len(weighted) + 1, dtype=np.int64)
+
+
+def _run(
+    prepared: tuple[tuple[int, ...], list[NDArray]],
+    mixings: Sequence[Mixing],
+    clean: bool,
+    dest: NDArray | None = None,
+    dest_rows: NDArray[np.int64] | None = None,
+    start: int = 0,
+) -> tuple[NDArray, NDArray[np.bool_]]:
+    """Run :func:`_sensitivity_kernel` for ``mixings`` on the :func:`_prepared` columns.
+
+    Writes to ``dest[dest_rows[m, j], start + k]`` (default: a new ``(6 M, B)`` array,
+    mixing ``m``'s rows ``6 m`` to ``6 m + 5``); returns ``dest`` and which
+    accelerations each mixing produces, ``(M, 6)``.
+    """
+    if not mixings:
+        return np.zeros((0, prepared[0][0])), np.zeros((0, 6), dtype=bool)
     nb, cols = prepared
-    wc, wb, wa = m.collective, m.longitudinal_cyclic, m.lateral_cyclic
-    kinds = (_weight_kind(wc), _weight_kind(wb), _weight_kind(wa))
-    # the yaw terms of both cyclics added per rotor before the sum (per-rotor weights)
-    fused_r = wb is not None and wa is not None and not isinstance(wb, float)
-    used = [np.shape(w)[1:] for w, kind in zip((wc, wb, wa), kinds, strict=True) if kind == 2]
-    if any(sh != nb for sh in used):
-        nb2 = np.broadcast_shapes(nb, *used)
-        if nb2 != nb:  # weights per vehicle, controls the same for all: broadcast those
-            full = (cols[1].shape[0],) + nb2
-            cols = ([_full(cols[0], (4,) + full)] + [_full(x, full) for x in cols[1:6]]
-                    + [_full(x, nb2) for x in cols[6:]])  # fmt: skip
-            nb = nb2
-    full = (cols[1].shape[0],) + nb
-    weights = [_full(w, full) if kind == 2 else _UNUSED
-               for w, kind in zip((wc, wb, wa), kinds, strict=True)]  # fmt: skip
-    out = np.empty((6,) + nb)
-    rows = _PRODUCED[kinds]
-    run_kernel(_acceleration_kernel, nb[0], *cols, *weights, *kinds, fused_r, rows, bool(clean),
-               out, np.empty((5,) + nb))  # fmt: skip
-    return {k: out[i] for i, k in enumerate(ACCELERATIONS) if rows[i]}
+    n = cols[1].shape[0]
+    count = len(mixings)
+    kinds = np.zeros((count, 3), dtype=np.int64)
+    slots = np.zeros((count, 3), dtype=np.int64)
+    fused = np.zeros(count, dtype=bool)
+    weighted = []
+    for i, m in enumerate(mixings):
+        for j, w in enumerate((m.collective, m.longitudinal_cyclic, m.lateral_cyclic)):
+            kinds[i, j] = kind = _weight_kind(w)
+            if kind == 2:
+                slots[i, j] = len(weighted)
+                weighted.append(w)
+        # the yaw terms of both cyclics added per rotor before the sum (per-rotor weights)
+        wb = m.longitudinal_cyclic
+        fused[i] = wb is not None and m.lateral_cyclic is not None and not isinstance(wb, float)
+    shapes = {np.shape(w)[1:] for w in weighted}
+    if shapes - {(1,), ()} and np.broadcast_shapes(nb, *shapes) != nb:
+        # weights per vehicle, controls the same for all: broadcast those
+        nb = np.broadcast_shapes(nb, *shapes)
+        full = (n,) + nb
+        cols = ([_full(cols[0], (4,) + full)] + [_full(x, full) for x in cols[1:6]]
+                + [_full(x, nb) for x in cols[6:]])  # fmt: skip
+    width = nb[0]
+    weights, slot_of = _weight_stack(weighted, (n, width))
+    slots = slot_of[slots]
+    produced = _PRODUCED_ROWS[kinds[:, 0], kinds[:, 1], kinds[:, 2]]
+    if dest is None:  # zeros: an acceleration a mixing does not produce is exactly 0
+        dest = np.zeros((6 * count, width))
+        dest_rows = np.arange(6 * count, dtype=np.int64).reshape(count, 6)
+        start = 0
+    run_kernel(_sensitivity_kernel, width * count, *cols, weights, slots, kinds, fused, produced,
+               bool(clean), dest, dest_rows, int(start), np.empty((6, width)))  # fmt: skip
+    return dest, produced
+
+
+def _as_dicts(
+    names: Sequence[str], dest: NDArray, produced: NDArray[np.bool_]
+) -> dict[str, dict[str, FloatArray]]:
+    return {
+        name: {k: dest[6 * i + j] for j, k in enumerate(ACCELERATIONS) if produced[i, j]}
+        for i, name in enumerate(names)
+    }
 
 
 def accelerations(c: ControlColumns, m: Mixing, clean: bool = False) -> dict[str, FloatArray]:
@@ -431,13 +532,13 @@ def accelerations(c: ControlColumns, m: Mixing, clean: bool = False) -> dict[str
         produce in the paper's model (the others are exactly zero and absent)
         [m/s^2, rad/s^2 per unit]; rows of one ``(6, B)`` array.
     """
-    return _mixing_accelerations(_prepared(c), m, clean)
+    return _as_dicts(["m"], *_run(_prepared(c), [m], clean))["m"]
 
 
 def sensitivities(
     c: ControlColumns, mixings: Mapping[str, Mixing], clean: bool = True
 ) -> dict[str, dict[str, FloatArray]]:
-    """:func:`accelerations` of several mixings of a batch (the columns prepared once).
+    """:func:`accelerations` of several mixings of a batch (in one pass over the batch).
 
     Parameters
     ----------
@@ -451,12 +552,80 @@ def sensitivities(
     dict of str to dict of str to numpy.ndarray, shape (B,)
         Per mixing, as :func:`accelerations` [m/s^2, rad/s^2 per unit].
     """
+    return _as_dicts(list(mixings), *_run(_prepared(c), list(mixings.values()), clean))
+
+
+def sensitivity_table(
+    c: ControlColumns, mixings: Sequence[Mixing], clean: bool = True
+) -> FloatArray:
+    """:func:`accelerations` of several mixings of a batch as one array.
+
+    Parameters
+    ----------
+    c : ControlColumns
+        Per-rotor columns of B vehicles.
+    mixings : sequence of Mixing
+        M mixings.
+    clean : bool
+        Rounding noise to 0 (:func:`clean_accelerations`), by default.
+
+    Returns
+    -------
+    numpy.ndarray, shape (M, 6, B)
+        Per mixing, every one of :data:`~hoverlta.core.linear_model.ACCELERATIONS`
+        [m/s^2, rad/s^2 per unit]: 0.0 where the mixing cannot produce it (exactly
+        zero in the paper's model).
+    """
+    dest, _ = _run(_prepared(c), list(mixings), clean) if mixings else (None, None)
+    if dest is None:
+        return np.zeros((0, 6, c.thrust.shape[1]))
+    return dest.reshape(len(mixings), 6, dest.shape[1])
+
+
+def write_sensitivities(
+    c: ControlColumns,
+    mixings: Sequence[Mixing],
+    dest: FloatArray,
+    dest_rows: NDArray[np.int64],
+    start: int = 0,
+    clean: bool = True,
+) -> NDArray[np.bool_]:
+    """:func:`sensitivities` written straight into the caller's columns (a sweep's).
+
+    Parameters
+    ----------
+    c : ControlColumns
+        Per-rotor columns of B vehicles.
+    mixings : sequence of Mixing
+        M mixings.
+    dest : numpy.ndarray, shape (R, N), C-contiguous
+        The caller's columns (rows).
+    dest_rows : numpy.ndarray of int64, shape (M, 6)
+        The row of ``dest`` of each mixing's accelerations (order of
+        :data:`~hoverlta.core.linear_model.ACCELERATIONS`), six distinct rows per
+        mixing: an acceleration the mixing produces (:func:`accelerations`) is summed
+        in its row (a scratch row if the caller does not keep it); the rows of the
+        others are not touched.
+    start : int
+        Vehicle ``k`` goes to ``dest[:, start + k]`` [-].
+    clean : bool
+        Rounding noise to 0 (:func:`clean_accelerations`), by default.
+
+    Returns
+    -------
+    numpy.ndarray of bool, shape (M, 6)
+        Which accelerations each mixing produces (the others' rows are not touched).
+    """
+    if dest.dtype != np.float64 or not dest.flags.c_contiguous or dest.ndim != 2:
+        raise ValueError("dest must be a C-contiguous float64 array (R, N)")
+    rows = np.ascontiguousarray(dest_rows, dtype=np.int64)
+    if (rows.shape != (len(mixings), 6) or np.any(rows < 0) or np.any(rows >= dest.shape[0])
+            or any(len(set(r)) < 6 for r in rows.tolist())):  # fmt: skip
+        raise ValueError(f"dest_rows must be ({len(mixings)}, 6) distinct rows of dest per mixing")
     prepared = _prepared(c)
-    return {name: _mixing_accelerations(prepared, m, clean) for name, m in mixings.items()}
-
-
-_UNUSED = np.zeros((1, 1))
-"""The weight argument of a control the mixing does not weight (kind 0 or 1: not read)."""
+    if start < 0 or start + prepared[0][0] > dest.shape[1]:
+        raise ValueError("the vehicles do not fit in dest from start")
+    return _run(prepared, list(mixings), clean, dest, rows, start)[1]
 
 
 def clean_accelerations(acc: dict[str, FloatArray]) -> dict[str, FloatArray]:
@@ -480,6 +649,5 @@ def clean_accelerations(acc: dict[str, FloatArray]) -> dict[str, FloatArray]:
         values = np.broadcast_arrays(*values)
     stacked = np.stack(values)  # a copy: the input stays as it is
     flat = stacked.reshape(len(keys), -1)
-    run_kernel(_clean_kernel, flat.shape[1], flat, np.ones(len(keys), dtype=bool),
-               ROUNDING_RTOL, np.empty(flat.shape[1]))  # fmt: skip
+    run_kernel(_clean_kernel, flat.shape[1], flat, ROUNDING_RTOL, np.empty(flat.shape[1]))
     return dict(zip(keys, stacked, strict=True))

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
@@ -40,7 +40,7 @@ from hoverlta.core.linear_model import (
     LATERAL_DERIVATIVES,
     LONGITUDINAL_DERIVATIVES,
 )
-from hoverlta.core.mixing import sensitivities, weights_mixing
+from hoverlta.core.mixing import MIXINGS, weights_mixing, write_sensitivities
 from hoverlta.core.paper_modes import AxisModes, mode_names_of_codes, paper_modes
 from hoverlta.core.rotor.coefficients import direct_trim
 from hoverlta.core.rotor.hover import prepare_tables
@@ -149,7 +149,7 @@ def evaluate_sweep(
     for k, w in mixings.items():
         if w.shape != (n, 3):
             raise ValueError(f"mixing {k!r}: weights must have shape ({n}, 3), got {w.shape}")
-    out, valid, status, codes = _allocate(N, n, mixings, coupled)
+    t, status, codes = _allocate(N, n, mixings, coupled)
     tables = prepare_tables(
         model=a.rotor_model, solidity=a.solidity, lift_slope=a.lift_slope, twist=a.twist,
         twist_law=a.twist_law, active=np.broadcast_to(a.active, (N, n)),
@@ -159,14 +159,14 @@ def evaluate_sweep(
         B = slice(start, min(start + BLOCK, N))
         with np.errstate(all="ignore"):
             h = evaluate(VariantBlock(a, B), tables, table_of=rotor_table, direct=_direct_annular)
-            _write_block(h, out, valid, status, mixings, coupled, codes, block_modes=coupled)
+            _write_block(h, t, status, mixings, coupled, codes, block_modes=coupled)
     if not coupled:  # the modes of all variants from their derivative columns, in big blocks
         for start in range(0, N, MODES_BLOCK):
             B = slice(start, min(start + MODES_BLOCK, N))
-            derivatives = {k: out[k][B] for k in DERIVATIVES}
-            put_modes(_put(out, valid, B), paper_modes(derivatives, status[B] == OK),
+            derivatives = {k: t.out[k][B] for k in DERIVATIVES}
+            put_modes(t.writer(B), paper_modes(derivatives, status[B] == OK),
                       status[B] == OK, codes, B)  # fmt: skip
-    return _finish(a, out, valid, status, codes, max_thrust)
+    return _finish(a, t, status, codes, max_thrust)
 
 
 def batch_columns(
@@ -202,75 +202,120 @@ def batch_columns(
     if h.block.B != slice(0, a.size):
         raise ValueError("batch_columns needs a batch evaluated over all of its arrays")
     mixings = {k: np.asarray(w, dtype=float) for k, w in (mixings or {}).items()}
-    out, valid, status, codes = _allocate(a.size, n, mixings, coupled)
+    t, status, codes = _allocate(a.size, n, mixings, coupled)
     with np.errstate(all="ignore"):
-        _write_block(h, out, valid, status, mixings, coupled, codes, modes, coupled_matrix)
-    return _finish(a, out, valid, status, codes, True, trimmed)
+        _write_block(h, t, status, mixings, coupled, codes, modes, coupled_matrix)
+    return _finish(a, t, status, codes, True, trimmed)
+
+
+@dataclass
+class _Table:
+    """The result columns of N variants as rows of two arrays, written block by block.
+
+    ``values`` ``(F + S, N)`` holds the F float columns (rows in the order of the
+    columns) and S scratch rows; ``valid`` ``(F + 2, N)`` their validity, then that of
+    ``lon_modes`` and ``lat_modes``. ``out`` and ``ok`` name the rows (views): they
+    become :class:`EngineResult`'s ``columns`` and ``valid``.
+    """
+
+    values: NDArray[np.float64]
+    valid: NDArray[np.bool_]
+    row: dict[str, int]
+    out: dict[str, np.ndarray]
+    ok: dict[str, np.ndarray]
+    floats: int
+    table2_rows: NDArray[np.int64]
+    user_rows: NDArray[np.int64]
+    derivative_rows: NDArray[np.int64] = field(init=False)
+
+    def __post_init__(self):
+        self.derivative_rows = np.array([self.row[k] for k in DERIVATIVES], dtype=np.int64)
+
+    def writer(self, B: slice) -> _Writer:
+        """The column writer of the variants ``B``."""
+        return _Writer(self, B)
+
+
+class _Writer:
+    """``put(column, values, mask)``: a block's values of a result column and where they
+    are valid (:data:`Put`), into a :class:`_Table`."""
+
+    __slots__ = ("B", "t")
+
+    def __init__(self, t: _Table, B: slice):
+        self.t, self.B = t, B
+
+    def __call__(self, name: str, value, mask) -> None:
+        r = self.t.row[name]
+        self.t.values[r, self.B] = value
+        self.t.valid[r, self.B] = mask
 
 
 def _allocate(N: int, n: int, mixings, coupled: bool):
     cols = [c.name for c in result_columns(n) + user_mixing_columns(list(mixings))]
     cols += [c.name for c in COUPLED_COLUMNS] if coupled else []
-    out = {c: np.empty(N) for c in cols if c not in ("lon_modes", "lat_modes")}
-    valid = {c: np.zeros(N, dtype=bool) for c in cols}
+    names = [c for c in cols if c not in ("lon_modes", "lat_modes")]
+    row = {c: i for i, c in enumerate(names)}
+    # each Table 2 mixing's accelerations: their columns, or a scratch row (summed there)
+    scratch = {k: len(names) + j for j, k in enumerate(ACCELERATIONS)}
+    table2 = np.array([[row.get(f"{m}_{k}", scratch[k]) for k in ACCELERATIONS]
+                       for m in MIXINGS], dtype=np.int64)  # fmt: skip
+    user = np.array([[row[user_mixing_column(m, k)] for k in ACCELERATIONS] for m in mixings],
+                    dtype=np.int64).reshape(-1, 6)  # fmt: skip
+    used = int(max(np.max(table2, initial=0), np.max(user, initial=0))) + 1
+    values = np.empty((max(used, len(names)), N))
+    valid = np.zeros((len(names) + 2, N), dtype=bool)
+    vrow = {**row, "lon_modes": len(names), "lat_modes": len(names) + 1}
+    t = _Table(values, valid, row, {c: values[row[c]] for c in names},
+               {c: valid[vrow[c]] for c in cols}, len(names), table2, user)  # fmt: skip
     codes = {"lon": np.zeros(N, dtype=np.int64), "lat": np.zeros(N, dtype=np.int64)}
-    return out, valid, np.zeros(N, dtype=np.int8), codes
+    return t, np.zeros(N, dtype=np.int8), codes
 
 
-def _finish(a, out, valid, status, codes, max_thrust: bool, trimmed=None) -> EngineResult:
+def _finish(a, t: _Table, status, codes, max_thrust: bool, trimmed=None) -> EngineResult:
+    out, valid = t.out, t.ok
     for key, axis in (("lon", "longitudinal"), ("lat", "lateral")):
         out[f"{key}_modes"] = mode_names_of_codes(codes[key], axis)
-        valid[f"{key}_modes"] = status == OK
+        np.equal(status, OK, out=valid[f"{key}_modes"])
     with np.errstate(all="ignore"):
         put_max_thrust(a, out, valid, status, max_thrust, trimmed)
-    _overflow(out, valid, status)
+    _overflow(t, status)
     return EngineResult(columns=out, valid=valid, status=status)
 
 
 @python_seconds(0.7e-6)  # measured per value in Python
-def _not_finite_kernel(values, valid, start, bad):
-    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): ``bad[k]`` also where the value
-    ``values[start + k]`` is marked ``valid`` and is inf or NaN."""
-    x = values[start : start + bad.shape[0]]
-    ok = valid[start : start + bad.shape[0]]
-    for k in range(bad.shape[0]):
-        bad[k] = bad[k] | (ok[k] & (not math.isfinite(x[k])))  # no branch: vectorised
+def _not_finite_kernel(values, valid, rows, start, bad):
+    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): ``bad[k]`` also where a value
+    ``values[r, start + k]`` of a row ``r`` of ``rows`` is marked ``valid[r, start + k]``
+    and is inf or NaN."""
+    for j in range(rows.shape[0]):
+        x = values[rows[j], start : start + bad.shape[0]]
+        ok = valid[rows[j], start : start + bad.shape[0]]
+        for k in range(bad.shape[0]):
+            bad[k] = bad[k] | (ok[k] & (not math.isfinite(x[k])))  # no branch: vectorised
 
 
-def _not_finite(out, valid, names, rows: slice = slice(None)) -> NDArray[np.bool_]:
-    """Where a value marked valid in one of the float columns ``names`` is inf or NaN,
-    for the variants ``rows``; one pass over each column."""
-    n = len(valid[next(iter(valid))]) if valid else 0
-    start, stop, _ = rows.indices(n)
+def _not_finite(t: _Table, rows: NDArray[np.int64], B: slice) -> NDArray[np.bool_]:
+    """Where a value marked valid in one of the float rows ``rows`` of ``t`` is inf or NaN,
+    for the variants ``B``; one pass over each row."""
+    start, stop, _ = B.indices(t.values.shape[1])
     bad = np.zeros(stop - start, dtype=bool)
-    for name in names:
-        v = out[name]
-        if v.dtype == np.float64:  # the mode names are objects
-            run_kernel(_not_finite_kernel, stop - start, _arg(v), _arg(valid[name], np.bool_),
-                       start, bad)  # fmt: skip
+    run_kernel(_not_finite_kernel, (stop - start) * rows.size, t.values, t.valid, rows, start,
+               bad)  # fmt: skip
     return bad
 
 
-def _arg(x: np.ndarray, dtype: type = np.float64) -> np.ndarray:
-    """A column as the kernel takes it: C-contiguous and writeable (a copy only if not)."""
-    if not (x.dtype == dtype and x.flags.c_contiguous and x.flags.writeable):
-        x = np.array(x, dtype=dtype, order="C")
-    return x
-
-
-def _overflow(out, valid, status: NDArray[np.int8]) -> None:
+def _overflow(t: _Table, status: NDArray[np.int8]) -> None:
     """Variants with a valid figure that is not finite: :data:`NOT_FINITE`, no figures."""
-    status[_not_finite(out, valid, out)] = NOT_FINITE
+    status[_not_finite(t, np.arange(t.floats, dtype=np.int64), slice(None))] = NOT_FINITE
     gone = status == NOT_FINITE
     if np.any(gone):
-        for name in valid:
-            valid[name][gone] = False
+        t.valid[:, gone] = False
 
 
 def _write_block(
     h: HoverBatch,
-    out: dict[str, np.ndarray],
-    valid: dict[str, np.ndarray],
+    t: _Table,
     status: NDArray[np.int8],
     mixings: Mapping[str, NDArray[np.float64]],
     coupled: bool,
@@ -282,7 +327,7 @@ def _write_block(
     """The columns of one evaluated block (and, with ``block_modes``, its modes and
     coupled model; else the caller computes the modes of many blocks at once)."""
     B = h.block.B
-    put = _put(out, valid, B)
+    put = t.writer(B)
 
     st = h.status.copy()
     valid_in = (st == OK) | (st > OVERLAP)  # not an invalid input (codes 1 to OVERLAP)
@@ -296,7 +341,7 @@ def _write_block(
     put_control_sensitivities(put, h, ok, mixings)
     # ---- overflow: no modes or coupled model from derivatives that are not finite (the
     # other columns are checked once at the end, :func:`_overflow`)
-    st[_not_finite(out, valid, derivatives, B)] = NOT_FINITE
+    st[_not_finite(t, t.derivative_rows, B)] = NOT_FINITE
     ok = st == OK
     if block_modes:
         if modes is None:
@@ -305,16 +350,6 @@ def _write_block(
     if coupled:  # ---- the coupled 8-state model (opt-in)
         st[put_coupled(put, h, modes, st == OK, coupled_matrix)] = NOT_FINITE
     status[B] = st
-
-
-def _put(out, valid, B) -> Put:
-    """The column writer of the variants ``B``."""
-
-    def put(name, value, mask):
-        out[name][B] = value
-        valid[name][B] = mask
-
-    return put
 
 
 def put_modes(put: Put, modes: dict[str, AxisModes], ok, codes, B) -> None:
@@ -393,21 +428,24 @@ def put_rotor_columns(put: Put, h: HoverBatch, ok: np.ndarray) -> None:
 
 
 def put_control_sensitivities(
-    put: Put, h: HoverBatch, ok: np.ndarray, mixings: Mapping[str, NDArray[np.float64]]
+    put: _Writer, h: HoverBatch, ok: np.ndarray, mixings: Mapping[str, NDArray[np.float64]]
 ) -> None:
-    """Write the Table 2 and the vehicle file's mixings' accelerations of a block.
+    """Write the Table 2 and the vehicle file's mixings' accelerations of a block, straight
+    into their columns (:func:`hoverlta.core.mixing.write_sensitivities`).
 
     Columns: ``<mixing>_<response>`` of
     :data:`~hoverlta.sweeps.columns.SENSITIVITY_RESPONSES` (where the
     layout can form the mixing) and
     :func:`~hoverlta.sweeps.columns.user_mixing_column` [m/s^2 or rad/s^2 per unit].
     """
+    t, B = put.t, put.B
     c = h.model.controls
-    for name, acc in sensitivities(c, h.mixings).items():
-        mask = ok & h.mixings[name].available
-        for k in SENSITIVITY_RESPONSES[name]:
-            put(f"{name}_{k}", acc[k], mask)
-    user = {name: weights_mixing(w) for name, w in mixings.items()}
-    for name, acc in sensitivities(c, user).items():
-        for k in ACCELERATIONS:
-            put(user_mixing_column(name, k), acc[k], ok)
+    start = B.indices(t.values.shape[1])[0]
+    write_sensitivities(c, [h.mixings[m] for m in MIXINGS], t.values, t.table2_rows, start)
+    for m, name in enumerate(MIXINGS):
+        rows = t.table2_rows[m, [ACCELERATIONS.index(k) for k in SENSITIVITY_RESPONSES[name]]]
+        t.valid[rows, B] = ok & h.mixings[name].available
+    if mixings:
+        user = [weights_mixing(w) for w in mixings.values()]
+        write_sensitivities(c, user, t.values, t.user_rows, start)
+        t.valid[t.user_rows.ravel(), B] = ok

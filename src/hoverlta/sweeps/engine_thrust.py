@@ -33,7 +33,7 @@ def put_max_thrust(
     out, valid : dict of str to numpy.ndarray, shape (N,)
         The result columns and their validity; reads ``rotor_load`` [N], writes
         ``max_thrust_trimmed``, ``max_thrust_trimmed_independent`` and
-        ``thrust_margin`` [N].
+        ``thrust_margin`` [N] (in place: the arrays stay the caller's).
     status : numpy.ndarray of int8, shape (N,)
         Status codes: the maximum thrusts are computed where the variant is
         feasible or failed only for power or collective; the margin where feasible.
@@ -61,6 +61,5 @@ def put_max_thrust(
         v = trimmed[model]
         out[name][idx] = v
         valid[name][idx] = np.isfinite(v)
-    ok = status == OK
-    out["thrust_margin"] = out["max_thrust_trimmed"] - out["rotor_load"]
-    valid["thrust_margin"] = ok & valid["max_thrust_trimmed"]
+    np.subtract(out["max_thrust_trimmed"], out["rotor_load"], out=out["thrust_margin"])
+    np.logical_and(status == OK, valid["max_thrust_trimmed"], out=valid["thrust_margin"])
