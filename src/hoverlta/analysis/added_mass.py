@@ -86,7 +86,7 @@ class AddedMasses:
     def hull_centre(self, r_B: np.ndarray) -> np.ndarray:
         """Where the hull's added mass acts, from the CG [m]: ``X_A`` aft of the CB ``r_B``
         on the hull axis (``r_B`` itself for a fore-aft symmetric hull)."""
-        if np.all(np.asarray(self.X_A) == 0.0):
+        if not np.any(self.X_A):  # 0 (NaN is not: it is used, as any value)
             return r_B
         return r_B - _vector(self.X_A, 0.0, 0.0)
 
@@ -119,7 +119,7 @@ class AddedMasses:
 
 def _vector(*parts) -> np.ndarray:
     """A 3-vector ``(3,)``, or ``(n, 3)`` when a part is an array over a batch."""
-    if all(np.ndim(p) == 0 for p in parts):  # one vehicle: no arrays to broadcast
+    if all(isinstance(p, (float, int)) for p in parts):  # one vehicle: no arrays to broadcast
         return np.array(parts, dtype=float)
     return np.stack(np.broadcast_arrays(*(np.asarray(p, dtype=float) for p in parts)), axis=-1)
 

@@ -275,8 +275,8 @@ def evaluate(
     a, n = f.a, f.n
     act = f.r("active", dtype=bool)
     actf = act.astype(float)
-    st = validity(f, np.broadcast_to(act, (n, f.B.stop - f.B.start)))
-    nb = st.size
+    nb = f.B.stop - f.B.start
+    st = validity(f, act if act.shape[1] == nb else np.broadcast_to(act, (n, nb)))
     props = mass_properties(
         mass=f.s("mass"), empty_mass=f.s("empty_mass"), buoyancy=f.s("buoyancy"),
         I_xx=f.s("I_xx"), I_yy=f.s("I_yy"), I_zz=f.s("I_zz"), I_xz=f.s("I_xz"),
@@ -289,7 +289,9 @@ def evaluate(
     # ---- thrust trim (rotor-major arrays (n, B))
     x = np.where(act, f.r("x"), 0.0)
     y = np.where(act, f.r("y"), 0.0)
-    load = np.broadcast_to(-props.Z_A, (nb,))
+    load = -props.Z_A
+    if load.shape != (nb,):
+        load = np.broadcast_to(load, (nb,))
     trim = thrust_distribution(x, y, load, f.s("X_B") * props.buoyancy, active=actf)
     T = trim.thrust
     st[(st == OK) & ~trim.feasible] = NO_TRIM

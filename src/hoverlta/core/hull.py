@@ -88,7 +88,7 @@ def lamb_coefficients(fineness_ratio: ArrayLike) -> LambCoefficients:
         If a fineness ratio is below 1 or not finite.
     """
     f = np.asarray(fineness_ratio, dtype=float)
-    if not np.all(np.isfinite(f)) or np.any(f < 1.0):
+    if not ((f >= 1.0) & (f < np.inf)).all():  # (NaN fails both)
         raise ValueError("fineness ratio must be finite and >= 1 (prolate spheroid)")
     e = np.sqrt(1.0 - 1.0 / f**2)
     e2 = e * e
@@ -96,9 +96,9 @@ def lamb_coefficients(fineness_ratio: ArrayLike) -> LambCoefficients:
     # on 1-D arrays (numpy's scalar paths of ** and sums round differently)
     small = np.atleast_1d(e < _SERIES_BELOW)
     e1, e21 = np.atleast_1d(e), np.atleast_1d(e2)
-    if np.all(small):  # every hull near the sphere (one vehicle: one form or the other)
+    if small.all():  # every hull near the sphere (one vehicle: one form or the other)
         alpha0, beta0, d_over_e2 = _series(e21)
-    elif not np.any(small):
+    elif not small.any():
         alpha0, beta0, d_over_e2 = _closed(e1)
     else:
         alpha0, beta0, d_over_e2 = (np.empty(e1.shape) for _ in range(3))

@@ -29,6 +29,7 @@ the tests compare these closed forms with.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -271,7 +272,7 @@ def mass_properties(
                _vector("tail_added_inertia", tail_added_inertia))  # fmt: skip
     scalars = (M, FB, Me, I_xx, I_yy, I_zz, I_xz)
     shape = np.broadcast(*scalars, *(v[..., 0] for v in vectors)).shape
-    size = int(np.prod(shape))
+    size = math.prod(shape)
     # one row per field (a 1-D batch: rows an odd number of cache lines apart, jit.batch_empty)
     flat = len(shape) == 1
     sca = batch_empty((7,), size) if flat else np.empty((7,) + shape)
