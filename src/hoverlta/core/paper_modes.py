@@ -26,6 +26,7 @@ participation -- and the real root with the most heave (yaw) participation.
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -221,13 +222,19 @@ def mode_digits(code: int) -> list[int]:
     return [(int(code) >> (3 * (3 - i))) & 7 for i in range(4)]
 
 
+@functools.lru_cache(maxsize=1024)
+def _code_labels(axis: str, code: int) -> tuple[str, ...]:
+    """The mode names of one mode code, in mode order (a code has 8**4 values)."""
+    names = AXES[axis]["names"]
+    return tuple(names[d] for d in mode_digits(code) if d != 7)
+
+
 def mode_names_of_codes(codes: NDArray[np.int64], axis: str) -> np.ndarray:
     """Mode names of mode codes, ``"pitch oscillation, heave, surge"`` (object array of str)."""
-    names = AXES[axis]["names"]
     codes = np.asarray(codes, dtype=np.int64)
     lut = np.empty(8**4, dtype=object)  # every code is four octal digits
     for c in np.flatnonzero(np.bincount(codes.ravel(), minlength=lut.size)):
-        lut[c] = ", ".join(names[d] for d in mode_digits(c) if d != 7)
+        lut[c] = ", ".join(_code_labels(axis, int(c)))
     return lut[codes]
 
 
@@ -250,9 +257,7 @@ def paper_modes(
         ``"longitudinal"`` and ``"lateral"``.
     """
     derivatives = model.derivatives() if isinstance(model, PaperModel) else model
-    shape = np.broadcast(ok, *(derivatives[k] for spec in AXES.values()
-                               for k in spec["entries"])).shape  # fmt: skip
-    nb = shape[0]
+    nb = ok.shape[0]
     masked = not ok.all()  # all ok: the values as they are
     m = np.zeros((2 * nb, 3, 3))  # the longitudinal blocks, then the lateral ones
     lon, lat = m[:nb], m[nb:]
@@ -262,27 +267,27 @@ def paper_modes(
     flags = np.empty((3, 2 * nb), dtype=bool)
     out = batch_empty((7,), 2 * nb)
     groups = AXES["longitudinal"]["group"], AXES["lateral"]["group"]
-    with np.errstate(invalid="ignore", divide="ignore"):  # no frequency: NaN, masked
-        if nb <= 64:  # few vehicles: one call of each kernel for both axes
-            z = eigvals3(m)
-            run_kernel(_axis_kernel, 2 * nb, m, z, nb, *groups, codes, flags, out)
-            roots = z[:nb], z[nb:]
-        else:  # the axes apart (the same numbers)
-            roots = eigvals3(lon), eigvals3(lat)
-            for i, z in enumerate(roots):
-                rows = slice(i * nb, (i + 1) * nb)
-                run_kernel(_axis_kernel, nb, m[rows], z, nb * (1 - i), *groups, codes[rows],
-                           flags[:, rows], out[:, rows])  # fmt: skip
-        return {
-            axis: _axis_modes(axis, block, z, ok, derivatives, codes[rows], flags[:, rows],
-                              out[:, rows])  # fmt: skip
-            for axis, block, z, rows in zip(AXES, (lon, lat), roots,
-                                            (slice(0, nb), slice(nb, 2 * nb)), strict=True)
-        }
+    if nb <= 64:  # few vehicles: one call of each kernel for both axes
+        z = eigvals3(m)
+        general = run_kernel(_axis_kernel, 2 * nb, m, z, ok, nb, *groups, codes, flags, out)
+        roots = z[:nb], z[nb:]
+    else:  # the axes apart (the same numbers)
+        roots = eigvals3(lon), eigvals3(lat)
+        general = 0
+        for i, z in enumerate(roots):
+            rows = slice(i * nb, (i + 1) * nb)
+            general += run_kernel(_axis_kernel, nb, m[rows], z, ok, nb * (1 - i), *groups,
+                                  codes[rows], flags[:, rows], out[:, rows])  # fmt: skip
+    return {
+        axis: _axis_modes(axis, block, z, derivatives, codes[rows], flags[:, rows],
+                          out[:, rows], general > 0)  # fmt: skip
+        for axis, block, z, rows in zip(AXES, (lon, lat), roots,
+                                        (slice(0, nb), slice(nb, 2 * nb)), strict=True)
+    }
 
 
 @python_seconds(4e-6)  # measured per vehicle and axis in Python
-def _axis_kernel(m, z, lateral_from, group_lon, group_lat, codes, flags, out):
+def _axis_kernel(m, z, ok, lateral_from, group_lon, group_lat, codes, flags, out):
     """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): mode slots and codes of the axes.
 
     Per row ``k`` of the blocks ``m`` ``(R, 3, 3)`` [SI] (rows from ``lateral_from`` on
@@ -294,15 +299,17 @@ def _axis_kernel(m, z, lateral_from, group_lon, group_lat, codes, flags, out):
     order; for three real roots the real-root slot (the most participation of the
     group, the first at a tie) and the other two as the oscillation slot's factor.
     Writes ``codes[k]``, ``flags[:, k]``: residues not defined (a second root at the
-    origin or a repeated root), a pair, has a frequency; ``out[:, k]``: ``w_n``
-    [rad/s], ``zeta`` [-], the pair's real and imaginary part [1/s], period [s], the
-    real slot's root [1/s], the largest real part [1/s]. A division by zero gives the
-    IEEE result without dividing (inf with the quotient's sign, NaN for 0/0); a
-    negative product of roots gives ``w_n`` NaN.
+    origin or a repeated root) in a vehicle to compute (``ok`` ``(B,)``, of each axis'
+    rows), a pair, has a frequency; ``out[:, k]``: ``w_n`` [rad/s], ``zeta`` [-], the
+    pair's real and imaginary part [1/s], period [s], the real slot's root [1/s], the
+    largest real part [1/s]. Returns the number of rows with the first flag. A division
+    by zero gives the IEEE result without dividing (inf with the quotient's sign, NaN
+    for 0/0); a negative product of roots gives ``w_n`` NaN.
     """
     hi = 0.5 + _HALF_TIE  # lateral: a share above it is yaw (a tie is roll)
     lo = 0.5 - _HALF_TIE  # longitudinal: a share at or above it is heave (a tie too)
     two_pi = 2.0 * math.pi
+    general = 0
     for k in range(m.shape[0]):
         lateral = k >= lateral_from
         group = group_lat if lateral else group_lon
@@ -375,6 +382,8 @@ def _axis_kernel(m, z, lateral_from, group_lon, group_lat, codes, flags, out):
             zt = math.nan
         else:
             zt = math.copysign(math.inf, -ssum) * math.copysign(1.0, den)
+        und = und and ok[k - lateral_from if lateral else k]
+        general += 1 if und else 0
         codes[k] = code
         flags[0, k] = und
         flags[1, k] = o
@@ -386,22 +395,25 @@ def _axis_kernel(m, z, lateral_from, group_lon, group_lat, codes, flags, out):
         out[4, k] = two_pi / y0 if y0 != 0 else math.copysign(math.inf, y0)
         out[5, k] = lam
         out[6, k] = top
+    return general
 
 
 def _axis_modes(
-    axis: str, m: FloatArray, z: NDArray, ok: NDArray[np.bool_], derivatives, codes, flags, out
+    axis: str, m: FloatArray, z: NDArray, derivatives, codes, flags, out, any_general: bool
 ) -> AxisModes:
     """The :class:`AxisModes` of one axis from the outputs of :func:`_axis_kernel` (its rows
-    of them), with the general method where the residues are not defined."""
-    general = flags[0] & ok
-    if general.any():
+    of them), with the general method where the residues are not defined (if
+    ``any_general``: in a vehicle of either axis)."""
+    general = flags[0]
+    if any_general and general.any():
         rows = np.flatnonzero(general)
         a4 = axis_matrix(derivatives, axis, m, rows)
         finite = np.all(np.isfinite(a4), axis=(1, 2))
         rows, a4 = rows[finite], a4[finite]
         general[:] = False
         general[rows] = True
-        codes[rows] = _general_codes(axis, a4)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            codes[rows] = _general_codes(axis, a4)
     return AxisModes(
         axis=axis, matrix=m, roots=z, codes=codes, general=general, oscillatory=flags[1],
         natural_frequency=out[0], damping_ratio=out[1], has_frequency=flags[2],
@@ -516,11 +528,11 @@ def _normalised(ar: float, ai: float, br: float, bi: float, cr: float, ci: float
 
 
 @python_seconds(50e-6)  # measured per vehicle in Python (48-49 us)
-def _mode_list_kernel(row, m, z, wn, lateral, out, vec):
+def _mode_list_kernel(a4, m, z, wn, lateral, out, vec):
     """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): the modes of one axis per vehicle.
 
-    Per vehicle ``b`` of the 4-state models ``[[0, row[b]], [0, m[b]]]`` (``row`` ``(B,
-    3)``: the DC velocity's row without its zero; ``m`` ``(B, 3, 3)``: the block [SI]):
+    Per vehicle ``b`` of the 4-state models ``a4[b] = [[0, row], [0, m[b]]]`` (``a4`` ``(B, 4,
+    4)``, ``row``: the DC velocity's row without its zero; ``m`` ``(B, 3, 3)``: the block [SI]):
     the eigenvalues, the integrator's 0 and the roots ``z[b]`` (``(B, 6)``: re, im)
     [1/s] of the block (moduli ``wn[b]`` [rad/s]), in the order of
     :func:`hoverlta.core.eig4.eigenvalue_order` (stable, by ``(-Im, Re)``); the modes
@@ -539,13 +551,22 @@ def _mode_list_kernel(row, m, z, wn, lateral, out, vec):
     and the eigenvector ``vec[b, s]`` (4 complex as 8 floats, :func:`_normalised`):
     ``e_0`` for the integrator (and a root at 0), else ``[row . w / lambda, w]`` with
     the block's null vector ``w`` (:func:`_block_null_vector`). The roots are taken
-    finite.
+    finite. Returns the number of vehicles whose ``a4`` is not of that form (a nonzero
+    first column or another block; NaN where ``m`` has NaN counts as equal).
     """
+    other = 0
     for b in range(m.shape[0]):
+        same = a4[b, 0, 0] == 0.0
+        for i in range(3):
+            same = same and a4[b, i + 1, 0] == 0.0
+            for j in range(3):
+                x, y = a4[b, i + 1, j + 1], m[b, i, j]
+                same = same and (x == y or (x != x and y != y))
+        other += 0 if same else 1
         p0, p1, p2, q0, q1, q2 = _minor_polynomials(m, b, lateral)
         x1, y1, x2, y2 = float(z[b, 0]), float(z[b, 1]), float(z[b, 2]), float(z[b, 3])
         x3, y3 = float(z[b, 4]), float(z[b, 5])
-        d0, d1, d2 = float(row[b, 0]), float(row[b, 1]), float(row[b, 2])
+        d0, d1, d2 = float(a4[b, 0, 1]), float(a4[b, 0, 2]), float(a4[b, 0, 3])
         # places of [0, z0, z1, z2] in the stable order by (-Im, Re)
         r0, r1, r2, r3 = 0, 0, 0, 0
         if _precedes(x1, y1, 0.0, 0.0):
@@ -620,6 +641,7 @@ def _mode_list_kernel(row, m, z, wn, lateral, out, vec):
             s += 1
         for place in range(s, 4):
             out[b, place, 10] = -1.0
+    return other
 
 
 def axis_mode_list(am: AxisModes, a4: FloatArray, index: int = 0) -> list[Mode]:
@@ -655,18 +677,17 @@ def axis_mode_list(am: AxisModes, a4: FloatArray, index: int = 0) -> list[Mode]:
     if am.general[index]:
         lam_g, vec_g = eigen_decomposition(a4)
         return classify_modes(lam_g, vec_g, state_names=states, axis=am.axis, A=a4)
-    a4 = np.asarray(a4, dtype=float)
-    block = am.matrix[index : index + 1]
-    if a4.shape != (4, 4) or a4[:, 0].any() or (a4[1:, 1:] != block[0]).any():
-        raise ValueError("a4 must be the 4-state matrix of the axis: a zero first column and "
-                         "the 3x3 block of the AxisModes")  # fmt: skip
     roots = am.roots[index : index + 1]
     out = np.empty((1, 4, 13))
     vec = np.empty((1, 4, 4), dtype=np.complex128)
-    run_kernel(_mode_list_kernel, 1, a4[None, 0, 1:], block, roots.view(np.float64),
-               np.abs(roots), spec["lateral"], out, vec.view(np.float64))  # fmt: skip
-    names = spec["names"]
-    labels = [names[d] for d in mode_digits(am.codes[index]) if d != 7]
+    a4 = np.asarray(a4, dtype=float)
+    if a4.shape != (4, 4) or run_kernel(
+        _mode_list_kernel, 1, a4[None], am.matrix[index : index + 1], roots.view(np.float64),
+        np.abs(roots), spec["lateral"], out, vec.view(np.float64),
+    ):  # fmt: skip
+        raise ValueError("a4 must be the 4-state matrix of the axis: a zero first column and "
+                         "the 3x3 block of the AxisModes")  # fmt: skip
+    labels = _code_labels(am.axis, int(am.codes[index]))
     modes = []
     for s, (re, im, wn, zeta, period, tau, *part, state, osc, origin) in enumerate(
         out[0].tolist()
