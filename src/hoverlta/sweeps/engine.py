@@ -66,6 +66,9 @@ variant: bigger blocks, fewer calls)."""
 
 DERIVATIVES = LONGITUDINAL_DERIVATIVES + LATERAL_DERIVATIVES
 
+MAX_THRUST_COLUMNS = ("max_thrust_trimmed", "max_thrust_trimmed_independent", "thrust_margin")
+"""The columns :func:`~hoverlta.sweeps.engine_thrust.put_max_thrust` writes."""
+
 _direct_annular = direct_trim
 """The direct trim the engine uses; looked up here at each call, as is
 ``rotor_table`` (the table builder), so that tests can replace either on this module."""
@@ -215,7 +218,8 @@ class _Table:
     ``values`` ``(F + S, N)`` holds the F float columns (rows in the order of the
     columns) and S scratch rows; ``valid`` ``(F + 2, N)`` their validity, then that of
     ``lon_modes`` and ``lat_modes``. ``out`` and ``ok`` name the rows (views): they
-    become :class:`EngineResult`'s ``columns`` and ``valid``.
+    become :class:`EngineResult`'s ``columns`` and ``valid``. ``bad`` ``(N,)``: where a
+    value written so far is marked valid and is not finite (:func:`_overflow`).
     """
 
     values: NDArray[np.float64]
@@ -227,9 +231,14 @@ class _Table:
     table2_rows: NDArray[np.int64]
     user_rows: NDArray[np.int64]
     derivative_rows: NDArray[np.int64] = field(init=False)
+    sensitivity_rows: NDArray[np.int64] = field(init=False)
+    bad: NDArray[np.bool_] = field(init=False)
 
     def __post_init__(self):
         self.derivative_rows = np.array([self.row[k] for k in DERIVATIVES], dtype=np.int64)
+        stored = self.table2_rows[self.table2_rows < self.floats]
+        self.sensitivity_rows = np.concatenate([stored, self.user_rows.ravel()])
+        self.bad = np.zeros(self.values.shape[1], dtype=bool)
 
     def writer(self, B: slice) -> _Writer:
         """The column writer of the variants ``B``."""
@@ -246,9 +255,37 @@ class _Writer:
         self.t, self.B = t, B
 
     def __call__(self, name: str, value, mask) -> None:
-        r = self.t.row[name]
-        self.t.values[r, self.B] = value
-        self.t.valid[r, self.B] = mask
+        t, B = self.t, self.B
+        nb = B.stop - B.start
+        value, mask = np.asarray(value), np.asarray(mask)
+        value = value if value.shape == (nb,) else np.broadcast_to(value, (nb,))
+        mask = mask if mask.shape == (nb,) else np.broadcast_to(mask, (nb,))
+        run_kernel(_put_kernel, nb, t.values, t.valid, t.row[name], B.start, _arg(value),
+                   _arg(mask, np.bool_), t.bad)  # fmt: skip
+
+
+@python_seconds(0.5e-6)  # measured per value in Python
+def _put_kernel(values, valid, row, start, value, mask, bad):
+    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): ``values[row, start + k] =
+    value[k]``, ``valid[row, start + k] = mask[k]``, and ``bad[start + k]`` also where the
+    value is marked valid and is inf or NaN (one pass: the final check reads nothing
+    again)."""
+    nb = value.shape[0]
+    x = values[row, start : start + nb]
+    ok = valid[row, start : start + nb]
+    b = bad[start : start + nb]
+    for k in range(nb):
+        v, m = value[k], mask[k]
+        x[k] = v
+        ok[k] = m
+        b[k] = b[k] | (m & (not math.isfinite(v)))  # no branch: vectorised
+
+
+def _arg(x: np.ndarray, dtype: type = np.float64) -> np.ndarray:
+    """An array as the kernels take it: C-contiguous and writeable (a copy only if not)."""
+    if not (x.dtype == dtype and x.flags.c_contiguous and x.flags.writeable):
+        x = np.array(x, dtype=dtype, order="C")
+    return x
 
 
 def _allocate(N: int, n: int, mixings, coupled: bool):
@@ -295,19 +332,26 @@ def _not_finite_kernel(values, valid, rows, start, bad):
             bad[k] = bad[k] | (ok[k] & (not math.isfinite(x[k])))  # no branch: vectorised
 
 
-def _not_finite(t: _Table, rows: NDArray[np.int64], B: slice) -> NDArray[np.bool_]:
+def _not_finite(
+    t: _Table, rows: NDArray[np.int64], B: slice, bad: NDArray[np.bool_] | None = None
+) -> NDArray[np.bool_]:
     """Where a value marked valid in one of the float rows ``rows`` of ``t`` is inf or NaN,
-    for the variants ``B``; one pass over each row."""
+    for the variants ``B`` (or'ed into ``bad`` if given); one pass over each row."""
     start, stop, _ = B.indices(t.values.shape[1])
-    bad = np.zeros(stop - start, dtype=bool)
+    bad = np.zeros(stop - start, dtype=bool) if bad is None else bad
     run_kernel(_not_finite_kernel, (stop - start) * rows.size, t.values, t.valid, rows, start,
                bad)  # fmt: skip
     return bad
 
 
 def _overflow(t: _Table, status: NDArray[np.int8]) -> None:
-    """Variants with a valid figure that is not finite: :data:`NOT_FINITE`, no figures."""
-    status[_not_finite(t, np.arange(t.floats, dtype=np.int64), slice(None))] = NOT_FINITE
+    """Variants with a valid figure that is not finite: :data:`NOT_FINITE`, no figures.
+
+    The figures written through a :class:`_Writer` and the sensitivities were checked as
+    they were written (``t.bad``); the maximum thrusts are checked here.
+    """
+    rows = np.array([t.row[k] for k in MAX_THRUST_COLUMNS], dtype=np.int64)
+    status[_not_finite(t, rows, slice(None), t.bad.copy())] = NOT_FINITE
     gone = status == NOT_FINITE
     if np.any(gone):
         t.valid[:, gone] = False
@@ -449,3 +493,4 @@ def put_control_sensitivities(
         user = [weights_mixing(w) for w in mixings.values()]
         write_sensitivities(c, user, t.values, t.user_rows, start)
         t.valid[t.user_rows.ravel(), B] = ok
+    _not_finite(t, t.sensitivity_rows, B, t.bad[B])  # checked while in cache
