@@ -490,32 +490,39 @@ def _per_field_validity(f, act):
 @pytest.mark.parametrize("n", [1, 2, 3, 4, 6])
 @pytest.mark.parametrize("constant", [(), ("empty_mass", "rho", "tail_added_mass", "radius",
                                            "solidity", "x", "y")])  # fmt: skip
-def test_validity_equals_the_per_field_checks(n, constant):
-    """Grouped checks (constant fields stacked, varying ones each) give the codes of the
-    per-field checks, on hostile values, with some fields constant over the batch."""
+def test_validity_equals_the_per_field_checks(monkeypatch, n, constant):
+    """Grouped checks (constant fields stacked, varying ones each; the check kernel in
+    both modes) give the codes of the per-field checks, on hostile values, with some
+    fields constant over the batch."""
     a = _hostile_arrays(n, N, seed=n, constant=constant)
     with np.errstate(all="ignore"):
-        f = VariantBlock(a, slice(0, N))
-        act = f.r("active", dtype=bool)
+        act = VariantBlock(a, slice(0, N)).r("active", dtype=bool)
         ref = _per_field_validity(VariantBlock(a, slice(0, N)), act)
-        got = validity(f, act)
-    assert same_bits(got, ref)
+        for mode in ("never", "always"):
+            got = in_mode(monkeypatch, mode, lambda: validity(VariantBlock(a, slice(0, N)), act))
+            assert same_bits(got, ref), mode
     seen = set(np.unique(ref))
     assert {0, BAD_MASS, BAD_AIR, BAD_ROTOR} <= seen
     assert n == 1 or "x" in constant or OVERLAP in seen  # (one layout may not overlap)
 
 
-def test_validity_of_one_vehicle_against_many_activities():
+@pytest.mark.parametrize("seed", range(6))
+def test_validity_of_one_vehicle_against_many_activities(monkeypatch, seed):
     """Every field one vehicle's ``(1,)``/``(n, 1)`` (all in the constant groups) against
-    activity ``(n, B)``."""
-    a = _hostile_arrays(4, 1, seed=3)
+    activity ``(n, B)``, in both modes; and the vehicle alone (a block of one)."""
+    a = _hostile_arrays(4, 1, seed=seed)
     a = dataclasses.replace(a, radius=np.full((1, 4), 0.5))
-    act = np.random.default_rng(0).uniform(size=(4, 50)) < 0.6
+    act = np.random.default_rng(seed).uniform(size=(4, 50)) < 0.6
     with np.errstate(all="ignore"):
         ref = _per_field_validity(VariantBlock(a, slice(0, 1)), act)
-        got = validity(VariantBlock(a, slice(0, 1)), act)
-    assert same_bits(got, ref)
-    assert got.shape == (50,) and got.flags.writeable
+        ref1 = _per_field_validity(VariantBlock(a, slice(0, 1)), a.active.T)
+        for mode in ("never", "always"):
+            got = in_mode(monkeypatch, mode, lambda: validity(VariantBlock(a, slice(0, 1)), act))
+            assert same_bits(got, ref), mode
+            assert got.shape == (50,) and got.flags.writeable
+            one = in_mode(monkeypatch, mode, lambda: validity(  # noqa: B023
+                VariantBlock(a, slice(0, 1)), a.active.T))  # fmt: skip
+            assert same_bits(one, ref1), mode
 
 
 def test_block_groups_hold_the_fields():

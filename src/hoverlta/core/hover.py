@@ -33,6 +33,7 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import NDArray
 
+from hoverlta.core.jit import python_seconds, run_kernel
 from hoverlta.core.linear_model import (
     HoverModel,
     PaperModel,
@@ -99,27 +100,88 @@ TRIM_FAILURES = (NO_TRIM, POWER, COLLECTIVE)
 properties, dynamic centers and untrimmed maximum thrust are kept)."""
 
 
-_POSITIVE_MASSES = ("mass", "empty_mass", "I_xx", "I_yy", "I_zz")
-_ADDED_MASSES = ("hull_added_mass", "hull_added_inertia", "tail_added_mass", "tail_added_inertia")
-_ROTOR_BOUNDS = {  # valid where above < v, at_least <= v, v <= at_most
-    "radius": (0.0, -np.inf, np.inf),
-    "rotor_speed": (0.0, -np.inf, np.inf),
-    "lift_slope": (0.0, -np.inf, np.inf),
-    "solidity": (0.0, -np.inf, 1.0),
-    "figure_of_merit": (0.0, -np.inf, 1.0),
-    "transmission_efficiency": (0.0, -np.inf, 1.0),
-    "profile_drag_coefficient": (-np.inf, 0.0, np.inf),
-    "installed_power": (-np.inf, 0.0, np.inf),
+_LARGEST = float(np.finfo(float).max)
+# the input checks: field -> (code, above, at_least, at_most): valid where above < v,
+# at_least <= v and v <= at_most (NaN never is; "finite": above -inf, at most the largest
+# float). Per kind in the order of VariantBlock's fields, the checked ones first.
+_CHECKS = {
+    "s": {
+        "mass": (BAD_MASS, 0.0, -np.inf, np.inf),
+        "empty_mass": (BAD_MASS, 0.0, -np.inf, np.inf),
+        "I_xx": (BAD_MASS, 0.0, -np.inf, np.inf),
+        "I_yy": (BAD_MASS, 0.0, -np.inf, np.inf),
+        "I_zz": (BAD_MASS, 0.0, -np.inf, np.inf),
+        "buoyancy": (BAD_AIR, -np.inf, 0.0, np.inf),
+        "rho": (BAD_AIR, 0.0, -np.inf, np.inf),
+    },
+    "v3": {  # every component not negative
+        k: (BAD_AIR, -np.inf, 0.0, np.inf)
+        for k in ("hull_added_mass", "hull_added_inertia", "tail_added_mass", "tail_added_inertia")
+    },
+    "r": {  # the active rotors' fields
+        "x": (BAD_ROTOR, -np.inf, -np.inf, _LARGEST),
+        "y": (BAD_ROTOR, -np.inf, -np.inf, _LARGEST),
+        "z": (BAD_ROTOR, -np.inf, -np.inf, _LARGEST),
+        "radius": (BAD_ROTOR, 0.0, -np.inf, np.inf),
+        "rotor_speed": (BAD_ROTOR, 0.0, -np.inf, np.inf),
+        "solidity": (BAD_ROTOR, 0.0, -np.inf, 1.0),
+        "lift_slope": (BAD_ROTOR, 0.0, -np.inf, np.inf),
+        "twist": (BAD_ROTOR, -np.inf, -np.inf, _LARGEST),
+        "figure_of_merit": (BAD_ROTOR, 0.0, -np.inf, 1.0),
+        "transmission_efficiency": (BAD_ROTOR, 0.0, -np.inf, 1.0),
+        "installed_power": (BAD_ROTOR, -np.inf, 0.0, np.inf),
+        "profile_drag_coefficient": (BAD_ROTOR, -np.inf, 0.0, np.inf),
+    },
 }
-_ROTOR_FINITE = ("twist", "x", "y", "z")
+_GOOD = np.int8(127)  # no failing field (above every code)
 
 
 @lru_cache(maxsize=64)
-def _bounds(names: tuple[str, ...]) -> NDArray[np.float64]:
-    """``(above, at_least, at_most)`` of the rotor fields ``names``, ``(3, k, 1, 1)``."""
-    out = np.array([_ROTOR_BOUNDS[k] for k in names]).T[:, :, None, None].copy()
-    out.flags.writeable = False
-    return out
+def _bounds(kind: str, names: tuple[str, ...]) -> tuple[NDArray, NDArray]:
+    """The codes ``(k,)`` (int8) and bounds ``(3, k)`` (above, at least, at most) of the
+    fields ``names`` of ``kind`` (read-only)."""
+    rows = np.array([_CHECKS[kind][k] for k in names], dtype=float).reshape(len(names), 4)
+    code, bounds = rows[:, 0].astype(np.int8), rows[:, 1:].T.copy()
+    code.flags.writeable = bounds.flags.writeable = False
+    return code, bounds
+
+
+_ALL_ACTIVE = np.ones((1, 1), dtype=bool)
+
+
+def _first_failure(f: VariantBlock, kind: str, worst: NDArray[np.int8], act=_ALL_ACTIVE) -> None:
+    """Lower ``worst`` ``(B,)`` to the code of each variant's failing fields of ``kind``
+    (rotor fields only where ``act``, ``(n, B)`` or ``(n, 1)``)."""
+    for names, v in f.group(kind, tuple(_CHECKS[kind])):
+        code, bounds = _bounds(kind, names)
+        v3 = v.reshape(v.shape[0], -1, v.shape[-1])  # (k, components or rotors, 1 or B)
+        run_kernel(_check_kernel, v3.size, v3, code, bounds, act, worst)
+
+
+@python_seconds(0.3e-6)  # measured per field value in Python (one vehicle: ~55 values)
+def _check_kernel(v, code, bounds, act, worst):
+    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`) of the input checks of a group.
+
+    ``v`` ``(k, m, P)``: ``k`` fields, ``m`` components or rotors, ``P`` 1 (the same for
+    every variant) or the block's variants; ``code`` ``(k,)`` and ``bounds`` ``(3, k)``
+    (valid where above < v, at least <= v, v <= at most; NaN is never valid); ``act``
+    ``(m or 1, B or 1)``: where a component counts. Lowers ``worst[b]`` to the code of
+    every failing value that counts for variant ``b``.
+    """
+    k, m, p = v.shape
+    nb = worst.shape[0]
+    for f in range(k):
+        above, at_least, at_most, c = bounds[0, f], bounds[1, f], bounds[2, f], code[f]
+        for i in range(m):
+            ai = i if act.shape[0] > 1 else 0
+            for j in range(p):
+                x = v[f, i, j]
+                if x > above and x >= at_least and x <= at_most:
+                    continue
+                lo, hi = (0, nb) if p == 1 else (j, j + 1)  # a constant field: every variant
+                for b in range(lo, hi):
+                    if act[ai, b if act.shape[1] > 1 else 0] and c < worst[b]:
+                        worst[b] = c
 
 
 @lru_cache(maxsize=16)
@@ -131,8 +193,9 @@ def _pairs(n: int) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
 def validity(f: VariantBlock, act: NDArray[np.bool_]) -> NDArray[np.int8]:
     """Status codes of a block for physically invalid inputs.
 
-    The fields checked alike are checked together (:meth:`VariantBlock.group`: the
-    constant fields at once, each varying field over the block).
+    The fields of a kind are checked together (:meth:`VariantBlock.group`: the constant
+    fields at once, each varying field over the block), each against its bounds
+    (:data:`_CHECKS`); the first failing code is the smallest.
 
     Parameters
     ----------
@@ -149,19 +212,10 @@ def validity(f: VariantBlock, act: NDArray[np.bool_]) -> NDArray[np.int8]:
         :data:`BAD_AIR`, :data:`BAD_ROTOR`, :data:`OVERLAP`.
     """
     nb = act.shape[1]
-    mass_bad = False
-    for _, v in f.group("s", _POSITIVE_MASSES):  # positive (not NaN)
-        mass_bad = mass_bad | ~(v > 0).all(axis=0)
-    air_bad = ~(f.s("buoyancy") >= 0) | ~(f.s("rho") > 0)
-    for _, v in f.group("v3", _ADDED_MASSES):  # not negative (not NaN)
-        air_bad = air_bad | ~(v >= 0).all(axis=(0, 1))
-    good = True
-    for names, v in f.group("r", tuple(_ROTOR_BOUNDS)):
-        above, at_least, at_most = _bounds(names)
-        good = good & ((v > above) & (v >= at_least) & (v <= at_most)).all(axis=0)
-    for _, v in f.group("r", _ROTOR_FINITE):
-        good = good & np.isfinite(v).all(axis=0)
-    rotor_bad = (act & ~good).any(axis=0)
+    worst = np.full(nb, _GOOD)
+    _first_failure(f, "s", worst)
+    _first_failure(f, "v3", worst)
+    _first_failure(f, "r", worst, act)
     # overlapping disks, as the vehicle-file check
     i, j = _pairs(f.n)
     x, y, z, rad = f.r("x"), f.r("y"), f.r("z"), f.r("radius")
@@ -169,12 +223,9 @@ def validity(f: VariantBlock, act: NDArray[np.bool_]) -> NDArray[np.int8]:
     close = act[i] & act[j] & (np.hypot(x[i] - x[j], y[i] - y[j]) < need)
     if close.any():  # only then the heights matter
         close = close & (np.abs(z[i] - z[j]) < need)
-    over = close.any(axis=0)
-    # the first failing code
-    status = np.where(over, np.int8(OVERLAP), np.zeros(nb, dtype=np.int8))
-    status = np.where(rotor_bad, np.int8(BAD_ROTOR), status)
-    status = np.where(air_bad, np.int8(BAD_AIR), status)
-    return np.where(mass_bad, np.int8(BAD_MASS), status)
+    worst[close.any(axis=0) & (worst > OVERLAP)] = OVERLAP
+    worst[worst == _GOOD] = OK
+    return worst
 
 
 @dataclass(frozen=True)

@@ -117,10 +117,13 @@ class VehicleArrays:
         return replace(self, **out)
 
 
-_PER_VARIANT_FIELDS = ("mass", "empty_mass", "buoyancy", "X_B", "I_xx", "I_yy", "I_zz", "I_xz",
-                       "rho")  # fmt: skip
-_VECTOR_FIELDS = ("r_B", "r_T", "hull_added_mass", "hull_added_inertia", "tail_added_mass",
-                  "tail_added_inertia", "hull_added_mass_centre")  # fmt: skip
+# the fields of each kind that VariantBlock reads together (the ones the input checks of
+# hoverlta.core.hover.validity look at first, so that they are a slice of the stack)
+_PER_VARIANT_FIELDS = ("mass", "empty_mass", "I_xx", "I_yy", "I_zz", "buoyancy", "rho", "I_xz",
+                       "X_B")  # fmt: skip
+_VECTOR_FIELDS = ("hull_added_mass", "hull_added_inertia", "tail_added_mass",
+                  "tail_added_inertia", "r_B", "r_T", "hull_added_mass_centre")  # fmt: skip
+_ROTOR_KIND = tuple(k for k in ROTOR_FIELDS if k != "spin") + ("spin",)
 
 
 class VariantBlock:
@@ -141,7 +144,7 @@ class VariantBlock:
         The variants of the block.
     """
 
-    _KINDS = {"s": _PER_VARIANT_FIELDS, "v3": _VECTOR_FIELDS, "r": ROTOR_FIELDS}
+    _KINDS = {"s": _PER_VARIANT_FIELDS, "v3": _VECTOR_FIELDS, "r": _ROTOR_KIND}
 
     def __init__(self, a: VehicleArrays, B: slice):
         self.a, self.B, self.N = a, B, a.size
@@ -171,10 +174,10 @@ class VariantBlock:
         index: dict[str, int] = {}
         rows = []
         for name in self._KINDS[kind]:
-            v = np.asarray(getattr(self.a, name), dtype=float)
-            if v.shape != shape:
-                v = np.broadcast_to(v, shape)
-            if self._constant(v):
+            v = getattr(self.a, name)
+            if v.shape != shape or v.dtype != np.float64:
+                v = np.broadcast_to(np.asarray(v, dtype=float), shape)
+            if v.shape[0] == 1 or v.strides[0] == 0:  # constant over the batch
                 index[name] = len(rows)
                 rows.append(v[0])
             else:
@@ -192,15 +195,18 @@ class VariantBlock:
         one shape, for checks that treat them alike: the constant ones stacked
         ``(k, 1)`` / ``(k, 3, 1)`` / ``(k, n, 1)``, each varying one ``(1, B)`` /
         ``(1, 3, B)`` / ``(1, n, B)`` (units of the fields; read-only views, except the
-        stack of a subset of the constant fields, a copy)."""
+        stack of constant fields not adjacent in the block's order, a copy)."""
         if kind not in self._groups:
             self._read_kind(kind)
         index, stack = self._groups[kind]
         const = tuple(k for k in names if k in index)
         out = []
         if const:
-            rows = stack if const == tuple(index) else stack[[index[k] for k in const]]
-            out.append((const, rows))
+            rows = [index[k] for k in const]
+            if rows == list(range(rows[0], rows[0] + len(rows))):  # adjacent rows: a view
+                out.append((const, stack[rows[0] : rows[0] + len(rows)]))
+            else:
+                out.append((const, stack[rows]))
         return out + [((k,), self._cache[(kind, k)][None]) for k in names if k not in index]
 
     def _field(self, kind: str, name: str, dtype=float) -> np.ndarray:
