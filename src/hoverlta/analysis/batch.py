@@ -91,8 +91,10 @@ def vehicle_arrays(vehicles: list[Vehicle], rotor_model: str | None = None) -> V
     for v in vehicles:
         f = _fields(v, n)
         rows = max(x.shape[0] for x in f.values())
-        parts.append({k: x if x.shape[0] == rows else np.broadcast_to(x, (rows,) + x.shape[1:])
-                      for k, x in f.items()})  # fmt: skip
+        if rows > 1:  # a batch of variants: the fields that do not vary as broadcast views
+            f = {k: x if x.shape[0] == rows else np.broadcast_to(x, (rows,) + x.shape[1:])
+                 for k, x in f.items()}  # fmt: skip
+        parts.append(f)
     data = parts[0] if len(parts) == 1 else {
         k: np.concatenate([p[k] for p in parts]) for k in parts[0]
     }  # fmt: skip
