@@ -22,6 +22,9 @@ and the two mode slots: the oscillation (``pitch``, ``roll``) as the quadratic
 factor ``s^2 + 2 zeta omega s + omega^2`` of the conjugate pair -- or, without
 one, of the two real roots other than the one with the most heave (yaw)
 participation -- and the real root with the most heave (yaw) participation.
+For one vehicle, :func:`axis_mode_list` gives the axis' :class:`~hoverlta.core.modes.Mode`
+list (what ``analyze`` reports), with eigenvectors from the block's structure (the
+kinematic row: ``q = lambda theta``, ``p = lambda phi``), no SVD.
 """
 
 from __future__ import annotations
@@ -649,9 +652,9 @@ def axis_mode_list(am: AxisModes, a4: FloatArray, index: int = 0) -> list[Mode]:
 
     The eigenvalues are the integrator's 0 and the roots of :class:`AxisModes`, named
     by its mode codes (the names a sweep gives) and ranked by their residue
-    participation; the eigenvectors are the null vectors of ``A - lambda I`` (Gaussian
-    elimination with complete pivoting), all by the loop kernel
-    :func:`_mode_list_kernel`. Where the residues are not defined
+    participation; the eigenvectors are the null vectors of ``A - lambda I`` from the
+    model's structure (:func:`_block_null_vector`; ``e_0`` for the integrator), all by
+    the loop kernel :func:`_mode_list_kernel`. Where the residues are not defined
     (:attr:`AxisModes.general`: an eigenvalue at the origin besides the integrator, or
     a repeated root -- the CB at the CG: no attitude spring) the axis is classified by
     the general method from LAPACK eigenvectors and the origin cluster's invariant
@@ -671,6 +674,12 @@ def axis_mode_list(am: AxisModes, a4: FloatArray, index: int = 0) -> list[Mode]:
     -------
     list of Mode
         In eigenvalue order (a conjugate pair once, ``Im > 0``).
+
+    Raises
+    ------
+    ValueError
+        If ``a4`` is not ``[[0, row], [0, block]]`` with the block of ``am`` (another
+        model's matrix).
     """
     spec = AXES[am.axis]
     states = spec["model_states"]
