@@ -74,9 +74,9 @@ def test_clean_in_the_kernel_equals_the_numpy_rule(batch):
 
 
 def test_write_sensitivities_at_an_offset_both_modes(monkeypatch, batch):
-    """Into rows of a wider table from column ``start`` (scratch rows for accelerations a
-    mixing produces but the caller does not keep): the values of ``sensitivities``, bit
-    for bit in both modes; the other entries of the table stay as they were."""
+    """Into rows of a wider table from column ``start``: the values of ``sensitivities``,
+    bit for bit in both modes, 0 in the rows of accelerations a mixing does not produce;
+    the other entries of the table stay as they were."""
     mix = _mixings(batch)
     names = list(mix)
     c = batch.model.controls
@@ -97,9 +97,9 @@ def test_write_sensitivities_at_an_offset_both_modes(monkeypatch, batch):
     for i, name in enumerate(names):
         assert [k for k, p in zip(ACCELERATIONS, produced[i], strict=True) if p] == list(ref[name])
         for j, k in enumerate(ACCELERATIONS):
-            if produced[i, j]:
-                assert same_bits(table[rows[i, j], start : start + N], ref[name][k]), (name, k)
-                touched[rows[i, j], start : start + N] = True
+            got = table[rows[i, j], start : start + N]
+            assert same_bits(got, ref[name][k]) if produced[i, j] else np.all(got == 0.0)
+            touched[rows[i, j], start : start + N] = True
     assert np.all(table[~touched] == 7.25)
 
 

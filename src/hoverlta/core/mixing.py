@@ -37,7 +37,7 @@ way (:func:`accelerations`).
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
@@ -91,12 +91,18 @@ class Mixing:
         every (active) rotor; None: not used.
     available : numpy.ndarray of bool, shape (B,) or ()
         Where the layout can form the mixing.
+    planes : numpy.ndarray, shape (K, n, B), optional
+        The array whose planes the array weights are (:func:`standard_mixings` makes
+        all its mixings' weights in one), so that the kernels take it without a copy;
+        ``plane`` is the index of each weight in it (-1: not an array weight).
     """
 
     collective: Weight
     longitudinal_cyclic: Weight
     lateral_cyclic: Weight
     available: NDArray[np.bool_]
+    planes: FloatArray | None = field(default=None, repr=False, compare=False)
+    plane: tuple[int, int, int] = field(default=(-1, -1, -1), repr=False, compare=False)
 
     def per_rotor(self, active: NDArray[np.bool_]) -> FloatArray:
         """The weights as ``(n, 3, ...)`` (collective, B1, A1 per rotor) [rad per unit].
@@ -224,14 +230,17 @@ def standard_mixings(
     run_kernel(_table2_kernel, width[1], *args, float(centre_tol), weights, available,
                np.empty((2,) + width[1:]))  # fmt: skip
     always = np.ones(nb, dtype=bool)
+    w = weights
     return {
         "longitudinal_cyclic": Mixing(None, 1.0, None, always),
         "collective": Mixing(1.0, None, None, always),
-        "geared_collective": Mixing(weights[0], None, None, available[0]),
-        "differential_longitudinal_collective": Mixing(weights[1], None, None, available[1]),
+        "geared_collective": Mixing(w[0], None, None, available[0], w, (0, -1, -1)),
+        "differential_longitudinal_collective": Mixing(w[1], None, None, available[1], w,
+                                                       (1, -1, -1)),  # fmt: skip
         "lateral_cyclic": Mixing(None, None, 1.0, always),
-        "differential_lateral_collective": Mixing(weights[2], None, None, available[2]),
-        "differential_cyclic": Mixing(None, weights[3], weights[4], available[3]),
+        "differential_lateral_collective": Mixing(w[2], None, None, available[2], w,
+                                                  (2, -1, -1)),  # fmt: skip
+        "differential_cyclic": Mixing(None, w[3], w[4], available[3], w, (-1, 3, 4)),
     }
 
 
@@ -263,20 +272,31 @@ def _rotor_sum(x, w, kind, out, row):
             out[row, k] = t if i == 0 else out[row, k] + t
 
 
-def _row_max(x, top, first):
-    """Scalar helper of the kernels: ``top[k] = max(top[k], |x[k]|)`` (``x[k]`` if
-    ``first``), NaN propagating as in ``numpy.max``."""
-    for k in range(x.shape[0]):
-        v = abs(x[k])
-        t = top[k]
-        top[k] = v if first else (t if t != t else (v if (v > t or v != v) else t))
+def _noise_to_zero(u, v, w, p, q, r, rtol):
+    """Scalar helper of the kernels: rounding noise of one mixing's six accelerations
+    ``(B,)`` to 0, per vehicle ``k``: an entry with ``|a| <= rtol max |a|`` is 0 (a NaN
+    among the six keeps all six, as ``numpy.max`` propagates it)."""
+    for k in range(u.shape[0]):
+        a0, a1, a2, a3, a4, a5 = abs(u[k]), abs(v[k]), abs(w[k]), abs(p[k]), abs(q[k]), abs(r[k])
+        t = a0
+        t = t if t != t else (a1 if (a1 > t or a1 != a1) else t)
+        t = t if t != t else (a2 if (a2 > t or a2 != a2) else t)
+        t = t if t != t else (a3 if (a3 > t or a3 != a3) else t)
+        t = t if t != t else (a4 if (a4 > t or a4 != a4) else t)
+        t = t if t != t else (a5 if (a5 > t or a5 != a5) else t)
+        limit = rtol * t
+        u[k] = 0.0 if a0 <= limit else u[k]
+        v[k] = 0.0 if a1 <= limit else v[k]
+        w[k] = 0.0 if a2 <= limit else w[k]
+        p[k] = 0.0 if a3 <= limit else p[k]
+        q[k] = 0.0 if a4 <= limit else q[k]
+        r[k] = 0.0 if a5 <= limit else r[k]
 
 
-def _zero_noise(x, top, rtol):
-    """Scalar helper of the kernels: ``x[k] = 0`` where ``|x[k]| <= rtol top[k]``."""
+def _fill_zero(x):
+    """Scalar helper of the kernels: ``x[k] = 0``."""
     for k in range(x.shape[0]):
-        if abs(x[k]) <= rtol * top[k]:
-            x[k] = 0.0
+        x[k] = 0.0
 
 
 @python_seconds(6e-6)  # measured per vehicle and mixing in Python, four rotors
@@ -298,7 +318,7 @@ def _sensitivity_kernel(col, thrust, lon_q, lon_r, lat_p, lat_r, inv_mx, inv_my,
     accelerations of :data:`~hoverlta.core.linear_model.ACCELERATIONS` the mixing
     produces (``produced[m]`` ``(6,)``) [m/s^2, rad/s^2 per unit], with ``clean`` their
     rounding noise set to 0 (:func:`clean_accelerations`), are summed in place in
-    ``dest[dest_rows[m, j], start + k]`` (distinct rows; the others are not touched).
+    ``dest[dest_rows[m, j], start + k]`` (six distinct rows); the others are set to 0.
     ``tmp`` ``(6, B)`` is scratch.
     """
     n, nb = thrust.shape
@@ -312,6 +332,9 @@ def _sensitivity_kernel(col, thrust, lon_q, lon_r, lat_p, lat_r, inv_mx, inv_my,
         dp = dest[dest_rows[m, 3], start : start + nb]
         dq = dest[dest_rows[m, 4], start : start + nb]
         dr = dest[dest_rows[m, 5], start : start + nb]
+        for j, x in ((0, du), (1, dv), (2, dw), (3, dp), (4, dq), (5, dr)):
+            if not produced[m, j]:  # exactly 0 in the paper's model
+                _fill_zero(x)
         if kc > 0:  # collective: w_dot, p_dot, q_dot, r_dot
             for i in range(n):
                 for k in range(nb):
@@ -352,41 +375,25 @@ def _sensitivity_kernel(col, thrust, lon_q, lon_r, lat_p, lat_r, inv_mx, inv_my,
                 if not fused_r:  # r_dot = col + (lon + lat): the cyclics' sum first
                     r_cyc = tmp[2, k] + tmp[0, k] if kb > 0 else tmp[0, k]
                     dr[k] = dr[k] + r_cyc if kc > 0 else r_cyc
-        if clean:  # rounding noise to 0 (clean_accelerations), the produced rows in order
-            top = tmp[5]
-            keep = produced[m]
-            first = True
-            if keep[0]:
-                _row_max(du, top, first)
-                first = False
-            if keep[1]:
-                _row_max(dv, top, first)
-                first = False
-            if keep[2]:
-                _row_max(dw, top, first)
-                first = False
-            if keep[3]:
-                _row_max(dp, top, first)
-                first = False
-            if keep[4]:
-                _row_max(dq, top, first)
-                first = False
-            if keep[5]:
-                _row_max(dr, top, first)
-            for j, x in ((0, du), (1, dv), (2, dw), (3, dp), (4, dq), (5, dr)):
-                if keep[j]:
-                    _zero_noise(x, top, ROUNDING_RTOL)
+        if clean:  # rounding noise to 0 (clean_accelerations; the others are 0)
+            _noise_to_zero(du, dv, dw, dp, dq, dr, ROUNDING_RTOL)
 
 
 @python_seconds(1e-6)  # measured per vehicle in Python
 def _clean_kernel(values, rtol, top):
     """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): rounding noise of the rows of
-    ``values`` ``(m, B)`` to 0 (:func:`clean_accelerations`); ``top`` ``(B,)`` is
-    scratch."""
+    ``values`` ``(m, B)`` to 0 (:func:`clean_accelerations`): an entry with ``|a| <= rtol
+    max |a|`` over its column is 0 (a NaN in the column keeps it, as ``numpy.max``
+    propagates it). ``top`` ``(B,)`` is scratch."""
     for j in range(values.shape[0]):
-        _row_max(values[j], top, j == 0)
+        for k in range(values.shape[1]):
+            v = abs(values[j, k])
+            t = top[k]
+            top[k] = v if j == 0 else (t if t != t else (v if (v > t or v != v) else t))
     for j in range(values.shape[0]):
-        _zero_noise(values[j], top, rtol)
+        for k in range(values.shape[1]):
+            if abs(values[j, k]) <= rtol * top[k]:
+                values[j, k] = 0.0
 
 
 def _arg(x, dtype: type = np.float64) -> NDArray:
@@ -404,12 +411,17 @@ def _full(x, shape: tuple[int, ...], dtype: type = np.float64) -> NDArray:
     return _arg(x if x.shape == shape else np.broadcast_to(x, shape), dtype)
 
 
-_PRODUCED_ROWS = np.array([
-    [[[kb > 0, ka > 0, kc > 0, kc > 0 or ka > 0, kc > 0 or kb > 0, kc > 0 or kb > 0 or ka > 0]
-      for ka in range(3)] for kb in range(3)] for kc in range(3)
-])  # fmt: skip
-"""``[kc, kb, ka]``: which of :data:`~hoverlta.core.linear_model.ACCELERATIONS` a mixing
-of weight kinds ``(kc, kb, ka)`` (:func:`_weight_kind`) produces, ``(6,)``."""
+_PRODUCED = {
+    (kc, kb, ka): [kb > 0, ka > 0, kc > 0, kc > 0 or ka > 0, kc > 0 or kb > 0,
+                   kc > 0 or kb > 0 or ka > 0]
+    for kc in range(3) for kb in range(3) for ka in range(3)
+}  # fmt: skip
+"""Which of :data:`~hoverlta.core.linear_model.ACCELERATIONS` a mixing of weight kinds
+``(kc, kb, ka)`` (:func:`_weight_kind`) produces."""
+
+_PLANS: dict[tuple, tuple[NDArray, ...]] = {}
+"""The small arguments of :func:`_sensitivity_kernel` by the mixings' kinds, weight
+slots and fused flags (built once, reused: they are read only)."""
 
 
 
@@ -427,29 +439,30 @@ def _prepared(c: ControlColumns) -> tuple[tuple[int, ...], list[NDArray]]:
     return nb, cols
 
 
-def _weight_stack(weighted: list, shape: tuple[int, int]) -> tuple[FloatArray, NDArray[np.int64]]:
-    """The weights as one ``(K, n, B)`` kernel argument, and the index of each in it.
-
-    Weights that are planes of one array already (the Table 2 mixings' of
-    :func:`standard_mixings`) are passed as that array, without a copy.
-    """
-    base = weighted[0].base if weighted and isinstance(weighted[0], np.ndarray) else None
-    if (isinstance(base, np.ndarray) and base.ndim == 3 and base.shape[1:] == shape
-            and base.dtype == np.float64 and base.flags.c_contiguous):  # fmt: skip
-        slot = []
-        for w in weighted:
-            if not (isinstance(w, np.ndarray) and w.base is base and w.shape == shape):
-                break
-            i, rem = divmod(w.ctypes.data - base.ctypes.data, base.strides[0])
-            if rem or not 0 <= i < base.shape[0] or w.strides != base.strides[1:]:
-                break
-            slot.append(i)
-        else:
-            return base, np.array(slot + [0], dtype=np.int64)
-    stack = np.empty((max(len(weighted), 1),) + shape)
-    for s, w in enumerate(weighted):
-        stack[s] = w
-    return stack, np.arange(len(weighted) + 1, dtype=np.int64)
+def _plan(mixings: Sequence[Mixing]) -> tuple[list, list, list, list, FloatArray | None]:
+    """Per mixing its weight kinds (:func:`_weight_kind`) ``[kc, kb, ka]``, the index of
+    each array weight in the list of them (0 if none), whether its cyclics' yaw terms
+    are fused; the array weights in order; and the array whose planes they all are
+    (:attr:`Mixing.planes`), or None."""
+    kinds, slots, fused, weighted = [], [], [], []
+    planes, shared = None, True
+    for m in mixings:
+        ks, ss = [], []
+        for w, p in zip((m.collective, m.longitudinal_cyclic, m.lateral_cyclic), m.plane,
+                        strict=True):  # fmt: skip
+            kind = _weight_kind(w)
+            ks.append(kind)
+            ss.append(len(weighted) if kind == 2 else 0)
+            if kind == 2:
+                weighted.append(w)
+                planes = m.planes if planes is None else planes
+                shared = shared and p >= 0 and m.planes is planes
+        kinds.append(ks)
+        slots.append(ss)
+        # the yaw terms of both cyclics added per rotor before the sum (per-rotor weights)
+        wb = m.longitudinal_cyclic
+        fused.append(wb is not None and m.lateral_cyclic is not None and not isinstance(wb, float))
+    return kinds, slots, fused, weighted, planes if shared else None
 
 
 def _run(
@@ -471,19 +484,7 @@ def _run(
     nb, cols = prepared
     n = cols[1].shape[0]
     count = len(mixings)
-    kinds = np.zeros((count, 3), dtype=np.int64)
-    slots = np.zeros((count, 3), dtype=np.int64)
-    fused = np.zeros(count, dtype=bool)
-    weighted = []
-    for i, m in enumerate(mixings):
-        for j, w in enumerate((m.collective, m.longitudinal_cyclic, m.lateral_cyclic)):
-            kinds[i, j] = kind = _weight_kind(w)
-            if kind == 2:
-                slots[i, j] = len(weighted)
-                weighted.append(w)
-        # the yaw terms of both cyclics added per rotor before the sum (per-rotor weights)
-        wb = m.longitudinal_cyclic
-        fused[i] = wb is not None and m.lateral_cyclic is not None and not isinstance(wb, float)
+    kinds, slots, fused, weighted, planes = _plan(mixings)
     shapes = {np.shape(w)[1:] for w in weighted}
     if shapes - {(1,), ()} and np.broadcast_shapes(nb, *shapes) != nb:
         # weights per vehicle, controls the same for all: broadcast those
@@ -492,16 +493,35 @@ def _run(
         cols = ([_full(cols[0], (4,) + full)] + [_full(x, full) for x in cols[1:6]]
                 + [_full(x, nb) for x in cols[6:]])  # fmt: skip
     width = nb[0]
-    weights, slot_of = _weight_stack(weighted, (n, width))
-    slots = slot_of[slots]
-    produced = _PRODUCED_ROWS[kinds[:, 0], kinds[:, 1], kinds[:, 2]]
-    if dest is None:  # zeros: an acceleration a mixing does not produce is exactly 0
-        dest = np.zeros((6 * count, width))
-        dest_rows = np.arange(6 * count, dtype=np.int64).reshape(count, 6)
-        start = 0
-    run_kernel(_sensitivity_kernel, width * count, *cols, weights, slots, kinds, fused, produced,
-               bool(clean), dest, dest_rows, int(start), np.empty((6, width)))  # fmt: skip
-    return dest, produced
+    if (planes is not None and planes.shape[1:] == (n, width) and planes.dtype == np.float64
+            and planes.flags.c_contiguous):  # fmt: skip
+        # the weights are planes of one array (standard_mixings'): pass it, no copy
+        weights = planes
+        index = [p for m, ks in zip(mixings, kinds, strict=True)
+                 for p, k in zip(m.plane, ks, strict=True) if k == 2]  # fmt: skip
+        slots = [[index[s] if k == 2 else 0 for s, k in zip(ss, ks, strict=True)]
+                 for ss, ks in zip(slots, kinds, strict=True)]  # fmt: skip
+    else:
+        weights = np.empty((max(len(weighted), 1), n, width))
+        for s, w in enumerate(weighted):
+            weights[s] = w
+    key = (tuple(map(tuple, kinds)), tuple(map(tuple, slots)), tuple(fused))
+    plan = _PLANS.get(key)
+    if plan is None:  # the kernel's small arguments, the same for every batch of a sweep
+        if len(_PLANS) > 256:
+            _PLANS.clear()
+        plan = _PLANS[key] = (
+            np.array(slots, dtype=np.int64), np.array(kinds, dtype=np.int64),
+            np.array(fused, dtype=bool), np.array([_PRODUCED[k] for k in key[0]]),
+            np.arange(6 * count, dtype=np.int64).reshape(count, 6),
+        )  # fmt: skip
+    slots_a, kinds_a, fused_a, produced, rows = plan
+    if dest is None:
+        dest, dest_rows, start = np.empty((6 * count, width)), rows, 0
+    run_kernel(_sensitivity_kernel, width * count, *cols, weights, slots_a, kinds_a, fused_a,
+               produced, bool(clean), dest, dest_rows, int(start),
+               np.empty((6, width)))  # fmt: skip
+    return dest, produced.copy()
 
 
 def _as_dicts(
@@ -604,8 +624,8 @@ def write_sensitivities(
         The row of ``dest`` of each mixing's accelerations (order of
         :data:`~hoverlta.core.linear_model.ACCELERATIONS`), six distinct rows per
         mixing: an acceleration the mixing produces (:func:`accelerations`) is summed
-        in its row (a scratch row if the caller does not keep it); the rows of the
-        others are not touched.
+        in its row, the others are set to 0 (scratch rows if the caller does not keep
+        them).
     start : int
         Vehicle ``k`` goes to ``dest[:, start + k]`` [-].
     clean : bool
@@ -614,7 +634,7 @@ def write_sensitivities(
     Returns
     -------
     numpy.ndarray of bool, shape (M, 6)
-        Which accelerations each mixing produces (the others' rows are not touched).
+        Which accelerations each mixing produces (the others' rows are 0).
     """
     if dest.dtype != np.float64 or not dest.flags.c_contiguous or dest.ndim != 2:
         raise ValueError("dest must be a C-contiguous float64 array (R, N)")
