@@ -121,12 +121,12 @@ def _fill_block(
     m[..., i, j] = 1.0
 
 
-def _minor_polynomials(m, k: int, lateral: bool) -> tuple[float, ...]:
-    """``(p_0, p_1, p_2, q_0, q_1, q_2)`` of ``det(l I - A_ii) = l^2 + p_i l + q_i`` of the
-    block ``m[k]`` without state ``i`` (``[w, q, theta]`` or ``[p, r, phi]``; a loop-kernel
-    helper, :mod:`hoverlta.core.jit`)."""
-    a00, a01, a02 = float(m[k, 0, 0]), float(m[k, 0, 1]), float(m[k, 0, 2])
-    a10, a11, a12 = float(m[k, 1, 0]), float(m[k, 1, 1]), float(m[k, 1, 2])
+def _minor_polynomials(a00: float, a01: float, a02: float, a10: float, a11: float, a12: float,
+                       lateral: bool) -> tuple[float, ...]:  # fmt: skip
+    """``(p_0, p_1, p_2, q_0, q_1, q_2)`` of ``det(l I - A_ii) = l^2 + p_i l + q_i`` of a
+    block with the first two rows ``a00 .. a12`` without state ``i`` (``[w, q, theta]`` or
+    ``[p, r, phi]``; a loop-kernel helper, :mod:`hoverlta.core.jit`: scalars only, as a
+    call with an array costs more than the sums)."""
     if lateral:
         q0, q1 = 0.0, -a02
     else:
@@ -316,7 +316,9 @@ def _axis_kernel(m, z, ok, lateral_from, group_lon, group_lat, codes, flags, out
     for k in range(m.shape[0]):
         lateral = k >= lateral_from
         group = group_lat if lateral else group_lon
-        p0, p1, p2, q0, q1, q2 = _minor_polynomials(m, k, lateral)
+        p0, p1, p2, q0, q1, q2 = _minor_polynomials(
+            float(m[k, 0, 0]), float(m[k, 0, 1]), float(m[k, 0, 2]), float(m[k, 1, 0]),
+            float(m[k, 1, 1]), float(m[k, 1, 2]), lateral)  # fmt: skip
         x0, y0, x1 = float(z[k, 0].real), float(z[k, 0].imag), float(z[k, 1].real)
         o = y0 > ORIGIN_TOL
         # the real root z[k, 1]: residue magnitudes, the group's share
@@ -463,9 +465,11 @@ def _precedes(xi: float, yi: float, xj: float, yj: float) -> bool:
     return -yi < -yj or (-yi == -yj and xi < xj)
 
 
-def _block_null_vector(m, b: int, lateral: bool, x: float, y: float) -> tuple[float, ...]:
-    """A null vector ``(w_0, w_1, w_2)`` of ``M - lambda I``, ``M = m[b]``, ``lambda = x + i y``,
-    as six floats (re, im of each; a loop-kernel helper), not normalised.
+def _block_null_vector(a00: float, a01: float, a02: float, a10: float, a11: float, a12: float,
+                       lateral: bool, x: float, y: float) -> tuple[float, ...]:  # fmt: skip
+    """A null vector ``(w_0, w_1, w_2)`` of ``M - lambda I`` (``M``: the block with the first
+    two rows ``a00 .. a12``), ``lambda = x + i y``, as six floats (re, im of each; a
+    loop-kernel helper), not normalised.
 
     The block's last row is kinematic (``theta' = q``, ``phi' = p``: state ``k = 1`` or
     ``0``), so ``w_k = lambda w_2``, and each of the two other rows ``i`` reads
@@ -475,12 +479,15 @@ def _block_null_vector(m, b: int, lateral: bool, x: float, y: float) -> tuple[fl
     ``(w_o, w_2) = (-beta_i, alpha_i)`` (no division; both rows zero -- a repeated
     root -- give ``w_o = 1, w_2 = 0``).
     """
-    k, o = (0, 1) if lateral else (1, 0)
+    # the rows' entries of the states o and k (lateral: k = p, o = r; else k = q, o = w)
+    o0, k0, o1, k1 = (a01, a00, a11, a10) if lateral else (a00, a01, a10, a11)
     best, br, bi, cr, ci = -1.0, 1.0, 0.0, 0.0, 0.0  # alpha (br, bi), beta (cr, ci)
     for i in range(2):
-        ar, ai = float(m[b, i, o]) - (x if i == o else 0.0), -y if i == o else 0.0
-        kr, ki = float(m[b, i, k]) - (x if i == k else 0.0), -y if i == k else 0.0
-        er = kr * x - ki * y + float(m[b, i, 2])
+        mo, mk, ml = (o0, k0, a02) if i == 0 else (o1, k1, a12)
+        own = (i == 1) if lateral else (i == 0)  # row i is state o's (else k's)
+        ar, ai = mo - (x if own else 0.0), -y if own else 0.0
+        kr, ki = mk - (0.0 if own else x), 0.0 if own else -y
+        er = kr * x - ki * y + ml
         ei = kr * y + ki * x
         size = max(abs(ar) + abs(ai), abs(er) + abs(ei))
         if size > best:
@@ -566,7 +573,9 @@ def _mode_list_kernel(a4, m, z, wn, lateral, out, vec):
                 x, y = a4[b, i + 1, j + 1], m[b, i, j]
                 same = same and (x == y or (x != x and y != y))
         other += 0 if same else 1
-        p0, p1, p2, q0, q1, q2 = _minor_polynomials(m, b, lateral)
+        a00, a01, a02 = float(m[b, 0, 0]), float(m[b, 0, 1]), float(m[b, 0, 2])
+        a10, a11, a12 = float(m[b, 1, 0]), float(m[b, 1, 1]), float(m[b, 1, 2])
+        p0, p1, p2, q0, q1, q2 = _minor_polynomials(a00, a01, a02, a10, a11, a12, lateral)
         x1, y1, x2, y2 = float(z[b, 0]), float(z[b, 1]), float(z[b, 2]), float(z[b, 3])
         x3, y3 = float(z[b, 4]), float(z[b, 5])
         d0, d1, d2 = float(a4[b, 0, 1]), float(a4[b, 0, 2]), float(a4[b, 0, 3])
@@ -634,7 +643,8 @@ def _mode_list_kernel(a4, m, z, wn, lateral, out, vec):
             if e == 0 or (x == 0.0 and y == 0.0):  # the DC velocity alone (exact)
                 v = (1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
             else:
-                ar, ai, br, bi, cr, ci = _block_null_vector(m, b, lateral, x, y)
+                ar, ai, br, bi, cr, ci = _block_null_vector(a00, a01, a02, a10, a11, a12,
+                                                            lateral, x, y)  # fmt: skip
                 sr = d0 * ar + d1 * br + d2 * cr
                 si = d0 * ai + d1 * bi + d2 * ci
                 v0r, v0i = _cdiv(sr, si, x, y)
