@@ -170,3 +170,32 @@ def test_engine_columns_are_the_kernels_and_margin_in_place():
     assert v.any()
     assert same_bits(res.columns["thrust_margin"][v],
                      res.columns["max_thrust_trimmed"][v] - res.columns["rotor_load"][v])
+
+
+def test_result_memory_reused_only_when_nothing_refers_to_it():
+    """The engine reuses the last table's memory only once no result or column of it is
+    alive: a column kept from a dropped result keeps its values through later sweeps."""
+    from hoverlta.sweeps import engine
+
+    base = load_vehicle("quadrotor")
+    rng = np.random.default_rng(9)
+
+    def arrays():
+        return chunk_arrays(base, {"payload": rng.uniform(0.0, 4500.0, 500)}, 500)
+
+    first = evaluate_sweep(arrays())
+    kept = first.columns["mass"]
+    expected = kept.copy()
+    table = id(kept.base)
+    del first
+    second = evaluate_sweep(arrays())  # the kept column refers to the first table: new memory
+    assert id(second.columns["mass"].base) != table
+    assert same_bits(kept, expected)
+    del kept, second
+    reused = id(engine._SPARE[0])
+    third = evaluate_sweep(arrays())  # nothing refers to the last table: its memory again
+    assert id(third.columns["mass"].base) == reused
+    before = {k: v.copy() for k, v in third.columns.items()}
+    fourth = evaluate_sweep(arrays())  # the third is alive: new memory, the third unchanged
+    assert id(fourth.columns["mass"].base) != reused
+    assert all(same_bits(third.columns[k], v) for k, v in before.items() if v.dtype != object)

@@ -20,6 +20,8 @@ checks the columns against ``hoverlta analyze`` of each variant's vehicle.
 from __future__ import annotations
 
 import math
+import sys
+import threading
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
@@ -288,6 +290,29 @@ def _arg(x: np.ndarray, dtype: type = np.float64) -> np.ndarray:
     return x
 
 
+_SPARE: list[np.ndarray] = []
+"""The last result table's float array (at most one), for :func:`_table_memory`."""
+
+_SPARE_LOCK = threading.Lock()
+
+
+def _table_memory(shape: tuple[int, int]) -> NDArray[np.float64]:
+    """Uninitialised memory for a result table's floats ``shape``.
+
+    The last table's array if nothing refers to it any more (its result and every column
+    of it dropped, as a sweep does chunk after chunk), else a new one. A table of a chunk
+    is tens of MB: new memory costs its pages' faults and zeroing by the OS on first
+    write (measured 0.13-0.24 s per 1e6 variants), reused memory does not.
+    """
+    with _SPARE_LOCK:
+        # references: the list's and getrefcount's argument: no result holds it
+        if _SPARE and _SPARE[0].shape == shape and sys.getrefcount(_SPARE[0]) == 2:
+            return _SPARE[0]
+        values = np.empty(shape)
+        _SPARE[:] = [values]
+        return values
+
+
 def _allocate(N: int, n: int, mixings, coupled: bool):
     cols = [c.name for c in result_columns(n) + user_mixing_columns(list(mixings))]
     cols += [c.name for c in COUPLED_COLUMNS] if coupled else []
@@ -300,7 +325,7 @@ def _allocate(N: int, n: int, mixings, coupled: bool):
     user = np.array([[row[user_mixing_column(m, k)] for k in ACCELERATIONS] for m in mixings],
                     dtype=np.int64).reshape(-1, 6)  # fmt: skip
     used = int(max(np.max(table2, initial=0), np.max(user, initial=0))) + 1
-    values = np.empty((max(used, len(names)), N))
+    values = _table_memory((max(used, len(names)), N))
     valid = np.zeros((len(names) + 2, N), dtype=bool)
     vrow = {**row, "lon_modes": len(names), "lat_modes": len(names) + 1}
     t = _Table(values, valid, row, {c: values[row[c]] for c in names},
