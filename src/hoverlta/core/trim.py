@@ -97,8 +97,8 @@ def thrust_distribution(
     moment = np.asarray(pitch_moment, dtype=float)
     actf = np.ones_like(x) if active is None else np.asarray(active, dtype=float)
     n = x.shape[0]
-    layout = np.broadcast_shapes(x.shape[1:], y.shape[1:], actf.shape[1:])
-    batch = np.broadcast_shapes(layout, load.shape, moment.shape)
+    layout = _broadcast_shape(x.shape[1:], y.shape[1:], actf.shape[1:])
+    batch = _broadcast_shape(layout, load.shape, moment.shape)
     size = math.prod(batch)
     # the layout's rows once when every vehicle has the same layout, else per vehicle
     nl = 1 if math.prod(layout) == 1 else size
@@ -116,6 +116,14 @@ def thrust_distribution(
     if not batch:  # one vehicle without a batch axis: scalars, as numpy's 0-d results
         residual = residual[()]
     return ThrustTrim(thrust=thrust, residual=residual, feasible=residual < 1e-9)
+
+
+def _broadcast_shape(*shapes: tuple[int, ...]) -> tuple[int, ...]:
+    """``numpy.broadcast_shapes``, without its cost when the shapes are equal (one vehicle)."""
+    first = shapes[0]
+    if all(s == first for s in shapes):
+        return first
+    return np.broadcast_shapes(*shapes)
 
 
 def _maximum(a: float, b: float) -> float:
