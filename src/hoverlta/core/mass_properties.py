@@ -271,7 +271,11 @@ def mass_properties(
                _vector("tail_added_mass", tail_added_mass),
                _vector("tail_added_inertia", tail_added_inertia))  # fmt: skip
     scalars = (M, FB, Me, I_xx, I_yy, I_zz, I_xz)
-    shape = np.broadcast(*scalars, *(v[..., 0] for v in vectors)).shape
+    shapes = [np.shape(v) for v in scalars] + [v.shape[:-1] for v in vectors]
+    if all(s == shapes[0] for s in shapes):  # (one vehicle, or a batch of all varying)
+        shape = shapes[0]
+    else:
+        shape = np.broadcast(*scalars, *(v[..., 0] for v in vectors)).shape
     size = math.prod(shape)
     # one row per field (a 1-D batch: rows an odd number of cache lines apart, jit.batch_empty)
     flat = len(shape) == 1
