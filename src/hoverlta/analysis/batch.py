@@ -8,6 +8,8 @@ through :func:`hoverlta.sweeps.variants.chunk_arrays`.
 
 from __future__ import annotations
 
+from operator import attrgetter
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -15,6 +17,7 @@ from hoverlta.analysis.added_mass import added_masses
 from hoverlta.core.vehicle_arrays import ROTOR_FIELDS, VehicleArrays
 from hoverlta.model.vehicle import Vehicle
 
+_ROTOR_VALUES = attrgetter(*ROTOR_FIELDS)
 _PER_VEHICLE = ("mass", "empty_mass", "buoyancy", "X_B", "I_xx", "I_yy", "I_zz", "I_xz", "rho")
 
 
@@ -36,18 +39,19 @@ def _fields(v: Vehicle, n: int) -> dict[str, NDArray]:
         out[key] = np.array(value, dtype=float, ndmin=2, copy=None)
     # rotors beyond the vehicle's own pad the batch: copies of its first, inactive
     rotors = [v.rotors[j] if j < len(v.rotors) else v.rotors[0] for j in range(n)]
-    raw = {k: [getattr(r, k) for r in rotors] for k in ROTOR_FIELDS}
-    # the fields that are numbers (one vehicle: all) as rows of one table, (1, n) each
-    if {type(x) for xs in raw.values() for x in xs} <= {float, int}:
-        plain = list(ROTOR_FIELDS)
+    values = [_ROTOR_VALUES(r) for r in rotors]  # per rotor: its ROTOR_FIELDS
+    columns = dict(zip(ROTOR_FIELDS, zip(*values, strict=True), strict=True))
+    if {type(x) for row in values for x in row} <= {float, int}:
+        plain = list(ROTOR_FIELDS)  # one vehicle: every field numbers
     else:
-        plain = [k for k, xs in raw.items() if all(isinstance(x, (float, int)) for x in xs)]
-    table = np.array([raw[k] for k in plain], dtype=float).reshape(len(plain), 1, n)
+        plain = [k for k, xs in columns.items() if all(isinstance(x, (float, int)) for x in xs)]
+    # the fields that are numbers as rows of one table, (1, n) each
+    table = np.array([columns[k] for k in plain], dtype=float).reshape(len(plain), 1, n)
     out.update(zip(plain, table, strict=True))
     for k in ROTOR_FIELDS:  # fields of variants: arrays over the batch
         if k not in out:
-            values = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in raw[k]))
-            out[k] = np.atleast_2d(np.stack(values, axis=-1))
+            parts = np.broadcast_arrays(*(np.asarray(x, dtype=float) for x in columns[k]))
+            out[k] = np.atleast_2d(np.stack(parts, axis=-1))
     out["active"] = (np.arange(n) < len(v.rotors))[None, :]
     if rotors[0].twist_law == "tabulated":
         out["twist_table"] = np.array([[[p[1] for p in r.twist_table] for r in rotors]])
