@@ -266,7 +266,7 @@ class _Writer:
                    _arg(mask, np.bool_), t.bad)  # fmt: skip
 
 
-@python_seconds(0.5e-6)  # measured per value in Python
+@python_seconds(0.8e-6)  # measured per value in Python
 def _put_kernel(values, valid, row, start, value, mask, bad):
     """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): ``values[row, start + k] =
     value[k]``, ``valid[row, start + k] = mask[k]``, and ``bad[start + k]`` also where the

@@ -54,12 +54,13 @@ def put_max_thrust(
         if trimmed is None
         else {k: np.asarray(v)[idx] for k, v in trimmed.items()}
     )
+    rows = slice(None) if idx.size == status.size else idx  # all: no fancy indexing
     for name, model in (
         ("max_thrust_trimmed", "shared"),
         ("max_thrust_trimmed_independent", "independent"),
     ):
         v = trimmed[model]
-        out[name][idx] = v
-        valid[name][idx] = np.isfinite(v)
+        out[name][rows] = v
+        valid[name][rows] = np.isfinite(v)
     np.subtract(out["max_thrust_trimmed"], out["rotor_load"], out=out["thrust_margin"])
     np.logical_and(status == OK, valid["max_thrust_trimmed"], out=valid["thrust_margin"])
