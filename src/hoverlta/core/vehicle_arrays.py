@@ -23,6 +23,7 @@ from numpy.typing import NDArray
 __all__ = ["ROTOR_FIELDS", "VariantBlock", "VehicleArrays"]
 
 FloatArray = NDArray[np.float64]
+_FLOAT = np.dtype(np.float64)
 
 ROTOR_FIELDS = (
     "x", "y", "z", "spin", "radius", "rotor_speed", "solidity", "lift_slope", "twist",
@@ -175,7 +176,7 @@ class VariantBlock:
         rows = []
         for name in self._KINDS[kind]:
             v = getattr(self.a, name)
-            if v.shape != shape or v.dtype != np.float64:
+            if not isinstance(v, np.ndarray) or v.shape != shape or v.dtype is not _FLOAT:
                 v = np.broadcast_to(np.asarray(v, dtype=float), shape)
             if v.shape[0] == 1 or v.strides[0] == 0:  # constant over the batch
                 index[name] = len(rows)
