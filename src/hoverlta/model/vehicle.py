@@ -24,8 +24,17 @@ ROTOR_MODELS = ("annular", "uniform")
 
 
 def _vector(x, y, z) -> np.ndarray:
-    """A 3-vector ``(3,)`` of floats, or ``(n, 3)`` when a component is an array over a batch."""
-    return np.stack(np.broadcast_arrays(*(np.asarray(c, dtype=float) for c in (x, y, z))), axis=-1)
+    """A 3-vector ``(3,)`` of floats, or ``(n, 3)`` when a component is an array over a batch.
+
+    The components (numbers or arrays) are broadcast against each other; each is
+    written into its column of the result.
+    """
+    shape = np.shape(x)
+    if not shape == np.shape(y) == np.shape(z):
+        shape = np.broadcast_shapes(shape, np.shape(y), np.shape(z))
+    out = np.empty(shape + (3,))
+    out[..., 0], out[..., 1], out[..., 2] = x, y, z
+    return out
 TWIST_LAWS = ("hyperbolic", "linear", "tabulated")
 
 

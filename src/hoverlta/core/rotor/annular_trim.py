@@ -94,8 +94,11 @@ def annular_hover_trim(
     sigma = check_positive("solidity", solidity)
     a = check_positive("lift_slope", lift_slope)
 
-    def per_rotor(v: object) -> FloatArray:
-        return np.ascontiguousarray(np.broadcast_to(np.asarray(v, dtype=float), (n,)))
+    def per_rotor(v: object) -> FloatArray:  # the kernel only reads its inputs: no copy needed
+        v = np.asarray(v, dtype=float)
+        if v.shape == (n,) and v.flags.c_contiguous:
+            return v
+        return np.ascontiguousarray(np.broadcast_to(v, (n,)))
 
     sigma_a = per_rotor(sigma * a)
     if law.law == "tabulated":

@@ -16,7 +16,7 @@ def as_float(value: ArrayLike) -> NDArray[np.float64]:
 def check_positive(name: str, value: ArrayLike, unit: str = "") -> NDArray[np.float64]:
     """Return ``value`` as floats; raise ``ValueError`` unless finite and > 0."""
     v = as_float(value)
-    if not np.all(np.isfinite(v) & (v > 0.0)):
+    if not (np.isfinite(v) & (v > 0.0)).all():
         bad = v[~(np.isfinite(v) & (v > 0.0))].ravel()[0] if v.ndim else v
         raise ValueError(f"{name} must be finite and positive, got {float(bad):g}{unit}")
     return v

@@ -106,13 +106,13 @@ def _newton_annular(c: FloatArray, blade: dict, check: bool) -> tuple[Coefficien
     solved by the bracketed root finder, with ``check`` after checking them against
     the reachable range (outside: 0)."""
     with np.errstate(all="ignore"):  # a bad blade is reported by the trim's checks
-        guess = uniform_hover_coefficients(
-            c, blade["solidity"], blade["lift_slope"], **_twist(blade)
-        )["theta0"]
+        guess = _uniform_collective(
+            c, blade["solidity"] * blade["lift_slope"] / 8.0, **_twist(blade)
+        )[0]
     rows, done = annular_hover_trim(c, **blade, guess=guess, collective_limits=COLLECTIVE_LIMITS)
     vals = dict(zip(TRIM_ROWS, rows, strict=True))
     inside = np.ones(c.shape, dtype=bool)
-    if not np.all(done):
+    if not done.all():
         rest = np.flatnonzero(~done)
         sub = {k: _take(k, v, rest) for k, v in blade.items()}
         theta = np.zeros(rest.size)
@@ -244,18 +244,9 @@ def uniform_hover_coefficients(
         :data:`QUANTITIES`.
     """
     k = solidity * lift_slope / 8.0
-    lam = np.sign(C_T) * np.sqrt(0.5 * np.abs(C_T))
-    alam = np.abs(lam)
-    phi = lam + alam * lam / k
-    if twist_law == "hyperbolic":
-        tw = 0.5 * twist
-    elif twist_law == "linear":
-        tw = 0.25 * twist
-    else:
-        tw = make_twist(twist_law, None, twist_table_x, twist_table).pitch_moment(
-            np.zeros(np.shape(C_T)), np.zeros(np.shape(C_T))
-        )
-    theta0 = 3.0 * (0.5 * phi - tw)
+    theta0, lam, alam = _uniform_collective(
+        C_T, k, twist_law, twist, twist_table_x, twist_table
+    )
     phi_theta = 2.0 / 3.0
     D = k + 2.0 * alam
     ct = 2.0 * alam * lam
@@ -269,3 +260,27 @@ def uniform_hover_coefficients(
         "C_Q_theta0": (k / D) * phi_theta * ct + lam * ct_theta,
         "C_Q_wbar": -(alam / D) * ct + lam * ct_w,
     }
+
+
+def _uniform_collective(
+    C_T: FloatArray,
+    k: FloatArray,
+    twist_law: str,
+    twist: FloatArray | None = None,
+    twist_table_x: FloatArray | None = None,
+    twist_table: FloatArray | None = None,
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """The collective of :func:`uniform_hover_coefficients` [rad], with ``lambda`` and
+    ``|lambda|`` [-] (``k = sigma a / 8`` [1/rad]; the other arguments as there)."""
+    lam = np.sign(C_T) * np.sqrt(0.5 * np.abs(C_T))
+    alam = np.abs(lam)
+    phi = lam + alam * lam / k
+    if twist_law == "hyperbolic":
+        tw = 0.5 * twist
+    elif twist_law == "linear":
+        tw = 0.25 * twist
+    else:
+        tw = make_twist(twist_law, None, twist_table_x, twist_table).pitch_moment(
+            np.zeros(np.shape(C_T)), np.zeros(np.shape(C_T))
+        )
+    return 3.0 * (0.5 * phi - tw), lam, alam

@@ -141,7 +141,7 @@ def hover_coefficients(
         return {q: np.zeros(shape) for q in QUANTITIES}, np.ones(shape, dtype=bool)
 
     def pick(v):
-        return np.broadcast_to(v, shape).reshape(-1)[idx]
+        return (v if np.shape(v) == shape else np.broadcast_to(v, shape)).reshape(-1)[idx]
 
     if twist_law == "tabulated":
         out, ok = zeros()
