@@ -199,3 +199,31 @@ def test_result_memory_reused_only_when_nothing_refers_to_it():
     fourth = evaluate_sweep(arrays())  # the third is alive: new memory, the third unchanged
     assert id(fourth.columns["mass"].base) != reused
     assert all(same_bits(third.columns[k], v) for k, v in before.items() if v.dtype != object)
+
+
+def test_nan_flags_mark_exactly_the_non_finite_accelerations(batch):
+    """write_sensitivities' NaN flags (the sweep engine's overflow check of these columns)
+    are set exactly where one of a mixing's cleaned accelerations is not finite: a NaN
+    control column gives NaN, an infinite one makes the six 0 (as the clean did before)."""
+    from dataclasses import replace
+
+    c = batch.model.controls
+    col, thrust = c.collective.copy(), c.thrust.copy()
+    col[0, 0, 5] = np.nan  # w_dot of rotor 1 per unit collective, vehicle 5
+    col[2, 1, 9] = np.inf  # q_dot of rotor 2, vehicle 9
+    thrust[1, 11] = np.inf  # vehicle 11: the cyclics' u_dot, v_dot
+    bad = replace(c, collective=col, thrust=thrust)
+    mix = list(_mixings(batch).values())
+    table = np.empty((6 * len(mix), N))
+    rows = np.arange(6 * len(mix), dtype=np.int64).reshape(len(mix), 6)
+    nan = np.empty((len(mix), N), dtype=bool)
+    write_sensitivities(bad, mix, table, rows, nan=nan)
+    not_finite = ~np.isfinite(table.reshape(len(mix), 6, N)).all(axis=1)
+    assert np.array_equal(nan, not_finite)
+    assert nan[:, 5].any() and not nan[:, [0, 1, 2, 3, 4]].any()
+    # the unit collective of vehicle 9 has q_dot = inf (no weight times it): all six 0
+    i = list(_mixings(batch)).index("collective")
+    assert not nan[i, 9] and np.all(table[6 * i : 6 * i + 6, 9] == 0.0)
+    assert nan[list(_mixings(batch)).index("pitch"), 9]  # inf times a zero weight: NaN
+    with pytest.raises(ValueError, match="nan"):
+        write_sensitivities(bad, mix, table, rows, nan=np.empty((len(mix), N)))

@@ -272,10 +272,12 @@ def _rotor_sum(x, w, kind, out, row):
             out[row, k] = t if i == 0 else out[row, k] + t
 
 
-def _noise_to_zero(u, v, w, p, q, r, rtol):
+def _noise_to_zero(u, v, w, p, q, r, rtol, nan):
     """Scalar helper of the kernels: rounding noise of one mixing's six accelerations
     ``(B,)`` to 0, per vehicle ``k``: an entry with ``|a| <= rtol max |a|`` is 0 (a NaN
-    among the six keeps all six, as ``numpy.max`` propagates it)."""
+    among the six keeps all six, as ``numpy.max`` propagates it; an infinite one makes
+    all six 0). ``nan[k]``: whether one of the six is NaN (then, and only then, one is
+    not finite afterwards)."""
     for k in range(u.shape[0]):
         a0, a1, a2, a3, a4, a5 = abs(u[k]), abs(v[k]), abs(w[k]), abs(p[k]), abs(q[k]), abs(r[k])
         t = a0
@@ -285,6 +287,7 @@ def _noise_to_zero(u, v, w, p, q, r, rtol):
         t = t if t != t else (a4 if (a4 > t or a4 != a4) else t)
         t = t if t != t else (a5 if (a5 > t or a5 != a5) else t)
         limit = rtol * t
+        nan[k] = t != t
         u[k] = 0.0 if a0 <= limit else u[k]
         v[k] = 0.0 if a1 <= limit else v[k]
         w[k] = 0.0 if a2 <= limit else w[k]
@@ -302,7 +305,7 @@ def _fill_zero(x):
 @python_seconds(6e-6)  # measured per vehicle and mixing in Python, four rotors
 def _sensitivity_kernel(col, thrust, lon_q, lon_r, lat_p, lat_r, inv_mx, inv_my, weights,
                         slots, kinds, fused, produced, clean, dest, dest_rows, start,
-                        tmp):  # fmt: skip
+                        nan, tmp):  # fmt: skip
     """Loop kernel (:func:`hoverlta.core.jit.run_kernel`): accelerations per unit of
     several mixings, written where the caller keeps them.
 
@@ -319,7 +322,8 @@ def _sensitivity_kernel(col, thrust, lon_q, lon_r, lat_p, lat_r, inv_mx, inv_my,
     produces (``produced[m]`` ``(6,)``) [m/s^2, rad/s^2 per unit], with ``clean`` their
     rounding noise set to 0 (:func:`clean_accelerations`), are summed in place in
     ``dest[dest_rows[m, j], start + k]`` (six distinct rows); the others are set to 0.
-    ``tmp`` ``(6, B)`` is scratch.
+    With ``clean``, ``nan[m, k]`` ``(M, B)`` is whether one of them is NaN (the only way
+    one is not finite after the clean); ``tmp`` ``(6, B)`` is scratch.
     """
     n, nb = thrust.shape
     for m in range(kinds.shape[0]):
@@ -376,7 +380,7 @@ def _sensitivity_kernel(col, thrust, lon_q, lon_r, lat_p, lat_r, inv_mx, inv_my,
                     r_cyc = tmp[2, k] + tmp[0, k] if kb > 0 else tmp[0, k]
                     dr[k] = dr[k] + r_cyc if kc > 0 else r_cyc
         if clean:  # rounding noise to 0 (clean_accelerations; the others are 0)
-            _noise_to_zero(du, dv, dw, dp, dq, dr, ROUNDING_RTOL)
+            _noise_to_zero(du, dv, dw, dp, dq, dr, ROUNDING_RTOL, nan[m])
 
 
 @python_seconds(1e-6)  # measured per vehicle in Python
@@ -472,12 +476,14 @@ def _run(
     dest: NDArray | None = None,
     dest_rows: NDArray[np.int64] | None = None,
     start: int = 0,
+    nan: NDArray[np.bool_] | None = None,
 ) -> tuple[NDArray, NDArray[np.bool_]]:
     """Run :func:`_sensitivity_kernel` for ``mixings`` on the :func:`_prepared` columns.
 
     Writes to ``dest[dest_rows[m, j], start + k]`` (default: a new ``(6 M, B)`` array,
-    mixing ``m``'s rows ``6 m`` to ``6 m + 5``); returns ``dest`` and which
-    accelerations each mixing produces, ``(M, 6)``.
+    mixing ``m``'s rows ``6 m`` to ``6 m + 5``) and, with ``clean``, to ``nan`` ``(M,
+    B)`` if given; returns ``dest`` and which accelerations each mixing produces,
+    ``(M, 6)``.
     """
     if not mixings:
         return np.zeros((0, prepared[0][0])), np.zeros((0, 6), dtype=bool)
@@ -520,6 +526,7 @@ def _run(
         dest, dest_rows, start = np.empty((6 * count, width)), rows, 0
     run_kernel(_sensitivity_kernel, width * count, *cols, weights, slots_a, kinds_a, fused_a,
                produced, bool(clean), dest, dest_rows, int(start),
+               np.empty((count, width), dtype=bool) if nan is None else nan,
                np.empty((6, width)))  # fmt: skip
     return dest, produced.copy()
 
@@ -609,6 +616,7 @@ def write_sensitivities(
     dest_rows: NDArray[np.int64],
     start: int = 0,
     clean: bool = True,
+    nan: NDArray[np.bool_] | None = None,
 ) -> NDArray[np.bool_]:
     """:func:`sensitivities` written straight into the caller's columns (a sweep's).
 
@@ -630,6 +638,10 @@ def write_sensitivities(
         Vehicle ``k`` goes to ``dest[:, start + k]`` [-].
     clean : bool
         Rounding noise to 0 (:func:`clean_accelerations`), by default.
+    nan : numpy.ndarray of bool, shape (M, B), C-contiguous, optional
+        With ``clean``, set to whether one of mixing ``m``'s six accelerations of vehicle
+        ``k`` is NaN: the only way one of them is not finite after the clean (an
+        infinite one makes all six 0), so a caller need not read them again to check.
 
     Returns
     -------
@@ -645,7 +657,10 @@ def write_sensitivities(
     prepared = _prepared(c)
     if start < 0 or start + prepared[0][0] > dest.shape[1]:
         raise ValueError("the vehicles do not fit in dest from start")
-    return _run(prepared, list(mixings), clean, dest, rows, start)[1]
+    if nan is not None and (nan.dtype != np.bool_ or not nan.flags.c_contiguous
+                            or nan.shape != (len(mixings), prepared[0][0])):  # fmt: skip
+        raise ValueError(f"nan must be a C-contiguous bool array ({len(mixings)}, B)")
+    return _run(prepared, list(mixings), clean, dest, rows, start, nan)[1]
 
 
 def clean_accelerations(acc: dict[str, FloatArray]) -> dict[str, FloatArray]:

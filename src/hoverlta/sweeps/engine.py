@@ -49,7 +49,6 @@ from hoverlta.core.rotor.hover import prepare_tables
 from hoverlta.core.rotor.table import rotor_table
 from hoverlta.core.vehicle_arrays import VariantBlock, VehicleArrays
 from hoverlta.sweeps.columns import (
-    SENSITIVITY_RESPONSES,
     result_columns,
     user_mixing_column,
     user_mixing_columns,
@@ -233,13 +232,15 @@ class _Table:
     table2_rows: NDArray[np.int64]
     user_rows: NDArray[np.int64]
     derivative_rows: NDArray[np.int64] = field(init=False)
-    sensitivity_rows: NDArray[np.int64] = field(init=False)
+    table2_kept: NDArray[np.bool_] = field(init=False)
+    table2_stored: list[NDArray[np.int64]] = field(init=False)
     bad: NDArray[np.bool_] = field(init=False)
 
     def __post_init__(self):
         self.derivative_rows = np.array([self.row[k] for k in DERIVATIVES], dtype=np.int64)
-        stored = self.table2_rows[self.table2_rows < self.floats]
-        self.sensitivity_rows = np.concatenate([stored, self.user_rows.ravel()])
+        self.table2_kept = self.table2_rows < self.floats  # a column, not a scratch row
+        self.table2_stored = [r[k] for r, k in zip(self.table2_rows, self.table2_kept,
+                                                   strict=True)]  # fmt: skip
         self.bad = np.zeros(self.values.shape[1], dtype=bool)
 
     def writer(self, B: slice) -> _Writer:
@@ -506,16 +507,28 @@ def put_control_sensitivities(
     :data:`~hoverlta.sweeps.columns.SENSITIVITY_RESPONSES` (where the
     layout can form the mixing) and
     :func:`~hoverlta.sweeps.columns.user_mixing_column` [m/s^2 or rad/s^2 per unit].
+    Their overflow check (:func:`_overflow`) is the kernel's NaN flags: after the
+    rounding clean an acceleration is not finite only where one of its mixing's is NaN.
     """
     t, B = put.t, put.B
     c = h.model.controls
-    start = B.indices(t.values.shape[1])[0]
-    write_sensitivities(c, [h.mixings[m] for m in MIXINGS], t.values, t.table2_rows, start)
+    start, stop, _ = B.indices(t.values.shape[1])
+    bad = t.bad[B]
+    # where a mixing's accelerations have a NaN: the only way a cleaned one is not finite
+    nan = np.empty((len(MIXINGS), stop - start), dtype=bool)
+    produced = write_sensitivities(c, [h.mixings[m] for m in MIXINGS], t.values, t.table2_rows,
+                                   start, nan=nan)  # fmt: skip
+    exact = not np.any(produced & ~t.table2_kept)  # every produced acceleration is a column
     for m, name in enumerate(MIXINGS):
-        rows = t.table2_rows[m, [ACCELERATIONS.index(k) for k in SENSITIVITY_RESPONSES[name]]]
-        t.valid[rows, B] = ok & h.mixings[name].available
+        mask = ok & h.mixings[name].available
+        t.valid[t.table2_stored[m], B] = mask
+        if exact:
+            bad |= nan[m] & mask
+    if not exact:  # the NaN flags count a scratch row too: read the columns instead
+        _not_finite(t, np.concatenate(t.table2_stored), B, bad)
     if mixings:
         user = [weights_mixing(w) for w in mixings.values()]
-        write_sensitivities(c, user, t.values, t.user_rows, start)
+        nan = np.empty((len(user), stop - start), dtype=bool)
+        write_sensitivities(c, user, t.values, t.user_rows, start, nan=nan)
         t.valid[t.user_rows.ravel(), B] = ok
-    _not_finite(t, t.sensitivity_rows, B, t.bad[B])  # checked while in cache
+        bad |= np.logical_or.reduce(nan, axis=0) & ok
