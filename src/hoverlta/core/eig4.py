@@ -683,7 +683,9 @@ def _run(
     """Eigenvalues and bounds of a stack (..., n, n), n <= 4, with the LAPACK fallback."""
     n = A.shape[-1]
     shape = A.shape[:-2]
-    rows = np.require(A.reshape(-1, n * n), np.float64, ["C", "W"])
+    rows = A.reshape(-1, n * n)
+    if not (rows.dtype == np.float64 and rows.flags.c_contiguous and rows.flags.writeable):
+        rows = np.require(rows, np.float64, ["C", "W"])
     m = rows.shape[0]
     z = np.empty((m, n), dtype=np.complex128)
     zf = z.view(np.float64)
@@ -703,7 +705,7 @@ def _run(
             bound,
             failed,
         )
-    if fallback:
+    if fallback and failed.any():
         bad = np.flatnonzero(failed)
         if bad.size:
             z[bad] = np.linalg.eigvals(rows[bad].reshape(-1, n, n))

@@ -32,9 +32,10 @@ def check_square_stack(A: ArrayLike, n: int | None = None) -> NDArray[np.float64
         raise ValueError(f"expected square matrices of shape (..., n, n), got {A.shape}")
     if n is not None and A.shape[-1] != n:
         raise ValueError(f"expected {n}x{n} matrices, got {A.shape[-2]}x{A.shape[-1]}")
-    if np.iscomplexobj(A) or not np.issubdtype(A.dtype, np.number):
-        raise ValueError("expected real matrices")
-    A = A.astype(np.float64, copy=False)
+    if A.dtype != np.float64:
+        if np.iscomplexobj(A) or not np.issubdtype(A.dtype, np.number):
+            raise ValueError("expected real matrices")
+        A = A.astype(np.float64)
     if not np.isfinite(A).all():
         raise ValueError("matrix entries must be finite (no NaN or inf)")
     return A
