@@ -160,8 +160,9 @@ class PaperModel:
         return {k: getattr(self, k) for k in LONGITUDINAL_DERIVATIVES + LATERAL_DERIVATIVES}
 
     def _state_matrix(self, entries: dict, kinematic: tuple[int, int]) -> NDArray:
-        shape = np.broadcast_shapes(*(np.shape(getattr(self, k)) for k in entries))
-        shape = np.broadcast_shapes(shape, self.controls.thrust.shape[1:])
+        shapes = {np.shape(getattr(self, k)) for k in entries}
+        shapes.add(self.controls.thrust.shape[1:])
+        shape = shapes.pop() if len(shapes) == 1 else np.broadcast_shapes(*shapes)
         a = np.zeros(shape + (4, 4))
         for k, (i, j) in entries.items():
             a[..., i, j] = getattr(self, k)
@@ -259,12 +260,12 @@ def paper_model(
                d.yaw_roll_stiffness)  # fmt: skip
     state = (h.thrust, h.T_w, h.T_theta0, h.T_Omega, h.Q_theta0, h.Q_w, h.Q_Omega)
     geometry = (x, y, z, spin, xi)
-    n = np.shape(h.thrust)[0]
+    n = h.thrust.shape[0]
     # each batch length is 1 or B (np.broadcast_shapes costs ~0.7 us a shape at one vehicle;
     # _pack raises on lengths that do not broadcast)
-    nv = (max(np.shape(v)[0] for v in vehicle),)
-    ns = (max(np.shape(v)[1] for v in state),)
-    ng = (max(np.shape(v)[1] for v in geometry),)
+    nv = (max(v.shape[0] for v in vehicle),)
+    ns = (max(v.shape[1] for v in state),)
+    ng = (max(v.shape[1] for v in geometry),)
     nb = (max(nv[0], ns[0], ng[0]),)
     if not {nv[0], ns[0], ng[0]} <= {1, nb[0]}:
         raise ValueError(f"batch lengths {nv[0]}, {ns[0]}, {ng[0]} do not broadcast")

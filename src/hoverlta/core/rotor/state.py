@@ -192,7 +192,7 @@ def hover_state(
         profile = profile * (1.0 - as_float(root_cutout) ** 4)
     C_Q = c["C_Qi"] + profile
     torque = force * R * C_Q
-    if active is not None and not np.all(active):  # no profile torque on padded rotors
+    if active is not None and not np.asarray(active).all():  # no profile torque on padded rotors
         torque = torque * as_float(active)
     rat = rho * area * tip
     T_w = rat * c["C_T_wbar"]
