@@ -48,5 +48,7 @@ def test_non_contiguous_and_read_only_stacks_give_the_same_eigenvalues():
     ro.flags.writeable = False
     np.testing.assert_array_equal(eigvals4(view), ref)
     np.testing.assert_array_equal(eigvals4(ro), ref)
-    np.testing.assert_array_equal(eigvals3(a[:, :3, :3].astype(np.float32)),
-                                  eigvals3(a[:, :3, :3].astype(np.float32).astype(np.float64)))
+    np.testing.assert_array_equal(
+        eigvals3(a[:, :3, :3].astype(np.float32)),
+        eigvals3(a[:, :3, :3].astype(np.float32).astype(np.float64)),
+    )

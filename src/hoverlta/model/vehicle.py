@@ -35,6 +35,8 @@ def _vector(x, y, z) -> np.ndarray:
     out = np.empty(shape + (3,))
     out[..., 0], out[..., 1], out[..., 2] = x, y, z
     return out
+
+
 TWIST_LAWS = ("hyperbolic", "linear", "tabulated")
 
 

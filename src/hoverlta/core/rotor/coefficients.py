@@ -244,9 +244,7 @@ def uniform_hover_coefficients(
         :data:`QUANTITIES`.
     """
     k = solidity * lift_slope / 8.0
-    theta0, lam, alam = _uniform_collective(
-        C_T, k, twist_law, twist, twist_table_x, twist_table
-    )
+    theta0, lam, alam = _uniform_collective(C_T, k, twist_law, twist, twist_table_x, twist_table)
     phi_theta = 2.0 / 3.0
     D = k + 2.0 * alam
     ct = 2.0 * alam * lam

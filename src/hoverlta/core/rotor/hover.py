@@ -177,7 +177,15 @@ def hover_coefficients(
         if tables is None or key in tables
     ]  # fmt: skip
     groups = [(table_of(key).lookup, idx) for key, idx in by_table]
-    if sum(idx.size for _, idx in by_table) < np.count_nonzero(sel):
+    n_sel = np.count_nonzero(sel)
+    if not by_table and n_sel == sel.size:  # every rotor directly: one trim, no index
+        idx = slice(None)
+        vals, inside = direct(
+            flat_c, model="annular", solidity=pick(solidity), lift_slope=pick(lift_slope),
+            twist_law=twist_law, twist=pick(twist),
+        )  # fmt: skip
+        return {q: vals[q].reshape(shape) for q in QUANTITIES}, inside.reshape(shape)
+    if sum(idx.size for _, idx in by_table) < n_sel:
         rest = sel.reshape(-1).copy()  # the others directly, each rotor with its own blade
         for _, idx in by_table:
             rest[idx] = False
@@ -185,7 +193,7 @@ def hover_coefficients(
         blade = dict(solidity=pick(solidity), lift_slope=pick(lift_slope), twist_law=twist_law,
                      twist=pick(twist))  # fmt: skip
         groups.append((lambda c, blade=blade: direct(c, model="annular", **blade), idx))
-    if len(groups) == 1 and groups[0][1].size == sel.size:  # one trim for the whole batch
+    if len(groups) == 1 and groups[0][1].size == sel.size:  # one table for the whole batch
         vals, inside = groups[0][0](flat_c)
         return {q: vals[q].reshape(shape) for q in QUANTITIES}, inside.reshape(shape)
     out, ok = zeros()
