@@ -360,3 +360,25 @@ def test_inflow_ratio_solves_the_balance_in_both_modes(monkeypatch):
     fd_lc = (solve_inflow(phi, lc + h, k)[0] - solve_inflow(phi, lc - h, k)[0]) / (2 * h)
     np.testing.assert_allclose(d_phi[away], fd_phi[away], rtol=1e-6)
     np.testing.assert_allclose(d_lc[away], fd_lc[away], rtol=1e-5, atol=1e-9)
+
+
+def test_direct_hover_coefficients_alike_for_all_and_some_rotors(rng):
+    """hover_coefficients without tables: a batch with every rotor selected (one call on views)
+    gives each rotor the bits it gets when only some are selected (index arrays), in any
+    order of a blade parameter per rotor; the unselected get 0 and ok."""
+    c = rng.uniform(0.001, 0.012, (3, 5))
+    solidity = rng.uniform(0.06, 0.1, (3, 1))
+    twist = np.broadcast_to(np.array([6.5, 4.0, 8.0])[:, None] * DEG, (3, 5))
+    args = dict(model="annular", solidity=solidity, lift_slope=5.73, twist_law="hyperbolic",
+                twist=twist)  # fmt: skip
+    every, ok_every = hover_coefficients(c, np.ones(c.shape, dtype=bool), **args)
+    some = rng.uniform(size=c.shape) < 0.5
+    part, ok_part = hover_coefficients(c, some, **args)
+    assert ok_every.all() and ok_part.all()
+    for q in QUANTITIES:
+        assert np.array_equal(part[q][some], every[q][some]), q
+        assert np.all(part[q][~some] == 0.0), q
+    alone = direct_trim(c[1, 2:3], model="annular", solidity=solidity[1, 0], lift_slope=5.73,
+                        twist_law="hyperbolic", twist=twist[1, 2])  # fmt: skip
+    for q in QUANTITIES:
+        assert alone[0][q][0] == every[q][1, 2], q
