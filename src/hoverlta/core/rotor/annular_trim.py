@@ -94,11 +94,14 @@ def annular_hover_trim(
     sigma = check_positive("solidity", solidity)
     a = check_positive("lift_slope", lift_slope)
 
-    def per_rotor(v: object) -> FloatArray:  # the kernel only reads its inputs: no copy needed
+    def per_rotor(v: object) -> FloatArray:
+        """``v`` as a writeable C-contiguous ``(n,)`` array: the kernel only reads it, so
+        one that is already is passed as it is, others are copied (always the same array
+        type: one compiled signature)."""
         v = np.asarray(v, dtype=float)
-        if v.shape == (n,) and v.flags.c_contiguous:
-            return v
-        return np.ascontiguousarray(np.broadcast_to(v, (n,)))
+        if v.shape != (n,):
+            return np.array(np.broadcast_to(v, (n,)), order="C")
+        return v if v.flags.c_contiguous and v.flags.writeable else v.copy()
 
     sigma_a = per_rotor(sigma * a)
     if law.law == "tabulated":
