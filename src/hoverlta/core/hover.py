@@ -27,6 +27,7 @@ the coupled model (:func:`hoverlta.core.linear_model.hover_model`).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -184,10 +185,30 @@ def _check_kernel(v, code, bounds, act, worst):
                         worst[b] = c
 
 
-@lru_cache(maxsize=16)
-def _pairs(n: int) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
-    """The rotor pairs ``i < j`` of ``n`` rotors."""
-    return np.triu_indices(n, 1)
+@python_seconds(0.4e-6)  # measured per rotor pair and variant in Python (one vehicle: 3 pairs)
+def _overlap_kernel(x, y, z, radius, act, worst, overlap):
+    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`) of the disk-overlap check.
+
+    ``x``, ``y``, ``z``, ``radius`` ``(n, B or 1)`` [m], ``act`` ``(n, B or 1)``: two
+    active rotors overlap where their hubs are closer in the plane than the sum of
+    their radii and their heights differ by less than it (as the vehicle-file check).
+    Lowers ``worst[b]`` to ``overlap`` where variant ``b`` has such a pair.
+    """
+    n = x.shape[0]
+    for b in range(worst.shape[0]):
+        if worst[b] <= overlap:
+            continue
+        bx, by, bz = (b if x.shape[1] > 1 else 0, b if y.shape[1] > 1 else 0,
+                      b if z.shape[1] > 1 else 0)  # fmt: skip
+        br, ba = b if radius.shape[1] > 1 else 0, b if act.shape[1] > 1 else 0
+        for i in range(n):
+            for j in range(i + 1, n):
+                if not (act[i, ba] and act[j, ba]):
+                    continue
+                need = radius[i, br] + radius[j, br]
+                if (math.hypot(x[i, bx] - x[j, bx], y[i, by] - y[j, by]) < need
+                        and abs(z[i, bz] - z[j, bz]) < need):  # fmt: skip
+                    worst[b] = overlap
 
 
 def validity(f: VariantBlock, act: NDArray[np.bool_]) -> NDArray[np.int8]:
@@ -217,13 +238,9 @@ def validity(f: VariantBlock, act: NDArray[np.bool_]) -> NDArray[np.int8]:
     _first_failure(f, "v3", worst)
     _first_failure(f, "r", worst, act)
     # overlapping disks, as the vehicle-file check
-    i, j = _pairs(f.n)
     x, y, z, rad = f.r("x"), f.r("y"), f.r("z"), f.r("radius")
-    need = rad[i] + rad[j]
-    close = act[i] & act[j] & (np.hypot(x[i] - x[j], y[i] - y[j]) < need)
-    if close.any():  # only then the heights matter
-        close = close & (np.abs(z[i] - z[j]) < need)
-    worst[close.any(axis=0) & (worst > OVERLAP)] = OVERLAP
+    pairs = f.n * (f.n - 1) // 2
+    run_kernel(_overlap_kernel, pairs * nb, x, y, z, rad, act, worst, OVERLAP)
     worst[worst == _GOOD] = OK
     return worst
 
