@@ -5,8 +5,9 @@ The kernels: :func:`hoverlta.core.paper_modes._axis_kernel` (mode slots and code
 :func:`hoverlta.core.paper_modes._mode_list_kernel` (one vehicle's modes: eigenvectors,
 participation), :func:`hoverlta.core.modes._modal_kernel` (modal properties),
 :func:`hoverlta.core.mixing._table2_kernel` (the geared Table 2 mixings),
-:func:`hoverlta.core.mixing._acceleration_kernel` and ``_clean_kernel`` (control
-sensitivity) and :func:`hoverlta.sweeps.engine._not_finite_kernel` (overflow check).
+:func:`hoverlta.core.mixing._sensitivity_kernel` (all mixings' control
+sensitivities in one pass), ``_clean_kernel`` and
+:func:`hoverlta.sweeps.engine._not_finite_kernel` (overflow check).
 """
 
 from __future__ import annotations
