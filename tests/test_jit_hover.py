@@ -539,3 +539,31 @@ def test_block_groups_hold_the_fields():
     assert same_bits(f.s("mass"), a.mass[:1]) and same_bits(f.s("rho"), a.rho[5:25])
     assert same_bits(f.v3("r_B"), a.r_B[5:25].T.copy())
     assert not f.r("x").flags.writeable and not f.s("rho").flags.writeable
+
+
+def test_one_vehicle_block_equals_the_fields_read_one_by_one():
+    """One vehicle (every field one float64 row: the stacked read of a kind at once) gives
+    the fields, and the groups of the input checks, of the same vehicle with its fields
+    as lists (read field by field), and validity the same codes."""
+    a = _hostile_arrays(3, 1, seed=4)
+    keep = ("active", "mass")  # (the batch size from mass)
+    as_lists = {k.name: getattr(a, k.name).tolist() for k in dataclasses.fields(a)
+                if isinstance(getattr(a, k.name), np.ndarray) and k.name not in keep}  # fmt: skip
+    b = dataclasses.replace(a, **as_lists)
+    f, g = VariantBlock(a, slice(0, 1)), VariantBlock(b, slice(0, 1))
+    names = [("s", ("mass", "empty_mass", "I_xx")), ("v3", ("hull_added_mass", "r_T")),
+             ("v3", ("hull_added_mass", "hull_added_inertia")), ("r", ("x", "y", "z", "radius")),
+             ("r", ("radius", "x"))]  # fmt: skip
+    for kind, some in names:
+        ((got_names, got),) = f.group(kind, some)
+        ((ref_names, ref),) = g.group(kind, some)
+        assert got_names == ref_names == some and same_bits(got, ref)
+    for k in ("mass", "rho", "X_B", "I_xz"):
+        assert same_bits(f.s(k), g.s(k)) and f.s(k).shape == (1,)
+    for k in ("r_B", "r_T", "hull_added_inertia", "hull_added_mass_centre"):
+        assert same_bits(f.v3(k), g.v3(k)) and f.v3(k).shape == (3, 1)
+    for k in ROTOR_FIELDS:
+        assert same_bits(f.r(k), g.r(k)) and f.r(k).shape == (3, 1)
+    act = f.r("active", dtype=bool)
+    with np.errstate(all="ignore"):
+        assert same_bits(validity(f, act), validity(g, g.r("active", dtype=bool)))

@@ -125,6 +125,9 @@ _PER_VARIANT_FIELDS = ("mass", "empty_mass", "I_xx", "I_yy", "I_zz", "buoyancy",
 _VECTOR_FIELDS = ("hull_added_mass", "hull_added_inertia", "tail_added_mass",
                   "tail_added_inertia", "r_B", "r_T", "hull_added_mass_centre")  # fmt: skip
 _ROTOR_KIND = tuple(k for k in ROTOR_FIELDS if k != "spin") + ("spin",)
+_INDEX = {kind: {name: i for i, name in enumerate(names)} for kind, names in
+          (("s", _PER_VARIANT_FIELDS), ("v3", _VECTOR_FIELDS), ("r", _ROTOR_KIND))}  # fmt: skip
+_KEYS = {kind: tuple((kind, name) for name in names) for kind, names in _INDEX.items()}
 
 
 class VariantBlock:
@@ -172,10 +175,19 @@ class VariantBlock:
         """Read every float field of ``kind``: the constant ones into one array
         ``(k,) + (1,)`` / ``(k, 3, 1)`` / ``(k, n, 1)``, the others one copy each."""
         shape = self._shape(kind)
-        index: dict[str, int] = {}
+        names = self._KINDS[kind]
+        values = [getattr(self.a, name) for name in names]
+        one = (1,) + shape[1:]
+        if all(type(v) is np.ndarray and v.shape == one and v.dtype is _FLOAT for v in values):
+            # one vehicle (every field one row): the rows as they are, in one array
+            stack = np.concatenate(values).reshape((len(names),) + shape[1:] + (1,))
+            stack.flags.writeable = False
+            self._groups[kind] = (_INDEX[kind], stack)
+            self._cache.update(zip(_KEYS[kind], stack, strict=True))  # the rows, views
+            return
+        index = {}
         rows = []
-        for name in self._KINDS[kind]:
-            v = getattr(self.a, name)
+        for name, v in zip(names, values, strict=True):
             if not isinstance(v, np.ndarray) or v.shape != shape or v.dtype is not _FLOAT:
                 v = np.broadcast_to(np.asarray(v, dtype=float), shape)
             if v.shape[0] == 1 or v.strides[0] == 0:  # constant over the batch
@@ -200,6 +212,8 @@ class VariantBlock:
         if kind not in self._groups:
             self._read_kind(kind)
         index, stack = self._groups[kind]
+        if index is _INDEX[kind] and names == self._KINDS[kind][: len(names)]:
+            return [(names, stack[: len(names)])]  # every field constant, the first ones: a view
         const = tuple(k for k in names if k in index)
         out = []
         if const:
