@@ -567,3 +567,43 @@ def test_one_vehicle_block_equals_the_fields_read_one_by_one():
     act = f.r("active", dtype=bool)
     with np.errstate(all="ignore"):
         assert same_bits(validity(f, act), validity(g, g.r("active", dtype=bool)))
+
+
+_WIDE = [(True, True, True, True), (False, True, False, True), (True, False, True, False),
+         (False, True, False, False)]  # fmt: skip
+
+
+@pytest.mark.parametrize("wide", _WIDE)
+def test_trim_status_equals_the_array_rules(monkeypatch, wide):
+    """The status after the thrust trim (NO_TRIM, POWER) and the rotors trimmed, from the
+    kernel in both modes, equal the whole-array rules it replaced, with activity,
+    feasibility, thrusts and limits each over the batch or one column."""
+    from hoverlta.core.hover import NO_TRIM, OK, POWER, _trim_status_kernel
+    from hoverlta.core.jit import run_kernel
+
+    rng = np.random.default_rng(sum(wide))
+    n, nb = 4, 300
+    st0 = rng.choice(np.array([OK, OK, OK, BAD_MASS, OVERLAP], dtype=np.int8), nb)
+    st0[-1] = OK
+    w = [nb if x else 1 for x in wide]
+    act = rng.uniform(size=(n, w[0])) < 0.8
+    feasible = rng.uniform(size=w[1]) < 0.8
+    T = rng.uniform(-2.0, 2.0, (n, w[2]))
+    t_max = rng.uniform(1.0, 3.0, (n, w[3]))
+    T[0, 0] = np.nan
+    act[1, -1] = True  # and over its limit in the last variant
+    if wide[2] or not wide[3]:
+        T[1, -1] = 10.0
+    else:
+        t_max[1, -1] = 0.0
+    st = st0.copy()
+    st[(st == OK) & ~feasible] = NO_TRIM
+    st[(st == OK) & (act & (np.abs(T) > t_max)).any(axis=0)] = POWER
+    sel = act & ((st == OK) | (st == POWER))
+    assert POWER in st and (NO_TRIM in st or not wide[1])
+    assert OK in st or not (wide[0] or wide[2] or wide[3])  # (one column: all over the limit)
+    for mode in ("never", "always"):
+        got, got_sel = st0.copy(), np.empty((n, nb), dtype=bool)
+        in_mode(monkeypatch, mode, lambda g=got, s=got_sel: run_kernel(
+            _trim_status_kernel, n * nb, g, feasible, act, T, t_max, s))  # fmt: skip
+        assert same_bits(got, st) and same_bits(got_sel, sel), mode

@@ -314,6 +314,31 @@ class HoverBatch:
         return self.thrust_limit.sum(axis=0)
 
 
+@python_seconds(0.3e-6)  # measured per rotor and variant in Python (one vehicle: 3 rotors)
+def _trim_status_kernel(st, feasible, act, thrust, t_max, sel):
+    """Loop kernel (:func:`hoverlta.core.jit.run_kernel`) of the status after the thrust trim.
+
+    ``st`` ``(B,)``: a valid vehicle whose thrusts do not balance the moments
+    (``feasible`` ``(B or 1,)`` False) becomes :data:`NO_TRIM`, one with an active rotor's
+    ``|thrust|`` (``(n, B or 1)`` [N]) above its ``t_max`` (``(n, B or 1)`` [N])
+    :data:`POWER`. ``sel`` ``(n, B)`` (output): the active rotors (``act``
+    ``(n, B or 1)``) of the vehicles that are then :data:`OK` or :data:`POWER`.
+    """
+    n = thrust.shape[0]
+    for b in range(st.shape[0]):
+        ba, bf = b if act.shape[1] > 1 else 0, b if feasible.shape[0] > 1 else 0
+        bt, bm = b if thrust.shape[1] > 1 else 0, b if t_max.shape[1] > 1 else 0
+        if st[b] == OK and not feasible[bf]:
+            st[b] = NO_TRIM
+        if st[b] == OK:
+            for i in range(n):
+                if act[i, ba] and abs(thrust[i, bt]) > t_max[i, bm]:
+                    st[b] = POWER
+        trimmed = st[b] == OK or st[b] == POWER
+        for i in range(n):
+            sel[i, b] = act[i, ba] and trimmed
+
+
 def evaluate(
     f: VariantBlock,
     tables: set[BladeKey] | None = frozenset(),
@@ -362,15 +387,14 @@ def evaluate(
         load = np.broadcast_to(load, (nb,))
     trim = thrust_distribution(x, y, load, f.s("X_B") * props.buoyancy, active=actf)
     T = trim.thrust
-    st[(st == OK) & ~trim.feasible] = NO_TRIM
     # ---- power available (as the boundary check)
     disks = rotor_disks(f.s("rho"), f.r("radius"), f.r("rotor_speed"))
     fm, eta = f.r("figure_of_merit"), f.r("transmission_efficiency")
     installed = np.where(act, f.r("installed_power"), 0.0)
     t_max = np.where(act, hover_thrust_limit(installed, disks.rho, disks.area, fm, eta), 0.0)
-    st[(st == OK) & (act & (np.abs(T) > t_max)).any(axis=0)] = POWER
+    sel = np.empty((n, nb), dtype=bool)  # ---- the rotors trimmed: valid, trimmed vehicles'
+    run_kernel(_trim_status_kernel, n * nb, st, trim.feasible, act, T, t_max, sel)
     # ---- rotor hover state
-    sel = act & ((st == OK) | (st == POWER))
     C_T = T / (disks.force if sel.all() else np.where(sel, disks.force, 1.0))
     coef, in_range = hover_coefficients(
         C_T, sel, model=a.rotor_model, solidity=f.r("solidity"), lift_slope=f.r("lift_slope"),
