@@ -489,14 +489,16 @@ def _per_field_validity(f, act):
 
 @pytest.mark.parametrize("n", [1, 2, 3, 4, 6])
 @pytest.mark.parametrize("constant", [(), ("empty_mass", "rho", "tail_added_mass", "radius",
-                                           "solidity", "x", "y")])  # fmt: skip
+                                           "solidity", "x", "y"),
+                                      ("radius", "x", "y", "active")])  # fmt: skip
 def test_validity_equals_the_per_field_checks(monkeypatch, n, constant):
     """Grouped checks (constant fields stacked, varying ones each; the check kernel in
     both modes) give the codes of the per-field checks, on hostile values, with some
-    fields constant over the batch."""
+    fields constant over the batch (the last: one layout in the plane, heights varying)."""
     a = _hostile_arrays(n, N, seed=n, constant=constant)
     with np.errstate(all="ignore"):
         act = VariantBlock(a, slice(0, N)).r("active", dtype=bool)
+        act = np.broadcast_to(act, (n, N))  # (one column when the activity is constant)
         ref = _per_field_validity(VariantBlock(a, slice(0, N)), act)
         for mode in ("never", "always"):
             got = in_mode(monkeypatch, mode, lambda: validity(VariantBlock(a, slice(0, N)), act))

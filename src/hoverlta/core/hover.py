@@ -192,23 +192,38 @@ def _overlap_kernel(x, y, z, radius, act, worst, overlap):
     ``x``, ``y``, ``z``, ``radius`` ``(n, B or 1)`` [m], ``act`` ``(n, B or 1)``: two
     active rotors overlap where their hubs are closer in the plane than the sum of
     their radii and their heights differ by less than it (as the vehicle-file check).
-    Lowers ``worst[b]`` to ``overlap`` where variant ``b`` has such a pair.
+    Lowers ``worst[b]`` to ``overlap`` where variant ``b`` has such a pair. Inputs of
+    one column (the same for every variant) are tested once: the in-plane test of a
+    pair when ``x``, ``y``, ``radius``, ``act`` are, the whole test when ``z`` is too.
     """
-    n = x.shape[0]
-    for b in range(worst.shape[0]):
-        if worst[b] <= overlap:
-            continue
-        bx, by, bz = (b if x.shape[1] > 1 else 0, b if y.shape[1] > 1 else 0,
-                      b if z.shape[1] > 1 else 0)  # fmt: skip
-        br, ba = b if radius.shape[1] > 1 else 0, b if act.shape[1] > 1 else 0
-        for i in range(n):
-            for j in range(i + 1, n):
+    n, nb = x.shape[0], worst.shape[0]
+    plane = max(x.shape[1], y.shape[1], radius.shape[1], act.shape[1]) == 1
+    one = plane and z.shape[1] == 1  # one layout: checked once for every variant
+    for i in range(n):
+        for j in range(i + 1, n):
+            if plane:  # the in-plane test once: the heights matter only where it fails
+                if not (act[i, 0] and act[j, 0]):
+                    continue
+                if not (math.hypot(x[i, 0] - x[j, 0], y[i, 0] - y[j, 0])
+                        < radius[i, 0] + radius[j, 0]):  # fmt: skip
+                    continue
+            for b in range(1 if one else nb):
+                if worst[b] <= overlap and not one:
+                    continue
+                bx, by, bz = (b if x.shape[1] > 1 else 0, b if y.shape[1] > 1 else 0,
+                              b if z.shape[1] > 1 else 0)  # fmt: skip
+                br, ba = b if radius.shape[1] > 1 else 0, b if act.shape[1] > 1 else 0
                 if not (act[i, ba] and act[j, ba]):
                     continue
                 need = radius[i, br] + radius[j, br]
                 if (math.hypot(x[i, bx] - x[j, bx], y[i, by] - y[j, by]) < need
                         and abs(z[i, bz] - z[j, bz]) < need):  # fmt: skip
-                    worst[b] = overlap
+                    if not one:
+                        worst[b] = overlap
+                        continue
+                    for c in range(nb):
+                        if worst[c] > overlap:
+                            worst[c] = overlap
 
 
 def validity(f: VariantBlock, act: NDArray[np.bool_]) -> NDArray[np.int8]:
@@ -240,7 +255,8 @@ def validity(f: VariantBlock, act: NDArray[np.bool_]) -> NDArray[np.int8]:
     # overlapping disks, as the vehicle-file check
     x, y, z, rad = f.r("x"), f.r("y"), f.r("z"), f.r("radius")
     pairs = f.n * (f.n - 1) // 2
-    run_kernel(_overlap_kernel, pairs * nb, x, y, z, rad, act, worst, OVERLAP)
+    one = act[:, :1] if act.strides[1] == 0 else act  # (one activity for the block: a column)
+    run_kernel(_overlap_kernel, pairs * nb, x, y, z, rad, one, worst, OVERLAP)
     worst[worst == _GOOD] = OK
     return worst
 
