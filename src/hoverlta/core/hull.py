@@ -64,8 +64,9 @@ def _closed(e: NDArray[np.float64]) -> tuple[NDArray, NDArray, NDArray]:
     """alpha0, beta0 and (beta0 - alpha0) / e^2 from the closed forms."""
     e2 = e * e
     at = np.arctanh(e)
-    alpha0 = 2.0 * (1.0 - e2) / e**3 * (at - e)
-    beta0 = 1.0 / e2 - (1.0 - e2) / e**3 * at
+    e3, one = e**3, 1.0 - e2  # (each once: the same values in both)
+    alpha0 = 2.0 * one / e3 * (at - e)
+    beta0 = 1.0 / e2 - one / e3 * at
     return alpha0, beta0, (beta0 - alpha0) / e2
 
 
@@ -94,8 +95,8 @@ def lamb_coefficients(fineness_ratio: ArrayLike) -> LambCoefficients:
     e2 = e * e
     # each form only where it is used (a batch of slender hulls never sums the series);
     # on 1-D arrays (numpy's scalar paths of ** and sums round differently)
-    small = np.atleast_1d(e < _SERIES_BELOW)
-    e1, e21 = np.atleast_1d(e), np.atleast_1d(e2)
+    small = np.array(e < _SERIES_BELOW, ndmin=1, copy=None)
+    e1, e21 = np.array(e, ndmin=1, copy=None), np.array(e2, ndmin=1, copy=None)
     if small.all():  # every hull near the sphere (one vehicle: one form or the other)
         alpha0, beta0, d_over_e2 = _series(e21)
     elif not small.any():
