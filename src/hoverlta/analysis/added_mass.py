@@ -126,7 +126,10 @@ def _vector(*parts) -> np.ndarray:
 
 def _plain(x):
     """A float for one value, the array itself over a batch."""
-    return float(x) if np.ndim(x) == 0 else x
+    if type(x) is float:
+        return x
+    nd = x.ndim if isinstance(x, (np.ndarray, np.generic)) else np.ndim(x)
+    return float(x) if nd == 0 else x
 
 
 def fin_root_radius(vehicle: Vehicle) -> float | np.ndarray:
