@@ -150,6 +150,28 @@ def test_paper_model_broadcasts_one_vehicles_geometry_and_mass(monkeypatch):
         paper_model(p, h, x[:, :7], y[:, :7], z[:, :7], spin[:, :7])
 
 
+def test_paper_model_reads_mixed_lengths_strided_views_and_integer_spins(monkeypatch):
+    """Inputs read where they are: within one group some arrays ``(n, B)`` and others
+    ``(n, 1)`` (a sweep's varied and fixed hub coordinates), one mass property ``(1,)``
+    among ``(B,)``, strided views, integer spins: the bits of the numpy broadcasting in
+    both modes, and the inputs untouched."""
+    p, h, x, y, z, spin = _random_model_inputs(3, 140, seed=11)
+    p1 = dataclasses.replace(p, I_zz_DC=p.I_zz_DC[4:5], M_x=p.M_x[::2][:70].copy())
+    p1 = dataclasses.replace(p1, **{k: getattr(p, k)[::2] for k in ("M_z", "mass", "I_yy_DC")})
+    p1 = dataclasses.replace(p1, **{k: v[:70] for k, v in vars(p1).items()
+                                    if k != "g" and np.shape(v) == (140,)})  # fmt: skip
+    h1 = RotorHoverState(**{k: v[:, 1::2] for k, v in vars(h).items()})
+    spin_int = spin[:, 5:6].astype(np.int64)
+    args = (p1, h1, x[:, :70], y[:, ::2], z[:, 5:6], spin_int)
+    before = [a.copy() for a in args[2:]]
+    ref = _numpy_paper_model(*args)
+    for mode in ("never", "always"):
+        out = _fields(in_mode(monkeypatch, mode, lambda: paper_model(*args)))  # noqa: B023
+        for k in ref:
+            assert same_bits(np.ascontiguousarray(out[k]), np.ascontiguousarray(ref[k])), (mode, k)
+    assert all(same_bits(np.ascontiguousarray(a), b) for a, b in zip(args[2:], before, strict=True))
+
+
 # ---------------------------------------------------------------- mass properties
 
 

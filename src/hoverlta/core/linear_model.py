@@ -49,7 +49,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hoverlta.core.dynamic_center import dc_coordinates
-from hoverlta.core.jit import batch_empty, python_seconds, run_kernel
+from hoverlta.core.jit import python_seconds, run_kernel
 from hoverlta.core.mass_properties import MassProperties
 from hoverlta.core.restoring import moments_about_dc
 from hoverlta.core.rotor.state import RotorHoverState
@@ -261,22 +261,18 @@ def paper_model(
     state = (h.thrust, h.T_w, h.T_theta0, h.T_Omega, h.Q_theta0, h.Q_w, h.Q_Omega)
     geometry = (x, y, z, spin, xi)
     n = h.thrust.shape[0]
-    # each batch length is 1 or B (np.broadcast_shapes costs ~0.7 us a shape at one vehicle;
-    # _pack raises on lengths that do not broadcast)
-    nv = (max(v.shape[0] for v in vehicle),)
-    ns = (max(v.shape[1] for v in state),)
-    ng = (max(v.shape[1] for v in geometry),)
-    nb = (max(nv[0], ns[0], ng[0]),)
-    if not {nv[0], ns[0], ng[0]} <= {1, nb[0]}:
-        raise ValueError(f"batch lengths {nv[0]}, {ns[0]}, {ng[0]} do not broadcast")
-    vehicle_in = _pack(vehicle, nv)
-    state_in = _pack(state, (n,) + ns)
-    geometry_in = _pack(geometry, (n,) + ng)
-    per_rotor = np.empty((8, n) + nb)  # C-contiguous: the columns' users need it
-    sums = np.empty((8,) + nb)
-    per_vehicle = np.empty((7,) + nv)
-    run_kernel(_paper_model_kernel, nb[0], vehicle_in, state_in, geometry_in, float(d.g),
-               per_rotor, sums, per_vehicle)  # fmt: skip
+    # each batch length is 1 or B (np.broadcast_shapes costs ~0.7 us a shape at one vehicle)
+    nv = max(v.shape[0] for v in vehicle)
+    ns = max(v.shape[1] for v in state)
+    ng = max(v.shape[1] for v in geometry)
+    nb = max(nv, ns, ng)
+    if not {nv, ns, ng} <= {1, nb}:
+        raise ValueError(f"batch lengths {nv}, {ns}, {ng} do not broadcast")
+    per_rotor = np.empty((8, n, nb))  # C-contiguous: the columns' users need it
+    sums = np.empty((8, nb))
+    per_vehicle = np.empty((7, nv))
+    run_kernel(_paper_model_kernel, nb, _inputs(vehicle, (nv,)), _inputs(state, (n, ns)),
+               _inputs(geometry, (n, ng)), float(d.g), per_rotor, sums, per_vehicle)  # fmt: skip
     controls = ControlColumns(
         collective=per_rotor[:4], thrust=h.thrust, lon_q=per_rotor[4], lon_r=per_rotor[5],
         lat_p=per_rotor[6], lat_r=per_rotor[7], inv_mx=per_vehicle[5], inv_my=per_vehicle[6],
@@ -289,24 +285,28 @@ def paper_model(
     )  # fmt: skip
 
 
-def _pack(arrays: tuple, shape: tuple[int, ...]) -> NDArray:
-    """The ``arrays`` broadcast to ``shape`` and stacked: one kernel argument (rows apart by
-    an odd number of cache lines, :func:`hoverlta.core.jit.batch_empty`)."""
-    out = batch_empty((len(arrays),) + shape[:-1], shape[-1])
-    for i, a in enumerate(arrays):
-        out[i] = a
-    return out
+_FLOAT = np.dtype(np.float64)
+
+
+def _inputs(arrays: tuple, shape: tuple[int, ...]) -> tuple:
+    """The ``arrays`` as the kernel reads them, in place: each of ``shape`` already (the
+    common case) as it is, others as float views broadcast to ``shape`` (no copies);
+    raises ``ValueError`` on shapes that do not broadcast."""
+    if all(a.shape == shape and a.dtype is _FLOAT for a in arrays):
+        return arrays
+    return tuple(np.broadcast_to(np.asarray(a, dtype=np.float64), shape) for a in arrays)
 
 
 @python_seconds(12e-6)  # measured per vehicle in Python, three rotors
 def _paper_model_kernel(vehicle, state, geometry, g, per_rotor, sums, per_vehicle):
     """Loop kernel (:func:`hoverlta.core.jit.run_kernel`) of :func:`paper_model`.
 
-    Inputs: ``vehicle`` ``(14, P)``: ``M'_z``, ``I'_xx,DC``, ``I'_yy,DC``,
-    ``I'_zz,DC``, ``Z_DC``, ``Z*_DC``, ``X*_DC``, ``F_B``, ``M``, ``M'_x``,
-    ``M'_y``, the pitch, roll and yaw-roll stiffnesses; ``state`` ``(7, n, S)``:
-    ``T``, ``T_w``, ``T_theta0``, ``T_Omega``, ``Q_theta0``, ``Q_w``, ``Q_Omega``;
-    ``geometry`` ``(5, n, G)``: ``x``, ``y``, ``z``, spin, ``xi``; ``g`` [m/s^2]
+    Inputs, tuples of arrays read where they are: ``vehicle`` 14 arrays ``(P,)``:
+    ``M'_z``, ``I'_xx,DC``, ``I'_yy,DC``, ``I'_zz,DC``, ``Z_DC``, ``Z*_DC``, ``X*_DC``,
+    ``F_B``, ``M``, ``M'_x``, ``M'_y``, the pitch, roll and yaw-roll stiffnesses;
+    ``state`` 7 arrays ``(n, S)``: ``T``, ``T_w``, ``T_theta0``, ``T_Omega``,
+    ``Q_theta0``, ``Q_w``, ``Q_Omega``; ``geometry`` 5 arrays ``(n, G)``: ``x``, ``y``,
+    ``z``, spin, ``xi``; ``g`` [m/s^2]
     (``P``, ``S``, ``G`` each 1 or the batch size ``B``). Writes ``per_rotor``
     ``(8, n, B)``: the four collective columns, ``lon_q``, ``lon_r``, ``lat_p``,
     ``lat_r``; ``sums`` ``(8, B)``: ``Z_w``, ``Z_q``, ``M_w``, ``M_q``, ``L_p``,
@@ -316,38 +316,37 @@ def _paper_model_kernel(vehicle, state, geometry, g, per_rotor, sums, per_vehicl
     add the rotors in order to ``0.0`` (as ``numpy.sum`` over the rotor axis of fewer
     than 8 rotors; from 8 on numpy adds pairwise in some layouts).
     """
-    nv = vehicle.shape[1]
-    n, ns = state.shape[1], state.shape[2]
-    ng = geometry.shape[2]
+    (m_z_a, i_xx_a, i_yy_a, i_zz_a, z_dc_a, z_dc_lat_a, x_dc_lat_a,
+     f_b_a, mass_a, m_x_a, m_y_a, k_theta_a, k_phi_a, k_yaw_phi_a) = vehicle  # fmt: skip
+    t_a, t_w_a, t_th_a, t_om_a, q_th_a, q_w_a, q_om_a = state
+    x_a, y_a, z_a, spin_a, xi_a = geometry
+    nv = m_z_a.shape[0]
+    n, ns = t_a.shape[0], t_a.shape[1]
+    ng = x_a.shape[1]
     nb = sums.shape[1]
     for k in range(nv):
-        z_a = vehicle[7, k] - vehicle[8, k] * g
-        m_x, m_y = vehicle[9, k], vehicle[10, k]
-        per_vehicle[0, k] = z_a / m_x
-        per_vehicle[1, k] = -z_a / m_y
-        per_vehicle[2, k] = -vehicle[11, k] / vehicle[2, k]
-        per_vehicle[3, k] = -vehicle[12, k] / vehicle[1, k]
-        per_vehicle[4, k] = -vehicle[13, k] / vehicle[3, k]
+        z_a_k = f_b_a[k] - mass_a[k] * g
+        m_x, m_y = m_x_a[k], m_y_a[k]
+        per_vehicle[0, k] = z_a_k / m_x
+        per_vehicle[1, k] = -z_a_k / m_y
+        per_vehicle[2, k] = -k_theta_a[k] / i_yy_a[k]
+        per_vehicle[3, k] = -k_phi_a[k] / i_xx_a[k]
+        per_vehicle[4, k] = -k_yaw_phi_a[k] / i_zz_a[k]
         per_vehicle[5, k] = 1.0 / m_x
         per_vehicle[6, k] = 1.0 / m_y
     for k in range(nb):
         kv = k if nv > 1 else 0
         ks = k if ns > 1 else 0
         kg = k if ng > 1 else 0
-        m_z, i_xx, i_yy, i_zz = vehicle[0, kv], vehicle[1, kv], vehicle[2, kv], vehicle[3, kv]
-        z_dc, z_dc_lat, x_dc_lat = vehicle[4, kv], vehicle[5, kv], vehicle[6, kv]
+        m_z, i_xx, i_yy, i_zz = m_z_a[kv], i_xx_a[kv], i_yy_a[kv], i_zz_a[kv]
+        z_dc, z_dc_lat, x_dc_lat = z_dc_a[kv], z_dc_lat_a[kv], x_dc_lat_a[kv]
         inv_p, inv_q, inv_r = 1.0 / i_xx, 1.0 / i_yy, 1.0 / i_zz
         s_w = s_wx = s_wxx = s_wyy = s_oy = s_qy = s_qo = 0.0
         for i in range(n):
-            t, t_w, t_th = state[0, i, ks], state[1, i, ks], state[2, i, ks]
-            t_om, q_th, q_w, q_om = (
-                state[3, i, ks],
-                state[4, i, ks],
-                state[5, i, ks],
-                state[6, i, ks],
-            )
-            x, y, z = geometry[0, i, kg], geometry[1, i, kg], geometry[2, i, kg]
-            spin, xi = geometry[3, i, kg], geometry[4, i, kg]
+            t, t_w, t_th = t_a[i, ks], t_w_a[i, ks], t_th_a[i, ks]
+            t_om, q_th, q_w, q_om = t_om_a[i, ks], q_th_a[i, ks], q_w_a[i, ks], q_om_a[i, ks]
+            x, y, z = x_a[i, kg], y_a[i, kg], z_a[i, kg]
+            spin, xi = spin_a[i, kg], xi_a[i, kg]
             per_rotor[0, i, k] = -t_th / m_z
             per_rotor[1, i, k] = -t_th * y * inv_p
             per_rotor[2, i, k] = t_th * xi * inv_q
