@@ -96,6 +96,18 @@ def test_bounds_equal_in_both_modes(monkeypatch, rng):
     assert np.isinf(bp).any() and (bp == 0.0).any()  # both ends of the bound occur
 
 
+def _roots_same_bits_in_both_modes(monkeypatch, c):
+    """The roots of the coefficient rows ``c`` (4, m): Python and compiled bit for bit."""
+    for f, k in [(eig4.quadratic_roots, 2), (eig4.cubic_roots, 3), (eig4.quartic_roots, 4)]:
+        (rp, ip), (rj, ij) = in_both_modes(monkeypatch, f, *c[:k])
+        for x, y in zip((*rp, *ip), (*rj, *ij), strict=True):
+            assert_same_bits(x, y)
+    for k in (1, 2, 3, 4):
+        py, jit = in_both_modes(monkeypatch, eig4.polynomial_roots, list(c[:k]))
+        assert_same_bits(py, jit)
+        assert py.shape == (k, c.shape[1])
+
+
 def test_polynomial_roots_equal_in_both_modes(monkeypatch, rng):
     c = rng.standard_normal((4, 300))
     c[:, :50] = np.round(c[:, :50])  # repeated and zero roots
@@ -103,18 +115,7 @@ def test_polynomial_roots_equal_in_both_modes(monkeypatch, rng):
     c[2:, 100:150] = 0.0
     c[:, 150:160] = 0.0
     c[:, 160:200] *= 1e150
-    for f, k in [
-        (eig4.quadratic_roots, 2),
-        (eig4.cubic_roots, 3),
-        (eig4.quartic_roots, 4),
-    ]:
-        (rp, ip), (rj, ij) = in_both_modes(monkeypatch, f, *c[:k])
-        for x, y in zip((*rp, *ip), (*rj, *ij), strict=True):
-            assert_same_bits(x, y)
-    for k in (1, 2, 3, 4):
-        py, jit = in_both_modes(monkeypatch, eig4.polynomial_roots, list(c[:k]))
-        assert_same_bits(py, jit)
-        assert py.shape == (k, 300)
+    _roots_same_bits_in_both_modes(monkeypatch, c)
 
 
 def test_charpoly_equal_in_both_modes(monkeypatch, rng):
@@ -170,10 +171,4 @@ def test_hostile_coefficients_equal_in_both_modes_and_raise_nothing(monkeypatch)
     # returns inf/NaN: the kernels must never get there, whatever the input
     vals = np.array([0.0, -0.0, 1.0, -3.0, np.inf, -np.inf, np.nan, 1e300, 5e-324])
     c = np.array(list(itertools.product(vals, repeat=4))).T
-    for f, k in [(eig4.quadratic_roots, 2), (eig4.cubic_roots, 3), (eig4.quartic_roots, 4)]:
-        (rp, ip), (rj, ij) = in_both_modes(monkeypatch, f, *c[:k])
-        for x, y in zip((*rp, *ip), (*rj, *ij), strict=True):
-            assert_same_bits(x, y)
-    for k in (1, 2, 3, 4):
-        py, jit = in_both_modes(monkeypatch, eig4.polynomial_roots, list(c[:k]))
-        assert_same_bits(py, jit)
+    _roots_same_bits_in_both_modes(monkeypatch, c)

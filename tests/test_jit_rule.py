@@ -70,13 +70,13 @@ def test_environment_overrides_the_rule_and_spends_nothing(monkeypatch, mode):
     assert out[0] == 3.0 and _slow_kernel not in jit._SPENT
 
 
-def test_cache_index_found_beside_a_compiled_core_kernel():
-    from hoverlta.core import eig4
-
-    kernel = eig4._eig_kernel
-    jit.compiled(kernel)  # compiled (or loaded) once: its index is in the module's __pycache__
-    jit._CACHED.pop(kernel, None)
-    assert jit._cached(kernel)
+def test_cache_index_found_once_a_kernel_has_been_compiled(monkeypatch):
+    monkeypatch.setenv("HOVERLTA_JIT", "always")
+    out = np.empty(1)
+    jit.run_kernel(_slow_kernel, 1, np.ones(1), out)  # numba compiles it and writes its cache
+    assert out[0] == 3.0
+    jit._CACHED.pop(_slow_kernel, None)
+    assert jit._cached(_slow_kernel)  # its index, in this module's __pycache__
 
     def never_compiled():
         pass

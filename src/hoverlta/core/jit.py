@@ -115,10 +115,15 @@ def compiles(fn: Callable[..., Any], n: int) -> bool:
         return mode == "always"
     if fn in _COMPILED:
         return True
-    rent = _SPENT.get(fn, 0.0) + n * getattr(fn, "python_seconds", DEFAULT_PYTHON_SECONDS)
+    rent = _SPENT.get(fn, 0.0) + _python_estimate(fn, n)
     if rent < (CACHED_LOAD_SECONDS if _cached(fn) else COMPILE_SECONDS):
         return False
     return bool(_COMPILED) or rent + sum(_SPENT.values()) - _SPENT.get(fn, 0.0) >= LOAD_SECONDS
+
+
+def _python_estimate(fn: Callable[..., Any], n: int) -> float:
+    """The kernel's estimated time in Python for a batch of ``n`` [s]."""
+    return n * getattr(fn, "python_seconds", DEFAULT_PYTHON_SECONDS)
 
 
 def _cached(fn: Callable[..., Any]) -> bool:
@@ -221,5 +226,5 @@ def run_kernel(fn: Callable[..., Any], n: int, *args: Any) -> Any:
     if compiles(fn, n):
         return compiled(fn)(*args)
     if kernel_mode() == "auto":
-        _SPENT[fn] = _SPENT.get(fn, 0.0) + n * getattr(fn, "python_seconds", DEFAULT_PYTHON_SECONDS)
+        _SPENT[fn] = _SPENT.get(fn, 0.0) + _python_estimate(fn, n)
     return fn(*args)
